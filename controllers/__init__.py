@@ -1,0 +1,1 @@
+"""Controllers computed from the analytic laws of :mod:`theory`."""

@@ -1,0 +1,1 @@
+"""Experiments comparing simulation with theory; claims ledgers; report; the ``legval`` CLI."""

@@ -1,0 +1,100 @@
+"""The ``legval`` command line.
+
+Each command lives in its own module, which provides::
+
+    def configure(parser: argparse.ArgumentParser) -> None   # add the command's options
+    def run_cli(args: argparse.Namespace) -> int              # run it; return an exit code
+
+The registry below maps command words to those modules, so a module is imported only when its
+command runs (``legval --help`` stays fast). Every command gets ``--out DIR`` and ``--json``.
+Errors of the :class:`theory.errors.LegvalError` family are printed as one readable line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from theory.errors import LegvalError
+
+#: (command words) -> (module, one-line help)
+COMMANDS: dict[tuple[str, ...], tuple[str, str]] = {
+    ("report",): ("experiments.report", "run every experiment (quick defaults) and write report/"),
+    ("figures", "static"): ("experiments.figures_static",
+                            "reproduce Figs. 2-6 of Bolotnik & Kumakshev (F*(x) atlas)"),
+    ("figures", "standing"): ("experiments.figures_standing",
+                              "reproduce Figs. 2-7 of Beletsky & Golubitskaya (portraits)"),
+    ("claims", "static"): ("experiments.claims_static",
+                           "ledger of the stated results of Bolotnik & Kumakshev"),
+    ("claims", "standing"): ("experiments.claims_standing",
+                             "ledger of the stated results of Beletsky & Golubitskaya"),
+    ("friction",): ("experiments.friction", "two-link leg in MuJoCo vs the analytic optimum F*"),
+    ("standing",): ("experiments.standing", "biped on one leg in MuJoCo vs theory (R_z, lift-off)"),
+    ("walking",): ("experiments.walking", "walking in place in MuJoCo vs the glued portrait"),
+    ("bench",): ("experiments.bench", "speed benchmarks, each with its baseline"),
+}
+
+
+def _add_common(parser: argparse.ArgumentParser, default_out: str) -> None:
+    parser.add_argument("--out", default=default_out, metavar="DIR",
+                        help=f"output folder (default: {default_out})")
+    parser.add_argument("--json", action="store_true",
+                        help="print a machine-readable JSON summary on stdout")
+    parser.add_argument("--quiet", action="store_true", help="no progress bars")
+
+
+def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
+    """The argument parser.
+
+    Only the module of the command named in ``argv`` is imported (to add its options), so
+    ``legval --help`` never imports MuJoCo. ``argv=None`` configures every command.
+    """
+    parser = argparse.ArgumentParser(
+        prog="legval", description="legval: walking-robot mechanics (two classic papers) checked in MuJoCo.")
+    top = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    groups: dict[str, argparse._SubParsersAction] = {}
+    for words, (module, help_) in COMMANDS.items():
+        if len(words) == 1:
+            sub = top.add_parser(words[0], help=help_, description=help_)
+        else:
+            if words[0] not in groups:
+                g = top.add_parser(words[0], help=f"{words[0]}: "
+                                   + ", ".join(w[1] for w in COMMANDS if w[0] == words[0]))
+                groups[words[0]] = g.add_subparsers(dest="subcommand", required=True,
+                                                    metavar="SYSTEM")
+            sub = groups[words[0]].add_parser(words[1], help=help_, description=help_)
+        sub.set_defaults(_module=module)
+        _add_common(sub, "out/" + "-".join(words))
+        if argv is None or list(words) == [a for a in argv if not a.startswith("-")][:len(words)]:
+            _configure(module, sub)
+    return parser
+
+
+def _configure(module: str, sub: argparse.ArgumentParser) -> None:
+    try:
+        mod = importlib.import_module(module)
+    except ModuleNotFoundError as exc:
+        if exc.name != module:
+            raise
+        sub.set_defaults(_missing=True)
+        return
+    mod.configure(sub)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the ``legval`` console script."""
+    argv = sys.argv[1:] if argv is None else argv
+    args = build_parser(argv).parse_args(argv)
+    if getattr(args, "_missing", False):
+        print(f"legval: '{args._module}' is not implemented yet", file=sys.stderr)
+        return 2
+    try:
+        return int(importlib.import_module(args._module).run_cli(args) or 0)
+    except LegvalError as exc:
+        print(f"legval: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Simulation loops, contact read-out in the papers' frames, slip/lift-off detectors, rendering."""
