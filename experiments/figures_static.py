@@ -1,0 +1,247 @@
+"""``legval figures static``: Figs. 2–6 of Bolotnik & Kumakshev (1997), the F*(x) atlas of §4.
+
+Fig. 2: l1 = 0.15 m, M1⁰ = 43 N·m (4.1), M2⁰ = 8.6 N·m, m1 = m2 = 0, μ = 0.2, γ = +1,
+h = 0.24 m, l2 = l1 + 0.01(i − 1), i = 1…8 (each curve labelled i), the bound (3.12) dashed.
+
+Figs. 3–6: γ = +1 (Figs. 3, 4) and γ = −1 (Figs. 5, 6) with M2⁰ = 10 N·m (Figs. 3, 5) and
+30 N·m (Figs. 4, 6); l2 ∈ {0.15, 0.17, 0.19, 0.21} m, dropping an l2 that violates (4.5)
+max(l1, h − l1) ≤ l2 < h (so three curves at h = 0.2 m, as in the paper); x = 0 dashed,
+x = −μh solid, (3.12) dotted. The paper does not print its (h, μ) grid; ours is
+h ∈ {0.20, 0.24, 0.28} m × μ ∈ {0.2, 0.5, 1.0}, chosen so that the panels show every behaviour
+§4.1–§4.4 describes:
+
+* μh < x* for every l2 (μ = 0.2: μh ≤ 0.056 m < x* ≥ 0.108 m): curves end at a finite F*(−x*);
+* μh ≥ x* (μ = 1, h = 0.28: μh = 0.28 m ≥ x* for all l2; μ = 1, h = 0.24: for l2 ≤ 0.17 m):
+  the vertical asymptote x = −x* of 3°;
+* the local maximum and minimum left of x2 of §4.1 (μ = 0.2) moving together and merging as μ
+  and h grow (none left at μ = 1, h = 0.28);
+* the touch intervals [x2, x1], [−x*, x3] (4.2), [x⁽¹⁾, x⁽²⁾] (4.3), [x⁽³⁾, x*] (4.4).
+
+(μh > x_* of §4.3 cannot be shown: x_* of (3.14) exists only if |l1 − l2| > h, which (4.3)
+excludes — see docs/errata.md.) Every curve is sampled at ``--points`` foot positions spread
+over [−x*, x*] with ``errors="report"``, so unreachable feet are simply absent. Outputs:
+``fig2.png/.svg`` … ``fig6.png/.svg``, one CSV of the plotted curves per figure (header line
+``# provenance: {json}``), and ``figures_static.json`` (parameters, touch points, provenance).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from experiments.progress import track
+from experiments.provenance import provenance, to_jsonable, write_json
+from theory.errors import InvalidParameterError
+from theory.static_atlas import characteristic_points, reach_grid
+from theory.static_force import LegParams, friction_bound, max_friction
+
+#: the paper's fixed leg data (4.1): l1 (m), M1⁰ (N·m)
+L1, M1MAX = 0.15, 43.0
+#: the (h, μ) grid of the panels of Figs. 3–6 (m, –): see the module docstring for the choice
+H_GRID = (0.20, 0.24, 0.28)
+MU_GRID = (0.2, 0.5, 1.0)
+#: l2 of Figs. 3–6 (m)
+L2_ATLAS = (0.15, 0.17, 0.19, 0.21)
+#: plot window: the paper's origin is x = −0.25 m, F* = 0; F* ticks every 100 N
+X_LIM = (-0.25, 0.30)
+DEFAULT_POINTS = 2000
+QUICK_POINTS = 200
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """One figure: fixed (γ, M2⁰), a grid of (h, μ) panels, a family of l2 (SI units)."""
+
+    name: str
+    gamma: int
+    M2max: float
+    hs: tuple[float, ...]
+    mus: tuple[float, ...]
+    l2s: tuple[float, ...]
+    bound_style: str
+    numbered: bool  # label each curve i (Fig. 2) instead of a legend of l2
+    F_top: float = 500.0  # top of the F* axis (N)
+
+
+@dataclass(frozen=True)
+class CurveData:
+    """One plotted curve F*(x) (m, N); x holds only the feet where Problem 2.1 is solvable."""
+
+    figure: str
+    h: float
+    mu: float
+    l2: float
+    label: str
+    params: LegParams
+    gamma: int
+    x: np.ndarray
+    F: np.ndarray
+
+
+def admissible_l2(l2: float, h: float, l1: float = L1) -> bool:
+    """The paper's range (4.5) of the second link: max(l1, h − l1) ≤ l2 < h."""
+    return max(l1, h - l1) <= l2 < h
+
+
+def leg(l2: float, h: float, mu: float, M2max: float) -> LegParams:
+    """The massless §4 leg of uniform rods with (4.1)."""
+    return LegParams.uniform_rods(L1, l2, 0.0, 0.0, mu=mu, h=h, M1max=M1MAX, M2max=M2max)
+
+
+def figure_specs() -> tuple[FigureSpec, ...]:
+    """Figs. 2–6 as stated in §4 (Fig. 2) and chosen here (the panel grid of Figs. 3–6)."""
+    fig2 = FigureSpec("fig2", 1, 8.6, (0.24,), (0.2,),
+                      tuple(round(L1 + 0.01 * (i - 1), 10) for i in range(1, 9)), "--", True, 200.0)
+    atlas = [FigureSpec(f"fig{n}", g, m2, H_GRID, MU_GRID, L2_ATLAS, ":", False)
+             for n, g, m2 in ((3, 1, 10.0), (4, 1, 30.0), (5, -1, 10.0), (6, -1, 30.0))]
+    return (fig2, *atlas)
+
+
+def compute_curves(spec: FigureSpec, points: int) -> list[CurveData]:
+    """Every curve of a figure: F*(x) on ``points`` feet over [−x*, x*] (NaNs dropped)."""
+    out = []
+    for h in spec.hs:
+        for mu in spec.mus:
+            for i, l2 in enumerate(spec.l2s, start=1):
+                if not admissible_l2(l2, h):
+                    continue
+                p = leg(l2, h, mu, spec.M2max)
+                x = reach_grid(p, points)
+                F = max_friction(p, x, spec.gamma, errors="report").F
+                keep = np.isfinite(F)
+                label = str(i) if spec.numbered else f"l2={l2:.2f}"
+                out.append(CurveData(spec.name, h, mu, l2, label, p, spec.gamma, x[keep], F[keep]))
+    return out
+
+
+def _bound_curve(h: float, mu: float) -> tuple[np.ndarray, np.ndarray]:
+    """(3.12) on the plot window, NaN (a gap) on the jamming interval −μh ≤ x < 0."""
+    x = np.linspace(*X_LIM, 2201)
+    b = friction_bound(leg(L2_ATLAS[0], h, mu, 1.0), x)
+    return x, np.where(np.isfinite(b), b, np.nan)
+
+
+def draw(spec: FigureSpec, curves: list[CurveData], out: Path) -> list[Path]:
+    """Render one figure to ``out/<name>.png`` and ``.svg``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    nr, nc = len(spec.hs), len(spec.mus)
+    size = (9.0, 6.0) if nr * nc == 1 else (4.2 * nc + 0.6, 3.3 * nr + 1.0)
+    fig, axes = plt.subplots(nr, nc, figsize=size, squeeze=False,
+                             sharex=True, sharey=True)
+    colors = plt.get_cmap("viridis")(np.linspace(0, 0.9, len(spec.l2s)))
+    for r, h in enumerate(spec.hs):
+        for c, mu in enumerate(spec.mus):
+            ax = axes[r][c]
+            xb, b = _bound_curve(h, mu)
+            ax.plot(xb, b, spec.bound_style, color="black", lw=1.2, label="bound (3.12)")
+            ax.axvline(0.0, ls="--", color="gray", lw=0.8)
+            ax.axvline(-mu * h, ls="-", color="gray", lw=0.8)
+            for cd in (cd for cd in curves if cd.h == h and cd.mu == mu):
+                k = spec.l2s.index(cd.l2)
+                ax.plot(cd.x, cd.F, "-", color=colors[k], lw=1.3, label=cd.label)
+                if spec.numbered:
+                    ax.annotate(cd.label, (cd.x[-1], cd.F[-1]), textcoords="offset points",
+                                xytext=(3, -2 + 3 * (k % 2)), fontsize=7, color=colors[k])
+            ax.set_xlim(*X_LIM)
+            ax.set_ylim(0.0, spec.F_top)
+            ax.set_yticks(np.arange(0.0, spec.F_top + 1, 100.0))
+            ax.set_title(f"h = {h:.2f} m, μ = {mu:g}  (μh = {mu * h:.3f} m)", fontsize=9)
+            ax.grid(alpha=0.25)
+            if r == nr - 1:
+                ax.set_xlabel("foot position x (m)")
+            if c == 0:
+                ax.set_ylabel("F* (N)")
+    full = max(range(nr * nc), key=lambda k: len(axes[k // nc][k % nc].get_lines()))  # most curves
+    axes[full // nc][full % nc].legend(fontsize=7, loc="upper right", ncol=2 if spec.numbered else 1)
+    knee = "γ = +1 (knee bent forward)" if spec.gamma == 1 else "γ = −1 (knee bent backward)"
+    grid = "" if spec.numbered else (f"; panel grid h ∈ {{{', '.join(f'{v:g}' for v in spec.hs)}}} m"
+                                     f" × μ ∈ {{{', '.join(f'{v:g}' for v in spec.mus)}}}")
+    fam = ("l2 = l1 + 0.01(i−1) m, i = 1…8" if spec.numbered
+           else "l2 ∈ {0.15, 0.17, 0.19, 0.21} m (those obeying (4.5))")
+    fig.suptitle(f"Bolotnik & Kumakshev (1997) {spec.name.replace('fig', 'Fig. ')}: F*(x), {knee}, "
+                 f"l1 = {L1} m, M1⁰ = {M1MAX:g} N·m, M2⁰ = {spec.M2max:g} N·m, m1 = m2 = 0\n"
+                 f"{fam}{grid}; dashed x = 0, solid x = −μh", fontsize=9)
+    fig.tight_layout()
+    paths = [out / f"{spec.name}.{ext}" for ext in ("png", "svg")]
+    for path in paths:
+        fig.savefig(path, dpi=130 if path.suffix == ".png" else None)
+    plt.close(fig)
+    return paths
+
+
+def write_csv(path: Path, curves: list[CurveData], prov: dict) -> Path:
+    """Long-format CSV of the plotted curves with bound (3.12) per point; line 1 is provenance."""
+    with path.open("w", newline="") as fh:
+        fh.write("# provenance: " + json.dumps(to_jsonable(prov), sort_keys=True) + "\n")
+        w = csv.writer(fh)
+        w.writerow(["figure", "gamma", "M2max_Nm", "h_m", "mu", "l2_m", "label", "x_m", "F_N",
+                    "bound_N"])
+        for cd in curves:
+            b = friction_bound(cd.params, cd.x)
+            for xi, Fi, bi in zip(cd.x, cd.F, b, strict=True):
+                w.writerow([cd.figure, cd.gamma, f"{cd.params.M2max:g}", f"{cd.h:g}", f"{cd.mu:g}",
+                            f"{cd.l2:g}", cd.label, repr(float(xi)), repr(float(Fi)),
+                            repr(float(bi)) if np.isfinite(bi) else "inf"])
+    return path
+
+
+def _touch_summary(cd: CurveData) -> dict:
+    cp = characteristic_points(cd.params, cd.gamma)
+    return {"figure": cd.figure, "h": cd.h, "mu": cd.mu, "l2": cd.l2, "x_star": cd.params.x_star,
+            "kappa": cd.params.kappa, "touch_intervals": [[iv.lo, iv.hi] for iv in cp.intervals]}
+
+
+def run(out: Path, points: int = DEFAULT_POINTS, figures: tuple[int, ...] = (2, 3, 4, 5, 6),
+        progress: bool = True) -> dict:
+    """Compute and draw the given figures (numbers 2–6) into ``out``; return the JSON summary
+    (also written to ``out/figures_static.json``)."""
+    if points < 3 or not set(figures) <= {2, 3, 4, 5, 6} or not figures:
+        raise InvalidParameterError(
+            f"figures static needs points >= 3 and figures among 2..6; got points={points}, "
+            f"figures={figures}")
+    out.mkdir(parents=True, exist_ok=True)
+    specs = tuple(s for s in figure_specs() if int(s.name[3:]) in figures)
+    files: list[Path] = []
+    summary = []
+    params = {"l1": L1, "M1max": M1MAX, "m1": 0.0, "m2": 0.0, "delta": 0.0, "points": points,
+              "x_lim": X_LIM}
+    for spec in track(specs, "figures static", enabled=progress):
+        curves = compute_curves(spec, points)
+        prov = provenance({**params, "figure": spec})
+        files += draw(spec, curves, out)
+        files.append(write_csv(out / f"{spec.name}_curves.csv", curves, prov))
+        summary += [_touch_summary(cd) for cd in curves]
+    payload = {"files": [f.name for f in files], "curves": summary,
+               "provenance": provenance({**params, "figures": specs})}
+    write_json(out / "figures_static.json", payload)
+    return payload
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    """Options of ``legval figures static``."""
+    parser.add_argument("--points", type=int, default=DEFAULT_POINTS,
+                        help=f"foot positions per curve (default {DEFAULT_POINTS})")
+    parser.add_argument("--quick", action="store_true",
+                        help=f"{QUICK_POINTS} points per curve (a fast smoke run)")
+    parser.add_argument("--figures", type=int, nargs="+", default=[2, 3, 4, 5, 6], metavar="N",
+                        help="which figures to draw (2..6; default all)")
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """Entry point of ``legval figures static``."""
+    points = QUICK_POINTS if args.quick else args.points
+    payload = run(Path(args.out), points, tuple(args.figures), progress=not args.quiet)
+    if args.json:
+        print(json.dumps(to_jsonable(payload), indent=2))
+    else:
+        print(f"wrote {len(payload['files'])} files to {args.out}: {', '.join(payload['files'])}")
+    return 0
