@@ -1,10 +1,11 @@
 """``legval report`` — the main job: run every experiment on its defaults, assemble one page.
 
 Each section is an ordinary ``legval`` command run into ``report/<section>/`` (quick defaults;
-``--full`` passes ``--full`` on). The report then *assembles* what the commands wrote — figures
-(PNG/SVG), videos (MP4), tables (CSV), ledgers and results (JSON) — into ``report/index.html``
-and ``report/results.json``. It computes nothing itself. A section whose command fails is
-shown as failed with its error, never silently dropped.
+``--full`` passes ``--full`` on; a command that takes ``--video`` is asked for
+``report/<section>/video.mp4``). The report then *assembles* what the commands wrote —
+figures (PNG/SVG), videos (MP4), tables (CSV), ledgers and results (JSON) — into
+``report/index.html`` and ``report/results.json``. It computes nothing itself. A section
+whose command fails is shown as failed with its error, never silently dropped.
 """
 
 from __future__ import annotations
@@ -34,6 +35,9 @@ SECTIONS: tuple[tuple[str, tuple[str, ...], str], ...] = (
 )
 
 _DOCS = ("errata.md", "contact-model.md")
+
+#: file name of the video a section's command is asked for (``--video``), when it takes one
+VIDEO = "video.mp4"
 
 
 @dataclass
@@ -92,7 +96,11 @@ def _run_section(sid: str, words: tuple[str, ...], title: str, out: Path,
     res = SectionResult(sid, title, "legval " + " ".join(argv), "ok")
     t0 = time.perf_counter()
     try:
-        sub, unknown = cli.build_parser(argv).parse_known_args(argv)
+        sub, unknown = cli.build_parser(argv).parse_known_args(argv + ["--video", str(folder / VIDEO)])
+        if "--video" in unknown:  # the command writes no video: run it without the option
+            sub, unknown = cli.build_parser(argv).parse_known_args(argv)
+        else:
+            res.command += f" --video {folder / VIDEO}"
         if getattr(sub, "_missing", False):
             res.status = "not implemented"
             return res
@@ -170,7 +178,8 @@ def _section_html(r: SectionResult, out: Path) -> str:
             parts.append(f"<figure><img src='{html.escape(f)}' alt='{html.escape(f)}'>"
                          f"<figcaption>{html.escape(f)}</figcaption></figure>")
         elif f.endswith(".mp4"):
-            parts.append(f"<video controls src='{html.escape(f)}'></video>")
+            parts.append(f"<figure><video controls muted preload='auto' src='{html.escape(f)}'></video>"
+                         f"<figcaption>{html.escape(f)}</figcaption></figure>")
     for payload in r.data.values():
         if isinstance(payload, dict) and "claims" in payload:
             parts.append(_claims_table(payload["claims"]))
@@ -194,8 +203,8 @@ def _claims_table(claims: list[dict[str, Any]]) -> str:
 
 def _csv_table(path: Path, max_rows: int = 40) -> str:
     try:
-        with open(path, newline="") as fh:
-            rows = list(csv.reader(fh))
+        with open(path, newline="") as fh:  # '#' lines (e.g. '# provenance: {...}') are comments
+            rows = list(csv.reader(line for line in fh if not line.startswith("#")))
     except OSError:
         return ""
     if not rows:
