@@ -109,14 +109,19 @@ def bound_intervals(p: LegParams, gamma: int, n: int = DEFAULT_N,
                     rtol: float = ON_BOUND_RTOL) -> tuple[Interval, ...]:
     """The maximal intervals on which F*(x) lies on the bound (3.12), left to right.
 
-    Interior ends are refined by bisection to below 1e-12 m; an interval that reaches the end
-    of the grid is reported to end at ±x* exactly (the limit x → ±x* of §3, (3.21)).
+    Interior ends are refined by bisection to the resolution that ``rtol`` allows (~1e-9 m
+    where F* leaves the bound with an O(100 N/m) slope jump); an interval that reaches the end
+    of the grid is reported to end at ±x* exactly (the limit x → ±x* of §3, (3.21)). The grid
+    always contains x = 0, where every curve may touch (3.12) at the single point
+    F* = M1⁰/h (x1 = x2 = 0 of §4.1); such a touch is the degenerate interval [0, 0].
 
     Args:
         p: leg parameters (massless leg: (3.12) bounds F* only if G1 = G2 = 0).
         gamma: knee bend ±1. n: grid points on [−x*, x*]. rtol: see :data:`ON_BOUND_RTOL`.
     """
     x = reach_grid(p, n)
+    if abs(p.l1 - p.l2) <= p.h:  # x = 0 is reachable: F* may touch (3.12) there only (§4.1)
+        x = np.union1d(x, [0.0])
     on = on_bound(p, x, gamma, rtol)
     if not on.any():
         return ()

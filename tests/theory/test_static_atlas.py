@@ -144,3 +144,22 @@ def test_bad_input_raises_typed_errors():
         sa.reach_grid(p, 10, end_gap=0.0)
     with pytest.raises(InvalidParameterError, match="gamma"):
         sa.bound_intervals(p, 0)
+
+
+def test_single_point_touch_at_x0():
+    # §4.1: x1 may be 0. At x = 0, (3.3) gives F = M1⁰/h with M1 = −M1⁰ for every N, so the bound
+    # is reached iff some N ≥ F/μ needs an admissible knee torque; M2(N) is affine in N (1.17)
+    p = leg(0.19, 2.0, 1.0, 0.28)
+    F0 = p.M1max / p.h
+    N0 = F0 / p.mu
+    _, m2 = torques_for_force(p, np.zeros(2), 1, np.full(2, F0), np.array([N0, N0 + 1.0]))
+    slope = m2[1] - m2[0]  # N·m per N
+    n_best = max(N0, N0 - m2[0] / slope)  # N ≥ N0 minimizing |M2(N)|
+    assert abs(m2[0] + slope * (n_best - N0)) <= p.M2max, "oracle: (3.12) admissible at x = 0"
+    assert knee_slack(p, np.array([1e-6]), 1)[0] < 0, "oracle: not admissible just right of 0"
+    ivs = sa.bound_intervals(p, 1)
+    assert len(ivs) == 1
+    # F* leaves M1⁰/h with a slope jump of O(100 N/m), so rtol = 1e-9 on F* (~1.5e-7 N) places
+    # the end within ~1e-9 m of x = 0
+    assert_allclose([ivs[0].lo, ivs[0].hi], [0.0, 0.0], atol=2e-9, err_msg="touch interval [x2, x1]")
+    assert sa.characteristic_points(p, 1).x1 is not None
