@@ -143,6 +143,10 @@ def _add_connector(scene: mujoco.MjvScene, kind: int, width: float, a: np.ndarra
     mujoco.mjv_initGeom(g, kind, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
                         np.asarray(rgba, np.float32))
     mujoco.mjv_connector(g, kind, width, np.asarray(a, float), np.asarray(b, float))
+    if kind == mujoco.mjtGeom.mjGEOM_ARROW:
+        # measured (mujoco 4.0.1): an arrow of size[2] = L is drawn L/2 long, so the connector's
+        # arrow ended half-way; doubling puts its tip at b (tests/sim/test_render.py checks it)
+        g.size[2] *= 2
     scene.ngeom += 1
 
 
@@ -390,11 +394,28 @@ class VideoRecorder:
             framing = self.frame_qpos if self.frame_qpos is not None else data.qpos.copy()
             self._fr = _Frames(self.model, self.width, self.height, self.camera, framing,
                                self.frame_points)
+            self.camera = self._fr.camera  # later segments keep this framing
+        if self._next_t is None:
             self._next_t = data.time
         ov = overlay(data) if callable(overlay) else overlay
         self.frames.append(self._fr.render(data, ov))
         self._next_t += self.speed / self.fps
         return True
+
+    def new_segment(self, model: mujoco.MjModel | None = None, speed: float | None = None) -> None:
+        """Start a new segment: the next :meth:`capture` renders at once, on the segment's own
+        clock (e.g. a fresh ``MjData`` starting at t = 0), of ``model`` if given (a rebuilt
+        model of the same system), at ``speed`` if given (e.g. slow motion for a fast event);
+        the camera and the frames so far are kept."""
+        if speed is not None:
+            _check_timing(self.fps, speed)
+            self.speed = speed
+        if model is not None and model is not self.model:
+            if self._fr is not None:
+                self._fr.close()
+                self._fr = None
+            self.model = model
+        self._next_t = None
 
     def write(self, path: str | os.PathLike) -> Path:
         """Write the captured frames as MP4 (H.264) and release the renderer."""

@@ -190,3 +190,21 @@ def test_headless_without_mujoco_gl_or_display(first):
     # sim sets MUJOCO_GL=egl in both orders; when mujoco came first (and so chose GLFW, which
     # needs a display), ensure_egl() switched the renderer to EGL: the frame is still drawn
     assert out.stdout.strip().splitlines()[-1] == "egl True", out.stdout
+
+
+def test_arrow_tip_is_where_asked():
+    """An arrow from a to b spans the same image rows as a thin capsule from a to b."""
+    xml = """<mujoco><visual><headlight ambient="1 1 1" diffuse="0 0 0" specular="0 0 0"/></visual>
+      <worldbody><geom type="sphere" pos="0 0 0.5" size="0.001" rgba="0 0 0 1"/></worldbody></mujoco>"""
+    m = mujoco.MjModel.from_xml_string(xml)
+    cam = frame_camera(m, np.zeros((1, 0)), points=[[0, -0.3, -0.1], [0, 0.3, 0.6]], elevation=0)
+    spans = []
+    for ov in (Overlay(arrows=(Arrow((0, 0, 0), (0, 0, 0.4), rgba=(1, 0, 0, 1), width=0.01),)),
+               Overlay(cones=(FrictionCone((0, 0, 0), (0, 0, 1), (0, 1, 0), mu=1e-9, length=0.4,
+                                           rgba=(1, 0, 0, 1), width=0.002),))):
+        f = render_states(m, np.zeros((1, 0)), [ov], width=320, height=240, camera=cam)[0].astype(int)
+        rows = np.nonzero(((f[..., 0] > 100) & (f[..., 1] < 60)).any(axis=1))[0]
+        spans.append(rows.max() - rows.min())
+    # 0.4 m is ~80 px here; the arrow's pointed tip loses a few rows to the colour threshold, the
+    # capsule gains its 2 mm caps: 8 % (~6 px). A half-length arrow (MuJoCo's raw size) is 50 % off.
+    np.testing.assert_allclose(spans[0], spans[1], rtol=0.08, err_msg="arrow length in pixels vs capsule")
