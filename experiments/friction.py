@@ -1,0 +1,479 @@
+"""The two-link leg in MuJoCo against the analytic optimum F* of Bolotnik & Kumakshev (1997).
+
+``legval friction`` checks, for the parameter sets of Figs. 2–6 and for heavy rods on inclined
+planes, at ≥ 15 foot positions per curve across (−x*, x*) and both knee bends γ:
+
+- agreement: the simulated F, N under the optimal torques M1*, M2* against F*, N* (2.19)–(2.21);
+- maximality: the torques pushed past the optimum along the active constraint, the sim's
+  stick/slip threshold bisected and the largest F it sustains compared with F*;
+
+with the chosen contact settings and with MuJoCo's defaults side by side (CSV, JSON, PNG, SVG).
+
+Public API (a contract): :func:`simulate_static` → :class:`StaticResult`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import dataclasses
+import math
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from controllers.constant import ConstantTorques
+from experiments.progress import track
+from experiments.provenance import provenance, to_jsonable, write_json
+from models.leg import ContactSettings, build, resolve_settings, static_pose
+from sim.static import HOLD_TIME, SETTLE_TIME, StaticRun, quiet_mujoco_warnings, run_static
+from theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
+from theory.static_force import LegParams, Regime, contact_force, force_coefficients, max_friction
+
+
+@dataclass(frozen=True)
+class StaticResult:
+    """One static run of the leg under constant torques (SI units).
+
+    Attributes:
+        F, N: the plane's force on the foot in O1xy at equilibrium (N): along x and along y.
+        sticks: the foot holds (see :mod:`sim.static`). slip_speed: over the hold window (m/s).
+        F_rigid, N_rigid: the rigid prediction (1.20) for the same torques (N).
+        x, gamma, M1, M2: the case (m, ±1, N·m, N·m).
+        run: the full measurement (pre-load, displacement, penetration, ...).
+        settings: the contact settings used. provenance: parameters, versions, git revision.
+    """
+
+    F: float
+    N: float
+    sticks: bool
+    slip_speed: float
+    F_rigid: float
+    N_rigid: float
+    x: float
+    gamma: int
+    M1: float
+    M2: float
+    run: StaticRun
+    settings: ContactSettings
+    provenance: dict[str, Any]
+
+    @property
+    def rel_error_F(self) -> float:
+        """F/F_rigid − 1."""
+        return self.F / self.F_rigid - 1 if self.F_rigid != 0 else math.nan
+
+    @property
+    def rel_error_N(self) -> float:
+        """N/N_rigid − 1."""
+        return self.N / self.N_rigid - 1
+
+
+def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: float, *,
+                    settings: ContactSettings | str = "chosen", box: bool = False,
+                    settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME,
+                    with_provenance: bool = True) -> StaticResult:
+    """Simulate the leg with its foot at (x, −h) under constant torques M1, M2.
+
+    The contact is pre-loaded to the rigid normal force of (1.20), the torques act from t = 0,
+    the leg settles for ``settle_time`` and the stick/slip verdict is taken over ``hold_time``.
+
+    Args:
+        params: the leg. x: foot position (m). gamma: knee bend ±1. M1, M2: torques (N·m).
+        settings: contact settings or preset name (``"chosen"``, ``"default"``).
+        box: require |M1| ≤ M1⁰, |M2| ≤ M2⁰ (2.1). with_provenance: record provenance().
+
+    Raises:
+        UnreachableFootError, SingularConfigurationError, ModelError (pose, or N ≤ 0 (1.18)),
+        InvalidParameterError (torques outside the requested box, bad settings),
+        SimulationDivergedError — all before or instead of a MuJoCo traceback.
+    """
+    s = resolve_settings(settings)
+    torques = ConstantTorques.in_box(params, M1, M2) if box else ConstantTorques(M1, M2)
+    pose = static_pose(params, x, gamma)
+    F_rig, N_rig = (float(v) for v in contact_force(params, x, gamma, torques.M1, torques.M2))
+    model = build(params, x, gamma, s)
+    run = run_static(model, params, pose, torques, N_rig, settle_time=settle_time, hold_time=hold_time)
+    prov = provenance(params, x=x, gamma=gamma, M1=M1, M2=M2, contact_settings=s) if with_provenance else {}
+    return StaticResult(F=run.F, N=run.N, sticks=run.sticks, slip_speed=run.slip_speed, F_rigid=F_rig,
+                        N_rigid=N_rig, x=float(x), gamma=int(gamma), M1=torques.M1, M2=torques.M2,
+                        run=run, settings=s, provenance=prov)
+
+
+# --------------------------------------------------------------------------------------------
+# Maximality: torques past the optimum along the active constraint, bisection of the threshold
+# --------------------------------------------------------------------------------------------
+
+
+def _path(params: LegParams, x: float, gamma: int) -> tuple[np.ndarray, np.ndarray, str]:
+    """The line M* + t·d through the optimum that the threshold search follows.
+
+    Returns (M* (2,), direction d (2,), description):
+
+    - friction edge (2.19)–(2.20): the saturated torque fixed, d along the free one (the box edge);
+    - box vertex (2.21): one torque fixed at its limit and the other moved beyond the box, the one
+      whose move leaves the cone (v_i sign f_i < 0, (2.5)), the steeper if both do; if neither does,
+      d = f̂ − v̂ (f = (f1, f2), v = (v1, v2)), which raises F (f·d > 0) and leaves the cone (v·d < 0)
+      whenever f and v are not parallel.
+    """
+    opt = max_friction(params, x, gamma)
+    regime = opt.regime[()]
+    M = np.array([float(opt.M1), float(opt.M2)])
+    if regime is Regime.FRICTION_EDGE_M2:
+        return M, np.array([1.0, 0.0]), "M2 fixed at its limit, M1 along the box edge"
+    if regime is Regime.FRICTION_EDGE_M1:
+        return M, np.array([0.0, 1.0]), "M1 fixed at its limit, M2 along the box edge"
+    k = force_coefficients(params, x, gamma)
+    f = np.array([float(k.f1), float(k.f2)])
+    v = np.array([float(k.v1), float(k.v2)])
+    leave = -v * np.sign(f)
+    if leave.max() > 0:
+        free = int(np.argmax(leave))
+        d = np.zeros(2)
+        d[free] = np.sign(f[free])
+        return M, d, f"M{2 - free} fixed at its limit, M{free + 1} beyond the box"
+    d = f / np.linalg.norm(f) - v / np.linalg.norm(v)
+    if np.linalg.norm(d) < 1e-12:
+        raise InvalidParameterError(f"at x={x} m (gamma={gamma}) f and v of (2.5) are parallel: no torque "
+                                    f"direction raises F and leaves the friction cone (2.3)")
+    return M, d, "both torques beyond the box along f/|f| - v/|v|"
+
+
+def torques_on_path(params: LegParams, x: float, gamma: int, lam: float) -> tuple[float, float]:
+    """Torques on the line of :func:`_path` through the optimum where the rigid ratio F/(μN) of
+    (1.20) equals λ.
+
+    On a friction edge λ = 1 is the optimum and λ > 1 leaves the cone (2.3) along the box edge;
+    at a box vertex (2.21) the optimum sits at λ = F*/(μN*) < 1 and the torques leave the box
+    (2.1) as λ grows to 1, so λ = 1 is the rigid stick/slip threshold on every path.
+
+    Returns:
+        (M1, M2) in N·m.
+    """
+    M, d, _ = _path(params, x, gamma)
+    k = force_coefficients(params, x, gamma)
+    f = np.array([float(k.f1), float(k.f2)])
+    n = np.array([float(k.n1), float(k.n2)])
+    F0 = float(f @ M + k.f0)
+    N0 = float(n @ M + k.n0)
+    t = (lam * params.mu * N0 - F0) / (f @ d - lam * params.mu * (n @ d))
+    return float(M[0] + t * d[0]), float(M[1] + t * d[1])
+
+
+@dataclass(frozen=True)
+class Threshold:
+    """The sim's stick/slip threshold on the path of :func:`torques_on_path` (rigid threshold λ = 1).
+
+    Attributes:
+        x, gamma, regime: the case. F_star, N_star: the optimum of Problem 2.1 (N).
+        path: how the torques move past the optimum (see :func:`_path`).
+        lam_optimum: λ = F*/(μN*) of the optimum (1 on a friction edge, < 1 at a box vertex).
+        lam_stick, lam_slip: the bracket the bisection ended with (NaN if undetermined).
+        F_sustained: the largest simulated F among the sticking runs (N).
+        F_threshold_rigid: the rigid F at λ = 1 on the path (N); = F* on a friction edge.
+        ratio: F_sustained / F_threshold_rigid (1 when the sim's threshold is Coulomb's).
+        optimum_sticks: the foot held under M1*, M2*.
+        optimum_F_over_muN: the simulated F/(μN) under M1*, M2*.
+        runs: simulations used.
+    """
+
+    x: float
+    gamma: int
+    regime: str
+    path: str
+    F_star: float
+    N_star: float
+    lam_optimum: float
+    lam_stick: float
+    lam_slip: float
+    F_sustained: float
+    F_threshold_rigid: float
+    ratio: float
+    optimum_sticks: bool
+    optimum_F_over_muN: float
+    runs: int
+
+
+def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSettings | str = "chosen",
+                   *, rel_tol: float = 1e-4, span: float = 0.01, lam_min: float = 0.25) -> Threshold:
+    """Bisect the sim's stick/slip threshold λ on :func:`torques_on_path` to ``rel_tol`` in λ.
+
+    The bracket starts at 1 ± ``span``; a lower end that slips is moved down geometrically (not
+    below ``lam_min``: the threshold is then undetermined, NaN), an upper end that sticks up (to
+    2 at most). A diverged run, or torques whose rigid N ≤ 0, count as not holding.
+    """
+    opt = max_friction(params, x, gamma)
+    nan = math.nan
+    cache: dict[float, StaticResult | None] = {}
+
+    def sim(M1: float, M2: float) -> StaticResult | None:
+        try:
+            return simulate_static(params, x, gamma, M1, M2, settings=settings, with_provenance=False)
+        except (SimulationDivergedError, ModelError):  # diverged, or torques that lift the foot (N ≤ 0)
+            return None
+
+    def holds(lam: float) -> bool:
+        if lam not in cache:
+            cache[lam] = sim(*torques_on_path(params, x, gamma, lam))
+        r = cache[lam]
+        return r is not None and r.sticks
+
+    r_opt = sim(float(opt.M1), float(opt.M2))
+    ratio_opt = r_opt.F / (params.mu * r_opt.N) if r_opt is not None and r_opt.N > 0 else nan
+    base = dict(x=float(x), gamma=gamma, regime=opt.regime[()].name, path=_path(params, x, gamma)[2],
+                F_star=float(opt.F),
+                N_star=float(opt.N), lam_optimum=float(opt.F / (params.mu * opt.N)),
+                optimum_sticks=bool(r_opt is not None and r_opt.sticks), optimum_F_over_muN=ratio_opt)
+    lo, hi = 1 - span, 1 + span
+    while not holds(lo) and lo > lam_min:
+        lo = 1 - 2 * (1 - lo)
+    while holds(hi) and hi < 2:
+        hi = 1 + 2 * (hi - 1)
+    found = holds(lo) and not holds(hi)
+    if found:
+        while hi - lo > rel_tol:
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if holds(mid) else (lo, mid)
+    stick = [r for r in cache.values() if r is not None and r.sticks]
+    F_sus = max((r.F for r in stick), default=nan)
+    F_thr = float(contact_force(params, x, gamma, *torques_on_path(params, x, gamma, 1.0))[0])
+    return Threshold(**base, lam_stick=lo if found else nan, lam_slip=hi if found else nan,
+                     F_sustained=F_sus if found else nan, F_threshold_rigid=F_thr,
+                     ratio=F_sus / F_thr if found else nan, runs=len(cache) + 1)
+
+
+# --------------------------------------------------------------------------------------------
+# The sweep of `legval friction`
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Curve:
+    """One F*(x) curve: a parameter set and a knee bend."""
+
+    label: str
+    params: LegParams
+    gamma: int
+
+
+def _rods(l2: float, h: float, mu: float, M2max: float, m1: float = 0.0, m2: float = 0.0,
+          delta: float = 0.0) -> LegParams:
+    """§4's uniform rods with (4.1) l1 = 0.15 m, M1⁰ = 43 N·m."""
+    return LegParams.uniform_rods(0.15, l2, m1, m2, mu=mu, h=h, M1max=43.0, M2max=M2max, delta=delta)
+
+
+#: (h, μ) panels used for Figs. 3–6 (the paper does not print its grid): μh < x* and μh ≥ x*
+FIG36_PANELS: tuple[tuple[float, float], ...] = ((0.2, 0.2), (0.24, 0.5), (0.28, 1.0))
+#: heavy rods (kg) on inclined planes (rad)
+HEAVY = {"m1": 2.0, "m2": 1.5, "deltas": (-0.3, 0.3)}
+
+
+def curves(full: bool) -> list[Curve]:
+    """The curves of the sweep: Fig. 2, Figs. 3–6, heavy rods on δ ≠ 0 (a subset unless ``full``)."""
+    out: list[Curve] = []
+    fig2_l2 = [0.15 + 0.01 * i for i in range(8)] if full else [0.15, 0.22]
+    for gamma in (1, -1):
+        out += [Curve(f"Fig2 l2={l2:.2f} g={gamma:+d}", _rods(l2, 0.24, 0.2, 8.6), gamma) for l2 in fig2_l2]
+    panels = FIG36_PANELS if full else FIG36_PANELS[1:2]
+    l2s = (0.15, 0.17, 0.19, 0.21) if full else (0.17,)
+    for fig, gamma, M2max in ((3, 1, 10.0), (4, 1, 30.0), (5, -1, 10.0), (6, -1, 30.0)):
+        for h, mu in panels:
+            for l2 in l2s:
+                if max(0.15, h - 0.15) <= l2 < h:  # (4.5)
+                    out.append(Curve(f"Fig{fig} h={h} mu={mu} l2={l2}", _rods(l2, h, mu, M2max), gamma))
+    for delta in HEAVY["deltas"]:
+        for gamma in (1, -1):
+            p = _rods(0.17, 0.24, 0.5, 10.0, HEAVY["m1"], HEAVY["m2"], delta)
+            out.append(Curve(f"heavy delta={delta:+.1f} g={gamma:+d}", p, gamma))
+    return out
+
+
+def foot_positions(params: LegParams, gamma: int, n: int) -> np.ndarray:
+    """n feasible foot positions across (−x*, x*), evenly spaced, avoiding |x| ≤ x_* and the
+    ends where sin q2 → 0 (m)."""
+    xs = params.x_star
+    grid = np.linspace(-xs, xs, n + 2)[1:-1]
+    ok = max_friction(params, grid, gamma, errors="report").valid
+    return grid[ok]
+
+
+_CSV_FIELDS = ("curve", "settings", "x", "gamma", "regime", "l1", "l2", "a1", "b1", "a2", "b2", "m1", "m2",
+               "g", "delta", "mu", "h", "M1max", "M2max", "M1", "M2", "F_star", "N_star", "F_sim", "N_sim",
+               "rel_err_F", "rel_err_N", "sticks", "slip_speed", "penetration", "status")
+
+
+def _agreement_row(curve: Curve, x: float, settings: str) -> dict[str, Any]:
+    p = curve.params
+    opt = max_friction(p, x, curve.gamma)
+    row: dict[str, Any] = {"curve": curve.label, "settings": settings, "x": float(x), "gamma": curve.gamma,
+                           "regime": opt.regime[()].name, **dataclasses.asdict(p),
+                           "M1": float(opt.M1), "M2": float(opt.M2), "F_star": float(opt.F),
+                           "N_star": float(opt.N)}
+    try:
+        r = simulate_static(p, x, curve.gamma, float(opt.M1), float(opt.M2), settings=settings,
+                            with_provenance=False)
+    except SimulationDivergedError as exc:
+        nan = math.nan
+        return row | {"F_sim": nan, "N_sim": nan, "rel_err_F": nan, "rel_err_N": nan, "sticks": False,
+                      "slip_speed": nan, "penetration": nan, "status": f"diverged: {exc}"}
+    return row | {"F_sim": r.F, "N_sim": r.N, "rel_err_F": r.F / float(opt.F) - 1,
+                  "rel_err_N": r.N / float(opt.N) - 1, "sticks": r.sticks, "slip_speed": r.slip_speed,
+                  "penetration": r.run.penetration, "status": "ok"}
+
+
+def _pmap(fn: Callable[[Any], Any], items: Sequence[Any], label: str, quiet: bool, threads: int) -> list[Any]:
+    """Map over items on a thread pool (MuJoCo releases the GIL in mj_step), with a progress bar."""
+    with quiet_mujoco_warnings(), ThreadPoolExecutor(max_workers=threads) as pool:
+        return list(track(pool.map(fn, items), label, total=len(items), enabled=not quiet))
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    """Options of ``legval friction``."""
+    parser.add_argument("--full", action="store_true",
+                        help="every curve of Figs. 2-6 and all foot positions (default: a quick subset)")
+    parser.add_argument("--points", type=int, default=15, help="foot positions per curve (default 15)")
+    parser.add_argument("--threshold-points", type=int, default=None,
+                        help="foot positions per curve for the threshold bisection (default 3, --full: all)")
+    parser.add_argument("--threads", type=int, default=2, help="worker threads (default 2)")
+    parser.add_argument("--no-default", action="store_true",
+                        help="skip the comparison with MuJoCo's default contact settings")
+
+
+def run(full: bool = False, points: int = 15, threshold_points: int | None = None, threads: int = 2,
+        with_default: bool = True, quiet: bool = True) -> dict[str, Any]:
+    """Run the agreement and maximality sweeps; returns a JSON-ready summary with all rows."""
+    if points < 1:
+        raise InvalidParameterError(f"--points must be >= 1; got {points}")
+    t0 = time.perf_counter()
+    cs = curves(full)
+    cases = [(c, float(x)) for c in cs for x in foot_positions(c.params, c.gamma, points)]
+    names = ["chosen", "default"] if with_default else ["chosen"]
+    rows: list[dict[str, Any]] = []
+    for name in names:
+        rows += _pmap(lambda cx, name=name: _agreement_row(cx[0], cx[1], name), cases,
+                      f"agreement ({name} settings)", quiet, threads)
+    n_thr = points if full and threshold_points is None else (threshold_points or 3)
+    thr_cases = [(c, float(x)) for c in cs
+                 for x in foot_positions(c.params, c.gamma, points)[:: max(1, points // n_thr)][:n_thr]]
+    thresholds: list[dict[str, Any]] = []
+    for name in names:
+        res = _pmap(lambda cx, name=name: find_threshold(cx[0].params, cx[1], cx[0].gamma, name), thr_cases,
+                    f"threshold ({name} settings)", quiet, threads)
+        thresholds += [{"curve": c.label, "settings": name, **to_jsonable(r)}
+                       for (c, _), r in zip(thr_cases, res, strict=True)]
+    summary = _summarize(rows, thresholds, names)
+    return {"summary": summary, "agreement": rows, "thresholds": thresholds,
+            "curves": [{"label": c.label, "gamma": c.gamma, "params": c.params} for c in cs],
+            "contact_settings": {n: resolve_settings(n) for n in names},
+            "wall_time_s": time.perf_counter() - t0}
+
+
+def _summarize(rows: list[dict[str, Any]], thresholds: list[dict[str, Any]],
+               names: list[str]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for name in names:
+        rs = [r for r in rows if r["settings"] == name]
+        ok = [r for r in rs if r["status"] == "ok"]
+        th = [t for t in thresholds if t["settings"] == name]
+        edge = [t for t in th if t["regime"] != "BOX_VERTEX" and np.isfinite(_num(t["ratio"]))]
+        vert = [t for t in th if t["regime"] == "BOX_VERTEX"]
+        out[name] = {
+            "cases": len(rs), "diverged": len(rs) - len(ok), "stuck_at_optimum": sum(r["sticks"] for r in ok),
+            "max_abs_rel_err_F": max((abs(r["rel_err_F"]) for r in ok), default=math.nan),
+            "max_abs_rel_err_N": max((abs(r["rel_err_N"]) for r in ok), default=math.nan),
+            "threshold_cases": len(th),
+            "threshold_undetermined": sum(1 for t in th if not np.isfinite(_num(t["ratio"]))),
+            "max_abs_threshold_err_edge": max((abs(_num(t["ratio"]) - 1) for t in edge), default=math.nan),
+            "box_vertex_cases": len(vert),
+            "box_vertex_max_F_over_muN": max((_num(t["optimum_F_over_muN"]) for t in vert), default=math.nan),
+            "box_vertex_all_stick": all(t["optimum_sticks"] for t in vert),
+        }
+    return out
+
+
+def _num(v: Any) -> float:
+    """A number back from :func:`to_jsonable` (which writes non-finite floats as strings)."""
+    return float(v)
+
+
+def _write_csv(path: Path, rows: list[dict[str, Any]], fields: Sequence[str], prov: dict[str, Any]) -> None:
+    with path.open("w", newline="") as fh:
+        fh.write(f"# provenance: git {prov['git_revision']}, mujoco {prov['versions']['mujoco']}; "
+                 f"contact settings in friction.json\n")
+        w = csv.DictWriter(fh, fieldnames=list(fields), extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+
+
+def _figure(result: dict[str, Any], out: Path) -> list[Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cs = result["curves"]
+    ncol = 4
+    nrow = math.ceil(len(cs) / ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4 * ncol, 3 * nrow), squeeze=False)
+    for ax, c in zip(axes.ravel(), cs, strict=False):
+        p: LegParams = c["params"]
+        xs = np.linspace(-p.x_star, p.x_star, 800)[1:-1]
+        opt = max_friction(p, xs, c["gamma"], errors="report")
+        ax.plot(xs, opt.F, "k-", lw=1, label="F* theory")
+        for name, mark in (("chosen", "o"), ("default", "x")):
+            pts = [r for r in result["agreement"] if r["curve"] == c["label"] and r["settings"] == name]
+            if pts:
+                ax.plot([r["x"] for r in pts], [r["F_sim"] for r in pts], mark, ms=4, mfc="none",
+                        label=f"sim ({name})")
+        ax.set_title(c["label"], fontsize=8)
+        ax.set_xlabel("x (m)", fontsize=8)
+        ax.set_ylabel("F (N)", fontsize=8)
+        ax.tick_params(labelsize=7)
+        top = np.nanmax(np.where(np.isfinite(opt.F), opt.F, np.nan))
+        ax.set_ylim(0, min(top * 1.1, 3 * np.nanmedian(opt.F)) if np.isfinite(top) else None)
+    for ax in axes.ravel()[len(cs):]:
+        ax.axis("off")
+    axes[0, 0].legend(fontsize=7)
+    fig.suptitle("two-link leg in MuJoCo: simulated F at M1*, M2* on the theoretical F*(x)", fontsize=10)
+    fig.tight_layout()
+    paths = [out / "friction.png", out / "friction.svg"]
+    for path in paths:
+        fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return paths
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """``legval friction``: run, write friction.json / agreement.csv / thresholds.csv / figures."""
+    result = run(full=args.full, points=args.points, threshold_points=args.threshold_points,
+                 threads=args.threads, with_default=not args.no_default, quiet=args.quiet)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    prov = provenance({"full": args.full, "points": args.points, "threshold_points": args.threshold_points},
+                      contact_settings=result["contact_settings"])
+    write_json(out / "friction.json", {**result, "provenance": prov})
+    _write_csv(out / "agreement.csv", result["agreement"], _CSV_FIELDS, prov)
+    th_fields = ["curve", "settings"] + [f.name for f in dataclasses.fields(Threshold)]
+    _write_csv(out / "thresholds.csv", result["thresholds"], th_fields, prov)
+    figs = _figure(result, out)
+    summary = result["summary"]
+    if args.json:
+        import json
+
+        print(json.dumps(to_jsonable({"summary": summary, "outputs": [str(p) for p in figs]}), indent=2))
+    else:
+        for name, s in summary.items():
+            print(f"[{name}] {s['cases']} cases ({s['diverged']} diverged, {s['stuck_at_optimum']} held): "
+                  f"max |F/F*-1| = {s['max_abs_rel_err_F']:.3g}, "
+                  f"max |N/N*-1| = {s['max_abs_rel_err_N']:.3g}; "
+                  f"threshold: max |F_sus/F_thr-1| = {s['max_abs_threshold_err_edge']:.3g} over "
+                  f"{s['threshold_cases']} cases ({s['threshold_undetermined']} undetermined); box vertex "
+                  f"max F/(mu N) = {s['box_vertex_max_F_over_muN']:.4g}")
+        print(f"wrote {out}/friction.json, agreement.csv, thresholds.csv, friction.png/svg "
+              f"({result['wall_time_s']:.1f} s)")
+    return 0

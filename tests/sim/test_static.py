@@ -1,0 +1,153 @@
+"""Static runs of the leg in MuJoCo (sim/static.py) against the optimum of Problem 2.1.
+
+Tolerances were measured with the chosen contact settings (docs/contact-model.md): at the
+optimal torques |F/F* − 1| and |N/N* − 1| ≤ 2e-15 and the foot did not move at all (displacement
+0.0 m) on every case below; stick at λ = 0.99, slip at λ = 1.01 of the rigid threshold.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from controllers.constant import ConstantTorques
+from experiments.friction import torques_on_path
+from models.leg import build, static_pose
+from sim.static import STICK_SPEED, contact_force_paper, preload, quiet_mujoco_warnings, run_static
+from theory.errors import ModelError, SimulationDivergedError
+from theory.static_force import LegParams, Regime, contact_force, force_coefficients, max_friction
+
+FIG2 = LegParams.uniform_rods(0.15, 0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
+FIG4 = LegParams.uniform_rods(0.15, 0.19, mu=1.0, h=0.28, M1max=43.0, M2max=30.0)
+HEAVY_UP = LegParams.uniform_rods(0.15, 0.17, 2.0, 1.5, mu=0.5, h=0.24, M1max=43.0, M2max=10.0, delta=0.3)
+HEAVY_FLAT = HEAVY_UP.replace(delta=0.0)
+HEAVY_DOWN = LegParams(l1=0.15, l2=0.19, a1=0.06, b1=0.01, a2=0.11, b2=-0.02, m1=2.0, m2=1.5, delta=-0.25,
+                       mu=0.8, h=0.24, M1max=43.0, M2max=10.0)
+E2, E1, V = Regime.FRICTION_EDGE_M2, Regime.FRICTION_EDGE_M1, Regime.BOX_VERTEX
+
+#: (id, params, x (m), gamma, expected regime): both γ, both regimes (edges M1/M2, box vertex),
+#: massless and heavy rods, δ = 0 and δ ≠ 0, centre-of-mass offsets b_i ≠ 0
+CASES = [
+    ("fig2-g+1-x-0.085-edgeM2", FIG2, -0.085, 1, E2),
+    ("fig2-g+1-x+0.127-edgeM1", FIG2, 0.127, 1, E1),
+    ("fig2-g-1-x-0.169-edgeM1", FIG2, -0.169, -1, E1),
+    ("fig2-g-1-x+0.085-edgeM2", FIG2, 0.085, -1, E2),
+    ("fig4mu1-g+1-x-0.077-vertex", FIG4, -0.077, 1, V),
+    ("fig4mu1-g-1-x-0.154-vertex", FIG4, -0.154, -1, V),
+    ("fig4mu1-g+1-x+0.077-edgeM1", FIG4, 0.077, 1, E1),
+    ("heavy-d+0.3-g+1-x+0.127-vertex", HEAVY_UP, 0.127, 1, V),
+    ("heavy-d+0.3-g+1-x-0.042-edgeM2", HEAVY_UP, -0.042, 1, E2),
+    ("heavy-d+0.3-g-1-x+0.085-edgeM2", HEAVY_UP, 0.085, -1, E2),
+    ("heavy-d0-g-1-x-0.169-vertex", HEAVY_FLAT, -0.169, -1, V),
+    ("heavy-d0-g+1-x+0.085-edgeM1", HEAVY_FLAT, 0.085, 1, E1),
+    ("heavy-d-0.25-offsets-g+1-x+0.048-vertex", HEAVY_DOWN, 0.048, 1, V),
+    ("heavy-d-0.25-offsets-g-1-x0-edgeM2", HEAVY_DOWN, 0.0, -1, E2),
+]
+IDS = [c[0] for c in CASES]
+
+
+def _run(params: LegParams, x: float, gamma: int, M1: float, M2: float):
+    model = build(params, x, gamma)
+    pose = static_pose(params, x, gamma)
+    N = float(contact_force(params, x, gamma, M1, M2)[1])
+    return run_static(model, params, pose, ConstantTorques(M1, M2), N)
+
+
+@pytest.mark.parametrize(("name", "params", "x", "gamma", "regime"), CASES, ids=IDS)
+def test_optimal_torques_give_F_star_N_star(name, params, x, gamma, regime) -> None:
+    opt = max_friction(params, x, gamma)
+    assert opt.regime[()] is regime, "the case covers the regime it is named after"
+    r = _run(params, x, gamma, float(opt.M1), float(opt.M2))
+    # measured ≤ 2e-15; 1e-9 allows solver-tolerance (1e-12) effects, 5 decades below the 1e-4 target
+    assert_allclose(r.F, float(opt.F), rtol=1e-9, err_msg=f"{name}: simulated F vs F*")
+    assert_allclose(r.N, float(opt.N), rtol=1e-9, err_msg=f"{name}: simulated N vs N*")
+    assert r.sticks and r.slip_speed <= STICK_SPEED
+    # measured 0.0 m: noslip holds the tangential velocity at zero to its 1e-12 tolerance
+    assert abs(r.displacement) <= 1e-9, f"{name}: foot displacement {r.displacement} m"
+    # the contact point is P by construction (models/leg.py): round-off only
+    assert r.contact_offset <= 1e-12
+    if regime is V:  # box vertex: the foot holds with friction to spare, F*/N* < μ (2.11)
+        assert r.F / r.N < params.mu * (1 - 1e-3)
+
+
+@pytest.mark.parametrize(("name", "params", "x", "gamma", "regime"), CASES, ids=IDS)
+def test_sticks_at_99_and_slips_at_101_percent_of_threshold(name, params, x, gamma, regime) -> None:
+    """On the path through the optimum along its active constraint (rigid threshold λ = 1)."""
+    below = _run(params, x, gamma, *torques_on_path(params, x, gamma, 0.99))
+    above = _run(params, x, gamma, *torques_on_path(params, x, gamma, 1.01))
+    assert below.sticks, f"{name}: slipped at 99 % (slip speed {below.slip_speed} m/s)"
+    assert not above.sticks, f"{name}: held at 101 % (slip speed {above.slip_speed} m/s)"
+    # a slipping foot moves by far more than the stick limits (measured ≥ 2e-2 m/s or lost contact)
+    assert (above.slip_speed > 1e3 * STICK_SPEED or not above.in_contact
+            or abs(above.displacement) > 1e-3)
+
+
+def test_contact_force_conversion_matches_joint_space_equilibrium() -> None:
+    """F, N from mj_contactForce (geom order, frame rows) = the force whose generalized force
+    J_Pᵀ (F, N) is MuJoCo's qfrc_constraint, J_P the foot-point Jacobian in O1xy."""
+    params, x, gamma = HEAVY_UP, -0.042, 1
+    opt = max_friction(params, x, gamma)
+    model = build(params, x, gamma)
+    data = mujoco.MjData(model)
+    pose = static_pose(params, x, gamma)
+    torques = ConstantTorques(float(opt.M1), float(opt.M2))
+    preload(model, data, params, pose, torques, float(opt.N))
+    mujoco.mj_step(model, data, nstep=200)
+    F, N, point = contact_force_paper(model, data)
+    jac = np.zeros((3, model.nv))
+    c = data.contact[0]
+    mujoco.mj_jac(model, data, jac, None, c.pos, model.body("foot").id)
+    rot = data.xmat[model.body("plane_frame").id].reshape(3, 3)
+    J = (rot.T @ jac)[1:, :2]  # d(paper x, y)/d(q1, q2)
+    # linear algebra on O(1) quantities: 1e-9 relative to forces of ~100 N
+    assert_allclose(J.T @ [F, N], data.qfrc_constraint[:2], rtol=1e-9, atol=1e-7,
+                    err_msg="J_P^T (F, N) = qfrc_constraint")
+    assert_allclose(point, [x, -params.h], atol=1e-9, err_msg="contact point stays at P")
+    assert N > 0 and F > 0, "plane pushes the foot up and along +x at the optimum"
+
+
+def test_preload_sets_first_contact_force_to_the_rigid_prediction() -> None:
+    params, x, gamma = FIG2, 0.127, 1
+    opt = max_friction(params, x, gamma)
+    model = build(params, x, gamma)
+    data = mujoco.MjData(model)
+    eps = preload(model, data, params, static_pose(params, x, gamma),
+                  ConstantTorques(float(opt.M1), float(opt.M2)), float(opt.N))
+    F, N, _ = contact_force_paper(model, data)
+    # Brent's method to 1e-13 relative in N; F follows from the same solve (measured 1e-14)
+    assert_allclose(N, float(opt.N), rtol=1e-11, err_msg="pre-loaded N at t = 0")
+    assert_allclose(F, float(opt.F), rtol=1e-9, err_msg="F at t = 0")
+    # stiff contact (solref 2 ms): penetration of tens of µm at ~100 N, well inside the solimp width 0.5 mm
+    assert 0 < eps < 5e-4
+
+
+def test_run_is_deterministic() -> None:
+    params, x, gamma = HEAVY_DOWN, 0.0, -1
+    opt = max_friction(params, x, gamma)
+    a = _run(params, x, gamma, float(opt.M1), float(opt.M2))
+    b = _run(params, x, gamma, float(opt.M1), float(opt.M2))
+    assert a == b, "same input, same numbers (bitwise)"
+
+
+def test_torques_lifting_the_foot_raise_before_simulation() -> None:
+    params, x, gamma = FIG2, 0.0, 1
+    # massless leg: N = n2 M2 at M1 = 0, so M2 = -5/n2 asks the plane to pull with 5 N
+    M2 = -5.0 / float(force_coefficients(params, x, gamma).n2)
+    assert_allclose(contact_force(params, x, gamma, 0.0, M2)[1], -5.0, err_msg="rigid N of the case")
+    with pytest.raises(ModelError, match=r"\(1\.18\)"):
+        _run(params, x, gamma, 0.0, M2)
+
+
+def test_divergence_is_reported_as_typed_error() -> None:
+    """MuJoCo's default settings blow up on this case (docs/contact-model.md, rung 1): the NaN
+    must surface as SimulationDivergedError, not as a silent auto-reset."""
+    params, x, gamma = FIG2, 0.1, 1
+    opt = max_friction(params, x, gamma)
+    model = build(params, x, gamma, "default")
+    assert model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_AUTORESET
+    with quiet_mujoco_warnings() as messages, pytest.raises(SimulationDivergedError, match="diverged"):
+        run_static(model, params, static_pose(params, x, gamma),
+                   ConstantTorques(float(opt.M1), float(opt.M2)), float(opt.N))
+    assert messages, "MuJoCo's own warning was captured, not printed"
