@@ -441,36 +441,105 @@ def max_friction(p: LegParams, x: ArrayLike, gamma: int,
         UnreachableFootError: (1.24) violated. SingularConfigurationError: sin q2 = 0.
         InfeasibleTorqueLimitsError: no torques in the box satisfy (2.2)–(2.3), e.g. (2.6)/(2.7).
     """
+    k, unreachable, singular = _prepare(p, x, gamma, errors)
+    xa = k.config.x
+    M1v, M2v, Fv, vertex_ok = _box_vertex(p, k)
+    M1e, M2e, Fe, edge_a, edge_ok = _friction_edge(p, k)
+    M1 = np.where(vertex_ok, M1v, M1e)
+    M2 = np.where(vertex_ok, M2v, M2e)
+    F = np.where(vertex_ok, Fv, Fe)
+    infeasible = (~(vertex_ok | edge_ok) | (F < 0)) & ~(unreachable | singular)
+    if errors == "raise" and np.any(infeasible):
+        _raise_infeasible(p, k, xa, infeasible)
+    return _assemble(k, M1, M2, F, vertex_ok, edge_a, infeasible, unreachable, singular)
+
+
+def _prepare(p: LegParams, x: ArrayLike, gamma: int,
+             errors: str) -> tuple[ForceCoefficients, np.ndarray, np.ndarray]:
+    """Validate the arguments of Problem 2.1 and compute (1.20) at every x.
+
+    Returns the coefficients and the masks of unreachable and singular entries (whose
+    coefficients are meaningless); raises on them when ``errors == "raise"``.
+    """
     gamma = _check_gamma(gamma)
     if errors not in ("raise", "report"):
         raise InvalidParameterError(f"errors must be 'raise' or 'report'; got {errors!r}")
     xa, unreachable, singular = _validate_x(p, x)
     if errors == "raise":
         _raise_invalid(p, xa, unreachable, singular)
-    k = _coefficients(p, _ik(p, xa, gamma))
-    M1v, M2v, Fv, vertex_ok = _box_vertex(p, k)
-    M1e, M2e, Fe, edge_a, edge_ok = _friction_edge(p, k)
-    M1 = np.where(vertex_ok, M1v, M1e)
-    M2 = np.where(vertex_ok, M2v, M2e)
-    F = np.where(vertex_ok, Fv, Fe)
-    infeasible = ~(vertex_ok | edge_ok) | (F < 0)
-    invalid = unreachable | singular
-    infeasible &= ~invalid
-    if errors == "raise" and np.any(infeasible):
-        _raise_infeasible(p, k, xa, infeasible)
-    regime = np.empty(xa.shape, dtype=object)
+    return _coefficients(p, _ik(p, xa, gamma)), unreachable, singular
+
+
+def _assemble(k: ForceCoefficients, M1: np.ndarray, M2: np.ndarray, F: np.ndarray,
+              vertex: np.ndarray, edge_m2: np.ndarray, infeasible: np.ndarray,
+              unreachable: np.ndarray, singular: np.ndarray) -> Optimum:
+    """The :class:`Optimum` with its regime per element; invalid entries hold NaN."""
+    c = k.config
+    regime = np.empty(c.x.shape, dtype=object)
     regime[...] = Regime.BOX_VERTEX
-    regime[~vertex_ok & edge_a] = Regime.FRICTION_EDGE_M2
-    regime[~vertex_ok & ~edge_a] = Regime.FRICTION_EDGE_M1
+    regime[~vertex & edge_m2] = Regime.FRICTION_EDGE_M2
+    regime[~vertex & ~edge_m2] = Regime.FRICTION_EDGE_M1
     regime[infeasible] = Regime.INFEASIBLE
     regime[singular] = Regime.SINGULAR
     regime[unreachable] = Regime.UNREACHABLE
+    invalid = unreachable | singular
     bad = infeasible | invalid
     M1, M2, F = (np.where(bad, np.nan, a) for a in (M1, M2, F))
     N = k.n1 * M1 + k.n2 * M2 + k.n0
-    q1, q2 = (np.where(invalid, np.nan, a) for a in (k.config.q1, k.config.q2))
-    return Optimum(x=xa, gamma=gamma, F=F, N=N, M1=M1, M2=M2, q1=q1, q2=q2, regime=regime,
+    q1, q2 = (np.where(invalid, np.nan, a) for a in (c.q1, c.q2))
+    return Optimum(x=c.x, gamma=c.gamma, F=F, N=N, M1=M1, M2=M2, q1=q1, q2=q2, regime=regime,
                    coefficients=k)
+
+
+def max_friction_massless(p: LegParams, x: ArrayLike, gamma: int,
+                          errors: ErrorMode = "raise") -> Optimum:
+    """Closed-form solution (3.15)–(3.17) of Problem 2.1 for the massless leg (G1 = G2 = 0).
+
+    With f0 = n0 = v0 = 0 the box vertex M_i = M_i⁰ sign f_i (3.16) is optimal, F* = |f1| M1⁰ +
+    |f2| M2⁰, when it satisfies (2.5): sign(f1) v1 M1⁰ + sign(f2) v2 M2⁰ ≥ 0 (the printed
+    condition of (3.15), written so that it also holds where f1 = 0). Otherwise the optimum is
+    on the friction line, F* = 2 M1⁰ M2⁰ μ / (A max(M1⁰|v1|, M2⁰|v2|)), with the torques (3.17):
+    M2 saturated if M1⁰|v1| ≥ M2⁰|v2|, else M1 saturated. The massless problem is always
+    solvable (M = 0 gives F = N = 0), so no entry is INFEASIBLE.
+
+    Args:
+        p: a massless leg (``p.massless``). x: foot position(s) (m). gamma: knee bend ±1.
+        errors: as :func:`max_friction`.
+
+    Returns:
+        :class:`Optimum` shaped like x; equal to :func:`max_friction` to round-off.
+
+    Raises:
+        InvalidParameterError: the leg has mass (G1, G2 ≠ 0): (3.15) does not apply.
+        UnreachableFootError, SingularConfigurationError: as :func:`max_friction`.
+    """
+    require_massless(p, "(3.15)-(3.17)")
+    k, unreachable, singular = _prepare(p, x, gamma, errors)
+    gamma, xa = k.config.gamma, k.config.x
+    M10, M20, A = p.M1max, p.M2max, k.config.A
+    with np.errstate(divide="ignore", invalid="ignore"):  # A = 0 only on invalid entries
+        sf1, sf2 = _sign(k.f1, _sign(k.v1)), _sign(k.f2, _sign(k.v2))
+        vertex = sf1 * k.v1 * M10 + sf2 * k.v2 * M20 >= 0  # (3.15), first case
+        w1, w2 = M10 * np.abs(k.v1), M20 * np.abs(k.v2)
+        m2_saturated = w1 >= w2  # (3.17), first case
+        F_edge = 2 * M10 * M20 * p.mu / (A * np.maximum(w1, w2))
+        M1_edge = np.where(m2_saturated, -gamma * M20 * k.v2 / np.abs(k.v1),
+                           -M10 * _sign(gamma * k.v2))
+        M2_edge = np.where(m2_saturated, M20 * _sign(gamma * k.v1),
+                           gamma * M10 * k.v1 / np.abs(k.v2))
+        F = np.where(vertex, np.abs(k.f1) * M10 + np.abs(k.f2) * M20, F_edge)
+    M1 = np.where(vertex, M10 * sf1, M1_edge)
+    M2 = np.where(vertex, M20 * sf2, M2_edge)
+    none = np.zeros(xa.shape, dtype=bool)
+    return _assemble(k, M1, M2, F, vertex, m2_saturated, none, unreachable, singular)
+
+
+def require_massless(p: LegParams, what: str) -> None:
+    """Raise unless G1 = G2 = 0 identically (the case of §3 that ``what`` assumes)."""
+    if not p.massless:
+        raise InvalidParameterError(
+            f"{what} hold for the massless leg G1 = G2 = 0 of §3; got m1={p.m1} kg, m2={p.m2} kg, "
+            f"g={p.g} m/s^2 (use max_friction, or p.replace(m1=0, m2=0))")
 
 
 def _raise_infeasible(p: LegParams, k: ForceCoefficients, xa: np.ndarray,

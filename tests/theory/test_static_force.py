@@ -368,6 +368,70 @@ def test_sufficient_condition_2_9_implies_solvable(leg):
         assert lp_optimum(p, x, gamma) is None, "(2.6)/(2.7) hold but linprog is feasible"
 
 
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(leg=legs())
+def test_printed_2_19_2_20_on_the_friction_edge(leg):
+    # the printed closed forms (2.19)-(2.20) (written with (2.18)) vs the optimum, heavy legs
+    p, x, gamma = leg
+    opt = max_friction(p, x, gamma, errors="report")
+    r = opt.regime[()]
+    if not r.friction_edge:
+        return
+    k = opt.coefficients
+    A, M10, M20 = k.config.A, p.M1max, p.M2max
+    if r is Regime.FRICTION_EDGE_M2:
+        assert abs(k.v2 * np.sign(gamma * k.v1) * M20 + k.v0) <= abs(k.v1) * M10 * (1 + 1e-12)
+        F = 2 * p.mu * M20 / (A * abs(k.v1)) + (k.f0 * k.v1 - k.f1 * k.v0) / k.v1
+        M1 = -gamma * k.v2 / abs(k.v1) * M20 - k.v0 / k.v1
+        M2 = M20 * np.sign(gamma * k.v1)
+    else:  # corrected condition: printed "+ v0" (docs/errata.md)
+        assert abs(k.v1 * np.sign(gamma * k.v2) * M10 - k.v0) <= abs(k.v2) * M20 * (1 + 1e-12)
+        F = 2 * p.mu * M10 / (A * abs(k.v2)) + (k.f0 * k.v2 - k.f2 * k.v0) / k.v2
+        M1 = -M10 * np.sign(gamma * k.v2)
+        M2 = gamma * k.v1 / abs(k.v2) * M10 - k.v0 / k.v2
+    # a different algebraic path to the same vertex: round-off of the force/torque scale
+    scale = np.abs(k.f1) * M10 + np.abs(k.f2) * M20 + np.abs(k.f0)
+    assert_allclose(opt.F, F, rtol=0, atol=1e-10 * scale, err_msg="F* of (2.19)")
+    assert_allclose([opt.M1, opt.M2], [M1, M2], rtol=0, atol=1e-9 * (M10 + M20),
+                    err_msg="torques (2.20)")
+
+
+def test_printed_2_19_second_condition_has_wrong_sign_of_v0():
+    # case 2 of (2.19): M1 = −M1⁰ sign(γv2) on the line (2.13) gives M2 = (v1 M1⁰ sign(γv2) − v0)/v2,
+    # so |M2| ≤ M2⁰ ⇔ |v1 sign(γv2) M1⁰ − v0| ≤ |v2| M2⁰; printed: "+ v0". A heavy leg (found by
+    # hypothesis) where the optimum is case 2 (checked by linprog) and the printed test fails:
+    p = LegParams(l1=1.0, l2=0.5, a1=0.0, b1=0.0, a2=-0.5, b2=0.0, m1=0.0, m2=2.0, delta=-1.0,
+                  mu=1.0, h=0.75, M1max=5.0, M2max=9.0)
+    x, gamma = 0.649519052838329, 1
+    opt, lp = max_friction(p, x, gamma), lp_optimum(p, x, gamma)
+    assert opt.regime[()] is Regime.FRICTION_EDGE_M1 and lp["active"] == {"friction", "M1"}
+    assert_allclose(opt.F, lp["F"], rtol=1e-9, err_msg="F* vs linprog")
+    k = opt.coefficients
+    s = np.sign(gamma * k.v2)
+    assert abs(k.v1 * s * p.M1max - k.v0) <= abs(k.v2) * p.M2max, "corrected condition holds"
+    # (26.23 > 26.13 N·m: a margin 1e12 times the round-off)
+    assert abs(k.v1 * s * p.M1max + k.v0) > abs(k.v2) * p.M2max, "printed condition fails"
+    # and case 1's condition fails too, so the printed (2.19) would declare no solution
+    assert abs(k.v2 * np.sign(gamma * k.v1) * p.M2max + k.v0) > abs(k.v1) * p.M1max
+
+
+def test_3_2_makes_the_problem_solvable_but_gravity_still_matters():
+    # §3 says that under (3.2) M_i⁰ ≥ G_i* "one may put G1 = G2 = 0 (a massless leg)". (3.2)
+    # does imply (2.9) everywhere, but F* changes by about G*/M⁰ (docs/errata.md).
+    base = FIG2
+    heavy = FIG2.replace(m1=1.0, m2=1.0)
+    G1s = heavy.g * (heavy.m1 * np.hypot(heavy.a1, heavy.b1)
+                     + heavy.m2 * (heavy.l1 + np.hypot(heavy.a2, heavy.b2)))  # (3.1)
+    G2s = heavy.g * heavy.m2 * np.hypot(heavy.a2, heavy.b2)
+    assert G1s <= heavy.M1max and G2s <= heavy.M2max, "(3.2) holds for this leg"
+    x = np.linspace(-0.999, 0.999, 2001) * heavy.x_star
+    for gamma in (1, -1):
+        assert np.all(sufficient_condition(heavy, x, gamma)), "(3.2) implies (2.9)"
+        rel = np.abs(max_friction(heavy, x, gamma).F / max_friction(base, x, gamma).F - 1)
+        # G1*/M1⁰ = 7 %, G2*/M2⁰ = 10 %: the change of F* is of that order, not round-off
+        assert 0.02 < rel.max() < 0.2, f"max relative change of F* by gravity: {rel.max():.3f}"
+
+
 def test_vectorized_equals_pointwise():
     # the vector path must be the scalar path elementwise (same floating operations): exact
     p = FIG2.replace(m1=1.2, m2=0.7, delta=0.1)
