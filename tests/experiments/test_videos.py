@@ -1,0 +1,56 @@
+"""Videos of the experiments (experiments/videos.py): what they show is what the sim measured."""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+import pytest
+
+from experiments.videos import SLIP_SHOWN, fig2_leg, leg_video, write_from_args
+from sim.render import add_video_argument, read_video
+from theory.errors import InvalidParameterError
+from theory.static_force import max_friction
+
+W, H = 160, 120  # px: small frames keep the test fast
+
+
+@pytest.fixture(scope="module")
+def leg(tmp_path_factory):
+    path = tmp_path_factory.mktemp("videos") / "leg.mp4"
+    return leg_video(path, hold=0.2, width=W, height=H, fps=20, speed=0.5, slip_speed=0.2)
+
+
+def test_leg_video_decodes_to_its_frames(leg):
+    frames, fps = read_video(leg.path)
+    assert frames.shape == (leg.frames, H, W, 3) and fps == 20.0
+    # phase 1: 0.2 s at 0.5 sim-s per video-s and 20 fps = 8 frames + the first; phase 2 adds more
+    assert leg.frames > 9, f"{leg.frames} frames"
+    stds = frames.reshape(len(frames), -1).std(axis=1)
+    assert np.all(stds > 10), "a frame is blank (pixel std <= 10 grey levels)"
+    # the text overlay changes every frame (t = ...), the leg moves in phase 2
+    assert np.any(frames[0] != frames[-1]), "first and last frames are identical"
+
+
+def test_leg_video_shows_the_optimum_holding_and_the_overshoot_slipping(leg):
+    p = fig2_leg()
+    opt = max_friction(p, 0.05, 1)
+    hold, slip = leg.numbers
+    # phase 1 is the optimum: the sim's F, N equal F*, N* to issue 3's 1e-4 (same static start
+    # as experiments.friction) and the foot holds to < 10 um (sim.static's stick displacement)
+    np.testing.assert_allclose([hold["F"], hold["N"]], [float(opt.F), float(opt.N)], rtol=1e-4,
+                               err_msg="F, N shown at the optimum")
+    assert abs(hold["displacement"]) < 1e-5, hold
+    # phase 2 (rigid F/(mu N) = 1.03): the foot slides SLIP_SHOWN or loses contact
+    assert not abs(slip["displacement"]) < SLIP_SHOWN, slip
+
+
+def test_video_option_is_a_no_op_without_video(tmp_path):
+    parser = argparse.ArgumentParser()
+    add_video_argument(parser)
+    assert write_from_args("friction", parser.parse_args([])) is None
+    args = parser.parse_args(["--video", str(tmp_path / "v.mp4"), "--video-size", "161x120"])
+    with pytest.raises(InvalidParameterError, match="even"):
+        write_from_args("friction", args)
+    with pytest.raises(InvalidParameterError, match="no video for command"):
+        write_from_args("nope", parser.parse_args(["--video", "x.mp4"]))
