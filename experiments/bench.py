@@ -1,0 +1,239 @@
+"""``legval bench``: speed benchmarks, each timed against its baseline in the same run.
+
+Benchmarks live in a small registry: a function ``(BenchConfig) -> BenchResult`` registered
+with :func:`register` under a name. Later work adds entries (batched simulation, report wall
+time) the same way; ``legval bench --only NAME`` runs a subset. Every result states what was
+timed, how (best of ``repeat`` runs), whether the baseline was extrapolated from a subsample, and
+how far the candidate's numbers are from the baseline's (they must agree: a fast wrong answer is
+not a speed-up). These are benchmarks, not timed tests: nothing here asserts a speed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from scipy.optimize import linprog
+
+from experiments.progress import track
+from experiments.provenance import provenance, to_jsonable, write_json
+from theory.errors import InvalidParameterError
+from theory.static_force import LegParams, force_coefficients, max_friction
+
+
+@dataclass(frozen=True)
+class BenchConfig:
+    """Sizes of a benchmark run.
+
+    Attributes:
+        points: problem size of the candidate (e.g. foot positions), ≥ 1.
+        baseline_points: size of the subsample the slow baseline runs on, 1 ≤ · ≤ points.
+        repeat: the candidate is timed ``repeat`` times and the best is kept, ≥ 1.
+        progress: show progress bars.
+    """
+
+    points: int = 100_000
+    baseline_points: int = 300
+    repeat: int = 3
+    progress: bool = True
+
+    def __post_init__(self) -> None:
+        if self.points < 1 or self.repeat < 1 or not 1 <= self.baseline_points <= self.points:
+            raise InvalidParameterError(
+                "bench needs points >= 1, repeat >= 1 and 1 <= baseline_points <= points; got "
+                f"points={self.points}, baseline_points={self.baseline_points}, repeat={self.repeat}")
+
+
+@dataclass(frozen=True)
+class BenchResult:
+    """One benchmark's numbers (seconds; per-point times are ``*_s / points``).
+
+    Attributes:
+        name, description: registry name and one line on what is compared.
+        candidate, baseline: what each side runs.
+        points: candidate problem size; baseline_points: the baseline's (sub)sample size.
+        candidate_s: best wall time of the candidate on all ``points``.
+        baseline_s: the baseline's wall time for all ``points`` — measured on
+            ``baseline_points`` and scaled linearly when ``baseline_extrapolated``.
+        speedup: baseline_s / candidate_s.
+        max_rel_diff: largest relative difference of the compared quantity on the subsample.
+        details: further numbers (per-point times, agreement counts, parameters).
+    """
+
+    name: str
+    description: str
+    candidate: str
+    baseline: str
+    points: int
+    baseline_points: int
+    candidate_s: float
+    baseline_s: float
+    baseline_extrapolated: bool
+    speedup: float
+    max_rel_diff: float
+    details: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Benchmark:
+    """A registered benchmark."""
+
+    name: str
+    description: str
+    run: Callable[[BenchConfig], BenchResult]
+
+
+#: name -> benchmark, in registration order
+BENCHMARKS: dict[str, Benchmark] = {}
+
+
+def register(name: str, description: str) -> Callable[[Callable[[BenchConfig], BenchResult]],
+                                                      Callable[[BenchConfig], BenchResult]]:
+    """Decorator adding ``fn(config) -> BenchResult`` to :data:`BENCHMARKS` under ``name``."""
+
+    def deco(fn: Callable[[BenchConfig], BenchResult]) -> Callable[[BenchConfig], BenchResult]:
+        if name in BENCHMARKS:
+            raise ValueError(f"benchmark {name!r} is registered twice")
+        BENCHMARKS[name] = Benchmark(name, description, fn)
+        return fn
+
+    return deco
+
+
+def best_time(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
+    """(best wall time in s over ``repeat`` calls, the last call's result)."""
+    best, out = np.inf, None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+# --------------------------------------------------------------------------------------------
+# static-lp: the closed-form optimum of Problem 2.1 vs linprog
+# --------------------------------------------------------------------------------------------
+
+#: the Fig. 2 leg of Bolotnik & Kumakshev with light uniform links on a slightly tilted plane
+#: (so that f0, n0 ≠ 0 and the heavy-leg formulas are exercised)
+STATIC_LP_LEG = LegParams.uniform_rods(l1=0.15, l2=0.17, m1=0.3, m2=0.3, delta=0.05, mu=0.2,
+                                       h=0.24, M1max=43.0, M2max=8.6)
+
+
+def linprog_max_friction(p: LegParams, x: np.ndarray, gamma: int,
+                         progress: bool = False) -> np.ndarray:
+    """F* of Problem 2.1 by one ``scipy.optimize.linprog`` (HiGHS) call per foot position.
+
+    The coefficients (1.20)/(2.5) are computed beforehand (vectorized) and are not timed as
+    part of the baseline; infeasible points give NaN. Returns F* shaped like x (N).
+    """
+    k = force_coefficients(p, x, gamma)
+    f1, f2, f0, v1, v2, v0 = (np.ravel(a) for a in (k.f1, k.f2, k.f0, k.v1, k.v2, k.v0))
+    bounds = [(-p.M1max, p.M1max), (-p.M2max, p.M2max)]
+    F = np.full(f1.size, np.nan)
+    for i in track(range(f1.size), "linprog per point", enabled=progress):
+        # max f·M + f0  s.t.  −f·M ≤ f0 (2.2),  −v·M ≤ v0 (2.5),  |M_i| ≤ M_i⁰ (2.1)
+        res = linprog(-np.array([f1[i], f2[i]]),
+                      A_ub=np.array([[-f1[i], -f2[i]], [-v1[i], -v2[i]]]),
+                      b_ub=np.array([f0[i], v0[i]]), bounds=bounds, method="highs")
+        if res.status == 0:
+            F[i] = -res.fun + f0[i]
+    return F.reshape(np.shape(x))
+
+
+@register("static-lp", "vectorized max_friction (2.10)-(2.21) vs one linprog (HiGHS) per point")
+def bench_static_lp(config: BenchConfig) -> BenchResult:
+    """max_friction on ``points`` feet over the reach interval vs linprog on a subsample."""
+    p, gamma = STATIC_LP_LEG, 1
+    x = p.x_star * np.linspace(-1, 1, config.points + 2)[1:-1]  # interior: sin q2 ≠ 0
+    cand_s, opt = best_time(lambda: max_friction(p, x, gamma, errors="report"), config.repeat)
+    sub = np.unique(np.linspace(0, config.points - 1, config.baseline_points).round().astype(int))
+    t0 = time.perf_counter()
+    F_lp = linprog_max_friction(p, x[sub], gamma, progress=config.progress)
+    base_sub_s = time.perf_counter() - t0
+    F = opt.F[sub]
+    same_feasibility = np.isnan(F) == np.isnan(F_lp)
+    both = ~np.isnan(F) & ~np.isnan(F_lp)
+    rel = np.abs(F[both] - F_lp[both]) / np.maximum(np.abs(F_lp[both]), 1e-300)
+    base_s = base_sub_s * config.points / sub.size
+    return BenchResult(
+        name="static-lp", description=BENCHMARKS["static-lp"].description,
+        candidate=f"max_friction on {config.points} foot positions (one vectorized call)",
+        baseline="scipy.optimize.linprog(method='highs'), one call per foot position",
+        points=config.points, baseline_points=int(sub.size), candidate_s=cand_s,
+        baseline_s=base_s, baseline_extrapolated=sub.size < config.points,
+        speedup=base_s / cand_s, max_rel_diff=float(rel.max(initial=0.0)),
+        details={"candidate_per_point_s": cand_s / config.points,
+                 "baseline_per_point_s": base_sub_s / sub.size,
+                 "feasibility_agrees": f"{int(same_feasibility.sum())}/{sub.size}",
+                 "compared_points": int(both.sum()), "repeat": config.repeat,
+                 "leg": p, "gamma": gamma, "target_speedup": 1000.0})
+
+
+# --------------------------------------------------------------------------------------------
+# running and printing
+# --------------------------------------------------------------------------------------------
+
+
+def run(config: BenchConfig, only: list[str] | None = None) -> list[BenchResult]:
+    """Run the named benchmarks (default: all) in registration order."""
+    names = list(BENCHMARKS) if not only else only
+    unknown = [n for n in names if n not in BENCHMARKS]
+    if unknown:
+        raise InvalidParameterError(
+            f"unknown benchmark(s) {unknown}; registered: {', '.join(BENCHMARKS)}")
+    return [BENCHMARKS[n].run(config) for n in names]
+
+
+def format_result(r: BenchResult) -> str:
+    """Human-readable lines for one result."""
+    how = (f"measured on {r.baseline_points} of the points, extrapolated linearly to {r.points}"
+           if r.baseline_extrapolated else f"measured on all {r.points} points")
+    return "\n".join([
+        f"{r.name}: {r.description}",
+        f"  candidate: {r.candidate}: {r.candidate_s:.4g} s (best of {r.details.get('repeat', 1)})",
+        f"  baseline:  {r.baseline}: {r.baseline_s:.4g} s ({how})",
+        f"  speedup:   {r.speedup:.4g}x",
+        f"  max relative difference on the {r.baseline_points} compared points: {r.max_rel_diff:.3g}",
+    ] + [f"  {k.replace('_', ' ')}: {v}" for k, v in r.details.items()
+         if k in ("candidate_per_point_s", "baseline_per_point_s", "feasibility_agrees")])
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    """Options of ``legval bench``."""
+    d = BenchConfig()
+    parser.add_argument("--only", nargs="+", metavar="NAME",
+                        help=f"benchmarks to run (default all: {', '.join(BENCHMARKS)})")
+    parser.add_argument("--points", type=int, default=d.points,
+                        help=f"problem size of the fast side (default {d.points})")
+    parser.add_argument("--baseline-points", type=int, default=d.baseline_points,
+                        help=f"subsample timed for the slow baseline (default {d.baseline_points})")
+    parser.add_argument("--repeat", type=int, default=d.repeat,
+                        help=f"time the fast side this many times, keep the best (default {d.repeat})")
+    parser.add_argument("--quick", action="store_true",
+                        help="10^4 points, 50 baseline points (a fast smoke run)")
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """Entry point of ``legval bench``: print the results, write ``--out``/bench.json."""
+    if args.quick:
+        config = BenchConfig(points=10_000, baseline_points=50, repeat=args.repeat,
+                             progress=not args.quiet)
+    else:
+        config = BenchConfig(points=args.points, baseline_points=args.baseline_points,
+                             repeat=args.repeat, progress=not args.quiet)
+    results = run(config, args.only)
+    payload = {"benchmarks": results, "provenance": provenance(config, only=args.only)}
+    write_json(Path(args.out) / "bench.json", payload)
+    if args.json:
+        print(json.dumps(to_jsonable(payload), indent=2))
+    else:
+        print("\n\n".join(format_result(r) for r in results))
+        print(f"\nwrote {Path(args.out) / 'bench.json'}")
+    return 0
