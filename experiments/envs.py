@@ -1,0 +1,340 @@
+"""The papers' systems as dm_control environments (``dm_env`` API), with the analytic
+controllers as baseline policies.
+
+=================  =============================================  ==================================
+environment        action (``action_spec``)                       observation
+=================  =============================================  ==================================
+:func:`static_leg`  joint torques (M1, M2), N·m, bounded by the     ``contact_force`` (F, N) of the
+                    torque box (2.1)                                plane on the foot, O1xy, N;
+                                                                    ``foot_slip`` (displacement along
+                                                                    the plane since the start m,
+                                                                    speed m/s); ``joint_angles``
+                                                                    (q1, q2) rad
+:func:`standing`    the biped's actuators in ``models.biped``        ``theta`` rad, ``omega`` rad/s,
+                    order: hip torques (hip1, hip2) N·m, leg-        ``contact_forces`` (2, 2): ground
+                    length forces (knee1, knee2) N                  force on foot 1 and foot 2 in
+                                                                    N(Y, Z), N; ``hip`` O − (0, H), m
+=================  =============================================  ==================================
+
+Time steps: one control step is one MuJoCo step (``n_sub_steps=1``), so a policy acts at the
+model's timestep, exactly as the analytic controllers do in ``experiments.friction`` and
+``experiments.standing``. ``contact_force``/``contact_forces`` are the forces MuJoCo solved
+*during* the last step (at the state the action was applied in, after ``mj_step2``); the
+other observations are the state after the step. The first observation (``reset``) reports
+the pre-loaded static start.
+
+Rewards: the static leg pays F (N) while the foot holds (slip speed ≤ ``sim.static.STICK_SPEED``)
+and 0 once it slides, so maximizing it is Problem 2.1 itself; the standing biped pays 1 per
+step while its support foot is loaded (R_z > 0) and the episode ends at lift-off.
+
+Plugging in another policy: any callable ``policy(time_step) -> action`` (an array matching
+``env.action_spec()``) works with :func:`run_episode`; or drive the loop yourself::
+
+    env = envs.static_leg(params, x=0.05, gamma=+1, time_limit=1.5)
+    ts = env.reset()
+    while not ts.last():
+        ts = env.step(my_policy(ts.observation))
+
+The baselines :func:`leg_baseline` and :func:`standing_baseline` are the analytic controllers
+(constant optimal torques; the servo constraint (1.7) with hip-point stabilization). The
+servo baseline reads the full MuJoCo state (``env.physics``), not only the observation, as the
+controller of ``experiments.standing`` does.
+"""
+
+from __future__ import annotations
+
+import collections
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import sim  # noqa: F401  (sets MUJOCO_GL=egl, when unset, before mujoco and dm_control read it)
+
+# isort: split
+import dm_env
+import mujoco
+import numpy as np
+from dm_control import mujoco as dm_mujoco
+from dm_control.mujoco import wrapper
+from dm_control.rl import control
+from dm_env import specs
+
+from theory.errors import InvalidParameterError
+from theory.static_force import LegParams, contact_force, max_friction
+
+Policy = Callable[[dm_env.TimeStep], np.ndarray]
+
+
+class Physics(dm_mujoco.Physics):
+    """dm_control physics that measures the contact forces inside each step.
+
+    dm_control's (legacy) step is ``mj_step2`` then ``mj_step1``; ``mj_step1`` rebuilds the
+    contact list of the new state before its forces are solved, so forces read after a step
+    would pair the new contacts with the old solve. Here each sub-step calls ``measure(physics)``
+    between the two halves, when the solved forces and the contacts belong to the same state.
+    """
+
+    measure: Callable[[Physics], None] | None = None
+
+    def step(self, nstep: int = 1) -> None:
+        m, d = self.model.ptr, self.data.ptr
+        if m.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4:
+            raise InvalidParameterError("envs: RK4 has no split step (mj_step1/mj_step2); use "
+                                        "implicitfast, implicit or Euler")
+        with self.check_invalid_state():
+            for _ in range(nstep):
+                mujoco.mj_step2(m, d)
+                if self.measure is not None:
+                    self.measure(self)
+                mujoco.mj_step1(m, d)
+
+
+def _physics(model: mujoco.MjModel) -> Physics:
+    return Physics.from_model(wrapper.MjModel(model))
+
+
+def _time_limit(time_limit: float) -> float:
+    if not (math.isfinite(time_limit) and time_limit > 0):
+        raise InvalidParameterError(f"envs: time_limit must be a finite number of seconds > 0; "
+                                    f"got {time_limit}")
+    return time_limit
+
+
+@dataclass(frozen=True)
+class Episode:
+    """The observations, actions and rewards of one episode (arrays stacked over time).
+
+    ``observations[k]`` is the k-th time step's observation (k = 0 is ``reset``);
+    ``actions[k]`` and ``rewards[k]`` belong to the step from k to k + 1.
+    """
+
+    observations: dict[str, np.ndarray]
+    actions: np.ndarray
+    rewards: np.ndarray
+    discounts: np.ndarray
+    time: np.ndarray  # s, of each observation
+
+
+def run_episode(env: control.Environment, policy: Policy) -> Episode:
+    """Run one episode of ``env`` under ``policy(time_step) -> action``; return its record."""
+    ts = env.reset()
+    obs, acts, rews, disc, times = [ts.observation], [], [], [], [env.physics.data.time]
+    while not ts.last():
+        a = np.asarray(policy(ts), float)
+        ts = env.step(a)
+        acts.append(a)
+        rews.append(ts.reward)
+        disc.append(ts.discount)
+        obs.append(ts.observation)
+        times.append(env.physics.data.time)
+    stacked = {k: np.stack([o[k] for o in obs]) for k in obs[0]}
+    return Episode(stacked, np.array(acts), np.array(rews, float), np.array(disc, float), np.array(times))
+
+
+# --------------------------------------------------------------------------------------------
+# The static leg (Bolotnik & Kumakshev 1997)
+# --------------------------------------------------------------------------------------------
+
+class StaticLegTask(control.Task):
+    """The two-link leg with its foot on the plane at (x, −h); the policy sets the joint torques.
+
+    Each episode starts from the exact static start of ``experiments.friction.simulate_static``:
+    the IK pose with the contact pre-loaded to the rigid normal force (1.20) of the
+    ``preload_torques`` (default the optimum M1*, M2* of Problem 2.1).
+    """
+
+    def __init__(self, params: LegParams, x: float, gamma: int,
+                 preload_torques: tuple[float, float] | None = None, settings: Any = "chosen"):
+        from models.leg import resolve_settings, static_pose
+
+        self.params, self.x, self.gamma = params, float(x), int(gamma)
+        self.pose = static_pose(params, x, gamma)  # validates the pose (typed errors)
+        self.settings = resolve_settings(settings)
+        if preload_torques is None:
+            opt = max_friction(params, x, gamma)
+            preload_torques = (float(opt.M1), float(opt.M2))
+        self.preload_torques = tuple(float(v) for v in preload_torques)
+        self._force = np.zeros(2)
+        self._x0 = math.nan
+
+    def initialize_episode(self, physics: Physics) -> None:
+        from controllers.constant import ConstantTorques
+        from sim.static import contact_force_paper, preload
+
+        m, d = physics.model.ptr, physics.data.ptr
+        M1, M2 = self.preload_torques
+        N_rigid = float(contact_force(self.params, self.x, self.gamma, M1, M2)[1])
+        preload(m, d, self.params, self.pose, ConstantTorques(M1, M2), N_rigid)
+        F, N, _ = contact_force_paper(m, d)
+        self._force = np.array([F, N])
+        self._x0 = self._foot_x(physics)
+        physics.measure = self._measure
+
+    def _measure(self, physics: Physics) -> None:
+        from sim.static import contact_force_paper
+
+        F, N, _ = contact_force_paper(physics.model.ptr, physics.data.ptr)
+        self._force = np.array([F, N])
+
+    @staticmethod
+    def _plane(physics: Physics) -> tuple[np.ndarray, np.ndarray]:
+        d, body = physics.data.ptr, physics.model.ptr.body("plane_frame").id
+        return d.xmat[body].reshape(3, 3), d.xpos[body]
+
+    def _foot_x(self, physics: Physics) -> float:
+        """Paper x of the foot sphere's centre (m), as ``sim.static`` measures slip."""
+        rot, o1 = self._plane(physics)
+        return float((rot.T @ (physics.data.ptr.xpos[physics.model.ptr.body("foot").id] - o1))[1])
+
+    def _foot_speed(self, physics: Physics) -> float:
+        m, d = physics.model.ptr, physics.data.ptr
+        vel = np.zeros(6)
+        mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, m.body("foot").id, vel, 0)
+        rot, _ = self._plane(physics)
+        return float((rot.T @ vel[3:])[1])
+
+    def action_spec(self, physics: Physics) -> specs.BoundedArray:
+        lim = np.array([self.params.M1max, self.params.M2max])
+        return specs.BoundedArray((2,), float, -lim, lim, name="M1,M2 (N m)")
+
+    def before_step(self, action: np.ndarray, physics: Physics) -> None:
+        physics.set_control(np.asarray(action, float))
+
+    def get_observation(self, physics: Physics) -> collections.OrderedDict:
+        q = physics.data.ptr.qpos
+        return collections.OrderedDict(
+            contact_force=self._force.copy(),
+            foot_slip=np.array([self._foot_x(physics) - self._x0, self._foot_speed(physics)]),
+            joint_angles=np.array([q[0], q[1]]))
+
+    def get_reward(self, physics: Physics) -> float:
+        from sim.static import STICK_SPEED
+
+        held = self._force[1] > 0 and abs(self._foot_speed(physics)) <= STICK_SPEED
+        return float(self._force[0]) if held else 0.0
+
+
+def static_leg(params: LegParams, x: float, gamma: int, *, time_limit: float = 1.5,
+               preload_torques: tuple[float, float] | None = None,
+               settings: Any = "chosen") -> control.Environment:
+    """The static two-link leg as a ``dm_control.rl.control.Environment``.
+
+    Args:
+        params: the leg (SI). x: foot position (m). gamma: knee bend ±1.
+        time_limit: episode length (s); the default is ``sim.static``'s settle + hold window.
+        preload_torques: the torques (N·m) whose rigid normal force pre-loads the contact at
+            reset (default: the optimum M1*, M2*, i.e. the baseline's).
+        settings: contact settings or preset name of ``models.leg``.
+
+    Raises:
+        UnreachableFootError, SingularConfigurationError, ModelError: bad pose (before MuJoCo).
+    """
+    from models.leg import build
+
+    task = StaticLegTask(params, x, gamma, preload_torques, settings)
+    physics = _physics(build(params, x, gamma, task.settings))
+    return control.Environment(physics, task, time_limit=_time_limit(time_limit), n_sub_steps=1)
+
+
+def leg_baseline(env: control.Environment) -> Policy:
+    """The analytic baseline: the constant optimal torques M1*, M2* of Problem 2.1."""
+    task: StaticLegTask = env.task
+    opt = max_friction(task.params, task.x, task.gamma)
+    action = np.array([float(opt.M1), float(opt.M2)])
+    return lambda ts: action
+
+
+# --------------------------------------------------------------------------------------------
+# The standing biped (Beletsky & Golubitskaya)
+# --------------------------------------------------------------------------------------------
+
+class StandingTask(control.Task):
+    """The biped on its support leg 1 (foot at S = (d, 0)), started at (θ0, ω0) as in
+    ``experiments.standing.simulate_standing``: O = (0, H) at rest, the foot pre-loaded so the
+    contact starts in equilibrium with the servo's first control."""
+
+    def __init__(self, params: Any, theta0: float, omega0: float, gains: Any = None, contact: Any = None):
+        from models.biped import ContactSettings
+        from sim.biped import check_start
+
+        check_start(params, theta0, omega0)  # LiftOffAtStartError before MuJoCo
+        self.params, self.theta0, self.omega0 = params, float(theta0), float(omega0)
+        self.gains = gains
+        self.contact = ContactSettings() if contact is None else contact
+        self.servo = None
+        self._forces = np.zeros((2, 2))
+
+    def initialize_episode(self, physics: Physics) -> None:
+        from controllers.servo import StandingServo
+        from sim.biped import initial_state
+
+        m, d = physics.model.ptr, physics.data.ptr
+        self.servo = StandingServo(m, self.params, support=1, gains=self.gains)
+        initial_state(m, d, self.params, self.theta0, self.omega0, self.servo)
+        self._measure(physics)
+        physics.measure = self._measure
+
+    def _measure(self, physics: Physics) -> None:
+        from sim.biped import support_force
+
+        m, d = physics.model.ptr, physics.data.ptr
+        self._forces = np.array([support_force(m, d, m.geom(f"foot{k}").id) for k in (1, 2)])
+
+    def action_spec(self, physics: Physics) -> specs.BoundedArray:
+        m = physics.model.ptr
+        names = ",".join(m.actuator(i).name for i in range(m.nu))
+        return specs.BoundedArray((m.nu,), float, np.full(m.nu, -np.inf), np.full(m.nu, np.inf),
+                                  name=f"{names} (N m for hips, N for knees)")
+
+    def before_step(self, action: np.ndarray, physics: Physics) -> None:
+        physics.set_control(np.asarray(action, float))
+
+    def get_observation(self, physics: Physics) -> collections.OrderedDict:
+        from models.biped import qpos_index
+
+        m, d = physics.model.ptr, physics.data.ptr
+        ith = qpos_index(m, "theta")
+        return collections.OrderedDict(
+            theta=np.array(d.qpos[ith]), omega=np.array(d.qvel[m.jnt_dofadr[m.joint("theta").id]]),
+            contact_forces=self._forces.copy(),
+            hip=np.array([d.qpos[qpos_index(m, "body_y")], d.qpos[qpos_index(m, "body_z")]]))
+
+    def get_reward(self, physics: Physics) -> float:
+        return 1.0 if self._forces[0, 1] > 0 else 0.0
+
+    def get_termination(self, physics: Physics) -> float | None:
+        return 0.0 if not self._forces[0, 1] > 0 else None  # lift-off ends the episode
+
+
+def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1.0, gains: Any = None,
+             contact: Any = None) -> control.Environment:
+    """The biped standing on one leg as a ``dm_control.rl.control.Environment``.
+
+    Args:
+        params: ``theory.standing.BipedParams`` (SI; ``leg_mass``, ``mu`` set the model).
+        theta0: initial θ (rad, paper's convention). omega0: initial dθ/dt (rad/s).
+        time_limit: s. gains: ``controllers.servo.ServoGains`` of the baseline.
+        contact: ``models.biped.ContactSettings`` (default: the chosen ones).
+
+    Raises:
+        LiftOffAtStartError: R_z ≤ 0 or Φ = 0 at the start (1.8), (1.3), before MuJoCo.
+    """
+    from models.biped import build
+
+    task = StandingTask(params, theta0, omega0, gains, contact)
+    physics = _physics(build(params, task.contact))
+    return control.Environment(physics, task, time_limit=_time_limit(time_limit), n_sub_steps=1)
+
+
+def standing_baseline(env: control.Environment) -> Policy:
+    """The analytic baseline: the servo constraint (1.7) feedforward with hip-point
+    stabilization (``controllers.servo.StandingServo``), evaluated on the env's MuJoCo state."""
+    physics, task = env.physics, env.task
+
+    def policy(ts: dm_env.TimeStep) -> np.ndarray:
+        m, d = physics.model.ptr, physics.data.ptr
+        task.servo.control(m, d)
+        return d.ctrl.copy()
+
+    return policy

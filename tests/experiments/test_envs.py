@@ -1,0 +1,74 @@
+"""dm_control environments (experiments/envs.py): with the analytic baselines an episode gives
+the same numbers as the corresponding simulate_* function."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from experiments import envs
+from experiments.friction import simulate_static, torques_on_path
+from theory.errors import InvalidParameterError, UnreachableFootError
+from theory.static_force import LegParams, max_friction
+
+#: observed bit-identical (the env makes the same MuJoCo calls in the same order as
+#: sim.static); 1e-12 relative leaves room only for a reordering of the same operations
+SAME = 1e-12
+
+LEGS = {
+    "fig2-massless-gamma+": (LegParams.uniform_rods(l1=0.15, l2=0.17, m1=0.0, m2=0.0, mu=0.2, h=0.24,
+                                                    M1max=43.0, M2max=8.6), 0.05, 1),
+    "heavy-inclined-gamma-": (LegParams.uniform_rods(l1=0.15, l2=0.19, m1=0.6, m2=0.4, mu=0.5, h=0.24,
+                                                     M1max=43.0, M2max=10.0, delta=0.1), -0.03, -1),
+}
+
+
+@pytest.mark.parametrize("case", LEGS, ids=list(LEGS))
+def test_leg_episode_matches_simulate_static(case):
+    p, x, gamma = LEGS[case]
+    env = envs.static_leg(p, x, gamma)  # time limit = sim.static's settle + hold (1.5 s)
+    ep = envs.run_episode(env, envs.leg_baseline(env))
+    opt = max_friction(p, x, gamma)
+    r = simulate_static(p, x, gamma, float(opt.M1), float(opt.M2))
+    dt = env.physics.model.ptr.opt.timestep
+    n = round((r.run.settle_time + r.run.hold_time) / dt)
+    assert len(ep.actions) == n, f"{len(ep.actions)} steps, simulate_static ran {n}"
+    assert_allclose(ep.observations["contact_force"][-1], [r.F, r.N], rtol=SAME,
+                    err_msg="final (F, N): env vs simulate_static")
+    # the foot holds in both (true stiction: noslip + lateral DOF, docs/contact-model.md), and the
+    # env pays F at the end; slip over the hold window agrees to 1e-12 m/s (both ~0)
+    k_hold = round(r.run.settle_time / dt)
+    dx = ep.observations["foot_slip"][:, 0]
+    assert r.sticks and ep.rewards[-1] == ep.observations["contact_force"][-1, 0]
+    assert abs(abs(dx[-1] - dx[k_hold]) / r.run.hold_time - r.slip_speed) <= 1e-12
+
+
+def test_leg_past_the_optimum_slips_in_both():
+    p, x, gamma = LEGS["fig2-massless-gamma+"]
+    M = torques_on_path(p, x, gamma, 1.03)  # rigid F/(mu N) = 1.03: outside the cone (2.3)
+    env = envs.static_leg(p, x, gamma, preload_torques=M)
+    ep = envs.run_episode(env, lambda ts: np.array(M))  # a custom (constant) policy
+    r = simulate_static(p, x, gamma, *M)
+    assert not r.sticks
+    # the env stops paying once the foot slides: most of the episode earns nothing
+    assert np.mean(ep.rewards == 0.0) > 0.9, np.mean(ep.rewards == 0.0)
+
+
+def test_leg_action_spec_is_the_torque_box():
+    p, x, gamma = LEGS["fig2-massless-gamma+"]
+    spec = envs.static_leg(p, x, gamma, time_limit=0.01).action_spec()
+    assert_allclose(spec.maximum, [p.M1max, p.M2max], rtol=0, err_msg="torque box (2.1)")
+    assert_allclose(spec.minimum, [-p.M1max, -p.M2max], rtol=0, err_msg="torque box (2.1)")
+
+
+def test_leg_bad_input_is_typed():
+    p, _, gamma = LEGS["fig2-massless-gamma+"]
+    with pytest.raises(UnreachableFootError):
+        envs.static_leg(p, 1.0, gamma)  # 1 m > l1 + l2: (1.24)
+    with pytest.raises(InvalidParameterError, match="time_limit"):
+        envs.static_leg(p, 0.05, gamma, time_limit=-1.0)
+    with pytest.raises(InvalidParameterError, match="time_limit"):
+        envs.static_leg(p, 0.05, gamma, time_limit=math.inf)
