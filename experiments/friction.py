@@ -18,6 +18,7 @@ import argparse
 import csv
 import dataclasses
 import math
+import re
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
@@ -31,7 +32,7 @@ from controllers.constant import ConstantTorques
 from experiments.progress import track
 from experiments.provenance import provenance, to_jsonable, write_json
 from models.leg import ContactSettings, build, resolve_settings, static_pose
-from sim.static import HOLD_TIME, SETTLE_TIME, StaticRun, quiet_mujoco_warnings, run_static
+from sim.static import HOLD_TIME, SETTLE_TIME, StaticRun, quiet_mujoco_warnings, require_pressing, run_static
 from theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
 from theory.static_force import LegParams, Regime, contact_force, force_coefficients, max_friction
 
@@ -97,6 +98,7 @@ def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: floa
     torques = ConstantTorques.in_box(params, M1, M2) if box else ConstantTorques(M1, M2)
     pose = static_pose(params, x, gamma)
     F_rig, N_rig = (float(v) for v in contact_force(params, x, gamma, torques.M1, torques.M2))
+    require_pressing(N_rig)
     model = build(params, x, gamma, s)
     run = run_static(model, params, pose, torques, N_rig, settle_time=settle_time, hold_time=hold_time)
     prov = provenance(params, x=x, gamma=gamma, M1=M1, M2=M2, contact_settings=s) if with_provenance else {}
@@ -279,7 +281,7 @@ def curves(full: bool) -> list[Curve]:
     fig2_l2 = [0.15 + 0.01 * i for i in range(8)] if full else [0.15, 0.22]
     for gamma in (1, -1):
         out += [Curve(f"Fig2 l2={l2:.2f} g={gamma:+d}", _rods(l2, 0.24, 0.2, 8.6), gamma) for l2 in fig2_l2]
-    panels = FIG36_PANELS if full else FIG36_PANELS[1:2]
+    panels = FIG36_PANELS if full else FIG36_PANELS[1:]
     l2s = (0.15, 0.17, 0.19, 0.21) if full else (0.17,)
     for fig, gamma, M2max in ((3, 1, 10.0), (4, 1, 30.0), (5, -1, 10.0), (6, -1, 30.0)):
         for h, mu in panels:
@@ -302,9 +304,27 @@ def foot_positions(params: LegParams, gamma: int, n: int) -> np.ndarray:
     return grid[ok]
 
 
+def _threshold_positions(curve: Curve, points: int, n: int) -> list[float]:
+    """n of the curve's foot positions, evenly spread, plus its first box-vertex one if any."""
+    xs = foot_positions(curve.params, curve.gamma, points)
+    picked = list(xs[np.linspace(0, len(xs) - 1, min(n, len(xs))).round().astype(int)]) if len(xs) else []
+    regimes = max_friction(curve.params, xs, curve.gamma).regime if len(xs) else []
+    vertex = [x for x, r in zip(xs, regimes, strict=True) if r is Regime.BOX_VERTEX and x not in picked]
+    return [float(x) for x in picked + vertex[:1]]
+
+
 _CSV_FIELDS = ("curve", "settings", "x", "gamma", "regime", "l1", "l2", "a1", "b1", "a2", "b2", "m1", "m2",
                "g", "delta", "mu", "h", "M1max", "M2max", "M1", "M2", "F_star", "N_star", "F_sim", "N_sim",
                "rel_err_F", "rel_err_N", "sticks", "slip_speed", "penetration", "status")
+#: contact-settings columns of every CSV row
+_SETTINGS_FIELDS = ("cone", "impratio", "solref", "solimp", "noslip_iterations", "timestep", "integrator",
+                    "lateral_slide", "foot_radius")
+
+
+def _settings_columns(name: str) -> dict[str, Any]:
+    s = resolve_settings(name)
+    return {f: " ".join(map(str, v)) if isinstance(v, tuple) else v
+            for f, v in dataclasses.asdict(s).items() if f in _SETTINGS_FIELDS}
 
 
 def _agreement_row(curve: Curve, x: float, settings: str) -> dict[str, Any]:
@@ -340,17 +360,28 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--threshold-points", type=int, default=None,
                         help="foot positions per curve for the threshold bisection (default 3, --full: all)")
     parser.add_argument("--threads", type=int, default=2, help="worker threads (default 2)")
+    parser.add_argument("--curves", default=None, metavar="REGEX",
+                        help="only the curves whose label matches REGEX (e.g. 'heavy', 'Fig2')")
     parser.add_argument("--no-default", action="store_true",
                         help="skip the comparison with MuJoCo's default contact settings")
 
 
 def run(full: bool = False, points: int = 15, threshold_points: int | None = None, threads: int = 2,
-        with_default: bool = True, quiet: bool = True) -> dict[str, Any]:
-    """Run the agreement and maximality sweeps; returns a JSON-ready summary with all rows."""
+        with_default: bool = True, quiet: bool = True, select: str | None = None) -> dict[str, Any]:
+    """Run the agreement and maximality sweeps; returns a summary with all rows.
+
+    Args:
+        full: every curve of :func:`curves` (else the quick subset). points: foot positions per
+            curve. threshold_points: positions per curve bisected for the threshold (default 3,
+            all with ``full``). threads: worker threads. with_default: also run MuJoCo's
+            default contact settings. quiet: no progress bar. select: regex on curve labels.
+    """
     if points < 1:
         raise InvalidParameterError(f"--points must be >= 1; got {points}")
     t0 = time.perf_counter()
-    cs = curves(full)
+    cs = [c for c in curves(full) if select is None or re.search(select, c.label)]
+    if not cs:
+        raise InvalidParameterError(f"--curves {select!r} matches none of the curves")
     cases = [(c, float(x)) for c in cs for x in foot_positions(c.params, c.gamma, points)]
     names = ["chosen", "default"] if with_default else ["chosen"]
     rows: list[dict[str, Any]] = []
@@ -358,8 +389,7 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
         rows += _pmap(lambda cx, name=name: _agreement_row(cx[0], cx[1], name), cases,
                       f"agreement ({name} settings)", quiet, threads)
     n_thr = points if full and threshold_points is None else (threshold_points or 3)
-    thr_cases = [(c, float(x)) for c in cs
-                 for x in foot_positions(c.params, c.gamma, points)[:: max(1, points // n_thr)][:n_thr]]
+    thr_cases = [(c, float(x)) for c in cs for x in _threshold_positions(c, points, n_thr)]
     thresholds: list[dict[str, Any]] = []
     for name in names:
         res = _pmap(lambda cx, name=name: find_threshold(cx[0].params, cx[1], cx[0].gamma, name), thr_cases,
@@ -389,6 +419,9 @@ def _summarize(rows: list[dict[str, Any]], thresholds: list[dict[str, Any]],
             "threshold_cases": len(th),
             "threshold_undetermined": sum(1 for t in th if not np.isfinite(_num(t["ratio"]))),
             "max_abs_threshold_err_edge": max((abs(_num(t["ratio"]) - 1) for t in edge), default=math.nan),
+            # the sim's threshold lies in [lam_stick, lam_slip] (rigid: 1); the widest bracket ends
+            "min_lam_stick": min((_num(t["lam_stick"]) for t in th), default=math.nan),
+            "max_lam_slip": max((_num(t["lam_slip"]) for t in th), default=math.nan),
             "box_vertex_cases": len(vert),
             "box_vertex_max_F_over_muN": max((_num(t["optimum_F_over_muN"]) for t in vert), default=math.nan),
             "box_vertex_all_stick": all(t["optimum_sticks"] for t in vert),
@@ -451,15 +484,20 @@ def _figure(result: dict[str, Any], out: Path) -> list[Path]:
 def run_cli(args: argparse.Namespace) -> int:
     """``legval friction``: run, write friction.json / agreement.csv / thresholds.csv / figures."""
     result = run(full=args.full, points=args.points, threshold_points=args.threshold_points,
-                 threads=args.threads, with_default=not args.no_default, quiet=args.quiet)
+                 threads=args.threads, with_default=not args.no_default, quiet=args.quiet,
+                 select=args.curves)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    prov = provenance({"full": args.full, "points": args.points, "threshold_points": args.threshold_points},
-                      contact_settings=result["contact_settings"])
+    prov = provenance({"full": args.full, "points": args.points, "threshold_points": args.threshold_points,
+                       "curves": args.curves}, contact_settings=result["contact_settings"])
     write_json(out / "friction.json", {**result, "provenance": prov})
-    _write_csv(out / "agreement.csv", result["agreement"], _CSV_FIELDS, prov)
-    th_fields = ["curve", "settings"] + [f.name for f in dataclasses.fields(Threshold)]
-    _write_csv(out / "thresholds.csv", result["thresholds"], th_fields, prov)
+    with_settings = [r | _settings_columns(r["settings"]) for r in result["agreement"]]
+    _write_csv(out / "agreement.csv", with_settings, _CSV_FIELDS + _SETTINGS_FIELDS, prov)
+    params = {c["label"]: dataclasses.asdict(c["params"]) for c in result["curves"]}
+    th_rows = [t | params[t["curve"]] | _settings_columns(t["settings"]) for t in result["thresholds"]]
+    th_fields = (["curve", "settings"] + [f.name for f in dataclasses.fields(LegParams)]
+                 + [f.name for f in dataclasses.fields(Threshold)] + list(_SETTINGS_FIELDS))
+    _write_csv(out / "thresholds.csv", th_rows, th_fields, prov)
     figs = _figure(result, out)
     summary = result["summary"]
     if args.json:
@@ -471,7 +509,8 @@ def run_cli(args: argparse.Namespace) -> int:
             print(f"[{name}] {s['cases']} cases ({s['diverged']} diverged, {s['stuck_at_optimum']} held): "
                   f"max |F/F*-1| = {s['max_abs_rel_err_F']:.3g}, "
                   f"max |N/N*-1| = {s['max_abs_rel_err_N']:.3g}; "
-                  f"threshold: max |F_sus/F_thr-1| = {s['max_abs_threshold_err_edge']:.3g} over "
+                  f"threshold: max |F_sus/F_thr-1| = {s['max_abs_threshold_err_edge']:.3g}, lambda in "
+                  f"[{s['min_lam_stick']:.6f}, {s['max_lam_slip']:.6f}] over "
                   f"{s['threshold_cases']} cases ({s['threshold_undetermined']} undetermined); box vertex "
                   f"max F/(mu N) = {s['box_vertex_max_F_over_muN']:.4g}")
         print(f"wrote {out}/friction.json, agreement.csv, thresholds.csv, friction.png/svg "

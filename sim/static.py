@@ -128,6 +128,13 @@ def _reset(model: mujoco.MjModel, data: mujoco.MjData, controller: ConstantTorqu
     mujoco.mj_forward(model, data)
 
 
+def require_pressing(N: float) -> None:
+    """Raise :class:`ModelError` unless the rigid normal force N (N) is positive, (1.18)."""
+    if not N > 0:
+        raise ModelError(f"the foot does not press on the plane: the rigid prediction N = {N:.6g} N "
+                         f"violates (1.18) N > 0 (the torques would lift the foot off)")
+
+
 def preload(model: mujoco.MjModel, data: mujoco.MjData, params: LegParams, pose: StaticPose,
             controller: ConstantTorques, N_target: float) -> float:
     """Solve the penetration ε so that the first contact normal force equals ``N_target``.
@@ -140,9 +147,7 @@ def preload(model: mujoco.MjModel, data: mujoco.MjData, params: LegParams, pose:
     Returns:
         ε (m); the model and data are left at the pre-loaded static start.
     """
-    if not N_target > 0:
-        raise ModelError(f"the foot does not press on the plane: the rigid prediction N = {N_target:.6g} N "
-                         f"violates (1.18) N > 0 (the torques would lift the foot off)")
+    require_pressing(N_target)
 
     def residual(eps: float) -> float:
         set_penetration(model, params, pose, eps)

@@ -1,0 +1,180 @@
+"""experiments/friction.py: the public simulate_static API, the maximality search and `legval friction`."""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+import math
+
+import mujoco
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+import experiments.friction as friction
+from experiments.cli import main
+from experiments.friction import (
+    StaticResult,
+    find_threshold,
+    foot_positions,
+    simulate_static,
+    torques_on_path,
+)
+from theory.errors import InvalidParameterError, ModelError, SingularConfigurationError, UnreachableFootError
+from theory.static_force import LegParams, Regime, contact_force, max_friction
+
+FIG2 = LegParams.uniform_rods(0.15, 0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
+FIG4 = LegParams.uniform_rods(0.15, 0.19, mu=1.0, h=0.28, M1max=43.0, M2max=30.0)
+HEAVY = LegParams.uniform_rods(0.15, 0.17, 2.0, 1.5, mu=0.5, h=0.24, M1max=43.0, M2max=10.0, delta=0.3)
+
+#: (id, params, x, gamma): a friction edge with M2 saturated, one with M1 saturated, box vertices
+#: whose path fixes one torque (heavy) or moves both (FIG4, neither edge extension leaves the cone)
+PATH_CASES = [("edgeM2-fig2", FIG2, -0.085, 1), ("edgeM1-fig2", FIG2, 0.127, 1),
+              ("vertex-heavy-one-edge", HEAVY, 0.127, 1), ("vertex-fig4-both", FIG4, -0.154, -1)]
+
+
+def test_simulate_static_contract() -> None:
+    opt = max_friction(HEAVY, -0.042, 1)
+    r = simulate_static(HEAVY, -0.042, 1, float(opt.M1), float(opt.M2))
+    assert isinstance(r, StaticResult)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        r.F = 0.0  # type: ignore[misc]
+    # the contract's fields, in newtons and m/s; agreement measured ≤ 2e-15 (tests/sim/test_static.py)
+    assert_allclose([r.F, r.N], [float(opt.F), float(opt.N)], rtol=1e-9, err_msg="F, N at the optimum")
+    assert r.sticks and r.slip_speed < 1e-9, "measured 0.0 m/s with the chosen settings"
+    assert r.settings.name == "chosen"
+    assert r.provenance["versions"]["mujoco"] == mujoco.__version__
+    assert r.provenance["contact_settings"]["cone"] == "elliptic"
+    assert r.provenance["parameters"]["mu"] == HEAVY.mu and r.provenance["x"] == -0.042
+    assert "git_revision" in r.provenance
+
+
+def test_default_settings_are_selectable_and_miss_the_optimum() -> None:
+    """With MuJoCo's defaults the foot does not hold the friction-edge optimum (measured: it
+    slides at 0.1-0.4 m/s and loses the load, docs/contact-model.md)."""
+    opt = max_friction(FIG2, -0.1, 1)
+    r = simulate_static(FIG2, -0.1, 1, float(opt.M1), float(opt.M2), settings="default")
+    assert r.settings.name == "default" and r.settings.cone == "pyramidal"
+    assert not r.sticks
+
+
+@pytest.mark.parametrize(("name", "params", "x", "gamma"), PATH_CASES, ids=[c[0] for c in PATH_CASES])
+def test_path_has_rigid_ratio_lambda_and_passes_the_optimum(name, params, x, gamma) -> None:
+    opt = max_friction(params, x, gamma)
+    lam_opt = float(opt.F / (params.mu * opt.N))
+    # the path passes through the optimum at its own ratio (1 on an edge): round-off, 1e-9 N·m
+    assert_allclose(torques_on_path(params, x, gamma, lam_opt), [float(opt.M1), float(opt.M2)], atol=1e-9,
+                    err_msg=f"{name}: optimum on the path")
+    for lam in (0.5, 0.99, 1.0, 1.01):
+        M1, M2 = torques_on_path(params, x, gamma, lam)
+        F, N = contact_force(params, x, gamma, M1, M2)
+        # the rigid ratio along the path is λ by construction (linear algebra, 1e-12)
+        assert_allclose(F / (params.mu * N), lam, rtol=1e-12, err_msg=f"{name}: F/(mu N) on the path")
+    M1, M2 = torques_on_path(params, x, gamma, 1.01)
+    regime = opt.regime[()]
+    if regime is Regime.FRICTION_EDGE_M2:
+        assert M2 == float(opt.M2), "saturated M2 stays on its limit"
+    elif regime is Regime.FRICTION_EDGE_M1:
+        assert M1 == float(opt.M1), "saturated M1 stays on its limit"
+    else:
+        assert lam_opt < 1 - 1e-3, "box vertex: friction to spare at the optimum (2.11)"
+        assert abs(M1) > params.M1max or abs(M2) > params.M2max, "the threshold lies outside the box"
+    assert contact_force(params, x, gamma, M1, M2)[0] > float(opt.F), "F grows past the optimum"
+
+
+@pytest.mark.parametrize(("name", "params", "x", "gamma"), PATH_CASES, ids=[c[0] for c in PATH_CASES])
+def test_sim_threshold_is_coulombs(name, params, x, gamma) -> None:
+    th = find_threshold(params, x, gamma)
+    # target 0.2 %; measured bracket [1, 1 + 7.8e-5] — the bisection resolution 1e-4
+    assert 0.998 <= th.lam_stick <= 1.0 <= th.lam_slip <= 1.002, (th.lam_stick, th.lam_slip)
+    assert abs(th.ratio - 1) <= 2e-3, f"{name}: F sustained / rigid threshold = {th.ratio}"
+    assert th.optimum_sticks
+    if th.regime == "BOX_VERTEX":
+        # the foot holds at the corner with F/N < μ (measured F/(μN) equals the rigid ratio to 1e-13)
+        assert_allclose(th.optimum_F_over_muN, th.lam_optimum, rtol=1e-9, err_msg="F/(mu N) at the vertex")
+        assert th.optimum_F_over_muN < 1 and th.F_sustained > th.F_star
+    else:
+        assert_allclose(th.F_sustained, th.F_star, rtol=2e-3, err_msg="largest F the sim holds vs F*")
+
+
+def _no_sim(*_a, **_k):
+    raise AssertionError("a model was built or a simulation ran for bad input")
+
+
+@pytest.mark.parametrize("case", ["unreachable", "singular", "knee-below", "box", "lifts-off", "no-settings"])
+def test_bad_input_fails_before_any_simulation(case: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(friction, "run_static", _no_sim)
+    monkeypatch.setattr(friction, "build", _no_sim)
+    if case == "unreachable":
+        with pytest.raises(UnreachableFootError):
+            simulate_static(FIG2, 1.0, 1, 0.0, 0.0)
+    elif case == "singular":
+        with pytest.raises(SingularConfigurationError):
+            simulate_static(FIG2, -FIG2.x_star, -1, 0.0, 0.0)
+    elif case == "knee-below":
+        # l1 = 0.3 m > h: at x = 0.3 m (gamma = +1) the knee is 0.2 m under the plane
+        p = LegParams.uniform_rods(0.3, 0.15, mu=0.5, h=0.24, M1max=43.0, M2max=10.0)
+        with pytest.raises(ModelError, match="knee"):
+            simulate_static(p, 0.3, -1, 0.0, 0.0)
+    elif case == "box":
+        with pytest.raises(InvalidParameterError, match=r"\(2\.1\)"):
+            simulate_static(FIG2, 0.0, 1, 1.01 * FIG2.M1max, 0.0, box=True)
+    elif case == "lifts-off":
+        opt = max_friction(FIG2, 0.0, 1)
+        with pytest.raises(ModelError, match=r"\(1\.18\)"):  # reversed torques pull the foot up
+            simulate_static(FIG2, 0.0, 1, -float(opt.M1), -float(opt.M2))
+    else:
+        with pytest.raises(InvalidParameterError, match="settings"):
+            simulate_static(FIG2, 0.0, 1, 0.0, 1.0, settings="soft")
+
+
+def test_knee_below_case_really_has_the_knee_below() -> None:
+    """The geometry behind the 'knee-below' case above, from (1.22) directly."""
+    from theory.static_force import inverse_kinematics
+
+    c = inverse_kinematics(LegParams.uniform_rods(0.3, 0.15, mu=0.5, h=0.24, M1max=43.0, M2max=10.0), 0.3, -1)
+    assert -0.3 * math.cos(float(c.q1)) < -0.24
+
+
+def test_cli_writes_tables_and_figures(tmp_path, capsys) -> None:
+    out = tmp_path / "friction"
+    rc = main(["friction", "--curves", r"heavy delta=\+0.3 g=\+1", "--points", "2", "--threshold-points", "1",
+               "--out", str(out), "--quiet", "--json"])
+    assert rc == 0
+    summary = json.loads(capsys.readouterr().out)["summary"]
+    # agreement measured ≤ 1e-13 over the quick sweep; the issue's target is 1e-4
+    assert summary["chosen"]["max_abs_rel_err_F"] < 1e-9 and summary["chosen"]["max_abs_rel_err_N"] < 1e-9
+    assert summary["chosen"]["stuck_at_optimum"] == summary["chosen"]["cases"] == 2
+    assert summary["default"]["cases"] == 2, "MuJoCo's defaults reported beside the chosen settings"
+    for name in ("friction.json", "agreement.csv", "thresholds.csv", "friction.png", "friction.svg"):
+        assert (out / name).stat().st_size > 0, name
+    rows = list(csv.DictReader(line for line in (out / "agreement.csv").open() if not line.startswith("#")))
+    assert len(rows) == 4
+    for field in ("l1", "l2", "m1", "m2", "delta", "mu", "h", "M1max", "M2max", "cone", "impratio",
+                  "timestep"):
+        assert rows[0][field] != "", field
+    assert float(rows[0]["delta"]) == 0.3 and {r["settings"] for r in rows} == {"chosen", "default"}
+    payload = json.loads((out / "friction.json").read_text())
+    assert payload["provenance"]["versions"]["mujoco"] == mujoco.__version__
+    assert set(payload["contact_settings"]) == {"chosen", "default"}
+
+
+def test_foot_positions_are_feasible_and_span_the_reach() -> None:
+    xs = foot_positions(HEAVY, 1, 15)
+    assert len(xs) == 15 and np.all(np.abs(xs) < HEAVY.x_star)
+    assert xs[0] < -0.8 * HEAVY.x_star and xs[-1] > 0.8 * HEAVY.x_star, "across (-x*, x*)"
+
+
+@pytest.mark.slow
+def test_sweep_meets_the_issue_targets(slow_scale: str) -> None:
+    """The issue's targets: |F/F*-1|, |N/N*-1| <= 1e-4 at the optimum, threshold within 0.2 %."""
+    kwargs = ({"full": True} if slow_scale == "full"
+              else {"select": "heavy|Fig4", "threshold_points": 1, "with_default": False})
+    result = friction.run(points=15, **kwargs)
+    s = result["summary"]["chosen"]
+    assert s["diverged"] == 0 and s["stuck_at_optimum"] == s["cases"] >= 60
+    assert s["max_abs_rel_err_F"] <= 1e-4 and s["max_abs_rel_err_N"] <= 1e-4
+    assert s["threshold_undetermined"] == 0
+    assert 0.998 <= s["min_lam_stick"] and s["max_lam_slip"] <= 1.002
+    assert s["box_vertex_cases"] >= 1 and s["box_vertex_all_stick"] and s["box_vertex_max_F_over_muN"] < 1
