@@ -33,6 +33,7 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str]] = {
     ("standing",): ("experiments.standing", "biped on one leg in MuJoCo vs theory (R_z, lift-off)"),
     ("walking",): ("experiments.walking", "walking in place in MuJoCo vs the glued portrait"),
     ("bench",): ("experiments.bench", "speed benchmarks, each with its baseline"),
+    ("view",): ("experiments.view", "MuJoCo's interactive viewer on a system with its analytic controller"),
 }
 
 

@@ -1,0 +1,91 @@
+"""``legval view SYSTEM``: MuJoCo's interactive viewer with the analytic controller running.
+
+The system runs as its dm_control environment (:mod:`experiments.envs`) under the baseline
+policy, in real time, inside ``mujoco.viewer.launch_passive``, with MuJoCo's contact-force
+visualisation switched on; an episode that ends (time limit, lift-off) starts again. Without a
+display it says so in one line and exits with status 2 (use ``--video PATH`` on an experiment
+command for a headless video instead).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+
+SYSTEMS = ("leg", "standing")
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    """Options of ``legval view``."""
+    parser.add_argument("system", choices=SYSTEMS,
+                        help="leg: the two-link leg at the optimum M1*, M2* (Bolotnik & Kumakshev); "
+                             "standing: the biped on one leg under the servo (1.7) (Beletsky & Golubitskaya)")
+    leg = parser.add_argument_group("leg (defaults: the Fig. 2 leg with l2 = 0.17 m)")
+    for name, default, unit in (("l1", 0.15, "m"), ("l2", 0.17, "m"), ("m1", 0.0, "kg"), ("m2", 0.0, "kg"),
+                                ("mu", 0.2, "-"), ("h", 0.24, "m"), ("M1max", 43.0, "N m"),
+                                ("M2max", 8.6, "N m"), ("delta", 0.0, "rad"), ("x", 0.05, "m")):
+        leg.add_argument(f"--{name}", type=float, default=default, help=f"{unit} (default {default})")
+    leg.add_argument("--gamma", type=int, choices=(-1, 1), default=1, help="knee bend (1.22) (default +1)")
+    bip = parser.add_argument_group("standing (defaults: a type-a biped, started 0.1 rad off the lower "
+                                    "equilibrium)")
+    for name, default, unit in (("M", 10.0, "kg"), ("rho", 0.125, "m"), ("J_C", 0.15625, "kg m^2"),
+                                ("d", 0.03125, "m"), ("H", 0.1875, "m"), ("theta0", None, "rad"),
+                                ("omega0", 0.0, "rad/s")):
+        bip.add_argument(f"--{name}", type=float, default=default, help=f"{unit} (default {default})")
+    parser.add_argument("--episode", type=float, default=None, metavar="S",
+                        help="episode length before it restarts, s (default 1.5 leg, 5 standing)")
+
+
+def has_display() -> bool:
+    """Whether an interactive window can be opened (X11 or Wayland on Linux; always elsewhere)."""
+    if sys.platform.startswith("linux"):
+        return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    return True
+
+
+def _env(args: argparse.Namespace):
+    from experiments import envs
+
+    if args.system == "leg":
+        from theory.static_force import LegParams
+
+        p = LegParams.uniform_rods(l1=args.l1, l2=args.l2, m1=args.m1, m2=args.m2, mu=args.mu, h=args.h,
+                                   M1max=args.M1max, M2max=args.M2max, delta=args.delta)
+        env = envs.static_leg(p, args.x, args.gamma, time_limit=args.episode or 1.5)
+        return env, envs.leg_baseline(env)
+    from experiments.standing import lower_equilibrium
+    from theory.standing import BipedParams
+
+    p = BipedParams(args.M, args.rho, args.J_C, args.d, args.H)
+    theta0 = lower_equilibrium(p) + 0.1 if args.theta0 is None else args.theta0
+    env = envs.standing(p, theta0, args.omega0, time_limit=args.episode or 5.0)
+    return env, envs.standing_baseline(env)
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """Open the viewer; 2 without a display."""
+    if not has_display():
+        print("legval view: no display (DISPLAY/WAYLAND_DISPLAY unset): the interactive viewer needs one; "
+              "for a headless video use --video PATH on an experiment command", file=sys.stderr)
+        return 2
+    env, policy = _env(args)  # bad parameters raise LegvalError: one line from the CLI
+    import mujoco
+    import mujoco.viewer
+
+    m, d = env.physics.model.ptr, env.physics.data.ptr
+    ts = env.reset()
+    with mujoco.viewer.launch_passive(m, d) as viewer:
+        viewer.opt.flags[mujoco.mjtVisFlag.mjVIS_CONTACTPOINT] = True
+        viewer.opt.flags[mujoco.mjtVisFlag.mjVIS_CONTACTFORCE] = True
+        start, t0 = time.perf_counter(), d.time
+        while viewer.is_running():
+            ts = env.reset() if ts.last() else env.step(policy(ts))
+            if ts.first():
+                start, t0 = time.perf_counter(), d.time
+            lag = (d.time - t0) - (time.perf_counter() - start)
+            if lag > 0.01:  # real time: sync the window ~100 times per sim second
+                viewer.sync()
+                time.sleep(lag)
+    return 0

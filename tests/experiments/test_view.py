@@ -1,0 +1,44 @@
+"""``legval view``: one line and exit 2 without a display; bad parameters are one-line errors
+before any window opens; the viewer's environment runs the analytic controller."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from experiments import cli, view
+
+
+def test_without_display_says_so_in_one_line(monkeypatch, capsys):
+    monkeypatch.setattr(view.sys, "platform", "linux")
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert cli.main(["view", "leg"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "no display" in err, err
+
+
+def test_bad_parameter_is_one_line_before_the_viewer(monkeypatch, capsys):
+    monkeypatch.setenv("DISPLAY", ":0")  # pretend: the error must come before any window
+    assert cli.main(["view", "leg", "--x", "1.0"]) == 2  # 1 m > l1 + l2: unreachable (1.24)
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "(1.24)" in err, err
+
+
+def test_leg_viewer_environment_runs_the_optimum():
+    args = cli.build_parser(["view", "leg"]).parse_args(["view", "leg", "--episode", "0.05"])
+    env, policy = view._env(args)
+    ts = env.reset()
+    while not ts.last():
+        ts = env.step(policy(ts))
+    F, N = ts.observation["contact_force"]
+    # the default leg (Fig. 2, l2 = 0.17 m, x = 0.05 m) on the friction edge: F = mu N to the
+    # solver's 1e-6 relative (elliptic cone saturation)
+    np.testing.assert_allclose(F / N, 0.2, rtol=1e-6, err_msg="F/N at the optimum on the viewer's leg")
+
+
+@pytest.mark.parametrize("argv", [["view"], ["view", "walking-robot"]], ids=["no-system", "unknown-system"])
+def test_system_is_required_and_checked(argv):
+    with pytest.raises(SystemExit) as exc:
+        cli.main(argv)
+    assert exc.value.code == 2
