@@ -356,6 +356,27 @@ def test_max_friction_matches_linprog(leg):
     assert opt.F >= -1e-9 * lp["scale"] and opt.F <= p.mu * opt.N + 1e-9 * lp["scale"] * (1 + p.mu)
 
 
+_SPECIAL = {
+    "x=0 (f2=0)": lambda p: 0.0,
+    "x=-mu h (jamming edge)": lambda p: -p.mu * p.h,
+    "x=x0 (f1=0, link 2 normal to the plane)": lambda p: np.sqrt(p.l1**2 - (p.h - p.l2) ** 2),
+    "x=-x0": lambda p: -np.sqrt(p.l1**2 - (p.h - p.l2) ** 2),
+}
+
+
+@pytest.mark.parametrize("heavy", [False, True], ids=["massless", "heavy"])
+@pytest.mark.parametrize("where", list(_SPECIAL))
+def test_max_friction_at_degenerate_points_matches_linprog(where, heavy):
+    # points where a coefficient vanishes, so a sign in (2.21)/(2.19) is a tie
+    p = FIG2.replace(m1=0.5, m2=0.5, delta=0.1) if heavy else FIG2
+    x = float(_SPECIAL[where](p))
+    for gamma in (1, -1):
+        opt, lp = max_friction(p, x, gamma), lp_optimum(p, x, gamma)
+        # exact vertices of the same LP: 1e-9 of the size of the terms of F
+        assert_allclose(opt.F, lp["F"], rtol=1e-9, atol=1e-9 * lp["scale"],
+                        err_msg=f"F* at {where}, gamma={gamma}")
+
+
 @settings(max_examples=300, deadline=None, derandomize=True)
 @given(leg=legs())
 def test_sufficient_condition_2_9_implies_solvable(leg):
@@ -547,7 +568,7 @@ def test_folded_leg_inside_x_sub_is_unreachable():
 def test_singular_knee_raises_and_is_reported(where):
     p = LegParams.uniform_rods(l1=0.5, l2=0.1, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
     x = {"x*": p.x_star, "-x*": -p.x_star, "x_*": p.x_sub}[where]
-    with pytest.raises(SingularConfigurationError, match=r"sin q2"):
+    with pytest.raises(SingularConfigurationError, match=r"\(1.20\) requires sin q2"):
         max_friction(p, [0.45, x], -1)
     opt = max_friction(p, [0.45, x], -1, errors="report")
     assert opt.regime[1] is Regime.SINGULAR and np.isnan(opt.F[1]) and np.isfinite(opt.F[0])
