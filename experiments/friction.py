@@ -364,6 +364,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="only the curves whose label matches REGEX (e.g. 'heavy', 'Fig2')")
     parser.add_argument("--no-default", action="store_true",
                         help="skip the comparison with MuJoCo's default contact settings")
+    from sim.render import add_video_argument  # --video PATH (experiments/videos.py)
+
+    add_video_argument(parser)
 
 
 def run(full: bool = False, points: int = 15, threshold_points: int | None = None, threads: int = 2,
@@ -515,4 +518,7 @@ def run_cli(args: argparse.Namespace) -> int:
                   f"max F/(mu N) = {s['box_vertex_max_F_over_muN']:.4g}")
         print(f"wrote {out}/friction.json, agreement.csv, thresholds.csv, friction.png/svg "
               f"({result['wall_time_s']:.1f} s)")
+    from experiments.videos import write_from_args  # --video PATH: the leg at and past the optimum
+
+    write_from_args("friction", args)
     return 0

@@ -54,3 +54,12 @@ def test_video_option_is_a_no_op_without_video(tmp_path):
         write_from_args("friction", args)
     with pytest.raises(InvalidParameterError, match="no video for command"):
         write_from_args("nope", parser.parse_args(["--video", "x.mp4"]))
+
+
+@pytest.mark.parametrize("command", ["friction"])
+def test_experiment_command_takes_video_option(command):
+    from experiments import cli
+
+    argv = [command, "--video", "v.mp4", "--video-speed", "0.1", "--video-size", "320x240"]
+    args = cli.build_parser(argv).parse_args(argv)
+    assert (args.video, args.video_speed, args.video_size) == ("v.mp4", 0.1, "320x240")
