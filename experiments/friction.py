@@ -358,7 +358,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="every curve of Figs. 2-6 and all foot positions (default: a quick subset)")
     parser.add_argument("--points", type=int, default=15, help="foot positions per curve (default 15)")
     parser.add_argument("--threshold-points", type=int, default=None,
-                        help="foot positions per curve for the threshold bisection (default 3, --full: all)")
+                        help="foot positions per curve for the threshold bisection (default 3, --full: 5)")
     parser.add_argument("--threads", type=int, default=2, help="worker threads (default 2)")
     parser.add_argument("--curves", default=None, metavar="REGEX",
                         help="only the curves whose label matches REGEX (e.g. 'heavy', 'Fig2')")
@@ -376,7 +376,7 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
     Args:
         full: every curve of :func:`curves` (else the quick subset). points: foot positions per
             curve. threshold_points: positions per curve bisected for the threshold (default 3,
-            all with ``full``). threads: worker threads. with_default: also run MuJoCo's
+            5 with ``full``). threads: worker threads. with_default: also run MuJoCo's
             default contact settings. quiet: no progress bar. select: regex on curve labels.
     """
     if points < 1:
@@ -391,7 +391,7 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
     for name in names:
         rows += _pmap(lambda cx, name=name: _agreement_row(cx[0], cx[1], name), cases,
                       f"agreement ({name} settings)", quiet, threads)
-    n_thr = points if full and threshold_points is None else (threshold_points or 3)
+    n_thr = threshold_points or (5 if full else 3)
     thr_cases = [(c, float(x)) for c in cs for x in _threshold_positions(c, points, n_thr)]
     thresholds: list[dict[str, Any]] = []
     for name in names:
