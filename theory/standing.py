@@ -24,14 +24,22 @@ warning; :func:`liftoff` stops before reaching such a point.
 from __future__ import annotations
 
 import dataclasses
+import enum
 import math
 from dataclasses import KW_ONLY, dataclass
 
 import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
 
-from theory.errors import InvalidParameterError
+from theory.errors import InvalidParameterError, LiftOffAtStartError, SimulationDivergedError
 
 ArrayLike = float | np.ndarray
+
+#: Gauss–Legendre nodes of the period quadrature (period_lower)
+_PERIOD_NODES = 128
+#: below this amplitude (rad) period_lower uses the Taylor series of F about θ°₁
+_SERIES_MAX_AMPLITUDE = 0.1
 
 
 def _check_jdh(j: float, delta: float, h: float) -> None:
@@ -319,3 +327,656 @@ def to_nondimensional(params: BipedParams, t: ArrayLike | None = None, omega: Ar
     return NondimValues(tau=_scaled(t, 1.0 / T), omega=_scaled(omega, T),
                         q=_scaled(Q, 1.0 / (params.M * params.g * params.rho)),
                         R=_scaled(R_S, 1.0 / (params.M * params.g)))
+
+
+# --------------------------------------------------------------------------------------------
+# Stationary and critical points, stability (§2)
+# --------------------------------------------------------------------------------------------
+def stationary_points(j: float, delta: float) -> np.ndarray:
+    """Stationary solutions (2.2) of (1.2): sin θ° = −δ, cos θ°₁,₂ = ∓√(1 − δ²).
+
+    Args:
+        j: nondimensional inertia (1.1), ≥ 1 (the points do not depend on it).
+        delta: support shift δ ≥ 0.
+
+    Returns:
+        array([θ°₁, θ°₂]) (rad) with the lower point θ°₁ = −π + arcsin δ ∈ [−π, −π/2] and the
+        upper point θ°₂ = −arcsin δ ∈ [−π/2, 0]; one double point [−π/2] when δ = 1; empty
+        (shape (0,)) when δ > 1.
+    """
+    _check_jdh(j, delta, 1.0)
+    if delta > 1:
+        return np.empty(0)
+    if delta == 1:
+        return np.array([-math.pi / 2])
+    a = math.asin(delta)
+    return np.array([-math.pi + a, -a])
+
+
+def critical_points(j: float, delta: float, h: float) -> np.ndarray:
+    """Critical angles (2.1), the roots of Φ(θ*) = 0 where the servo constraint breaks:
+
+        sin θ*₁,₂ = (−jδ ± h√(r² − j²))/r²,  cos θ*₁,₂ = (−jh ∓ δ√(r² − j²))/r²,  r = √(δ² + h²).
+
+    Returns:
+        array([θ*₁, θ*₂]) (rad) with θ*₁ ∈ [−3π/2, −π/2] (where dΦ/dθ = −√(r² − j²) ≤ 0) and
+        θ*₂ ∈ [−π, 0] (dΦ/dθ = +√(r² − j²)); one double root when r = j; empty when r < j.
+    """
+    _check_jdh(j, delta, h)
+    r2 = delta**2 + h**2
+    if r2 < j**2:
+        return np.empty(0)
+    w = math.sqrt(r2 - j**2)
+    th1 = math.atan2((-j * delta + h * w) / r2, (-j * h - delta * w) / r2)   # in (−π, π]
+    th2 = math.atan2((-j * delta - h * w) / r2, (-j * h + delta * w) / r2)
+    th1 = th1 - 2 * math.pi if th1 > -math.pi / 2 else th1                   # → [−3π/2, −π/2]
+    th2 = th2 - 2 * math.pi if th2 > 0 else th2                              # → [−π, 0]
+    if w == 0:
+        return np.array([th2])
+    return np.array([th1, th2])
+
+
+def stability_bound_h(j: float, delta: float) -> float:
+    """h(δ) = (j − δ²)/√(1 − δ²) of (2.6)/(3.7): the lower equilibrium is stable iff h < h(δ).
+
+    Returns +inf for δ ≥ 1 (no lower equilibrium to destabilise). For j < 2 the curve has its
+    minimum h_min = 2√(j − 1) at δ = √(2 − j) (the printed "2√(1 − j)" is a slip; errata).
+    """
+    _check_jdh(j, delta, 1.0)
+    if delta >= 1:
+        return math.inf
+    return (j - delta**2) / math.sqrt(1 - delta**2)
+
+
+def lower_equilibrium_stable(j: float, delta: float, h: float) -> bool:
+    """Stability (2.4) ⇔ (2.6) of the lower equilibrium θ°₁: Φ(θ°₁) > 0 ⇔ h < (j − δ²)/√(1 − δ²).
+
+    The linearization (2.3) φ'' = [j cos θ°/Φ(θ°)] φ has cos θ°₁ < 0, so it is a centre iff
+    Φ(θ°₁) > 0. False when there is no lower equilibrium (δ ≥ 1).
+    """
+    _check_jdh(j, delta, h)
+    return delta < 1 and h < stability_bound_h(j, delta)
+
+
+def linear_coefficient(j: float, delta: float, h: float) -> np.ndarray:
+    """λ² = j cos θ°/Φ(θ°) of the linearization (2.3) at each stationary point (order of
+    :func:`stationary_points`): λ² < 0 is a centre (stable), λ² > 0 a saddle; ±inf if Φ(θ°) = 0."""
+    th = stationary_points(j, delta)
+    phi = j + h * np.cos(th) + delta * np.sin(th)
+    with np.errstate(divide="ignore"):
+        return j * np.cos(th) / phi
+
+
+def stability_deltas(j: float, h: float) -> np.ndarray:
+    """The roots δ₁ < δ₂ in [0, 1) of h = (j − δ²)/√(1 − δ²) (3.7) for a fixed h (Fig. 5).
+
+    Squaring gives u² + (h² − 2j)u + j² − h² = 0 for u = δ², so
+    u = [2j − h² ∓ h√(h² − 4(j − 1))]/2: real iff h ≥ 2√(j − 1).
+
+    Returns:
+        the roots in [0, 1), ascending (0, 1 or 2 of them).
+    """
+    _check_jdh(j, 0.0, h)
+    disc = h**2 - 4 * (j - 1)
+    if disc < 0:
+        return np.empty(0)
+    u = np.array([(2 * j - h**2 - h * math.sqrt(disc)) / 2, (2 * j - h**2 + h * math.sqrt(disc)) / 2])
+    u = u[(u >= 0) & (u < 1)]
+    return np.unique(np.sqrt(u))
+
+
+def continuous_passage(j: float, delta: float, h: float) -> bool:
+    """Condition (2.8): δ + sin θ*₂ > 0, i.e. a phase curve θ'(c*₂, θ) crosses θ*₂ with finite speed.
+
+    From (2.1), r²(δ + sin θ*₂) = δ(r² − j) − h√(r² − j²), and
+    δ²(r² − j)² − h²(r² − j²) = r²[(j − δ²)² − h²(1 − δ²)], so for r > j
+
+        δ + sin θ*₂ > 0  ⇔  h²(1 − δ²) < (j − δ²)².
+
+    The printed (2.8) has ">" — the opposite, which would contradict the paper's own statement
+    "finite speed through θ*₂ ⇔ the lower equilibrium is stable" (errata). Always true for δ > 1.
+    False when there are no critical points (r ≤ j).
+    """
+    _check_jdh(j, delta, h)
+    if delta**2 + h**2 <= j**2:
+        return False
+    return h**2 * (1 - delta**2) < (j - delta**2) ** 2
+
+
+def omega_at_critical(j: float, delta: float, h: float) -> float | None:
+    """θ'(c*₂, θ*₂) of (2.7)/(2.9), the finite speed (≥ 0; the curve has both signs) at θ*₂:
+
+        θ'² = j(δ + sin θ*₂)/Φ'(θ*₂) = j[δ(r² − j) − h√(r² − j²)] / (r²√(r² − j²)).
+
+    Returns None when (2.8) fails (no real finite speed) or r ≤ j.
+    """
+    if not continuous_passage(j, delta, h):
+        return None
+    r2 = delta**2 + h**2
+    w = math.sqrt(r2 - j**2)
+    return math.sqrt(j * (delta * (r2 - j) - h * w) / (r2 * w))
+
+
+def c_star(j: float, delta: float, h: float) -> float | None:
+    """c*₂: the first-integral constant (1.4) of the curve through θ*₂ with finite speed.
+
+    At Φ = 0, c = (Φθ')² − F = −F(θ*₂). None when (2.8) fails or r ≤ j.
+    """
+    if not continuous_passage(j, delta, h):
+        return None
+    return -float(F_potential(critical_points(j, delta, h)[-1], j, delta, h))
+
+
+def theta_ddot_at_critical(j: float, delta: float, h: float) -> float | None:
+    """θ''(c*₂, θ*₂): the finite acceleration on the continuous curve at θ*₂.
+
+    θ'' = N/Φ with N = j(δ + sin θ) − Φ'θ'² is 0/0 there; l'Hôpital along the motion gives
+    3Φ'θ'' = j cos θ*₂ − Φ''θ'², and Φ''(θ*) = j, Φ'(θ*₂) = √(r² − j²), so
+
+        θ''(c*₂, θ*₂) = jδ(1 − j)/(3(r² − j²)).
+
+    The printed text has 3√(r² − j²) in the denominator (errata). None when (2.8) fails.
+    """
+    if not continuous_passage(j, delta, h):
+        return None
+    return j * delta * (1 - j) / (3 * (delta**2 + h**2 - j**2))
+
+
+# --------------------------------------------------------------------------------------------
+# Classification (Fig. 2/3) and κ-curve strips (Fig. 4/5)
+# --------------------------------------------------------------------------------------------
+class Portrait(enum.Enum):
+    """Phase-portrait type of Fig. 2/3 (Latin transliteration of а б в г д).
+
+    а: r < j, δ ≤ 1 — stable lower, unstable upper equilibrium, no critical points.
+    б: r < j, δ > 1 — no stationary and no critical points: unbounded spin.
+    в: r ≥ j, δ > 1 — critical points only.
+    г: r ≥ j, δ ≤ 1, h < (j − δ²)/√(1 − δ²) — stable lower equilibrium and critical points.
+    д: h ≥ (j − δ²)/√(1 − δ²) (implies r ≥ j) — both equilibria unstable, critical points.
+    """
+
+    A = "a"
+    B = "b"
+    V = "v"
+    G = "g"
+    D = "d"
+
+    @property
+    def cyrillic(self) -> str:
+        """The paper's letter: а, б, в, г, д."""
+        return {"a": "а", "b": "б", "v": "в", "g": "г", "d": "д"}[self.value]
+
+
+def classify(j: float, delta: float, h: float) -> Portrait:
+    """Portrait type of (j, δ, h) by the surfaces δ = 1, h = (j − δ²)/√(1 − δ²), r = j (§2, Fig. 2).
+
+    Boundary convention (the paper's open/closed choices, cf. θ_v in §5): δ = 1 counts with δ < 1
+    (a double stationary point), r = j with r > j (a double critical point), h on the curve (2.6)
+    as unstable (д).
+    """
+    _check_jdh(j, delta, h)
+    critical = delta**2 + h**2 >= j**2
+    if delta > 1:
+        return Portrait.V if critical else Portrait.B
+    if h >= stability_bound_h(j, delta):
+        return Portrait.D
+    return Portrait.G if critical else Portrait.A
+
+
+class KappaType(enum.Enum):
+    """Shape of the curve κ(θ) = ±√f(θ) (Fig. 4), the strips 1°–3° of Fig. 5.
+
+    1°: h < min(j, 2√(j − 1)) — f has no roots, poles θ_h1, θ_h2;
+    2°: 2√(j − 1) ≤ h < j (only j < 2) — poles and four roots θ1..θ4;
+    3°: h ≥ j — no poles (h = j: a removable point at −π), roots θ1, θ4.
+
+    j = 1 (a point-mass body) is counted as 3°: then f = cos θ identically (the pole cancels),
+    continuous with the two roots −3π/2, −π/2.
+    """
+
+    ONE = "1°"
+    TWO = "2°"
+    THREE = "3°"
+
+
+def kappa_type(j: float, h: float) -> KappaType:
+    """Strip of Fig. 5 / κ-curve variant of Fig. 4 for (j, h) (independent of δ, by (3.4))."""
+    _check_jdh(j, 0.0, h)
+    if h >= j or j == 1:
+        return KappaType.THREE
+    if h < 2 * math.sqrt(j - 1):
+        return KappaType.ONE
+    return KappaType.TWO
+
+
+def kappa_f(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
+    """f(θ) of (3.2) ⇔ (3.4): f = j(cos²θ + h cos θ + j − 1)/(h + j cos θ) (independent of δ).
+
+    Along a phase curve R_z = (f − θ'²)(h + j cos θ)/(jΦ) (3.1), so R_z changes sign on
+    θ'² = f(θ) and on the critical lines Φ = 0. ±inf at the poles θ_h1, θ_h2.
+    """
+    _check_jdh(j, delta, h)
+    c = np.cos(np.asarray(theta, dtype=float))
+    if j == 1:                  # (c² + hc)/(h + c) = c: the pole is removable
+        return _out(c)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return _out(j * (c**2 + h * c + j - 1) / (h + j * c))
+
+
+def kappa(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
+    """The upper branch κ(θ) = +√f(θ) of (3.3) (the lower is −κ); NaN where f(θ) < 0, i.e.
+    where the curve does not exist (a plotting-friendly gap). κ(0) = √j (3.5)."""
+    f = np.asarray(kappa_f(theta, j, delta, h))
+    with np.errstate(invalid="ignore"):
+        return _out(np.where(f >= 0, np.sqrt(np.where(f >= 0, f, 0.0)), np.nan))
+
+
+def kappa_poles(j: float, h: float) -> np.ndarray:
+    """Poles of f (3.4), h + j cos θ = 0: [θ_h1, θ_h2] with θ_h2 = −arccos(−h/j), θ_h1 = −2π − θ_h2;
+    empty when h ≥ j, or j = 1 (where the pole cancels: f = cos θ)."""
+    _check_jdh(j, 0.0, h)
+    if h >= j or j == 1:
+        return np.empty(0)
+    th2 = -math.acos(-h / j)
+    return np.array([-2 * math.pi - th2, th2])
+
+
+def kappa_roots(j: float, h: float) -> np.ndarray:
+    """Roots of f (3.4) on [−2π, 0]: cos θ = x with x² + hx + j − 1 = 0, |x| ≤ 1.
+
+    cos θ_3,4 = (−h ∓ √(h² − 4j + 4))/2, θ_3,4 = −arccos(·), θ_1 = −2π − θ_4, θ_2 = −2π − θ_3.
+    (The printed "−arccos[½(∓h − √(h² − 4j + 4))]" is a slip; errata.)
+
+    Returns:
+        ascending [θ1, θ2, θ3, θ4] in strip 2°, [θ1, θ4] in strip 3°, empty in strip 1°.
+    """
+    _check_jdh(j, 0.0, h)
+    disc = h**2 - 4 * (j - 1)
+    if disc < 0:
+        return np.empty(0)
+    xs = np.array([(-h - math.sqrt(disc)) / 2, (-h + math.sqrt(disc)) / 2])
+    if j == 1:                  # x = −h is the cancelled pole: f = cos θ has only x = 0
+        xs = np.array([0.0])
+    xs = xs[(xs >= -1) & (xs <= 1)]
+    right = -np.arccos(xs)          # θ3, θ4 ∈ [−π, 0]
+    return np.sort(np.concatenate([-2 * math.pi - right, right]))
+
+
+def rz_positive(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> np.ndarray:
+    """Mask of the region of bound motion R_z > 0 (§3) on (θ, θ') arrays (broadcast), from (1.8)
+    corrected; False on the critical lines Φ = 0. Equivalent to (3.6) off the critical strip and
+    its opposite inside (θ*₁, θ*₂)."""
+    rz = np.asarray(vertical_reaction(theta, omega, j, delta, h))
+    return np.isfinite(rz) & (rz > 0)
+
+
+@dataclass(frozen=True)
+class Fig5Region:
+    """Where (j, δ, h) lies on Fig. 5: the strip (κ type), the phase-portrait type, and the
+    paper's sub-region letter inside the strip (its own labelling: e.g. "2°в" is the part of
+    strip 2° between δ₁ and δ₂, whose portrait is of type д)."""
+
+    strip: KappaType
+    portrait: Portrait
+    sector: str
+
+    @property
+    def label(self) -> str:
+        """The paper's label, e.g. "1°г", "2°в", "3°а"."""
+        return f"{self.strip.value}{self.sector}"
+
+
+def fig5_region(j: float, delta: float, h: float) -> Fig5Region:
+    """Label (j, δ, h) with its Fig. 5 strip and sub-region (§3).
+
+    Strip 1°: sub-regions а, б, в, г are the portrait types. Strip 2° (j < 2): а (r < j),
+    б (r ≥ j, δ ≤ δ₁: type г with δ < √(2 − j)), в (δ₁ < δ < δ₂: type д), г (δ₂ ≤ δ ≤ 1: type г
+    with δ > √(2 − j)), д (δ > 1: type в). Strip 3°: а (δ ≤ δ₂: type д), б (δ₂ < δ ≤ 1: type г),
+    в (δ > 1: type в).
+    """
+    strip, portrait = kappa_type(j, h), classify(j, delta, h)
+    p = portrait.cyrillic
+    if strip is KappaType.TWO:
+        sector = {"а": "а", "д": "в", "в": "д"}.get(p) or ("б" if delta < math.sqrt(2 - j) else "г")
+    elif strip is KappaType.THREE:
+        sector = {"д": "а", "г": "б", "в": "в"}[p]
+    else:
+        sector = p
+    return Fig5Region(strip=strip, portrait=portrait, sector=sector)
+
+
+def single_connected(j: float, delta: float, h: float) -> bool:
+    """Condition of §4 for a connected region R_z > 0 (long unbounded spin possible):
+    r < j and, when j < 2, h < 2√(j − 1) (strip 1°, portrait а or б).
+
+    In SI with K² = J_C/M: r < j ⇔ ρ√(d² + H²) < ρ² + K², and h < 2√(j − 1) ⇔ H < 2K. The
+    printed (4.1) "d² + H² < K²" is only sufficient for the first (errata); see
+    :func:`single_connected_si`.
+    """
+    _check_jdh(j, delta, h)
+    return delta**2 + h**2 < j**2 and kappa_type(j, h) is KappaType.ONE
+
+
+def single_connected_si(params: BipedParams) -> bool:
+    """:func:`single_connected` of ``params.nondimensional()`` (the dimensional (4.1))."""
+    return single_connected(*params.nondimensional())
+
+
+# --------------------------------------------------------------------------------------------
+# Lift-off (§3–§4)
+# --------------------------------------------------------------------------------------------
+class LiftoffReason(enum.Enum):
+    """Why :func:`liftoff` stopped."""
+
+    RZ_ZERO = "R_z = 0"              #: the vertical reaction vanished: the foot lifts off
+    PHI_ZERO = "Phi = 0"             #: a critical angle (2.1): the servo torque is unbounded
+    BOUNDED = "bounded"              #: a closed orbit with R_z > 0 on all of it: never lifts off
+    TAU_MAX = "tau_max"              #: neither before tau_max
+
+
+@dataclass(frozen=True)
+class LiftoffResultSI:
+    """:class:`LiftoffResult` in SI: t (s), theta (rad), omega = dθ/dt (rad/s)."""
+
+    t: float | None
+    theta: float | None
+    omega: float | None
+    reason: LiftoffReason
+
+
+@dataclass(frozen=True)
+class LiftoffResult:
+    """First loss of the unilateral contact or of the servo constraint along (1.2).
+
+    Attributes:
+        tau: nondimensional time of the event, or None (reason BOUNDED or TAU_MAX).
+        theta: θ at the event (rad), or None.
+        omega: θ' at the event (rad per unit τ), or None (also None at Φ = 0, where θ' = ±inf
+            unless the orbit is the continuous one through θ*₂).
+        reason: :class:`LiftoffReason`.
+    """
+
+    tau: float | None
+    theta: float | None
+    omega: float | None
+    reason: LiftoffReason
+
+    def to_si(self, params: BipedParams) -> LiftoffResultSI:
+        """The same event in SI units of ``params`` (via :func:`to_si`)."""
+        si = to_si(params, tau=self.tau, omega=self.omega)
+        return LiftoffResultSI(t=si.t, theta=self.theta, omega=si.omega, reason=self.reason)
+
+
+def _rz_numerator_p(th: np.ndarray, p: np.ndarray, j: float, delta: float, h: float) -> np.ndarray:
+    """E = Φ²[j(j − 1) + j cos θ(h + cos θ)] − p²(h + j cos θ) with p = Φθ', so R_z = E/(jΦ³)."""
+    s, c = np.sin(th), np.cos(th)
+    phi = j + h * c + delta * s
+    return phi**2 * (j * (j - 1) + j * c * (h + c)) - p**2 * (h + j * c)
+
+
+def _check_start(theta0: float, omega0: float, j: float, delta: float, h: float) -> float:
+    """Validate the initial state (§4); return Φ(θ0)."""
+    for name, v in (("theta0", theta0), ("omega0", omega0)):
+        if not np.isscalar(v) or not math.isfinite(v):
+            raise InvalidParameterError(f"{name} must be a finite scalar; got {v!r}")
+    phi0 = float(Phi(theta0, j, delta, h))
+    if abs(phi0) < 1e-12:
+        raise LiftOffAtStartError(
+            f"the servo constraint needs Phi(theta0) != 0 ((1.3), (2.1)); got Phi={phi0:.3g} at "
+            f"theta0={theta0!r} for j={j}, delta={delta}, h={h}")
+    rz0 = float(vertical_reaction(theta0, omega0, j, delta, h))
+    if not rz0 > 0:
+        raise LiftOffAtStartError(
+            f"the unilateral contact needs R_z > 0 at tau = 0 ((1.8), §3); got R_z={rz0:.6g} at "
+            f"theta0={theta0!r}, omega0={omega0!r} for j={j}, delta={delta}, h={h}")
+    return phi0
+
+
+def liftoff(j: float, delta: float, h: float, theta0: float, omega0: float, tau_max: float = 100.0,
+            *, rtol: float = 1e-10, max_step: float = 0.05) -> LiftoffResult:
+    """Integrate (1.2) from (θ0, θ'0) with the support fixed at +δ until R_z = 0 or Φ = 0.
+
+    Method. (1.2) is integrated in the regularized form of its first integral: with p = Φθ'
+    (so p' = j(δ + sin θ), from (1.2)) and a new time σ, dτ = |Φ| dσ,
+
+        dθ/dσ = s₀p,  dp/dσ = s₀jΦ(δ + sin θ),  dτ/dσ = s₀Φ,  s₀ = sign Φ(θ0),
+
+    which is smooth through the critical angles where θ' = p/Φ blows up, so Φ = 0 is reached in
+    finite σ and located exactly. R_z = E/(jΦ³) with the smooth E = Φ²A(θ) − p²(h + j cos θ);
+    the events are E = 0 and Φ = 0 (DOP853, dense output, Brent refinement).
+
+    Tangential dips. An event is found where its function changes sign between steps; a dip of
+    R_z below zero and back within one step would be missed. Two guards: the step is bounded
+    (``max_step`` in σ), and the minima of s₀E (zeros of its analytic σ-derivative) are events
+    too — if one of them has E ≤ 0 before the first detected event, the lift-off is the first
+    zero of E before that minimum (a tangential touch E = 0 is reported at the touch).
+
+    Closed orbits. Along a phase curve θ'² = (F(θ) + c)/Φ², so R_z is a function of θ alone;
+    after the second turning point (θ' = 0) the whole θ-range of the orbit has been visited with
+    R_z > 0, so the foot never lifts off: reason BOUNDED, tau None.
+
+    Args:
+        j, delta, h: nondimensional parameters (1.1).
+        theta0: initial angle (rad); omega0: initial θ' (rad per unit τ).
+        tau_max: horizon (τ units), > 0.
+        rtol: relative tolerance of the integrator (atol = rtol·1e-2).
+        max_step: largest step in σ (σ ≈ τ/Φ; Φ ≤ j + r).
+
+    Returns:
+        :class:`LiftoffResult`.
+
+    Raises:
+        InvalidParameterError: bad j, δ, h, tau_max or state.
+        LiftOffAtStartError: R_z(θ0, θ'0) ≤ 0 or Φ(θ0) = 0 — the constraint does not hold at τ = 0.
+    """
+    _check_jdh(j, delta, h)
+    if not (isinstance(tau_max, int | float) and math.isfinite(tau_max) and tau_max > 0):
+        raise InvalidParameterError(f"tau_max must be a finite number > 0; got {tau_max!r}")
+    phi0 = _check_start(theta0, omega0, j, delta, h)
+    s0 = 1.0 if phi0 > 0 else -1.0
+
+    def rhs(_s, y):
+        th, p = y[0], y[1]
+        phi = j + h * math.cos(th) + delta * math.sin(th)
+        return [s0 * p, s0 * j * phi * (delta + math.sin(th)), s0 * phi]
+
+    def ev_phi(_s, y):
+        return j + h * math.cos(y[0]) + delta * math.sin(y[0])
+
+    def ev_rz(_s, y):
+        return s0 * float(_rz_numerator_p(y[0], y[1], j, delta, h))
+
+    def ev_dip(_s, y):           # d(s0·E)/dσ: zero at each extremum of E along the motion
+        th, p = y[0], y[1]
+        s, c = math.sin(th), math.cos(th)
+        phi, dphi = j + h * c + delta * s, -h * s + delta * c
+        A, dA = j * (j - 1) + j * c * (h + c), -j * s * (h + 2 * c)
+        B, dB = h + j * c, -j * s
+        return p * (2 * phi * dphi * A + phi**2 * dA - 2 * j * B * phi * (delta + s) - p**2 * dB)
+
+    def ev_tau(_s, y):
+        return y[2] - tau_max
+
+    def ev_turn(_s, y):
+        return y[1]
+
+    ev_phi.terminal = ev_rz.terminal = ev_tau.terminal = True
+    ev_rz.direction = -1.0
+    ev_dip.direction = 1.0
+    if omega0 == 0:
+        # a turning point at σ = 0: count only later ones, via p/σ (→ dp/dσ(0) ≠ 0 as σ → 0)
+        dp0 = s0 * j * phi0 * (delta + math.sin(theta0))
+        if dp0 == 0:            # at rest at a stationary point (2.2): R_z = 1 for ever
+            return LiftoffResult(tau=None, theta=None, omega=None, reason=LiftoffReason.BOUNDED)
+
+        def ev_turn(s, y):      # noqa: F811 — replaces the plain p event
+            return y[1] / s if s > 0 else dp0
+
+    ev_turn.terminal = 2 if omega0 != 0 else 1
+    sigma_max = 1e3 * (tau_max + 1.0)
+    sol = solve_ivp(rhs, (0.0, sigma_max), [theta0, phi0 * omega0, 0.0], method="DOP853",
+                    rtol=rtol, atol=rtol * 1e-2, max_step=max_step, dense_output=True,
+                    events=[ev_phi, ev_rz, ev_tau, ev_turn, ev_dip])
+    t_phi, t_rz, t_tau, t_turn, t_dip = (np.asarray(e) for e in sol.t_events)
+    ends = [(float(t[0]), reason) for t, reason in ((t_phi, LiftoffReason.PHI_ZERO),
+                                                   (t_rz, LiftoffReason.RZ_ZERO),
+                                                   (t_tau, LiftoffReason.TAU_MAX)) if t.size]
+    if t_turn.size >= ev_turn.terminal:     # the orbit's whole θ-range visited with R_z > 0
+        ends.append((float(t_turn[ev_turn.terminal - 1]), LiftoffReason.BOUNDED))
+    if not ends:
+        raise SimulationDivergedError(f"liftoff: integration of (1.2) failed: {sol.message}")
+    sigma_end, reason = min(ends, key=lambda e: e[0])
+    # guard against an undetected dip: a minimum of s0·E at or below zero before sigma_end
+    for sd in t_dip[t_dip < sigma_end]:
+        if ev_rz(sd, sol.sol(sd)) <= 0:
+            lo = float(sol.t[max(np.searchsorted(sol.t, sd) - 1, 0)])
+            lo = lo if ev_rz(lo, sol.sol(lo)) > 0 else 0.0
+            if ev_rz(sd, sol.sol(sd)) == 0:
+                sigma_end = float(sd)
+            else:
+                sigma_end = brentq(lambda s: ev_rz(s, sol.sol(s)), lo, float(sd), xtol=1e-14)
+            reason = LiftoffReason.RZ_ZERO
+            break
+    if reason in (LiftoffReason.BOUNDED, LiftoffReason.TAU_MAX):
+        return LiftoffResult(tau=None, theta=None, omega=None, reason=reason)
+    th, p, tau = (float(v) for v in sol.sol(sigma_end))
+    phi = float(Phi(th, j, delta, h))
+    omega = None if reason is LiftoffReason.PHI_ZERO else p / phi
+    return LiftoffResult(tau=tau, theta=th, omega=omega, reason=reason)
+
+
+# --------------------------------------------------------------------------------------------
+# Periods of the oscillation about the stable lower equilibrium (§2)
+# --------------------------------------------------------------------------------------------
+def _F_diff(x: ArrayLike, xa: float, base: float, j: float, delta: float, h: float) -> ArrayLike:
+    """F(base + x) − F(base + xa) of (1.4), from the offsets x, xa (rad) about ``base``.
+
+    Every term carries a factor (x − xa) or sin((x − xa)/2), computed from the offsets, so the
+    difference keeps full relative accuracy for tiny oscillations about base = θ°₁.
+    """
+    x = np.asarray(x, dtype=float)
+    dm, sm = 0.5 * (x - xa), base + 0.5 * (x + xa)
+    diff = ((j * delta + 0.5 * delta) * (x - xa)
+            + (j + delta**2) * 2 * np.sin(sm) * np.sin(dm)
+            + h * delta * 2 * np.cos(sm) * np.sin(dm)
+            + 0.5 * h * np.sin(2 * sm) * np.sin(2 * dm)
+            - 0.5 * delta * np.cos(2 * sm) * np.sin(2 * dm))
+    return 2 * j * diff
+
+
+def _F_diff_series(x: ArrayLike, xa: float, j: float, delta: float, h: float, n_terms: int = 40
+                   ) -> ArrayLike:
+    """F(θ°₁ + x) − F(θ°₁ + xa) by the Taylor series of F about the lower equilibrium θ°₁, where
+    F' = 2jΦ(δ + sin θ) vanishes exactly; used for small offsets (|x|, |xa| ≤ 0.3), where the
+    closed-form difference loses relative accuracy near the turning points.
+
+    F'(θ) = 2j[jδ + δ/2 + (j + δ²) sin θ + hδ cos θ + (h/2) sin 2θ − (δ/2) cos 2θ], so
+    F^(n+1)(θ°₁) follows from sin θ°₁ = −δ, cos θ°₁ = −√(1 − δ²) (2.2), without round-off in θ°₁.
+    """
+    x = np.asarray(x, dtype=float)
+    s1, c1 = -delta, -math.sqrt(1 - delta**2)
+    s2, c2 = 2 * s1 * c1, c1**2 - s1**2
+    total = np.zeros_like(x)
+    xn, xan, fact = x.copy(), float(xa), 1.0
+    for n in range(1, n_terms):          # F^(n+1)(θ°₁)/(n+1)! · (x^(n+1) − xa^(n+1))
+        k = n % 4                        # derivative of order n of sin/cos at θ°₁
+        dsin = (s1, c1, -s1, -c1)[k]
+        dcos = (c1, -s1, -c1, s1)[k]
+        dsin2 = 2**n * (s2, c2, -s2, -c2)[k]
+        dcos2 = 2**n * (c2, -s2, -c2, s2)[k]
+        deriv = 2 * j * ((j + delta**2) * dsin + h * delta * dcos + 0.5 * h * dsin2 - 0.5 * delta * dcos2)
+        xn, xan, fact = xn * x, xan * xa, fact * (n + 1)
+        total = total + deriv / fact * (xn - xan)
+    return total
+
+
+def _require_stable_lower(j: float, delta: float, h: float) -> float:
+    """θ°₁ when it is stable (2.6), else a typed error naming the condition."""
+    if delta >= 1:
+        raise InvalidParameterError(
+            f"(2.2) requires delta < 1 for a lower equilibrium; got delta={delta!r}")
+    if not lower_equilibrium_stable(j, delta, h):
+        raise InvalidParameterError(
+            f"(2.6) requires h < (j - delta^2)/sqrt(1 - delta^2) = {stability_bound_h(j, delta):.6g} "
+            f"for a stable lower equilibrium; got j={j}, delta={delta}, h={h}")
+    return float(stationary_points(j, delta)[0])
+
+
+def period_lower_linear(j: float, delta: float, h: float) -> float:
+    """Small-oscillation period about θ°₁ from (2.3): T = 2π√(Φ(θ°₁)/(j√(1 − δ²))) (τ units).
+
+    Raises:
+        InvalidParameterError: δ ≥ 1 or the lower equilibrium is unstable ((2.6) fails).
+    """
+    _check_jdh(j, delta, h)
+    th1 = _require_stable_lower(j, delta, h)
+    return 2 * math.pi * math.sqrt(float(Phi(th1, j, delta, h)) / (j * math.sqrt(1 - delta**2)))
+
+
+def period_lower(j: float, delta: float, h: float, amplitude: float) -> float:
+    """Exact period (τ units) of the oscillation about the stable lower equilibrium θ°₁ whose
+    turning point on the smaller-θ side is θa = θ°₁ − amplitude.
+
+    From (1.4), c = −F(θa) (θ' = 0 there); the other turning point θb > θ°₁ is the next root of F(θ) + c, and
+    T = 2∫_{θa}^{θb} Φ dθ/√(F(θ) + c). The substitution θ = θa + (θb − θa)(1 − cos u)/2 removes
+    the inverse-square-root end singularities (the turning points are simple roots), leaving a
+    smooth integrand on [0, π] (F + c is evaluated as a difference from the nearer turning point,
+    so it keeps its relative accuracy at both ends), integrated by Gauss–Legendre with ``_PERIOD_NODES`` nodes
+    (exponential convergence; the test compares with twice the nodes).
+
+    Args:
+        amplitude: θ°₁ − θa (rad), > 0.
+
+    Raises:
+        InvalidParameterError: δ ≥ 1, (2.6) fails, amplitude ≤ 0, or the motion from θa is not an
+            oscillation about θ°₁ with Φ > 0 (it reaches a critical angle or passes over the upper
+            equilibrium θ°₂).
+    """
+    _check_jdh(j, delta, h)
+    th1 = _require_stable_lower(j, delta, h)
+    if not (math.isfinite(amplitude) and amplitude > 0):
+        raise InvalidParameterError(f"amplitude must be a finite number > 0; got {amplitude!r}")
+    tha = th1 - amplitude
+    upper = float(stationary_points(j, delta)[-1])
+    lower_upper = upper - 2 * math.pi          # the upper equilibrium on the smaller-θ side
+
+    crit = critical_points(j, delta, h)
+    crit_in = [t for t in np.concatenate([crit, crit - 2 * np.pi, crit + 2 * np.pi])
+               if tha - 1e-12 <= t <= upper]
+    if tha <= lower_upper or crit_in:
+        raise InvalidParameterError(
+            f"period_lower: the turning point theta1 - amplitude = {tha:.6g} is not inside the "
+            f"oscillation region about theta1 = {th1:.6g} (it must lie above the upper equilibrium "
+            f"{lower_upper:.6g} with Phi > 0, (2.2)-(2.3)); got amplitude={amplitude}")
+    grid = np.linspace(0.0, upper - th1, 2001)                  # offsets from θ°₁
+    vals = np.asarray(_F_diff(grid, -amplitude, th1, j, delta, h))
+    neg = np.nonzero(vals <= 0)[0]
+    if neg.size == 0 or neg[0] == 0:
+        raise InvalidParameterError(
+            f"period_lower: the motion from theta1 - amplitude = {tha:.6g} passes over the upper "
+            f"equilibrium {upper:.6g} (no second turning point): not an oscillation; "
+            f"got amplitude={amplitude}")
+    def fdiff(x, x_ref=-amplitude):
+        """F(θ°₁ + x) − F(θ°₁ + x_ref) (x_ref a turning point, where F + c = 0)."""
+        if amplitude <= _SERIES_MAX_AMPLITUDE:
+            return _F_diff_series(x, x_ref, j, delta, h)
+        return _F_diff(x, x_ref, th1, j, delta, h)
+
+    xb = brentq(lambda x: float(fdiff(x)), grid[neg[0] - 1], grid[neg[0]], xtol=1e-300,
+                rtol=4 * np.finfo(float).eps)
+    thb = th1 + xb
+    half = 0.5 * (xb + amplitude)
+
+    u, w = np.polynomial.legendre.leggauss(_PERIOD_NODES)
+    u = 0.5 * math.pi * (u + 1.0)                      # nodes on (0, π), never at the ends
+    x = -amplitude + half * (1.0 - np.cos(u))                  # offsets from θ°₁
+    t = th1 + x
+    # F + c from the nearer turning point: full relative accuracy at both ends
+    val = np.where(u < 0.5 * math.pi, fdiff(x), fdiff(x, xb))
+    if np.any(val <= 0):
+        raise InvalidParameterError(
+            f"period_lower: F(theta) + c must be > 0 between the turning points {tha:.6g} and "
+            f"{thb:.6g} (1.4); the amplitude {amplitude} is too close to the separatrix")
+    value = 0.5 * math.pi * float(np.sum(w * np.asarray(Phi(t, j, delta, h)) * half * np.sin(u)
+                                         / np.sqrt(val)))
+    return 2 * value
