@@ -1,0 +1,187 @@
+"""Servo-constraint controller of the biped (Beletsky & Golubitskaya, seed 001, eq. (1.7)).
+
+The support leg's hip O and foot S must stay fixed. The controller applies
+
+* feedforward: the hip torque of (1.7) and the leg-length force of the massless leg, both
+  computed by :mod:`theory.standing` from the measured (θ, θ');
+* feedback: the correction that makes the hip point O accelerate as Ö = −kp·ΔO − kd·Ȯ
+  (Cartesian stabilization of O, MUJOCO-NOTES "Biped on one light leg"). Each step the two
+  support actuators (hip torque, leg force) are solved from MuJoCo's own constrained response
+  (two extra acceleration-stage evaluations, exact because the response is affine in ctrl while
+  the contact stays in the interior of the friction cone).
+
+The feedback's share of the hip torque measures how well (1.7) holds in the simulation.
+
+Sign conventions, converted only in :func:`hip_ctrl_from_body_torque`: theory.standing.hip_torque
+returns q, the torque on the BODY (counter-clockwise about +X, units Mgρ); MuJoCo's hip actuator
+puts +u on the leg (child) and −u on the body (parent), so u = −q·Mgρ. (The printed q of (1.5)
+and (1.7) is the torque on the leg, so u = +q_printed·Mgρ; docs/errata.md.)
+
+Support on leg 2 (the foot at −d, used when walking) is the mirror image Y → −Y, θ → −θ.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import mujoco
+import numpy as np
+
+from models.biped import qpos_index
+from theory import standing
+from theory.errors import SimulationDivergedError
+
+
+def hip_ctrl_from_body_torque(q_body: float, params: standing.BipedParams) -> float:
+    """The hip actuator's ctrl (N·m, +u on the leg) for a nondimensional torque q on the body."""
+    return -q_body * params.M * params.g * params.rho
+
+
+def mirror_sign(support: int) -> float:
+    """+1 for the foot at +d (leg 1), −1 for its mirror image at −d (leg 2)."""
+    if support not in (1, 2):
+        raise ValueError(f"support leg must be 1 or 2; got {support!r}")
+    return 1.0 if support == 1 else -1.0
+
+
+def predicted_support(params: standing.BipedParams, theta: float, omega: float, support: int = 1
+                      ) -> tuple[float, float, float]:
+    """Theory at the measured state, for the support foot ``support``.
+
+    Args:
+        params: the biped (SI).
+        theta: body angle θ (rad, paper's convention).
+        omega: dθ/dt (rad/s).
+        support: 1 (foot at +d) or 2 (foot at −d, the mirror image).
+
+    Returns:
+        (q, R_y, R_z): hip torque on the body (units Mgρ) and ground force on the foot (units Mg),
+        from (1.7) (corrected sign) and (1.6)/(1.8), R_y along +Y.
+    """
+    s = mirror_sign(support)
+    j, delta, h = params.nondimensional()
+    w = float(standing.to_nondimensional(params, omega=omega).omega)
+    th, w = s * theta, s * w
+    q = standing.hip_torque(th, w, j, delta, h)
+    r_y = standing.horizontal_reaction(th, w, j, delta, h)
+    r_z = standing.vertical_reaction(th, w, j, delta, h)
+    return s * q, s * r_y, r_z
+
+
+@dataclasses.dataclass(frozen=True)
+class ServoGains:
+    """Feedback gains.
+
+    Attributes:
+        kp: stiffness of the hip point's target acceleration Ö = −kp·ΔO − kd·Ȯ (1/s²).
+        kd: damping of that target (1/s).
+        swing_omega: natural frequency of the swing leg's PD on its absolute angle and length
+            (rad/s, critically damped, with gravity/bias compensation).
+    """
+
+    kp: float = 1e4
+    kd: float = 200.0
+    swing_omega: float = 60.0
+
+
+class StandingServo:
+    """Servo constraint on one support leg; the other leg is held retracted.
+
+    Call :meth:`control` after ``mj_step1`` (positions and velocities computed); it sets
+    ``data.ctrl`` and records the feedforward and total hip torque of the step.
+    """
+
+    def __init__(self, model: mujoco.MjModel, params: standing.BipedParams, support: int = 1,
+                 gains: ServoGains | None = None, hip_ref: tuple[float, float] = (0.0, 0.0),
+                 swing_retract: float = 0.03) -> None:
+        """Args:
+            model: a model from :func:`models.biped.build` for ``params``.
+            params: the biped (SI).
+            support: the support leg, 1 (foot at +d) or 2 (foot at −d).
+            gains: feedback gains.
+            hip_ref: the hip point's reference displacement (body_y, body_z) (m); (0, 0) is O = (0, H).
+            swing_retract: how much shorter than L0 the swing leg is held (m).
+        """
+        self.params = params
+        self.support = support
+        self.gains = ServoGains() if gains is None else gains
+        self.hip_ref = np.asarray(hip_ref, float)
+        swing = 2 if support == 1 else 1
+        self._sign = mirror_sign(support)
+        self._q = {name: qpos_index(model, name) for name in ("body_y", "body_z", "theta")}
+        self._sup = (model.actuator(f"hip{support}").id, model.actuator(f"knee{support}").id)
+        self._swing_act = (model.actuator(f"hip{swing}").id, model.actuator(f"knee{swing}").id)
+        self._swing_q = (qpos_index(model, f"hip{swing}"), qpos_index(model, f"knee{swing}"))
+        self._sup_q = (qpos_index(model, f"hip{support}"), qpos_index(model, f"knee{support}"))
+        self._swing_dof = tuple(int(model.jnt_dofadr[model.joint(n).id])
+                                for n in (f"hip{swing}", f"knee{swing}"))
+        phi0 = math.atan2(params.d, params.H - model.geom(f"foot{support}").size[0])
+        self.swing_phi = -self._sign * phi0  # the swing leg's absolute angle target (rad)
+        self.swing_s = -swing_retract  # slide target (m)
+        length = float(-model.geom(f"foot{swing}").pos[2])
+        half = 0.5 * params.leg_mass_kg
+        inertia_hip = half * length ** 2 + 2 * float(model.body_inertia[model.body(f"leg{swing}").id][0])
+        w = self.gains.swing_omega
+        self._swing_k = ((inertia_hip * w * w, 2 * inertia_hip * w), (half * w * w, 2 * half * w))
+        self.u_ff: list[float] = []
+        self.u_total: list[float] = []
+
+    def feedforward(self, model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float]:
+        """(hip ctrl N·m, knee ctrl N) of the massless-leg theory at the measured state."""
+        theta = float(data.qpos[self._q["theta"]])
+        omega = float(data.qvel[self._q["theta"]])
+        q, r_y, r_z = predicted_support(self.params, theta, omega, self.support)
+        phi = theta + float(data.qpos[self._sup_q[0]])
+        mg = self.params.M * self.params.g
+        # massless shin in equilibrium: ground force R on the foot plus f along e = (sin phi, -cos phi)
+        knee = -mg * (r_y * math.sin(phi) - r_z * math.cos(phi))
+        return hip_ctrl_from_body_torque(q, self.params), knee
+
+    def _swing(self, data: mujoco.MjData) -> tuple[float, float]:
+        theta = float(data.qpos[self._q["theta"]])
+        (kp_h, kd_h), (kp_s, kd_s) = self._swing_k
+        i_h, i_s = self._swing_q
+        d_h, d_s = self._swing_dof
+        phi = theta + data.qpos[i_h]
+        phi_dot = data.qvel[self._q["theta"]] + data.qvel[d_h]
+        # bias = Coriolis + gravity; gravity compensation (gravcomp) already cancels the weight
+        bias = data.qfrc_bias - data.qfrc_gravcomp
+        u_h = bias[d_h] - kp_h * (phi - self.swing_phi) - kd_h * phi_dot
+        u_s = bias[d_s] - kp_s * (data.qpos[i_s] - self.swing_s) - kd_s * data.qvel[d_s]
+        return float(u_h), float(u_s)
+
+    def control(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """Set ``data.ctrl`` for this step (after ``mj_step1``)."""
+        ff = self.feedforward(model, data)
+        data.ctrl[:] = 0.0
+        data.ctrl[list(self._swing_act)] = self._swing(data)
+        data.ctrl[list(self._sup)] = ff
+        iy, iz = self._q["body_y"], self._q["body_z"]
+        mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
+        a0 = data.qacc[[iy, iz]].copy()
+        response = np.empty((2, 2))
+        for col, act in enumerate(self._sup):
+            data.ctrl[act] += 1.0
+            mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
+            response[:, col] = data.qacc[[iy, iz]] - a0
+            data.ctrl[act] -= 1.0
+        offset = data.qpos[[iy, iz]] - self.hip_ref
+        target = -self.gains.kp * offset - self.gains.kd * data.qvel[[iy, iz]]
+        try:
+            du = np.linalg.solve(response, target - a0)
+        except np.linalg.LinAlgError as exc:
+            raise SimulationDivergedError(
+                f"servo: the hip point's response to the support actuators is singular at t={data.time:.6f} s"
+                " (the support foot has no contact?)") from exc
+        total = np.asarray(ff) + du
+        data.ctrl[list(self._sup)] = total
+        self.u_ff.append(ff[0])
+        self.u_total.append(float(total[0]))
+
+    def feedback_share(self) -> float:
+        """rms(hip feedback) / rms(hip total torque) over the steps so far (-)."""
+        ff, tot = np.asarray(self.u_ff), np.asarray(self.u_total)
+        if tot.size == 0:
+            return float("nan")
+        return float(np.sqrt(np.mean((tot - ff) ** 2)) / np.sqrt(np.mean(tot ** 2)))

@@ -1,0 +1,560 @@
+"""Standing on one unfixed leg in MuJoCo vs the theory of Beletsky & Golubitskaya (seed 001).
+
+Public API (contract of issue 5)::
+
+    from experiments.standing import simulate_standing
+    r = simulate_standing(params, theta0, omega0, duration)
+    r.t, r.theta, r.omega, r.Rz, r.Ry      # s, rad, rad/s; Rz, Ry: support force in units of Mg
+    r.liftoff_time, r.slip_time            # s, or None
+
+``legval standing`` runs the comparisons (oscillations, periods, R_z, lift-off, slip, leg mass)
+and writes CSV/JSON/PNG; see :func:`run_cli`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import math
+from typing import Any
+
+import mujoco
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from controllers.servo import ServoGains, StandingServo
+from models.biped import FOOT_RADIUS, ContactSettings, build
+from sim.biped import check_start, initial_state, run
+from theory import standing
+from theory.errors import InvalidParameterError
+
+
+@dataclasses.dataclass(frozen=True)
+class StandingResult:
+    """One simulated standing run (SI unless stated).
+
+    Attributes:
+        t: time (s), shape (n,).
+        theta: body angle θ (rad, paper's convention), shape (n,).
+        omega: dθ/dt (rad/s), shape (n,).
+        Rz, Ry: ground force on the support foot along Z and Y, in units of Mg (the weight of
+            the body alone; the legs' own weight is included in the measured force), shape (n,).
+        liftoff_time: first time the normal force reaches zero (s, interpolated), or None.
+        slip_time: first time |tangential| reaches μ·normal (s, interpolated), or None.
+        separated: the foot left the floor after lift-off.
+        feedback_share: rms(hip feedback) / rms(hip total torque) (-).
+        hip_drift: max |O − (0, H)| (m).
+        penetration0: the foot's initial pre-load penetration (m).
+        max_penetration: the foot's largest penetration into the floor (m).
+        foot_slide: the foot's largest horizontal displacement from its start (m): creep or slip.
+        params: the BipedParams used.
+        contact: the contact settings used.
+        provenance: experiments.provenance.provenance() record.
+    """
+
+    t: np.ndarray
+    theta: np.ndarray
+    omega: np.ndarray
+    Rz: np.ndarray
+    Ry: np.ndarray
+    liftoff_time: float | None
+    slip_time: float | None
+    separated: bool
+    feedback_share: float
+    hip_drift: float
+    penetration0: float
+    max_penetration: float
+    foot_slide: float
+    params: standing.BipedParams
+    contact: ContactSettings
+    provenance: dict[str, Any]
+
+
+def simulate_standing(params: standing.BipedParams, theta0: float, omega0: float, duration: float, *,
+                      contact: ContactSettings | None = None, gains: ServoGains | None = None,
+                      stop_after_liftoff: float = 2e-3, preload: bool = True,
+                      leg_weight: bool = False) -> StandingResult:
+    """Simulate the biped standing on leg 1 (foot at S = (d, 0)) under the servo constraint.
+
+    Args:
+        params: the biped (SI); ``params.leg_mass_kg`` and ``params.mu`` set the model's legs
+            and friction.
+        theta0: initial body angle θ (rad, paper's convention: from vertical-up to OC).
+        omega0: initial dθ/dt (rad/s).
+        duration: simulated time (s), > 0; the run ends earlier, ``stop_after_liftoff`` after
+            a lift-off.
+        contact: MuJoCo contact settings (default: the chosen ones).
+        gains: servo feedback gains.
+        stop_after_liftoff: how long to keep simulating after lift-off (s).
+        preload: solve the foot's initial penetration so the contact starts in equilibrium (True);
+            False starts with the foot just touching (to measure the transient it avoids).
+        leg_weight: give the legs weight (see models.biped.build); default weightless legs.
+
+    Returns:
+        StandingResult.
+
+    Raises:
+        InvalidParameterError: duration <= 0, leg mass <= 0, a non-BipedParams.
+        LiftOffAtStartError: R_z(θ0, θ0') <= 0 or Φ(θ0) = 0 at the start ((1.8), (1.3)).
+        ModelError: the model cannot be built (J_C = 0) or the foot cannot be pre-loaded.
+        SimulationDivergedError: MuJoCo diverged.
+    """
+    from experiments.provenance import provenance  # light import, kept local to the runner
+
+    if not isinstance(params, standing.BipedParams):
+        raise InvalidParameterError(
+            f"params must be a theory.standing.BipedParams; got {type(params).__name__}")
+    if not (math.isfinite(duration) and duration > 0):
+        raise InvalidParameterError(f"duration must be > 0 s; got {duration!r}")
+    if not params.leg_mass_kg > 0:
+        raise InvalidParameterError(
+            "leg_mass must be > 0 kg in the simulation (MuJoCo bodies need mass); "
+            f"got {params.leg_mass_kg!r}")
+    check_start(params, theta0, omega0)
+    contact = ContactSettings() if contact is None else contact
+    model = build(params, contact, leg_weight=leg_weight)
+    data = mujoco.MjData(model)
+    servo = StandingServo(model, params, support=1, gains=gains)
+    pen = initial_state(model, data, params, theta0, omega0, servo, solve=preload)
+    traj = run(model, data, servo, duration, stop_after_liftoff=stop_after_liftoff)
+    mg = params.M * params.g
+    slide = np.concatenate([[0.0], np.cumsum(0.5 * (traj.foot_speed[1:] + traj.foot_speed[:-1])
+                                             * np.diff(traj.t))])
+    return StandingResult(
+        t=traj.t, theta=traj.theta, omega=traj.omega, Rz=traj.force[:, 1] / mg, Ry=traj.force[:, 0] / mg,
+        liftoff_time=traj.liftoff_time, slip_time=traj.slip_time, separated=traj.separated,
+        feedback_share=servo.feedback_share(), hip_drift=float(np.max(np.hypot(*traj.hip.T))),
+        penetration0=pen, max_penetration=float(max(0.0, -traj.foot_gap.min())),
+        foot_slide=float(np.max(np.abs(slide))), params=params, contact=contact,
+        provenance=provenance(params, theta0=theta0, omega0=omega0, duration=duration, contact=contact,
+                              gains=servo.gains, foot_radius=FOOT_RADIUS, preload=preload,
+                              leg_weight=leg_weight))
+
+
+# --------------------------------------------------------------------------------------------
+# Theory references along a run (SI in, SI out; conversions through theory.standing)
+# --------------------------------------------------------------------------------------------
+def ode_trajectory(params: standing.BipedParams, theta0: float, omega0: float, t: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """θ(t) and dθ/dt(t) (rad, rad/s) of the equation of motion (1.2) at the times ``t`` (s).
+
+    Integrated in τ (rtol 1e-11, atol 1e-12) with theory.standing.theta_ddot.
+    """
+    j, delta, h = params.nondimensional()
+    tau = np.asarray(standing.to_nondimensional(params, t=np.asarray(t, float)).tau)
+    w0 = float(standing.to_nondimensional(params, omega=omega0).omega)
+
+    def rhs(_tau: float, y: np.ndarray) -> list[float]:
+        return [y[1], float(standing.theta_ddot(y[0], y[1], j, delta, h))]
+
+    sol = solve_ivp(rhs, (0.0, float(tau[-1])), [theta0, w0], t_eval=tau, rtol=1e-11, atol=1e-12,
+                    method="DOP853")
+    omega = np.asarray(standing.to_si(params, omega=sol.y[1]).omega)
+    return sol.y[0], omega
+
+
+def predicted_forces(params: standing.BipedParams, theta: np.ndarray, omega: np.ndarray
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """(R_z, R_y) of the massless-leg theory (units Mg) at measured θ (rad), dθ/dt (rad/s)."""
+    j, delta, h = params.nondimensional()
+    w = np.asarray(standing.to_nondimensional(params, omega=np.asarray(omega, float)).omega)
+    return (np.asarray(standing.vertical_reaction(theta, w, j, delta, h)),
+            np.asarray(standing.horizontal_reaction(theta, w, j, delta, h)))
+
+
+def measured_period(t: np.ndarray, theta: np.ndarray, centre: float) -> tuple[float, int]:
+    """Mean period (s) from the upward crossings of θ = centre (interpolated); and their count − 1."""
+    x = np.asarray(theta) - centre
+    k = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
+    times = t[k] - x[k] * (t[k + 1] - t[k]) / (x[k + 1] - x[k])
+    if times.size < 2:
+        return float("nan"), 0
+    return float((times[-1] - times[0]) / (times.size - 1)), int(times.size - 1)
+
+
+def lower_equilibrium(params: standing.BipedParams) -> float:
+    """θ₁° of (2.2): sin θ = −δ, cos θ = −√(1 − δ²), in [−π, −π/2] (rad)."""
+    _, delta, _ = params.nondimensional()
+    if delta >= 1:
+        raise InvalidParameterError(f"(2.2) requires delta < 1 for a lower equilibrium; got delta={delta}")
+    return -math.pi + math.asin(delta)
+
+
+# --------------------------------------------------------------------------------------------
+# legval standing: the experiment tables
+# --------------------------------------------------------------------------------------------
+#: parameter sets (SI) with the amplitudes (rad below θ₁°) of their oscillation runs; portraits
+#: а and г of Fig. 2/3 (checked with standing.classify when the command runs)
+PARAMETER_SETS: dict[str, tuple[standing.BipedParams, tuple[float, ...]]] = {
+    "a-small": (standing.BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875), (0.1, 0.2, 0.4)),
+    "a-medium": (standing.BipedParams(10.0, 0.5, 2.5, 0.125, 0.75), (0.1, 0.2, 0.4)),
+    "a-heavy": (standing.BipedParams(60.0, 0.4, 4.8, 0.2, 0.48), (0.1, 0.2, 0.4)),
+    "g-wide": (standing.BipedParams(10.0, 0.5, 2.5, 0.475, 0.9), (0.1, 0.2, 0.3)),
+    "g-narrow": (standing.BipedParams(10.0, 0.25, 0.1875, 0.225, 0.25), (0.05, 0.1)),
+}
+#: contact settings compared: the chosen ones, a coarser step/softer contact, MuJoCo's defaults
+CONTACTS: dict[str, ContactSettings] = {
+    "chosen": ContactSettings(),
+    "dt0.5ms": ContactSettings(timestep=5e-4, solref=(2e-3, 1.0)),
+    "mujoco-default": ContactSettings.mujoco_default(),
+}
+#: lift-off start grid, nondimensional (θ0 rad, θ'0 per unit τ) on a-small; the starts with
+#: R_z(0) > 0.05 whose orbit reaches R_z = 0 (standing.liftoff) within 1 s are used
+LIFTOFF_GRID = (np.linspace(-2.4, -0.6, 7), np.array([-1.0, -0.5, 0.5, 1.0]))
+LEG_MASS_RATIOS = (1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1)
+SLIP_MUS = (0.5, 1.0, 3.0, 10.0)
+
+
+@dataclasses.dataclass(frozen=True)
+class Case:
+    """One run of the experiment: what to simulate and which comparison it feeds."""
+
+    kind: str            # "oscillation", "liftoff", "slip", "legmass"
+    name: str            # parameter-set name
+    params: standing.BipedParams
+    theta0: float        # rad
+    omega0: float        # rad/s
+    duration: float      # s
+    contact: str = "chosen"
+    amplitude: float = float("nan")
+    t_theory: float | None = None   # predicted event time (s) for liftoff / slip cases
+    leg_weight: bool = False
+
+
+def _jdh(params: standing.BipedParams) -> tuple[float, float, float]:
+    return params.nondimensional()
+
+
+def oscillation_cases(full: bool) -> list[Case]:
+    """Oscillations about θ₁° over 5 periods: every set and amplitude (full) or, quick, the middle
+    amplitude of four sets (portraits а and г)."""
+    cases = []
+    for name, (params, amplitudes) in PARAMETER_SETS.items():
+        if not full and name == "a-heavy":
+            continue
+        amps = amplitudes if full else amplitudes[len(amplitudes) // 2:len(amplitudes) // 2 + 1]
+        for amp in amps:
+            period = standing.period_lower(*_jdh(params), amp) * params.time_scale
+            contacts = CONTACTS if (full or name == "a-small") else ("chosen",)
+            for contact in contacts:
+                cases.append(Case("oscillation", name, params, lower_equilibrium(params) - amp, 0.0,
+                                  5.05 * period, contact=contact, amplitude=amp))
+    return cases
+
+
+def liftoff_starts(params: standing.BipedParams) -> list[tuple[float, float]]:
+    """The starts of :data:`LIFTOFF_GRID` that leave R_z > 0: (θ0 rad, θ'0 per unit τ)."""
+    j, delta, h = _jdh(params)
+    starts = []
+    for theta0 in LIFTOFF_GRID[0]:
+        for w0 in LIFTOFF_GRID[1]:
+            if not standing.vertical_reaction(theta0, w0, j, delta, h) > 0.05:
+                continue
+            event = standing.liftoff(j, delta, h, float(theta0), float(w0))
+            if (event.reason is standing.LiftoffReason.RZ_ZERO
+                    and event.to_si(params).t < 1.0):
+                starts.append((float(theta0), float(w0)))
+    return starts
+
+
+def liftoff_cases(full: bool) -> list[Case]:
+    """Starts that leave R_z > 0 (on a-small, μ = 500 so the foot does not slip first)."""
+    params = PARAMETER_SETS["a-small"][0].replace(mu=500.0)
+    cases = []
+    for theta0, w0 in liftoff_starts(params)[slice(None) if full else slice(0, None, 4)]:
+        event = standing.liftoff(*_jdh(params), theta0, w0).to_si(params)
+        omega0 = float(standing.to_si(params, omega=w0).omega)
+        for contact in (CONTACTS if full else ("chosen", "dt0.5ms")):
+            cases.append(Case("liftoff", "a-small", params, theta0, omega0, event.t + 0.01,
+                              contact=contact, t_theory=event.t))
+    return cases
+
+
+def theory_slip_time(params: standing.BipedParams, theta0: float, omega0: float, horizon: float
+                     ) -> float | None:
+    """First time (s) the needed friction |R_y|/R_z along (1.2) reaches μ (sampled every 10 µs)."""
+    t = np.arange(0.0, horizon, 1e-5)
+    theta, omega = ode_trajectory(params, theta0, omega0, t)
+    r_z, r_y = predicted_forces(params, theta, omega)
+    need = np.where(r_z > 0, np.abs(r_y) - params.mu * r_z, np.inf)
+    k = np.flatnonzero(need >= 0)
+    if k.size == 0 or k[0] == 0:
+        return None
+    i = int(k[0])
+    if not np.isfinite(need[i]):
+        return float(t[i])
+    return float(t[i - 1] - need[i - 1] * (t[i] - t[i - 1]) / (need[i] - need[i - 1]))
+
+
+def slip_cases(full: bool) -> list[Case]:
+    """Slip onset vs theory on a-small from the first lift-off start, for several μ."""
+    base = PARAMETER_SETS["a-small"][0]
+    theta0, w0 = -math.pi / 2, 0.5  # lifts off at tau = 1.61 (standing.liftoff)
+    cases = []
+    for mu in (SLIP_MUS if full else SLIP_MUS[:2]):
+        params = base.replace(mu=mu)
+        omega0 = float(standing.to_si(params, omega=w0).omega)
+        lift = standing.liftoff(*_jdh(params), theta0, w0).to_si(params).t
+        t_slip = theory_slip_time(params, theta0, omega0, lift)
+        cases.append(Case("slip", "a-small", params, theta0, omega0, lift + 0.01, t_theory=t_slip))
+    return cases
+
+
+def legmass_cases(full: bool) -> list[Case]:
+    """1.6 periods (quick) or 5 (full) on a-small per leg_mass/M; weightless, and (full) weighted legs."""
+    base, amplitudes = PARAMETER_SETS["a-small"]
+    amp = amplitudes[1]
+    period = standing.period_lower(*_jdh(base), amp) * base.time_scale
+    cases = []
+    for ratio in LEG_MASS_RATIOS:
+        for weight in ((False, True) if full else (False,)):
+            params = base.replace(leg_mass=ratio * base.M)
+            cases.append(Case("legmass", "a-small", params, lower_equilibrium(base) - amp, 0.0,
+                              (5.05 if full else 1.6) * period, amplitude=amp, leg_weight=weight))
+    return cases
+
+
+def _settings_row(contact: str) -> dict[str, Any]:
+    c = CONTACTS[contact]
+    return {"contact": contact, "timestep_s": c.timestep, "integrator": c.integrator, "cone": c.cone,
+            "impratio": c.impratio, "solref_timeconst_s": c.solref[0]}
+
+
+def evaluate(case: Case) -> dict[str, Any]:
+    """Run one case and compare it with the theory; a failed run is a row with its error."""
+    from theory.errors import LegvalError
+
+    row: dict[str, Any] = {"kind": case.kind, "set": case.name, "theta0_rad": case.theta0,
+                           "omega0_rad_s": case.omega0, "mu": case.params.mu,
+                           "leg_mass_ratio": case.params.leg_mass_kg / case.params.M,
+                           "leg_weight": case.leg_weight, "amplitude_rad": case.amplitude,
+                           **_settings_row(case.contact)}
+    j, delta, h = _jdh(case.params)
+    row.update(j=j, delta=delta, h=h, portrait=standing.classify(j, delta, h).value)
+    preload = True
+    try:
+        r = simulate_standing(case.params, case.theta0, case.omega0, case.duration,
+                              contact=CONTACTS[case.contact], leg_weight=case.leg_weight)
+    except LegvalError as exc:
+        row["preload_error"] = str(exc)
+        preload = False
+        try:
+            r = simulate_standing(case.params, case.theta0, case.omega0, case.duration,
+                                  contact=CONTACTS[case.contact], preload=False, leg_weight=case.leg_weight)
+        except LegvalError as exc2:
+            row.update(status="failed", error=str(exc2))
+            return row
+    row.update(status="ok", preloaded=preload, feedback_share=r.feedback_share, hip_drift_m=r.hip_drift,
+               penetration0_m=r.penetration0, max_penetration_m=r.max_penetration, foot_slide_m=r.foot_slide,
+               liftoff_time_s=r.liftoff_time, slip_time_s=r.slip_time, sim_end_s=float(r.t[-1]))
+    r_z, r_y = predicted_forces(case.params, r.theta, r.omega)
+    ok = r.Rz > 0
+    row.update(Rz_err_max=float(np.max(np.abs(r.Rz - r_z)[ok])) if ok.any() else float("nan"),
+               Ry_err_max=float(np.max(np.abs(r.Ry - r_y)[ok])) if ok.any() else float("nan"))
+    if case.kind in ("oscillation", "legmass"):
+        theta, _ = ode_trajectory(case.params, case.theta0, case.omega0, r.t)
+        centre = lower_equilibrium(case.params)
+        t_sim, n = measured_period(r.t, r.theta, centre)
+        t_quad = standing.period_lower(j, delta, h, case.amplitude) * case.params.time_scale
+        t_lin = standing.period_lower_linear(j, delta, h) * case.params.time_scale
+        row.update(theta_err_over_amplitude=float(np.max(np.abs(r.theta - theta)) / case.amplitude),
+                   periods_measured=n, period_sim_s=t_sim, period_quadrature_s=t_quad, period_linear_s=t_lin,
+                   period_rel_err=t_sim / t_quad - 1.0, period_linear_rel_err=t_lin / t_quad - 1.0,
+                   trace={"t": r.t[::20], "theta": r.theta[::20], "omega": r.omega[::20], "Rz": r.Rz[::20],
+                          "theta_ode": theta[::20], "Rz_theory": r_z[::20]})
+    elif case.kind == "liftoff":
+        err = None if r.liftoff_time is None else r.liftoff_time - case.t_theory
+        row.update(liftoff_theory_s=case.t_theory, liftoff_err_s=err, separated=r.separated,
+                   liftoff_tolerance_s=max(2e-3, 0.01 * case.t_theory),
+                   trace={"t": r.t[::10], "Rz": r.Rz[::10], "Rz_theory": r_z[::10]})
+    elif case.kind == "slip":
+        err = None if (r.slip_time is None or case.t_theory is None) else r.slip_time - case.t_theory
+        row.update(slip_theory_s=case.t_theory, slip_err_s=err)
+    return row
+
+
+def _pmap(fn: Any, items: list[Case], label: str, quiet: bool, workers: int) -> list[dict[str, Any]]:
+    """Map over the cases on a process pool (the servo loop is Python-bound), with a progress bar."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    from experiments.progress import track
+
+    if workers <= 1:
+        return [fn(c) for c in track(items, label, enabled=not quiet)]
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        return list(track(pool.map(fn, items), label, total=len(items), enabled=not quiet))
+
+
+_CSV_FIELDS = {
+    "oscillation": ("set", "portrait", "j", "delta", "h", "amplitude_rad", "contact", "timestep_s",
+                    "solref_timeconst_s", "status", "preloaded", "periods_measured", "period_sim_s",
+                    "period_quadrature_s", "period_linear_s", "period_rel_err", "period_linear_rel_err",
+                    "theta_err_over_amplitude", "Rz_err_max", "Ry_err_max", "feedback_share", "hip_drift_m",
+                    "max_penetration_m", "foot_slide_m", "liftoff_time_s", "error"),
+    "liftoff": ("set", "theta0_rad", "omega0_rad_s", "mu", "contact", "timestep_s", "solref_timeconst_s",
+                "status", "preloaded", "liftoff_theory_s", "liftoff_time_s", "liftoff_err_s",
+                "liftoff_tolerance_s", "separated", "slip_time_s", "Rz_err_max", "feedback_share", "error"),
+    "slip": ("set", "theta0_rad", "omega0_rad_s", "mu", "contact", "status", "slip_theory_s", "slip_time_s",
+             "slip_err_s", "liftoff_time_s", "error"),
+    "legmass": ("set", "leg_mass_ratio", "leg_weight", "status", "theta_err_over_amplitude", "period_rel_err",
+                "Rz_err_max", "Ry_err_max", "feedback_share", "max_penetration_m", "foot_slide_m", "error"),
+}
+
+
+def _write_csv(path: Any, rows: list[dict[str, Any]], fields: tuple[str, ...], prov: dict[str, Any]) -> None:
+    import csv
+
+    with open(path, "w", newline="") as fh:
+        fh.write(f"# provenance: git {prov['git_revision']}, mujoco {prov['versions']['mujoco']}; "
+                 "parameters and contact settings in standing.json\n")
+        w = csv.DictWriter(fh, fieldnames=list(fields), extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+
+
+def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """Worst-case numbers per table and contact setting, against the issue's targets."""
+    out: dict[str, Any] = {}
+    for contact in CONTACTS:
+        done = [r for r in rows if r["contact"] == contact and r["status"] == "ok"]
+        osc = [r for r in done if r["kind"] == "oscillation"]
+        lift = [r for r in done if r["kind"] == "liftoff"]
+        entry: dict[str, Any] = {}
+        if osc:
+            entry.update(theta_err_over_amplitude_max=max(r["theta_err_over_amplitude"] for r in osc),
+                         period_rel_err_max=max(abs(r["period_rel_err"]) for r in osc),
+                         Rz_err_max=max(r["Rz_err_max"] for r in osc),
+                         feedback_share_max=max(r["feedback_share"] for r in osc),
+                         runs=len(osc))
+        if lift:
+            missed = [r for r in lift if r["liftoff_err_s"] is None]
+            found = [r for r in lift if r["liftoff_err_s"] is not None]
+            entry.update(liftoff_runs=len(lift), liftoff_missed=len(missed),
+                         liftoff_err_s=[min(r["liftoff_err_s"] for r in found) if found else None,
+                                        max(r["liftoff_err_s"] for r in found) if found else None],
+                         liftoff_within_tolerance=all(abs(r["liftoff_err_s"]) <= r["liftoff_tolerance_s"]
+                                                      for r in found) and not missed)
+        failed = [r for r in rows if r["contact"] == contact and r["status"] != "ok"]
+        entry["failed_runs"] = len(failed)
+        out[contact] = entry
+    out["targets"] = {"theta_err_over_amplitude": 0.01, "period_rel_err": 0.005, "Rz_err": 0.01,
+                      "liftoff": "max(2 ms, 1 % of the time to lift-off)"}
+    return out
+
+
+def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    files = []
+    osc = [r for r in rows if r["kind"] == "oscillation" and r["contact"] == "chosen" and r["status"] == "ok"]
+    fig, axes = plt.subplots(len(osc), 2, figsize=(11, 2.3 * len(osc)), squeeze=False)
+    for ax, r in zip(axes, osc, strict=True):
+        tr = r["trace"]
+        ax[0].plot(tr["t"], tr["theta_ode"], "k-", lw=2, label="ODE (1.2)")
+        ax[0].plot(tr["t"], tr["theta"], "r--", lw=1, label="MuJoCo")
+        ax[0].set_ylabel("θ (rad)")
+        ax[0].set_title(f"{r['set']} (portrait {r['portrait']}), amplitude {r['amplitude_rad']} rad",
+                        fontsize=9)
+        ax[1].plot(tr["t"], tr["Rz_theory"], "k-", lw=2, label="theory (1.8)")
+        ax[1].plot(tr["t"], tr["Rz"], "r--", lw=1, label="MuJoCo")
+        ax[1].set_ylabel("R_z (Mg)")
+    axes[0][0].legend(fontsize=8)
+    axes[0][1].legend(fontsize=8)
+    axes[-1][0].set_xlabel("t (s)")
+    axes[-1][1].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(out / "theta_Rz.png", dpi=110)
+    plt.close(fig)
+    files.append("theta_Rz.png")
+
+    names = sorted({r["set"] for r in osc})
+    fig, axes = plt.subplots(1, len(names), figsize=(4.2 * len(names), 3.6), squeeze=False)
+    for ax, name in zip(axes[0], names, strict=True):
+        params = PARAMETER_SETS[name][0]
+        j, delta, h = params.nondimensional()
+        centre = lower_equilibrium(params)
+        th = np.linspace(centre - 1.0, centre + 1.0, 301)
+        w = np.linspace(-2.5, 2.5, 301)
+        T, W = np.meshgrid(th, w)
+        c = np.asarray(standing.first_integral(T, W, j, delta, h))
+        rz = np.asarray(standing.vertical_reaction(T, W, j, delta, h))
+        ax.contourf(T, W, np.where(rz > 0, 0.0, 1.0), levels=[0.5, 1.5], colors=["0.85"])
+        ax.contour(T, W, c, levels=15, colors="0.5", linewidths=0.5)
+        for r in (r for r in osc if r["set"] == name):
+            tr = r["trace"]
+            ax.plot(tr["theta"], np.asarray(tr["omega"]) * params.time_scale, "r-", lw=1)
+        ax.set_title(f"{name}: level sets of c (1.4); grey R_z ≤ 0", fontsize=8)
+        ax.set_xlabel("θ (rad)")
+        ax.set_ylabel("θ' (per unit τ)")
+    fig.tight_layout()
+    fig.savefig(out / "phase_plane.png", dpi=110)
+    plt.close(fig)
+    files.append("phase_plane.png")
+
+    lift = [r for r in rows if r["kind"] == "liftoff" and r["contact"] == "chosen" and r["status"] == "ok"]
+    if lift:
+        fig, ax = plt.subplots(figsize=(6, 3.6))
+        for r in lift:
+            tr = r["trace"]
+            line, = ax.plot(tr["t"], tr["Rz_theory"], "-", lw=2, alpha=0.5)
+            ax.plot(tr["t"], tr["Rz"], "--", color=line.get_color(), lw=1)
+            ax.axvline(r["liftoff_theory_s"], color=line.get_color(), lw=0.5)
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_ylim(-0.1, None)
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("R_z (Mg)")
+        ax.set_title("lift-off: theory (solid) vs MuJoCo (dashed)", fontsize=9)
+        fig.tight_layout()
+        fig.savefig(out / "liftoff.png", dpi=110)
+        plt.close(fig)
+        files.append("liftoff.png")
+    return files
+
+
+def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
+    """Run every table of ``legval standing`` into ``out``; return (and write) the JSON summary."""
+    from pathlib import Path
+
+    from experiments.provenance import provenance, write_json
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    cases = oscillation_cases(full) + liftoff_cases(full) + slip_cases(full) + legmass_cases(full)
+    rows = _pmap(evaluate, cases, "standing", quiet, workers)
+    prov = provenance({name: {"params": p, "amplitudes": a} for name, (p, a) in PARAMETER_SETS.items()},
+                      contacts=CONTACTS, gains=ServoGains(), foot_radius=FOOT_RADIUS, full=full)
+    for kind, fields in _CSV_FIELDS.items():
+        _write_csv(out / f"{kind}.csv", [r for r in rows if r["kind"] == kind], fields, prov)
+    files = [f"{kind}.csv" for kind in _CSV_FIELDS] + _figures(rows, out)
+    summary = summarize(rows)
+    payload = {"summary": summary, "rows": [{k: v for k, v in r.items() if k != "trace"} for r in rows],
+               "files": files + ["standing.json"], "provenance": prov}
+    write_json(out / "standing.json", payload)
+    return payload
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    """Options of ``legval standing``."""
+    parser.add_argument("--full", action="store_true",
+                        help="every parameter set x amplitude x contact setting, all lift-off starts, "
+                             "5-period leg-mass runs with and without leg weight (tens of minutes)")
+    parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """``legval standing``: write oscillation/liftoff/slip/legmass CSVs, standing.json and figures."""
+    import json
+
+    from experiments.provenance import to_jsonable
+
+    payload = run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet)
+    if args.json:
+        print(json.dumps(to_jsonable(payload["summary"]), indent=2))
+    else:
+        for contact, entry in payload["summary"].items():
+            print(f"{contact}: {entry}")
+        print(f"wrote {', '.join(payload['files'])} to {args.out}")
+    return 0

@@ -1,0 +1,200 @@
+"""Builder of the biped of Beletsky & Golubitskaya (seed 001): ``BipedParams -> mujoco.MjModel``.
+
+The canonical MJCF is ``models/biped.xml`` (read its header for the frames). :func:`build` loads
+it into a :class:`mujoco.MjSpec` and edits masses, inertia, the hip height H, the leg geometry
+and the contact settings; it never edits XML text.
+
+Frame mapping (paper <-> MuJoCo, one-to-one): paper (X, Y, Z) = world (x, y, z); paper theta =
+qpos of the hinge ``theta`` (about +x); O = (qpos body_y, H + qpos body_z); leg k's absolute
+angle phi_k = theta + alpha_k and its foot-sphere centre is O + (L0 + s_k)(sin phi_k, -cos phi_k).
+:func:`leg_joint_state` / :func:`leg_absolute` are the one place that converts between
+(O, foot point) and the joint coordinates.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from models import model_path
+from theory.errors import InvalidParameterError, ModelError
+
+#: radius of the foot spheres (m); the contact point (the sphere's lowest point) is the paper's S
+FOOT_RADIUS = 0.01
+#: radius (m) of the small spheres that carry each half of a leg's mass (for their inertia)
+_MASS_SPHERE_RADIUS = 0.01
+
+#: qpos / dof addresses of the joints (the model's joint order is fixed by biped.xml)
+JOINTS = ("body_y", "body_z", "theta", "hip1", "knee1", "hip2", "knee2")
+#: actuator names in ctrl order
+ACTUATORS = ("hip1", "hip2", "knee1", "knee2")
+
+
+@dataclasses.dataclass(frozen=True)
+class ContactSettings:
+    """MuJoCo contact/integration settings of the biped (reported with every result).
+
+    Attributes:
+        timestep: integration step (s).
+        integrator: ``"implicitfast"``, ``"Euler"``, ``"implicit"`` or ``"RK4"``.
+        cone: ``"elliptic"`` or ``"pyramidal"``.
+        impratio: friction-to-normal impedance ratio (-).
+        solref: (time constant s, damping ratio -) of the foot and floor geoms.
+        solimp: MuJoCo's five impedance numbers of the foot and floor geoms.
+    """
+
+    timestep: float = 1e-4
+    integrator: str = "implicitfast"
+    cone: str = "elliptic"
+    impratio: float = 100.0
+    solref: tuple[float, float] = (5e-4, 1.0)
+    solimp: tuple[float, float, float, float, float] = (0.99, 0.999, 5e-4, 0.5, 2.0)
+
+    @classmethod
+    def mujoco_default(cls) -> ContactSettings:
+        """MuJoCo's own defaults (dt 2 ms, Euler, pyramidal cone, solref 0.02 1, ...)."""
+        return cls(timestep=0.002, integrator="Euler", cone="pyramidal", impratio=1.0,
+                   solref=(0.02, 1.0), solimp=(0.9, 0.95, 0.001, 0.5, 2.0))
+
+
+_INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER, "rk4": mujoco.mjtIntegrator.mjINT_RK4,
+                "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
+                "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
+_CONES = {"elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC, "pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL}
+
+
+def nominal_leg_length(params: Any, foot_radius: float = FOOT_RADIUS) -> float:
+    """L0 = |O - (d, r)|: hip point to foot-sphere centre when the foot just touches S (m)."""
+    return math.hypot(params.d, params.H - foot_radius)
+
+
+def _check(params: Any, foot_radius: float) -> None:
+    if not (np.isfinite(params.d) and params.d >= 0):
+        raise InvalidParameterError(f"biped model requires d >= 0 (1.1); got d={params.d!r}")
+    for name in ("M", "rho", "H", "g", "leg_mass_kg", "mu"):
+        value = getattr(params, name)
+        if not (np.isfinite(value) and value > 0):
+            raise InvalidParameterError(
+                f"biped model requires {name} > 0 (finite; massless legs are the theory's limit, "
+                f"not a model); got {name}={value!r}")
+    if not params.J_C > 0:
+        raise ModelError(
+            f"biped model requires J_C > 0, i.e. j > 1 in (1.1) (MuJoCo needs positive inertia); "
+            f"got J_C={params.J_C!r}")
+    if params.H <= 2 * foot_radius:
+        raise ModelError(f"hip height H={params.H} m must exceed the foot diameter {2 * foot_radius} m")
+
+
+def _set_point_mass(body: Any, mass: float, pos: tuple[float, float, float]) -> None:
+    inertia = 0.4 * mass * _MASS_SPHERE_RADIUS ** 2  # solid sphere, kg*m^2
+    body.mass = mass
+    body.ipos = pos
+    body.inertia = (inertia, inertia, inertia)
+
+
+def build_spec(params: Any, contact: ContactSettings | None = None,
+               foot_radius: float = FOOT_RADIUS, leg_weight: bool = False) -> mujoco.MjSpec:
+    """The edited :class:`mujoco.MjSpec` of the biped for ``params`` (see :func:`build`)."""
+    _check(params, foot_radius)
+    contact = ContactSettings() if contact is None else contact
+    spec = mujoco.MjSpec.from_file(model_path("biped.xml"))
+    spec.option.timestep = contact.timestep
+    spec.option.integrator = _INTEGRATORS[contact.integrator.lower()]
+    spec.option.cone = _CONES[contact.cone.lower()]
+    spec.option.impratio = contact.impratio
+    spec.option.gravity = (0.0, 0.0, -params.g)
+
+    torso = spec.body("torso")
+    torso.pos = (0.0, 0.0, params.H)
+    torso.mass = params.M
+    torso.ipos = (0.0, 0.0, params.rho)
+    torso.inertia = (params.J_C, params.J_C, params.J_C)
+    spec.site("C").pos = (0.0, 0.0, params.rho)
+    spec.geom("torso_shape").pos = (0.0, 0.0, params.rho)
+    spec.geom("torso_strut").fromto = (0.0, 0.0, 0.0, 0.0, 0.0, params.rho)
+    spec.site("S_nominal").pos = (0.0, params.d, 0.0)
+
+    length = nominal_leg_length(params, foot_radius)
+    half = 0.5 * params.leg_mass_kg
+    for k in (1, 2):
+        _set_point_mass(spec.body(f"leg{k}"), half, (0.0, 0.0, 0.0))
+        _set_point_mass(spec.body(f"shin{k}"), half, (0.0, 0.0, -length))
+        for body in (f"leg{k}", f"shin{k}"):
+            # gravcomp 1: the legs' weight is cancelled (the theory's weightless legs), inertia stays
+            spec.body(body).gravcomp = 0.0 if leg_weight else 1.0
+        spec.geom(f"thigh{k}").fromto = (0.0, 0.0, 0.0, 0.0, 0.0, -0.5 * length)
+        spec.geom(f"shank{k}").fromto = (0.0, 0.0, -0.4 * length, 0.0, 0.0, -length)
+        spec.site(f"foot{k}").pos = (0.0, 0.0, -length)
+        foot = spec.geom(f"foot{k}")
+        foot.pos = (0.0, 0.0, -length)
+        foot.size = (foot_radius, 0.0, 0.0)
+    for name in ("floor", "foot1", "foot2"):
+        geom = spec.geom(name)
+        geom.friction = (params.mu, 0.0, 0.0)
+        geom.solref = contact.solref
+        geom.solimp = contact.solimp
+    phi = math.atan2(params.d, params.H - foot_radius)
+    theta = -3.0
+    spec.key("stand").qpos = [0.0, 0.0, theta, phi - theta, 0.0, -phi - theta, -0.03]
+    return spec
+
+
+def build(params: Any, contact: ContactSettings | None = None,
+          foot_radius: float = FOOT_RADIUS, leg_weight: bool = False) -> mujoco.MjModel:
+    """Compile the biped for ``params``.
+
+    Args:
+        params: a :class:`theory.standing.BipedParams` (SI): body mass M (kg), CoM distance rho
+            from the hip O (m), central inertia J_C (kg*m^2), support offset d (m), hip height H
+            (m), g (m/s^2), leg_mass_kg (kg per leg), friction coefficient mu (-).
+        contact: the contact/integration settings (default: the chosen ones, see
+            docs/contact-model.md, "Biped").
+        foot_radius: foot-sphere radius r (m); the sphere's lowest point is the paper's S.
+        leg_weight: False (default): the legs' weight is cancelled by MuJoCo's gravity
+            compensation (``gravcomp = 1``), so they are weightless as in the theory and only
+            their small inertia remains; True: the legs have weight (a real leg-mass effect:
+            their weight at O adds a torque d·m·g on the body through the support leg).
+
+    Returns:
+        The compiled model; autoreset on NaN is disabled (a divergence stays visible).
+
+    Raises:
+        InvalidParameterError: a mass, length, inertia or mu that is not positive.
+        ModelError: H too small for the foot.
+    """
+    return build_spec(params, contact, foot_radius, leg_weight).compile()
+
+
+def qpos_index(model: mujoco.MjModel, joint: str) -> int:
+    """qpos address of a named joint (all joints of the biped are 1-DOF)."""
+    return int(model.jnt_qposadr[model.joint(joint).id])
+
+
+def leg_joint_state(theta: float, omega: float, hip: np.ndarray, foot_center: np.ndarray,
+                    leg_length0: float) -> tuple[float, float, float, float]:
+    """Joint coordinates of a leg whose foot-sphere centre is fixed while O is at rest.
+
+    Args:
+        theta: body angle (rad, paper's convention).
+        omega: body angular rate dtheta/dt (rad/s).
+        hip: O = (Y, Z) (m), shape (2,).
+        foot_center: foot-sphere centre (Y, Z) (m), shape (2,).
+        leg_length0: the model's nominal leg length L0 (m).
+
+    Returns:
+        (alpha, s, alpha_dot, s_dot): hinge angle relative to the body (rad), slide extension (m)
+        and their rates (rad/s, m/s) that keep the foot and O still while theta turns at omega.
+    """
+    dy, dz = np.asarray(foot_center, float) - np.asarray(hip, float)
+    phi = math.atan2(dy, -dz)  # absolute leg angle: direction (sin phi, -cos phi)
+    return phi - theta, math.hypot(dy, dz) - leg_length0, -omega, 0.0
+
+
+def leg_absolute(theta: np.ndarray, alpha: np.ndarray, s: np.ndarray,
+                 leg_length0: float) -> tuple[np.ndarray, np.ndarray]:
+    """Absolute leg angle phi = theta + alpha (rad) and length L0 + s (m), vectorized."""
+    return np.asarray(theta) + np.asarray(alpha), leg_length0 + np.asarray(s)

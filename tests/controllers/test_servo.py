@@ -1,0 +1,83 @@
+"""The servo-constraint controller: sign conventions (one place), mirror image, feedback share."""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from controllers.servo import StandingServo, hip_ctrl_from_body_torque, predicted_support
+from models.biped import build, qpos_index
+from sim.biped import initial_state, run
+from theory import standing
+from theory.standing import BipedParams
+
+PARAMS = BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875)  # portrait а, period 0.51 s
+STATES = {"lower-left": (-3.0, 0.4), "horizontal": (-math.pi / 2, -1.0), "near-up": (-0.3, 2.0)}
+
+
+def _printed_q_17(theta: float, w: float, j: float, delta: float, h: float) -> float:
+    """(1.7) exactly as printed: q = sin θ − [j(δ + sin θ) − θ'² dΦ/dθ]/Φ (the torque on the LEG)."""
+    phi = j + h * math.cos(theta) + delta * math.sin(theta)
+    dphi = -h * math.sin(theta) + delta * math.cos(theta)
+    return math.sin(theta) - (j * (delta + math.sin(theta)) - w * w * dphi) / phi
+
+
+@pytest.mark.parametrize("state", STATES.values(), ids=STATES.keys())
+def test_hip_ctrl_is_the_printed_q_in_newton_metres(state: tuple[float, float]) -> None:
+    """u = −q_body·Mgρ = +q_printed(1.7)·Mgρ: MuJoCo's +u acts on the leg, the printed q is on the leg."""
+    theta, w = state
+    j, delta, h = PARAMS.nondimensional()
+    q_body = standing.hip_torque(theta, w, j, delta, h)
+    u = hip_ctrl_from_body_torque(q_body, PARAMS)
+    expected = _printed_q_17(theta, w, j, delta, h) * PARAMS.M * PARAMS.g * PARAMS.rho
+    assert_allclose(u, expected, rtol=1e-12, err_msg="hip ctrl (N*m) vs printed (1.7)")
+
+
+def test_hip_actuator_turns_leg_forward_and_body_back() -> None:
+    """MuJoCo's joint actuator: +u on the child (leg), −u on the parent (body) — the convention the
+    controller's single conversion relies on. Gravity off, feet in the air: angular momentum about
+    O is conserved, so J_body·θ̈ + I_leg·φ̈ = 0 with φ̈ > 0."""
+    model = build(PARAMS)
+    model.opt.gravity[:] = 0.0
+    data = mujoco.MjData(model)
+    data.qpos[qpos_index(model, "body_z")] = 1.0  # 1 m up: no contact
+    data.ctrl[model.actuator("hip1").id] = 1.0
+    mujoco.mj_forward(model, data)
+    assert data.ncon == 0
+    theta_dd = data.qacc[qpos_index(model, "theta")]
+    leg_dd = theta_dd + data.qacc[qpos_index(model, "hip1")]
+    assert theta_dd < 0 < leg_dd, f"body accel {theta_dd}, leg accel {leg_dd} (rad/s^2)"
+    # the hinge actuator is internal to the chain: no generalized force on theta, so the theta row
+    # of M·qacc (total angular momentum rate about O) vanishes; solver precision: 1e-9
+    force = np.zeros(model.nv)
+    mujoco.mj_mulM(model, data, force, data.qacc)
+    assert_allclose(force[qpos_index(model, "theta")], 0.0, atol=1e-9,
+                    err_msg="rate of angular momentum about O")
+
+
+@pytest.mark.parametrize("state", STATES.values(), ids=STATES.keys())
+def test_leg_2_support_is_the_mirror_image(state: tuple[float, float]) -> None:
+    theta, omega = state
+    q1, ry1, rz1 = predicted_support(PARAMS, -theta, -omega, support=1)
+    q2, ry2, rz2 = predicted_support(PARAMS, theta, omega, support=2)
+    # Y -> -Y reverses torques and horizontal forces, keeps vertical ones; same arithmetic: 1e-12
+    assert_allclose([q2, ry2, rz2], [-q1, -ry1, rz1], rtol=1e-12, atol=1e-14,
+                    err_msg="(q, R_y, R_z) on the foot at -d")
+
+
+def test_feedback_is_a_small_share_and_hip_stays_put() -> None:
+    model = build(PARAMS)
+    data = mujoco.MjData(model)
+    servo = StandingServo(model, PARAMS)
+    initial_state(model, data, PARAMS, -3.0, 0.4, servo)
+    traj = run(model, data, servo, 0.1)
+    # measured 1.8e-4 over this run at leg_mass/M = 1e-3 (5e-4 over 5 periods): 1e-3 bounds it
+    assert servo.feedback_share() < 1e-3, servo.feedback_share()
+    # Cartesian stabilization holds O to rounding (measured 1.2e-20 m); 1e-12 m is a failure
+    assert np.max(np.abs(traj.hip)) < 1e-12
+    # the swing leg is held retracted: its foot stays clear of the floor (measured 4.0 cm)
+    assert data.site("foot2").xpos[2] > 0.01

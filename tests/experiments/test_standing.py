@@ -1,0 +1,131 @@
+"""simulate_standing (issue 5's public API) vs the theory of Beletsky & Golubitskaya §1–§3."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from experiments.standing import (
+    StandingResult,
+    lower_equilibrium,
+    measured_period,
+    ode_trajectory,
+    predicted_forces,
+    simulate_standing,
+)
+from theory import standing
+from theory.errors import InvalidParameterError, LiftOffAtStartError, ModelError
+from theory.standing import BipedParams
+
+#: portrait а (r < j, δ < 1), scaled small so that a period is 0.51 s
+SMALL_A = BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875)
+#: portrait г (r > j, δ < 1, (2.6) holds), period 1.9 s
+PORTRAIT_G = BipedParams(10.0, 0.5, 2.5, 0.475, 0.9)
+AMPLITUDE = 0.2  # rad below theta1
+
+
+@pytest.fixture(scope="module")
+def oscillation() -> StandingResult:
+    """Two periods about the lower equilibrium of SMALL_A (≈ 1.1 s simulated)."""
+    j, delta, h = SMALL_A.nondimensional()
+    period = standing.period_lower(j, delta, h, AMPLITUDE) * SMALL_A.time_scale
+    return simulate_standing(SMALL_A, lower_equilibrium(SMALL_A) - AMPLITUDE, 0.0, 2.1 * period)
+
+
+def test_portraits_of_the_parameter_sets() -> None:
+    assert standing.classify(*SMALL_A.nondimensional()) is standing.Portrait.A
+    assert standing.classify(*PORTRAIT_G.nondimensional()) is standing.Portrait.G
+
+
+def test_normal_and_tangential_force_follow_the_theory(oscillation: StandingResult) -> None:
+    rz, ry = predicted_forces(SMALL_A, oscillation.theta, oscillation.omega)
+    # measured max |dR_z| = 6e-5, |dR_y| = 2.2e-4 over 2 and over 5 periods (leg_mass/M = 1e-3: the
+    # soft contact of a light foot); 2e-3 bounds them 9x and is 5x inside the issue's 0.01 target
+    assert_allclose(oscillation.Rz, rz, atol=2e-3, err_msg="R_z (units Mg) vs (1.8) at the measured state")
+    assert_allclose(oscillation.Ry, ry, atol=2e-3, err_msg="R_y (units Mg) vs theory at the measured state")
+    assert oscillation.Rz.min() > 0.5, "the run stays well inside R_z > 0"
+    assert oscillation.liftoff_time is None and oscillation.slip_time is None
+
+
+def test_theta_follows_the_equation_of_motion(oscillation: StandingResult) -> None:
+    theta, _ = ode_trajectory(SMALL_A, oscillation.theta[0], 0.0, oscillation.t)
+    # measured max |dtheta| = 0.38 % of the amplitude over these 2 periods (0.87 % over 5, growing
+    # with the phase error of the light foot's soft contact); 1 % is the issue's target
+    assert_allclose(oscillation.theta, theta, atol=0.01 * AMPLITUDE, err_msg="theta(t) vs ODE (1.2) (rad)")
+
+
+def test_period_matches_the_quadrature(oscillation: StandingResult) -> None:
+    j, delta, h = SMALL_A.nondimensional()
+    exact = standing.period_lower(j, delta, h, AMPLITUDE) * SMALL_A.time_scale
+    sim, n = measured_period(oscillation.t, oscillation.theta, lower_equilibrium(SMALL_A))
+    assert n >= 1
+    # measured -1.8e-4 relative (portrait а); the issue's target is 0.5 %, 0.1 % here; the linear
+    # period (2.3) is 1.0 % off at this amplitude, so the check resolves the amplitude effect
+    assert_allclose(sim, exact, rtol=1e-3, err_msg="oscillation period (s) vs quadrature of (1.4)")
+    linear = standing.period_lower_linear(j, delta, h) * SMALL_A.time_scale
+    assert abs(sim - linear) > 5 * abs(sim - exact), "the amplitude effect (vs (2.3)) is resolved"
+
+
+def test_feedback_share_and_hip_drift(oscillation: StandingResult) -> None:
+    # measured 5.2e-4 (portrait а, leg_mass/M = 1e-3; 5e-5 at 1e-2); 1e-3 flags a servo that fights
+    # the formula
+    assert oscillation.feedback_share < 1e-3
+    assert oscillation.hip_drift < 1e-12  # measured < 1e-18 m
+    assert oscillation.provenance["versions"]["mujoco"] != "not installed"
+
+
+def test_liftoff_time_matches_the_first_zero_of_rz() -> None:
+    params = SMALL_A.replace(mu=500.0)  # friction high enough not to slip before lifting off
+    j, delta, h = params.nondimensional()
+    theta0, w0 = -math.pi / 2, 0.5  # nondimensional start: R_z(0) = 0.46
+    theory = standing.liftoff(j, delta, h, theta0, w0).to_si(params)
+    assert theory.t is not None
+    r = simulate_standing(params, theta0, float(standing.to_si(params, omega=w0).omega), theory.t + 0.01)
+    assert r.liftoff_time is not None and r.separated
+    # measured +0.02 ms (soft contact, time constant 0.5 ms); the issue's target is max(2 ms, 1 %)
+    assert abs(r.liftoff_time - theory.t) < max(2e-3, 0.01 * theory.t), (r.liftoff_time, theory.t)
+
+
+def test_runs_are_deterministic() -> None:
+    a = simulate_standing(SMALL_A, -3.0, 0.4, 0.02)
+    b = simulate_standing(SMALL_A, -3.0, 0.4, 0.02)
+    for field in ("t", "theta", "omega", "Rz", "Ry"):
+        np.testing.assert_array_equal(getattr(a, field), getattr(b, field), err_msg=field)
+
+
+def test_bad_input_is_refused_before_simulating() -> None:
+    with pytest.raises(LiftOffAtStartError, match="R_z"):
+        simulate_standing(SMALL_A, -math.pi / 2, 30.0, 0.1)          # R_z(0) = -9.3
+    j, delta, h = PORTRAIT_G.nondimensional()
+    critical = float(standing.critical_points(j, delta, h)[0])
+    with pytest.raises(LiftOffAtStartError, match="Phi"):
+        simulate_standing(PORTRAIT_G, critical, 0.0, 0.1)             # Phi(theta*) = 0 (2.1)
+    with pytest.raises(InvalidParameterError, match="J_C"):
+        simulate_standing(BipedParams(10.0, 0.5, -0.5, 0.1, 0.7), -3.0, 0.0, 0.1)   # j = 0.8 < 1
+    with pytest.raises(InvalidParameterError, match="leg_mass"):
+        simulate_standing(SMALL_A.replace(leg_mass=0.0), -3.0, 0.0, 0.1)
+    with pytest.raises(InvalidParameterError, match="duration"):
+        simulate_standing(SMALL_A, -3.0, 0.0, 0.0)
+    with pytest.raises(ModelError, match="H="):
+        simulate_standing(SMALL_A.replace(H=0.015), -3.0, 0.0, 0.1)  # the foot cannot reach the floor
+
+
+@pytest.mark.slow
+def test_five_periods_in_portraits_a_and_g(slow_scale: str) -> None:
+    """The issue's targets over 5 periods: theta within 1 % of the amplitude, period 0.5 %, R_z 0.01."""
+    cases = [SMALL_A] if slow_scale == "reduced" else [SMALL_A, PORTRAIT_G]
+    for params in cases:
+        j, delta, h = params.nondimensional()
+        exact = standing.period_lower(j, delta, h, AMPLITUDE) * params.time_scale
+        theta0 = lower_equilibrium(params) - AMPLITUDE
+        r = simulate_standing(params, theta0, 0.0, 5.05 * exact)
+        theta, _ = ode_trajectory(params, theta0, 0.0, r.t)
+        rz, _ = predicted_forces(params, r.theta, r.omega)
+        sim, n = measured_period(r.t, r.theta, lower_equilibrium(params))
+        assert n >= 4
+        assert_allclose(r.theta, theta, atol=0.01 * AMPLITUDE, err_msg="theta over 5 periods")
+        assert_allclose(sim, exact, rtol=5e-3, err_msg="period")
+        assert_allclose(r.Rz, rz, atol=0.01, err_msg="R_z over 5 periods")

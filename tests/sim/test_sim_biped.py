@@ -1,0 +1,88 @@
+"""sim/biped.py: contact force frame, pre-loaded start, slip onset, divergence."""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from controllers.servo import StandingServo
+from experiments.standing import ode_trajectory, predicted_forces
+from models.biped import build
+from sim.biped import _check_finite, check_start, initial_state, run
+from theory import standing
+from theory.errors import LiftOffAtStartError, SimulationDivergedError
+from theory.standing import BipedParams
+
+PARAMS = BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875)  # portrait а, period 0.51 s
+
+
+def _run(params: BipedParams, theta0: float, omega0: float, duration: float):
+    model = build(params)
+    data = mujoco.MjData(model)
+    servo = StandingServo(model, params)
+    initial_state(model, data, params, theta0, omega0, servo)
+    return run(model, data, servo, duration), params.M * params.g
+
+
+def test_force_at_the_equilibrium_is_the_weight() -> None:
+    """At θ°₁ (2.2) at rest the theory gives R_z = 1, R_y = 0: checks the contact-frame conversion's
+    signs (upward normal, no spurious tangential) with weightless legs (gravcomp)."""
+    j, delta, _ = PARAMS.nondimensional()
+    theta1 = float(standing.stationary_points(j, delta)[0])
+    traj, mg = _run(PARAMS, theta1, 0.0, 0.05)
+    # measured |R_z - 1| = 1.3e-13 and |R_y| = 1.5e-13 (a static state is exact whatever the contact's
+    # softness); 1e-9 leaves room for solver-tolerance changes but catches any sign or frame slip
+    assert_allclose(traj.force[:, 1] / mg, 1.0, atol=1e-9, err_msg="R_z at the lower equilibrium")
+    assert_allclose(traj.force[:, 0] / mg, 0.0, atol=1e-9, err_msg="R_y at the lower equilibrium")
+    assert_allclose(traj.theta, theta1, atol=1e-9, err_msg="theta stays at the equilibrium (rad)")
+
+
+def test_preloaded_start_has_no_transient() -> None:
+    """The first measured force equals the theory at the start (penetration solved), and stays on it."""
+    traj, mg = _run(PARAMS, -3.0, 0.4, 0.02)
+    rz, ry = predicted_forces(PARAMS, traj.theta, traj.omega)
+    # measured |dR_z(0)| = 8.7e-6 (the legs' inertia, leg_mass/M = 1e-3); a zero-penetration start is
+    # off by O(1) (a 2 Mg spike, MUJOCO-NOTES): 5e-5 separates the two by far
+    assert_allclose(traj.force[0, 1] / mg, rz[0], atol=5e-5, err_msg="R_z at t = 0")
+    # over the first 20 ms: measured max 8.7e-6 for R_z, 6.2e-5 for R_y; 3e-4 bounds them 5x
+    assert_allclose(traj.force[:, 1] / mg, rz, atol=3e-4, err_msg="R_z(t), first 20 ms")
+    assert_allclose(traj.force[:, 0] / mg, ry, atol=3e-4, err_msg="R_y(t), first 20 ms")
+    assert np.all(traj.foot_gap < 0), "the foot stays pressed into the floor"
+
+
+def test_slip_onset_where_the_needed_friction_reaches_mu() -> None:
+    """Slip onset vs theory: first time |R_y|/R_z (theory, along (1.2)) reaches μ."""
+    mu = 1.0
+    params = PARAMS.replace(mu=mu)
+    theta0, omega0 = -math.pi / 2, 0.5 / params.time_scale  # lifts off at tau = 1.61 (theory)
+    t = np.linspace(0.0, 0.3, 30001)
+    th, om = ode_trajectory(params, theta0, omega0, t)
+    rz, ry = predicted_forces(params, th, om)
+    need = np.abs(ry) - mu * rz
+    k = int(np.flatnonzero(need >= 0)[0])
+    t_slip = t[k - 1] - need[k - 1] * (t[k] - t[k - 1]) / (need[k] - need[k - 1])
+    traj, _ = _run(params, theta0, omega0, t_slip + 0.02)
+    assert traj.slip_time is not None
+    # the foot is still at rest up to the slip: friction saturates within the contact's time
+    # constant (0.5 ms); measured dt = -0.05 ms -> 1 ms bound (the issue's lift-off target is 2 ms)
+    assert abs(traj.slip_time - t_slip) < 1e-3, (traj.slip_time, t_slip)
+
+
+@pytest.mark.parametrize("start", [(-math.pi / 2, 30.0), (-2.0, 40.0)], ids=["fast-horizontal", "fast-low"])
+def test_start_with_negative_rz_is_refused(start: tuple[float, float]) -> None:
+    with pytest.raises(LiftOffAtStartError, match=r"R_z"):
+        check_start(PARAMS, *start)
+
+
+def test_divergence_is_an_error_not_an_auto_reset() -> None:
+    model = build(PARAMS)
+    data = mujoco.MjData(model)
+    data.qpos[0] = np.nan
+    mujoco.mj_step(model, data)
+    assert not np.all(np.isfinite(data.qpos)), "autoreset is disabled: the NaN stays visible"
+    with pytest.raises(SimulationDivergedError, match="diverged"):
+        _check_finite(model, data)
