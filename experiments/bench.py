@@ -23,6 +23,7 @@ from scipy.optimize import linprog
 
 from experiments.progress import track
 from experiments.provenance import provenance, to_jsonable, write_json
+from theory import standing
 from theory.errors import InvalidParameterError
 from theory.static_force import LegParams, force_coefficients, max_friction
 
@@ -177,6 +178,63 @@ def bench_static_lp(config: BenchConfig) -> BenchResult:
 
 
 # --------------------------------------------------------------------------------------------
+# standing-liftoff: vectorized lift-off predictions vs one event-located solve_ivp per state
+# --------------------------------------------------------------------------------------------
+
+#: (j, δ, h) of the lift-off benchmark: portrait а (stable lower equilibrium, no critical points),
+#: where initial states give a mix of bounded orbits and lift-offs
+STANDING_LIFTOFF_JDH = (1.5, 0.3, 0.8)
+#: the issue's size: 10⁴ lift-off predictions (``--points`` caps it further)
+STANDING_LIFTOFF_POINTS = 10_000
+
+
+def standing_liftoff_states(n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """n reproducible initial states (θ0 ∈ [−2π, 0], θ'0 ∈ [−2, 2]) with R_z > 0 at τ = 0."""
+    j, delta, h = STANDING_LIFTOFF_JDH
+    rng = np.random.default_rng(seed)
+    th, om = np.empty(0), np.empty(0)
+    while th.size < n:
+        t, w = rng.uniform(-2 * np.pi, 0, 4 * n), rng.uniform(-2, 2, 4 * n)
+        ok = np.asarray(standing.vertical_reaction(t, w, j, delta, h)) > 0
+        th, om = np.concatenate([th, t[ok]]), np.concatenate([om, w[ok]])
+    return th[:n], om[:n]
+
+
+@register("standing-liftoff", "liftoff_many (vectorized RK4) vs liftoff (solve_ivp, events) per state")
+def bench_standing_liftoff(config: BenchConfig) -> BenchResult:
+    """min(points, 10⁴) lift-off predictions of Beletsky & Golubitskaya §3–4 in one vectorized
+    call vs the scalar event-located :func:`theory.standing.liftoff` on a subsample."""
+    j, delta, h = STANDING_LIFTOFF_JDH
+    n = min(config.points, STANDING_LIFTOFF_POINTS)
+    th, om = standing_liftoff_states(n)
+    cand_s, batch = best_time(lambda: standing.liftoff_many(j, delta, h, th, om), config.repeat)
+    sub = np.unique(np.linspace(0, n - 1, min(config.baseline_points, n)).round().astype(int))
+    t0 = time.perf_counter()
+    ref = [standing.liftoff(j, delta, h, float(th[i]), float(om[i]))
+           for i in track(sub, "liftoff per state", enabled=config.progress)]
+    base_sub_s = time.perf_counter() - t0
+    codes = np.array([standing.REASON_CODES.index(r.reason) for r in ref])
+    same = codes == batch.reason_code[sub]
+    tau_ref = np.array([np.nan if r.tau is None else r.tau for r in ref])
+    both = same & np.isfinite(tau_ref)
+    rel = np.abs(batch.tau[sub][both] - tau_ref[both]) / np.maximum(np.abs(tau_ref[both]), 1e-300)
+    base_s = base_sub_s * n / sub.size
+    return BenchResult(
+        name="standing-liftoff", description=BENCHMARKS["standing-liftoff"].description,
+        candidate=f"standing.liftoff_many on {n} initial states (one vectorized call)",
+        baseline="standing.liftoff (DOP853, event location), one call per state",
+        points=n, baseline_points=int(sub.size), candidate_s=cand_s, baseline_s=base_s,
+        baseline_extrapolated=sub.size < n, speedup=base_s / cand_s,
+        max_rel_diff=float(rel.max(initial=0.0)),
+        details={"candidate_per_point_s": cand_s / n, "baseline_per_point_s": base_sub_s / sub.size,
+                 "reasons_agree": f"{int(same.sum())}/{sub.size}",
+                 "reason_counts": dict(zip([r.value for r in standing.REASON_CODES],
+                                           np.bincount(batch.reason_code, minlength=4).tolist(),
+                                           strict=True)),
+                 "repeat": config.repeat, "j_delta_h": STANDING_LIFTOFF_JDH})
+
+
+# --------------------------------------------------------------------------------------------
 # running and printing
 # --------------------------------------------------------------------------------------------
 
@@ -202,7 +260,8 @@ def format_result(r: BenchResult) -> str:
         f"  speedup:   {r.speedup:.4g}x",
         f"  max relative difference on the {r.baseline_points} compared points: {r.max_rel_diff:.3g}",
     ] + [f"  {k.replace('_', ' ')}: {v}" for k, v in r.details.items()
-         if k in ("candidate_per_point_s", "baseline_per_point_s", "feasibility_agrees")])
+         if k in ("candidate_per_point_s", "baseline_per_point_s", "feasibility_agrees",
+                  "reasons_agree")])
 
 
 def configure(parser: argparse.ArgumentParser) -> None:

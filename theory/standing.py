@@ -40,6 +40,8 @@ ArrayLike = float | np.ndarray
 _PERIOD_NODES = 128
 #: below this amplitude (rad) period_lower uses the Taylor series of F about θ°₁
 _SERIES_MAX_AMPLITUDE = 0.1
+#: |δ + sin θ0| below which a state with θ'0 = 0 is at rest at a stationary point (2.2)
+_REST_TOL = 1e-12
 
 
 def _check_jdh(j: float, delta: float, h: float) -> None:
@@ -753,7 +755,8 @@ def liftoff(j: float, delta: float, h: float, theta0: float, omega0: float, tau_
 
     Closed orbits. Along a phase curve θ'² = (F(θ) + c)/Φ², so R_z is a function of θ alone;
     after the second turning point (θ' = 0) the whole θ-range of the orbit has been visited with
-    R_z > 0, so the foot never lifts off: reason BOUNDED, tau None.
+    R_z > 0, so the foot never lifts off: reason BOUNDED, tau None. A state at rest at a
+    stationary point (2.2) (θ'0 = 0, |δ + sin θ0| ≤ 1e-12) is BOUNDED at once (R_z = 1).
 
     Args:
         j, delta, h: nondimensional parameters (1.1).
@@ -806,7 +809,7 @@ def liftoff(j: float, delta: float, h: float, theta0: float, omega0: float, tau_
     if omega0 == 0:
         # a turning point at σ = 0: count only later ones, via p/σ (→ dp/dσ(0) ≠ 0 as σ → 0)
         dp0 = s0 * j * phi0 * (delta + math.sin(theta0))
-        if dp0 == 0:            # at rest at a stationary point (2.2): R_z = 1 for ever
+        if abs(delta + math.sin(theta0)) <= _REST_TOL:   # at rest at (2.2): R_z = 1 for ever
             return LiftoffResult(tau=None, theta=None, omega=None, reason=LiftoffReason.BOUNDED)
 
         def ev_turn(s, y):      # noqa: F811 — replaces the plain p event
@@ -980,3 +983,179 @@ def period_lower(j: float, delta: float, h: float, amplitude: float) -> float:
     value = 0.5 * math.pi * float(np.sum(w * np.asarray(Phi(t, j, delta, h)) * half * np.sin(u)
                                          / np.sqrt(val)))
     return 2 * value
+
+
+# --------------------------------------------------------------------------------------------
+# Many lift-off predictions at once (vectorized fixed-step integrator)
+# --------------------------------------------------------------------------------------------
+#: LiftoffReason of each integer code of :class:`LiftoffBatch`.reason_code
+REASON_CODES = (LiftoffReason.RZ_ZERO, LiftoffReason.PHI_ZERO, LiftoffReason.BOUNDED,
+                LiftoffReason.TAU_MAX)
+_RZ, _PHI, _BOUNDED, _TAU = range(4)
+#: interior sample fractions of each step at which the events are also checked (dip guard)
+_SUBSAMPLES = np.linspace(0.0, 1.0, 5)
+
+
+@dataclass(frozen=True)
+class LiftoffBatch:
+    """Lift-off predictions for N initial states (arrays of shape (N,)).
+
+    Attributes:
+        tau, theta, omega: as :class:`LiftoffResult`, with NaN where the scalar result has None
+            (no event before tau_max, a bounded orbit, or θ' at Φ = 0).
+        reason_code: int index into :data:`REASON_CODES`.
+    """
+
+    tau: np.ndarray
+    theta: np.ndarray
+    omega: np.ndarray
+    reason_code: np.ndarray
+
+    @property
+    def reasons(self) -> list[LiftoffReason]:
+        """The :class:`LiftoffReason` of each state."""
+        return [REASON_CODES[k] for k in self.reason_code]
+
+    def to_si(self, params: BipedParams) -> LiftoffBatch:
+        """The same predictions with tau → t (s) and omega → dθ/dt (rad/s) (via :func:`to_si`)."""
+        si = to_si(params, tau=self.tau, omega=self.omega)
+        return LiftoffBatch(tau=np.asarray(si.t), theta=self.theta, omega=np.asarray(si.omega),
+                            reason_code=self.reason_code)
+
+
+def _batch_rhs(y: np.ndarray, s0: np.ndarray, j: float, delta: float, h: float) -> np.ndarray:
+    """Regularized (1.2) (see :func:`liftoff`) for states y of shape (3, n): (θ, p, τ)."""
+    th, p = y[0], y[1]
+    sn = np.sin(th)
+    phi = j + h * np.cos(th) + delta * sn
+    return np.stack([s0 * p, s0 * j * phi * (delta + sn), s0 * phi])
+
+
+def _hermite(y0, f0, y1, f1, u, step):
+    """Cubic Hermite interpolant of the step (y0, f0) → (y1, f1) at fraction u ∈ [0, 1]."""
+    u2, u3 = u * u, u * u * u
+    return ((2 * u3 - 3 * u2 + 1) * y0 + (u3 - 2 * u2 + u) * step * f0
+            + (-2 * u3 + 3 * u2) * y1 + (u3 - u2) * step * f1)
+
+
+def liftoff_many(j: float, delta: float, h: float, theta0: ArrayLike, omega0: ArrayLike,
+                 tau_max: float = 100.0, *, step: float = 0.01) -> LiftoffBatch:
+    """:func:`liftoff` for many initial states at once (vectorized numpy; for sweeps).
+
+    The same regularized system and the same stopping rules as :func:`liftoff` (R_z = 0, Φ = 0,
+    second turning point ⇒ bounded, τ = tau_max), integrated by classical RK4 with a fixed step
+    ``step`` in σ for all states together. Events are checked at the step ends and at three
+    interior points of every step on the cubic Hermite interpolant (so a dip of R_z shorter than
+    a quarter step — about 0.0025·|Φ| in τ by default — is the only kind that can be missed) and
+    located by 50 bisections on that interpolant. Accuracy: global RK4 error O(step⁴), about
+    1e-8 in τ at the default step (tests compare with :func:`liftoff` on samples).
+
+    Args:
+        j, delta, h: nondimensional parameters (1.1).
+        theta0, omega0: initial states (rad, rad per unit τ), broadcast to shape (N,).
+        tau_max: horizon (τ units), > 0.
+        step: RK4 step in σ, 0 < step ≤ 0.1.
+
+    Raises:
+        InvalidParameterError: bad parameters, non-finite states, or a bad step/tau_max.
+        LiftOffAtStartError: some state has R_z ≤ 0 or Φ = 0 at τ = 0 (the first one is named).
+    """
+    _check_jdh(j, delta, h)
+    if not (isinstance(tau_max, int | float) and math.isfinite(tau_max) and tau_max > 0):
+        raise InvalidParameterError(f"tau_max must be a finite number > 0; got {tau_max!r}")
+    if not (isinstance(step, int | float) and 0 < step <= 0.1):
+        raise InvalidParameterError(f"step must satisfy 0 < step <= 0.1; got {step!r}")
+    th0, om0 = (np.ravel(a).astype(float) for a in np.broadcast_arrays(theta0, omega0))
+    if not (np.all(np.isfinite(th0)) and np.all(np.isfinite(om0))):
+        raise InvalidParameterError("theta0 and omega0 must be finite")
+    phi0 = np.asarray(Phi(th0, j, delta, h))
+    rz0 = np.asarray(vertical_reaction(th0, om0, j, delta, h))
+    bad = np.nonzero((np.abs(phi0) < 1e-12) | ~(rz0 > 0))[0]
+    if bad.size:
+        k = int(bad[0])
+        _check_start(float(th0[k]), float(om0[k]), j, delta, h)   # raises with the message
+    n = th0.size
+    s0 = np.where(phi0 > 0, 1.0, -1.0)
+    p0 = phi0 * om0
+    dp0 = s0 * j * phi0 * (delta + np.sin(th0))
+    # sign of p just after the start, and how many turning points close the orbit
+    p_sign = np.where(p0 != 0, np.sign(p0), np.sign(dp0))
+    turns_needed = np.where(p0 != 0, 2, 1)
+    turns = np.zeros(n, dtype=int)
+
+    tau = np.full(n, np.nan)
+    theta = np.full(n, np.nan)
+    omega = np.full(n, np.nan)
+    code = np.full(n, _TAU)
+    stationary = (p0 == 0) & (np.abs(delta + np.sin(th0)) <= _REST_TOL)   # at rest at (2.2)
+    code[stationary] = _BOUNDED
+    active = np.nonzero(~stationary)[0]
+    y = np.stack([th0, p0, np.zeros(n)])[:, active]
+    s0a, p_sign_a = s0[active], p_sign[active]
+
+    def events(ys):                            # (4, m) event functions, all > 0 while running
+        th, p, t = ys[0], ys[1], ys[2]
+        return np.stack([s0a * _rz_numerator_p(th, p, j, delta, h),
+                         s0a * (j + h * np.cos(th) + delta * np.sin(th)),
+                         p * p_sign_a, tau_max - t])
+
+    max_steps = int(math.ceil(1e3 * (tau_max + 1.0) / step))
+    for _ in range(max_steps):
+        if active.size == 0:
+            break
+        f0 = _batch_rhs(y, s0a, j, delta, h)
+        k2 = _batch_rhs(y + 0.5 * step * f0, s0a, j, delta, h)
+        k3 = _batch_rhs(y + 0.5 * step * k2, s0a, j, delta, h)
+        k4 = _batch_rhs(y + step * k3, s0a, j, delta, h)
+        y1 = y + step / 6 * (f0 + 2 * k2 + 2 * k3 + k4)
+        f1 = _batch_rhs(y1, s0a, j, delta, h)
+        g = np.stack([events(_hermite(y, f0, y1, f1, u, step)) for u in _SUBSAMPLES[1:]])  # (4,4,m)
+        hit = g <= 0                                          # (sample, event, m)
+        first = np.where(hit.any(axis=0), hit.argmax(axis=0), len(_SUBSAMPLES))  # (event, m)
+        if not hit.any():
+            y = y1
+            continue
+        # locate each event that occurs in this step by bisection on the interpolant
+        u_ev = np.full(first.shape, np.inf)
+        for e in range(4):
+            m_idx = np.nonzero(first[e] < len(_SUBSAMPLES) - 1)[0]
+            if m_idx.size == 0:
+                continue
+            lo = _SUBSAMPLES[first[e, m_idx]]
+            hi = _SUBSAMPLES[first[e, m_idx] + 1]
+            ya, fa, yb, fb = y[:, m_idx], f0[:, m_idx], y1[:, m_idx], f1[:, m_idx]
+            s_sub, ps_sub = s0a[m_idx], p_sign_a[m_idx]
+            for _it in range(50):
+                mid = 0.5 * (lo + hi)
+                ym = _hermite(ya, fa, yb, fb, mid, step)
+                th_m, p_m, t_m = ym
+                val = (s_sub * _rz_numerator_p(th_m, p_m, j, delta, h),
+                       s_sub * (j + h * np.cos(th_m) + delta * np.sin(th_m)),
+                       p_m * ps_sub, tau_max - t_m)[e]
+                lo, hi = np.where(val > 0, mid, lo), np.where(val > 0, hi, mid)
+            u_ev[e, m_idx] = hi
+        # turning points: count, flip the expected sign; the orbit is closed at the needed count
+        turn_here = np.isfinite(u_ev[2])
+        turns_a = turns[active] + turn_here
+        closes = turn_here & (turns_a >= turns_needed[active])
+        u_close = np.where(closes, u_ev[2], np.inf)
+        u_stop = np.stack([u_ev[0], u_ev[1], u_close, u_ev[3]])
+        which = np.argmin(u_stop, axis=0)
+        u_first = u_stop[which, np.arange(active.size)]
+        done = np.isfinite(u_first)
+        if done.any():
+            d = np.nonzero(done)[0]
+            yd = _hermite(y[:, d], f0[:, d], y1[:, d], f1[:, d], u_first[d], step)
+            gi = active[d]
+            code[gi] = which[d]
+            lifted = which[d] <= _PHI
+            tau[gi] = np.where(lifted, yd[2], np.nan)
+            theta[gi] = np.where(lifted, yd[0], np.nan)
+            phi_d = j + h * np.cos(yd[0]) + delta * np.sin(yd[0])
+            with np.errstate(divide="ignore", invalid="ignore"):
+                omega[gi] = np.where(which[d] == _RZ, yd[1] / phi_d, np.nan)
+        turns[active] = turns_a
+        p_sign_a = np.where(turn_here, -p_sign_a, p_sign_a)
+        keep = ~done
+        active, y, s0a, p_sign_a = active[keep], y1[:, keep], s0a[keep], p_sign_a[keep]
+    return LiftoffBatch(tau=tau, theta=theta, omega=omega, reason_code=code)

@@ -34,8 +34,8 @@ def test_bench_linprog_baseline(benchmark):
 
 
 def test_bench_cli_json(tmp_path, capsys):
-    argv = ["bench", "--points", "2000", "--baseline-points", "20", "--repeat", "1", "--json",
-            "--quiet", "--out", str(tmp_path)]
+    argv = ["bench", "--only", "static-lp", "--points", "2000", "--baseline-points", "20",
+            "--repeat", "1", "--json", "--quiet", "--out", str(tmp_path)]
     assert cli.main(argv) == 0
     payload = json.loads(capsys.readouterr().out)
     (r,) = payload["benchmarks"]

@@ -757,3 +757,31 @@ def test_period_bad_input():
         standing.period_lower(1.5, 0.3, 0.8, 0.0)
     with pytest.raises(InvalidParameterError, match="not an oscillation"):
         standing.period_lower(1.5, 0.3, 0.8, 2.0)
+
+
+def test_liftoff_many_agrees_with_liftoff_and_rejects_bad_input():
+    """The vectorized predictor on mixed cases (lift-off, critical angle, rest at θ°₁, a closed
+    orbit): same reasons as liftoff, τ to 1e-6 relative (RK4 at step 0.01); a bad state is named
+    by LiftOffAtStartError; to_si scales τ like to_si (1e-15)."""
+    j, delta, h = 1.2, 0.3, 1.6                       # type д: lift-offs and critical angles
+    th = np.array([-2.385, -3.1, -0.2, -2.0])
+    om = np.array([-0.465, 3.0, 0.3, 1.0])
+    ok = np.asarray(standing.vertical_reaction(th, om, j, delta, h)) > 0
+    th, om = th[ok], om[ok]
+    batch = standing.liftoff_many(j, delta, h, th, om)
+    for i in range(th.size):
+        ref = standing.liftoff(j, delta, h, float(th[i]), float(om[i]))
+        assert batch.reasons[i] is ref.reason
+        if ref.tau is not None:
+            assert_allclose(batch.tau[i], ref.tau, rtol=1e-6, err_msg=f"tau {i}")
+    j, delta, h = 1.5, 0.3, 0.8                       # type а: rest and small oscillation
+    th1 = float(standing.stationary_points(j, delta)[0])
+    rest = standing.liftoff_many(j, delta, h, [th1 - 0.2, -np.pi + np.arcsin(delta)], [0.1, 0.0])
+    assert rest.reasons == [standing.LiftoffReason.BOUNDED, standing.LiftoffReason.BOUNDED]
+    with pytest.raises(LiftOffAtStartError, match="R_z > 0"):
+        standing.liftoff_many(j, delta, h, [th1, -0.3], [0.0, 5.0])
+    with pytest.raises(InvalidParameterError, match="step"):
+        standing.liftoff_many(j, delta, h, [th1], [0.0], step=1.0)
+    p = standing.BipedParams(20.0, 0.3, 0.9, 0.05, 0.4)
+    b = standing.liftoff_many(*p.nondimensional(), [-3.1], [3.0])
+    assert_allclose(b.to_si(p).tau, b.tau * p.time_scale, rtol=1e-15, err_msg="t (s)")
