@@ -35,8 +35,9 @@ DEFAULT_N = 2000
 ON_BOUND_RTOL = 1e-9
 #: the grid ends at ±x*(1 − END_GAP): x = ±x* itself is the singular straight knee (sin q2 = 0)
 END_GAP = 1e-10
-#: bisection steps refining an interval end (halves the grid step 60 times: below 1e-15 m)
-_BISECT_STEPS = 60
+#: bisection steps refining an interval end (halves a grid step of < 1 mm 45 times: < 1e-16 m,
+#: below the ~1e-9 m that ON_BOUND_RTOL resolves)
+_BISECT_STEPS = 45
 #: an interval end within this of x = 0 (m) counts as x = 0: the bisection converges onto the
 #: jump of (3.12) at the edge of the jamming interval from below
 _ZERO_TOL = 1e-12
@@ -128,8 +129,9 @@ def bound_intervals(p: LegParams, gamma: int, n: int = DEFAULT_N,
     d = np.diff(on.astype(np.int8))
     starts_i = np.flatnonzero(d == 1)  # off at i, on at i + 1
     ends_i = np.flatnonzero(d == -1)  # on at i, off at i + 1
-    starts = list(_bisect(p, gamma, x[starts_i], x[starts_i + 1], rtol))
-    ends = list(_bisect(p, gamma, x[ends_i], x[ends_i + 1], rtol))
+    idx = np.concatenate([starts_i, ends_i])
+    refined = _bisect(p, gamma, x[idx], x[idx + 1], rtol)
+    starts, ends = list(refined[:starts_i.size]), list(refined[starts_i.size:])
     if on[0]:
         starts.insert(0, -p.x_star)
     if on[-1]:
@@ -229,16 +231,14 @@ def local_extrema(p: LegParams, gamma: int, lo: float | None = None, hi: float |
     x = x[(x > lo) & (x < hi)]
     F = curve(p, x, gamma)
     out: dict[str, list[tuple[float, float]]] = {"max": [], "min": []}
-    for i in range(1, x.size - 1):
-        f = F[i - 1:i + 2]
-        if not np.all(np.isfinite(f)):
-            continue
-        for kind, sgn in (("max", -1.0), ("min", 1.0)):
-            if sgn * f[1] < sgn * f[0] and sgn * f[1] < sgn * f[2]:
-                r = minimize_scalar(lambda t, s=sgn: s * float(curve(p, np.array([t]), gamma)[0]),
-                                    bounds=(x[i - 1], x[i + 1]), method="bounded",
-                                    options={"xatol": 1e-12})
-                out[kind].append((float(r.x), sgn * float(r.fun)))
+    ok = np.isfinite(F[:-2]) & np.isfinite(F[1:-1]) & np.isfinite(F[2:])
+    Fs = np.where(np.isfinite(F), F, 0.0)
+    for kind, sgn in (("max", -1.0), ("min", 1.0)):
+        a, b, c = sgn * Fs[:-2], sgn * Fs[1:-1], sgn * Fs[2:]
+        for i in np.flatnonzero(ok & (b < a) & (b < c)) + 1:
+            r = minimize_scalar(lambda t, s=sgn: s * float(curve(p, np.array([t]), gamma)[0]),
+                                bounds=(x[i - 1], x[i + 1]), method="bounded", options={"xatol": 1e-12})
+            out[kind].append((float(r.x), sgn * float(r.fun)))
     mx, mn = (np.array(out[k], dtype=float).reshape(-1, 2) for k in ("max", "min"))
     return Extrema(x_max=mx[:, 0], F_max=mx[:, 1], x_min=mn[:, 0], F_min=mn[:, 1])
 
