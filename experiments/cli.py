@@ -33,6 +33,11 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str]] = {
     ("standing",): ("experiments.standing", "biped on one leg in MuJoCo vs theory (R_z, lift-off)"),
     ("walking",): ("experiments.walking", "walking in place in MuJoCo vs the glued portrait"),
     ("bench",): ("experiments.bench", "speed benchmarks, each with its baseline"),
+    ("atlas", "static"): ("experiments.atlas_static",
+                          "sweep the F*(x) atlas over leg parameters (resumable)"),
+    ("atlas", "standing"): ("experiments.atlas_standing",
+                            "sweep portraits, lift-off and periods over (j, delta, h) (resumable)"),
+    ("design", "leg"): ("experiments.design", "choose gamma, l2 and the stance maximizing min F*"),
     ("view",): ("experiments.view", "MuJoCo's interactive viewer on a system with its analytic controller"),
 }
 

@@ -1,0 +1,177 @@
+"""``legval atlas standing``: the theory of Beletsky & Golubitskaya swept over (j, δ, h) and initial states.
+
+For every (j, δ, h) of the grid: the portrait type of Fig. 2/3 (:func:`theory.standing.classify`),
+whether the lower equilibrium θ°₁ is stable (2.6), its small-oscillation period (2.3); and for
+every initial state — at rest or moving, θ0 = θ_ref − a with θ_ref = θ°₁ where it exists (δ < 1),
+else 0, and θ'0 from the grid — the first loss of contact along (1.2) (:func:`theory.standing.liftoff`:
+R_z = 0, Φ = 0, or a bounded orbit that never lifts off) and, for bounded oscillations from rest
+about a stable θ°₁, the exact period (:func:`theory.standing.period_lower`). Everything is
+nondimensional (τ units). The sweep is resumable and runs on any executor (:mod:`experiments.sweep`).
+
+Outputs in ``--out``: ``atlas_standing.csv`` (one row per case; ``.parquet`` with pyarrow),
+``atlas_standing.json`` (grid, counts, provenance), ``atlas_standing_map.png`` (portrait type over
+(δ, h), one panel per j) and ``atlas_standing_liftoff.png`` (lift-off time against a).
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from experiments.provenance import provenance, write_json
+from experiments.sweep import (
+    Row,
+    add_executor_arguments,
+    executor_from_args,
+    print_summary,
+    run_sweep,
+    save_figure,
+    write_table,
+)
+from theory.errors import LegvalError
+from theory.standing import (
+    classify,
+    liftoff,
+    lower_equilibrium_stable,
+    period_lower,
+    period_lower_linear,
+    stationary_points,
+)
+
+
+@dataclass(frozen=True)
+class StandingGrid:
+    """Grid of the standing atlas (nondimensional, (1.1)).
+
+    Attributes:
+        j: inertia ratios j ≥ 1. delta: support shifts δ ≥ 0. h: hip heights h > 0.
+        amplitude: offsets a of the start θ0 = θ_ref − a (rad). omega0: initial θ' (rad per τ).
+        tau_max: integration horizon of :func:`theory.standing.liftoff` (τ units).
+    """
+
+    j: tuple[float, ...]
+    delta: tuple[float, ...]
+    h: tuple[float, ...]
+    amplitude: tuple[float, ...]
+    omega0: tuple[float, ...]
+    tau_max: float = 100.0
+
+    def cases(self) -> list[Row]:
+        """Every (j, δ, h, a, θ'0) as a task dict, in lexicographic order."""
+        return [{"j": j, "delta": d, "h": h, "amplitude": a, "omega0": w, "tau_max": self.tau_max}
+                for j, d, h, a, w in itertools.product(self.j, self.delta, self.h, self.amplitude,
+                                                        self.omega0)]
+
+
+#: quick default: 3·4·3·3·2 = 216 cases (≈ 20 s on 2 cores)
+QUICK = StandingGrid(j=(1.5, 2.0, 3.0), delta=(0.0, 0.3, 0.6, 1.2), h=(0.3, 1.0, 2.0),
+                     amplitude=(0.1, 0.5, 1.0), omega0=(0.0, 0.5))
+#: --full: 5·8·6·5·3 = 3600 cases
+FULL = StandingGrid(j=(1.2, 1.5, 2.0, 3.0, 5.0), delta=(0.0, 0.2, 0.4, 0.6, 0.8, 0.95, 1.2, 1.6),
+                    h=(0.2, 0.5, 1.0, 1.5, 2.0, 3.0), amplitude=(0.05, 0.2, 0.5, 1.0, 1.5),
+                    omega0=(0.0, 0.5, -0.5))
+
+
+def _case(t: Row) -> Row:
+    j, d, h, a, w = t["j"], t["delta"], t["h"], t["amplitude"], t["omega0"]
+    portrait = classify(j, d, h)
+    stable = d < 1 and lower_equilibrium_stable(j, d, h)
+    ref = float(stationary_points(j, d)[0]) if d < 1 else 0.0
+    theta0 = ref - a
+    row = t | {"portrait": portrait.value, "lower_stable": stable, "theta_ref": ref, "theta0": theta0,
+               "period_linear": period_lower_linear(j, d, h) if stable else math.nan}
+    try:
+        ev = liftoff(j, d, h, theta0, w, t["tau_max"])
+    except LegvalError as exc:
+        return row | {"reason": "", "tau_event": math.nan, "theta_event": math.nan,
+                      "omega_event": math.nan, "period": math.nan, "status": f"{type(exc).__name__}: {exc}"}
+    period = period_lower(j, d, h, a) if stable and w == 0 and ev.reason.name == "BOUNDED" else math.nan
+    return row | {"reason": ev.reason.name, "tau_event": math.nan if ev.tau is None else ev.tau,
+                  "theta_event": math.nan if ev.theta is None else ev.theta,
+                  "omega_event": math.nan if ev.omega is None else ev.omega, "period": period,
+                  "status": "ok"}
+
+
+def theory_chunk(tasks: list[Row]) -> list[Row]:
+    """One row per case: portrait, stability, lift-off event (reason, τ, θ, θ'), periods, status."""
+    return [_case(t) for t in tasks]
+
+
+def run(grid: StandingGrid, out: Path, executor: Any, *, chunk_size: int = 12, max_chunks: int | None = None,
+        restart: bool = False, progress: bool = False) -> dict[str, Any]:
+    """The whole grid through :func:`theory_chunk`; table, figures and summary JSON when complete."""
+    tasks = grid.cases()
+    res = run_sweep("atlas-standing", theory_chunk, tasks, out / "theory", executor, chunk_size=chunk_size,
+                    max_chunks=max_chunks, restart=restart, progress=progress)
+    summary: dict[str, Any] = {"complete": res.complete, "chunks": res.chunks, "computed": res.computed,
+                               "reused": res.reused}
+    if not res.complete:
+        return summary
+    rows = res.rows
+    prov = provenance(grid, chunk_size=chunk_size)
+    files = write_table(rows, out / "atlas_standing", prov) + _figures(grid, rows, out)
+    reasons: dict[str, int] = {}
+    for r in rows:
+        key = r["reason"] or r["status"].split(":")[0]
+        reasons[key] = reasons.get(key, 0) + 1
+    summary |= {"cases": len(rows), "outcomes": reasons,
+                "portraits": {p: len({(r["j"], r["delta"], r["h"]) for r in rows if r["portrait"] == p})
+                              for p in sorted({r["portrait"] for r in rows})},
+                "files": [str(f) for f in files], "provenance": prov}
+    write_json(out / "atlas_standing.json", summary)
+    return summary
+
+
+def _figures(grid: StandingGrid, rows: list[Row], out: Path) -> list[Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    colors = {"a": "tab:blue", "b": "tab:red", "v": "tab:orange", "g": "tab:green", "d": "tab:purple"}
+    letters = {"a": "а", "b": "б", "v": "в", "g": "г", "d": "д"}
+    fig, axes = plt.subplots(1, len(grid.j), figsize=(3.2 * len(grid.j), 3.0), squeeze=False)
+    for ax, j in zip(axes[0], grid.j, strict=True):
+        seen = set()
+        for r in rows:
+            if r["j"] == j and (r["delta"], r["h"]) not in seen:
+                seen.add((r["delta"], r["h"]))
+                ax.scatter(r["delta"], r["h"], c=colors[r["portrait"]], s=40)
+                ax.annotate(letters[r["portrait"]], (r["delta"], r["h"]), fontsize=7,
+                            xytext=(3, 3), textcoords="offset points")
+        ax.set_title(f"j = {j:g}", fontsize=9)
+        ax.set_xlabel("δ")
+        ax.set_ylabel("h")
+    fig.suptitle("portrait type (Fig. 2/3) over the grid", fontsize=9)
+    paths = [save_figure(fig, out / "atlas_standing_map.png")]
+    fig, ax = plt.subplots(figsize=(4.8, 3.6))
+    lifted = [r for r in rows if r["reason"] == "RZ_ZERO"]
+    ax.scatter([r["amplitude"] for r in lifted], [r["tau_event"] for r in lifted],
+               c=[colors[r["portrait"]] for r in lifted], s=14)
+    ax.set_xlabel("a = θ_ref − θ0 (rad)")
+    ax.set_ylabel("τ of lift-off (R_z = 0)")
+    ax.set_title(f"{len(lifted)} of {len(rows)} cases lift off", fontsize=9)
+    paths.append(save_figure(fig, out / "atlas_standing_liftoff.png"))
+    return paths
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    """Options of ``legval atlas standing``."""
+    parser.add_argument("--full", action="store_true",
+                        help=f"the full grid ({len(FULL.cases())} cases; default {len(QUICK.cases())})")
+    add_executor_arguments(parser)
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """Entry point of ``legval atlas standing``."""
+    grid = FULL if args.full else QUICK
+    out = Path(args.out)
+    with executor_from_args(args) as ex:
+        summary = run(grid, out, ex, chunk_size=args.chunk_size or 12, max_chunks=args.max_chunks,
+                      restart=args.restart, progress=not args.quiet)
+    done = f"atlas standing: {summary.get('cases')} cases, outcomes {summary.get('outcomes')}"
+    return print_summary(args, summary, "atlas standing", done)

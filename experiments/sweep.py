@@ -1,0 +1,282 @@
+"""Resumable parameter sweeps on any :class:`concurrent.futures.Executor`.
+
+A sweep is a list of JSON-ready task dicts and a module-level (picklable) function
+``fn(chunk: list[dict]) -> list[dict]`` turning a chunk of tasks into table rows. :func:`run_sweep`
+cuts the tasks into fixed chunks, submits them to the executor it is given — a local process or
+thread pool (:func:`executor`), or a Dask cluster through ``distributed.Client(addr).get_executor()``
+(``--dask ADDRESS``) — and writes each finished chunk to ``chunks/chunk_NNNNN.json`` (atomically:
+written to a temporary name, then renamed) next to a ``manifest.json`` that records what the sweep
+is (a hash of its name, tasks and chunk size). Run again on the same folder, the sweep computes
+only the chunks that are missing, so an interrupted sweep continues from what it wrote; a folder
+holding a different sweep is refused (:class:`~theory.errors.InvalidParameterError`) unless
+``restart=True``. No scheduling of our own: ordering, retries and placement are the executor's.
+
+Rows come back in task order whatever the completion order, so the table is the same on every
+executor and after any interruption.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import hashlib
+import json
+import os
+import shutil
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, ThreadPoolExecutor, as_completed
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from experiments.progress import track
+from experiments.provenance import to_jsonable
+from theory.errors import InvalidParameterError
+
+Row = dict[str, Any]
+ChunkFn = Callable[[list[Row]], list[Row]]
+
+MANIFEST = "manifest.json"
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    """What :func:`run_sweep` did.
+
+    Attributes:
+        rows: the table, in task order (only the finished chunks' rows if ``complete`` is False).
+        chunks: number of chunks of the sweep. computed: chunks computed in this call.
+        reused: chunks read back from an earlier (interrupted) call.
+        complete: every chunk is on disk.
+    """
+
+    rows: list[Row]
+    chunks: int
+    computed: int
+    reused: int
+    complete: bool
+
+
+def sweep_key(name: str, tasks: Sequence[Row], chunk_size: int) -> str:
+    """SHA-256 of the sweep's identity (name, JSON of the tasks, chunk size)."""
+    blob = json.dumps({"name": name, "tasks": to_jsonable(list(tasks)), "chunk_size": chunk_size},
+                      sort_keys=True)
+    return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def _chunk_path(folder: Path, i: int) -> Path:
+    return folder / "chunks" / f"chunk_{i:05d}.json"
+
+
+def _write_atomic(path: Path, payload: Any) -> None:
+    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
+    tmp.write_text(json.dumps(to_jsonable(payload), sort_keys=True))
+    tmp.replace(path)
+
+
+def _prepare_folder(folder: Path, key: str, name: str, n_chunks: int, chunk_size: int, n_tasks: int,
+                    restart: bool) -> None:
+    manifest = folder / MANIFEST
+    if manifest.exists():
+        old = json.loads(manifest.read_text())
+        if old.get("key") == key and not restart:
+            return
+        if not restart:
+            raise InvalidParameterError(
+                f"{folder} holds a different sweep ({old.get('name')!r}, key {str(old.get('key'))[:12]}…) "
+                f"than the one requested ({name!r}, key {key[:12]}…): choose another --out or pass "
+                f"--restart to discard it")
+        shutil.rmtree(folder / "chunks", ignore_errors=True)
+    (folder / "chunks").mkdir(parents=True, exist_ok=True)
+    _write_atomic(manifest, {"name": name, "key": key, "chunks": n_chunks, "chunk_size": chunk_size,
+                             "tasks": n_tasks})
+
+
+def _read_chunk(path: Path, key: str) -> list[Row] | None:
+    try:
+        payload = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError):
+        return None
+    return payload["rows"] if payload.get("key") == key else None
+
+
+def run_sweep(name: str, fn: ChunkFn, tasks: Sequence[Row], folder: str | Path, executor: Executor, *,
+              chunk_size: int = 8, max_chunks: int | None = None, restart: bool = False,
+              progress: bool = True) -> SweepResult:
+    """Run ``fn`` over ``tasks`` in chunks on ``executor``, resumably (see the module docstring).
+
+    Args:
+        name: the sweep's name (part of its identity). fn: module-level ``chunk -> rows``.
+        tasks: JSON-ready dicts. folder: where the manifest and chunk files live.
+        executor: any :class:`concurrent.futures.Executor` (process/thread pool, Dask's).
+        chunk_size: tasks per chunk, ≥ 1 (part of the sweep's identity: change it and the
+            folder is a different sweep).
+        max_chunks: compute at most this many missing chunks, then stop (an interruption on
+            purpose: the result is incomplete and a later call continues). None: all.
+        restart: discard what the folder holds. progress: show a progress bar.
+
+    Returns:
+        :class:`SweepResult`; rows in task order.
+
+    Raises:
+        InvalidParameterError: chunk_size < 1, max_chunks < 0, or the folder holds another sweep.
+        Exception: the first (lowest-numbered) chunk's error when chunks failed — raised after
+            every chunk that did finish has been written, so a rerun recomputes only the failed ones.
+    """
+    if not (isinstance(chunk_size, int) and chunk_size >= 1):
+        raise InvalidParameterError(f"chunk_size must be an integer >= 1; got {chunk_size!r}")
+    if max_chunks is not None and max_chunks < 0:
+        raise InvalidParameterError(f"max_chunks must be >= 0 or None; got {max_chunks!r}")
+    folder = Path(folder)
+    chunks = [list(tasks[i:i + chunk_size]) for i in range(0, len(tasks), chunk_size)]
+    key = sweep_key(name, tasks, chunk_size)
+    _prepare_folder(folder, key, name, len(chunks), chunk_size, len(tasks), restart)
+    done: dict[int, list[Row]] = {}
+    for i in range(len(chunks)):
+        rows = _read_chunk(_chunk_path(folder, i), key)
+        if rows is not None:
+            done[i] = rows
+    reused = len(done)
+    missing = [i for i in range(len(chunks)) if i not in done]
+    if max_chunks is not None:
+        missing = missing[:max_chunks]
+    futures: dict[Future, int] = {executor.submit(fn, chunks[i]): i for i in missing}
+    failed: list[tuple[int, BaseException]] = []
+    for fut in track(as_completed(futures), f"{name} sweep", total=len(futures), enabled=progress):
+        i = futures[fut]
+        exc = fut.exception()
+        if exc is not None:  # keep the other chunks' work; re-raise once they are written
+            failed.append((i, exc))
+            continue
+        rows = fut.result()
+        _write_atomic(_chunk_path(folder, i), {"key": key, "chunk": i, "rows": rows})
+        done[i] = rows
+    if failed:
+        i, exc = min(failed, key=lambda f: f[0])
+        raise exc
+    table = [row for i in sorted(done) for row in done[i]]
+    return SweepResult(rows=table, chunks=len(chunks), computed=len(futures), reused=reused,
+                       complete=len(done) == len(chunks))
+
+
+# --------------------------------------------------------------------------------------------
+# Executors
+# --------------------------------------------------------------------------------------------
+
+
+@contextlib.contextmanager
+def executor(workers: int = 2, kind: str = "process", dask: str | None = None) -> Iterator[Executor]:
+    """The executor a sweep runs on.
+
+    Args:
+        workers: pool size of a local pool, ≥ 1 (ignored with ``dask``).
+        kind: ``"process"`` (default; theory sweeps are Python-bound) or ``"thread"``.
+        dask: address of a Dask scheduler (``tcp://host:8786``): the sweep runs on that cluster
+            through ``distributed.Client(dask).get_executor()`` (needs ``legval[distributed]``).
+
+    Raises:
+        InvalidParameterError: bad workers/kind, or ``dask`` given without ``distributed`` installed.
+    """
+    if dask is not None:
+        try:
+            import distributed
+        except ImportError as exc:
+            raise InvalidParameterError(
+                f"--dask {dask} needs the optional 'distributed' package: pip install 'legval[distributed]'"
+            ) from exc
+        with distributed.Client(dask) as client:
+            yield client.get_executor()
+        return
+    if not (isinstance(workers, int) and workers >= 1):
+        raise InvalidParameterError(f"workers must be an integer >= 1; got {workers!r}")
+    pools = {"process": ProcessPoolExecutor, "thread": ThreadPoolExecutor}
+    if kind not in pools:
+        raise InvalidParameterError(f"executor kind must be one of {sorted(pools)}; got {kind!r}")
+    with pools[kind](max_workers=workers) as pool:
+        yield pool
+
+
+def add_executor_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--workers``, ``--threads``, ``--dask ADDRESS``, ``--chunk-size``, ``--restart``, ``--max-chunks``."""
+    parser.add_argument("--workers", type=int, default=2, help="local pool size (default 2)")
+    parser.add_argument("--threads", action="store_true", help="a thread pool instead of processes")
+    parser.add_argument("--dask", metavar="ADDRESS", default=None,
+                        help="run on the Dask cluster at ADDRESS (tcp://host:8786; needs "
+                             "legval[distributed])")
+    parser.add_argument("--chunk-size", type=int, default=None, help="tasks per chunk file")
+    parser.add_argument("--restart", action="store_true", help="discard the chunks already in --out")
+    parser.add_argument("--max-chunks", type=int, default=None,
+                        help="stop after computing this many chunks (rerun to continue)")
+
+
+def executor_from_args(args: argparse.Namespace) -> contextlib.AbstractContextManager[Executor]:
+    """:func:`executor` configured from :func:`add_executor_arguments`'s options."""
+    return executor(args.workers, "thread" if args.threads else "process", args.dask)
+
+
+# --------------------------------------------------------------------------------------------
+# The table
+# --------------------------------------------------------------------------------------------
+
+
+def write_table(rows: Sequence[Row], stem: str | Path, prov: dict[str, Any]) -> list[Path]:
+    """Write the sweep's table as ``stem.csv`` (first line ``# provenance: {json}``) and, when
+    ``pyarrow`` is importable, also ``stem.parquet`` (provenance in the schema metadata).
+
+    Columns are the union of the rows' keys in first-seen order; missing cells are empty.
+    """
+    import csv
+
+    stem = Path(stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    fields: dict[str, None] = {}
+    for r in rows:
+        fields.update(dict.fromkeys(r))
+    csv_path = stem.with_suffix(".csv")
+    with csv_path.open("w", newline="") as fh:
+        fh.write("# provenance: " + json.dumps(to_jsonable(prov), sort_keys=True) + "\n")
+        w = csv.DictWriter(fh, fieldnames=list(fields), restval="")
+        w.writeheader()
+        w.writerows(to_jsonable(list(rows)))
+    paths = [csv_path]
+    try:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+    except ImportError:
+        return paths
+    table = pa.Table.from_pylist([{k: r.get(k) for k in fields} for r in rows])
+    table = table.replace_schema_metadata({"provenance": json.dumps(to_jsonable(prov), sort_keys=True)})
+    pq.write_table(table, stem.with_suffix(".parquet"))
+    return paths + [stem.with_suffix(".parquet")]
+
+
+def read_table(path: str | Path) -> list[Row]:
+    """Rows of a CSV written by :func:`write_table` (values as strings; comment lines skipped)."""
+    import csv
+
+    with Path(path).open(newline="") as fh:
+        return list(csv.DictReader(line for line in fh if not line.startswith("#")))
+
+
+def save_figure(fig: Any, path: Path) -> Path:
+    """``tight_layout``, save as PNG (110 dpi), close; return the path."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def print_summary(args: argparse.Namespace, summary: dict[str, Any], label: str, done_line: str) -> int:
+    """Print a sweep command's outcome (``--json``: the summary) and return the exit code 0.
+
+    ``done_line`` is printed when the sweep is complete; otherwise how to continue it.
+    """
+    if args.json:
+        print(json.dumps(to_jsonable(summary), indent=2))
+    elif not summary["complete"]:
+        print(f"{label}: stopped after {args.max_chunks} chunk(s); rerun with the same --out to continue")
+    else:
+        print(f"{done_line}\nwrote {args.out}")
+    return 0
