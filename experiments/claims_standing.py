@@ -464,7 +464,7 @@ def kappa_meets_continuous_curve() -> ClaimResult:
 def kappa_variants() -> ClaimResult:
     rows = samples(n=600, h=(0.02, 4.5))
     th = np.linspace(-2 * math.pi, 0, 40001)
-    bad = []
+    bad, lib = [], []
     for j, d, h in rows:
         num = np.cos(th) ** 2 + h * np.cos(th) + j - 1
         den = h + j * np.cos(th)
@@ -476,9 +476,15 @@ def kappa_variants() -> ClaimResult:
                 (4, 2) if h < j else (2, 0))
         if (n_roots, n_poles) != want:
             bad.append((float(j), float(d), float(h), n_roots, n_poles))
+        named = {(0, 2): "1°", (4, 2): "2°", (2, 0): "3°"}.get((n_roots, n_poles))
+        if named != standing.kappa_type(float(j), float(h)).value:   # the library's strip, for the record
+            lib.append((float(j), float(h), named, standing.kappa_type(float(j), float(h)).value))
     return verdict(not bad, f"root/pole counts of f on a 40001-point θ grid match the stated variant on "
-                   f"{len(rows) - len(bad)}/{len(rows)} samples (|h − j|, |h − 2√(j−1)| < 1e-3 skipped)",
-                   n=len(rows), counterexamples=bad[:5], seed=SEED)
+                   f"{len(rows) - len(bad)}/{len(rows)} samples (|h − j|, |h − 2√(j−1)| < 1e-3 skipped)"
+                   + (f"; NOTE theory.standing.kappa_type disagrees with the counts on {len(lib)} samples, "
+                      f"e.g. (j, h, counted, kappa_type) = {lib[0]}" if lib else ""),
+                   n=len(rows), counterexamples=bad[:5], library_kappa_type_disagreements=lib[:5],
+                   n_library_disagreements=len(lib), seed=SEED)
 
 
 @LEDGER.claim("§3 2°", "θ3,4 = −arccos[½(∓h − √(h² − 4j + 4))] are the roots of f (as printed)")

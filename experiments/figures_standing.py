@@ -48,14 +48,16 @@ OMEGA_MAX = 3.0
 
 @dataclass(frozen=True)
 class Grids:
-    """Grid sizes: map points per axis, portrait points per axis."""
+    """Grid sizes: points per axis of the Fig. 2 map, of the phase planes, of the Fig. 5 map (whose
+    sectors 2°б, 2°г are thin, so it needs more points than Fig. 2 to show them)."""
 
     map_n: int
     portrait_n: int
+    strip_n: int
 
 
-QUICK = Grids(map_n=160, portrait_n=241)
-FULL = Grids(map_n=400, portrait_n=801)
+QUICK = Grids(map_n=120, portrait_n=241, strip_n=160)
+FULL = Grids(map_n=400, portrait_n=801, strip_n=500)
 
 
 @dataclass(frozen=True)
@@ -318,7 +320,7 @@ def draw_fig5(grids: Grids, out: Path) -> list[Path]:
     plt = _plt()
     fig, axes = plt.subplots(1, len(FIG5_PLANES), figsize=(11, 4.8))
     for ax, j, win in zip(axes, FIG5_PLANES, FIG5_WINDOWS, strict=True):
-        deltas, hs, codes, labels = fig5_grid(j, grids.map_n, *win)
+        deltas, hs, codes, labels = fig5_grid(j, grids.strip_n, *win)
         ax.pcolormesh(deltas, hs, codes, cmap="tab20", vmin=-0.5, vmax=19.5, shading="nearest",
                       alpha=0.55)
         _boundaries(ax, j, style_portrait="--", style_strip="-", window=win)
@@ -326,7 +328,7 @@ def draw_fig5(grids: Grids, out: Path) -> list[Path]:
         ax.set_title(f"j = {j:g} ({'j < 2' if j < 2 else 'j ≥ 2'})", fontsize=10)
     _legend_below(fig, axes[0], 5)
     fig.suptitle("Beletsky & Golubitskaya, Fig. 5: strips 1°–3° of the κ-curve (solid) and portrait "
-                 f"sectors (dashed); labels from standing.fig5_region (grid {grids.map_n}²)", fontsize=9.5)
+                 f"sectors (dashed); labels from standing.fig5_region (grid {grids.strip_n}²)", fontsize=9.5)
     fig.tight_layout(rect=(0, 0.07, 1, 1))
     return _save(fig, out, "fig5")
 
@@ -374,8 +376,9 @@ def write_regimes_csv(path: Path, rows: list[tuple], prov: dict) -> Path:
 
 def run(out: Path, grids: Grids = QUICK, progress: bool = True) -> dict:
     """Draw Figs. 2–7 into ``out``; return the JSON summary (also ``out/figures_standing.json``)."""
-    if grids.map_n < 10 or grids.portrait_n < 21:
-        raise InvalidParameterError(f"grids too coarse to draw (map_n >= 10, portrait_n >= 21): {grids}")
+    if min(grids.map_n, grids.strip_n) < 10 or grids.portrait_n < 21:
+        raise InvalidParameterError(
+            f"grids too coarse to draw (map_n, strip_n >= 10, portrait_n >= 21): {grids}")
     check_examples()
     out.mkdir(parents=True, exist_ok=True)
     params = {"grids": grids, "planes_j": PLANES, "delta_max": DELTA_MAX, "h_max": H_MAX,
@@ -410,8 +413,9 @@ def run(out: Path, grids: Grids = QUICK, progress: bool = True) -> dict:
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval figures standing``."""
     parser.add_argument("--full", action="store_true",
-                        help=f"dense grids ({FULL.map_n}² maps, {FULL.portrait_n}² phase planes) instead "
-                             f"of the quick {QUICK.map_n}² / {QUICK.portrait_n}²")
+                        help=f"dense grids ({FULL.map_n}²/{FULL.strip_n}² maps, {FULL.portrait_n}² phase "
+                             f"planes) instead of the quick {QUICK.map_n}²/{QUICK.strip_n}² / "
+                             f"{QUICK.portrait_n}²")
 
 
 def run_cli(args: argparse.Namespace) -> int:

@@ -14,7 +14,7 @@ from experiments.cli import main
 from theory import standing
 from theory.errors import InvalidParameterError
 
-SMALL = fs.Grids(map_n=40, portrait_n=61)
+SMALL = fs.Grids(map_n=40, portrait_n=61, strip_n=40)
 
 
 @pytest.fixture(scope="module")
@@ -97,7 +97,7 @@ def test_examples_lie_where_their_labels_say():
 def test_summary_json_has_key_numbers_with_provenance(out):
     payload = json.loads((out / "figures_standing.json").read_text())
     assert all((out / f).stat().st_size > 0 for f in payload["files"])
-    assert payload["provenance"]["parameters"]["grids"] == {"map_n": 40, "portrait_n": 61}
+    assert payload["provenance"]["parameters"]["grids"] == {"map_n": 40, "portrait_n": 61, "strip_n": 40}
     for ex in payload["examples"]["fig3"] + payload["examples"]["fig6"] + payload["examples"]["fig7"]:
         j, d, h = ex["j"], ex["delta"], ex["h"]
         for th in ex["critical_points"]:
@@ -122,4 +122,4 @@ def test_summary_json_has_key_numbers_with_provenance(out):
 
 def test_too_coarse_grid_is_a_typed_error(tmp_path):
     with pytest.raises(InvalidParameterError, match="too coarse"):
-        fs.run(tmp_path, fs.Grids(map_n=5, portrait_n=61), progress=False)
+        fs.run(tmp_path, fs.Grids(map_n=5, portrait_n=61, strip_n=40), progress=False)
