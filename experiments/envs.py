@@ -281,6 +281,11 @@ class StandingTask(control.Task):
         m, d = physics.model.ptr, physics.data.ptr
         self._forces = np.array([support_force(m, d, m.geom(f"foot{k}").id) for k in (1, 2)])
 
+    @property
+    def contact_forces(self) -> np.ndarray:
+        """(2, 2): ground force on foot 1 and foot 2, (F_Y, F_Z) in N(Y, Z), N, of the last step."""
+        return self._forces.copy()
+
     def action_spec(self, physics: Physics) -> specs.BoundedArray:
         m = physics.model.ptr
         names = ",".join(m.actuator(i).name for i in range(m.nu))

@@ -176,7 +176,8 @@ def _geom_id(model: mujoco.MjModel, g: int | str) -> int:
     return int(g)
 
 
-def _draw_text(frame: np.ndarray, lines: Sequence[str]) -> np.ndarray:
+def _draw_text(frame: np.ndarray, lines: Sequence[str], top: int = 4) -> np.ndarray:
+    """Write text lines (black on white boxes) at the left of ``frame`` from pixel row ``top``."""
     if not lines:
         return frame
     from PIL import Image, ImageDraw, ImageFont
@@ -185,7 +186,7 @@ def _draw_text(frame: np.ndarray, lines: Sequence[str]) -> np.ndarray:
     draw = ImageDraw.Draw(img)
     size = max(10, frame.shape[0] // 28)  # px: ~28 lines fit the frame height
     font = ImageFont.load_default(size=size)
-    y = 4
+    y = top
     for line in lines:
         box = draw.textbbox((6, y), line, font=font)
         draw.rectangle((box[0] - 2, box[1] - 1, box[2] + 2, box[3] + 1), fill=(255, 255, 255))

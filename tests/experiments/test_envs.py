@@ -72,3 +72,58 @@ def test_leg_bad_input_is_typed():
         envs.static_leg(p, 0.05, gamma, time_limit=-1.0)
     with pytest.raises(InvalidParameterError, match="time_limit"):
         envs.static_leg(p, 0.05, gamma, time_limit=math.inf)
+
+
+# --------------------------------------------------------------------------------------------
+# The standing biped
+# --------------------------------------------------------------------------------------------
+
+def _small_a(mu: float = 10.0):
+    from theory.standing import BipedParams
+
+    return BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875, mu=mu)  # portrait а, period 0.51 s
+
+
+def test_standing_episode_matches_simulate_standing():
+    from experiments.standing import lower_equilibrium, simulate_standing
+
+    p = _small_a()
+    theta0 = lower_equilibrium(p) - 0.2  # rad: 0.2 rad below the stable lower equilibrium
+    r = simulate_standing(p, theta0, 0.0, 0.05)
+    env = envs.standing(p, theta0, 0.0, time_limit=0.05)
+    ep = envs.run_episode(env, envs.standing_baseline(env))
+    n = min(len(r.t), len(ep.time))
+    assert n >= 499 and abs(len(r.t) - len(ep.time)) <= 1, (len(r.t), len(ep.time))  # 0.05 s / 0.1 ms
+    assert_allclose(ep.time[:n], r.t[:n], rtol=SAME, atol=1e-15, err_msg="time")
+    assert_allclose(ep.observations["theta"][:n], r.theta[:n], rtol=SAME, err_msg="theta(t)")
+    assert_allclose(ep.observations["omega"][:n], r.omega[:n], rtol=SAME, err_msg="theta'(t)")
+    # contact_forces at step k+1 are those solved at state k, as simulate_standing records them
+    mg = p.M * p.g
+    sup = ep.observations["contact_forces"][1:, 0] / mg
+    assert_allclose(sup[:n - 1, 1], r.Rz[:n - 1], rtol=SAME, err_msg="R_z(t)")
+    assert_allclose(sup[:n - 1, 0], r.Ry[:n - 1], rtol=SAME, atol=1e-15, err_msg="R_y(t)")
+    assert np.all(ep.rewards == 1.0) and np.all(ep.observations["contact_forces"][:, 1] == 0.0), \
+        "the support foot stays loaded and the swing foot never touches"
+
+
+def test_standing_episode_ends_at_liftoff():
+    from experiments.standing import simulate_standing
+    from theory import standing
+
+    p = _small_a(mu=500.0)  # friction high enough not to slip before lifting off
+    w0 = float(standing.to_si(p, omega=0.5).omega)  # rad/s: tau-units 0.5, R_z(0) = 0.46
+    r = simulate_standing(p, -math.pi / 2, w0, 0.5)
+    env = envs.standing(p, -math.pi / 2, w0, time_limit=0.5)
+    ep = envs.run_episode(env, envs.standing_baseline(env))
+    assert r.liftoff_time is not None and ep.discounts[-1] == 0.0, "no lift-off / the episode did not end"
+    dt = env.physics.model.ptr.opt.timestep
+    t_obs = ep.time[-1] - dt  # the state whose solved normal force was the first <= 0
+    # simulate_standing interpolates the zero of F_Z between the last two samples: within one step
+    assert t_obs - dt - 1e-12 <= r.liftoff_time <= t_obs + 1e-12, (r.liftoff_time, t_obs)
+
+
+def test_standing_start_outside_the_servo_region_is_typed():
+    from theory.errors import LiftOffAtStartError
+
+    with pytest.raises(LiftOffAtStartError):
+        envs.standing(_small_a(), -math.pi / 2, 500.0)  # huge theta': R_z(0) <= 0 (1.8)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 
 import numpy as np
 import pytest
@@ -63,3 +64,16 @@ def test_experiment_command_takes_video_option(command):
     argv = [command, "--video", "v.mp4", "--video-speed", "0.1", "--video-size", "320x240"]
     args = cli.build_parser(argv).parse_args(argv)
     assert (args.video, args.video_speed, args.video_size) == ("v.mp4", 0.1, "320x240")
+
+
+def test_standing_video_shows_balance_and_the_predicted_liftoff(tmp_path):
+    from experiments.videos import standing_video
+
+    info = standing_video(tmp_path / "biped.mp4", width=W, height=H, fps=10, speed=0.5, liftoff_speed=0.5,
+                          balance=0.1)
+    frames, _ = read_video(info.path)
+    assert len(frames) == info.frames and np.all(frames.reshape(len(frames), -1).std(axis=1) > 10)
+    balance, lift = info.numbers
+    assert math.isnan(balance["liftoff_time"]), "the balancing phase lifted off"
+    # issue 5's lift-off target: within max(2 ms, 1 % of the time to lift-off) of the theory
+    assert abs(lift["liftoff_time"] - lift["liftoff_theory"]) < max(2e-3, 0.01 * lift["liftoff_theory"]), lift
