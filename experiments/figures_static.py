@@ -14,7 +14,8 @@ h ∈ {0.20, 0.24, 0.28} m × μ ∈ {0.2, 0.5, 1.0}, chosen so that the panels 
 * μh ≥ x* (μ = 1, h = 0.28: μh = 0.28 m ≥ x* for all l2; μ = 1, h = 0.24: for l2 ≤ 0.17 m):
   the vertical asymptote x = −x* of 3°;
 * the local maximum and minimum left of x2 of §4.1 (μ = 0.2) moving together and merging as μ
-  and h grow (none left at μ = 1, h = 0.28);
+  and h grow (gone at μ = 1, h = 0.28 m for l2 ≤ 0.19 m; l2 = 0.21 m needs μ ≈ 1.3, see
+  ``legval claims static``, claim "§4.1 extrema");
 * the touch intervals [x2, x1], [−x*, x3] (4.2), [x⁽¹⁾, x⁽²⁾] (4.3), [x⁽³⁾, x*] (4.4).
 
 (μh > x_* of §4.3 cannot be shown: x_* of (3.14) exists only if |l1 − l2| > h, which (4.3)
