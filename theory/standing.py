@@ -716,6 +716,17 @@ def _rz_numerator_p(th: np.ndarray, p: np.ndarray, j: float, delta: float, h: fl
     return phi**2 * (j * (j - 1) + j * c * (h + c)) - p**2 * (h + j * c)
 
 
+def _rz_numerator_rate(th: ArrayLike, p: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
+    """d(s₀E)/dσ along the regularized flow of :func:`liftoff` (s₀² = 1):
+    p[2ΦΦ'A + Φ²A' − p²B'] − 2jpBΦ(δ + sin θ) with A = j(j − 1) + j cos θ(h + cos θ),
+    B = h + j cos θ. Its zeros (− → +) are the minima of s₀E, i.e. of R_z·Φ²·sign Φ."""
+    s, c = np.sin(th), np.cos(th)
+    phi, dphi = j + h * c + delta * s, -h * s + delta * c
+    A, dA = j * (j - 1) + j * c * (h + c), -j * s * (h + 2 * c)
+    B, dB = h + j * c, -j * s
+    return p * (2 * phi * dphi * A + phi**2 * dA - 2 * j * B * phi * (delta + s) - p**2 * dB)
+
+
 def _check_start(theta0: float, omega0: float, j: float, delta: float, h: float) -> float:
     """Validate the initial state (§4); return Φ(θ0)."""
     for name, v in (("theta0", theta0), ("omega0", omega0)):
@@ -790,12 +801,7 @@ def liftoff(j: float, delta: float, h: float, theta0: float, omega0: float, tau_
         return s0 * float(_rz_numerator_p(y[0], y[1], j, delta, h))
 
     def ev_dip(_s, y):           # d(s0·E)/dσ: zero at each extremum of E along the motion
-        th, p = y[0], y[1]
-        s, c = math.sin(th), math.cos(th)
-        phi, dphi = j + h * c + delta * s, -h * s + delta * c
-        A, dA = j * (j - 1) + j * c * (h + c), -j * s * (h + 2 * c)
-        B, dB = h + j * c, -j * s
-        return p * (2 * phi * dphi * A + phi**2 * dA - 2 * j * B * phi * (delta + s) - p**2 * dB)
+        return float(_rz_numerator_rate(y[0], y[1], j, delta, h))
 
     def ev_tau(_s, y):
         return y[2] - tau_max
@@ -1045,9 +1051,10 @@ def liftoff_many(j: float, delta: float, h: float, theta0: ArrayLike, omega0: Ar
     The same regularized system and the same stopping rules as :func:`liftoff` (R_z = 0, Φ = 0,
     second turning point ⇒ bounded, τ = tau_max), integrated by classical RK4 with a fixed step
     ``step`` in σ for all states together. Events are checked at the step ends and at three
-    interior points of every step on the cubic Hermite interpolant (so a dip of R_z shorter than
-    a quarter step — about 0.0025·|Φ| in τ by default — is the only kind that can be missed) and
-    located by 50 bisections on that interpolant. Accuracy: global RK4 error O(step⁴), about
+    interior points of every step on the cubic Hermite interpolant, and located by 50 bisections
+    on that interpolant. Tangential dips: as in :func:`liftoff`, the minima of s₀E (sign changes
+    of its analytic σ-rate between samples) are located too, and E ≤ 0 at a minimum is a lift-off
+    at the first zero before it. Accuracy: global RK4 error O(step⁴), about
     1e-8 in τ at the default step (tests compare with :func:`liftoff` on samples).
 
     Args:
@@ -1093,13 +1100,26 @@ def liftoff_many(j: float, delta: float, h: float, theta0: ArrayLike, omega0: Ar
     y = np.stack([th0, p0, np.zeros(n)])[:, active]
     s0a, p_sign_a = s0[active], p_sign[active]
 
-    def events(ys):                            # (4, m) event functions, all > 0 while running
+    def events(ys, sub=slice(None)):           # (4, m) event functions, all > 0 while running
         th, p, t = ys[0], ys[1], ys[2]
-        return np.stack([s0a * _rz_numerator_p(th, p, j, delta, h),
-                         s0a * (j + h * np.cos(th) + delta * np.sin(th)),
-                         p * p_sign_a, tau_max - t])
+        return np.stack([s0a[sub] * _rz_numerator_p(th, p, j, delta, h),
+                         s0a[sub] * (j + h * np.cos(th) + delta * np.sin(th)),
+                         p * p_sign_a[sub], tau_max - t])
+
+    def bisect(fun, ends, m_idx, lo, hi):
+        """u in [lo, hi] where fun(state(u)) turns from > 0 to ≤ 0 (50 halvings)."""
+        ya, fa, yb, fb = (a[:, m_idx] for a in ends)
+        for _it in range(50):
+            mid = 0.5 * (lo + hi)
+            pos = fun(_hermite(ya, fa, yb, fb, mid, step), m_idx) > 0
+            lo, hi = np.where(pos, mid, lo), np.where(pos, hi, mid)
+        return hi
+
+    def dip(ys, sub):                          # −d(s0·E)/dσ: turns ≤ 0 at a minimum of s0·E
+        return -_rz_numerator_rate(ys[0], ys[1], j, delta, h)
 
     max_steps = int(math.ceil(1e3 * (tau_max + 1.0) / step))
+    n_sub = len(_SUBSAMPLES)
     for _ in range(max_steps):
         if active.size == 0:
             break
@@ -1109,31 +1129,37 @@ def liftoff_many(j: float, delta: float, h: float, theta0: ArrayLike, omega0: Ar
         k4 = _batch_rhs(y + step * k3, s0a, j, delta, h)
         y1 = y + step / 6 * (f0 + 2 * k2 + 2 * k3 + k4)
         f1 = _batch_rhs(y1, s0a, j, delta, h)
-        g = np.stack([events(_hermite(y, f0, y1, f1, u, step)) for u in _SUBSAMPLES[1:]])  # (4,4,m)
-        hit = g <= 0                                          # (sample, event, m)
-        first = np.where(hit.any(axis=0), hit.argmax(axis=0), len(_SUBSAMPLES))  # (event, m)
-        if not hit.any():
+        ends = (y, f0, y1, f1)
+        samples = [_hermite(y, f0, y1, f1, u, step) for u in _SUBSAMPLES]
+        g = np.stack([events(ys) for ys in samples[1:]])          # (sample, event, m)
+        hit = g <= 0
+        first = np.where(hit.any(axis=0), hit.argmax(axis=0), n_sub)   # (event, m)
+        # dip guard: a minimum of s0·E inside a sample interval, with E ≤ 0 there
+        dv = np.stack([dip(ys, slice(None)) for ys in samples])  # (n_sub, m)
+        turn_up = (dv[:-1] > 0) & (dv[1:] <= 0)                   # −rate: + → − is a minimum
+        k_dip = np.where(turn_up.any(axis=0), turn_up.argmax(axis=0), n_sub)
+        cand = np.nonzero((k_dip < first[0]) & (k_dip < n_sub))[0]
+        u_dip_e = np.full(active.size, np.inf)
+        if cand.size:
+            lo, hi = _SUBSAMPLES[k_dip[cand]], _SUBSAMPLES[k_dip[cand] + 1]
+            u_min = bisect(dip, ends, cand, lo, hi)
+            e_min = events(_hermite(*(a[:, cand] for a in ends), u_min, step), cand)[0]
+            below = np.nonzero(e_min <= 0)[0]
+            if below.size:
+                c2 = cand[below]
+                u_dip_e[c2] = bisect(lambda ys, sub: events(ys, sub)[0], ends, c2,
+                                     _SUBSAMPLES[k_dip[c2]], u_min[below])
+        if not hit.any() and not np.isfinite(u_dip_e).any():
             y = y1
             continue
         # locate each event that occurs in this step by bisection on the interpolant
         u_ev = np.full(first.shape, np.inf)
         for e in range(4):
-            m_idx = np.nonzero(first[e] < len(_SUBSAMPLES) - 1)[0]
-            if m_idx.size == 0:
-                continue
-            lo = _SUBSAMPLES[first[e, m_idx]]
-            hi = _SUBSAMPLES[first[e, m_idx] + 1]
-            ya, fa, yb, fb = y[:, m_idx], f0[:, m_idx], y1[:, m_idx], f1[:, m_idx]
-            s_sub, ps_sub = s0a[m_idx], p_sign_a[m_idx]
-            for _it in range(50):
-                mid = 0.5 * (lo + hi)
-                ym = _hermite(ya, fa, yb, fb, mid, step)
-                th_m, p_m, t_m = ym
-                val = (s_sub * _rz_numerator_p(th_m, p_m, j, delta, h),
-                       s_sub * (j + h * np.cos(th_m) + delta * np.sin(th_m)),
-                       p_m * ps_sub, tau_max - t_m)[e]
-                lo, hi = np.where(val > 0, mid, lo), np.where(val > 0, hi, mid)
-            u_ev[e, m_idx] = hi
+            m_idx = np.nonzero(first[e] < n_sub - 1)[0]
+            if m_idx.size:
+                u_ev[e, m_idx] = bisect(lambda ys, sub, e=e: events(ys, sub)[e], ends, m_idx,
+                                        _SUBSAMPLES[first[e, m_idx]], _SUBSAMPLES[first[e, m_idx] + 1])
+        u_ev[0] = np.minimum(u_ev[0], u_dip_e)
         # turning points: count, flip the expected sign; the orbit is closed at the needed count
         turn_here = np.isfinite(u_ev[2])
         turns_a = turns[active] + turn_here

@@ -52,7 +52,7 @@ def sympy_oracle():
     thdd_sym = sp.solve(eom, th.diff(t, 2))[0]
     x, v, a = sp.symbols("x v a")
     subs = {th.diff(t, 2): a, th.diff(t): v}
-    thdd = sp.simplify(thdd_sym.subs(subs).subs(th, x))
+    thdd = thdd_sym.subs(subs).subs(th, x)
     R_S = (M * aC - grav).subs(subs).subs(th, x)           # Newton, massless leg
     R_S = R_S.subs(a, thdd)
     J = JC + M * rho**2
@@ -637,12 +637,22 @@ def _orbit_min_rz(j, delta, h, th0, om0):
     return res.fun, res.x
 
 
-@pytest.mark.parametrize("max_step", [0.05, 5.0], ids=["default-step", "huge-step"])
-def test_liftoff_catches_a_tangential_dip(max_step):
+def _predict(solver, j, delta, h, th0, w0):
+    """(reason, θ) from liftoff (default or huge max_step) or liftoff_many."""
+    if solver == "batch":
+        b = standing.liftoff_many(j, delta, h, [th0], [w0])
+        return b.reasons[0], b.theta[0]
+    res = standing.liftoff(j, delta, h, th0, w0, max_step=0.05 if solver == "default-step" else 5.0)
+    return res.reason, res.theta
+
+
+@pytest.mark.parametrize("solver", ["default-step", "huge-step", "batch"])
+def test_liftoff_catches_a_tangential_dip(solver):
     """An oscillation whose R_z just touches zero: ω0 is tuned (bisection on the orbit's min R_z,
     computed from the first integral on a θ grid) so that min R_z = −1e-7 — a shallow tangential
-    dip. liftoff must report R_z = 0 near the dip's angle even with a huge step (the minimum-of-E
-    guard), and report BOUNDED for the orbit with min R_z = +1e-7 just inside."""
+    dip. liftoff (also with a huge step) and liftoff_many must report R_z = 0 within 0.02 rad of
+    the dip's angle (the minimum-of-E guard; without it even the default step misses this dip),
+    and BOUNDED for the orbit with min R_z = +1e-7 just inside."""
     j, delta, h = 1.5, 0.3, 0.8
     th0 = standing.stationary_points(j, delta)[0]
     lo, hi = 0.5, 3.0          # ω0 at θ°₁: min R_z > 0 at lo, < 0 at hi
@@ -656,13 +666,13 @@ def test_liftoff_catches_a_tangential_dip(max_step):
             mid = 0.5 * (a + b)
             a, b = (mid, b) if m(mid) > target else (a, mid)
         w0 = 0.5 * (a + b)
-        res = standing.liftoff(j, delta, h, th0, w0, max_step=max_step)
+        reason, theta = _predict(solver, j, delta, h, th0, w0)
         if expect_lift:
-            assert res.reason is standing.LiftoffReason.RZ_ZERO, res
+            assert reason is standing.LiftoffReason.RZ_ZERO, (reason, w0)
             th_dip = _orbit_min_rz(j, delta, h, th0, w0)[1]
-            assert abs(np.mod(res.theta - th_dip + np.pi, TWO_PI) - np.pi) < 0.02
+            assert abs(np.mod(theta - th_dip + np.pi, TWO_PI) - np.pi) < 0.02
         else:
-            assert res.reason is standing.LiftoffReason.BOUNDED, res
+            assert reason is standing.LiftoffReason.BOUNDED, (reason, w0)
 
 
 def test_liftoff_bad_start_and_si():
