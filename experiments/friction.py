@@ -337,10 +337,11 @@ def _agreement_row(curve: Curve, x: float, settings: str) -> dict[str, Any]:
     try:
         r = simulate_static(p, x, curve.gamma, float(opt.M1), float(opt.M2), settings=settings,
                             with_provenance=False)
-    except SimulationDivergedError as exc:
+    except (SimulationDivergedError, ModelError) as exc:  # diverged, or no pre-load reaches N*
         nan = math.nan
+        what = "diverged" if isinstance(exc, SimulationDivergedError) else "no static start"
         return row | {"F_sim": nan, "N_sim": nan, "rel_err_F": nan, "rel_err_N": nan, "sticks": False,
-                      "slip_speed": nan, "penetration": nan, "status": f"diverged: {exc}"}
+                      "slip_speed": nan, "penetration": nan, "status": f"{what}: {exc}"}
     return row | {"F_sim": r.F, "N_sim": r.N, "rel_err_F": r.F / float(opt.F) - 1,
                   "rel_err_N": r.N / float(opt.N) - 1, "sticks": r.sticks, "slip_speed": r.slip_speed,
                   "penetration": r.run.penetration, "status": "ok"}
@@ -416,20 +417,27 @@ def _summarize(rows: list[dict[str, Any]], thresholds: list[dict[str, Any]],
         edge = [t for t in th if t["regime"] != "BOX_VERTEX" and np.isfinite(_num(t["ratio"]))]
         vert = [t for t in th if t["regime"] == "BOX_VERTEX"]
         out[name] = {
-            "cases": len(rs), "diverged": len(rs) - len(ok), "stuck_at_optimum": sum(r["sticks"] for r in ok),
+            "cases": len(rs), "diverged": sum(r["status"].startswith("diverged") for r in rs),
+            "no_static_start": sum(r["status"].startswith("no static start") for r in rs),
+            "stuck_at_optimum": sum(r["sticks"] for r in ok),
             "max_abs_rel_err_F": max((abs(r["rel_err_F"]) for r in ok), default=math.nan),
             "max_abs_rel_err_N": max((abs(r["rel_err_N"]) for r in ok), default=math.nan),
             "threshold_cases": len(th),
             "threshold_undetermined": sum(1 for t in th if not np.isfinite(_num(t["ratio"]))),
             "max_abs_threshold_err_edge": max((abs(_num(t["ratio"]) - 1) for t in edge), default=math.nan),
             # the sim's threshold lies in [lam_stick, lam_slip] (rigid: 1); the widest bracket ends
-            "min_lam_stick": min((_num(t["lam_stick"]) for t in th), default=math.nan),
-            "max_lam_slip": max((_num(t["lam_slip"]) for t in th), default=math.nan),
+            "min_lam_stick": min(_finite(t["lam_stick"] for t in th), default=math.nan),
+            "max_lam_slip": max(_finite(t["lam_slip"] for t in th), default=math.nan),
             "box_vertex_cases": len(vert),
             "box_vertex_max_F_over_muN": max((_num(t["optimum_F_over_muN"]) for t in vert), default=math.nan),
             "box_vertex_all_stick": all(t["optimum_sticks"] for t in vert),
         }
     return out
+
+
+def _finite(values: Any) -> list[float]:
+    """The finite ones of some numbers written by :func:`to_jsonable`."""
+    return [v for v in map(_num, values) if math.isfinite(v)]
 
 
 def _num(v: Any) -> float:
@@ -509,7 +517,8 @@ def run_cli(args: argparse.Namespace) -> int:
         print(json.dumps(to_jsonable({"summary": summary, "outputs": [str(p) for p in figs]}), indent=2))
     else:
         for name, s in summary.items():
-            print(f"[{name}] {s['cases']} cases ({s['diverged']} diverged, {s['stuck_at_optimum']} held): "
+            print(f"[{name}] {s['cases']} cases ({s['diverged']} diverged, {s['no_static_start']} without a "
+                  f"static start, {s['stuck_at_optimum']} held): "
                   f"max |F/F*-1| = {s['max_abs_rel_err_F']:.3g}, "
                   f"max |N/N*-1| = {s['max_abs_rel_err_N']:.3g}; "
                   f"threshold: max |F_sus/F_thr-1| = {s['max_abs_threshold_err_edge']:.3g}, lambda in "

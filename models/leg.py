@@ -99,6 +99,7 @@ class ContactSettings:
 def _settings_from_spec(spec: mujoco.MjSpec, name: str, lateral_slide: bool,
                         foot_radius: float) -> ContactSettings:
     opt = spec.option
+    # a fresh geom of a throwaway spec carries MuJoCo's default solref/solimp
     geom = spec.geom("foot") if name == "chosen" else spec.worldbody.add_geom()
     integ = {v: k for k, v in _INTEGRATORS.items()}[mujoco.mjtIntegrator(opt.integrator)]
     cone = {v: k for k, v in _CONES.items()}[mujoco.mjtCone(opt.cone)]

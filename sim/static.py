@@ -40,8 +40,8 @@ class StaticRun:
         F, N: friction and normal force at the end of the run (N).
         F_start, N_start: the same at t = 0 (after the pre-load) (N).
         sticks: the foot held (slip speed ≤ STICK_SPEED and displacement ≤ STICK_DISPLACEMENT).
-        slip_speed: |Δx| of the contact point over the hold window divided by its length (m/s).
-        displacement: x-displacement of the contact point from the start to the end (m).
+        slip_speed: |Δx| of the foot over the hold window divided by its length (m/s).
+        displacement: x-displacement of the foot from the start to the end of the run (m).
         penetration: the pre-load penetration ε (m). depth_end: penetration at the end (m).
         contact_offset: distance of the t = 0 contact point from the paper's P (m).
         in_contact: the foot touched the plane at the end of the run.
@@ -177,7 +177,8 @@ def _check(model: mujoco.MjModel, data: mujoco.MjData, what: str) -> None:
 
 
 def _foot_x(model: mujoco.MjModel, data: mujoco.MjData) -> float:
-    """Paper x of the foot sphere's lowest point (the contact point of a rolling-free foot) (m)."""
+    """Paper x of the foot sphere's centre (m): it moves with the contact point when the foot slides
+    (a rotation of link 2 by Δq at a 3 mm radius adds at most 3e-3·Δq m)."""
     body = model.body("plane_frame").id
     rot = data.xmat[body].reshape(3, 3)
     centre = rot.T @ (data.xpos[model.body("foot").id] - data.xpos[body])

@@ -173,7 +173,7 @@ def test_sweep_meets_the_issue_targets(slow_scale: str) -> None:
               else {"select": "heavy|Fig4", "threshold_points": 1, "with_default": False})
     result = friction.run(points=15, **kwargs)
     s = result["summary"]["chosen"]
-    assert s["diverged"] == 0 and s["stuck_at_optimum"] == s["cases"] >= 60
+    assert s["diverged"] == 0 and s["no_static_start"] == 0 and s["stuck_at_optimum"] == s["cases"] >= 60
     assert s["max_abs_rel_err_F"] <= 1e-4 and s["max_abs_rel_err_N"] <= 1e-4
     assert s["threshold_undetermined"] == 0
     assert 0.998 <= s["min_lam_stick"] and s["max_lam_slip"] <= 1.002
