@@ -296,3 +296,7 @@ def run_cli(args: argparse.Namespace) -> int:
         print("\n\n".join(format_result(r) for r in results))
         print(f"\nwrote {Path(args.out) / 'bench.json'}")
     return 0
+
+
+# the simulation benchmarks (static-rollout, report-quick) register themselves on import
+from experiments import bench_sim  # noqa: E402, F401

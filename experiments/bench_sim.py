@@ -1,0 +1,100 @@
+"""Simulation benchmarks of ``legval bench`` (registered into :data:`experiments.bench.BENCHMARKS`).
+
+- ``static-rollout``: the project's batched static sweep (:func:`sim.batch.simulate_static_batch`,
+  end to end: validation, model build/copy, contact pre-load, rollout, verdicts) against a bare
+  ``mujoco.rollout`` of the same models, initial states and controls, timed in the same run;
+  compared in steps per second (target ≥ 80 % of the bare rollout).
+- ``report-quick``: wall time of ``legval report`` (quick mode) in a temporary folder; its
+  baseline is the sum of the wall times of its sections run one by one as separate commands.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tempfile
+import time
+
+import mujoco
+import mujoco.rollout
+import numpy as np
+
+from experiments.bench import BENCHMARKS, STATIC_LP_LEG, BenchConfig, BenchResult, best_time, register
+from models.leg import resolve_settings
+from sim.batch import StaticCase, prepare, simulate_static_batch
+from sim.static import HOLD_TIME, SETTLE_TIME, quiet_mujoco_warnings
+from theory.static_force import max_friction
+
+#: the issue's target: batched sweep ≥ 80 % of the bare rollout's steps/s
+STATIC_ROLLOUT_TARGET = 0.8
+
+
+def static_cases(n: int) -> list[StaticCase]:
+    """n cases of the bench leg under its optimal torques at foot positions across the reach (γ = +1)."""
+    p = STATIC_LP_LEG
+    x = p.x_star * np.linspace(-0.8, 0.8, n)
+    opt = max_friction(p, x, 1)
+    return [StaticCase(p, float(x[i]), 1, float(opt.M1[i]), float(opt.M2[i])) for i in range(n)]
+
+
+@register("static-rollout", "batched static sweep (sim.batch) vs a bare mujoco.rollout, steps/s")
+def bench_static_rollout(config: BenchConfig) -> BenchResult:
+    """simulate_static_batch on n cases vs mujoco.rollout on the same prepared models (2 threads)."""
+    n = 8 if config.points <= 10_000 else 32
+    nthread = 2
+    cases = static_cases(n)
+    s = resolve_settings("chosen")
+    nstep = round(SETTLE_TIME / s.timestep) + round(HOLD_TIME / s.timestep)
+    with quiet_mujoco_warnings():
+        cand_s, runs = best_time(lambda: simulate_static_batch(cases, nthread=nthread), config.repeat)
+        cache: dict = {}
+        prepared = [prepare(c, s, cache) for c in cases]
+        models = [pr.model for pr in prepared]
+        state0 = np.stack([pr.state0 for pr in prepared])
+        ctrl = np.stack([pr.ctrl for pr in prepared])[:, None, :]
+        warm = np.stack([pr.warmstart for pr in prepared])
+
+        def bare() -> np.ndarray:
+            datas = [mujoco.MjData(models[0]) for _ in range(nthread)]
+            with mujoco.rollout.Rollout(nthread=nthread) as r:
+                return r.rollout(models, datas, state0, ctrl, nstep=nstep, initial_warmstart=warm)[0]
+
+        base_s, _ = best_time(bare, config.repeat)
+    steps = n * nstep
+    F_star = np.array([float(max_friction(c.params, c.x, 1).F) for c in cases])
+    rel = np.abs(np.array([r.F for r in runs]) / F_star - 1)
+    return BenchResult(
+        name="static-rollout", description=BENCHMARKS["static-rollout"].description,
+        candidate=f"simulate_static_batch: {n} cases x {nstep} steps, {nthread} threads, end to end",
+        baseline=f"bare mujoco.rollout.Rollout(nthread={nthread}) of the same models and states",
+        points=n, baseline_points=n, candidate_s=cand_s, baseline_s=base_s, baseline_extrapolated=False,
+        speedup=base_s / cand_s, max_rel_diff=float(rel.max()),
+        details={"candidate_steps_per_s": steps / cand_s, "baseline_steps_per_s": steps / base_s,
+                 "fraction_of_bare": base_s / cand_s, "target_fraction": STATIC_ROLLOUT_TARGET,
+                 "sticks": f"{sum(r.sticks for r in runs)}/{n}", "repeat": config.repeat,
+                 "compared": "max |F_sim/F* - 1| over the cases"})
+
+
+@register("report-quick", "wall time of `legval report` (quick) vs its sections run one by one")
+def bench_report_quick(config: BenchConfig) -> BenchResult:
+    """``legval report`` quick mode in a temporary folder, once; baseline: each section alone."""
+    from experiments.report import SECTIONS
+
+    legval = [sys.executable, "-m", "experiments.cli"]
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        subprocess.run(legval + ["report", "--out", f"{tmp}/report", "--quiet"], check=True,
+                       capture_output=True)
+        cand_s = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        for name, *_ in SECTIONS:
+            subprocess.run(legval + ["report", "--only", name, "--out", f"{tmp}/one-{name}", "--quiet"],
+                           check=True, capture_output=True)
+        base_s = time.perf_counter() - t0
+    return BenchResult(
+        name="report-quick", description=BENCHMARKS["report-quick"].description,
+        candidate="legval report (quick, all sections, one process)",
+        baseline=f"legval report --only SECTION, {len(SECTIONS)} separate processes",
+        points=len(SECTIONS), baseline_points=len(SECTIONS), candidate_s=cand_s, baseline_s=base_s,
+        baseline_extrapolated=False, speedup=base_s / cand_s, max_rel_diff=0.0,
+        details={"repeat": 1, "sections": [s[0] for s in SECTIONS]})

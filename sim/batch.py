@@ -1,0 +1,171 @@
+"""Batched static runs of the two-link leg through ``mujoco.rollout`` (many cases, one call, threads).
+
+:func:`simulate_static_batch` gives, for each case (leg, foot position, knee bend, constant
+torques), the same measurement as :func:`sim.static.run_static` inside
+:func:`experiments.friction.simulate_static` — pre-load to the rigid N of (1.20), torques from
+t = 0, settle, hold, stick/slip verdict — but integrates all cases in one
+``mujoco.rollout.Rollout.rollout`` call on ``nthread`` threads.
+
+One compiled model per distinct (leg, γ, settings): the model of another foot position differs only
+in the keyframe pose and in the foot/plane offsets of the pre-load (:func:`models.leg.build` uses
+the pose for nothing else), so each case gets a copy of that model with those fields rewritten.
+
+The contact force is read the way a plain ``mj_step`` loop leaves it: after a step, ``data`` holds
+the constraint forces computed at the state *before* that step, so F, N are evaluated by
+``mj_forward`` at the second-to-last recorded state (its solver warm start differs from the loop's:
+agreement is to the solver tolerance, not bitwise).
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import mujoco
+import mujoco.rollout
+import numpy as np
+
+from controllers.constant import ConstantTorques
+from models.leg import ContactSettings, StaticPose, build, resolve_settings, set_penetration, static_pose
+from sim.static import (
+    HOLD_TIME,
+    SETTLE_TIME,
+    STICK_DISPLACEMENT,
+    STICK_SPEED,
+    StaticRun,
+    _depth,
+    _foot_contact,
+    _foot_x,
+    contact_force_paper,
+    preload,
+    require_pressing,
+)
+from theory.errors import InvalidParameterError, SimulationDivergedError
+from theory.static_force import LegParams, contact_force
+
+_STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+
+
+@dataclass(frozen=True)
+class StaticCase:
+    """One static run: the leg, foot position x (m), knee bend γ, constant torques M1, M2 (N·m)."""
+
+    params: LegParams
+    x: float
+    gamma: int
+    M1: float
+    M2: float
+
+
+@dataclass
+class _Prepared:
+    model: mujoco.MjModel
+    pose: StaticPose
+    state0: np.ndarray
+    warmstart: np.ndarray
+    ctrl: np.ndarray
+    F0: float
+    N0: float
+    offset: float
+    eps: float
+    x_start: float
+
+
+def _model_for(cache: dict, case: StaticCase, s: ContactSettings, pose: StaticPose) -> mujoco.MjModel:
+    key = (case.params, case.gamma, s)
+    if key not in cache:
+        cache[key] = build(case.params, case.x, case.gamma, s)
+    model = copy.copy(cache[key])
+    k = model.key("static_start").id
+    model.key_qpos[k, :2] = [pose.q1, pose.q2]
+    return model
+
+
+def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepared:
+    """Validate a case, build (or copy) its model and pre-load its contact (:func:`sim.static.preload`)."""
+    torques = ConstantTorques(case.M1, case.M2)
+    pose = static_pose(case.params, case.x, case.gamma)
+    _, N_rig = (float(v) for v in contact_force(case.params, case.x, case.gamma, torques.M1, torques.M2))
+    require_pressing(N_rig)
+    model = _model_for(cache, case, settings, pose)
+    set_penetration(model, case.params, pose, 0.0)
+    data = mujoco.MjData(model)
+    eps = preload(model, data, case.params, pose, torques, N_rig)
+    F0, N0, p0 = contact_force_paper(model, data)
+    state0 = np.empty(mujoco.mj_stateSize(model, _STATE))
+    mujoco.mj_getState(model, data, state0, _STATE)
+    return _Prepared(model=model, pose=pose, state0=state0, warmstart=data.qacc_warmstart.copy(),
+                     ctrl=data.ctrl.copy(), F0=F0, N0=N0,
+                     offset=float(math.hypot(p0[0] - pose.x, p0[1] + case.params.h)), eps=eps,
+                     x_start=_foot_x(model, data))
+
+
+def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, n_hold: int) -> StaticRun:
+    model = p.model
+    data = mujoco.MjData(model)
+    dt = model.opt.timestep
+    if not np.all(np.isfinite(states)):
+        raise SimulationDivergedError(f"the static run of case x={case.x} m, gamma={case.gamma}, "
+                                      f"M1={case.M1}, M2={case.M2} diverged (non-finite rollout state)")
+
+    def at(i: int, forward: bool = False) -> None:
+        mujoco.mj_setState(model, data, states[i], _STATE)
+        data.ctrl[:] = p.ctrl
+        (mujoco.mj_forward if forward else mujoco.mj_kinematics)(model, data)
+
+    at(n_settle - 1)
+    x_hold = _foot_x(model, data)
+    at(n_settle + n_hold - 1)
+    x_end = _foot_x(model, data)
+    at(n_settle + n_hold - 2, forward=True)  # the forces a plain mj_step loop leaves in data
+    F, N, _ = contact_force_paper(model, data)
+    slip_speed = abs(x_end - x_hold) / (n_hold * dt)
+    displacement = x_end - p.x_start
+    in_contact = _foot_contact(model, data) is not None
+    sticks = in_contact and slip_speed <= STICK_SPEED and abs(displacement) <= STICK_DISPLACEMENT
+    return StaticRun(F=F, N=N, F_start=p.F0, N_start=p.N0, sticks=bool(sticks), slip_speed=slip_speed,
+                     displacement=displacement, penetration=p.eps, depth_end=_depth(model, data),
+                     contact_offset=p.offset, in_contact=in_contact, settle_time=n_settle * dt,
+                     hold_time=n_hold * dt)
+
+
+def rollout_cases(prepared: Sequence[_Prepared], nstep: int, nthread: int = 2) -> np.ndarray:
+    """One ``Rollout.rollout`` over the prepared cases: states (ncase, nstep, nstate)."""
+    models = [p.model for p in prepared]
+    datas = [mujoco.MjData(models[0]) for _ in range(nthread)]
+    state0 = np.stack([p.state0 for p in prepared])
+    ctrl = np.stack([p.ctrl for p in prepared])[:, None, :]
+    warm = np.stack([p.warmstart for p in prepared])
+    with mujoco.rollout.Rollout(nthread=nthread) as r:
+        states, _ = r.rollout(models, datas, state0, ctrl, nstep=nstep, initial_warmstart=warm)
+    return states
+
+
+def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSettings | str = "chosen",
+                          settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME,
+                          nthread: int = 2) -> list[StaticRun]:
+    """Static runs of many cases in one threaded rollout; one :class:`~sim.static.StaticRun` per case.
+
+    Args:
+        cases: the runs (each validated as by ``simulate_static``; all with the same settings).
+        settings: contact settings or preset name. settle_time, hold_time: s. nthread: ≥ 1.
+
+    Raises:
+        InvalidParameterError: no cases, nthread < 1. UnreachableFootError, SingularConfigurationError,
+        ModelError (pose, N ≤ 0 (1.18)): for the first bad case, before any stepping.
+        SimulationDivergedError: a case's state became non-finite.
+    """
+    if not cases:
+        raise InvalidParameterError("simulate_static_batch needs at least one case")
+    if not (isinstance(nthread, int) and nthread >= 1):
+        raise InvalidParameterError(f"nthread must be an integer >= 1; got {nthread!r}")
+    s = resolve_settings(settings)
+    cache: dict = {}
+    prepared = [prepare(c, s, cache) for c in cases]
+    dt = s.timestep
+    n_settle, n_hold = round(settle_time / dt), round(hold_time / dt)
+    states = rollout_cases(prepared, n_settle + n_hold, nthread)
+    return [_verdict(c, p, states[i], n_settle, n_hold) for i, (c, p) in enumerate(zip(cases, prepared,
+                                                                                           strict=True))]
