@@ -421,6 +421,20 @@ def _extrema_pairs(p: LegParams) -> tuple[float, float] | None:
     return None if left.size == 0 else (float(xm), float(left[-1]))
 
 
+def _merge_sweep(legs: list[LegParams], values: np.ndarray, name: str) -> tuple[dict, bool]:
+    """Extrema left of x1 along a sweep of μ or h: (row, whether §4.1's description holds)."""
+    seq = [_extrema_pairs(p) for p in legs]
+    have = [s is not None for s in seq]
+    pairs = [s for s in seq if s is not None]
+    crit = next((float(v) for v, hv in zip(values, have, strict=True) if not hv), None)
+    after = have[have.index(False):] if False in have else []
+    row = {"l2": legs[0].l2, "sweep": name, "values": values.tolist(), "critical": crit,
+           "x_max": [s[0] for s in pairs], "F_min": [s[1] for s in pairs]}
+    good = (have[0] and crit is not None and not any(after)
+            and monotone_seq(row["x_max"], -1, 1e-6) and monotone_seq(row["F_min"], 1, 1e-6))
+    return row, good
+
+
 @LEDGER.claim("§4.1 extrema", "«При "'"небольших"'" μ и h ... F* сначала возрастает, затем, пройдя "
                                                   "(локальный) "
                               "максимум, убывает, и ... пройдя минимум, вновь возрастает. По мере "
@@ -434,23 +448,19 @@ def extrema_merge() -> ClaimResult:
     mus = np.geomspace(0.1, 4.0, 14)
     rows, fails = [], []
     for l2 in L2_ATLAS:
-        for h in (0.24, 0.28):
-            seq = [_extrema_pairs(leg(l2, h, float(m), 10.0)) for m in mus]
-            have = [s is not None for s in seq]
-            pairs = [s for s in seq if s is not None]
-            crit = next((float(m) for m, hv in zip(mus, have, strict=True) if not hv), None)
-            after = have[have.index(False):] if False in have else []
-            row = {"l2": l2, "h": h, "mu_crit": crit, "x_max": [s[0] for s in pairs],
-                   "F_min": [s[1] for s in pairs]}
+        sweeps = [([leg(l2, h, float(m), 10.0) for m in mus], mus, f"mu at h={h}") for h in (0.24, 0.28)]
+        hs = np.linspace(max(L1, l2) + 0.01, L1 + l2 - 0.01, 8)  # (4.2), (4.3)
+        sweeps.append(([leg(l2, float(h), 0.5, 10.0) for h in hs], hs, "h at mu=0.5"))
+        for legs, values, name in sweeps:
+            row, good = _merge_sweep(legs, values, name)
             rows.append(row)
-            good = (have[0] and crit is not None and not any(after)
-                    and monotone_seq(row["x_max"], -1, 1e-6) and monotone_seq(row["F_min"], 1, 1e-6))
             if not good:
                 fails.append(row)
-    msg = "; ".join(f"l2={r['l2']}, h={r['h']}: mu_crit={r['mu_crit']}" for r in rows)
-    return verdict(not fails, f"gamma=1, M2⁰=10 N·m, mu on {mus.size} values from 0.1 to 4: a max-min pair "
-                   f"left of x1 at mu=0.1, max moving left and min value rising with mu, pair gone beyond "
-                   f"mu_crit: {msg}", rows=rows, counterexamples=fails[:2])
+    msg = "; ".join(f"l2={r['l2']}, {r['sweep']}: critical {r['critical']}" for r in rows)
+    return verdict(not fails, f"gamma=1, M2⁰=10 N·m, sweeps of mu (0.1..4, 14 values) and h (8 values over "
+                   "(4.2)-(4.3)): a max-min pair left of x1 at the smallest value, max moving left and min "
+                   f"value rising, pair gone beyond the critical value: {msg}", rows=rows,
+                   counterexamples=fails[:2])
 
 
 @LEDGER.claim("§4.1 x̃", "«имеется точка x̃ (зависящая от h, μ и M2⁰), левее которой функция F*(x, l2) "
