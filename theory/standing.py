@@ -528,8 +528,8 @@ def classify(j: float, delta: float, h: float) -> Portrait:
 class KappaType(enum.Enum):
     """Shape of the curve κ(θ) = ±√f(θ) (Fig. 4), the strips 1°–3° of Fig. 5.
 
-    1°: h < min(j, 2√(j − 1)) — f has no roots, poles θ_h1, θ_h2;
-    2°: 2√(j − 1) ≤ h < j (only j < 2) — poles and four roots θ1..θ4;
+    1°: h < 2√(j − 1) for j < 2, h < j for j ≥ 2 — f has no roots, poles θ_h1, θ_h2;
+    2°: 2√(j − 1) ≤ h < j, j < 2 — poles and four roots θ1..θ4;
     3°: h ≥ j — no poles (h = j: a removable point at −π), roots θ1, θ4.
 
     j = 1 (a point-mass body) is counted as 3°: then f = cos θ identically (the pole cancels),
@@ -546,7 +546,7 @@ def kappa_type(j: float, h: float) -> KappaType:
     _check_jdh(j, 0.0, h)
     if h >= j or j == 1:
         return KappaType.THREE
-    if h < 2 * math.sqrt(j - 1):
+    if j >= 2 or h < 2 * math.sqrt(j - 1):     # j ≥ 2: the real roots have |cos θ| > 1
         return KappaType.ONE
     return KappaType.TWO
 
@@ -634,13 +634,13 @@ def fig5_region(j: float, delta: float, h: float) -> Fig5Region:
     Strip 1°: sub-regions а, б, в, г are the portrait types. Strip 2° (j < 2): а (r < j),
     б (r ≥ j, δ ≤ δ₁: type г with δ < √(2 − j)), в (δ₁ < δ < δ₂: type д), г (δ₂ ≤ δ ≤ 1: type г
     with δ > √(2 − j)), д (δ > 1: type в). Strip 3°: а (δ ≤ δ₂: type д), б (δ₂ < δ ≤ 1: type г),
-    в (δ > 1: type в).
+    в (δ > 1: type в). j = 1 (outside the paper's Fig. 5) is labelled by the portrait letter.
     """
     strip, portrait = kappa_type(j, h), classify(j, delta, h)
     p = portrait.cyrillic
     if strip is KappaType.TWO:
         sector = {"а": "а", "д": "в", "в": "д"}.get(p) or ("б" if delta < math.sqrt(2 - j) else "г")
-    elif strip is KappaType.THREE:
+    elif strip is KappaType.THREE and j > 1:
         sector = {"д": "а", "г": "б", "в": "в"}[p]
     else:
         sector = p

@@ -411,7 +411,8 @@ def test_3_1_factorization_of_R_z(name):
                     err_msg="R_z vs (3.1)")
 
 
-@pytest.mark.parametrize("jh", [(1.5, 0.5), (1.5, 1.45), (1.5, 2.0), (3.0, 1.0), (3.0, 3.5), (1.0, 0.7)],
+@pytest.mark.parametrize("jh", [(1.5, 0.5), (1.5, 1.45), (1.5, 2.0), (3.0, 1.0), (3.0, 2.9), (3.0, 3.5),
+                                (1.0, 0.7)],
                          ids=lambda v: f"j{v[0]}-h{v[1]}")
 def test_kappa_strips_roots_and_poles_match_numerics(jh):
     """kappa_type, kappa_roots, kappa_poles agree with the numerical sign changes of the
@@ -795,3 +796,20 @@ def test_liftoff_many_agrees_with_liftoff_and_rejects_bad_input():
     p = standing.BipedParams(20.0, 0.3, 0.9, 0.05, 0.4)
     b = standing.liftoff_many(*p.nondimensional(), [-3.1], [3.0])
     assert_allclose(b.to_si(p).tau, b.tau * p.time_scale, rtol=1e-15, err_msg="t (s)")
+
+
+def test_fig5_region_covers_the_parameter_space():
+    """Every (j, δ, h) gets a label whose strip and portrait are kappa_type and classify, and the
+    sector letters are the paper's: strip 3° never has а/б portraits (r ≥ h ≥ j), strip 2°
+    never б (r < j with δ > 1 needs h² < j² − 1 < 4(j − 1) for 1 < j < 2)."""
+    rng = np.random.default_rng(5)
+    for _ in range(2000):
+        j = 1.0 if rng.random() < 0.1 else rng.uniform(1, 4)
+        delta, h = rng.uniform(0, 2.5), rng.uniform(0.01, 4)
+        reg = standing.fig5_region(j, delta, h)
+        assert reg.strip is standing.kappa_type(j, h) and reg.portrait is standing.classify(j, delta, h)
+        assert reg.sector in "абвгд" and reg.label.startswith(reg.strip.value)
+        if reg.strip is standing.KappaType.THREE and j > 1:
+            assert reg.portrait.cyrillic not in "аб"
+        if reg.strip is standing.KappaType.TWO:
+            assert reg.portrait is not standing.Portrait.B
