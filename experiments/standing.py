@@ -192,10 +192,13 @@ PARAMETER_SETS: dict[str, tuple[standing.BipedParams, tuple[float, ...]]] = {
     "g-wide": (standing.BipedParams(10.0, 0.5, 2.5, 0.475, 0.9), (0.1, 0.2, 0.3)),
     "g-narrow": (standing.BipedParams(10.0, 0.25, 0.1875, 0.225, 0.25), (0.05, 0.1)),
 }
-#: contact settings compared: the chosen ones, a coarser step/softer contact, MuJoCo's defaults
+#: contact settings compared: the chosen ones, one change at a time, and MuJoCo's defaults
 CONTACTS: dict[str, ContactSettings] = {
     "chosen": ContactSettings(),
     "dt0.5ms": ContactSettings(timestep=5e-4, solref=(2e-3, 1.0)),
+    "default-softness": ContactSettings(solref=ContactSettings.mujoco_default().solref,
+                                        solimp=ContactSettings.mujoco_default().solimp),
+    "pyramidal": ContactSettings(cone="pyramidal", impratio=1.0),
     "mujoco-default": ContactSettings.mujoco_default(),
 }
 #: lift-off start grid, nondimensional (θ0 rad, θ'0 per unit τ) on a-small; the starts with
@@ -258,13 +261,15 @@ def liftoff_starts(params: standing.BipedParams) -> list[tuple[float, float]]:
 
 
 def liftoff_cases(full: bool) -> list[Case]:
-    """Starts that leave R_z > 0 (on a-small, μ = 500 so the foot does not slip first)."""
+    """Starts that leave R_z > 0 (on a-small, μ = 500 so the foot does not slip first); quick: every
+    4th start, all contact settings on the first two."""
     params = PARAMETER_SETS["a-small"][0].replace(mu=500.0)
     cases = []
-    for theta0, w0 in liftoff_starts(params)[slice(None) if full else slice(0, None, 4)]:
+    starts = liftoff_starts(params)[slice(None) if full else slice(0, None, 4)]
+    for i, (theta0, w0) in enumerate(starts):
         event = standing.liftoff(*_jdh(params), theta0, w0).to_si(params)
         omega0 = float(standing.to_si(params, omega=w0).omega)
-        for contact in (CONTACTS if full else ("chosen", "dt0.5ms")):
+        for contact in (CONTACTS if (full or i < 2) else ("chosen", "dt0.5ms")):
             cases.append(Case("liftoff", "a-small", params, theta0, omega0, event.t + 0.01,
                               contact=contact, t_theory=event.t))
     return cases
@@ -301,16 +306,18 @@ def slip_cases(full: bool) -> list[Case]:
 
 
 def legmass_cases(full: bool) -> list[Case]:
-    """1.6 periods (quick) or 5 (full) on a-small per leg_mass/M; weightless, and (full) weighted legs."""
-    base, amplitudes = PARAMETER_SETS["a-small"]
-    amp = amplitudes[1]
-    period = standing.period_lower(*_jdh(base), amp) * base.time_scale
+    """1.6 periods at amplitude 0.2 rad per leg_mass/M: a-small with weightless legs (quick); full
+    adds weighted legs and the set g-wide (docs/contact-model.md, "Biped")."""
     cases = []
-    for ratio in LEG_MASS_RATIOS:
-        for weight in ((False, True) if full else (False,)):
-            params = base.replace(leg_mass=ratio * base.M)
-            cases.append(Case("legmass", "a-small", params, lower_equilibrium(base) - amp, 0.0,
-                              (5.05 if full else 1.6) * period, amplitude=amp, leg_weight=weight))
+    for name in (("a-small", "g-wide") if full else ("a-small",)):
+        base, amplitudes = PARAMETER_SETS[name]
+        amp = amplitudes[1]
+        period = standing.period_lower(*_jdh(base), amp) * base.time_scale
+        for ratio in LEG_MASS_RATIOS:
+            for weight in ((False, True) if full else (False,)):
+                cases.append(Case("legmass", name, base.replace(leg_mass=ratio * base.M),
+                                  lower_equilibrium(base) - amp, 0.0, 1.6 * period, amplitude=amp,
+                                  leg_weight=weight))
     return cases
 
 
@@ -540,8 +547,11 @@ def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval standing``."""
     parser.add_argument("--full", action="store_true",
                         help="every parameter set x amplitude x contact setting, all lift-off starts, "
-                             "5-period leg-mass runs with and without leg weight (tens of minutes)")
+                             "leg-mass runs with and without leg weight on two sets (~30 min of CPU)")
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    from sim.render import add_video_argument  # --video PATH (experiments/videos.py)
+
+    add_video_argument(parser)
 
 
 def run_cli(args: argparse.Namespace) -> int:
@@ -557,4 +567,7 @@ def run_cli(args: argparse.Namespace) -> int:
         for contact, entry in payload["summary"].items():
             print(f"{contact}: {entry}")
         print(f"wrote {', '.join(payload['files'])} to {args.out}")
+    from experiments.videos import write_from_args  # --video PATH: balancing, then a lift-off
+
+    write_from_args("standing", args)
     return 0

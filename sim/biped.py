@@ -182,12 +182,11 @@ def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.B
 
 
 def _check_finite(model: mujoco.MjModel, data: mujoco.MjData) -> None:
-    bad = [w for w in (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
-                       mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADCTRL)
-           if data.warning[w].number > 0]
+    bad = [name for name, w in mujoco.mjtWarning.__members__.items()
+           if name != "mjNWARNING" and data.warning[w].number > 0]
     if bad or not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))):
         raise SimulationDivergedError(
-            f"MuJoCo diverged at t={data.time:.6f} s (warnings {[w.name for w in bad]}, "
+            f"MuJoCo diverged at t={data.time:.6f} s (warnings {bad}, "
             f"qpos finite={bool(np.all(np.isfinite(data.qpos)))}): check the timestep and contact settings")
 
 

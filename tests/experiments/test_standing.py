@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -47,6 +48,13 @@ def test_normal_and_tangential_force_follow_the_theory(oscillation: StandingResu
     assert_allclose(oscillation.Rz, rz, atol=2e-3, err_msg="R_z (units Mg) vs (1.8) at the measured state")
     assert_allclose(oscillation.Ry, ry, atol=2e-3, err_msg="R_y (units Mg) vs theory at the measured state")
     assert oscillation.Rz.min() > 0.5, "the run stays well inside R_z > 0"
+    # the printed (1.8), +θ'²(h + j cos θ), is off by 0.15 Mg on this run (docs/errata.md)
+    j, delta, h = SMALL_A.nondimensional()
+    w = oscillation.omega * SMALL_A.time_scale
+    c = np.cos(oscillation.theta)
+    printed = (j * (j - 1) + j * c * (h + c) + w**2 * (h + j * c)) / (
+        j * np.asarray(standing.Phi(oscillation.theta, j, delta, h)))
+    assert np.max(np.abs(oscillation.Rz - printed)) > 0.1, "the simulation tells the printed (1.8) apart"
     assert oscillation.liftoff_time is None and oscillation.slip_time is None
 
 
@@ -129,3 +137,30 @@ def test_five_periods_in_portraits_a_and_g(slow_scale: str) -> None:
         assert_allclose(r.theta, theta, atol=0.01 * AMPLITUDE, err_msg="theta over 5 periods")
         assert_allclose(sim, exact, rtol=5e-3, err_msg="period")
         assert_allclose(r.Rz, rz, atol=0.01, err_msg="R_z over 5 periods")
+
+
+def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:
+    """``legval standing`` end to end on two short cases (the case lists are cut down, the code
+    path is the real one): CSVs, JSON with provenance and contact settings, figures."""
+    import json
+
+    from experiments import cli
+    from experiments import standing as exp
+
+    lift = exp.liftoff_cases(False)[:1]   # 24 ms lift-off run
+    osc = [dataclasses.replace(c, duration=1.6 * c.duration / 5.05) for c in exp.oscillation_cases(False)[:1]]
+    monkeypatch.setattr(exp, "oscillation_cases", lambda full: osc)
+    monkeypatch.setattr(exp, "liftoff_cases", lambda full: lift)
+    monkeypatch.setattr(exp, "slip_cases", lambda full: [])
+    monkeypatch.setattr(exp, "legmass_cases", lambda full: [])
+    assert cli.main(["standing", "--out", str(tmp_path), "--workers", "1", "--quiet"]) == 0
+    payload = json.loads((tmp_path / "standing.json").read_text())
+    assert payload["provenance"]["versions"]["mujoco"] != "not installed"
+    assert payload["provenance"]["contacts"]["chosen"]["timestep"] == 1e-4
+    for name in ("oscillation.csv", "liftoff.csv", "theta_Rz.png", "phase_plane.png", "liftoff.png"):
+        assert (tmp_path / name).stat().st_size > 0, name
+    chosen = payload["summary"]["chosen"]
+    # the same numbers as the unit tests above measure (0.38 % theta, 6e-5 R_z; lift-off +0.07 ms)
+    assert chosen["theta_err_over_amplitude_max"] < 0.01
+    assert chosen["Rz_err_max"] < 0.01
+    assert chosen["liftoff_within_tolerance"] is True
