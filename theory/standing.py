@@ -19,6 +19,15 @@ eliminating Q yields (1.2). Printed disagreements are recorded in docs/errata.md
 
 At a critical angle Φ(θ) = 0 the laws that divide by Φ return ±inf (or NaN for 0/0) without a
 warning; :func:`liftoff` stops before reaching such a point.
+
+Contents: pointwise laws (Phi, dPhi, d2Phi, theta_ddot, F_potential, first_integral, hip_torque,
+vertical_reaction, horizontal_reaction); parameters and units (BipedParams, to_si,
+to_nondimensional — every τ, θ', q, R result converts through these two); §2 stationary_points,
+critical_points, stability_bound_h, lower_equilibrium_stable, linear_coefficient,
+continuous_passage (2.8), omega_at_critical (2.9), c_star, theta_ddot_at_critical, classify
+(Portrait); §3 kappa_f, kappa, kappa_poles, kappa_roots, kappa_type (KappaType), rz_positive,
+stability_deltas, fig5_region (Fig5Region); §4 single_connected(_si); lift-off: liftoff
+(LiftoffResult), liftoff_many (LiftoffBatch); periods: period_lower, period_lower_linear.
 """
 
 from __future__ import annotations
@@ -450,7 +459,8 @@ def omega_at_critical(j: float, delta: float, h: float) -> float | None:
 
         θ'² = j(δ + sin θ*₂)/Φ'(θ*₂) = j[δ(r² − j) − h√(r² − j²)] / (r²√(r² − j²)).
 
-    Returns None when (2.8) fails (no real finite speed) or r ≤ j.
+    Returns None when (2.8) fails (no real finite speed) or r ≤ j. In rad/s:
+    ``to_si(params, omega=value).omega``.
     """
     if not continuous_passage(j, delta, h):
         return None
@@ -692,7 +702,8 @@ class LiftoffResult:
 
     Attributes:
         tau: nondimensional time of the event, or None (reason BOUNDED or TAU_MAX).
-        theta: θ at the event (rad), or None.
+        theta: θ at the event (rad, continuous along the motion — not wrapped into [−2π, 0]),
+            or None.
         omega: θ' at the event (rad per unit τ), or None (also None at Φ = 0, where θ' = ±inf
             unless the orbit is the continuous one through θ*₂).
         reason: :class:`LiftoffReason`.
@@ -914,6 +925,8 @@ def _require_stable_lower(j: float, delta: float, h: float) -> float:
 def period_lower_linear(j: float, delta: float, h: float) -> float:
     """Small-oscillation period about θ°₁ from (2.3): T = 2π√(Φ(θ°₁)/(j√(1 − δ²))) (τ units).
 
+    In seconds: ``to_si(params, tau=T).t``.
+
     Raises:
         InvalidParameterError: δ ≥ 1 or the lower equilibrium is unstable ((2.6) fails).
     """
@@ -935,6 +948,9 @@ def period_lower(j: float, delta: float, h: float, amplitude: float) -> float:
 
     Args:
         amplitude: θ°₁ − θa (rad), > 0.
+
+    Returns:
+        T in τ units (in seconds: ``to_si(params, tau=T).t``); accurate to ~1e-11 relative.
 
     Raises:
         InvalidParameterError: δ ≥ 1, (2.6) fails, amplitude ≤ 0, or the motion from θa is not an
