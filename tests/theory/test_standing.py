@@ -813,3 +813,18 @@ def test_fig5_region_covers_the_parameter_space():
             assert reg.portrait.cyrillic not in "аб"
         if reg.strip is standing.KappaType.TWO:
             assert reg.portrait is not standing.Portrait.B
+
+
+@pytest.mark.parametrize("jh", [(1.5, 0.8), (1.2, 1.0), (3.0, 2.0)], ids=lambda v: f"j{v[0]}-h{v[1]}")
+def test_double_critical_point_at_r_equal_j_is_the_right_pole(jh):
+    """§3 1°в/1°г: at δ = √(j² − h²) (r = j) the critical lines merge, θ*₁ = θ*₂ = θ_h2, the right
+    asymptote of f (1e-7: a one-ulp δ opens the double root by √(r² − j²) ~ 1e-8); just above, they separate
+    to either side of θ_h2 (θ*₁ moves left, θ*₂ right)."""
+    j, h = jh
+    d0 = np.nextafter(np.sqrt(j**2 - h**2), np.inf)   # r ≥ j in floating point
+    crit = standing.critical_points(j, d0, h)          # one or two roots ~√(r² − j²) ≲ 1e-7 apart
+    th_h2 = standing.kappa_poles(j, h)[1]
+    assert crit.size in (1, 2)
+    assert_allclose(crit, th_h2, atol=1e-7, err_msg="theta* at r = j")
+    c1, c2 = standing.critical_points(j, d0 + 1e-3, h)
+    assert c1 < th_h2 < c2
