@@ -33,6 +33,9 @@ TYPE_SETS = {
     "type3-j6": (6.0, 4.0, 2.0),
     "type4-h<j": (2.0, 3.0, 1.0),
     "type4-h>j": (1.5, 2.0, 3.0),
+    "type3-p-two-roots": (2.0, 1.5, 0.5),     # j < 4, h < (4 − j)/3: p has a second root near −π
+    "type2-j5": (5.0, 1.5, 0.2),
+    "type4-j1.2": (1.2, 1.1, 1.5),
 }
 EXPECTED_TYPE = {k: k[4] for k in TYPE_SETS}
 
