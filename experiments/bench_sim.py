@@ -4,6 +4,11 @@
   end to end: validation, model build/copy, contact pre-load, rollout, verdicts) against a bare
   ``mujoco.rollout`` of the same models, initial states and controls, timed in the same run;
   compared in steps per second (target ≥ 80 % of the bare rollout).
+- ``servo-batch``: the servo-controlled biped batched over K MjData with one vectorized controller
+  evaluation per step (:func:`sim.biped_batch.run_batch`) against bare ``mj_step`` on the same
+  model replaying the batched run's controls open-loop (same states, no controller), in robot-steps
+  per second (target ≥ 50 %); for reference also the per-robot Python servo
+  (:func:`sim.biped.run` with :class:`controllers.servo.StandingServo`) on one robot.
 - ``report-quick``: wall time of ``legval report`` (quick mode) in a temporary folder; its
   baseline is the sum of the wall times of its sections run one by one as separate commands.
 """
@@ -73,6 +78,59 @@ def bench_static_rollout(config: BenchConfig) -> BenchResult:
                  "fraction_of_bare": base_s / cand_s, "target_fraction": STATIC_ROLLOUT_TARGET,
                  "sticks": f"{sum(r.sticks for r in runs)}/{n}", "repeat": config.repeat,
                  "compared": "max |F_sim/F* - 1| over the cases"})
+
+
+#: the issue's target: batched closed loop ≥ 50 % of bare mj_step's steps/s
+SERVO_BATCH_TARGET = 0.5
+
+
+@register("servo-batch", "batched closed-loop biped (sim.biped_batch) vs bare mj_step replaying its controls")
+def bench_servo_batch(config: BenchConfig) -> BenchResult:
+    """K = 32 (quick) or 64 robots of the "a-medium" biped for 0.03 s (300 steps each)."""
+    from controllers.servo import StandingServo
+    from models.biped import ContactSettings, build
+    from sim.biped import initial_state, run
+    from sim.biped_batch import BatchServo, run_batch, start_batch
+    from theory import standing
+
+    params = standing.BipedParams(10.0, 0.5, 2.5, 0.125, 0.75)
+    K = 32 if config.points <= 10_000 else 64
+    duration = 0.03
+    model = build(params, ContactSettings())
+    servo = StandingServo(model, params)
+    theta0, omega0 = np.linspace(0.1, 0.4, K), np.zeros(K)
+    best_c = best_b = np.inf
+    for _ in range(config.repeat):
+        datas = start_batch(model, params, theta0, omega0, servo)
+        t0 = time.perf_counter()
+        traj = run_batch(model, datas, BatchServo(model, params, servo), duration)
+        best_c = min(best_c, time.perf_counter() - t0)
+        replay = start_batch(model, params, theta0, omega0, servo)
+        n = traj.t.size
+        t0 = time.perf_counter()
+        for k in range(n):
+            for i, d in enumerate(replay):
+                d.ctrl[:] = traj.ctrl[i, k]
+                mujoco.mj_step(model, d)
+        best_b = min(best_b, time.perf_counter() - t0)
+    d1 = mujoco.MjData(model)
+    sv = StandingServo(model, params)
+    initial_state(model, d1, params, float(theta0[0]), 0.0, sv)
+    t0 = time.perf_counter()
+    single = run(model, d1, sv, 0.01)
+    single_rate = single.t.size / (time.perf_counter() - t0)
+    steps = traj.steps
+    hip = float(np.nanmax(np.abs(traj.hip)))
+    return BenchResult(
+        name="servo-batch", description=BENCHMARKS["servo-batch"].description,
+        candidate=f"run_batch: {K} robots x {n} steps, vectorized servo",
+        baseline=f"mj_step per robot ({K} MjData), replaying the batched controls open-loop",
+        points=K, baseline_points=K, candidate_s=best_c, baseline_s=best_b, baseline_extrapolated=False,
+        speedup=best_b / best_c, max_rel_diff=hip,
+        details={"candidate_steps_per_s": steps / best_c, "baseline_steps_per_s": steps / best_b,
+                 "fraction_of_bare": best_b / best_c, "target_fraction": SERVO_BATCH_TARGET,
+                 "per_robot_python_servo_steps_per_s": single_rate, "repeat": config.repeat,
+                 "compared": "max |hip point offset| (m) over the batched run (servo constraint)"})
 
 
 @register("report-quick", "wall time of `legval report` (quick) vs its sections run one by one")
