@@ -4,7 +4,8 @@ Each section is an ordinary ``legval`` command run into ``report/<section>/`` (q
 ``--full`` passes ``--full`` on; a command that takes ``--video`` is asked for
 ``report/<section>/video.mp4``). The report then *assembles* what the commands wrote —
 figures (PNG/SVG), videos (MP4), tables (CSV), ledgers and results (JSON) — into
-``report/index.html`` and ``report/results.json``. It computes nothing itself. A section
+``report/index.html`` and ``report/results.json`` (every number on the page: each section's
+JSON files and CSV rows, the docs ledgers and the provenance). It computes nothing itself. A section
 whose command fails is shown as failed with its error, never silently dropped.
 """
 
@@ -14,6 +15,7 @@ import argparse
 import csv
 import html
 import json
+import re
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -74,7 +76,7 @@ def run_cli(args: argparse.Namespace) -> int:
     docs = {name: _read_doc(name) for name in _DOCS}
     prov = provenance({"full": bool(args.full), "sections": [r.id for r in results]},
                       wall_time_s=wall)
-    write_json(out / "results.json", {"provenance": prov, "sections": results})
+    write_json(out / "results.json", {"provenance": prov, "sections": results, "docs": docs})
     (out / "index.html").write_text(render_html(results, docs, prov, out))
     failed = [r.id for r in results if r.status == "failed"]
     summary = {"report": str(out / "index.html"), "wall_time_s": round(wall, 1),
@@ -117,7 +119,17 @@ def _run_section(sid: str, words: tuple[str, ...], title: str, out: Path,
     res.files = sorted(str(p.relative_to(out)) for p in folder.rglob("*") if p.is_file()) \
         if folder.exists() else []
     res.data = {f: json.loads((out / f).read_text()) for f in res.files if f.endswith(".json")}
+    res.data |= {f: _csv_rows(out / f) for f in res.files if f.endswith(".csv")}
     return res
+
+
+def _csv_rows(path: Path) -> list[list[str]]:
+    """The rows of a CSV file (header first); ``#`` lines (e.g. ``# provenance: {...}``) are comments."""
+    try:
+        with open(path, newline="") as fh:
+            return list(csv.reader(line for line in fh if not line.startswith("#")))
+    except OSError:
+        return []
 
 
 def _read_doc(name: str) -> str:
@@ -202,11 +214,7 @@ def _claims_table(claims: list[dict[str, Any]]) -> str:
 
 
 def _csv_table(path: Path, max_rows: int = 40) -> str:
-    try:
-        with open(path, newline="") as fh:  # '#' lines (e.g. '# provenance: {...}') are comments
-            rows = list(csv.reader(line for line in fh if not line.startswith("#")))
-    except OSError:
-        return ""
+    rows = _csv_rows(path)
     if not rows:
         return ""
     head = "".join(f"<th>{html.escape(c)}</th>" for c in rows[0])
@@ -217,13 +225,14 @@ def _csv_table(path: Path, max_rows: int = 40) -> str:
 
 
 def markdown_to_html(text: str) -> str:
-    """Minimal Markdown (headings, pipe tables, paragraphs, code spans) for the docs ledgers."""
+    r"""Minimal Markdown (headings, pipe tables with ``\|`` escapes, paragraphs, code spans, bold)
+    for the docs ledgers."""
     out, table, para = [], [], []
 
     def flush() -> None:
         if table:
-            cells = [[c.strip() for c in row.strip().strip("|").split("|")] for row in table
-                     if not set(row.replace("|", "").strip()) <= set("-: ")]
+            cells = [[c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", row.strip().strip("|"))]
+                     for row in table if not set(row.replace("|", "").strip()) <= set("-: ")]
             head = "".join(f"<th>{_inline(c)}</th>" for c in cells[0])
             body = "".join("<tr>" + "".join(f"<td>{_inline(c)}</td>" for c in r) + "</tr>"
                            for r in cells[1:])
@@ -254,8 +263,7 @@ def markdown_to_html(text: str) -> str:
 
 
 def _inline(s: str) -> str:
-    import re
-
     s = html.escape(s)
     s = re.sub(r"`([^`]+)`", r"<code>\1</code>", s)
-    return re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", s)
+    return re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", s)  # non-greedy: bold text may hold a lone *
+

@@ -44,6 +44,8 @@ Promise.all([...imgs.map(i => wait(i, x => x.complete, 'load')),
         vids: vids.map(v => ({src: v.getAttribute('src'), w: v.videoWidth, h: v.videoHeight,
                               error: v.error && v.error.code, duration: v.duration})),
         links: [...document.querySelectorAll('a[href]')].map(a => a.getAttribute('href')),
+        cells: [...document.querySelectorAll('table')].slice(1).flatMap(t =>
+                 [...t.querySelectorAll('td')].map(td => td.innerText)),
         text: document.body.innerText.length,
         height: document.documentElement.scrollHeight}));
 """
@@ -161,6 +163,31 @@ def test_quick_report_opens_in_chromium(browser, quick_report):
     # ... and the rendered screenshot is not a white page: text and figures ink > 2 % of pixels
     # (a blank page has std 0 and 0 % ink)
     assert std > 5 and inked > 0.02, f"screenshot looks blank: std {std:.1f}, ink {inked:.3%}"
+
+
+def _strings(obj) -> Iterator[str]:
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            yield str(k)
+            yield from _strings(v)
+    elif isinstance(obj, list):
+        for v in obj:
+            yield from _strings(v)
+    else:
+        yield str(obj)
+
+
+def test_every_table_cell_on_the_page_is_in_results_json(browser, quick_report):
+    """results.json carries every number of the page's tables (all tables but the contents)."""
+    seen = browser.open(quick_report / "index.html")
+    res = json.loads((quick_report / "results.json").read_text())
+    # the docs are Markdown: the page shows them without the markup (`code`, **bold**, \| escapes)
+    text = " ".join(" ".join(s.split()) for s in _strings(res))
+    text = text.replace("**", "").replace("`", "").replace("\\|", "|")
+    cells = [" ".join(c.split()) for c in seen["cells"]]
+    assert len(cells) > 100, f"only {len(cells)} table cells on the page"
+    missing = [c for c in cells if c not in text]
+    assert not missing, f"{len(missing)} of {len(cells)} cells not in results.json, e.g. {missing[:5]}"
 
 
 def test_results_json_lists_every_section_run(quick_report):
