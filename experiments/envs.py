@@ -14,6 +14,7 @@ environment        action (``action_spec``)                       observation
                     order: hip torques (hip1, hip2) N·m, leg-        ``contact_forces`` (2, 2): ground
                     length forces (knee1, knee2) N                  force on foot 1 and foot 2 in
                                                                     N(Y, Z), N; ``hip`` O − (0, H), m
+:func:`walking`     as :func:`standing`                             as :func:`standing`
 =================  =============================================  ==================================
 
 Time steps: one control step is one MuJoCo step (``n_sub_steps=1``), so a policy acts at the
@@ -25,7 +26,9 @@ the pre-loaded static start.
 
 Rewards: the static leg pays F (N) while the foot holds (slip speed ≤ ``sim.static.STICK_SPEED``)
 and 0 once it slides, so maximizing it is Problem 2.1 itself; the standing biped pays 1 per
-step while its support foot is loaded (R_z > 0) and the episode ends at lift-off.
+step while its support foot is loaded (R_z > 0) and the episode ends at lift-off; the walking
+biped pays 1 per step while a foot carries load and ends when none has for
+``experiments.walking.SWITCH_GRACE`` or the hip point O has drifted ``HIP_DRIFT_FALL`` (a fall).
 
 Plugging in another policy: any callable ``policy(time_step) -> action`` (an array matching
 ``env.action_spec()``) works with :func:`run_episode`; or drive the loop yourself::
@@ -35,10 +38,11 @@ Plugging in another policy: any callable ``policy(time_step) -> action`` (an arr
     while not ts.last():
         ts = env.step(my_policy(ts.observation))
 
-The baselines :func:`leg_baseline` and :func:`standing_baseline` are the analytic controllers
-(constant optimal torques; the servo constraint (1.7) with hip-point stabilization). The
-servo baseline reads the full MuJoCo state (``env.physics``), not only the observation, as the
-controller of ``experiments.standing`` does.
+The baselines :func:`leg_baseline`, :func:`standing_baseline` and :func:`walking_baseline` are
+the analytic controllers (constant optimal torques; the servo constraint (1.7) with hip-point
+stabilization; support switching at θ = 0 with that servo on the support leg). The
+servo baselines read the full MuJoCo state (``env.physics``), not only the observation, as the
+controllers of ``experiments.standing`` and ``experiments.walking`` do.
 """
 
 from __future__ import annotations
@@ -340,6 +344,90 @@ def standing_baseline(env: control.Environment) -> Policy:
     def policy(ts: dm_env.TimeStep) -> np.ndarray:
         m, d = physics.model.ptr, physics.data.ptr
         task.servo.control(m, d)
+        return d.ctrl.copy()
+
+    return policy
+
+
+# --------------------------------------------------------------------------------------------
+# The walking biped (Beletsky & Golubitskaya §5)
+# --------------------------------------------------------------------------------------------
+
+class WalkingTask(StandingTask):
+    """The biped walking in place, started as ``experiments.walking.simulate_walking``: θ = 0,
+    θ' = ω0, the first support leg 2 for ω0 > 0 (leg 1 otherwise), its foot pre-loaded."""
+
+    def __init__(self, params: Any, omega0: float, gains: Any = None, contact: Any = None,
+                 lead: float = 0.1, retract: float = 0.03):
+        from experiments.walking import _check_inputs
+        from models.biped import ContactSettings
+
+        _check_inputs(params, omega0, 1)  # typed errors before MuJoCo
+        self.params, self.omega0, self.gains = params, float(omega0), gains
+        self.lead, self.retract = lead, retract
+        self.contact = ContactSettings() if contact is None else contact
+        self.controller = None
+        self._forces = np.zeros((2, 2))
+        self._unloaded_since: float | None = None
+
+    def initialize_episode(self, physics: Physics) -> None:
+        from controllers.walking import WalkingController
+        from experiments.walking import _initial_state
+
+        m, d = physics.model.ptr, physics.data.ptr
+        self.controller = WalkingController(m, self.params, support=2 if self.omega0 > 0 else 1,
+                                            gains=self.gains, lead=self.lead, retract=self.retract)
+        self.controller.predict_next(0.0, self.omega0)
+        _initial_state(m, d, self.params, self.omega0, self.controller)
+        self._unloaded_since = None
+        self._measure(physics)
+        physics.measure = self._measure
+
+    def get_reward(self, physics: Physics) -> float:
+        return 1.0 if np.any(self._forces[:, 1] > 0) else 0.0
+
+    def get_termination(self, physics: Physics) -> float | None:
+        from experiments.walking import HIP_DRIFT_FALL, SWITCH_GRACE
+        from models.biped import qpos_index
+
+        m, d = physics.model.ptr, physics.data.ptr
+        if np.any(self._forces[:, 1] > 0):
+            self._unloaded_since = None
+        elif self._unloaded_since is None:
+            self._unloaded_since = d.time
+        drift = math.hypot(d.qpos[qpos_index(m, "body_y")], d.qpos[qpos_index(m, "body_z")])
+        fell = drift > HIP_DRIFT_FALL or (self._unloaded_since is not None
+                                          and d.time - self._unloaded_since > SWITCH_GRACE)
+        return 0.0 if fell else None
+
+
+def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any = None, contact: Any = None,
+            lead: float = 0.1, retract: float = 0.03) -> control.Environment:
+    """The biped walking in place as a ``dm_control.rl.control.Environment``.
+
+    Args:
+        params: ``theory.standing.BipedParams`` (SI). omega0: θ' at the start θ = 0 (rad/s).
+        time_limit: s. gains, lead, retract: of the baseline (``controllers.walking``).
+        contact: ``models.biped.ContactSettings``.
+
+    Raises:
+        InvalidParameterError, LiftOffAtStartError: as ``simulate_walking``, before MuJoCo.
+    """
+    from models.biped import build
+
+    task = WalkingTask(params, omega0, gains=gains, contact=contact, lead=lead, retract=retract)
+    physics = _physics(build(params, task.contact))
+    return control.Environment(physics, task, time_limit=_time_limit(time_limit), n_sub_steps=1)
+
+
+def walking_baseline(env: control.Environment) -> Policy:
+    """The analytic baseline: ``controllers.walking.WalkingController`` (support switching at
+    θ = 0, servo (1.7) on the support leg, timed swing leg), on the env's MuJoCo state."""
+    physics, task = env.physics, env.task
+
+    def policy(ts: dm_env.TimeStep) -> np.ndarray:
+        m, d = physics.model.ptr, physics.data.ptr
+        task.controller.control(m, d)
         return d.ctrl.copy()
 
     return policy

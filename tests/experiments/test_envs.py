@@ -127,3 +127,37 @@ def test_standing_start_outside_the_servo_region_is_typed():
 
     with pytest.raises(LiftOffAtStartError):
         envs.standing(_small_a(), -math.pi / 2, 500.0)  # huge theta': R_z(0) <= 0 (1.8)
+
+
+# --------------------------------------------------------------------------------------------
+# The walking biped
+# --------------------------------------------------------------------------------------------
+
+def test_walking_episode_matches_simulate_walking():
+    from experiments.walking import TYPE_SETS, si_params, simulate_walking
+    from theory import walking
+
+    j, delta, h = TYPE_SETS["4"]  # controllability type 4°, rho = 0.1 m keeps the steps short
+    p = si_params(j, delta, h, rho=0.1)
+    w = 0.4 * walking.boundary(j, delta, h).omega_switch / p.time_scale  # rad/s: 0.4 of the limit
+    r = simulate_walking(p, w, 2)
+    dt = 1e-4  # s: models.biped's chosen timestep
+    env = envs.walking(p, w, time_limit=float(r.t[-1]) + dt)  # up to the step of the 2nd switch
+    ep = envs.run_episode(env, envs.walking_baseline(env))
+    assert not r.fell and np.all(ep.rewards == 1.0) and ep.discounts[-1] == 1.0, "a fall"
+    n = len(r.t)
+    assert len(ep.time) >= n, (len(ep.time), n)
+    assert_allclose(ep.observations["theta"][:n], r.theta, rtol=SAME, atol=1e-15, err_msg="theta(t)")
+    assert_allclose(ep.observations["contact_forces"][1:n + 1] / (p.M * p.g), r.force, rtol=SAME, atol=1e-15,
+                    err_msg="both feet's contact forces")
+    assert_allclose(env.task.controller.switch_times, r.switch_times, rtol=SAME, err_msg="switch times")
+
+
+def test_walking_start_beyond_the_switch_limit_is_typed():
+    from experiments.walking import TYPE_SETS, si_params
+    from theory.errors import LiftOffAtStartError
+
+    j, delta, h = TYPE_SETS["2"]
+    p = si_params(j, delta, h, rho=0.1)
+    with pytest.raises(LiftOffAtStartError):  # |omega0| >= sqrt(j)/T: R_z = 1 - theta'^2/j <= 0 (1.8)
+        envs.walking(p, 1.01 * math.sqrt(j) / p.time_scale)
