@@ -339,11 +339,19 @@ def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1
 def standing_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: the servo constraint (1.7) feedforward with hip-point
     stabilization (``controllers.servo.StandingServo``), evaluated on the env's MuJoCo state."""
-    physics, task = env.physics, env.task
+    return _state_policy(env, lambda: env.task.servo.control)
+
+
+def _state_policy(env: control.Environment,
+                  controller: Callable[[], Callable[[mujoco.MjModel, mujoco.MjData], None]]) -> Policy:
+    """A policy that runs ``controller()(model, data)`` (which sets ``data.ctrl``) on the env's
+    MuJoCo state and returns the ctrl; ``controller`` is looked up at each call because the
+    task builds its controller at every reset."""
+    physics = env.physics
 
     def policy(ts: dm_env.TimeStep) -> np.ndarray:
-        m, d = physics.model.ptr, physics.data.ptr
-        task.servo.control(m, d)
+        d = physics.data.ptr
+        controller()(physics.model.ptr, d)
         return d.ctrl.copy()
 
     return policy
@@ -423,11 +431,4 @@ def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any =
 def walking_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: ``controllers.walking.WalkingController`` (support switching at
     θ = 0, servo (1.7) on the support leg, timed swing leg), on the env's MuJoCo state."""
-    physics, task = env.physics, env.task
-
-    def policy(ts: dm_env.TimeStep) -> np.ndarray:
-        m, d = physics.model.ptr, physics.data.ptr
-        task.controller.control(m, d)
-        return d.ctrl.copy()
-
-    return policy
+    return _state_policy(env, lambda: env.task.controller.control)
