@@ -6,7 +6,10 @@ every initial state — at rest or moving, θ0 = θ_ref − a with θ_ref = θ°
 else 0, and θ'0 from the grid — the first loss of contact along (1.2) (:func:`theory.standing.liftoff`:
 R_z = 0, Φ = 0, or a bounded orbit that never lifts off) and, for bounded oscillations from rest
 about a stable θ°₁, the exact period (:func:`theory.standing.period_lower`). Everything is
-nondimensional (τ units). The sweep is resumable and runs on any executor (:mod:`experiments.sweep`).
+nondimensional (τ units). A subset of the cases (``--sim N``) is simulated in MuJoCo
+(:func:`experiments.standing.simulate_standing`, the biped scaled to M = 10 kg, ρ = 0.5 m, μ = 200):
+the simulated lift-off time against τ·T. Both sweeps are resumable and run on any executor
+(:mod:`experiments.sweep`).
 
 Outputs in ``--out``: ``atlas_standing.csv`` (one row per case; ``.parquet`` with pyarrow),
 ``atlas_standing.json`` (grid, counts, provenance), ``atlas_standing_map.png`` (portrait type over
@@ -22,6 +25,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from experiments.provenance import provenance, write_json
 from experiments.sweep import (
     Row,
@@ -32,6 +37,7 @@ from experiments.sweep import (
     save_figure,
     write_table,
 )
+from theory import standing
 from theory.errors import LegvalError
 from theory.standing import (
     classify,
@@ -101,9 +107,72 @@ def theory_chunk(tasks: list[Row]) -> list[Row]:
     return [_case(t) for t in tasks]
 
 
-def run(grid: StandingGrid, out: Path, executor: Any, *, chunk_size: int = 12, max_chunks: int | None = None,
-        restart: bool = False, progress: bool = False) -> dict[str, Any]:
-    """The whole grid through :func:`theory_chunk`; table, figures and summary JSON when complete."""
+#: SI scale of the simulated biped: body mass (kg) and hip-to-centre distance ρ (m); J_C, d, H
+#: follow from (j, δ, h) by (1.1): J_C = (j − 1)Mρ², d = δρ, H = hρ
+SIM_M, SIM_RHO = 10.0, 0.5
+#: foot friction of the simulated cases: high, so that the foot lifts off before it slips (as
+#: R_z → 0, |R_y/R_z| → ∞: any finite μ slips first, MUJOCO-NOTES)
+SIM_MU = 200.0
+#: simulated time after the predicted lift-off, and the horizon of cases that do not lift off (s)
+SIM_MARGIN, SIM_HORIZON = 0.01, 0.1
+
+
+def sim_params(j: float, delta: float, h: float) -> standing.BipedParams:
+    """The SI biped of (j, δ, h) at the scale SIM_M, SIM_RHO, with μ = SIM_MU."""
+    return standing.BipedParams(SIM_M, SIM_RHO, (j - 1) * SIM_M * SIM_RHO**2, delta * SIM_RHO, h * SIM_RHO,
+                                mu=SIM_MU)
+
+
+def sim_chunk(tasks: list[Row]) -> list[Row]:
+    """MuJoCo runs (experiments.standing.simulate_standing) of the chunk's cases.
+
+    Returns per task: ``row``, the predicted lift-off time t_liftoff_theory = τ·T (s, NaN if none
+    within the run), the simulated liftoff time and slip time (s, NaN if none), hip drift (m),
+    feedback share, and sim_status.
+    """
+    from experiments.standing import simulate_standing
+
+    out: list[Row] = []
+    for t in tasks:
+        p = sim_params(t["j"], t["delta"], t["h"])
+        T = p.time_scale
+        lifts = t["reason"] == "RZ_ZERO"
+        duration = t["tau_event"] * T + SIM_MARGIN if lifts else SIM_HORIZON
+        base = {"row": t["row"], "t_liftoff_theory": t["tau_event"] * T if lifts else math.nan,
+                "sim_duration": duration}
+        try:
+            r = simulate_standing(p, t["theta0"], t["omega0"] / T, duration)
+        except LegvalError as exc:
+            out.append(base | {"sim_status": f"{type(exc).__name__}: {exc}"})
+            continue
+        nan = math.nan
+        out.append(base | {"t_liftoff_sim": nan if r.liftoff_time is None else r.liftoff_time,
+                           "t_slip_sim": nan if r.slip_time is None else r.slip_time,
+                           "hip_drift": r.hip_drift, "feedback_share": r.feedback_share, "sim_status": "ok"})
+    return out
+
+
+def sim_subset(rows: list[Row], n: int) -> list[int]:
+    """``n`` rows spread evenly over the valid ones whose predicted lift-off is within 0.5 s
+    (or that never lift off), with R_z(0) > 0.05 (a start not already at the edge of lift-off)."""
+    ok = []
+    for i, r in enumerate(rows):
+        if r["status"] != "ok" or r["reason"] not in ("RZ_ZERO", "BOUNDED"):
+            continue
+        T = sim_params(r["j"], r["delta"], r["h"]).time_scale
+        if r["reason"] == "RZ_ZERO" and not r["tau_event"] * T <= 0.5:
+            continue
+        if standing.vertical_reaction(r["theta0"], r["omega0"], r["j"], r["delta"], r["h"]) > 0.05:
+            ok.append(i)
+    if n <= 0 or not ok:
+        return []
+    return [ok[k] for k in np.unique(np.linspace(0, len(ok) - 1, min(n, len(ok))).round().astype(int))]
+
+
+def run(grid: StandingGrid, out: Path, executor: Any, *, sim_cases: int = 4, chunk_size: int = 12,
+        max_chunks: int | None = None, restart: bool = False, progress: bool = False) -> dict[str, Any]:
+    """The whole grid through :func:`theory_chunk`, ``sim_cases`` of its rows through
+    :func:`sim_chunk`; table, figures and summary JSON when complete."""
     tasks = grid.cases()
     res = run_sweep("atlas-standing", theory_chunk, tasks, out / "theory", executor, chunk_size=chunk_size,
                     max_chunks=max_chunks, restart=restart, progress=progress)
@@ -112,13 +181,31 @@ def run(grid: StandingGrid, out: Path, executor: Any, *, chunk_size: int = 12, m
     if not res.complete:
         return summary
     rows = res.rows
-    prov = provenance(grid, chunk_size=chunk_size)
+    sel = sim_subset(rows, sim_cases)
+    sim_tasks = [{k: rows[i][k] for k in ("j", "delta", "h", "theta0", "omega0", "reason", "tau_event")}
+                 | {"row": i} for i in sel]
+    left = None if max_chunks is None else max(0, max_chunks - res.computed)
+    sim = run_sweep("atlas-standing-sim", sim_chunk, sim_tasks, out / "sim", executor, chunk_size=1,
+                    max_chunks=left, restart=restart, progress=progress)
+    summary |= {"sim_chunks": sim.chunks, "sim_computed": sim.computed, "sim_reused": sim.reused}
+    if not sim.complete:
+        summary["complete"] = False
+        return summary
+    for r in sim.rows:
+        rows[r["row"]] = rows[r["row"]] | {k: v for k, v in r.items() if k != "row"}
+    prov = provenance(grid, chunk_size=chunk_size, sim_cases=sim_cases,
+                      sim_scale={"M": SIM_M, "rho": SIM_RHO}, sim_mu=SIM_MU)
     files = write_table(rows, out / "atlas_standing", prov) + _figures(grid, rows, out)
     reasons: dict[str, int] = {}
     for r in rows:
         key = r["reason"] or r["status"].split(":")[0]
         reasons[key] = reasons.get(key, 0) + 1
-    summary |= {"cases": len(rows), "outcomes": reasons,
+    simulated = [r for r in rows if r.get("sim_status") == "ok"]
+    dt_lift = [r["t_liftoff_sim"] - r["t_liftoff_theory"] for r in simulated
+               if math.isfinite(r["t_liftoff_theory"]) and math.isfinite(r["t_liftoff_sim"])]
+    summary |= {"simulated": len([r for r in rows if "sim_status" in r]), "simulated_ok": len(simulated),
+                "liftoff_sim_minus_theory_s": dt_lift,
+                "cases": len(rows), "outcomes": reasons,
                 "portraits": {p: len({(r["j"], r["delta"], r["h"]) for r in rows if r["portrait"] == p})
                               for p in sorted({r["portrait"] for r in rows})},
                 "files": [str(f) for f in files], "provenance": prov}
@@ -163,6 +250,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval atlas standing``."""
     parser.add_argument("--full", action="store_true",
                         help=f"the full grid ({len(FULL.cases())} cases; default {len(QUICK.cases())})")
+    parser.add_argument("--sim", type=int, default=None, metavar="N",
+                        help="cases simulated in MuJoCo (default 4; --full 24)")
     add_executor_arguments(parser)
 
 
@@ -171,7 +260,8 @@ def run_cli(args: argparse.Namespace) -> int:
     grid = FULL if args.full else QUICK
     out = Path(args.out)
     with executor_from_args(args) as ex:
-        summary = run(grid, out, ex, chunk_size=args.chunk_size or 12, max_chunks=args.max_chunks,
-                      restart=args.restart, progress=not args.quiet)
+        sim_cases = args.sim if args.sim is not None else (24 if args.full else 4)
+        summary = run(grid, out, ex, sim_cases=sim_cases, chunk_size=args.chunk_size or 12,
+                      max_chunks=args.max_chunks, restart=args.restart, progress=not args.quiet)
     done = f"atlas standing: {summary.get('cases')} cases, outcomes {summary.get('outcomes')}"
     return print_summary(args, summary, "atlas standing", done)

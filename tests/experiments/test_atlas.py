@@ -80,7 +80,7 @@ def test_static_bad_points(tmp_path):
 
 
 def test_static_cli(tmp_path):
-    rc = main(["atlas", "static", "--out", str(tmp_path), "--points", "5", "--sim", "0", "--workers", "1",
+    rc = main(["atlas", "static", "--out", str(tmp_path), "--points", "5", "--sim", "0", "--threads",
                "--quiet"])
     assert rc == 0 and len(read_table(tmp_path / "atlas_static.csv")) == len(atlas_static.QUICK.legs()) * 5
 
@@ -97,8 +97,8 @@ def test_cli_dask_without_a_scheduler_is_a_clean_error(tmp_path, capsys, monkeyp
 def standing_rows(tmp_path_factory):
     out = tmp_path_factory.mktemp("atlas_standing")
     with executor(2, "thread") as ex:
-        summary = atlas_standing.run(TINY_STANDING, out, ex, chunk_size=3)
-    assert summary["complete"] and summary["cases"] == 8
+        summary = atlas_standing.run(TINY_STANDING, out, ex, sim_cases=2, chunk_size=3)
+    assert summary["complete"] and summary["cases"] == 8 and summary["simulated_ok"] == 2
     return read_table(out / "atlas_standing.csv")
 
 
@@ -124,8 +124,20 @@ def test_standing_small_amplitude_period_tends_to_the_linear_one(standing_rows):
                     err_msg="exact period at a = 0.01 vs the small-oscillation period (2.3)")
 
 
+def test_standing_simulated_cases_lift_off_when_theory_says(standing_rows):
+    sim = [r for r in standing_rows if r.get("sim_status") == "ok"]
+    assert {r["reason"] for r in sim} == {"RZ_ZERO", "BOUNDED"}, "the subset holds both outcomes"
+    for r in sim:
+        if r["reason"] == "BOUNDED":  # R_z > 0 on the whole orbit: no lift-off within the horizon
+            assert r["t_liftoff_sim"] == "nan", f"simulated lift-off where theory has none: {r}"
+        else:
+            # soft-contact lag (~2.5 time constants, MUJOCO-NOTES) and slip onset as R_z -> 0 shift the
+            # simulated zero of F_Z by ~0.5 ms (measured -0.48 ms at delta = 1.2, h = 2): 2 ms
+            assert abs(float(r["t_liftoff_sim"]) - float(r["t_liftoff_theory"])) < 2e-3, f"lift-off time {r}"
+
+
 def test_standing_cli(tmp_path):
-    assert main(["atlas", "standing", "--out", str(tmp_path), "--workers", "1", "--max-chunks", "1",
+    assert main(["atlas", "standing", "--out", str(tmp_path), "--threads", "--max-chunks", "1",
                  "--quiet"]) == 0
     assert not (tmp_path / "atlas_standing.csv").exists(), "stopped after one chunk: no table yet"
 
@@ -137,7 +149,7 @@ def test_dask_local_cluster_gives_the_same_numbers_as_the_local_pool(tmp_path, s
                                   dashboard_address=None) as cluster:
         with executor(dask=cluster.scheduler_address) as ex:
             s = atlas_static.run(TINY, tmp_path / "static", ex, points=21, sim_cases=2, chunk_size=4)
-            t = atlas_standing.run(TINY_STANDING, tmp_path / "standing", ex, chunk_size=3)
+            t = atlas_standing.run(TINY_STANDING, tmp_path / "standing", ex, sim_cases=2, chunk_size=3)
     assert s["complete"] and t["complete"]
     # same code, same inputs: the numbers must be identical, not merely close
     assert read_table(tmp_path / "static" / "atlas_static.csv") == static_run[2]
