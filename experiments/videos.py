@@ -295,11 +295,79 @@ def _biped_overlay(m: mujoco.MjModel, d: mujoco.MjData, p: Any, forces_mg: np.nd
 
 
 # --------------------------------------------------------------------------------------------
+# Walking in place (§5): the support foot highlighted
+# --------------------------------------------------------------------------------------------
+
+def walking_video(path: str | Path, *, kind: str = "4", fraction: float = 0.4, switches: int = 4,
+                  width: int = 640, height: int = 480, fps: float = 30.0, speed: float = 0.25) -> VideoInfo:
+    """The biped walking in place: support switching at θ = 0 (``controllers.walking``).
+
+    The biped of controllability type ``kind`` (``experiments.walking.TYPE_SETS``, ρ = 0.4 m)
+    starts at θ = 0 with θ' at ``fraction`` of the largest switching speed and walks for
+    ``switches`` support changes, as :func:`experiments.envs.walking` under its baseline (i.e.
+    as ``simulate_walking``). On screen: the support foot highlighted, the ground force on
+    each loaded foot (arrows, in units of Mg), θ, θ', the switch count, and the measured half
+    period (switch to switch) beside the quadrature's step time (``theory.walking.step_time``).
+    """
+    from experiments import envs
+    from experiments.walking import TYPE_SETS, si_params
+    from theory import walking as wk
+
+    j, delta, h = TYPE_SETS[kind]
+    p = si_params(j, delta, h)
+    w0 = fraction * wk.boundary(j, delta, h).omega_switch / p.time_scale
+    step = wk.step_time(j, delta, h, w0 * p.time_scale, unilateral=False) * p.time_scale
+    env = envs.walking(p, w0, time_limit=(switches + 0.5) * step)
+    policy = envs.walking_baseline(env)
+    m, d = env.physics.model.ptr, env.physics.data.ptr
+    ts = env.reset()
+    mg, scale = p.M * p.g, 0.4 * p.H  # N; m per Mg
+    pts = np.array([[0.0, -1.5 * p.d - 0.1, 0.0], [0.0, 1.5 * p.d + 0.1, 0.0],
+                    [0.0, 0.0, p.H + 1.3 * p.rho], [0.0, 0.0, 1.3 * scale]])
+    mujoco.mj_forward(m, d)
+    cam = frame_camera(m, d.qpos.copy(), aspect=width / height, points=pts, margin=1.2)
+    rec = VideoRecorder(m, width, height, fps=fps, speed=speed, camera=cam)
+    task = env.task
+
+    def overlay(dd: mujoco.MjData) -> Overlay:
+        ctrl = task.controller
+        th, om = float(dd.qpos[2]), float(dd.qvel[2])
+        sw = ctrl.switch_times
+        half = f"{sw[-1] - sw[-2]:.4f} s" if len(sw) >= 2 else "-"
+        text = [f"Beletsky & Golubitskaya: walking in place, type {kind}, support leg {ctrl.support} "
+                "(highlighted)", f"t = {dd.time:.4f} s, theta = {th:+.4f} rad, theta' = {om:+.3f} rad/s",
+                f"switches {len(sw)}; last step {half}, quadrature step time {step:.4f} s"]
+        arrows = []
+        for k in (1, 2):
+            fy, fz = task.contact_forces[k - 1] / mg
+            if fz > 0:
+                foot = dd.site_xpos[m.site(f"foot{k}").id] - [0.0, 0.0, float(m.geom(f"foot{k}").size[0])]
+                arrows.append(Arrow(foot, np.array([0.0, fy, fz]) * scale, width=0.006))
+        leg = ctrl.support  # the whole support leg is highlighted: its 1 cm foot alone is hard to see
+        return Overlay(text=text, arrows=tuple(arrows),
+                       highlight=(f"thigh{leg}", f"shank{leg}", f"foot{leg}"))
+
+    rec.capture(d, overlay)
+    while not ts.last():
+        ts = env.step(policy(ts))
+        rec.capture(d, overlay)
+    sw = np.asarray(task.controller.switch_times)
+    measured = float(np.mean(np.diff(sw))) if sw.size >= 2 else math.nan
+    fell = ts.discount == 0.0
+    numbers = ({"switches": float(sw.size), "step_time": measured, "step_time_theory": step,
+                "fell": float(fell)},)
+    summary = (f"type {kind}: {sw.size} switches, mean step {measured:.5g} s vs quadrature {step:.5g} s"
+               + (" (fell)" if fell else ""))
+    return _finish(rec, path, fps, float(d.time), summary, numbers)
+
+
+# --------------------------------------------------------------------------------------------
 # The command-line hook
 # --------------------------------------------------------------------------------------------
 
 #: command name -> video function taking (path, width=, height=, speed=)
-VIDEOS: dict[str, Callable[..., VideoInfo]] = {"friction": leg_video, "standing": standing_video}
+VIDEOS: dict[str, Callable[..., VideoInfo]] = {"friction": leg_video, "standing": standing_video,
+                                               "walking": walking_video}
 
 
 def write_from_args(command: str, args: argparse.Namespace) -> VideoInfo | None:

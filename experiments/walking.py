@@ -542,6 +542,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="3 amplitudes per type, 22 switches each, 3 outside starts (~10-20 min); "
                              "default: one amplitude per type, 6 switches, 1 outside start (~1-2 min)")
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    from sim.render import add_video_argument  # --video PATH (experiments/videos.py)
+
+    add_video_argument(parser)
 
 
 def run_cli(args: argparse.Namespace) -> int:
@@ -555,4 +558,7 @@ def run_cli(args: argparse.Namespace) -> int:
     lines = [f"{key}: {value}" for key, value in summary.items()]
     print(json.dumps(summary, indent=2) if args.json
           else "\n".join([*lines, f"wrote {', '.join(payload['files'])} to {args.out}"]))
+    from experiments.videos import write_from_args  # --video PATH: walking in place, support highlighted
+
+    write_from_args("walking", args)
     return 0

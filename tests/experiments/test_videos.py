@@ -57,7 +57,7 @@ def test_video_option_is_a_no_op_without_video(tmp_path):
         write_from_args("nope", parser.parse_args(["--video", "x.mp4"]))
 
 
-@pytest.mark.parametrize("command", ["friction"])
+@pytest.mark.parametrize("command", ["friction", "walking"])
 def test_experiment_command_takes_video_option(command):
     from experiments import cli
 
@@ -77,3 +77,15 @@ def test_standing_video_shows_balance_and_the_predicted_liftoff(tmp_path):
     assert math.isnan(balance["liftoff_time"]), "the balancing phase lifted off"
     # issue 5's lift-off target: within max(2 ms, 1 % of the time to lift-off) of the theory
     assert abs(lift["liftoff_time"] - lift["liftoff_theory"]) < max(2e-3, 0.01 * lift["liftoff_theory"]), lift
+
+
+def test_walking_video_shows_the_walk_at_the_quadrature_step_time(tmp_path):
+    from experiments.videos import walking_video
+
+    info = walking_video(tmp_path / "walk.mp4", switches=2, width=W, height=H, fps=10, speed=0.5)
+    frames, _ = read_video(info.path)
+    assert len(frames) == info.frames and np.all(frames.reshape(len(frames), -1).std(axis=1) > 10)
+    (walk,) = info.numbers
+    assert walk["fell"] == 0.0 and walk["switches"] >= 2, walk
+    # issue 6's target: the period (here one step, switch to switch) within 0.5 % of the quadrature
+    assert abs(walk["step_time"] / walk["step_time_theory"] - 1) < 5e-3, walk
