@@ -104,3 +104,15 @@ def test_table_round_trip_with_provenance(tmp_path):
     assert first.startswith("# provenance: ") and json.loads(first[14:])["git_revision"] == "abc"
     back = read_table(paths[0])
     assert back == [{"a": "1", "b": "0.5", "c": ""}, {"a": "2", "b": "", "c": "x"}]
+
+
+def test_parquet_table_matches_the_csv(tmp_path):
+    pq = pytest.importorskip("pyarrow.parquet", reason="Parquet output needs the optional pyarrow")
+    rows = [{"a": 1, "b": 0.5, "s": "ok"}, {"a": 2, "b": float("nan"), "s": "x"}]
+    paths = write_table(rows, tmp_path / "t", {"git_revision": "abc"})
+    assert [p.suffix for p in paths] == [".csv", ".parquet"]
+    table = pq.read_table(paths[1])
+    assert json.loads(table.schema.metadata[b"provenance"])["git_revision"] == "abc"
+    back = table.to_pylist()
+    assert back[0] == rows[0] and back[1]["a"] == 2 and back[1]["s"] == "x"
+    assert back[1]["b"] != back[1]["b"], "NaN survives as NaN (not a string)"
