@@ -14,14 +14,15 @@ import os
 import sys
 import time
 
-SYSTEMS = ("leg", "standing")
+SYSTEMS = ("leg", "standing", "walking")
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval view``."""
     parser.add_argument("system", choices=SYSTEMS,
                         help="leg: the two-link leg at the optimum M1*, M2* (Bolotnik & Kumakshev); "
-                             "standing: the biped on one leg under the servo (1.7) (Beletsky & Golubitskaya)")
+                             "standing: the biped on one leg, servo (1.7) (Beletsky & Golubitskaya); "
+                             "walking: walking in place, support switching at theta = 0 (§5)")
     leg = parser.add_argument_group("leg (defaults: the Fig. 2 leg with l2 = 0.17 m)")
     for name, default, unit in (("l1", 0.15, "m"), ("l2", 0.17, "m"), ("m1", 0.0, "kg"), ("m2", 0.0, "kg"),
                                 ("mu", 0.2, "-"), ("h", 0.24, "m"), ("M1max", 43.0, "N m"),
@@ -34,8 +35,13 @@ def configure(parser: argparse.ArgumentParser) -> None:
                                 ("d", 0.03125, "m"), ("H", 0.1875, "m"), ("theta0", None, "rad"),
                                 ("omega0", 0.0, "rad/s")):
         bip.add_argument(f"--{name}", type=float, default=default, help=f"{unit} (default {default})")
+    walk = parser.add_argument_group("walking (the standing biped's M, rho, J_C, d, H are not used)")
+    walk.add_argument("--type", default="4", choices=("1", "2", "3", "4"),
+                      help="controllability type of experiments.walking.TYPE_SETS (rho = 0.4 m) (default 4)")
+    walk.add_argument("--fraction", type=float, default=0.4,
+                      help="theta' at the switch as a fraction of its largest value, - (default 0.4)")
     parser.add_argument("--episode", type=float, default=None, metavar="S",
-                        help="episode length before it restarts, s (default 1.5 leg, 5 standing)")
+                        help="episode length before it restarts, s (default 1.5 leg, 5 standing, 3 walking)")
 
 
 def has_display() -> bool:
@@ -55,6 +61,15 @@ def _env(args: argparse.Namespace):
                                    M1max=args.M1max, M2max=args.M2max, delta=args.delta)
         env = envs.static_leg(p, args.x, args.gamma, time_limit=args.episode or 1.5)
         return env, envs.leg_baseline(env)
+    if args.system == "walking":
+        from experiments.walking import TYPE_SETS, si_params
+        from theory import walking
+
+        j, delta, h = TYPE_SETS[args.type]
+        p = si_params(j, delta, h)
+        w0 = args.fraction * walking.boundary(j, delta, h).omega_switch / p.time_scale
+        env = envs.walking(p, w0, time_limit=args.episode or 3.0)
+        return env, envs.walking_baseline(env)
     from experiments.standing import lower_equilibrium
     from theory.standing import BipedParams
 

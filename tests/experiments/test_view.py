@@ -42,3 +42,14 @@ def test_system_is_required_and_checked(argv):
     with pytest.raises(SystemExit) as exc:
         cli.main(argv)
     assert exc.value.code == 2
+
+
+@pytest.mark.parametrize("system", ["standing", "walking"])
+def test_biped_viewer_environments_run_their_baseline(system):
+    argv = ["view", system, "--episode", "0.01"]
+    env, policy = view._env(cli.build_parser(argv).parse_args(argv))
+    ts = env.reset()
+    while not ts.last():
+        ts = env.step(policy(ts))
+    # 0.01 s = 100 steps of 0.1 ms under the baseline: the support foot stays loaded (no fall)
+    assert ts.discount == 1.0 and np.any(ts.observation["contact_forces"][:, 1] > 0), ts.observation
