@@ -30,7 +30,7 @@ import numpy as np
 
 from models.biped import qpos_index
 from theory import standing
-from theory.errors import SimulationDivergedError
+from theory.errors import InvalidParameterError, SimulationDivergedError
 
 
 def hip_ctrl_from_body_torque(q_body: float, params: standing.BipedParams) -> float:
@@ -41,7 +41,7 @@ def hip_ctrl_from_body_torque(q_body: float, params: standing.BipedParams) -> fl
 def mirror_sign(support: int) -> float:
     """+1 for the foot at +d (leg 1), −1 for its mirror image at −d (leg 2)."""
     if support not in (1, 2):
-        raise ValueError(f"support leg must be 1 or 2; got {support!r}")
+        raise InvalidParameterError(f"support leg must be 1 or 2; got {support!r}")
     return 1.0 if support == 1 else -1.0
 
 

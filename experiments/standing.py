@@ -196,6 +196,7 @@ PARAMETER_SETS: dict[str, tuple[standing.BipedParams, tuple[float, ...]]] = {
 CONTACTS: dict[str, ContactSettings] = {
     "chosen": ContactSettings(),
     "dt0.5ms": ContactSettings(timestep=5e-4, solref=(2e-3, 1.0)),
+    "impedance0.999": ContactSettings(solimp=(0.99, 0.999, 5e-4, 0.5, 2.0)),
     "default-softness": ContactSettings(solref=ContactSettings.mujoco_default().solref,
                                         solimp=ContactSettings.mujoco_default().solimp),
     "pyramidal": ContactSettings(cone="pyramidal", impratio=1.0),
@@ -229,16 +230,18 @@ def _jdh(params: standing.BipedParams) -> tuple[float, float, float]:
 
 
 def oscillation_cases(full: bool) -> list[Case]:
-    """Oscillations about θ₁° over 5 periods: every set and amplitude (full) or, quick, the middle
-    amplitude of four sets (portraits а and г)."""
+    """Oscillations about θ₁° over 5 periods: every set, amplitude and contact setting (full) or,
+    quick, four sets (portraits а and г) at their middle amplitude, every amplitude of a-small and
+    every contact setting at a-small's middle amplitude."""
     cases = []
     for name, (params, amplitudes) in PARAMETER_SETS.items():
         if not full and name == "a-heavy":
             continue
-        amps = amplitudes if full else amplitudes[len(amplitudes) // 2:len(amplitudes) // 2 + 1]
+        middle = amplitudes[len(amplitudes) // 2]
+        amps = amplitudes if (full or name == "a-small") else (middle,)
         for amp in amps:
             period = standing.period_lower(*_jdh(params), amp) * params.time_scale
-            contacts = CONTACTS if (full or name == "a-small") else ("chosen",)
+            contacts = CONTACTS if (full or (name == "a-small" and amp == middle)) else ("chosen",)
             for contact in contacts:
                 cases.append(Case("oscillation", name, params, lower_equilibrium(params) - amp, 0.0,
                                   5.05 * period, contact=contact, amplitude=amp))
@@ -424,9 +427,10 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for contact in CONTACTS:
         done = [r for r in rows if r["contact"] == contact and r["status"] == "ok"]
-        osc = [r for r in done if r["kind"] == "oscillation"]
+        osc_all = [r for r in done if r["kind"] == "oscillation"]
+        osc = [r for r in osc_all if r["liftoff_time_s"] is None]  # ran the whole 5 periods
         lift = [r for r in done if r["kind"] == "liftoff"]
-        entry: dict[str, Any] = {}
+        entry: dict[str, Any] = {"oscillation_runs_lost_contact": len(osc_all) - len(osc)}
         if osc:
             entry.update(theta_err_over_amplitude_max=max(r["theta_err_over_amplitude"] for r in osc),
                          period_rel_err_max=max(abs(r["period_rel_err"]) for r in osc),
@@ -449,6 +453,32 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
     return out
 
 
+def _period_figure(osc: list[dict[str, Any]], out: Any, plt: Any) -> list[str]:
+    """Period vs amplitude: simulation, quadrature of (1.4), linearization (2.3), per set."""
+    names = sorted({r["set"] for r in osc if sum(q["set"] == r["set"] for q in osc) > 1})
+    if not names:
+        return []
+    fig, axes = plt.subplots(1, len(names), figsize=(4.5 * len(names), 3.4), squeeze=False)
+    for ax, name in zip(axes[0], names, strict=True):
+        params = PARAMETER_SETS[name][0]
+        j, delta, h = params.nondimensional()
+        mine = sorted((r for r in osc if r["set"] == name), key=lambda r: r["amplitude_rad"])
+        amp = np.linspace(0.02, max(r["amplitude_rad"] for r in mine), 40)
+        quad = [standing.period_lower(j, delta, h, float(a)) * params.time_scale for a in amp]
+        ax.plot(amp, quad, "k-", label="quadrature (1.4)")
+        ax.axhline(standing.period_lower_linear(j, delta, h) * params.time_scale, color="0.5", ls=":",
+                   label="linear (2.3)")
+        ax.plot([r["amplitude_rad"] for r in mine], [r["period_sim_s"] for r in mine], "ro", label="MuJoCo")
+        ax.set_xlabel("amplitude θ₁° − θ_min (rad)")
+        ax.set_ylabel("period (s)")
+        ax.set_title(name, fontsize=9)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "period_amplitude.png", dpi=110)
+    plt.close(fig)
+    return ["period_amplitude.png"]
+
+
 def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
     import matplotlib
 
@@ -457,6 +487,7 @@ def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
 
     files = []
     osc = [r for r in rows if r["kind"] == "oscillation" and r["contact"] == "chosen" and r["status"] == "ok"]
+    files += _period_figure(osc, out, plt)
     fig, axes = plt.subplots(len(osc), 2, figsize=(11, 2.3 * len(osc)), squeeze=False)
     for ax, r in zip(axes, osc, strict=True):
         tr = r["trace"]

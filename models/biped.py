@@ -52,7 +52,7 @@ class ContactSettings:
     cone: str = "elliptic"
     impratio: float = 100.0
     solref: tuple[float, float] = (5e-4, 1.0)
-    solimp: tuple[float, float, float, float, float] = (0.99, 0.999, 5e-4, 0.5, 2.0)
+    solimp: tuple[float, float, float, float, float] = (0.9999, 0.9999, 5e-4, 0.5, 2.0)
 
     @classmethod
     def mujoco_default(cls) -> ContactSettings:

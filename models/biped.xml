@@ -43,9 +43,10 @@
   </option>
 
   <default>
-    <!-- solref: (time constant 0.5 ms = 5 dt, damping ratio 1); solimp: impedance 0.99..0.999
-         over a 0.5 mm width. condim 3 = sliding friction only (the paper's point contact). -->
-    <geom condim="3" solref="0.0005 1" solimp="0.99 0.999 0.0005 0.5 2" friction="10 0 0"
+    <!-- solref: (time constant 0.5 ms = 5 dt, damping ratio 1); solimp: impedance 0.9999
+         at any depth (a 1e-4 leak of the unconstrained acceleration; 0.999 let the light feet sink
+         ~10x deeper, docs/contact-model.md). condim 3 = sliding friction only (the paper's point contact). -->
+    <geom condim="3" solref="0.0005 1" solimp="0.9999 0.9999 0.0005 0.5 2" friction="10 0 0"
           contype="0" conaffinity="0"/>
     <joint damping="0" armature="0" limited="false"/>
     <default class="visual">

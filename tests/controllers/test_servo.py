@@ -75,9 +75,10 @@ def test_feedback_is_a_small_share_and_hip_stays_put() -> None:
     servo = StandingServo(model, PARAMS)
     initial_state(model, data, PARAMS, -3.0, 0.4, servo)
     traj = run(model, data, servo, 0.1)
-    # measured 1.8e-4 over this run at leg_mass/M = 1e-3 (5e-4 over 5 periods): 1e-3 bounds it
-    assert servo.feedback_share() < 1e-3, servo.feedback_share()
-    # Cartesian stabilization holds O to rounding (measured 1.2e-20 m); 1e-12 m is a failure
+    # measured 1.8e-6 over this run at leg_mass/M = 1e-3 (5e-6 over 2 periods): 5e-5 bounds it with
+    # margin; a sign slip in the feedforward makes the feedback carry ~all of the torque (share ~1)
+    assert servo.feedback_share() < 5e-5, servo.feedback_share()
+    # Cartesian stabilization holds O to rounding (measured 1.6e-19 m); 1e-12 m is a failure
     assert np.max(np.abs(traj.hip)) < 1e-12
     # the swing leg is held retracted: its foot stays clear of the floor (measured 4.0 cm)
     assert data.site("foot2").xpos[2] > 0.01

@@ -43,10 +43,10 @@ def test_portraits_of_the_parameter_sets() -> None:
 
 def test_normal_and_tangential_force_follow_the_theory(oscillation: StandingResult) -> None:
     rz, ry = predicted_forces(SMALL_A, oscillation.theta, oscillation.omega)
-    # measured max |dR_z| = 6e-5, |dR_y| = 2.2e-4 over 2 and over 5 periods (leg_mass/M = 1e-3: the
-    # soft contact of a light foot); 2e-3 bounds them 9x and is 5x inside the issue's 0.01 target
-    assert_allclose(oscillation.Rz, rz, atol=2e-3, err_msg="R_z (units Mg) vs (1.8) at the measured state")
-    assert_allclose(oscillation.Ry, ry, atol=2e-3, err_msg="R_y (units Mg) vs theory at the measured state")
+    # measured max |dR_z| = 6.1e-7, |dR_y| = 2.1e-6 over these 2 periods (leg_mass/M = 1e-3, the soft
+    # contact of a light foot); 2e-5 bounds them 10x (the issue's target is 0.01)
+    assert_allclose(oscillation.Rz, rz, atol=2e-5, err_msg="R_z (units Mg) vs (1.8) at the measured state")
+    assert_allclose(oscillation.Ry, ry, atol=2e-5, err_msg="R_y (units Mg) vs theory at the measured state")
     assert oscillation.Rz.min() > 0.5, "the run stays well inside R_z > 0"
     # the printed (1.8), +θ'²(h + j cos θ), is off by 0.15 Mg on this run (docs/errata.md)
     j, delta, h = SMALL_A.nondimensional()
@@ -60,9 +60,9 @@ def test_normal_and_tangential_force_follow_the_theory(oscillation: StandingResu
 
 def test_theta_follows_the_equation_of_motion(oscillation: StandingResult) -> None:
     theta, _ = ode_trajectory(SMALL_A, oscillation.theta[0], 0.0, oscillation.t)
-    # measured max |dtheta| = 0.38 % of the amplitude over these 2 periods (0.87 % over 5, growing
-    # with the phase error of the light foot's soft contact); 1 % is the issue's target
-    assert_allclose(oscillation.theta, theta, atol=0.01 * AMPLITUDE, err_msg="theta(t) vs ODE (1.2) (rad)")
+    # measured max |dtheta| = 0.07 % of the amplitude over these 2 periods (halves with dt: MuJoCo's
+    # first-order integrator); 0.5 % bounds it 7x, the issue's target is 1 % over 5 periods
+    assert_allclose(oscillation.theta, theta, atol=0.005 * AMPLITUDE, err_msg="theta(t) vs ODE (1.2) (rad)")
 
 
 def test_period_matches_the_quadrature(oscillation: StandingResult) -> None:
@@ -70,18 +70,17 @@ def test_period_matches_the_quadrature(oscillation: StandingResult) -> None:
     exact = standing.period_lower(j, delta, h, AMPLITUDE) * SMALL_A.time_scale
     sim, n = measured_period(oscillation.t, oscillation.theta, lower_equilibrium(SMALL_A))
     assert n >= 1
-    # measured -1.8e-4 relative (portrait а); the issue's target is 0.5 %, 0.1 % here; the linear
-    # period (2.3) is 1.0 % off at this amplitude, so the check resolves the amplitude effect
-    assert_allclose(sim, exact, rtol=1e-3, err_msg="oscillation period (s) vs quadrature of (1.4)")
+    # measured -2.6e-6 relative (portrait а); 1e-4 bounds it 40x (the issue's target is 0.5 %); the
+    # linear period (2.3) is 1.0 % off at this amplitude, so the check resolves the amplitude effect
+    assert_allclose(sim, exact, rtol=1e-4, err_msg="oscillation period (s) vs quadrature of (1.4)")
     linear = standing.period_lower_linear(j, delta, h) * SMALL_A.time_scale
     assert abs(sim - linear) > 5 * abs(sim - exact), "the amplitude effect (vs (2.3)) is resolved"
 
 
 def test_feedback_share_and_hip_drift(oscillation: StandingResult) -> None:
-    # measured 5.2e-4 (portrait а, leg_mass/M = 1e-3; 5e-5 at 1e-2); 1e-3 flags a servo that fights
-    # the formula
-    assert oscillation.feedback_share < 1e-3
-    assert oscillation.hip_drift < 1e-12  # measured < 1e-18 m
+    # measured 5.1e-6 (portrait а, leg_mass/M = 1e-3); 5e-5 flags a servo that fights the formula
+    assert oscillation.feedback_share < 5e-5
+    assert oscillation.hip_drift < 1e-12  # measured 5e-19 m
     assert oscillation.provenance["versions"]["mujoco"] != "not installed"
 
 
@@ -93,7 +92,7 @@ def test_liftoff_time_matches_the_first_zero_of_rz() -> None:
     assert theory.t is not None
     r = simulate_standing(params, theta0, float(standing.to_si(params, omega=w0).omega), theory.t + 0.01)
     assert r.liftoff_time is not None and r.separated
-    # measured +0.02 ms (soft contact, time constant 0.5 ms); the issue's target is max(2 ms, 1 %)
+    # measured -0.08 ms (soft contact, time constant 0.5 ms); the issue's target is max(2 ms, 1 %)
     assert abs(r.liftoff_time - theory.t) < max(2e-3, 0.01 * theory.t), (r.liftoff_time, theory.t)
 
 
@@ -160,7 +159,8 @@ def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:
     for name in ("oscillation.csv", "liftoff.csv", "theta_Rz.png", "phase_plane.png", "liftoff.png"):
         assert (tmp_path / name).stat().st_size > 0, name
     chosen = payload["summary"]["chosen"]
-    # the same numbers as the unit tests above measure (0.38 % theta, 6e-5 R_z; lift-off +0.07 ms)
+    # the issue's targets (these cases over 5 periods in the quick run: theta 0.07 %, R_z 2.7e-7 Mg;
+    # lift-off -0.03 ms)
     assert chosen["theta_err_over_amplitude_max"] < 0.01
     assert chosen["Rz_err_max"] < 0.01
     assert chosen["liftoff_within_tolerance"] is True

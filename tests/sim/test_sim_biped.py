@@ -34,23 +34,35 @@ def test_force_at_the_equilibrium_is_the_weight() -> None:
     j, delta, _ = PARAMS.nondimensional()
     theta1 = float(standing.stationary_points(j, delta)[0])
     traj, mg = _run(PARAMS, theta1, 0.0, 0.05)
-    # measured |R_z - 1| = 1.3e-13 and |R_y| = 1.5e-13 (a static state is exact whatever the contact's
+    # measured |R_z - 1| = 6e-15 and |R_y| = 2e-15 (a static state is exact whatever the contact's
     # softness); 1e-9 leaves room for solver-tolerance changes but catches any sign or frame slip
     assert_allclose(traj.force[:, 1] / mg, 1.0, atol=1e-9, err_msg="R_z at the lower equilibrium")
     assert_allclose(traj.force[:, 0] / mg, 0.0, atol=1e-9, err_msg="R_y at the lower equilibrium")
     assert_allclose(traj.theta, theta1, atol=1e-9, err_msg="theta stays at the equilibrium (rad)")
 
 
+def test_contact_point_is_the_papers_support_point() -> None:
+    """MuJoCo's contact point (middle of the overlap) is S = (d, 0) up to half the pre-load."""
+    model = build(PARAMS)
+    data = mujoco.MjData(model)
+    pen = initial_state(model, data, PARAMS, -3.0, 0.4, StandingServo(model, PARAMS))
+    assert data.ncon == 1
+    # geometry: the sphere's lowest point at depth pen, the contact point at -pen/2; 1e-12 m
+    assert_allclose(data.contact[0].pos, [0.0, PARAMS.d, -0.5 * pen], atol=1e-12,
+                    err_msg="contact point (m) vs S = (d, 0)")
+    assert 0 < pen < 3e-6, f"pre-load penetration {pen} m (measured 3.4e-7 m)"
+
+
 def test_preloaded_start_has_no_transient() -> None:
     """The first measured force equals the theory at the start (penetration solved), and stays on it."""
     traj, mg = _run(PARAMS, -3.0, 0.4, 0.02)
     rz, ry = predicted_forces(PARAMS, traj.theta, traj.omega)
-    # measured |dR_z(0)| = 8.7e-6 (the legs' inertia, leg_mass/M = 1e-3); a zero-penetration start is
-    # off by O(1) (a 2 Mg spike, MUJOCO-NOTES): 5e-5 separates the two by far
-    assert_allclose(traj.force[0, 1] / mg, rz[0], atol=5e-5, err_msg="R_z at t = 0")
-    # over the first 20 ms: measured max 8.7e-6 for R_z, 6.2e-5 for R_y; 3e-4 bounds them 5x
-    assert_allclose(traj.force[:, 1] / mg, rz, atol=3e-4, err_msg="R_z(t), first 20 ms")
-    assert_allclose(traj.force[:, 0] / mg, ry, atol=3e-4, err_msg="R_y(t), first 20 ms")
+    # measured |dR_z(0)| = 8.6e-8 (leg_mass/M = 1e-3); a zero-penetration start is off by O(1) (a 2 Mg
+    # spike, MUJOCO-NOTES): 1e-6 separates the two by far
+    assert_allclose(traj.force[0, 1] / mg, rz[0], atol=1e-6, err_msg="R_z at t = 0")
+    # over the first 20 ms: measured max 8.6e-8 for R_z, 6.1e-7 for R_y; 5e-6 bounds them 8x
+    assert_allclose(traj.force[:, 1] / mg, rz, atol=5e-6, err_msg="R_z(t), first 20 ms")
+    assert_allclose(traj.force[:, 0] / mg, ry, atol=5e-6, err_msg="R_y(t), first 20 ms")
     assert np.all(traj.foot_gap < 0), "the foot stays pressed into the floor"
 
 
