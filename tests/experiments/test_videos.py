@@ -57,7 +57,7 @@ def test_video_option_is_a_no_op_without_video(tmp_path):
         write_from_args("nope", parser.parse_args(["--video", "x.mp4"]))
 
 
-@pytest.mark.parametrize("command", ["friction", "walking"])
+@pytest.mark.parametrize("command", ["friction", "standing", "walking"])
 def test_experiment_command_takes_video_option(command):
     from experiments import cli
 
