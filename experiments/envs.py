@@ -64,7 +64,7 @@ from dm_control.mujoco import wrapper
 from dm_control.rl import control
 from dm_env import specs
 
-from theory.errors import InvalidParameterError
+from theory.errors import InvalidParameterError, SimulationDivergedError
 from theory.static_force import LegParams, contact_force, max_friction
 
 Policy = Callable[[dm_env.TimeStep], np.ndarray]
@@ -77,6 +77,7 @@ class Physics(dm_mujoco.Physics):
     contact list of the new state before its forces are solved, so forces read after a step
     would pair the new contacts with the old solve. Here each sub-step calls ``measure(physics)``
     between the two halves, when the solved forces and the contacts belong to the same state.
+    MuJoCo warnings (NaN, unstable state) raise :class:`~theory.errors.SimulationDivergedError`.
     """
 
     measure: Callable[[Physics], None] | None = None
@@ -86,12 +87,15 @@ class Physics(dm_mujoco.Physics):
         if m.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4:
             raise InvalidParameterError("envs: RK4 has no split step (mj_step1/mj_step2); use "
                                         "implicitfast, implicit or Euler")
-        with self.check_invalid_state():
-            for _ in range(nstep):
-                mujoco.mj_step2(m, d)
-                if self.measure is not None:
-                    self.measure(self)
-                mujoco.mj_step1(m, d)
+        try:
+            with self.check_invalid_state():
+                for _ in range(nstep):
+                    mujoco.mj_step2(m, d)
+                    if self.measure is not None:
+                        self.measure(self)
+                    mujoco.mj_step1(m, d)
+        except control.PhysicsError as exc:  # MuJoCo warnings (NaN, bad qacc ...): legval's error type
+            raise SimulationDivergedError(f"envs: MuJoCo diverged at t = {d.time:.6g} s: {exc}") from exc
 
 
 def _physics(model: mujoco.MjModel) -> Physics:

@@ -64,6 +64,16 @@ def test_leg_action_spec_is_the_torque_box():
     assert_allclose(spec.minimum, [-p.M1max, -p.M2max], rtol=0, err_msg="torque box (2.1)")
 
 
+def test_divergence_is_a_typed_error():
+    from theory.errors import SimulationDivergedError
+
+    p, x, gamma = LEGS["fig2-massless-gamma+"]
+    env = envs.static_leg(p, x, gamma, time_limit=0.01)
+    # 1e12 N m is a "huge value" to MuJoCo (mjWARN_BADCTRL): dm_control's PhysicsError becomes legval's
+    with pytest.raises(SimulationDivergedError, match="diverged"):
+        envs.run_episode(env, lambda ts: np.array([1e12, -1e12]))
+
+
 def test_leg_bad_input_is_typed():
     p, _, gamma = LEGS["fig2-massless-gamma+"]
     with pytest.raises(UnreachableFootError):
