@@ -10,7 +10,7 @@
   per second (target ≥ 50 %); for reference also the per-robot Python servo
   (:func:`sim.biped.run` with :class:`controllers.servo.StandingServo`) on one robot.
 - ``report-quick``: wall time of ``legval report`` (quick mode) in a temporary folder; its
-  baseline is the sum of the wall times of its sections run one by one as separate commands.
+  baseline is the sum of the sections' own wall times measured by that same report run.
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from pathlib import Path
 
 import mujoco
 import mujoco.rollout
@@ -133,26 +134,29 @@ def bench_servo_batch(config: BenchConfig) -> BenchResult:
                  "compared": "max |hip point offset| (m) over the batched run (servo constraint)"})
 
 
-@register("report-quick", "wall time of `legval report` (quick) vs its sections run one by one")
+@register("report-quick", "wall time of `legval report` (quick) vs the sum of its sections' own times")
 def bench_report_quick(config: BenchConfig) -> BenchResult:
-    """``legval report`` quick mode in a temporary folder, once; baseline: each section alone."""
-    from experiments.report import SECTIONS
+    """``legval report`` quick mode in a temporary folder, once, as a separate process.
 
-    legval = [sys.executable, "-m", "experiments.cli"]
+    Baseline: the sum of the sections' wall times as the report itself measured them in the same
+    run (``results.json``), so the difference is the report's own overhead (process start, imports,
+    page assembly). A failed section is reported in ``details``, not raised.
+    """
+    import json
+
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        subprocess.run(legval + ["report", "--out", f"{tmp}/report", "--quiet"], check=True,
-                       capture_output=True)
+        proc = subprocess.run([sys.executable, "-m", "experiments.cli", "report", "--out", f"{tmp}/report",
+                               "--quiet"], capture_output=True, text=True)
         cand_s = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        for name, *_ in SECTIONS:
-            subprocess.run(legval + ["report", "--only", name, "--out", f"{tmp}/one-{name}", "--quiet"],
-                           check=True, capture_output=True)
-        base_s = time.perf_counter() - t0
+        results = json.loads((Path(tmp) / "report" / "results.json").read_text())
+    sections = results["sections"]
+    base_s = float(sum(float(r["wall_s"]) for r in sections))
     return BenchResult(
         name="report-quick", description=BENCHMARKS["report-quick"].description,
-        candidate="legval report (quick, all sections, one process)",
-        baseline=f"legval report --only SECTION, {len(SECTIONS)} separate processes",
-        points=len(SECTIONS), baseline_points=len(SECTIONS), candidate_s=cand_s, baseline_s=base_s,
+        candidate="legval report (quick, all sections), end to end in a subprocess",
+        baseline="sum of the sections' wall times measured by that report run",
+        points=len(sections), baseline_points=len(sections), candidate_s=cand_s, baseline_s=base_s,
         baseline_extrapolated=False, speedup=base_s / cand_s, max_rel_diff=0.0,
-        details={"repeat": 1, "sections": [s[0] for s in SECTIONS]})
+        details={"repeat": 1, "exit_code": proc.returncode,
+                 "sections": {r["id"]: {"status": r["status"], "wall_s": r["wall_s"]} for r in sections}})
