@@ -5,8 +5,8 @@ Fig. 2, from which l2, M2⁰, γ, the step s and the stance position are chosen.
 the Cartesian grid of those parameters (l1 and M1⁰ fixed at (4.1) unless given), evaluates the
 closed-form optimum (2.10)–(2.21) (:func:`theory.static_force.max_friction`, vectorized over x) at
 ``--points`` foot positions over the reach interval (4.4) of every leg, and simulates a chosen
-subset of the (leg, x) cases in MuJoCo under the optimal torques
-(:func:`experiments.friction.simulate_static`). Both run as resumable sweeps
+subset of the (leg, x) cases in MuJoCo under the optimal torques, batched through
+``mujoco.rollout`` (:func:`sim.batch.simulate_static_batch`). Both run as resumable sweeps
 (:mod:`experiments.sweep`) on a local process pool or a Dask cluster (``--dask``).
 
 Outputs in ``--out``: ``atlas_static.csv`` (one row per leg and foot position; the simulated
@@ -118,27 +118,26 @@ def theory_chunk(tasks: list[Row]) -> list[Row]:
 
 
 def sim_chunk(tasks: list[Row]) -> list[Row]:
-    """MuJoCo runs of the chunk's (leg, x) cases under their optimal torques M1*, M2*.
+    """MuJoCo runs of the chunk's (leg, x) cases under their optimal torques M1*, M2*, batched in one
+    rollout (:func:`sim.batch.simulate_static_batch`; the same F, N, verdicts as ``simulate_static``).
 
     Returns one row per task: ``row`` (index into the theory table), F_sim, N_sim (N), sticks,
-    rel_err_F = F_sim/F* − 1, and sim_status.
+    in_contact, rel_err_F = F_sim/F* − 1, and sim_status.
     """
-    from experiments.friction import simulate_static
+    from sim.batch import StaticCase, simulate_static_batch
     from sim.static import quiet_mujoco_warnings
 
-    out: list[Row] = []
+    cases = [StaticCase(leg_params(t), t["x"], t["gamma"], t["M1"], t["M2"]) for t in tasks]
     with quiet_mujoco_warnings():
-        for t in tasks:
-            try:
-                r = simulate_static(leg_params(t), t["x"], t["gamma"], t["M1"], t["M2"],
-                                    with_provenance=False)
-            except LegvalError as exc:
-                out.append({"row": t["row"], "F_sim": math.nan, "N_sim": math.nan, "sticks": False,
-                            "rel_err_F": math.nan, "sim_status": f"{type(exc).__name__}: {exc}"})
-                continue
-            out.append({"row": t["row"], "F_sim": r.F, "N_sim": r.N, "sticks": r.sticks,
-                        "in_contact": r.run.in_contact, "rel_err_F": r.F / t["F_star"] - 1,
-                        "sim_status": "ok"})
+        runs = simulate_static_batch(cases, nthread=1, errors="report")
+    out: list[Row] = []
+    for t, r in zip(tasks, runs, strict=True):
+        if isinstance(r, LegvalError):
+            out.append({"row": t["row"], "F_sim": math.nan, "N_sim": math.nan, "sticks": False,
+                        "rel_err_F": math.nan, "sim_status": f"{type(r).__name__}: {r}"})
+            continue
+        out.append({"row": t["row"], "F_sim": r.F, "N_sim": r.N, "sticks": r.sticks,
+                    "in_contact": r.in_contact, "rel_err_F": r.F / t["F_star"] - 1, "sim_status": "ok"})
     return out
 
 
@@ -180,7 +179,7 @@ def run(grid: StaticGrid, out: Path, executor: Any, *, points: int = 41, sim_cas
     sim_tasks = [{k: rows[i][k] for k in ("l1", "l2", "m1", "m2", "delta", "mu", "h", "M1max", "M2max",
                                           "gamma", "x", "M1", "M2", "F_star")} | {"row": i} for i in sel]
     left = None if max_chunks is None else max(0, max_chunks - th.computed)
-    sim = run_sweep("atlas-static-sim", sim_chunk, sim_tasks, out / "sim", executor, chunk_size=2,
+    sim = run_sweep("atlas-static-sim", sim_chunk, sim_tasks, out / "sim", executor, chunk_size=4,
                     max_chunks=left, restart=restart, progress=progress)
     summary |= {"sim_chunks": sim.chunks, "sim_computed": sim.computed, "sim_reused": sim.reused}
     if not sim.complete:

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import enum
 import hashlib
 import json
 import os
@@ -28,6 +29,8 @@ from concurrent.futures import Executor, Future, ProcessPoolExecutor, ThreadPool
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from experiments.progress import track
 from experiments.provenance import to_jsonable
@@ -68,9 +71,26 @@ def _chunk_path(folder: Path, i: int) -> Path:
     return folder / "chunks" / f"chunk_{i:05d}.json"
 
 
-def _write_atomic(path: Path, payload: Any) -> None:
+def _plain(obj: Any) -> Any:
+    """``json.dumps`` default: numpy scalars/arrays and enums to Python values."""
+    if isinstance(obj, np.generic):
+        return obj.item()
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()
+    if isinstance(obj, enum.Enum):
+        return obj.value
+    raise TypeError(f"a sweep row holds a {type(obj).__name__}, which a chunk file cannot store")
+
+
+def _encode(payload: Any) -> str:
+    """JSON of a chunk that reads back to equal Python values: non-finite floats stay floats
+    (Python's NaN/Infinity tokens), numpy scalars become Python numbers."""
+    return json.dumps(payload, default=_plain, sort_keys=True)
+
+
+def _write_atomic(path: Path, text: str) -> None:
     tmp = path.with_name(path.name + f".tmp{os.getpid()}")
-    tmp.write_text(json.dumps(to_jsonable(payload), sort_keys=True))
+    tmp.write_text(text)
     tmp.replace(path)
 
 
@@ -88,8 +108,8 @@ def _prepare_folder(folder: Path, key: str, name: str, n_chunks: int, chunk_size
                 f"--restart to discard it")
         shutil.rmtree(folder / "chunks", ignore_errors=True)
     (folder / "chunks").mkdir(parents=True, exist_ok=True)
-    _write_atomic(manifest, {"name": name, "key": key, "chunks": n_chunks, "chunk_size": chunk_size,
-                             "tasks": n_tasks})
+    _write_atomic(manifest, _encode({"name": name, "key": key, "chunks": n_chunks,
+                                     "chunk_size": chunk_size, "tasks": n_tasks}))
 
 
 def _read_chunk(path: Path, key: str) -> list[Row] | None:
@@ -149,8 +169,9 @@ def run_sweep(name: str, fn: ChunkFn, tasks: Sequence[Row], folder: str | Path, 
             failed.append((i, exc))
             continue
         rows = fut.result()
-        _write_atomic(_chunk_path(folder, i), {"key": key, "chunk": i, "rows": rows})
-        done[i] = rows
+        text = _encode({"key": key, "chunk": i, "rows": rows})
+        _write_atomic(_chunk_path(folder, i), text)
+        done[i] = json.loads(text)["rows"]  # exactly what a resumed run reads back
     if failed:
         i, exc = min(failed, key=lambda f: f[0])
         raise exc

@@ -42,7 +42,7 @@ from sim.static import (
     preload,
     require_pressing,
 )
-from theory.errors import InvalidParameterError, SimulationDivergedError
+from theory.errors import InvalidParameterError, LegvalError, SimulationDivergedError
 from theory.static_force import LegParams, contact_force
 
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -144,28 +144,47 @@ def rollout_cases(prepared: Sequence[_Prepared], nstep: int, nthread: int = 2) -
 
 
 def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSettings | str = "chosen",
-                          settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME,
-                          nthread: int = 2) -> list[StaticRun]:
+                          settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME, nthread: int = 2,
+                          errors: str = "raise") -> list[StaticRun | LegvalError]:
     """Static runs of many cases in one threaded rollout; one :class:`~sim.static.StaticRun` per case.
 
     Args:
         cases: the runs (each validated as by ``simulate_static``; all with the same settings).
         settings: contact settings or preset name. settle_time, hold_time: s. nthread: ≥ 1.
+        errors: ``"raise"`` (default) raises for the first bad case; ``"report"`` puts the
+            exception in that case's place and runs the others.
 
     Raises:
-        InvalidParameterError: no cases, nthread < 1. UnreachableFootError, SingularConfigurationError,
-        ModelError (pose, N ≤ 0 (1.18)): for the first bad case, before any stepping.
-        SimulationDivergedError: a case's state became non-finite.
+        InvalidParameterError: no cases, nthread < 1, bad ``errors``. With ``errors="raise"``:
+        UnreachableFootError, SingularConfigurationError, ModelError (pose, N ≤ 0 (1.18)) for the
+        first bad case, before any stepping; SimulationDivergedError: a case's state became non-finite.
     """
     if not cases:
         raise InvalidParameterError("simulate_static_batch needs at least one case")
     if not (isinstance(nthread, int) and nthread >= 1):
         raise InvalidParameterError(f"nthread must be an integer >= 1; got {nthread!r}")
+    if errors not in ("raise", "report"):
+        raise InvalidParameterError(f"errors must be 'raise' or 'report'; got {errors!r}")
     s = resolve_settings(settings)
     cache: dict = {}
-    prepared = [prepare(c, s, cache) for c in cases]
+    out: list[StaticRun | LegvalError | None] = [None] * len(cases)
+    prepared: dict[int, _Prepared] = {}
+    for i, c in enumerate(cases):
+        try:
+            prepared[i] = prepare(c, s, cache)
+        except LegvalError as exc:
+            if errors == "raise":
+                raise
+            out[i] = exc
     dt = s.timestep
     n_settle, n_hold = round(settle_time / dt), round(hold_time / dt)
-    states = rollout_cases(prepared, n_settle + n_hold, nthread)
-    return [_verdict(c, p, states[i], n_settle, n_hold) for i, (c, p) in enumerate(zip(cases, prepared,
-                                                                                           strict=True))]
+    idx = sorted(prepared)
+    states = rollout_cases([prepared[i] for i in idx], n_settle + n_hold, nthread) if idx else []
+    for k, i in enumerate(idx):
+        try:
+            out[i] = _verdict(cases[i], prepared[i], states[k], n_settle, n_hold)
+        except SimulationDivergedError as exc:
+            if errors == "raise":
+                raise
+            out[i] = exc
+    return out  # type: ignore[return-value]

@@ -116,3 +116,21 @@ def test_parquet_table_matches_the_csv(tmp_path):
     back = table.to_pylist()
     assert back[0] == rows[0] and back[1]["a"] == 2 and back[1]["s"] == "x"
     assert back[1]["b"] != back[1]["b"], "NaN survives as NaN (not a string)"
+
+
+def nonfinite_chunk(tasks):
+    """Rows with numpy scalars and non-finite floats."""
+    import numpy as np
+
+    return [{"k": t["k"], "v": np.float64(t["k"]) if t["k"] % 3 else float("nan"), "w": float("inf")}
+            for t in tasks]
+
+
+def test_resumed_rows_equal_fresh_rows_with_nan_and_numpy(tmp_path, pool):
+    fresh = run_sweep("nf", nonfinite_chunk, TASKS, tmp_path / "a", pool, chunk_size=3, progress=False)
+    run_sweep("nf", nonfinite_chunk, TASKS, tmp_path / "b", pool, chunk_size=3, max_chunks=3, progress=False)
+    resumed = run_sweep("nf", nonfinite_chunk, TASKS, tmp_path / "b", pool, chunk_size=3, progress=False)
+    for a, b in zip(fresh.rows, resumed.rows, strict=True):
+        assert type(a["v"]) is float and type(b["v"]) is float, "numpy scalars and NaN come back as floats"
+        assert a["w"] == b["w"] == float("inf")
+        assert (a["v"] == b["v"]) or (a["v"] != a["v"] and b["v"] != b["v"]), f"{a} vs {b}"

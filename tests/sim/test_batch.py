@@ -60,3 +60,18 @@ def test_bad_input():
     with pytest.raises(ModelError, match=r"\(1.18\)"):  # torques pulling the foot off the plane
         o = max_friction(p, 0.05, 1)
         simulate_static_batch([StaticCase(p, 0.05, 1, -float(o.M1) * 5, -float(o.M2) * 5)])
+
+
+def test_errors_report_keeps_the_good_cases(both):
+    cases, _, loop = both
+    p = STATIC_LP_LEG
+    o = max_friction(p, 0.05, 1)
+    bad = StaticCase(p, 0.05, 1, -float(o.M1) * 5, -float(o.M2) * 5)  # lifts the foot: N < 0 (1.18)
+    out = simulate_static_batch([cases[0], bad, cases[1]], errors="report")
+    assert isinstance(out[1], ModelError), "the bad case carries its error"
+    assert [out[0].sticks, out[2].sticks] == [loop[0].sticks, loop[1].sticks]
+    # identical runs of the good cases: same 1e-9 N tolerance as test_same_forces
+    assert_allclose([out[0].F, out[2].F], [loop[0].F, loop[1].F], rtol=1e-9, atol=1e-9,
+                    err_msg="F of the good cases next to a bad one")
+    with pytest.raises(InvalidParameterError, match="errors"):
+        simulate_static_batch(cases[:1], errors="ignore")
