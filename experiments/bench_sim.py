@@ -87,7 +87,8 @@ SERVO_BATCH_TARGET = 0.5
 
 @register("servo-batch", "batched closed-loop biped (sim.biped_batch) vs bare mj_step replaying its controls")
 def bench_servo_batch(config: BenchConfig) -> BenchResult:
-    """K = 32 (quick) or 64 robots of the "a-medium" biped for 0.03 s (300 steps each)."""
+    """K = points/150 robots, clamped to [8, 128] (quick: 66, default: 128), of the "a-medium" biped
+    for 0.03 s (300 steps each). K matters: the controller's numpy evaluation is shared by all K."""
     from controllers.servo import StandingServo
     from models.biped import ContactSettings, build
     from sim.biped import initial_state, run
@@ -95,7 +96,7 @@ def bench_servo_batch(config: BenchConfig) -> BenchResult:
     from theory import standing
 
     params = standing.BipedParams(10.0, 0.5, 2.5, 0.125, 0.75)
-    K = 32 if config.points <= 10_000 else 64
+    K = min(128, max(8, config.points // 150))
     duration = 0.03
     model = build(params, ContactSettings())
     servo = StandingServo(model, params)

@@ -15,7 +15,7 @@ def test_servo_batch_bench_holds_the_servo_constraint():
     (r,) = run(BenchConfig(points=10, baseline_points=1, repeat=1, progress=False), ["servo-batch"])
     # the hip point O of every batched robot stays put (measured ~4e-9 m): 1e-7 m
     assert r.max_rel_diff < 1e-7, f"hip point drift {r.max_rel_diff} m"
-    assert r.points == 32 and r.details["candidate_steps_per_s"] > 0
+    assert r.points == 8 and r.details["candidate_steps_per_s"] > 0  # K = 8 at points = 10
 
 
 def test_report_bench_is_registered_and_skippable():
