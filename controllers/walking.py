@@ -10,13 +10,24 @@ Cartesian stabilization of the hip point O) runs on the support leg; the other l
 * ``lead`` seconds before the predicted crossing θ = 0 its length target becomes L0 (foot just
   touching the mirrored point), so it touches down shortly before the crossing (brief double
   support);
-* at the first control step with θ past 0 the servo constraint is handed over to it and the old
-  support leg becomes the swing leg (retracted at once).
+* at the control step nearest to the crossing (θ + ω·dt/2 past the switching angle, so the
+  hand-over is at most dt/2 early or late, without bias) the servo constraint is handed over to
+  it and the old support leg becomes the swing leg (retracted at once).
 
 The predicted crossing time is taken at each switch from the measured switching speed:
 t_next = t_switch + τ_k(ω)·T with τ_k the step time of the glued orbit (theory.walking.step_time)
-and T the time scale of (1.1). No amplitude regulation: the controller adds no torque beyond
-the servo's own O-stabilization feedback (its share is reported by the servos).
+and T the time scale of (1.1).
+
+Amplitude regulation (optional, ``regulate=True``): the soft contact, the light but not massless
+legs and the discrete hand-over change the first integral c = (Φθ')² − F(θ) (1.4) a little at
+every switch, so an unregulated walk drifts in amplitude (measured up to 1.6 % in θ' over 22
+switches). The regulator adds no torque: it moves the switching angle by a small offset ε (at
+most ``max_offset``). Switching at θ = ε on the old foot instead of θ = 0 changes c by
+Δc/c = 4δε(j − θ'²)/((j + h)θ'²) (first order in ε, from (1.4) on both feet), so each switch
+sets ε = −(c/c_target − 1)/(that sensitivity): a one-step (deadbeat) correction of the error
+measured at that switch, memoryless (an integral term overshot: the switching angle is quantized
+to ω·dt/2, which makes the measured c noisy by a few 1e-3). A steady loss per step remains as a
+residual error of that size.
 """
 
 from __future__ import annotations
@@ -25,7 +36,7 @@ import math
 
 import mujoco
 
-from controllers.servo import ServoGains, StandingServo
+from controllers.servo import ServoGains, StandingServo, mirror_sign
 from models.biped import qpos_index
 from theory import standing, walking
 
@@ -34,12 +45,15 @@ class WalkingController:
     """Support switching at θ = 0 with a servo-constrained support leg and a timed swing leg.
 
     Call :meth:`control` after ``mj_step1``. Attributes after a run: ``switch_times`` (s, the
-    control-step times of each hand-over, linearly interpolated to θ = 0), ``switch_omega`` (rad/s,
-    dθ/dt at each switch), ``support`` (the current support leg, 1 or 2).
+    times of θ = 0 at each hand-over, linearly extrapolated from the hand-over step),
+    ``switch_omega`` (rad/s, dθ/dt at each switch), ``switch_c`` (the first integral (1.4) of the
+    old support's orbit at each switch), ``offsets`` (rad, the switching angle used at each
+    switch, in the old foot's frame), ``support`` (the current support leg, 1 or 2).
     """
 
     def __init__(self, model: mujoco.MjModel, params: standing.BipedParams, support: int,
-                 gains: ServoGains | None = None, lead: float = 0.1, retract: float = 0.03) -> None:
+                 gains: ServoGains | None = None, lead: float = 0.1, retract: float = 0.03,
+                 c_target: float | None = None, max_offset: float = 1e-3) -> None:
         """Args:
             model: a model from :func:`models.biped.build` for ``params``.
             params: the biped (SI).
@@ -47,6 +61,8 @@ class WalkingController:
             gains: the servo's feedback gains (both legs).
             lead: how long before the predicted crossing the swing leg is extended (s), > 0.
             retract: how much shorter than L0 the swing leg is held (m), > 0.
+            c_target: the first integral (1.4) to hold by amplitude regulation; None: no regulation.
+            max_offset: the largest switching-angle offset of the regulator (rad).
         """
         self.params = params
         self.servos = {k: StandingServo(model, params, support=k, gains=gains, swing_retract=retract)
@@ -58,8 +74,12 @@ class WalkingController:
         self._jdh = params.nondimensional()
         self.switch_times: list[float] = []
         self.switch_omega: list[float] = []
+        self.switch_c: list[float] = []
+        self.offsets: list[float] = []
+        self.offset = 0.0
+        self.c_target = c_target
+        self.max_offset = max_offset
         self.t_next = math.inf
-        self._prev: tuple[float, float] | None = None
 
     def predict_next(self, t_switch: float, omega: float) -> None:
         """Set the predicted time (s) of the next crossing from a switch at ``t_switch`` with
@@ -74,20 +94,32 @@ class WalkingController:
             return
         self.t_next = t_switch + tau_k * scale
 
+    def _regulate(self, theta_f: float, omega_f: float) -> float:
+        """The first integral of the old support's orbit at the switch, and the next offset."""
+        j, delta, h = self._jdh
+        w = omega_f * self.params.time_scale
+        c = float(standing.first_integral(theta_f, w, j, delta, h))
+        if self.c_target is not None and w != 0:
+            sens = 4 * delta * (j - w * w) / ((j + h) * w * w)      # Δc/c per rad of switching angle
+            eps = -(c / self.c_target - 1.0) / sens if sens > 0 else 0.0
+            self.offset = max(-self.max_offset, min(self.max_offset, eps))
+        return c
+
     def control(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Hand over at the θ = 0 crossing, time the swing leg, and apply the support servo."""
         theta = float(data.qpos[self._ith])
         omega = float(data.qvel[self._ith])
-        crossed = (self.support == 1 and theta > 0) or (self.support == 2 and theta < 0)
-        if crossed:
-            t0, th0 = self._prev if self._prev is not None else (data.time, theta)
-            frac = th0 / (th0 - theta) if th0 != theta else 1.0
-            t_sw = t0 + frac * (data.time - t0)
+        s = mirror_sign(self.support)            # the old foot's frame: θ_f = sθ ≤ 0 during its step
+        # hand over when the body, moving towards the switching angle (sω > 0), reaches it within
+        # half a step; the direction guard keeps an early switch (ε < 0) from switching straight back
+        if s * omega > 0 and s * (theta + 0.5 * omega * model.opt.timestep) > self.offset:
+            t_sw = data.time - theta / omega if omega != 0 else data.time
+            self.offsets.append(self.offset)
+            self.switch_c.append(self._regulate(s * theta, s * omega))
             self.support = 2 if self.support == 1 else 1
             self.switch_times.append(t_sw)
             self.switch_omega.append(omega)
             self.predict_next(t_sw, omega)
-        self._prev = (data.time, theta)
         servo = self.servos[self.support]
         servo.swing_s = 0.0 if data.time >= self.t_next - self.lead else -self.retract
         servo.control(model, data)

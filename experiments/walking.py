@@ -50,6 +50,10 @@ class WalkingResult:
         switch_times: times of the support changes θ = 0 (s), shape (m,).
         switch_omega: dθ/dt at each switch (rad/s), shape (m,).
         switch_rz: normal force on the old support foot just before each switch (units Mg), (m,).
+        switch_c: the first integral (1.4) of the old support's orbit at each switch (-), (m,).
+        switch_offsets: the switching angle used at each switch in the old foot's frame (rad), (m,):
+            0 without regulation.
+        regulated: whether the amplitude regulator ran.
         period: mean measured period 2·(mean step time) from the switch times (s); nan if < 2 switches.
         period_theory: the quadrature period of the glued orbit through (0, omega0) (s), two-sided.
         amplitude: mean |θ| at the turning points (rad).
@@ -69,6 +73,9 @@ class WalkingResult:
     switch_times: np.ndarray
     switch_omega: np.ndarray
     switch_rz: np.ndarray
+    switch_c: np.ndarray
+    switch_offsets: np.ndarray
+    regulated: bool
     period: float
     period_theory: float
     amplitude: float
@@ -162,7 +169,7 @@ def _check_inputs(params: standing.BipedParams, omega0: float, n_steps: int) -> 
 
 def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, *,
                      contact: ContactSettings | None = None, gains: ServoGains | None = None,
-                     lead: float = 0.1, retract: float = 0.03) -> WalkingResult:
+                     lead: float = 0.1, retract: float = 0.03, regulate: bool = True) -> WalkingResult:
     """Simulate walking in place from θ = 0 with dθ/dt = ``omega0`` for ``n_steps`` support changes.
 
     The first support is leg 2 (foot at −d) for ω0 > 0, leg 1 (+d) for ω0 < 0 (y_s = −δ sign θ).
@@ -177,6 +184,8 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
         gains: servo gains.
         lead: swing-leg extension lead before the predicted crossing (s).
         retract: swing-leg retraction (m).
+        regulate: hold the first integral (1.4) at its start value by moving the switching angle
+            (controllers.walking: no extra torque; offsets ≤ 1e-3 rad, reported per switch).
 
     Returns:
         WalkingResult.
@@ -197,11 +206,11 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
     contact = ContactSettings() if contact is None else contact
     model = build(params, contact)
     data = mujoco.MjData(model)
-    ctrl = WalkingController(model, params, support=2 if omega0 > 0 else 1, gains=gains, lead=lead,
-                             retract=retract)
     j, delta, h = params.nondimensional()
     T = params.time_scale
     w0 = omega0 * T
+    ctrl = WalkingController(model, params, support=2 if omega0 > 0 else 1, gains=gains, lead=lead,
+                             retract=retract, c_target=((j + h) * w0) ** 2 if regulate else None)
     ctrl.predict_next(0.0, omega0)
     _initial_state(model, data, params, omega0, ctrl)
     step = walking.step_time(j, delta, h, w0, unilateral=False) * T
@@ -261,11 +270,12 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
     return WalkingResult(
         t=out[:, 0], theta=theta, omega=out[:, 2], force=force, support=sup_hist,
         switch_times=sw, switch_omega=np.asarray(ctrl.switch_omega), switch_rz=np.asarray(switch_rz),
+        switch_c=np.asarray(ctrl.switch_c), switch_offsets=np.asarray(ctrl.offsets), regulated=regulate,
         period=period, period_theory=2 * step, amplitude=amp, fell=fell, fall_time=fall_time,
         fall_theta=fall_theta, fall_reason=reason, feedback_share=ctrl.feedback_share(), hip_drift=drift,
         params=params, contact=contact,
         provenance=provenance(params, omega0=omega0, n_steps=n_steps, contact=contact, gains=gains,
-                              lead=lead, retract=retract))
+                              lead=lead, retract=retract, regulate=regulate))
 
 
 def si_params(j: float, delta: float, h: float, M: float = 10.0, rho: float = 0.4, **kw: Any
@@ -318,6 +328,7 @@ class Case:
     fraction: float
     scale: str                # "quick" or "full"
     n_steps: int
+    regulate: bool = True
 
 
 def _case_params(case: Case) -> tuple[standing.BipedParams, float]:
@@ -340,9 +351,9 @@ def evaluate(case: Case) -> dict[str, Any]:
     w0 = omega0 * params.time_scale
     row: dict[str, Any] = {"kind": case.kind, "type": case.type_, "j": j, "delta": delta, "h": h,
                            "rho_m": params.rho, "mu": params.mu, "omega0_rad_s": omega0, "omega0_tau": w0,
-                           "fraction": case.fraction}
+                           "fraction": case.fraction, "regulated": case.regulate}
     try:
-        r = simulate_walking(params, omega0, case.n_steps)
+        r = simulate_walking(params, omega0, case.n_steps, regulate=case.regulate)
     except (ValueError, ArithmeticError) as exc:       # LegvalError is a ValueError
         row.update(status="error", error=f"{type(exc).__name__}: {exc}")
         return row
@@ -358,6 +369,9 @@ def evaluate(case: Case) -> dict[str, Any]:
                    period_rel_err=r.period / r.period_theory - 1.0, amplitude_sim_rad=r.amplitude,
                    amplitude_quadrature_rad=amp_th, amplitude_rel_err=r.amplitude / amp_th - 1.0,
                    switch_omega_drift=float(sw_w[-1] / w0 - 1.0) if sw_w.size else float("nan"),
+                   c_drift=(float(r.switch_c[-1] / ((j + h) * w0) ** 2 - 1.0) if r.switch_c.size
+                            else float("nan")),
+                   max_offset_rad=float(np.max(np.abs(r.switch_offsets))) if r.switch_offsets.size else 0.0,
                    switch_Rz_sim=float(np.mean(r.switch_rz)) if r.switch_rz.size else float("nan"),
                    switch_Rz_theory=rz_th)
     else:
@@ -373,15 +387,18 @@ def evaluate(case: Case) -> dict[str, Any]:
 def cases(full: bool) -> list[Case]:
     scale = "full" if full else "quick"
     out = [Case("walk", t, f, scale, STEPS[scale]) for t in TYPE_SETS for f in FRACTIONS[scale]]
+    if full:        # the same walks without amplitude regulation: the drift it corrects
+        out += [Case("walk", t, 0.6, scale, STEPS[scale], regulate=False) for t in TYPE_SETS]
     out += [Case("outside", "3", f, scale, 2) for f in OUTSIDE[scale]]
     return out
 
 
 _FIELDS = {
-    "walks": ("type", "j", "delta", "h", "rho_m", "fraction", "omega0_rad_s", "omega0_tau", "status",
-              "n_switches", "period_sim_s", "period_quadrature_s", "period_rel_err", "amplitude_sim_rad",
-              "amplitude_quadrature_rad", "amplitude_rel_err", "switch_omega_drift", "switch_Rz_sim",
-              "switch_Rz_theory", "feedback_share", "hip_drift_m", "fall_reason", "error"),
+    "walks": ("type", "j", "delta", "h", "rho_m", "fraction", "regulated", "omega0_rad_s", "omega0_tau",
+              "status", "n_switches", "period_sim_s", "period_quadrature_s", "period_rel_err",
+              "amplitude_sim_rad", "amplitude_quadrature_rad", "amplitude_rel_err", "switch_omega_drift",
+              "switch_Rz_sim", "switch_Rz_theory", "c_drift", "max_offset_rad", "feedback_share",
+              "hip_drift_m", "fall_reason", "error"),
     "outside": ("type", "j", "delta", "h", "rho_m", "mu", "fraction", "omega0_rad_s", "omega0_tau", "status",
                 "liftoff_theory_s", "liftoff_time_s", "liftoff_err_s", "liftoff_tolerance_s",
                 "liftoff_within_tolerance", "liftoff_theta_theory_rad", "fall_theta_rad", "fall_reason",
@@ -391,8 +408,10 @@ _FIELDS = {
 
 def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
     """Targets of issue 6, measured: period within 0.5 % of the quadrature, ≥ 20 switches without a
-    fall in every type (--full; the quick run walks fewer), lift-off outside the region in tolerance."""
-    walks = [r for r in rows if r["kind"] == "walk"]
+    fall in every type (--full; the quick run walks fewer), lift-off outside the region in tolerance.
+    The targets are judged on the regulated walks; the unregulated ones (--full) show the drift."""
+    walks = [r for r in rows if r["kind"] == "walk" and r["regulated"]]
+    free = [r for r in rows if r["kind"] == "walk" and not r["regulated"]]
     outside = [r for r in rows if r["kind"] == "outside"]
     errs = [abs(r["period_rel_err"]) for r in walks if r["status"] == "walked"]
     return {
@@ -403,6 +422,12 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
         "period_within_0.5pct": bool(errs) and max(errs) <= 5e-3 and len(errs) == len(walks),
         "max_feedback_share": max((r.get("feedback_share", float("nan")) for r in walks),
                                   default=float("nan")),
+        "max_switching_offset_rad": max((r.get("max_offset_rad", 0.0) for r in walks), default=0.0),
+        "unregulated_walks": len(free),
+        "unregulated_max_abs_period_rel_err": max((abs(r.get("period_rel_err", float("nan"))) for r in free),
+                                                  default=float("nan")),
+        "unregulated_max_abs_c_drift": max((abs(r.get("c_drift", float("nan"))) for r in free),
+                                           default=float("nan")),
         "outside_lifted_off": sum(bool(r.get("fell")) for r in outside),
         "outside_liftoff_within_tolerance": all(r.get("liftoff_within_tolerance", False) for r in outside),
         "outside": len(outside),
@@ -539,7 +564,8 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval walking``."""
     parser.add_argument("--full", action="store_true",
-                        help="3 amplitudes per type, 22 switches each, 3 outside starts (~10-20 min); "
+                        help="3 amplitudes per type, 22 switches each, plus unregulated walks at 0.6, "
+                             "3 outside starts (~10-20 min); "
                              "default: one amplitude per type, 6 switches, 1 outside start (~1-2 min)")
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     from sim.render import add_video_argument  # --video PATH (experiments/videos.py)

@@ -41,21 +41,19 @@ def test_no_prediction_outside_the_oscillation_region():
 @pytest.mark.parametrize("support,theta,expected", [(1, 1e-4, 2), (1, -1e-4, 1), (2, -1e-4, 1), (2, 1e-4, 2)],
                          ids=["1->2", "1-stays", "2->1", "2-stays"])
 def test_hand_over_when_theta_crosses_zero(support, theta, expected):
-    """The support follows y_s = −δ sign θ: leg 1 (+d) while θ ≤ 0, leg 2 (−d) while θ ≥ 0; a
-    change is recorded once, with its time interpolated to θ = 0 between two control steps
-    (exact linear interpolation: 1e-12)."""
+    """The support follows y_s = −δ sign θ: leg 1 (+d) while θ ≤ 0, leg 2 (−d) while θ ≥ 0,
+    handed over on the step nearest the crossing (θ + ω·dt/2 past 0); a change is recorded once,
+    with the time of θ = 0 extrapolated linearly from the step (exact here: 1e-12)."""
     j, delta, h = TYPE_SETS["4"]
     params = si_params(j, delta, h, rho=0.1)
     model = build(params)
     data = mujoco.MjData(model)
     ctrl = WalkingController(model, params, support=support)
     ith = qpos_index(model, "theta")
-    data.qpos[ith] = -theta
-    data.time = 1.0
-    mujoco.mj_forward(model, data)
-    ctrl._prev = (1.0, -theta)
     data.qpos[ith] = theta
+    data.qvel[int(model.jnt_dofadr[model.joint("theta").id])] = theta / 5e-5      # θ = 0 at t = 1 + 5e-5 s
     data.time = 1.0 + 1e-4
+    mujoco.mj_forward(model, data)
     ctrl.control(model, data)
     assert ctrl.support == expected
     if expected != support:

@@ -133,12 +133,36 @@ def test_bad_input_is_a_typed_error(case, exc, match):
         simulate_walking(*args)
 
 
+@pytest.mark.parametrize("t", TYPES, ids=[f"type{t}" for t in TYPES])
+def test_regulator_moves_the_switching_angle_only_slightly(t):
+    """The amplitude regulator (default) holds the first integral c (1.4) of every step within 2 %
+    of its start value (measured: ≤ 1.1 %, the worst in type 4's first steps, before the one-step
+    correction catches up with the contact's energy loss; the switching angle's dt-quantization
+    adds ~±0.4 % of noise) with switching-angle offsets ≤ 1e-3 rad (its bound; measured ≤ 5e-4);
+    it adds no torque."""
+    params, w, r = walk(t)
+    j, delta, h = params.nondimensional()
+    c0 = ((j + h) * w * params.time_scale) ** 2
+    assert r.regulated
+    assert_allclose(r.switch_c / c0, 1.0, atol=0.02, err_msg="first integral at each switch / start value")
+    assert np.max(np.abs(r.switch_offsets)) <= 1e-3
+
+
 @pytest.mark.slow
 def test_twenty_steps_without_falling(slow_scale):
     """Issue 6 target: ≥ 20 consecutive support changes without a fall, period within 0.5 % of the
-    quadrature. Reduced: type 4 (the shortest step); full: every type."""
+    quadrature (regulated). Without the regulator the same walk drifts: c changes by > 1 % over 20
+    switches (measured −3.3 % for type 4 at 0.6; the soft contact's load transfer loses energy),
+    so the regulator is needed for the 0.5 % target. Reduced: type 4 (the shortest step); full:
+    every type."""
     for t in (["4"] if slow_scale == "reduced" else TYPES):
         params, w = _omega0(t, fraction=0.6)
+        j, delta, h = params.nondimensional()
+        c0 = ((j + h) * w * params.time_scale) ** 2
         r = simulate_walking(params, w, 20)
         assert not r.fell and r.n_switches == 20, (t, r.fall_reason)
         assert_allclose(r.period, r.period_theory, rtol=5e-3, err_msg=f"type {t} period")
+        assert abs(r.switch_c[-1] / c0 - 1) < 0.01
+        free = simulate_walking(params, w, 20, regulate=False)
+        assert not free.fell
+        assert abs(free.switch_c[-1] / c0 - 1) > 0.01, f"type {t}: unregulated drift"
