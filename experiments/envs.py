@@ -371,10 +371,10 @@ class WalkingTask(StandingTask):
 
     def __init__(self, params: Any, omega0: float, gains: Any = None, contact: Any = None,
                  lead: float = 0.1, retract: float = 0.03):
-        from experiments.walking import _check_inputs
+        from experiments.walking import check_walking_inputs
         from models.biped import ContactSettings
 
-        _check_inputs(params, omega0, 1)  # typed errors before MuJoCo
+        check_walking_inputs(params, omega0, 1)  # typed errors before MuJoCo
         self.params, self.omega0, self.gains = params, float(omega0), gains
         self.lead, self.retract = lead, retract
         self.contact = ContactSettings() if contact is None else contact
@@ -384,13 +384,13 @@ class WalkingTask(StandingTask):
 
     def initialize_episode(self, physics: Physics) -> None:
         from controllers.walking import WalkingController
-        from experiments.walking import _initial_state
+        from experiments.walking import initial_walking_state
 
         m, d = physics.model.ptr, physics.data.ptr
         self.controller = WalkingController(m, self.params, support=2 if self.omega0 > 0 else 1,
                                             gains=self.gains, lead=self.lead, retract=self.retract)
         self.controller.predict_next(0.0, self.omega0)
-        _initial_state(m, d, self.params, self.omega0, self.controller)
+        initial_walking_state(m, d, self.params, self.omega0, self.controller)
         self._unloaded_since = None
         self._measure(physics)
         physics.measure = self._measure

@@ -15,13 +15,11 @@ Public API (a contract): :func:`simulate_static` → :class:`StaticResult`.
 from __future__ import annotations
 
 import argparse
-import csv
 import dataclasses
 import math
 import re
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -29,8 +27,8 @@ from typing import Any
 import numpy as np
 
 from controllers.constant import ConstantTorques
-from experiments.progress import track
-from experiments.provenance import provenance, to_jsonable, write_json
+from experiments.progress import parallel_map
+from experiments.provenance import provenance, to_jsonable, write_csv, write_json
 from models.leg import ContactSettings, build, resolve_settings, static_pose
 from sim.static import HOLD_TIME, SETTLE_TIME, StaticRun, quiet_mujoco_warnings, require_pressing, run_static
 from theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
@@ -349,8 +347,8 @@ def _agreement_row(curve: Curve, x: float, settings: str) -> dict[str, Any]:
 
 def _pmap(fn: Callable[[Any], Any], items: Sequence[Any], label: str, quiet: bool, threads: int) -> list[Any]:
     """Map over items on a thread pool (MuJoCo releases the GIL in mj_step), with a progress bar."""
-    with quiet_mujoco_warnings(), ThreadPoolExecutor(max_workers=threads) as pool:
-        return list(track(pool.map(fn, items), label, total=len(items), enabled=not quiet))
+    with quiet_mujoco_warnings():
+        return parallel_map(fn, items, label, quiet, threads, kind="thread")
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
@@ -445,15 +443,6 @@ def _num(v: Any) -> float:
     return float(v)
 
 
-def _write_csv(path: Path, rows: list[dict[str, Any]], fields: Sequence[str], prov: dict[str, Any]) -> None:
-    with path.open("w", newline="") as fh:
-        fh.write(f"# provenance: git {prov['git_revision']}, mujoco {prov['versions']['mujoco']}; "
-                 f"contact settings in friction.json\n")
-        w = csv.DictWriter(fh, fieldnames=list(fields), extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
-
-
 def _figure(result: dict[str, Any], out: Path) -> list[Path]:
     import matplotlib
 
@@ -503,12 +492,12 @@ def run_cli(args: argparse.Namespace) -> int:
                        "curves": args.curves}, contact_settings=result["contact_settings"])
     write_json(out / "friction.json", {**result, "provenance": prov})
     with_settings = [r | _settings_columns(r["settings"]) for r in result["agreement"]]
-    _write_csv(out / "agreement.csv", with_settings, _CSV_FIELDS + _SETTINGS_FIELDS, prov)
+    write_csv(out / "agreement.csv", with_settings, _CSV_FIELDS + _SETTINGS_FIELDS, prov, "friction.json")
     params = {c["label"]: dataclasses.asdict(c["params"]) for c in result["curves"]}
     th_rows = [t | params[t["curve"]] | _settings_columns(t["settings"]) for t in result["thresholds"]]
     th_fields = (["curve", "settings"] + [f.name for f in dataclasses.fields(LegParams)]
                  + [f.name for f in dataclasses.fields(Threshold)] + list(_SETTINGS_FIELDS))
-    _write_csv(out / "thresholds.csv", th_rows, th_fields, prov)
+    write_csv(out / "thresholds.csv", th_rows, th_fields, prov, "friction.json")
     figs = _figure(result, out)
     summary = result["summary"]
     if args.json:

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
-from typing import TypeVar
+from collections.abc import Iterable, Iterator, Sequence
+from typing import Any, TypeVar
 
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
@@ -32,3 +32,23 @@ def track(items: Iterable[T], description: str, total: int | None = None,
         for item in items:
             yield item
             bar.advance(task)
+
+
+def parallel_map(fn: Any, items: Sequence[Any], label: str, quiet: bool = False, workers: int = 2,
+                 kind: str = "process") -> list[Any]:
+    """``[fn(i) for i in items]`` on a local pool, in order, with a progress bar.
+
+    Args:
+        fn: the function (picklable for ``kind="process"``). items: its arguments.
+        label: the progress bar's description. quiet: no bar.
+        workers: pool size; ``<= 1`` runs in this process.
+        kind: ``"process"`` (Python-bound loops, e.g. a servo controller per step) or ``"thread"``
+            (MuJoCo releases the GIL in ``mj_step``; closures allowed).
+    """
+    from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+
+    if workers <= 1:
+        return [fn(i) for i in track(items, label, enabled=not quiet)]
+    pool_type = {"process": ProcessPoolExecutor, "thread": ThreadPoolExecutor}[kind]
+    with pool_type(max_workers=workers) as pool:
+        return list(track(pool.map(fn, items), label, total=len(items), enabled=not quiet))

@@ -109,3 +109,23 @@ def write_json(path: str | Path, payload: Any) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(to_jsonable(payload), indent=2, sort_keys=True) + "\n")
     return path
+
+
+def write_csv(path: str | Path, rows: Any, fields: Any, prov: dict[str, Any], details_in: str) -> Path:
+    """Write one table as CSV whose first line is a ``# provenance:`` comment (git revision and
+    MuJoCo version), naming the JSON file ``details_in`` that holds the full parameters.
+
+    Args:
+        path: the CSV file. rows: dicts (extra keys are ignored). fields: the column order.
+        prov: a :func:`provenance` record. details_in: e.g. ``"friction.json"``.
+    """
+    import csv
+
+    path = Path(path)
+    with path.open("w", newline="") as fh:
+        fh.write(f"# provenance: git {prov['git_revision']}, mujoco {prov['versions']['mujoco']}; "
+                 f"parameters and contact settings in {details_in}\n")
+        w = csv.DictWriter(fh, fieldnames=list(fields), extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    return path

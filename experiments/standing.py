@@ -383,18 +383,6 @@ def evaluate(case: Case) -> dict[str, Any]:
     return row
 
 
-def _pmap(fn: Any, items: list[Case], label: str, quiet: bool, workers: int) -> list[dict[str, Any]]:
-    """Map over the cases on a process pool (the servo loop is Python-bound), with a progress bar."""
-    from concurrent.futures import ProcessPoolExecutor
-
-    from experiments.progress import track
-
-    if workers <= 1:
-        return [fn(c) for c in track(items, label, enabled=not quiet)]
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        return list(track(pool.map(fn, items), label, total=len(items), enabled=not quiet))
-
-
 _CSV_FIELDS = {
     "oscillation": ("set", "portrait", "j", "delta", "h", "amplitude_rad", "contact", "timestep_s",
                     "solref_timeconst_s", "status", "preloaded", "periods_measured", "period_sim_s",
@@ -409,17 +397,6 @@ _CSV_FIELDS = {
     "legmass": ("set", "leg_mass_ratio", "leg_weight", "status", "theta_err_over_amplitude", "period_rel_err",
                 "Rz_err_max", "Ry_err_max", "feedback_share", "max_penetration_m", "foot_slide_m", "error"),
 }
-
-
-def _write_csv(path: Any, rows: list[dict[str, Any]], fields: tuple[str, ...], prov: dict[str, Any]) -> None:
-    import csv
-
-    with open(path, "w", newline="") as fh:
-        fh.write(f"# provenance: git {prov['git_revision']}, mujoco {prov['versions']['mujoco']}; "
-                 "parameters and contact settings in standing.json\n")
-        w = csv.DictWriter(fh, fieldnames=list(fields), extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
 
 
 def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
@@ -556,16 +533,17 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
     """Run every table of ``legval standing`` into ``out``; return (and write) the JSON summary."""
     from pathlib import Path
 
-    from experiments.provenance import provenance, write_json
+    from experiments.progress import parallel_map
+    from experiments.provenance import provenance, write_csv, write_json
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     cases = oscillation_cases(full) + liftoff_cases(full) + slip_cases(full) + legmass_cases(full)
-    rows = _pmap(evaluate, cases, "standing", quiet, workers)
+    rows = parallel_map(evaluate, cases, "standing", quiet, workers)
     prov = provenance({name: {"params": p, "amplitudes": a} for name, (p, a) in PARAMETER_SETS.items()},
                       contacts=CONTACTS, gains=ServoGains(), foot_radius=FOOT_RADIUS, full=full)
     for kind, fields in _CSV_FIELDS.items():
-        _write_csv(out / f"{kind}.csv", [r for r in rows if r["kind"] == kind], fields, prov)
+        write_csv(out / f"{kind}.csv", [r for r in rows if r["kind"] == kind], fields, prov, "standing.json")
     files = [f"{kind}.csv" for kind in _CSV_FIELDS] + _figures(rows, out)
     summary = summarize(rows)
     payload = {"summary": summary, "rows": [{k: v for k, v in r.items() if k != "trace"} for r in rows],

@@ -135,7 +135,7 @@ def _foot_acc(model: mujoco.MjModel, data: mujoco.MjData, ctrl: WalkingControlle
     return float(acc[5] + model.opt.gravity[2])      # cacc is a − g (accelerometer convention)
 
 
-def _initial_state(model, data, params, omega0, ctrl) -> float:
+def initial_walking_state(model, data, params, omega0, ctrl) -> float:
     """Pre-load the support foot so the contact starts in equilibrium (brentq on the penetration)."""
     def residual(pen: float) -> float:
         _set_pose(model, data, params, omega0, ctrl, pen)
@@ -151,7 +151,9 @@ def _initial_state(model, data, params, omega0, ctrl) -> float:
     return float(pen)
 
 
-def _check_inputs(params: standing.BipedParams, omega0: float, n_steps: int) -> None:
+def check_walking_inputs(params: standing.BipedParams, omega0: float, n_steps: int) -> None:
+    """Typed errors (before any MuJoCo call) for a walk that cannot start: wrong types, n_steps < 1,
+    or a start outside the oscillation/controllability region of §5."""
     if not isinstance(params, standing.BipedParams):
         raise InvalidParameterError(
             f"params must be a theory.standing.BipedParams; got {type(params).__name__}")
@@ -199,7 +201,7 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
     """
     from experiments.provenance import provenance
 
-    _check_inputs(params, omega0, n_steps)
+    check_walking_inputs(params, omega0, n_steps)
     if not (isinstance(lead, int | float) and lead > 0 and isinstance(retract, int | float) and retract > 0):
         raise InvalidParameterError(
             f"lead (s) and retract (m) must be > 0; got lead={lead!r}, retract={retract!r}")
@@ -212,7 +214,7 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
     ctrl = WalkingController(model, params, support=2 if omega0 > 0 else 1, gains=gains, lead=lead,
                              retract=retract, c_target=((j + h) * w0) ** 2 if regulate else None)
     ctrl.predict_next(0.0, omega0)
-    _initial_state(model, data, params, omega0, ctrl)
+    initial_walking_state(model, data, params, omega0, ctrl)
     step = walking.step_time(j, delta, h, w0, unilateral=False) * T
     t_max = (n_steps + 0.5) * step
     n = int(math.ceil(t_max / model.opt.timestep))
@@ -523,36 +525,23 @@ def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
     return files
 
 
-def _write_csv(path: Any, rows: list[dict[str, Any]], fields: tuple[str, ...], prov: dict[str, Any]) -> None:
-    """One table as CSV; its first line (a comment) names the git revision and MuJoCo version, the
-    parameters and settings are in walking.json."""
-    import csv
-
-    with open(path, "w", newline="") as fh:
-        fh.write(f"# provenance: git {prov['git_revision']}, mujoco {prov['versions']['mujoco']}; "
-                 "parameters, contact settings and gains in walking.json\n")
-        w = csv.DictWriter(fh, fieldnames=list(fields), extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
-
-
 def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
     """Run ``legval walking`` into ``out``; return (and write) the JSON payload."""
     from pathlib import Path
 
-    from experiments.provenance import provenance, write_json
-    from experiments.standing import _pmap
+    from experiments.progress import parallel_map
+    from experiments.provenance import provenance, write_csv, write_json
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    rows = _pmap(evaluate, cases(full), "walking", quiet, workers)
+    rows = parallel_map(evaluate, cases(full), "walking", quiet, workers)
     prov = provenance({"type_sets": TYPE_SETS, "body": BODY["full" if full else "quick"]},
                       contact=ContactSettings(), gains=ServoGains(), full=full, lead_s=0.1,
                       retract_m=0.03, fractions=FRACTIONS, outside=OUTSIDE, mu_liftoff=MU_LIFTOFF,
                       liftoff_tolerance=LIFTOFF_TOL)
     for kind, fields in _FIELDS.items():
         sel = [r for r in rows if r["kind"] == ("walk" if kind == "walks" else "outside")]
-        _write_csv(out / f"{kind}.csv", sel, fields, prov)
+        write_csv(out / f"{kind}.csv", sel, fields, prov, "walking.json")
     files = [f"{k}.csv" for k in _FIELDS] + _figures(rows, out)
     payload = {"summary": summarize(rows),
                "rows": [{k: v for k, v in r.items() if k != "trace"} for r in rows],
