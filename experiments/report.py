@@ -119,8 +119,18 @@ def _run_section(sid: str, words: tuple[str, ...], title: str, out: Path,
     res.files = sorted(str(p.relative_to(out)) for p in folder.rglob("*") if p.is_file()) \
         if folder.exists() else []
     res.data = {f: json.loads((out / f).read_text()) for f in res.files if f.endswith(".json")}
-    res.data |= {f: _csv_rows(out / f) for f in res.files if f.endswith(".csv")}
+    res.data |= {f: _csv_excerpt(out / f) for f in res.files if f.endswith(".csv")}
     return res
+
+
+#: rows of each CSV shown on the page (and copied into results.json; the CSV has them all)
+TABLE_ROWS = 40
+
+
+def _csv_excerpt(path: Path) -> list[list[str]]:
+    """The header and the first :data:`TABLE_ROWS` rows of a CSV: exactly the cells the page shows
+    (the full table stays in the CSV file, linked from the page)."""
+    return _csv_rows(path)[:TABLE_ROWS + 1]
 
 
 def _csv_rows(path: Path) -> list[list[str]]:
@@ -213,7 +223,7 @@ def _claims_table(claims: list[dict[str, Any]]) -> str:
             f"{rows}</table>")
 
 
-def _csv_table(path: Path, max_rows: int = 40) -> str:
+def _csv_table(path: Path, max_rows: int = TABLE_ROWS) -> str:
     rows = _csv_rows(path)
     if not rows:
         return ""
