@@ -168,7 +168,7 @@ def draw_fig2(grids: Grids, out: Path) -> tuple[list[Path], list[tuple]]:
     portraits = list(standing.Portrait)
     for ax, j in zip(axes, PLANES, strict=True):
         deltas, hs, codes = classify_grid(j, grids.map_n)
-        ax.pcolormesh(deltas, hs, codes, cmap=cmap, vmin=-0.5, vmax=4.5, shading="nearest")
+        ax.pcolormesh(deltas, hs, codes, cmap=cmap, vmin=-0.5, vmax=4.5, shading="nearest", rasterized=True)
         _boundaries(ax, j)
         _label_regions(ax, deltas, hs, codes, lambda c: portraits[c].cyrillic)
         ax.set_title(f"j = {j:g}", fontsize=10)
@@ -322,7 +322,7 @@ def draw_fig5(grids: Grids, out: Path) -> list[Path]:
     for ax, j, win in zip(axes, FIG5_PLANES, FIG5_WINDOWS, strict=True):
         deltas, hs, codes, labels = fig5_grid(j, grids.strip_n, *win)
         ax.pcolormesh(deltas, hs, codes, cmap="tab20", vmin=-0.5, vmax=19.5, shading="nearest",
-                      alpha=0.55)
+                      alpha=0.55, rasterized=True)
         _boundaries(ax, j, style_portrait="--", style_strip="-", window=win)
         _label_regions(ax, deltas, hs, codes, lambda c, labels=labels: labels[c])
         ax.set_title(f"j = {j:g} ({'j < 2' if j < 2 else 'j ≥ 2'})", fontsize=10)

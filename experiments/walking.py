@@ -481,7 +481,7 @@ def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
         from matplotlib.colors import ListedColormap
 
         ax.pcolormesh(ds, hs, grid, cmap=ListedColormap([colors[c] for c in "1234"]), vmin=0.5, vmax=4.5,
-                      shading="auto")
+                      shading="auto", rasterized=True)  # a grid: raster keeps the SVG small
         ax.axvline(1.0, color="k", lw=1)
         if j > 4:
             ax.axhline((j - 4) / 3, color="k", lw=1)
