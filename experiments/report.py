@@ -119,12 +119,19 @@ def _run_section(sid: str, words: tuple[str, ...], title: str, out: Path,
     res.files = sorted(str(p.relative_to(out)) for p in folder.rglob("*") if p.is_file()) \
         if folder.exists() else []
     res.data = {f: json.loads((out / f).read_text()) for f in res.files if f.endswith(".json")}
-    res.data |= {f: _csv_excerpt(out / f) for f in res.files if f.endswith(".csv")}
+    res.data |= {f: _csv_excerpt(out / f) for f in res.files if _is_table(f)}
     return res
 
 
 #: rows of each CSV shown on the page (and copied into results.json; the CSV has them all)
 TABLE_ROWS = 40
+#: CSVs that hold plotted data (dense curves, grids): linked from the page, not tabulated
+DATA_SUFFIXES = ("_curves.csv", "_regimes.csv")
+
+
+def _is_table(f: str) -> bool:
+    """True for a CSV the page shows as a table (an agreement/result table, not plot data)."""
+    return f.endswith(".csv") and not f.endswith(DATA_SUFFIXES)
 
 
 def _csv_excerpt(path: Path) -> list[list[str]]:
@@ -206,7 +213,7 @@ def _section_html(r: SectionResult, out: Path) -> str:
         if isinstance(payload, dict) and "claims" in payload:
             parts.append(_claims_table(payload["claims"]))
     for f in r.files:
-        if f.endswith(".csv"):
+        if _is_table(f):
             parts.append(f"<p><a href='{html.escape(f)}'>{html.escape(f)}</a></p>")
             parts.append(_csv_table(out / f))
     parts.append("<p>Files: " + ", ".join(f"<a href='{html.escape(f)}'>{html.escape(f)}</a>"
