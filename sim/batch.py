@@ -73,14 +73,19 @@ class _Prepared:
     x_start: float
 
 
-def _model_for(cache: dict, case: StaticCase, s: ContactSettings, pose: StaticPose) -> mujoco.MjModel:
+def _model_for(cache: dict, case: StaticCase, s: ContactSettings,
+               pose: StaticPose) -> tuple[mujoco.MjModel, mujoco.MjData]:
+    """A copy of the case's compiled model (one build per leg, γ and settings) with its static pose,
+    and a scratch MjData of that build (fully reset by :func:`sim.static.preload` before use)."""
     key = (case.params, case.gamma, s)
     if key not in cache:
-        cache[key] = build(case.params, case.x, case.gamma, s)
-    model = copy.copy(cache[key])
+        built = build(case.params, case.x, case.gamma, s)
+        cache[key] = (built, mujoco.MjData(built))
+    built, scratch = cache[key]
+    model = copy.copy(built)
     k = model.key("static_start").id
     model.key_qpos[k, :2] = [pose.q1, pose.q2]
-    return model
+    return model, scratch
 
 
 def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepared:
@@ -89,9 +94,8 @@ def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepar
     pose = static_pose(case.params, case.x, case.gamma)
     _, N_rig = (float(v) for v in contact_force(case.params, case.x, case.gamma, torques.M1, torques.M2))
     require_pressing(N_rig)
-    model = _model_for(cache, case, settings, pose)
+    model, data = _model_for(cache, case, settings, pose)
     set_penetration(model, case.params, pose, 0.0)
-    data = mujoco.MjData(model)
     eps = preload(model, data, case.params, pose, torques, N_rig)
     F0, N0, p0 = contact_force_paper(model, data)
     state0 = np.empty(mujoco.mj_stateSize(model, _STATE))
@@ -102,9 +106,11 @@ def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepar
                      x_start=_foot_x(model, data))
 
 
-def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, n_hold: int) -> StaticRun:
+def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, n_hold: int,
+             data: mujoco.MjData) -> StaticRun:
+    """Read a case's rollout states (``data``: scratch MjData of a model of the same sizes; every
+    field read here is set from the state first)."""
     model = p.model
-    data = mujoco.MjData(model)
     dt = model.opt.timestep
     if not np.all(np.isfinite(states)):
         raise SimulationDivergedError(f"the static run of case x={case.x} m, gamma={case.gamma}, "
@@ -180,9 +186,10 @@ def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSetti
     n_settle, n_hold = round(settle_time / dt), round(hold_time / dt)
     idx = sorted(prepared)
     states = rollout_cases([prepared[i] for i in idx], n_settle + n_hold, nthread) if idx else []
+    scratch = mujoco.MjData(prepared[idx[0]].model) if idx else None
     for k, i in enumerate(idx):
         try:
-            out[i] = _verdict(cases[i], prepared[i], states[k], n_settle, n_hold)
+            out[i] = _verdict(cases[i], prepared[i], states[k], n_settle, n_hold, scratch)
         except SimulationDivergedError as exc:
             if errors == "raise":
                 raise
