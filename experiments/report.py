@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import csv
 import html
+import importlib
 import json
 import re
 import time
@@ -108,7 +109,7 @@ def _run_section(sid: str, words: tuple[str, ...], title: str, out: Path,
             return res
         if unknown:
             res.error = f"the command does not take {unknown}; ran without them"
-        code = cli.importlib.import_module(sub._module).run_cli(sub)
+        code = importlib.import_module(sub._module).run_cli(sub)
         if code:
             res.status, res.error = "failed", f"exit code {code}. {res.error}"
     except SystemExit as exc:  # argparse rejected an option (e.g. --full unsupported)

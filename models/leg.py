@@ -33,7 +33,7 @@ import numpy as np
 
 from models import model_path
 from theory.errors import InvalidParameterError, ModelError
-from theory.static_force import LegParams, inverse_kinematics
+from theory.static_force import LegParams, inverse_kinematics, knee_position
 
 #: mass (kg) given to a massless link so that MuJoCo can integrate it (gravity off or gravcomp)
 DYNAMIC_MASS = 0.5
@@ -164,7 +164,7 @@ def static_pose(params: LegParams, x: float, gamma: int) -> StaticPose:
         raise InvalidParameterError(f"foot position x must be a finite number (m); got {x!r}")
     c = inverse_kinematics(params, float(x), gamma)
     q1, q2 = float(c.q1), float(c.q2)
-    knee_y = -params.l1 * math.cos(q1)
+    knee_y = float(knee_position(params, q1)[1])
     if knee_y <= -params.h:
         raise ModelError(
             f"the knee O2 is at y = {knee_y:.6g} m, not above the plane y = -h = {-params.h} m, so link 1 "
