@@ -15,16 +15,17 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import functools
 import math
 from typing import Any
 
 import mujoco
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from controllers.servo import ServoGains, StandingServo
 from models.biped import FOOT_RADIUS, ContactSettings, build
 from sim.biped import check_start, initial_state, run
+from sim.discretization import euler_trajectory, ode_trajectory, resolved_timestep, step_error
 from theory import standing
 from theory.errors import InvalidParameterError
 
@@ -83,7 +84,10 @@ def simulate_standing(params: standing.BipedParams, theta0: float, omega0: float
         omega0: initial dθ/dt (rad/s).
         duration: simulated time (s), > 0; the run ends earlier, ``stop_after_liftoff`` after
             a lift-off.
-        contact: MuJoCo contact settings (default: the chosen ones).
+        contact: MuJoCo contact settings (default: the chosen ones, Δt = 0.1 ms). MuJoCo's step
+            adds a θ error first order in Δt, largest near Φ = 0;
+            ``sim.discretization.resolved_timestep`` predicts the step that bounds it
+            (docs/contact-model.md, "The time step").
         gains: servo feedback gains.
         stop_after_liftoff: how long to keep simulating after lift-off (s).
         preload: solve the foot's initial penetration so the contact starts in equilibrium (True);
@@ -134,25 +138,6 @@ def simulate_standing(params: standing.BipedParams, theta0: float, omega0: float
 # --------------------------------------------------------------------------------------------
 # Theory references along a run (SI in, SI out; conversions through theory.standing)
 # --------------------------------------------------------------------------------------------
-def ode_trajectory(params: standing.BipedParams, theta0: float, omega0: float, t: np.ndarray
-                   ) -> tuple[np.ndarray, np.ndarray]:
-    """θ(t) and dθ/dt(t) (rad, rad/s) of the equation of motion (1.2) at the times ``t`` (s).
-
-    Integrated in τ (rtol 1e-11, atol 1e-12) with theory.standing.theta_ddot.
-    """
-    j, delta, h = params.nondimensional()
-    tau = np.asarray(standing.to_nondimensional(params, t=np.asarray(t, float)).tau)
-    w0 = float(standing.to_nondimensional(params, omega=omega0).omega)
-
-    def rhs(_tau: float, y: np.ndarray) -> list[float]:
-        return [y[1], float(standing.theta_ddot(y[0], y[1], j, delta, h))]
-
-    sol = solve_ivp(rhs, (0.0, float(tau[-1])), [theta0, w0], t_eval=tau, rtol=1e-11, atol=1e-12,
-                    method="DOP853")
-    omega = np.asarray(standing.to_si(params, omega=sol.y[1]).omega)
-    return sol.y[0], omega
-
-
 def predicted_forces(params: standing.BipedParams, theta: np.ndarray, omega: np.ndarray
                      ) -> tuple[np.ndarray, np.ndarray]:
     """(R_z, R_y) of the massless-leg theory (units Mg) at measured θ (rad), dθ/dt (rad/s)."""
@@ -206,6 +191,12 @@ CONTACTS: dict[str, ContactSettings] = {
 #: R_z(0) > 0.05 whose orbit reaches R_z = 0 (standing.liftoff) within 1 s are used
 LIFTOFF_GRID = (np.linspace(-2.4, -0.6, 7), np.array([-1.0, -0.5, 0.5, 1.0]))
 LEG_MASS_RATIOS = (1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1)
+#: the issue's θ target: max |θ_sim − θ_(1.2)| ≤ 1 % of the amplitude over 5 periods
+THETA_TARGET = 0.01
+#: the share of THETA_TARGET left to MuJoCo's time-step error: oscillation and leg-mass runs whose
+#: settings use the chosen step refine it (sim.discretization.resolved_timestep) until the step's
+#: predicted θ error is at most this share, so the comparison measures the model, not the step
+STEP_ERROR_SHARE = 0.5
 SLIP_MUS = (0.5, 1.0, 3.0, 10.0)
 
 
@@ -324,37 +315,73 @@ def legmass_cases(full: bool) -> list[Case]:
     return cases
 
 
-def _settings_row(contact: str) -> dict[str, Any]:
-    c = CONTACTS[contact]
-    return {"contact": contact, "timestep_s": c.timestep, "integrator": c.integrator, "cone": c.cone,
+def case_contact(case: Case) -> ContactSettings:
+    """The contact settings a case runs with: its named settings, with the time step refined by
+    :data:`STEP_ERROR_SHARE` for oscillation and leg-mass runs that use the chosen step."""
+    c = CONTACTS[case.contact]
+    if case.kind in ("oscillation", "legmass") and c.timestep == CONTACTS["chosen"].timestep:
+        tolerance = STEP_ERROR_SHARE * THETA_TARGET * case.amplitude
+        dt = resolved_timestep(case.params, case.theta0, case.omega0, case.duration, tolerance, c.timestep)
+        c = dataclasses.replace(c, timestep=dt)
+    return c
+
+
+def _settings_row(name: str, c: ContactSettings) -> dict[str, Any]:
+    return {"contact": name, "timestep_s": c.timestep, "integrator": c.integrator, "cone": c.cone,
             "impratio": c.impratio, "solref_timeconst_s": c.solref[0]}
+
+
+def _step_error_row(case: Case, r: StandingResult, theta_ode: np.ndarray) -> dict[str, Any]:
+    """θ error split into MuJoCo's step error (predicted) and the rest (the model's), / amplitude."""
+    dt, dt_max = r.contact.timestep, CONTACTS[case.contact].timestep
+    theta_euler, _ = euler_trajectory(case.params, case.theta0, case.omega0, dt, len(r.t) - 1)
+    return {"theta_step_err_over_amplitude": float(np.max(np.abs(theta_euler - theta_ode))) / case.amplitude,
+            "theta_step_err_at_named_dt": step_error(case.params, case.theta0, case.omega0, float(r.t[-1]),
+                                                     dt_max) / case.amplitude,
+            "theta_err_vs_euler_over_amplitude":
+                float(np.max(np.abs(r.theta - theta_euler))) / case.amplitude}
+
+
+def _simulate_case(case: Case, contact: ContactSettings, row: dict[str, Any]) -> StandingResult | None:
+    """Simulate pre-loaded, else from a just-touching foot; None (row marked failed) if both fail.
+
+    MuJoCo's own warnings (the default settings diverge) are kept out of the terminal: the run
+    raises on them anyway, and the row records how many there were and the first.
+    """
+    from sim.static import quiet_mujoco_warnings
+    from theory.errors import LegvalError
+
+    simulate = functools.partial(simulate_standing, case.params, case.theta0, case.omega0, case.duration,
+                                 contact=contact, leg_weight=case.leg_weight)
+    with quiet_mujoco_warnings() as messages:
+        try:
+            r = simulate()
+            row["preloaded"] = True
+        except LegvalError as exc:
+            row.update(preload_error=str(exc), preloaded=False)
+            try:
+                r = simulate(preload=False)
+            except LegvalError as exc2:
+                row.update(status="failed", error=str(exc2))
+                r = None
+    row.update(mujoco_warnings=len(messages), mujoco_warning=messages[0] if messages else "")
+    return r
 
 
 def evaluate(case: Case) -> dict[str, Any]:
     """Run one case and compare it with the theory; a failed run is a row with its error."""
-    from theory.errors import LegvalError
-
     row: dict[str, Any] = {"kind": case.kind, "set": case.name, "theta0_rad": case.theta0,
                            "omega0_rad_s": case.omega0, "mu": case.params.mu,
                            "leg_mass_ratio": case.params.leg_mass_kg / case.params.M,
-                           "leg_weight": case.leg_weight, "amplitude_rad": case.amplitude,
-                           **_settings_row(case.contact)}
+                           "leg_weight": case.leg_weight, "amplitude_rad": case.amplitude}
+    contact = case_contact(case)
+    row.update(_settings_row(case.contact, contact))
     j, delta, h = _jdh(case.params)
     row.update(j=j, delta=delta, h=h, portrait=standing.classify(j, delta, h).value)
-    preload = True
-    try:
-        r = simulate_standing(case.params, case.theta0, case.omega0, case.duration,
-                              contact=CONTACTS[case.contact], leg_weight=case.leg_weight)
-    except LegvalError as exc:
-        row["preload_error"] = str(exc)
-        preload = False
-        try:
-            r = simulate_standing(case.params, case.theta0, case.omega0, case.duration,
-                                  contact=CONTACTS[case.contact], preload=False, leg_weight=case.leg_weight)
-        except LegvalError as exc2:
-            row.update(status="failed", error=str(exc2))
-            return row
-    row.update(status="ok", preloaded=preload, feedback_share=r.feedback_share, hip_drift_m=r.hip_drift,
+    r = _simulate_case(case, contact, row)
+    if r is None:
+        return row
+    row.update(status="ok", feedback_share=r.feedback_share, hip_drift_m=r.hip_drift,
                penetration0_m=r.penetration0, max_penetration_m=r.max_penetration, foot_slide_m=r.foot_slide,
                liftoff_time_s=r.liftoff_time, slip_time_s=r.slip_time, sim_end_s=float(r.t[-1]))
     r_z, r_y = predicted_forces(case.params, r.theta, r.omega)
@@ -367,6 +394,7 @@ def evaluate(case: Case) -> dict[str, Any]:
         t_sim, n = measured_period(r.t, r.theta, centre)
         t_quad = standing.period_lower(j, delta, h, case.amplitude) * case.params.time_scale
         t_lin = standing.period_lower_linear(j, delta, h) * case.params.time_scale
+        row.update(_step_error_row(case, r, theta))
         row.update(theta_err_over_amplitude=float(np.max(np.abs(r.theta - theta)) / case.amplitude),
                    periods_measured=n, period_sim_s=t_sim, period_quadrature_s=t_quad, period_linear_s=t_lin,
                    period_rel_err=t_sim / t_quad - 1.0, period_linear_rel_err=t_lin / t_quad - 1.0,
@@ -387,15 +415,19 @@ _CSV_FIELDS = {
     "oscillation": ("set", "portrait", "j", "delta", "h", "amplitude_rad", "contact", "timestep_s",
                     "solref_timeconst_s", "status", "preloaded", "periods_measured", "period_sim_s",
                     "period_quadrature_s", "period_linear_s", "period_rel_err", "period_linear_rel_err",
-                    "theta_err_over_amplitude", "Rz_err_max", "Ry_err_max", "feedback_share", "hip_drift_m",
-                    "max_penetration_m", "foot_slide_m", "liftoff_time_s", "error"),
+                    "theta_err_over_amplitude", "theta_step_err_over_amplitude",
+                    "theta_err_vs_euler_over_amplitude", "theta_step_err_at_named_dt", "Rz_err_max",
+                    "Ry_err_max", "feedback_share", "hip_drift_m",
+                    "max_penetration_m", "foot_slide_m", "liftoff_time_s", "mujoco_warnings", "error"),
     "liftoff": ("set", "theta0_rad", "omega0_rad_s", "mu", "contact", "timestep_s", "solref_timeconst_s",
                 "status", "preloaded", "liftoff_theory_s", "liftoff_time_s", "liftoff_err_s",
-                "liftoff_tolerance_s", "separated", "slip_time_s", "Rz_err_max", "feedback_share", "error"),
+                "liftoff_tolerance_s", "separated", "slip_time_s", "Rz_err_max", "feedback_share",
+                "mujoco_warnings", "error"),
     "slip": ("set", "theta0_rad", "omega0_rad_s", "mu", "contact", "status", "slip_theory_s", "slip_time_s",
-             "slip_err_s", "liftoff_time_s", "error"),
-    "legmass": ("set", "leg_mass_ratio", "leg_weight", "status", "theta_err_over_amplitude", "period_rel_err",
-                "Rz_err_max", "Ry_err_max", "feedback_share", "max_penetration_m", "foot_slide_m", "error"),
+             "slip_err_s", "liftoff_time_s", "mujoco_warnings", "error"),
+    "legmass": ("set", "leg_mass_ratio", "leg_weight", "timestep_s", "status", "theta_err_over_amplitude",
+                "theta_err_vs_euler_over_amplitude", "period_rel_err", "Rz_err_max", "Ry_err_max",
+                "feedback_share", "max_penetration_m", "foot_slide_m", "mujoco_warnings", "error"),
 }
 
 
@@ -410,6 +442,9 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
         entry: dict[str, Any] = {"oscillation_runs_lost_contact": len(osc_all) - len(osc)}
         if osc:
             entry.update(theta_err_over_amplitude_max=max(r["theta_err_over_amplitude"] for r in osc),
+                         theta_err_vs_euler_over_amplitude_max=max(r["theta_err_vs_euler_over_amplitude"]
+                                                                   for r in osc),
+                         timestep_s=[min(r["timestep_s"] for r in osc), max(r["timestep_s"] for r in osc)],
                          period_rel_err_max=max(abs(r["period_rel_err"]) for r in osc),
                          Rz_err_max=max(r["Rz_err_max"] for r in osc),
                          feedback_share_max=max(r["feedback_share"] for r in osc),
@@ -425,7 +460,8 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
         failed = [r for r in rows if r["contact"] == contact and r["status"] != "ok"]
         entry["failed_runs"] = len(failed)
         out[contact] = entry
-    out["targets"] = {"theta_err_over_amplitude": 0.01, "period_rel_err": 0.005, "Rz_err": 0.01,
+    out["targets"] = {"theta_err_over_amplitude": THETA_TARGET, "step_error_share": STEP_ERROR_SHARE,
+                      "period_rel_err": 0.005, "Rz_err": 0.01,
                       "liftoff": "max(2 ms, 1 % of the time to lift-off)"}
     return out
 
@@ -541,7 +577,9 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
     cases = oscillation_cases(full) + liftoff_cases(full) + slip_cases(full) + legmass_cases(full)
     rows = parallel_map(evaluate, cases, "standing", quiet, workers)
     prov = provenance({name: {"params": p, "amplitudes": a} for name, (p, a) in PARAMETER_SETS.items()},
-                      contacts=CONTACTS, gains=ServoGains(), foot_radius=FOOT_RADIUS, full=full)
+                      contacts=CONTACTS, gains=ServoGains(), foot_radius=FOOT_RADIUS, full=full,
+                      step_rule={"theta_target": THETA_TARGET, "step_error_share": STEP_ERROR_SHARE,
+                                 "method": "sim.discretization.resolved_timestep"})
     for kind, fields in _CSV_FIELDS.items():
         write_csv(out / f"{kind}.csv", [r for r in rows if r["kind"] == kind], fields, prov, "standing.json")
     files = [f"{kind}.csv" for kind in _CSV_FIELDS] + _figures(rows, out)
@@ -556,7 +594,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval standing``."""
     parser.add_argument("--full", action="store_true",
                         help="every parameter set x amplitude x contact setting, all lift-off starts, "
-                             "leg-mass runs with and without leg weight on two sets (~30 min of CPU)")
+                             "leg-mass runs with and without leg weight on two sets (7 min on 2 cores)")
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     from sim.render import add_video_argument  # --video PATH (experiments/videos.py)
 

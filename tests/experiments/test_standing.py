@@ -138,6 +138,42 @@ def test_five_periods_in_portraits_a_and_g(slow_scale: str) -> None:
         assert_allclose(r.Rz, rz, atol=0.01, err_msg="R_z over 5 periods")
 
 
+def test_case_contact_refines_only_the_chosen_step_of_oscillation_runs() -> None:
+    """Oscillation runs on the chosen step get the step that keeps MuJoCo's θ step error within
+    STEP_ERROR_SHARE of the target; named steps (dt0.5ms) and lift-off runs keep theirs."""
+    from experiments import standing as exp
+    from sim.discretization import step_error
+
+    cases = {(c.name, c.amplitude, c.contact): c for c in exp.oscillation_cases(False)}
+    assert exp.case_contact(cases["a-small", 0.2, "chosen"]).timestep == 1e-4   # 0.10 % at 0.1 ms
+    assert exp.case_contact(cases["a-small", 0.2, "dt0.5ms"]).timestep == 5e-4
+    narrow = cases["g-narrow", 0.1, "chosen"]
+    contact = exp.case_contact(narrow)
+    assert contact.timestep < 1e-4, "g-narrow's 2.2 % at 0.1 ms needs a finer step"
+    assert contact.solref == exp.CONTACTS["chosen"].solref, "only the step changes"
+    budget = exp.STEP_ERROR_SHARE * exp.THETA_TARGET * narrow.amplitude
+    assert step_error(narrow.params, narrow.theta0, 0.0, narrow.duration, contact.timestep) <= budget
+    lift = exp.liftoff_cases(False)[0]
+    assert exp.case_contact(lift).timestep == 1e-4
+
+
+@pytest.mark.slow
+def test_five_periods_near_a_critical_angle(slow_scale: str) -> None:
+    """g-narrow (portrait г, Φ(θ₁°) = 0.054), amplitude 0.1 rad, 5 periods on the refined step: the
+    issue's targets (at the fixed 0.1 ms step θ is 2.2 % off, all of it MuJoCo's step error)."""
+    from experiments import standing as exp
+
+    case = next(c for c in exp.oscillation_cases(False) if c.name == "g-narrow" and c.contact == "chosen")
+    row = exp.evaluate(case)
+    assert row["status"] == "ok" and row["liftoff_time_s"] is None
+    # measured at dt = 21 µs: θ 0.50 % (target 1 %), of which the predicted step error 0.49 % and
+    # MuJoCo vs the scheme 0.024 %; period +1.1e-4 (target 5e-3); R_z 7.8e-4 Mg (target 0.01)
+    assert row["theta_err_over_amplitude"] < exp.THETA_TARGET
+    assert row["theta_err_vs_euler_over_amplitude"] < 0.1 * exp.THETA_TARGET
+    assert abs(row["period_rel_err"]) < 5e-3 and row["Rz_err_max"] < 0.01
+    assert row["theta_step_err_at_named_dt"] > exp.THETA_TARGET, "the fixed 0.1 ms step alone misses it"
+
+
 def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:
     """``legval standing`` end to end on two short cases (the case lists are cut down, the code
     path is the real one): CSVs, JSON with provenance and contact settings, figures."""

@@ -1,0 +1,162 @@
+"""MuJoCo's time-step error on the servo-constrained biped, predicted from the theory alone.
+
+Under the servo constraint the simulated body follows (1.2) exactly within a step: the servo
+solves, at the step's state (θ_n, θ'_n), the support torques that keep O and S fixed, so the
+step's acceleration is θ''(θ_n, θ'_n) of (1.2). MuJoCo then advances with its semi-implicit
+Euler step (Euler and implicitfast alike, since the biped has no velocity-dependent passive
+force; ``mj_step1``/``mj_step2`` never run RK4)::
+
+    θ'_{n+1} = θ'_n + Δt·θ''(θ_n, θ'_n),    θ_{n+1} = θ_n + Δt·θ'_{n+1}.
+
+That scheme is first order in (θ, θ') for (1.2), whose inertia Φ(θ) varies with θ; its error
+grows linearly with Δt and with time, and is largest near a critical angle Φ = 0 (2.1), where
+the velocity term Φ'θ'²/Φ is large. Applied to (1.2) in numpy it reproduces the MuJoCo runs'
+θ error to about 1 % of itself (``tests/sim/test_discretization.py``), so it can choose a step
+before simulating: :func:`resolved_timestep`.
+
+Pure numpy (no MuJoCo); SI units (s, rad, rad/s) at the interface.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from theory import standing
+from theory.errors import InvalidParameterError
+
+#: how many times :func:`resolved_timestep` shrinks the step before it gives up
+MAX_SHRINKS = 6
+#: the smallest step :func:`resolved_timestep` returns, as a fraction of dt_max (1000x the cost)
+MIN_STEP_RATIO = 1e-3
+#: each shrink scales the step by SHRINK_MARGIN·tolerance/error (the error is first order in dt)
+SHRINK_MARGIN = 0.95
+
+
+def _check_positive(**values: float) -> None:
+    for name, value in values.items():
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            raise InvalidParameterError(f"{name} must be a finite number > 0; got {value!r}")
+
+
+def ode_trajectory(params: standing.BipedParams, theta0: float, omega0: float, t: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """θ(t) and dθ/dt(t) (rad, rad/s) of the equation of motion (1.2) at the times ``t`` (s).
+
+    The converged reference: integrated in τ (DOP853, rtol 1e-11, atol 1e-12) with
+    theory.standing.theta_ddot. ``t`` is increasing and starts at 0.
+    """
+    j, delta, h = params.nondimensional()
+    tau = np.asarray(standing.to_nondimensional(params, t=np.asarray(t, float)).tau)
+    w0 = float(standing.to_nondimensional(params, omega=omega0).omega)
+
+    def rhs(_tau: float, y: np.ndarray) -> list[float]:
+        return [y[1], float(standing.theta_ddot(y[0], y[1], j, delta, h))]
+
+    sol = solve_ivp(rhs, (0.0, float(tau[-1])), [theta0, w0], t_eval=tau, rtol=1e-11, atol=1e-12,
+                    method="DOP853")
+    omega = np.asarray(standing.to_si(params, omega=sol.y[1]).omega)
+    return sol.y[0], omega
+
+
+def euler_trajectory(params: standing.BipedParams, theta0: float, omega0: float, dt: float, n: int
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """(1.2) stepped as MuJoCo steps the servo-constrained biped (semi-implicit Euler).
+
+    Args:
+        params: the biped (SI).
+        theta0: initial θ (rad, paper's convention).
+        omega0: initial dθ/dt (rad/s).
+        dt: time step (s), > 0.
+        n: number of steps, >= 0.
+
+    Returns:
+        (θ, dθ/dt) at t = k·dt, k = 0..n (rad, rad/s), each shape (n + 1,).
+
+    Raises:
+        InvalidParameterError: dt <= 0, n < 0, or the step reaches Φ = 0 ((2.1): the constraint
+            cannot be kept there, so the scheme has no next step).
+    """
+    _check_positive(dt=dt)
+    if not (isinstance(n, (int, np.integer)) and n >= 0):
+        raise InvalidParameterError(f"n (number of steps) must be an integer >= 0; got {n!r}")
+    j, delta, h = params.nondimensional()
+    ts = params.time_scale
+    step = dt / ts                        # the step in units of τ
+    th, w = float(theta0), float(omega0) * ts
+    theta, omega = np.empty(n + 1), np.empty(n + 1)
+    theta[0], omega[0] = th, w
+    sin, cos = math.sin, math.cos
+    for k in range(1, n + 1):
+        s, c = sin(th), cos(th)
+        phi = j + h * c + delta * s
+        if phi == 0.0:
+            raise InvalidParameterError(
+                f"euler_trajectory: the step reached Phi = 0 (a critical angle (2.1)) at theta={th:.6g} rad")
+        w += step * (j * (delta + s) - (delta * c - h * s) * w * w) / phi   # (1.2) for θ''
+        th += step * w
+        theta[k], omega[k] = th, w
+    return theta, omega / ts
+
+
+def step_error(params: standing.BipedParams, theta0: float, omega0: float, duration: float, dt: float
+               ) -> float:
+    """max |θ_Euler − θ_(1.2)| over ``duration`` (rad): the θ error MuJoCo's step ``dt`` adds.
+
+    Args:
+        params: the biped (SI).
+        theta0, omega0: the start (rad, rad/s).
+        duration: time span (s), > 0.
+        dt: time step (s), > 0.
+
+    Returns:
+        The largest θ deviation (rad) of :func:`euler_trajectory` from :func:`ode_trajectory`
+        at the step times.
+    """
+    _check_positive(duration=duration, dt=dt)
+    n = int(round(duration / dt))
+    theta, _ = euler_trajectory(params, theta0, omega0, dt, n)
+    exact, _ = ode_trajectory(params, theta0, omega0, np.arange(n + 1) * dt)
+    return float(np.max(np.abs(theta - exact)))
+
+
+def resolved_timestep(params: standing.BipedParams, theta0: float, omega0: float, duration: float,
+                      tolerance: float, dt_max: float = 1e-4) -> float:
+    """The largest step ≤ ``dt_max`` whose predicted θ error over ``duration`` is ≤ ``tolerance``.
+
+    The error is first order in the step, so the step is scaled by 0.95·tolerance/error until
+    :func:`step_error` confirms the tolerance (one or two scalings).
+
+    Args:
+        params: the biped (SI).
+        theta0, omega0: the start (rad, rad/s).
+        duration: simulated time (s), > 0.
+        tolerance: allowed θ step error (rad), > 0.
+        dt_max: the step to use where it is already fine enough (s), > 0.
+
+    Returns:
+        The time step (s).
+
+    Raises:
+        InvalidParameterError: a non-positive argument, or no step down to dt_max/1000 (six
+            scalings at most) meets the tolerance (a start that runs into Φ = 0, or a tolerance far
+            below what the orbit allows).
+    """
+    _check_positive(duration=duration, tolerance=tolerance, dt_max=dt_max)
+    dt = float(dt_max)
+    first = err = step_error(params, theta0, omega0, duration, dt)
+    for _ in range(MAX_SHRINKS):
+        if err <= tolerance:
+            return dt
+        if not math.isfinite(err):
+            break
+        dt *= SHRINK_MARGIN * tolerance / err
+        if dt < MIN_STEP_RATIO * dt_max:
+            break
+        err = step_error(params, theta0, omega0, duration, dt)
+    raise InvalidParameterError(
+        f"resolved_timestep: no step down to {max(dt, MIN_STEP_RATIO * dt_max):.3g} s keeps the theta "
+        f"step error within tolerance={tolerance!r} rad over duration={duration!r} s "
+        f"(error {first:.3g} rad at dt_max)")
