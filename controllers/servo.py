@@ -59,13 +59,14 @@ def predicted_support(params: standing.BipedParams, theta: float, omega: float, 
         (q, R_y, R_z): hip torque on the body (units Mgρ) and ground force on the foot (units Mg),
         from (1.7) (corrected sign) and (1.6)/(1.8), R_y along +Y.
     """
+    return _support(standing.SupportLaw(*params.nondimensional()), params.time_scale, theta, omega, support)
+
+
+def _support(law: standing.SupportLaw, time_scale: float, theta: float, omega: float, support: int
+             ) -> tuple[float, float, float]:
+    """:func:`predicted_support` with the law and the time scale (s per unit τ) given."""
     s = mirror_sign(support)
-    j, delta, h = params.nondimensional()
-    w = float(standing.to_nondimensional(params, omega=omega).omega)
-    th, w = s * theta, s * w
-    q = standing.hip_torque(th, w, j, delta, h)
-    r_y = standing.horizontal_reaction(th, w, j, delta, h)
-    r_z = standing.vertical_reaction(th, w, j, delta, h)
+    q, r_y, r_z = law(s * theta, s * omega * time_scale)
     return s * q, s * r_y, r_z
 
 
@@ -109,6 +110,8 @@ class StandingServo:
         self.hip_ref = np.asarray(hip_ref, float)
         swing = 2 if support == 1 else 1
         self._sign = mirror_sign(support)
+        self._law = standing.SupportLaw(*params.nondimensional())
+        self._time_scale = params.time_scale
         self._q = {name: qpos_index(model, name) for name in ("body_y", "body_z", "theta")}
         self._sup = (model.actuator(f"hip{support}").id, model.actuator(f"knee{support}").id)
         self._swing_act = (model.actuator(f"hip{swing}").id, model.actuator(f"knee{swing}").id)
@@ -131,7 +134,7 @@ class StandingServo:
         """(hip ctrl N·m, knee ctrl N) of the massless-leg theory at the measured state."""
         theta = float(data.qpos[self._q["theta"]])
         omega = float(data.qvel[self._q["theta"]])
-        q, r_y, r_z = predicted_support(self.params, theta, omega, self.support)
+        q, r_y, r_z = _support(self._law, self._time_scale, theta, omega, self.support)
         phi = theta + float(data.qpos[self._sup_q[0]])
         mg = self.params.M * self.params.g
         # massless shin in equilibrium: ground force R on the foot plus f along e = (sin phi, -cos phi)

@@ -21,13 +21,14 @@ At a critical angle Φ(θ) = 0 the laws that divide by Φ return ±inf (or NaN f
 warning; :func:`liftoff` stops before reaching such a point.
 
 Contents: pointwise laws (Phi, dPhi, d2Phi, theta_ddot, F_potential, first_integral, hip_torque,
-vertical_reaction, horizontal_reaction); parameters and units (BipedParams, to_si,
-to_nondimensional — every τ, θ', q, R result converts through these two); §2 stationary_points,
-critical_points, stability_bound_h, lower_equilibrium_stable, linear_coefficient,
-continuous_passage (2.8), omega_at_critical (2.9), c_star, theta_ddot_at_critical, classify
-(Portrait); §3 kappa_f, kappa, kappa_poles, kappa_roots, kappa_type (KappaType), rz_positive,
-stability_deltas, fig5_region (Fig5Region); §4 single_connected(_si); lift-off: liftoff
-(LiftoffResult), liftoff_many (LiftoffBatch); periods: period_lower, period_lower_linear.
+vertical_reaction, horizontal_reaction; SupportLaw, the last three fused for control loops);
+parameters and units (BipedParams, to_si, to_nondimensional — every τ, θ', q, R result converts
+through these two); §2 stationary_points, critical_points, stability_bound_h,
+lower_equilibrium_stable, linear_coefficient, continuous_passage (2.8), omega_at_critical (2.9),
+c_star, theta_ddot_at_critical, classify (Portrait); §3 kappa_f, kappa, kappa_poles,
+kappa_roots, kappa_type (KappaType), rz_positive, stability_deltas, fig5_region (Fig5Region); §4
+single_connected(_si); lift-off: liftoff (LiftoffResult), liftoff_many (LiftoffBatch); periods:
+period_lower, period_lower_linear.
 """
 
 from __future__ import annotations
@@ -217,6 +218,43 @@ def horizontal_reaction(theta: ArrayLike, omega: ArrayLike, j: float, delta: flo
     with np.errstate(divide="ignore", invalid="ignore"):
         r_y = (om**2 * (delta + j * s) - j * c * (delta + s)) / (j * phi)
     return _out(r_y)
+
+
+@dataclass(frozen=True)
+class SupportLaw:
+    """q, R_y and R_z of the servo constraint at one state, for control loops.
+
+    The same laws as :func:`hip_torque`, :func:`horizontal_reaction` and
+    :func:`vertical_reaction`, evaluated together on Python floats: (j, δ, h) are validated once,
+    at construction, and a call costs about a microsecond (a servo calls it every step).
+
+    Attributes:
+        j, delta, h: nondimensional parameters of (1.1).
+    """
+
+    j: float
+    delta: float
+    h: float
+
+    def __post_init__(self) -> None:
+        _check_jdh(self.j, self.delta, self.h)
+
+    def __call__(self, theta: float, omega: float) -> tuple[float, float, float]:
+        """(q on the body (units Mgρ), R_y, R_z (units Mg)) at θ (rad), θ' (rad per unit τ).
+
+        Raises:
+            InvalidParameterError: Φ(θ) = 0 (a critical angle (2.1): the servo torque is unbounded).
+        """
+        j, delta, h = self.j, self.delta, self.h
+        s, c = math.sin(theta), math.cos(theta)
+        phi = j + h * c + delta * s
+        if phi == 0.0:
+            raise InvalidParameterError(f"the servo constraint needs Phi(theta) != 0 (2.1); theta={theta!r}")
+        w2 = omega * omega
+        q = (j * (delta + s) - (delta * c - h * s) * w2) / phi - s          # θ'' of (1.2) − sin θ
+        r_y = (w2 * (delta + j * s) - j * c * (delta + s)) / (j * phi)
+        r_z = (j * (j - 1.0) + j * c * (h + c) - w2 * (h + j * c)) / (j * phi)
+        return q, r_y, r_z
 
 
 # --------------------------------------------------------------------------------------------

@@ -11,6 +11,7 @@ Q = J θ̈ − Mgρ sin θ. Nothing below uses the paper's formulas or the modul
 from __future__ import annotations
 
 import functools
+import math
 
 import numpy as np
 import pytest
@@ -828,3 +829,29 @@ def test_double_critical_point_at_r_equal_j_is_the_right_pole(jh):
     assert_allclose(crit, th_h2, atol=1e-7, err_msg="theta* at r = j")
     c1, c2 = standing.critical_points(j, d0 + 1e-3, h)
     assert c1 < th_h2 < c2
+
+
+@pytest.mark.parametrize("name", JDH)
+def test_support_law_is_the_three_pointwise_laws(name):
+    """SupportLaw (the servo's fused scalar path) equals hip_torque, horizontal_reaction and
+    vertical_reaction, which the sympy derivations above check."""
+    j, delta, h = JDH[name]
+    law = standing.SupportLaw(j, delta, h)
+    rng = np.random.default_rng(7)
+    for theta, omega in zip(rng.uniform(-2 * np.pi, 0.0, 200), rng.uniform(-2.0, 2.0, 200), strict=True):
+        if abs(float(standing.Phi(theta, j, delta, h))) < 1e-3:
+            continue   # near a critical angle both are huge; the formulas are the same
+        got = law(float(theta), float(omega))
+        want = (standing.hip_torque(theta, omega, j, delta, h),
+                standing.horizontal_reaction(theta, omega, j, delta, h),
+                standing.vertical_reaction(theta, omega, j, delta, h))
+        # the same arithmetic in another order: agreement to rounding (1e-10 relative near Φ ~ 1e-3)
+        assert_allclose(got, want, rtol=1e-10, atol=1e-12, err_msg=f"(q, R_y, R_z) at θ={theta}, θ'={omega}")
+
+
+def test_support_law_refuses_bad_parameters_and_critical_angles():
+    with pytest.raises(InvalidParameterError, match="j"):
+        standing.SupportLaw(0.5, 0.2, 1.0)
+    law = standing.SupportLaw(1.0, 0.0, 1.0)      # Φ = 1 + cos θ is exactly 0.0 at θ = −π in floats
+    with pytest.raises(InvalidParameterError, match="Phi"):
+        law(-math.pi, 0.0)
