@@ -25,6 +25,9 @@ from theory.errors import InvalidParameterError, ModelError
 
 #: radius of the foot spheres (m); the contact point (the sphere's lowest point) is the paper's S
 FOOT_RADIUS = 0.01
+#: semi-axes of the body's see-through visual ellipsoid per unit rho (the MJCF's 0.1 0.15 0.25 m at
+#: rho = 0.4 m); it has no mass or contact
+TORSO_SHAPE_PER_RHO = np.array([0.25, 0.375, 0.625])
 #: radius (m) of the small spheres that carry each half of a leg's mass (for their inertia)
 _MASS_SPHERE_RADIUS = 0.01
 
@@ -114,7 +117,9 @@ def build_spec(params: Any, contact: ContactSettings | None = None,
     torso.ipos = (0.0, 0.0, params.rho)
     torso.inertia = (params.J_C, params.J_C, params.J_C)
     spec.site("C").pos = (0.0, 0.0, params.rho)
-    spec.geom("torso_shape").pos = (0.0, 0.0, params.rho)
+    shape = spec.geom("torso_shape")   # visual only: the MJCF's proportions, scaled with rho
+    shape.pos = (0.0, 0.0, params.rho)
+    shape.size = tuple(TORSO_SHAPE_PER_RHO * params.rho)
     spec.geom("torso_strut").fromto = (0.0, 0.0, 0.0, 0.0, 0.0, params.rho)
     spec.site("S_nominal").pos = (0.0, params.d, 0.0)
 

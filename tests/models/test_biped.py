@@ -95,3 +95,18 @@ def test_massless_legs_and_point_mass_body_are_refused() -> None:
         build(base.replace(J_C=0.0))
     with pytest.raises(ModelError, match="H="):
         build(base.replace(H=1.5 * FOOT_RADIUS))
+
+
+@pytest.mark.parametrize("params", CASES.values(), ids=CASES.keys())
+def test_body_shape_is_visual_and_scaled_with_rho(params: BipedParams) -> None:
+    """The see-through ellipsoid keeps the MJCF's proportions per unit ρ, sits at C, and neither
+    collides nor adds mass (the body's inertia is the inertial element's, checked above)."""
+    from models.biped import TORSO_SHAPE_PER_RHO
+
+    model = build(params)
+    shape = model.geom("torso_shape")
+    assert_allclose(shape.size, TORSO_SHAPE_PER_RHO * params.rho, rtol=1e-12, err_msg="semi-axes (m)")
+    assert_allclose(shape.pos, [0.0, 0.0, params.rho], atol=1e-12, err_msg="ellipsoid centre = C (m)")
+    assert shape.contype[0] == 0 and shape.conaffinity[0] == 0, "visual only"
+    assert_allclose(TORSO_SHAPE_PER_RHO * XML_EXAMPLE.rho, [0.1, 0.15, 0.25], rtol=1e-12,
+                    err_msg="the MJCF's own ellipsoid at its rho = 0.4 m")
