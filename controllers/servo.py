@@ -134,7 +134,10 @@ class StandingServo:
         """(hip ctrl N·m, knee ctrl N) of the massless-leg theory at the measured state."""
         theta = float(data.qpos[self._q["theta"]])
         omega = float(data.qvel[self._q["theta"]])
-        q, r_y, r_z = _support(self._law, self._time_scale, theta, omega, self.support)
+        try:
+            q, r_y, r_z = _support(self._law, self._time_scale, theta, omega, self.support)
+        except InvalidParameterError as exc:   # Φ(θ) = 0: the constraint cannot be kept
+            raise SimulationDivergedError(f"servo at t={data.time:.6f} s: {exc}") from exc
         phi = theta + float(data.qpos[self._sup_q[0]])
         mg = self.params.M * self.params.g
         # massless shin in equilibrium: ground force R on the foot plus f along e = (sin phi, -cos phi)

@@ -191,12 +191,16 @@ CONTACTS: dict[str, ContactSettings] = {
 #: R_z(0) > 0.05 whose orbit reaches R_z = 0 (standing.liftoff) within 1 s are used
 LIFTOFF_GRID = (np.linspace(-2.4, -0.6, 7), np.array([-1.0, -0.5, 0.5, 1.0]))
 LEG_MASS_RATIOS = (1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1)
-#: the issue's θ target: max |θ_sim − θ_(1.2)| ≤ 1 % of the amplitude over 5 periods
+#: the issue's θ target: max |θ_sim − θ_(1.2)| ≤ 1 % of the amplitude over the run (5 periods for
+#: the oscillation table, 1.6 for the leg-mass table)
 THETA_TARGET = 0.01
-#: the share of THETA_TARGET left to MuJoCo's time-step error: oscillation and leg-mass runs whose
-#: settings use the chosen step refine it (sim.discretization.resolved_timestep) until the step's
-#: predicted θ error is at most this share, so the comparison measures the model, not the step
+#: the share of THETA_TARGET left to MuJoCo's time-step error: oscillation and leg-mass runs on
+#: settings that do not name their own step refine the chosen 0.1 ms step
+#: (sim.discretization.resolved_timestep) until the step's predicted θ error is at most this
+#: share, so the comparison measures the model, not the step
 STEP_ERROR_SHARE = 0.5
+#: the contact settings whose time step is part of what they test (never refined)
+NAMED_STEP = ("dt0.5ms", "mujoco-default")
 SLIP_MUS = (0.5, 1.0, 3.0, 10.0)
 
 
@@ -317,9 +321,13 @@ def legmass_cases(full: bool) -> list[Case]:
 
 def case_contact(case: Case) -> ContactSettings:
     """The contact settings a case runs with: its named settings, with the time step refined by
-    :data:`STEP_ERROR_SHARE` for oscillation and leg-mass runs that use the chosen step."""
+    :data:`STEP_ERROR_SHARE` for oscillation and leg-mass runs on settings not in :data:`NAMED_STEP`.
+
+    Raises:
+        InvalidParameterError: no step meets the budget (sim.discretization.resolved_timestep).
+    """
     c = CONTACTS[case.contact]
-    if case.kind in ("oscillation", "legmass") and c.timestep == CONTACTS["chosen"].timestep:
+    if case.kind in ("oscillation", "legmass") and case.contact not in NAMED_STEP:
         tolerance = STEP_ERROR_SHARE * THETA_TARGET * case.amplitude
         dt = resolved_timestep(case.params, case.theta0, case.omega0, case.duration, tolerance, c.timestep)
         c = dataclasses.replace(c, timestep=dt)
@@ -370,14 +378,20 @@ def _simulate_case(case: Case, contact: ContactSettings, row: dict[str, Any]) ->
 
 def evaluate(case: Case) -> dict[str, Any]:
     """Run one case and compare it with the theory; a failed run is a row with its error."""
+    from theory.errors import LegvalError
+
     row: dict[str, Any] = {"kind": case.kind, "set": case.name, "theta0_rad": case.theta0,
                            "omega0_rad_s": case.omega0, "mu": case.params.mu,
                            "leg_mass_ratio": case.params.leg_mass_kg / case.params.M,
                            "leg_weight": case.leg_weight, "amplitude_rad": case.amplitude}
-    contact = case_contact(case)
-    row.update(_settings_row(case.contact, contact))
     j, delta, h = _jdh(case.params)
     row.update(j=j, delta=delta, h=h, portrait=standing.classify(j, delta, h).value)
+    try:
+        contact = case_contact(case)
+    except LegvalError as exc:
+        row.update(_settings_row(case.contact, CONTACTS[case.contact]), status="failed", error=str(exc))
+        return row
+    row.update(_settings_row(case.contact, contact))
     r = _simulate_case(case, contact, row)
     if r is None:
         return row

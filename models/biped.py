@@ -27,7 +27,7 @@ from theory.errors import InvalidParameterError, ModelError
 FOOT_RADIUS = 0.01
 #: semi-axes of the body's see-through visual ellipsoid per unit rho (the MJCF's 0.1 0.15 0.25 m at
 #: rho = 0.4 m); it has no mass or contact
-TORSO_SHAPE_PER_RHO = np.array([0.25, 0.375, 0.625])
+TORSO_SHAPE_PER_RHO = (0.25, 0.375, 0.625)
 #: radius (m) of the small spheres that carry each half of a leg's mass (for their inertia)
 _MASS_SPHERE_RADIUS = 0.01
 
@@ -119,7 +119,7 @@ def build_spec(params: Any, contact: ContactSettings | None = None,
     spec.site("C").pos = (0.0, 0.0, params.rho)
     shape = spec.geom("torso_shape")   # visual only: the MJCF's proportions, scaled with rho
     shape.pos = (0.0, 0.0, params.rho)
-    shape.size = tuple(TORSO_SHAPE_PER_RHO * params.rho)
+    shape.size = tuple(k * params.rho for k in TORSO_SHAPE_PER_RHO)
     spec.geom("torso_strut").fromto = (0.0, 0.0, 0.0, 0.0, 0.0, params.rho)
     spec.site("S_nominal").pos = (0.0, params.d, 0.0)
 

@@ -72,7 +72,7 @@
       <!-- mass M (kg) at C = O + rho*z (rho = 0.4 m); central inertia J_C (kg*m^2) -->
       <inertial pos="0 0 0.4" mass="10" diaginertia="0.4 0.4 0.4"/>
       <geom name="torso_shape" class="visual" type="ellipsoid" pos="0 0 0.4" size="0.1 0.15 0.25"
-            rgba="0.3 0.5 0.8 0.25"/>  <!-- see-through: the legs hang inside a compact body -->
+            rgba="0.3 0.5 0.8 0.25"/>  <!-- see-through, scaled with rho by the builder: the legs stay visible -->
       <geom name="torso_strut" class="visual" type="capsule" fromto="0 0 0 0 0 0.4" size="0.015"
             rgba="0.3 0.5 0.8 1"/>
       <site name="O" pos="0 0 0" size="0.015" rgba="1 0 0 1"/>

@@ -25,7 +25,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from theory import standing
-from theory.errors import InvalidParameterError
+from theory.errors import InvalidParameterError, SimulationDivergedError
 
 #: how many times :func:`resolved_timestep` shrinks the step before it gives up
 MAX_SHRINKS = 6
@@ -33,12 +33,25 @@ MAX_SHRINKS = 6
 MIN_STEP_RATIO = 1e-3
 #: each shrink scales the step by SHRINK_MARGIN·tolerance/error (the error is first order in dt)
 SHRINK_MARGIN = 0.95
+#: the most steps :func:`euler_trajectory` takes (two float arrays of 160 MB, about 20 s)
+MAX_STEPS = 20_000_000
+
+
+def _finite(value: object) -> bool:
+    return (not isinstance(value, bool) and isinstance(value, (int, float, np.floating))
+            and math.isfinite(value))
 
 
 def _check_positive(**values: float) -> None:
     for name, value in values.items():
-        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+        if not (_finite(value) and value > 0):
             raise InvalidParameterError(f"{name} must be a finite number > 0; got {value!r}")
+
+
+def _check_start(theta0: float, omega0: float) -> None:
+    for name, value in (("theta0", theta0), ("omega0", omega0)):
+        if not _finite(value):
+            raise InvalidParameterError(f"{name} must be a finite number; got {value!r}")
 
 
 def ode_trajectory(params: standing.BipedParams, theta0: float, omega0: float, t: np.ndarray
@@ -46,17 +59,34 @@ def ode_trajectory(params: standing.BipedParams, theta0: float, omega0: float, t
     """θ(t) and dθ/dt(t) (rad, rad/s) of the equation of motion (1.2) at the times ``t`` (s).
 
     The converged reference: integrated in τ (DOP853, rtol 1e-11, atol 1e-12) with
-    theory.standing.theta_ddot. ``t`` is increasing and starts at 0.
+    theory.standing.theta_ddot.
+
+    Args:
+        params: the biped (SI).
+        theta0, omega0: the start (rad, rad/s), finite.
+        t: increasing times (s), t[0] = 0, at least one.
+
+    Raises:
+        InvalidParameterError: a non-finite start, or ``t`` empty, not starting at 0 or decreasing.
+        SimulationDivergedError: the integration fails (the orbit runs into Φ = 0 (2.1)).
     """
+    _check_start(theta0, omega0)
+    t = np.asarray(t, float)
+    if t.ndim != 1 or t.size == 0 or t[0] != 0.0 or np.any(np.diff(t) < 0):
+        raise InvalidParameterError("t must be a non-empty 1-d array of increasing times starting at 0 s")
     j, delta, h = params.nondimensional()
-    tau = np.asarray(standing.to_nondimensional(params, t=np.asarray(t, float)).tau)
+    tau = np.asarray(standing.to_nondimensional(params, t=t).tau)
     w0 = float(standing.to_nondimensional(params, omega=omega0).omega)
+    if tau[-1] == 0.0:
+        return np.array([float(theta0)]), np.array([float(omega0)])
 
     def rhs(_tau: float, y: np.ndarray) -> list[float]:
         return [y[1], float(standing.theta_ddot(y[0], y[1], j, delta, h))]
 
     sol = solve_ivp(rhs, (0.0, float(tau[-1])), [theta0, w0], t_eval=tau, rtol=1e-11, atol=1e-12,
                     method="DOP853")
+    if not sol.success or sol.y.shape[1] != tau.size:
+        raise SimulationDivergedError(f"ode_trajectory: (1.2) could not be integrated: {sol.message}")
     omega = np.asarray(standing.to_si(params, omega=sol.y[1]).omega)
     return sol.y[0], omega
 
@@ -70,35 +100,38 @@ def euler_trajectory(params: standing.BipedParams, theta0: float, omega0: float,
         theta0: initial θ (rad, paper's convention).
         omega0: initial dθ/dt (rad/s).
         dt: time step (s), > 0.
-        n: number of steps, >= 0.
+        n: number of steps, 0 <= n <= MAX_STEPS.
 
     Returns:
         (θ, dθ/dt) at t = k·dt, k = 0..n (rad, rad/s), each shape (n + 1,).
 
     Raises:
-        InvalidParameterError: dt <= 0, n < 0, or the step reaches Φ = 0 ((2.1): the constraint
-            cannot be kept there, so the scheme has no next step).
+        InvalidParameterError: a bad argument, or the steps cross Φ = 0 ((2.1): the servo
+            constraint cannot be kept there; MuJoCo's run would diverge too).
     """
+    _check_start(theta0, omega0)
     _check_positive(dt=dt)
-    if not (isinstance(n, (int, np.integer)) and n >= 0):
-        raise InvalidParameterError(f"n (number of steps) must be an integer >= 0; got {n!r}")
-    j, delta, h = params.nondimensional()
+    if isinstance(n, bool) or not (isinstance(n, (int, np.integer)) and 0 <= n <= MAX_STEPS):
+        raise InvalidParameterError(f"n (number of steps) must be an integer in [0, {MAX_STEPS}]; got {n!r}")
+    law = standing.SupportLaw(*params.nondimensional())
     ts = params.time_scale
     step = dt / ts                        # the step in units of τ
     th, w = float(theta0), float(omega0) * ts
     theta, omega = np.empty(n + 1), np.empty(n + 1)
     theta[0], omega[0] = th, w
-    sin, cos = math.sin, math.cos
     for k in range(1, n + 1):
-        s, c = sin(th), cos(th)
-        phi = j + h * c + delta * s
-        if phi == 0.0:
-            raise InvalidParameterError(
-                f"euler_trajectory: the step reached Phi = 0 (a critical angle (2.1)) at theta={th:.6g} rad")
-        w += step * (j * (delta + s) - (delta * c - h * s) * w * w) / phi   # (1.2) for θ''
+        w += step * law.theta_ddot(th, w)
         th += step * w
+        if not math.isfinite(th):
+            break
         theta[k], omega[k] = th, w
-    return theta, omega / ts
+    else:
+        phi = np.asarray(standing.Phi(theta, law.j, law.delta, law.h))
+        if np.all(np.sign(phi) == np.sign(phi[0])):
+            return theta, omega / ts
+    raise InvalidParameterError(
+        f"euler_trajectory: the steps from theta0={theta0!r} rad, omega0={omega0!r} rad/s cross Phi = 0 "
+        "(a critical angle (2.1)), where the servo constraint cannot be kept")
 
 
 def step_error(params: standing.BipedParams, theta0: float, omega0: float, duration: float, dt: float
@@ -117,6 +150,9 @@ def step_error(params: standing.BipedParams, theta0: float, omega0: float, durat
     """
     _check_positive(duration=duration, dt=dt)
     n = int(round(duration / dt))
+    if n > MAX_STEPS:
+        raise InvalidParameterError(
+            f"duration/dt = {duration!r}/{dt!r} asks for {n} steps, more than MAX_STEPS = {MAX_STEPS}")
     theta, _ = euler_trajectory(params, theta0, omega0, dt, n)
     exact, _ = ode_trajectory(params, theta0, omega0, np.arange(n + 1) * dt)
     return float(np.max(np.abs(theta - exact)))
@@ -150,12 +186,13 @@ def resolved_timestep(params: standing.BipedParams, theta0: float, omega0: float
     for _ in range(MAX_SHRINKS):
         if err <= tolerance:
             return dt
-        if not math.isfinite(err):
-            break
         dt *= SHRINK_MARGIN * tolerance / err
         if dt < MIN_STEP_RATIO * dt_max:
             break
         err = step_error(params, theta0, omega0, duration, dt)
+    else:
+        if err <= tolerance:      # the last shrink's error, not checked inside the loop
+            return dt
     raise InvalidParameterError(
         f"resolved_timestep: no step down to {max(dt, MIN_STEP_RATIO * dt_max):.3g} s keeps the theta "
         f"step error within tolerance={tolerance!r} rad over duration={duration!r} s "

@@ -239,6 +239,26 @@ class SupportLaw:
     def __post_init__(self) -> None:
         _check_jdh(self.j, self.delta, self.h)
 
+    def _phi(self, theta: float) -> tuple[float, float, float]:
+        s, c = math.sin(theta), math.cos(theta)
+        phi = self.j + self.h * c + self.delta * s
+        if phi == 0.0:
+            raise InvalidParameterError(f"the servo constraint needs Phi(theta) != 0 (2.1); theta={theta!r}")
+        return s, c, phi
+
+    def theta_ddot(self, theta: float, omega: float) -> float:
+        """θ'' of (1.2) (rad per unit τ²) at θ (rad), θ' (rad per unit τ), as :func:`theta_ddot`.
+
+        Raises:
+            InvalidParameterError: Φ(θ) = 0 (a critical angle (2.1)).
+        """
+        s, c, phi = self._phi(theta)
+        return self._acc(s, c, phi, omega)
+
+    def _acc(self, s: float, c: float, phi: float, omega: float) -> float:
+        """θ'' = [j(δ + sin θ) − Φ'θ'²]/Φ of (1.2) from sin θ, cos θ, Φ(θ)."""
+        return (self.j * (self.delta + s) - (self.delta * c - self.h * s) * omega * omega) / phi
+
     def __call__(self, theta: float, omega: float) -> tuple[float, float, float]:
         """(q on the body (units Mgρ), R_y, R_z (units Mg)) at θ (rad), θ' (rad per unit τ).
 
@@ -246,12 +266,9 @@ class SupportLaw:
             InvalidParameterError: Φ(θ) = 0 (a critical angle (2.1): the servo torque is unbounded).
         """
         j, delta, h = self.j, self.delta, self.h
-        s, c = math.sin(theta), math.cos(theta)
-        phi = j + h * c + delta * s
-        if phi == 0.0:
-            raise InvalidParameterError(f"the servo constraint needs Phi(theta) != 0 (2.1); theta={theta!r}")
+        s, c, phi = self._phi(theta)
         w2 = omega * omega
-        q = (j * (delta + s) - (delta * c - h * s) * w2) / phi - s          # θ'' of (1.2) − sin θ
+        q = self._acc(s, c, phi, omega) - s                                  # θ'' − sin θ
         r_y = (w2 * (delta + j * s) - j * c * (delta + s)) / (j * phi)
         r_z = (j * (j - 1.0) + j * c * (h + c) - w2 * (h + j * c)) / (j * phi)
         return q, r_y, r_z

@@ -105,8 +105,9 @@ def test_body_shape_is_visual_and_scaled_with_rho(params: BipedParams) -> None:
 
     model = build(params)
     shape = model.geom("torso_shape")
-    assert_allclose(shape.size, TORSO_SHAPE_PER_RHO * params.rho, rtol=1e-12, err_msg="semi-axes (m)")
+    assert_allclose(shape.size, np.multiply(TORSO_SHAPE_PER_RHO, params.rho), rtol=1e-12,
+                    err_msg="semi-axes (m)")
     assert_allclose(shape.pos, [0.0, 0.0, params.rho], atol=1e-12, err_msg="ellipsoid centre = C (m)")
     assert shape.contype[0] == 0 and shape.conaffinity[0] == 0, "visual only"
-    assert_allclose(TORSO_SHAPE_PER_RHO * XML_EXAMPLE.rho, [0.1, 0.15, 0.25], rtol=1e-12,
+    assert_allclose(np.multiply(TORSO_SHAPE_PER_RHO, XML_EXAMPLE.rho), [0.1, 0.15, 0.25], rtol=1e-12,
                     err_msg="the MJCF's own ellipsoid at its rho = 0.4 m")

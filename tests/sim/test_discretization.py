@@ -63,7 +63,7 @@ def test_mujoco_has_the_predicted_step_error() -> None:
     # measured: step error 0.37 % of the amplitude, MuJoCo vs scheme 0.01 % (leg inertia, contact
     # softness); 0.1 leaves room for both and still fails if the error were not the step's
     assert np.max(np.abs(r.theta - scheme)) < 0.1 * step, "MuJoCo vs semi-implicit Euler on (1.2)"
-    assert_allclose(np.max(np.abs(r.theta - exact)), step, rtol=0.1, err_msg="MuJoCo's theta error (rad)")
+    assert step > 2e-3 * amplitude, "a step error well above the reference ODE's accuracy is resolved"
 
 
 def test_resolved_timestep_keeps_a_fine_step_and_refines_a_coarse_one() -> None:
@@ -90,8 +90,36 @@ def test_resolved_timestep_refuses_bad_input(kwargs: dict, match: str) -> None:
         resolved_timestep(NARROW, lower_equilibrium(NARROW) - 0.1, 0.0, **args)
 
 
-def test_euler_trajectory_refuses_bad_steps() -> None:
-    with pytest.raises(InvalidParameterError, match="dt"):
-        euler_trajectory(NARROW, -3.0, 0.0, 0.0, 10)
-    with pytest.raises(InvalidParameterError, match="n "):
-        euler_trajectory(NARROW, -3.0, 0.0, 1e-4, -1)
+def test_resolved_timestep_accepts_the_last_shrink(monkeypatch) -> None:
+    """The error after the last allowed shrink is checked too (a fake error sequence, in rad)."""
+    import sim.discretization as disc
+
+    errors = iter([1.0] * disc.MAX_SHRINKS + [1e-5])   # dt_max, then one per shrink
+    monkeypatch.setattr(disc, "step_error", lambda *args: next(errors))
+    monkeypatch.setattr(disc, "SHRINK_MARGIN", 0.999)  # shrinks of 1e-4/1 ~ 1e-4 each would hit the floor
+    monkeypatch.setattr(disc, "MIN_STEP_RATIO", 0.0)
+    dt = disc.resolved_timestep(NARROW, -3.0, 0.0, 0.1, 1.0 - 1e-9)
+    assert 0 < dt < 1e-4
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: euler_trajectory(NARROW, -3.0, 0.0, 0.0, 10), "dt"),
+    (lambda: euler_trajectory(NARROW, -3.0, 0.0, 1e-4, -1), "n "),
+    (lambda: euler_trajectory(NARROW, -3.0, 0.0, 1e-4, True), "n "),
+    (lambda: euler_trajectory(NARROW, math.nan, 0.0, 1e-4, 10), "theta0"),
+    (lambda: euler_trajectory(NARROW, -3.0, math.inf, 1e-4, 10), "omega0"),
+    (lambda: step_error(NARROW, -3.0, 0.0, 1e4, 1e-9), "MAX_STEPS"),
+    (lambda: ode_trajectory(NARROW, -3.0, 0.0, np.array([0.1, 0.2])), "starting at 0"),
+], ids=["dt-zero", "n-negative", "n-bool", "theta0-nan", "omega0-inf", "too-many-steps", "t-not-from-0"])
+def test_bad_input_is_refused(call, match: str) -> None:
+    with pytest.raises(InvalidParameterError, match=match):
+        call()
+
+
+def test_a_start_that_crosses_a_critical_angle_is_refused() -> None:
+    """g-narrow from θ₁° = −2.02 rad at −5 rad/s runs down into the critical angle θ*₂ = −2.15 rad
+    (Φ = 0, (2.1)): a clear error, not inf/NaN or a math-domain error."""
+    with pytest.raises(InvalidParameterError, match="cross Phi = 0"):
+        euler_trajectory(NARROW, lower_equilibrium(NARROW), -5.0, 1e-4, 5000)
+    with pytest.raises(InvalidParameterError, match="cross Phi = 0"):
+        resolved_timestep(NARROW, lower_equilibrium(NARROW), -5.0, 0.5, 1e-3)

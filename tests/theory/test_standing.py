@@ -841,12 +841,15 @@ def test_support_law_is_the_three_pointwise_laws(name):
     for theta, omega in zip(rng.uniform(-2 * np.pi, 0.0, 200), rng.uniform(-2.0, 2.0, 200), strict=True):
         if abs(float(standing.Phi(theta, j, delta, h))) < 1e-3:
             continue   # near a critical angle both are huge; the formulas are the same
-        got = law(float(theta), float(omega))
+        got = (*law(float(theta), float(omega)), law.theta_ddot(float(theta), float(omega)))
         want = (standing.hip_torque(theta, omega, j, delta, h),
                 standing.horizontal_reaction(theta, omega, j, delta, h),
-                standing.vertical_reaction(theta, omega, j, delta, h))
-        # the same arithmetic in another order: agreement to rounding (1e-10 relative near Φ ~ 1e-3)
-        assert_allclose(got, want, rtol=1e-10, atol=1e-12, err_msg=f"(q, R_y, R_z) at θ={theta}, θ'={omega}")
+                standing.vertical_reaction(theta, omega, j, delta, h),
+                standing.theta_ddot(theta, omega, j, delta, h))
+        # the same formulas on math instead of numpy floats: equal to an ulp or two (1e-14 relative
+        # leaves room for a platform's sin/cos differing in the last bit)
+        assert_allclose(got, want, rtol=1e-14, atol=1e-15,
+                        err_msg=f"(q, R_y, R_z, θ'') at θ={theta}, θ'={omega}")
 
 
 def test_support_law_refuses_bad_parameters_and_critical_angles():
