@@ -11,6 +11,7 @@ import enum
 import json
 import platform
 import subprocess
+from collections.abc import Callable
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -129,3 +130,25 @@ def write_csv(path: str | Path, rows: Any, fields: Any, prov: dict[str, Any], de
         w.writeheader()
         w.writerows(rows)
     return path
+
+
+def write_results(out: Path, stem: str, tables: dict[str, tuple[Any, Any]], figures: Callable[[], list[str]],
+                  summary: dict[str, Any], rows: list[dict[str, Any]], prov: dict[str, Any]
+                  ) -> dict[str, Any]:
+    """Write an experiment's tables and ``<stem>.json``; return the JSON payload.
+
+    Args:
+        out: the output folder. stem: e.g. ``"standing"`` (the JSON file is ``<stem>.json``).
+        tables: ``name -> (rows, fields)``, each written as ``<name>.csv`` (:func:`write_csv`).
+        figures: called once the tables are on disk; returns the figure file names it wrote.
+        summary: the summary entry. rows: every row; their ``"trace"`` (plot data) stays out.
+        prov: the :func:`provenance` record.
+    """
+    details = f"{stem}.json"
+    for name, (sel, fields) in tables.items():
+        write_csv(out / f"{name}.csv", sel, fields, prov, details)
+    files = [f"{name}.csv" for name in tables] + figures()
+    payload = {"summary": summary, "rows": [{k: v for k, v in r.items() if k != "trace"} for r in rows],
+               "files": files + [details], "provenance": prov}
+    write_json(out / details, payload)
+    return payload

@@ -584,7 +584,7 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
     from pathlib import Path
 
     from experiments.progress import parallel_map
-    from experiments.provenance import provenance, write_csv, write_json
+    from experiments.provenance import provenance, write_results
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -594,14 +594,8 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
                       contacts=CONTACTS, gains=ServoGains(), foot_radius=FOOT_RADIUS, full=full,
                       step_rule={"theta_target": THETA_TARGET, "step_error_share": STEP_ERROR_SHARE,
                                  "method": "sim.discretization.resolved_timestep"})
-    for kind, fields in _CSV_FIELDS.items():
-        write_csv(out / f"{kind}.csv", [r for r in rows if r["kind"] == kind], fields, prov, "standing.json")
-    files = [f"{kind}.csv" for kind in _CSV_FIELDS] + _figures(rows, out)
-    summary = summarize(rows)
-    payload = {"summary": summary, "rows": [{k: v for k, v in r.items() if k != "trace"} for r in rows],
-               "files": files + ["standing.json"], "provenance": prov}
-    write_json(out / "standing.json", payload)
-    return payload
+    tables = {kind: ([r for r in rows if r["kind"] == kind], fields) for kind, fields in _CSV_FIELDS.items()}
+    return write_results(out, "standing", tables, lambda: _figures(rows, out), summarize(rows), rows, prov)
 
 
 def configure(parser: argparse.ArgumentParser) -> None:

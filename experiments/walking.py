@@ -530,7 +530,7 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
     from pathlib import Path
 
     from experiments.progress import parallel_map
-    from experiments.provenance import provenance, write_csv, write_json
+    from experiments.provenance import provenance, write_results
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -539,15 +539,9 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
                       contact=ContactSettings(), gains=ServoGains(), full=full, lead_s=0.1,
                       retract_m=0.03, fractions=FRACTIONS, outside=OUTSIDE, mu_liftoff=MU_LIFTOFF,
                       liftoff_tolerance=LIFTOFF_TOL)
-    for kind, fields in _FIELDS.items():
-        sel = [r for r in rows if r["kind"] == ("walk" if kind == "walks" else "outside")]
-        write_csv(out / f"{kind}.csv", sel, fields, prov, "walking.json")
-    files = [f"{k}.csv" for k in _FIELDS] + _figures(rows, out)
-    payload = {"summary": summarize(rows),
-               "rows": [{k: v for k, v in r.items() if k != "trace"} for r in rows],
-               "files": files + ["walking.json"], "provenance": prov}
-    write_json(out / "walking.json", payload)
-    return payload
+    tables = {kind: ([r for r in rows if r["kind"] == ("walk" if kind == "walks" else "outside")], fields)
+              for kind, fields in _FIELDS.items()}
+    return write_results(out, "walking", tables, lambda: _figures(rows, out), summarize(rows), rows, prov)
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
