@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import mujoco
 
-from theory.errors import InvalidParameterError
-from theory.static_force import LegParams, Optimum
+from legval.theory.errors import InvalidParameterError
+from legval.theory.static_force import LegParams, Optimum
 
 #: relative allowance when checking a torque against its limit of the box (2.1): the optimum of
 #: :func:`theory.static_force.max_friction` lies on the box boundary up to round-off

@@ -28,9 +28,9 @@ import math
 import mujoco
 import numpy as np
 
-from models.biped import qpos_index
-from theory import standing
-from theory.errors import InvalidParameterError, SimulationDivergedError
+from legval.models.biped import qpos_index
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 
 
 def hip_ctrl_from_body_torque(q_body: float, params: standing.BipedParams) -> float:
@@ -113,8 +113,8 @@ class StandingServo:
         self._law = standing.SupportLaw(*params.nondimensional())
         self._time_scale = params.time_scale
         self._q = {name: qpos_index(model, name) for name in ("body_y", "body_z", "theta")}
-        self._sup = (model.actuator(f"hip{support}").id, model.actuator(f"knee{support}").id)
-        self._swing_act = (model.actuator(f"hip{swing}").id, model.actuator(f"knee{swing}").id)
+        self.support_actuators = (model.actuator(f"hip{support}").id, model.actuator(f"knee{support}").id)
+        self.swing_actuators = (model.actuator(f"hip{swing}").id, model.actuator(f"knee{swing}").id)
         self._swing_q = (qpos_index(model, f"hip{swing}"), qpos_index(model, f"knee{swing}"))
         self._sup_q = (qpos_index(model, f"hip{support}"), qpos_index(model, f"knee{support}"))
         self._swing_dof = tuple(int(model.jnt_dofadr[model.joint(n).id])
@@ -126,7 +126,7 @@ class StandingServo:
         half = 0.5 * params.leg_mass_kg
         inertia_hip = half * length ** 2 + 2 * float(model.body_inertia[model.body(f"leg{swing}").id][0])
         w = self.gains.swing_omega
-        self._swing_k = ((inertia_hip * w * w, 2 * inertia_hip * w), (half * w * w, 2 * half * w))
+        self.swing_gains = ((inertia_hip * w * w, 2 * inertia_hip * w), (half * w * w, 2 * half * w))
         self.u_ff: list[float] = []
         self.u_total: list[float] = []
 
@@ -146,7 +146,7 @@ class StandingServo:
 
     def _swing(self, data: mujoco.MjData) -> tuple[float, float]:
         theta = float(data.qpos[self._q["theta"]])
-        (kp_h, kd_h), (kp_s, kd_s) = self._swing_k
+        (kp_h, kd_h), (kp_s, kd_s) = self.swing_gains
         i_h, i_s = self._swing_q
         d_h, d_s = self._swing_dof
         phi = theta + data.qpos[i_h]
@@ -161,13 +161,13 @@ class StandingServo:
         """Set ``data.ctrl`` for this step (after ``mj_step1``)."""
         ff = self.feedforward(model, data)
         data.ctrl[:] = 0.0
-        data.ctrl[list(self._swing_act)] = self._swing(data)
-        data.ctrl[list(self._sup)] = ff
+        data.ctrl[list(self.swing_actuators)] = self._swing(data)
+        data.ctrl[list(self.support_actuators)] = ff
         iy, iz = self._q["body_y"], self._q["body_z"]
         mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
         a0 = data.qacc[[iy, iz]].copy()
         response = np.empty((2, 2))
-        for col, act in enumerate(self._sup):
+        for col, act in enumerate(self.support_actuators):
             data.ctrl[act] += 1.0
             mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
             response[:, col] = data.qacc[[iy, iz]] - a0
@@ -181,9 +181,14 @@ class StandingServo:
                 f"servo: the hip point's response to the support actuators is singular at t={data.time:.6f} s"
                 " (the support foot has no contact?)") from exc
         total = np.asarray(ff) + du
-        data.ctrl[list(self._sup)] = total
+        data.ctrl[list(self.support_actuators)] = total
         self.u_ff.append(ff[0])
         self.u_total.append(float(total[0]))
+
+    def clear_history(self) -> None:
+        """Forget the recorded torques (after a trial control, e.g. the pre-load search)."""
+        self.u_ff.clear()
+        self.u_total.clear()
 
     def feedback_share(self) -> float:
         """rms(hip feedback) / rms(hip total torque) over the steps so far (-)."""

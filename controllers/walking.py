@@ -36,9 +36,9 @@ import math
 
 import mujoco
 
-from controllers.servo import ServoGains, StandingServo, mirror_sign
-from models.biped import qpos_index
-from theory import standing, walking
+from legval.controllers.servo import ServoGains, StandingServo, mirror_sign
+from legval.models.biped import qpos_index
+from legval.theory import standing, walking
 
 
 class WalkingController:
@@ -123,6 +123,11 @@ class WalkingController:
         servo = self.servos[self.support]
         servo.swing_s = 0.0 if data.time >= self.t_next - self.lead else -self.retract
         servo.control(model, data)
+
+    def clear_history(self) -> None:
+        """Forget both servos' recorded torques (after a trial control, e.g. the pre-load search)."""
+        for s in self.servos.values():
+            s.clear_history()
 
     def feedback_share(self) -> float:
         """rms(hip feedback)/rms(hip total) over both legs' support phases (-)."""

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from experiments.provenance import provenance, write_json
+from legval.experiments.common.provenance import provenance, write_json
 
 #: (section id, command words, title) in page order
 SECTIONS: tuple[tuple[str, tuple[str, ...], str], ...] = (
@@ -90,7 +90,7 @@ def run_cli(args: argparse.Namespace) -> int:
 
 def _run_section(sid: str, words: tuple[str, ...], title: str, out: Path,
                  args: argparse.Namespace) -> SectionResult:
-    from experiments import cli
+    from legval.experiments import commands as cli
 
     folder = out / sid
     argv = [*words, "--out", str(folder)] + (["--quiet"] if args.quiet else [])

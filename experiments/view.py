@@ -1,6 +1,6 @@
 """``legval view SYSTEM``: MuJoCo's interactive viewer with the analytic controller running.
 
-The system runs as its dm_control environment (:mod:`experiments.envs`) under the baseline
+The system runs as its dm_control environment (:mod:`legval.sim.envs`) under the baseline
 policy, in real time, inside ``mujoco.viewer.launch_passive``, with MuJoCo's contact-force
 visualisation switched on; an episode that ends (time limit, lift-off) starts again. Without a
 display it says so in one line and exits with status 2 (use ``--video PATH`` on an experiment
@@ -37,7 +37,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
         bip.add_argument(f"--{name}", type=float, default=default, help=f"{unit} (default {default})")
     walk = parser.add_argument_group("walking (the standing biped's M, rho, J_C, d, H are not used)")
     walk.add_argument("--type", default="4", choices=("1", "2", "3", "4"),
-                      help="controllability type of experiments.walking.TYPE_SETS (rho = 0.4 m) (default 4)")
+                      help="controllability type of legval.experiments.biped.walking.TYPE_SETS (rho = 0.4 m) (default 4)")
     walk.add_argument("--fraction", type=float, default=0.4,
                       help="theta' at the switch as a fraction of its largest value, - (default 0.4)")
     parser.add_argument("--episode", type=float, default=None, metavar="S",
@@ -52,26 +52,26 @@ def has_display() -> bool:
 
 
 def _env(args: argparse.Namespace):
-    from experiments import envs
+    from legval.sim import envs
 
     if args.system == "leg":
-        from theory.static_force import LegParams
+        from legval.theory.static_force import LegParams
 
         p = LegParams.uniform_rods(l1=args.l1, l2=args.l2, m1=args.m1, m2=args.m2, mu=args.mu, h=args.h,
                                    M1max=args.M1max, M2max=args.M2max, delta=args.delta)
         env = envs.static_leg(p, args.x, args.gamma, time_limit=args.episode or 1.5)
         return env, envs.leg_baseline(env)
     if args.system == "walking":
-        from experiments.walking import TYPE_SETS, si_params
-        from theory import walking
+        from legval.experiments.biped.cases import TYPE_SETS, si_params
+        from legval.theory import walking
 
         j, delta, h = TYPE_SETS[args.type]
         p = si_params(j, delta, h)
         w0 = args.fraction * walking.boundary(j, delta, h).omega_switch / p.time_scale
         env = envs.walking(p, w0, time_limit=args.episode or 3.0)
         return env, envs.walking_baseline(env)
-    from experiments.standing import lower_equilibrium
-    from theory.standing import BipedParams
+    from legval.sim.biped import lower_equilibrium
+    from legval.theory.standing import BipedParams
 
     p = BipedParams(args.M, args.rho, args.J_C, args.d, args.H)
     theta0 = lower_equilibrium(p) + 0.1 if args.theta0 is None else args.theta0

@@ -13,18 +13,19 @@ angle phi_k = theta + alpha_k and its foot-sphere centre is O + (L0 + s_k)(sin p
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from typing import Any
 
 import mujoco
 import numpy as np
 
-from models import model_path
-from theory.errors import InvalidParameterError, ModelError
+from legval.models import model_path
+from legval.models.contact import ContactSettings
+from legval.theory.errors import InvalidParameterError, ModelError
 
-#: radius of the foot spheres (m); the contact point (the sphere's lowest point) is the paper's S
-FOOT_RADIUS = 0.01
+#: radius of the foot spheres (m) of the chosen settings; the contact point (the sphere's lowest
+#: point) is the paper's S
+FOOT_RADIUS = ContactSettings().foot_radius
 #: semi-axes of the body's see-through visual ellipsoid per unit rho (the MJCF's 0.1 0.15 0.25 m at
 #: rho = 0.4 m); it has no mass or contact
 TORSO_SHAPE_PER_RHO = (0.25, 0.375, 0.625)
@@ -35,39 +36,6 @@ _MASS_SPHERE_RADIUS = 0.01
 JOINTS = ("body_y", "body_z", "theta", "hip1", "knee1", "hip2", "knee2")
 #: actuator names in ctrl order
 ACTUATORS = ("hip1", "hip2", "knee1", "knee2")
-
-
-@dataclasses.dataclass(frozen=True)
-class ContactSettings:
-    """MuJoCo contact/integration settings of the biped (reported with every result).
-
-    Attributes:
-        timestep: integration step (s).
-        integrator: ``"implicitfast"``, ``"Euler"``, ``"implicit"`` or ``"RK4"``.
-        cone: ``"elliptic"`` or ``"pyramidal"``.
-        impratio: friction-to-normal impedance ratio (-).
-        solref: (time constant s, damping ratio -) of the foot and floor geoms.
-        solimp: MuJoCo's five impedance numbers of the foot and floor geoms.
-    """
-
-    timestep: float = 1e-4
-    integrator: str = "implicitfast"
-    cone: str = "elliptic"
-    impratio: float = 100.0
-    solref: tuple[float, float] = (5e-4, 1.0)
-    solimp: tuple[float, float, float, float, float] = (0.9999, 0.9999, 5e-4, 0.5, 2.0)
-
-    @classmethod
-    def mujoco_default(cls) -> ContactSettings:
-        """MuJoCo's own defaults (dt 2 ms, Euler, pyramidal cone, solref 0.02 1, ...)."""
-        return cls(timestep=0.002, integrator="Euler", cone="pyramidal", impratio=1.0,
-                   solref=(0.02, 1.0), solimp=(0.9, 0.95, 0.001, 0.5, 2.0))
-
-
-_INTEGRATORS = {"euler": mujoco.mjtIntegrator.mjINT_EULER, "rk4": mujoco.mjtIntegrator.mjINT_RK4,
-                "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
-                "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
-_CONES = {"elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC, "pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL}
 
 
 def nominal_leg_length(params: Any, foot_radius: float = FOOT_RADIUS) -> float:
@@ -99,16 +67,13 @@ def _set_point_mass(body: Any, mass: float, pos: tuple[float, float, float]) -> 
     body.inertia = (inertia, inertia, inertia)
 
 
-def build_spec(params: Any, contact: ContactSettings | None = None,
-               foot_radius: float = FOOT_RADIUS, leg_weight: bool = False) -> mujoco.MjSpec:
+def build_spec(params: Any, contact: ContactSettings | None = None, leg_weight: bool = False) -> mujoco.MjSpec:
     """The edited :class:`mujoco.MjSpec` of the biped for ``params`` (see :func:`build`)."""
-    _check(params, foot_radius)
     contact = ContactSettings() if contact is None else contact
+    foot_radius = contact.foot_radius
+    _check(params, foot_radius)
     spec = mujoco.MjSpec.from_file(model_path("biped.xml"))
-    spec.option.timestep = contact.timestep
-    spec.option.integrator = _INTEGRATORS[contact.integrator.lower()]
-    spec.option.cone = _CONES[contact.cone.lower()]
-    spec.option.impratio = contact.impratio
+    contact.apply(spec)
     spec.option.gravity = (0.0, 0.0, -params.g)
 
     torso = spec.body("torso")
@@ -148,8 +113,7 @@ def build_spec(params: Any, contact: ContactSettings | None = None,
     return spec
 
 
-def build(params: Any, contact: ContactSettings | None = None,
-          foot_radius: float = FOOT_RADIUS, leg_weight: bool = False) -> mujoco.MjModel:
+def build(params: Any, contact: ContactSettings | None = None, leg_weight: bool = False) -> mujoco.MjModel:
     """Compile the biped for ``params``.
 
     Args:
@@ -157,8 +121,8 @@ def build(params: Any, contact: ContactSettings | None = None,
             from the hip O (m), central inertia J_C (kg*m^2), support offset d (m), hip height H
             (m), g (m/s^2), leg_mass_kg (kg per leg), friction coefficient mu (-).
         contact: the contact/integration settings (default: the chosen ones, see
-            docs/contact-model.md, "Biped").
-        foot_radius: foot-sphere radius r (m); the sphere's lowest point is the paper's S.
+            docs/contact-model.md, "Biped"); ``contact.foot_radius`` is the foot-sphere radius r
+            (m), whose lowest point is the paper's S.
         leg_weight: False (default): the legs' weight is cancelled by MuJoCo's gravity
             compensation (``gravcomp = 1``), so they are weightless as in the theory and only
             their small inertia remains; True: the legs have weight (a real leg-mass effect:
@@ -171,7 +135,7 @@ def build(params: Any, contact: ContactSettings | None = None,
         InvalidParameterError: a mass, length, inertia or mu that is not positive.
         ModelError: H too small for the foot.
     """
-    return build_spec(params, contact, foot_radius, leg_weight).compile()
+    return build_spec(params, contact, leg_weight).compile()
 
 
 def qpos_index(model: mujoco.MjModel, joint: str) -> int:

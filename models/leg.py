@@ -24,102 +24,31 @@ exactly the paper's P. :func:`set_penetration` changes ε at run time (the conta
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
-from models import model_path
-from theory.errors import InvalidParameterError, ModelError
-from theory.static_force import LegParams, inverse_kinematics, knee_position
+from legval.models import model_path
+from legval.models.contact import ContactSettings, settings_from_spec
+from legval.theory.errors import InvalidParameterError, ModelError
+from legval.theory.static_force import LegParams, inverse_kinematics, knee_position
 
 #: mass (kg) given to a massless link so that MuJoCo can integrate it (gravity off or gravcomp)
 DYNAMIC_MASS = 0.5
 #: mass (kg) of the gravity-compensated foot body carrying the lateral slide
 FOOT_MASS = 0.05
 
-_INTEGRATORS = {"Euler": mujoco.mjtIntegrator.mjINT_EULER, "RK4": mujoco.mjtIntegrator.mjINT_RK4,
-                "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
-                "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
-_CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
-
-
-@dataclass(frozen=True)
-class ContactSettings:
-    """The MuJoCo settings that decide how closely soft contacts reproduce rigid Coulomb statics.
-
-    Attributes:
-        name: a label reported with every result (``"chosen"``, ``"default"``, ...).
-        cone: ``"elliptic"`` or ``"pyramidal"`` friction cone.
-        impratio: ratio of friction-to-normal constraint impedance (dimensionless).
-        solref: (time constant s, damping ratio) of the contact.
-        solimp: (dmin, dmax, width m, midpoint, power) impedance of the contact.
-        noslip_iterations: iterations of MuJoCo's noslip post-solver (0 = off).
-        timestep: integration step (s).
-        integrator: ``"Euler"``, ``"implicitfast"``, ``"implicit"`` or ``"RK4"``.
-        lateral_slide: keep the foot's slide along the hinge axis (an extra DOF carrying no load).
-        foot_radius: radius r of the sphere foot (m).
-        tolerance, iterations: main solver tolerance and iteration cap.
-        noslip_tolerance: noslip solver tolerance.
-    """
-
-    name: str
-    cone: str
-    impratio: float
-    solref: tuple[float, float]
-    solimp: tuple[float, float, float, float, float]
-    noslip_iterations: int
-    timestep: float
-    integrator: str
-    lateral_slide: bool
-    foot_radius: float
-    tolerance: float
-    iterations: int
-    noslip_tolerance: float
-
-    def __post_init__(self) -> None:
-        if self.cone not in _CONES:
-            raise InvalidParameterError(
-                f"ContactSettings.cone must be one of {sorted(_CONES)}; got {self.cone!r}")
-        if self.integrator not in _INTEGRATORS:
-            raise InvalidParameterError(
-                f"ContactSettings.integrator must be one of {sorted(_INTEGRATORS)}; got {self.integrator!r}")
-        for name in ("impratio", "timestep", "foot_radius", "tolerance"):
-            if not getattr(self, name) > 0:
-                raise InvalidParameterError(
-                    f"ContactSettings.{name} must be > 0; got {getattr(self, name)!r}")
-
-    def replace(self, **changes: object) -> ContactSettings:
-        """A copy with some fields changed (validated again)."""
-        return dataclasses.replace(self, **changes)
-
-
-def _settings_from_spec(spec: mujoco.MjSpec, name: str, lateral_slide: bool,
-                        foot_radius: float) -> ContactSettings:
-    opt = spec.option
-    # a fresh geom of a throwaway spec carries MuJoCo's default solref/solimp
-    geom = spec.geom("foot") if name == "chosen" else spec.worldbody.add_geom()
-    integ = {v: k for k, v in _INTEGRATORS.items()}[mujoco.mjtIntegrator(opt.integrator)]
-    cone = {v: k for k, v in _CONES.items()}[mujoco.mjtCone(opt.cone)]
-    return ContactSettings(
-        name=name, cone=cone, impratio=float(opt.impratio),
-        solref=tuple(float(v) for v in geom.solref), solimp=tuple(float(v) for v in geom.solimp),
-        noslip_iterations=int(opt.noslip_iterations), timestep=float(opt.timestep), integrator=integ,
-        lateral_slide=lateral_slide, foot_radius=foot_radius, tolerance=float(opt.tolerance),
-        iterations=int(opt.iterations), noslip_tolerance=float(opt.noslip_tolerance))
-
-
 def _chosen() -> ContactSettings:
     spec = mujoco.MjSpec.from_file(model_path("two_link_leg.xml"))
-    return _settings_from_spec(spec, "chosen", True, float(spec.geom("foot").size[0]))
+    return settings_from_spec(spec, "chosen", "foot", True, float(spec.geom("foot").size[0]))
 
 
 #: the settings of the canonical MJCF (chosen in docs/contact-model.md)
 CHOSEN = _chosen()
 #: MuJoCo's own defaults (a fresh MjSpec), with the same foot and no lateral slide
-DEFAULT = _settings_from_spec(mujoco.MjSpec(), "default", False, CHOSEN.foot_radius)
+DEFAULT = settings_from_spec(mujoco.MjSpec(), "default", None, False, CHOSEN.foot_radius)
 #: named presets for ``settings=`` arguments
 SETTINGS = {"chosen": CHOSEN, "default": DEFAULT}
 
@@ -205,15 +134,8 @@ def _link_mass(params: LegParams, m: float) -> tuple[float, float]:
 
 
 def _apply_settings(spec: mujoco.MjSpec, s: ContactSettings) -> None:
+    s.apply(spec)
     opt = spec.option
-    opt.timestep = s.timestep
-    opt.integrator = _INTEGRATORS[s.integrator]
-    opt.cone = _CONES[s.cone]
-    opt.impratio = s.impratio
-    opt.noslip_iterations = s.noslip_iterations
-    opt.noslip_tolerance = s.noslip_tolerance
-    opt.tolerance = s.tolerance
-    opt.iterations = s.iterations
     # NaN must stay visible (SimulationDivergedError), not be hidden by MuJoCo's auto-reset
     opt.disableflags = opt.disableflags | mujoco.mjtDisableBit.mjDSBL_AUTORESET
     for name in ("plane", "foot"):

@@ -7,7 +7,7 @@ each test case the script measures
 - the relative error of F and N under the optimal torques M1*, M2* (end of a 1.5 s run),
 - the pre-load penetration ε and the penetration at the end,
 - the slip speed over the 1 s hold window at λ = F/(μN) = 0.5, 0.9, 0.99, 1.0, 1.01 on the path
-  of :func:`experiments.friction.torques_on_path` (creep inside the cone, slip outside),
+  of :func:`legval.sim.static.torques_on_path` (creep inside the cone, slip outside),
   with the verdict of sim.static (H: holds, S: slips — slip speed > 1 µm/s, or a displacement
   > 10 µm over the run, or contact lost),
 - the bisected stick/slip threshold λ (the rigid threshold is λ = 1).
@@ -26,12 +26,11 @@ import math
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from experiments.friction import find_threshold, simulate_static, torques_on_path
-from experiments.provenance import provenance, write_json
-from models.leg import CHOSEN, DEFAULT
-from sim.static import quiet_mujoco_warnings
-from theory.errors import SimulationDivergedError
-from theory.static_force import LegParams, max_friction
+from legval.experiments.common.provenance import provenance, write_json
+from legval.models.leg import CHOSEN, DEFAULT
+from legval.sim.static import find_threshold, quiet_mujoco_warnings, simulate_static, torques_on_path
+from legval.theory.errors import SimulationDivergedError
+from legval.theory.static_force import LegParams, max_friction
 
 
 def ladder() -> list:

@@ -2,7 +2,7 @@
 
 :func:`simulate_static_batch` gives, for each case (leg, foot position, knee bend, constant
 torques), the same measurement as :func:`sim.static.run_static` inside
-:func:`experiments.friction.simulate_static` — pre-load to the rigid N of (1.20), torques from
+:func:`legval.sim.static.simulate_static` — pre-load to the rigid N of (1.20), torques from
 t = 0, settle, hold, stick/slip verdict — but integrates all cases in one
 ``mujoco.rollout.Rollout.rollout`` call on ``nthread`` threads.
 
@@ -27,23 +27,24 @@ import mujoco
 import mujoco.rollout
 import numpy as np
 
-from controllers.constant import ConstantTorques
-from models.leg import ContactSettings, StaticPose, build, resolve_settings, set_penetration, static_pose
-from sim.static import (
+from legval.controllers.constant import ConstantTorques
+from legval.models.contact import ContactSettings
+from legval.models.leg import StaticPose, build, resolve_settings, set_penetration, static_pose
+from legval.sim.static import (
     HOLD_TIME,
     SETTLE_TIME,
     STICK_DISPLACEMENT,
     STICK_SPEED,
     StaticRun,
-    _depth,
-    _foot_contact,
-    _foot_x,
     contact_force_paper,
+    foot_contact,
+    foot_x,
+    penetration_depth,
     preload,
     require_pressing,
 )
-from theory.errors import InvalidParameterError, LegvalError, SimulationDivergedError
-from theory.static_force import LegParams, contact_force
+from legval.theory.errors import InvalidParameterError, LegvalError, SimulationDivergedError
+from legval.theory.static_force import LegParams, contact_force
 
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
@@ -103,7 +104,7 @@ def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepar
     return _Prepared(model=model, pose=pose, state0=state0, warmstart=data.qacc_warmstart.copy(),
                      ctrl=data.ctrl.copy(), F0=F0, N0=N0,
                      offset=float(math.hypot(p0[0] - pose.x, p0[1] + case.params.h)), eps=eps,
-                     x_start=_foot_x(model, data))
+                     x_start=foot_x(model, data))
 
 
 def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, n_hold: int,
@@ -122,17 +123,17 @@ def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, 
         (mujoco.mj_forward if forward else mujoco.mj_kinematics)(model, data)
 
     at(n_settle - 1)
-    x_hold = _foot_x(model, data)
+    x_hold = foot_x(model, data)
     at(n_settle + n_hold - 1)
-    x_end = _foot_x(model, data)
+    x_end = foot_x(model, data)
     at(n_settle + n_hold - 2, forward=True)  # the forces a plain mj_step loop leaves in data
     F, N, _ = contact_force_paper(model, data)
     slip_speed = abs(x_end - x_hold) / (n_hold * dt)
     displacement = x_end - p.x_start
-    in_contact = _foot_contact(model, data) is not None
+    in_contact = foot_contact(model, data) is not None
     sticks = in_contact and slip_speed <= STICK_SPEED and abs(displacement) <= STICK_DISPLACEMENT
     return StaticRun(F=F, N=N, F_start=p.F0, N_start=p.N0, sticks=bool(sticks), slip_speed=slip_speed,
-                     displacement=displacement, penetration=p.eps, depth_end=_depth(model, data),
+                     displacement=displacement, penetration=p.eps, depth_end=penetration_depth(model, data),
                      contact_offset=p.offset, in_contact=in_contact, settle_time=n_settle * dt,
                      hold_time=n_hold * dt)
 

@@ -4,21 +4,39 @@ Measured per step: θ, dθ/dt, the support foot's ground force in N(Y, Z) (conve
 MuJoCo's contact frame only in :func:`support_force`), the hip point O, the foot's gap and
 slide speed. Events: lift-off (the normal force reaches zero), slip onset (|tangential| reaches
 μ·normal). Divergence (NaN/Inf, a MuJoCo warning) raises SimulationDivergedError.
+
+Public API (a contract)::
+
+    from legval import simulate_standing
+    r = simulate_standing(params, theta0, omega0, duration)
+    r.t, r.theta, r.omega, r.Rz, r.Ry      # s, rad, rad/s; Rz, Ry: support force in units of Mg
+    r.liftoff_time, r.slip_time            # s, or None
+
+The pose and pre-load path (:func:`set_pose`, :func:`preload_pose`) serves standing and walking
+(:mod:`legval.sim.walking`) alike.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
+from typing import Any
 
 import mujoco
 import numpy as np
 from scipy.optimize import brentq
 
-from controllers.servo import StandingServo, predicted_support
-from models.biped import leg_joint_state, nominal_leg_length, qpos_index
-from theory import standing
-from theory.errors import LiftOffAtStartError, ModelError, SimulationDivergedError
+from legval.controllers.servo import ServoGains, StandingServo, mirror_sign, predicted_support
+from legval.models.biped import FOOT_RADIUS, build, leg_joint_state, nominal_leg_length, qpos_index
+from legval.models.contact import ContactSettings
+from legval.sim.provenance import provenance
+from legval.theory import standing
+from legval.theory.errors import (
+    InvalidParameterError,
+    LiftOffAtStartError,
+    ModelError,
+    SimulationDivergedError,
+)
 
 #: relative margin for slip onset: |F_t| >= (1 - SLIP_MARGIN)·mu·N. MuJoCo's elliptic-cone solve
 #: saturates at mu·N to ~1e-6 relative, so 1e-4 separates "at the cone" from "inside" robustly.
@@ -77,7 +95,7 @@ class Trajectory:
     separated: bool
 
 
-def _crossing(t: np.ndarray, y: np.ndarray) -> float | None:
+def crossing_time(t: np.ndarray, y: np.ndarray) -> float | None:
     """First time where y (positive at first) reaches <= 0, linearly interpolated."""
     idx = np.flatnonzero(y <= 0.0)
     if idx.size == 0:
@@ -111,77 +129,103 @@ def check_start(params: standing.BipedParams, theta0: float, omega0: float) -> f
     return float(r_z)
 
 
-def _set_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, theta0: float,
-              omega0: float, penetration: float, servo: StandingServo) -> None:
-    radius = float(model.geom("foot1").size[0])
+def set_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, theta0: float,
+             omega0: float, support: int, penetration: float, swing_phi: float, swing_s: float) -> None:
+    """Put the biped at (θ0, dθ/dt = ω0) with O = (0, H) at rest and the support foot pressed in.
+
+    The support leg's foot-sphere centre is at (±d, r − ``penetration``) (leg 1 at +d, leg 2 at
+    −d) and stays still while θ turns: the support hip turns at −ω0 and the leg length is
+    constant. The swing leg holds the absolute angle ``swing_phi`` (rad) at extension
+    ``swing_s`` (m), turning at −ω0 relative to the body. Ends with ``mj_forward``.
+    """
+    swing = 2 if support == 1 else 1
+    radius = float(model.geom(f"foot{support}").size[0])
     length0 = nominal_leg_length(params, radius)
     data.qpos[:] = 0.0
     data.qvel[:] = 0.0
-    hip = np.array([0.0, params.H])
-    alpha, s, alpha_dot, s_dot = leg_joint_state(theta0, omega0, hip,
-                                                 np.array([params.d, radius - penetration]), length0)
-    for name, value in (("theta", theta0), ("hip1", alpha), ("knee1", s),
-                        ("hip2", servo.swing_phi - theta0), ("knee2", servo.swing_s)):
+    foot = np.array([mirror_sign(support) * params.d, radius - penetration])
+    alpha, s, alpha_dot, s_dot = leg_joint_state(theta0, omega0, np.array([0.0, params.H]), foot, length0)
+    for name, value in (("theta", theta0), (f"hip{support}", alpha), (f"knee{support}", s),
+                        (f"hip{swing}", swing_phi - theta0), (f"knee{swing}", swing_s)):
         data.qpos[qpos_index(model, name)] = value
-    qv = {n: int(model.jnt_dofadr[model.joint(n).id]) for n in ("theta", "hip1", "knee1", "hip2")}
-    data.qvel[qv["theta"]] = omega0
-    data.qvel[qv["hip1"]] = alpha_dot
-    data.qvel[qv["knee1"]] = s_dot
-    data.qvel[qv["hip2"]] = -omega0  # swing leg keeps its absolute angle
+    dof = {n: int(model.jnt_dofadr[model.joint(n).id])
+           for n in ("theta", f"hip{support}", f"knee{support}", f"hip{swing}")}
+    data.qvel[dof["theta"]] = omega0
+    data.qvel[dof[f"hip{support}"]] = alpha_dot
+    data.qvel[dof[f"knee{support}"]] = s_dot
+    data.qvel[dof[f"hip{swing}"]] = -omega0  # the swing leg keeps its absolute angle
     data.time = 0.0
     data.ctrl[:] = 0.0
     mujoco.mj_forward(model, data)
 
 
-def _foot_normal_acc(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo) -> float:
-    """Vertical acceleration (m/s^2) of the support foot's centre under the servo's ctrl."""
-    servo.control(model, data)
-    servo.u_ff.clear()
-    servo.u_total.clear()
+def foot_normal_acc(model: mujoco.MjModel, data: mujoco.MjData, controller: Any, support: int) -> float:
+    """Vertical acceleration (m/s²) of the support foot's centre under the controller's first control.
+
+    ``controller`` has ``control(model, data)`` and ``clear_history()`` (a StandingServo or a
+    WalkingController); the trial control is forgotten afterwards.
+    """
+    controller.control(model, data)
+    controller.clear_history()
     mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
     mujoco.mj_rnePostConstraint(model, data)  # fills cacc for mj_objectAcceleration
     acc = np.zeros(6)
-    mujoco.mj_objectAcceleration(model, data, mujoco.mjtObj.mjOBJ_SITE, model.site("foot1").id, acc, 0)
+    mujoco.mj_objectAcceleration(model, data, mujoco.mjtObj.mjOBJ_SITE, model.site(f"foot{support}").id, acc, 0)
     # MuJoCo's RNE starts from the world accelerating at -gravity, so cacc is the accelerometer
     # reading a - g; the foot's true acceleration is acc + gravity
     return float(acc[5] + model.opt.gravity[2])
 
 
-def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, theta0: float,
-                  omega0: float, servo: StandingServo, solve: bool = True) -> float:
-    """Put the biped at (θ0, dθ/dt = ω0) with O = (0, H) at rest, the support foot at S pre-loaded.
+#: the pre-load search brackets the foot's penetration in [0, PRELOAD_SPAN·H]; generous so that
+#: soft (default) contacts can be measured too
+PRELOAD_SPAN = 0.2
 
-    The foot's penetration is solved (brentq) so that the foot centre's vertical acceleration
-    under the servo's first control is zero: the soft contact then starts in equilibrium at the
-    normal force the servo needs (no impact transient). Velocities: O and the foot at rest, the
-    support hip turning at −ω0 (the leg's absolute angle is constant), the swing leg likewise.
+
+def preload_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, theta0: float,
+                 omega0: float, controller: Any, support: int, swing_phi: float, swing_s: float,
+                 solve: bool = True) -> float:
+    """:func:`set_pose` with the support foot's penetration solved (brentq) so that the foot
+    centre's vertical acceleration under the controller's first control is zero: the soft contact
+    then starts in equilibrium at the normal force the controller needs (no impact transient).
+    ``solve=False`` starts with the foot just touching.
 
     Returns:
         The penetration (m).
 
     Raises:
-        ModelError: no pre-load in [0, 0.2 H] puts the foot in equilibrium.
+        ModelError: no pre-load in [0, PRELOAD_SPAN·H] puts the foot in equilibrium.
     """
+    def pose(pen: float) -> None:
+        set_pose(model, data, params, theta0, omega0, support, pen, swing_phi, swing_s)
+
     if not solve:
-        _set_pose(model, data, params, theta0, omega0, 0.0, servo)
+        pose(0.0)
         return 0.0
 
     def residual(pen: float) -> float:
-        _set_pose(model, data, params, theta0, omega0, pen, servo)
-        return _foot_normal_acc(model, data, servo)
+        pose(pen)
+        return foot_normal_acc(model, data, controller, support)
 
-    hi = 0.2 * params.H  # m; generous so that soft (default) contacts can be measured too
+    hi = PRELOAD_SPAN * params.H
     lo_val, hi_val = residual(0.0), residual(hi)
-    if not (lo_val < 0.0 < hi_val) and not (lo_val > 0.0 > hi_val):
+    if not lo_val * hi_val < 0:
         raise ModelError(
             f"no foot pre-load in [0, {hi} m] balances the contact "
             f"(foot acc {lo_val:.3g}, {hi_val:.3g} m/s^2)")
     pen = brentq(residual, 0.0, hi, xtol=1e-15, rtol=1e-14, maxiter=200)
-    _set_pose(model, data, params, theta0, omega0, pen, servo)
+    pose(pen)
     return float(pen)
 
 
-def _check_finite(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, theta0: float,
+                  omega0: float, servo: StandingServo, solve: bool = True) -> float:
+    """The standing start: :func:`preload_pose` on the servo's support leg, the swing leg at the
+    servo's targets. Returns the penetration (m); raises ModelError as :func:`preload_pose`."""
+    return preload_pose(model, data, params, theta0, omega0, servo, servo.support, servo.swing_phi,
+                        servo.swing_s, solve=solve)
+
+
+def check_finite(model: mujoco.MjModel, data: mujoco.MjData) -> None:
     bad = [name for name, w in mujoco.mjtWarning.__members__.items()
            if name != "mjNWARNING" and data.warning[w].number > 0]
     if bad or not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))):
@@ -218,7 +262,7 @@ def run(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo, durati
         mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_SITE, site, vel, 0)
         servo.control(model, data)
         mujoco.mj_step2(model, data)
-        _check_finite(model, data)
+        check_finite(model, data)
         f_y, f_z = support_force(model, data, foot)
         out[k] = (*state, vel[4], f_y, f_z)
         if liftoff_k is None and f_z <= 0.0:
@@ -229,8 +273,8 @@ def run(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo, durati
     out = out[:k + 1]
     t = out[:, 0]
     force = out[:, 7:9]
-    liftoff = _crossing(t, force[:, 1])
-    slip = _crossing(t, (1.0 - SLIP_MARGIN) * mu * force[:, 1] - np.abs(force[:, 0]))
+    liftoff = crossing_time(t, force[:, 1])
+    slip = crossing_time(t, (1.0 - SLIP_MARGIN) * mu * force[:, 1] - np.abs(force[:, 0]))
     if liftoff is not None and slip is not None and slip >= liftoff:
         slip = None  # the zero of F_Z itself is not a slip
     separated = bool(liftoff_k is not None and np.any(out[liftoff_k:, 5] > 0.0))
@@ -239,3 +283,130 @@ def run(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo, durati
                       foot_gap=out[:, 5], foot_speed=out[:, 6],
                       hip_ff=np.asarray(servo.u_ff[-m:]), hip_total=np.asarray(servo.u_total[-m:]),
                       liftoff_time=liftoff, slip_time=slip, separated=separated)
+
+
+# --------------------------------------------------------------------------------------------
+# The public simulation API
+# --------------------------------------------------------------------------------------------
+@dataclasses.dataclass(frozen=True)
+class StandingResult:
+    """One simulated standing run (SI unless stated).
+
+    Attributes:
+        t: time (s), shape (n,).
+        theta: body angle θ (rad, paper's convention), shape (n,).
+        omega: dθ/dt (rad/s), shape (n,).
+        Rz, Ry: ground force on the support foot along Z and Y, in units of Mg (the weight of
+            the body alone; the legs' own weight is included in the measured force), shape (n,).
+        liftoff_time: first time the normal force reaches zero (s, interpolated), or None.
+        slip_time: first time |tangential| reaches μ·normal (s, interpolated), or None.
+        separated: the foot left the floor after lift-off.
+        feedback_share: rms(hip feedback) / rms(hip total torque) (-).
+        hip_drift: max |O − (0, H)| (m).
+        penetration0: the foot's initial pre-load penetration (m).
+        max_penetration: the foot's largest penetration into the floor (m).
+        foot_slide: the foot's largest horizontal displacement from its start (m): creep or slip.
+        params: the BipedParams used.
+        contact: the contact settings used.
+        provenance: legval.experiments.common.provenance.provenance() record.
+    """
+
+    t: np.ndarray
+    theta: np.ndarray
+    omega: np.ndarray
+    Rz: np.ndarray
+    Ry: np.ndarray
+    liftoff_time: float | None
+    slip_time: float | None
+    separated: bool
+    feedback_share: float
+    hip_drift: float
+    penetration0: float
+    max_penetration: float
+    foot_slide: float
+    params: standing.BipedParams
+    contact: ContactSettings
+    provenance: dict[str, Any]
+
+
+def simulate_standing(params: standing.BipedParams, theta0: float, omega0: float, duration: float, *,
+                      contact: ContactSettings | None = None, gains: ServoGains | None = None,
+                      stop_after_liftoff: float = 2e-3, preload: bool = True,
+                      leg_weight: bool = False) -> StandingResult:
+    """Simulate the biped standing on leg 1 (foot at S = (d, 0)) under the servo constraint.
+
+    Args:
+        params: the biped (SI); ``params.leg_mass_kg`` and ``params.mu`` set the model's legs
+            and friction.
+        theta0: initial body angle θ (rad, paper's convention: from vertical-up to OC).
+        omega0: initial dθ/dt (rad/s).
+        duration: simulated time (s), > 0; the run ends earlier, ``stop_after_liftoff`` after
+            a lift-off.
+        contact: MuJoCo contact settings (default: the chosen ones, Δt = 0.1 ms). MuJoCo's step
+            adds a θ error first order in Δt, largest near Φ = 0;
+            ``sim.discretization.resolved_timestep`` predicts the step that bounds it
+            (docs/contact-model.md, "The time step").
+        gains: servo feedback gains.
+        stop_after_liftoff: how long to keep simulating after lift-off (s).
+        preload: solve the foot's initial penetration so the contact starts in equilibrium (True);
+            False starts with the foot just touching (to measure the transient it avoids).
+        leg_weight: give the legs weight (see models.biped.build); default weightless legs.
+
+    Returns:
+        StandingResult.
+
+    Raises:
+        InvalidParameterError: duration <= 0, leg mass <= 0, a non-BipedParams.
+        LiftOffAtStartError: R_z(θ0, θ0') <= 0 or Φ(θ0) = 0 at the start ((1.8), (1.3)).
+        ModelError: the model cannot be built (J_C = 0) or the foot cannot be pre-loaded.
+        SimulationDivergedError: MuJoCo diverged.
+    """
+    if not isinstance(params, standing.BipedParams):
+        raise InvalidParameterError(
+            f"params must be a theory.standing.BipedParams; got {type(params).__name__}")
+    if not (math.isfinite(duration) and duration > 0):
+        raise InvalidParameterError(f"duration must be > 0 s; got {duration!r}")
+    if not params.leg_mass_kg > 0:
+        raise InvalidParameterError(
+            "leg_mass must be > 0 kg in the simulation (MuJoCo bodies need mass); "
+            f"got {params.leg_mass_kg!r}")
+    check_start(params, theta0, omega0)
+    contact = ContactSettings() if contact is None else contact
+    model = build(params, contact, leg_weight=leg_weight)
+    data = mujoco.MjData(model)
+    servo = StandingServo(model, params, support=1, gains=gains)
+    pen = initial_state(model, data, params, theta0, omega0, servo, solve=preload)
+    traj = run(model, data, servo, duration, stop_after_liftoff=stop_after_liftoff)
+    mg = params.M * params.g
+    slide = np.concatenate([[0.0], np.cumsum(0.5 * (traj.foot_speed[1:] + traj.foot_speed[:-1])
+                                             * np.diff(traj.t))])
+    return StandingResult(
+        t=traj.t, theta=traj.theta, omega=traj.omega, Rz=traj.force[:, 1] / mg, Ry=traj.force[:, 0] / mg,
+        liftoff_time=traj.liftoff_time, slip_time=traj.slip_time, separated=traj.separated,
+        feedback_share=servo.feedback_share(), hip_drift=float(np.max(np.hypot(*traj.hip.T))),
+        penetration0=pen, max_penetration=float(max(0.0, -traj.foot_gap.min())),
+        foot_slide=float(np.max(np.abs(slide))), params=params, contact=contact,
+        provenance=provenance(params, theta0=theta0, omega0=omega0, duration=duration, contact=contact,
+                              gains=servo.gains, foot_radius=FOOT_RADIUS, preload=preload,
+                              leg_weight=leg_weight))
+
+
+# --------------------------------------------------------------------------------------------
+# Theory references along a run (SI in, SI out; conversions through theory.standing)
+# --------------------------------------------------------------------------------------------
+def predicted_forces(params: standing.BipedParams, theta: np.ndarray, omega: np.ndarray
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """(R_z, R_y) of the massless-leg theory (units Mg) at measured θ (rad), dθ/dt (rad/s)."""
+    j, delta, h = params.nondimensional()
+    w = np.asarray(standing.to_nondimensional(params, omega=np.asarray(omega, float)).omega)
+    return (np.asarray(standing.vertical_reaction(theta, w, j, delta, h)),
+            np.asarray(standing.horizontal_reaction(theta, w, j, delta, h)))
+
+
+def lower_equilibrium(params: standing.BipedParams) -> float:
+    """θ₁° of (2.2), the lower stationary point (:func:`legval.theory.standing.stationary_points`), in
+    [−π, −π/2] (rad); raises InvalidParameterError when δ ≥ 1 (no isolated lower equilibrium)."""
+    j, delta, _ = params.nondimensional()
+    if delta >= 1:
+        raise InvalidParameterError(f"(2.2) requires delta < 1 for a lower equilibrium; got delta={delta}")
+    return float(standing.stationary_points(j, delta)[0])

@@ -29,11 +29,11 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from controllers.servo import StandingServo, hip_ctrl_from_body_torque
-from models.biped import qpos_index
-from sim.biped import _crossing, initial_state
-from theory import standing
-from theory.errors import InvalidParameterError, SimulationDivergedError
+from legval.controllers.servo import StandingServo
+from legval.controllers.servo_batch import BatchServo
+from legval.sim.biped import crossing_time, initial_state
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 
 
 @dataclass(frozen=True)
@@ -60,55 +60,6 @@ class BatchTrajectory:
     ctrl: np.ndarray
     liftoff_time: list[float | None]
     steps: int
-
-
-class BatchServo:
-    """The :class:`~controllers.servo.StandingServo` law (support leg 1) for K robots at once."""
-
-    def __init__(self, model: mujoco.MjModel, params: standing.BipedParams, servo: StandingServo) -> None:
-        """Args: the model, the biped and a ``StandingServo`` of that model (gains, swing targets)."""
-        if servo.support != 1:
-            raise InvalidParameterError("BatchServo supports support leg 1 (the standing experiment)")
-        self.params, self.servo = params, servo
-        self.j, self.delta, self.h = params.nondimensional()
-        self.T = params.time_scale
-        dof = {n: int(model.jnt_dofadr[model.joint(n).id]) for n in ("body_y", "body_z", "theta", "hip1",
-                                                                      "hip2", "knee2")}
-        self.q = {n: qpos_index(model, n) for n in ("body_y", "body_z", "theta", "hip1", "hip2", "knee2")}
-        self.dof = dof
-        self.sup = np.array(servo._sup)
-        self.swing = np.array(servo._swing_act)
-        self.mg = params.M * params.g
-
-    def feedforward(self, Q: np.ndarray, V: np.ndarray) -> np.ndarray:
-        """(K, 2) support ctrl of the massless-leg theory (as ``StandingServo.feedforward``)."""
-        th = Q[:, self.q["theta"]]
-        w = V[:, self.dof["theta"]] * self.T  # θ' = T·dθ/dt (1.1)
-        j, d, h = self.j, self.delta, self.h
-        q = standing.hip_torque(th, w, j, d, h)
-        r_y = standing.horizontal_reaction(th, w, j, d, h)
-        r_z = standing.vertical_reaction(th, w, j, d, h)
-        phi = th + Q[:, self.q["hip1"]]
-        knee = -self.mg * (r_y * np.sin(phi) - r_z * np.cos(phi))
-        return np.stack([hip_ctrl_from_body_torque(np.asarray(q), self.params), knee], axis=1)
-
-    def swing_ctrl(self, Q: np.ndarray, V: np.ndarray, B: np.ndarray) -> np.ndarray:
-        """(K, 2) swing-leg ctrl: PD on its absolute angle and length with bias compensation."""
-        s = self.servo
-        (kp_h, kd_h), (kp_s, kd_s) = s._swing_k
-        d_h, d_s = self.dof["hip2"], self.dof["knee2"]
-        phi = Q[:, self.q["theta"]] + Q[:, self.q["hip2"]]
-        phi_dot = V[:, self.dof["theta"]] + V[:, d_h]
-        u_h = B[:, d_h] - kp_h * (phi - s.swing_phi) - kd_h * phi_dot
-        u_s = B[:, d_s] - kp_s * (Q[:, self.q["knee2"]] - s.swing_s) - kd_s * V[:, d_s]
-        return np.stack([u_h, u_s], axis=1)
-
-    def target(self, Q: np.ndarray, V: np.ndarray) -> np.ndarray:
-        """(K, 2) target hip-point acceleration −kp·ΔO − kd·Ȯ (m/s²)."""
-        g = self.servo.gains
-        iy, iz = self.q["body_y"], self.q["body_z"]
-        off = Q[:, [iy, iz]] - self.servo.hip_ref
-        return -g.kp * off - g.kd * V[:, [self.dof["body_y"], self.dof["body_z"]]]
 
 
 def _response(model: mujoco.MjModel, data: mujoco.MjData, sup: np.ndarray,
@@ -238,7 +189,7 @@ def run_batch(model: mujoco.MjModel, datas: Sequence[mujoco.MjData], ctrl: Batch
         if not np.all(np.isfinite(S[live])):
             bad = int(np.flatnonzero(~np.isfinite(S).all(axis=1))[0])
             raise SimulationDivergedError(f"batched servo: robot {bad} diverged at t={t[k]:.6f} s")
-    lift = [_crossing(t, np.nan_to_num(force[i, :, 1], nan=-1.0)) if lift_k[i] >= 0 else None
+    lift = [crossing_time(t, np.nan_to_num(force[i, :, 1], nan=-1.0)) if lift_k[i] >= 0 else None
             for i in range(K)]
     return BatchTrajectory(t=t, theta=theta, omega=omega, force=force, hip=hip, hip_ff=u_ff_log,
                            hip_total=u_log, ctrl=U_log, liftoff_time=lift,

@@ -24,8 +24,8 @@ import math
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from theory import standing
-from theory.errors import InvalidParameterError, SimulationDivergedError
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 
 #: how many times :func:`resolved_timestep` shrinks the step before it gives up
 MAX_SHRINKS = 6

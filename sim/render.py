@@ -33,7 +33,7 @@ from pathlib import Path
 import mujoco  # sim/__init__.py, run before this module, has set MUJOCO_GL
 import numpy as np
 
-from theory.errors import InvalidParameterError
+from legval.theory.errors import InvalidParameterError
 
 __all__ = [
     "Arrow", "FrictionCone", "Overlay", "VideoRecorder", "add_video_argument", "ensure_egl",
@@ -176,7 +176,7 @@ def _geom_id(model: mujoco.MjModel, g: int | str) -> int:
     return int(g)
 
 
-def _draw_text(frame: np.ndarray, lines: Sequence[str], top: int = 4) -> np.ndarray:
+def draw_text(frame: np.ndarray, lines: Sequence[str], top: int = 4) -> np.ndarray:
     """Write text lines (black on white boxes) at the left of ``frame`` from pixel row ``top``."""
     if not lines:
         return frame
@@ -304,7 +304,7 @@ class _Frames:
         if overlay is not None:
             _decorate(self.model, self.renderer.scene, overlay)
         frame = self.renderer.render()
-        return _draw_text(frame, overlay.text) if overlay is not None else frame
+        return draw_text(frame, overlay.text) if overlay is not None else frame
 
     def close(self) -> None:
         self.renderer.close()

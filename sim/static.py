@@ -3,6 +3,10 @@
 The contact wrench is converted into the paper's frame O1xy in exactly one place,
 :func:`contact_force_paper`: F along x (the plane's line ω), N along y (from the plane towards
 O1), both the force of the plane on the foot (Bolotnik & Kumakshev 1997, §1).
+
+Public API (a contract): :func:`simulate_static` -> :class:`StaticResult`; the stick/slip
+threshold past the optimum: :func:`find_threshold` -> :class:`Threshold`, on the torque path of
+:func:`threshold_path` / :func:`torques_on_path`.
 """
 
 from __future__ import annotations
@@ -11,14 +15,17 @@ import contextlib
 import math
 from collections.abc import Iterator
 from dataclasses import dataclass
+from typing import Any
 
 import mujoco
 import numpy as np
 
-from controllers.constant import ConstantTorques
-from models.leg import StaticPose, set_penetration
-from theory.errors import ModelError, SimulationDivergedError
-from theory.static_force import LegParams
+from legval.controllers.constant import ConstantTorques
+from legval.models.contact import ContactSettings
+from legval.models.leg import StaticPose, build, resolve_settings, set_penetration, static_pose
+from legval.sim.provenance import provenance
+from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
+from legval.theory.static_force import LegParams, Regime, contact_force, force_coefficients, max_friction
 
 #: slip-speed threshold (m/s) of the stick verdict: 1 µm/s. With the chosen contact settings a
 #: holding foot creeps < 1e-9 m/s and a slipping one > 1e-3 m/s within the hold window
@@ -28,7 +35,7 @@ STICK_SPEED = 1e-6
 STICK_DISPLACEMENT = 1e-5
 #: settle time before the hold window (s)
 SETTLE_TIME = 0.5
-#: hold window (s); gross slip can start 0.25-0.6 s after loading (MUJOCO-NOTES), hence >= 1 s
+#: hold window (s); gross slip can start 0.25-0.6 s after loading (measured with the chosen contact settings), hence >= 1 s
 HOLD_TIME = 1.0
 
 
@@ -80,7 +87,7 @@ def quiet_mujoco_warnings() -> Iterator[list[str]]:
         mujoco.set_mju_user_warning(previous)
 
 
-def _foot_contact(model: mujoco.MjModel, data: mujoco.MjData) -> int | None:
+def foot_contact(model: mujoco.MjModel, data: mujoco.MjData) -> int | None:
     foot, plane = model.geom("foot").id, model.geom("plane").id
     for i in range(data.ncon):
         c = data.contact[i]
@@ -100,7 +107,7 @@ def contact_force_paper(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[flo
     Returns:
         F (N), N (N), and the contact point (x, y) in O1xy (m), shape (2,). (0, 0, NaN) without contact.
     """
-    i = _foot_contact(model, data)
+    i = foot_contact(model, data)
     if i is None:
         return 0.0, 0.0, np.full(2, np.nan)
     c = data.contact[i]
@@ -117,8 +124,8 @@ def contact_force_paper(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[flo
     return float(f_paper[1]), float(f_paper[2]), p_paper[1:3].copy()
 
 
-def _depth(model: mujoco.MjModel, data: mujoco.MjData) -> float:
-    i = _foot_contact(model, data)
+def penetration_depth(model: mujoco.MjModel, data: mujoco.MjData) -> float:
+    i = foot_contact(model, data)
     return 0.0 if i is None else float(-data.contact[i].dist)
 
 
@@ -176,7 +183,7 @@ def _check(model: mujoco.MjModel, data: mujoco.MjData, what: str) -> None:
             f"{bool(np.all(np.isfinite(data.qpos)))}/{bool(np.all(np.isfinite(data.qacc)))}")
 
 
-def _foot_x(model: mujoco.MjModel, data: mujoco.MjData) -> float:
+def foot_x(model: mujoco.MjModel, data: mujoco.MjData) -> float:
     """Paper x of the foot sphere's centre (m): it moves with the contact point when the foot slides
     (a rotation of link 2 by Δq at a 3 mm radius adds at most 3e-3·Δq m)."""
     body = model.body("plane_frame").id
@@ -203,20 +210,20 @@ def run_static(model: mujoco.MjModel, params: LegParams, pose: StaticPose, contr
     eps = preload(model, data, params, pose, controller, N_target)
     F0, N0, p0 = contact_force_paper(model, data)
     offset = float(math.hypot(p0[0] - pose.x, p0[1] + params.h))
-    x_start = _foot_x(model, data)
+    x_start = foot_x(model, data)
     dt = model.opt.timestep
     n_settle, n_hold = round(settle_time / dt), round(hold_time / dt)
     _step(model, data, controller, n_settle)
-    x_hold = _foot_x(model, data)
+    x_hold = foot_x(model, data)
     _step(model, data, controller, n_hold)
-    x_end = _foot_x(model, data)
+    x_end = foot_x(model, data)
     F, N, _ = contact_force_paper(model, data)
     slip_speed = abs(x_end - x_hold) / (n_hold * dt)
     displacement = x_end - x_start
-    in_contact = _foot_contact(model, data) is not None
+    in_contact = foot_contact(model, data) is not None
     sticks = in_contact and slip_speed <= STICK_SPEED and abs(displacement) <= STICK_DISPLACEMENT
     return StaticRun(F=F, N=N, F_start=F0, N_start=N0, sticks=bool(sticks), slip_speed=slip_speed,
-                     displacement=displacement, penetration=eps, depth_end=_depth(model, data),
+                     displacement=displacement, penetration=eps, depth_end=penetration_depth(model, data),
                      contact_offset=offset, in_contact=in_contact, settle_time=n_settle * dt,
                      hold_time=n_hold * dt)
 
@@ -230,3 +237,220 @@ def _step(model: mujoco.MjModel, data: mujoco.MjData, controller: ConstantTorque
         mujoco.mj_step(model, data, nstep=k)
         _check(model, data, "static run")
         done += k
+
+
+# --------------------------------------------------------------------------------------------
+# The public simulation API: one run, and the stick/slip threshold past the optimum
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class StaticResult:
+    """One static run of the leg under constant torques (SI units).
+
+    Attributes:
+        F, N: the plane's force on the foot in O1xy at equilibrium (N): along x and along y.
+        sticks: the foot holds (see :mod:`sim.static`). slip_speed: over the hold window (m/s).
+        F_rigid, N_rigid: the rigid prediction (1.20) for the same torques (N).
+        x, gamma, M1, M2: the case (m, ±1, N·m, N·m).
+        run: the full measurement (pre-load, displacement, penetration, ...).
+        settings: the contact settings used. provenance: parameters, versions, git revision.
+    """
+
+    F: float
+    N: float
+    sticks: bool
+    slip_speed: float
+    F_rigid: float
+    N_rigid: float
+    x: float
+    gamma: int
+    M1: float
+    M2: float
+    run: StaticRun
+    settings: ContactSettings
+    provenance: dict[str, Any]
+
+    @property
+    def rel_error_F(self) -> float:
+        """F/F_rigid − 1."""
+        return self.F / self.F_rigid - 1 if self.F_rigid != 0 else math.nan
+
+    @property
+    def rel_error_N(self) -> float:
+        """N/N_rigid − 1."""
+        return self.N / self.N_rigid - 1
+
+
+def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: float, *,
+                    settings: ContactSettings | str = "chosen", box: bool = False,
+                    settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME,
+                    with_provenance: bool = True) -> StaticResult:
+    """Simulate the leg with its foot at (x, −h) under constant torques M1, M2.
+
+    The contact is pre-loaded to the rigid normal force of (1.20), the torques act from t = 0,
+    the leg settles for ``settle_time`` and the stick/slip verdict is taken over ``hold_time``.
+
+    Args:
+        params: the leg. x: foot position (m). gamma: knee bend ±1. M1, M2: torques (N·m).
+        settings: contact settings or preset name (``"chosen"``, ``"default"``).
+        box: require |M1| ≤ M1⁰, |M2| ≤ M2⁰ (2.1). with_provenance: record provenance().
+
+    Raises:
+        UnreachableFootError, SingularConfigurationError, ModelError (pose, or N ≤ 0 (1.18)),
+        InvalidParameterError (torques outside the requested box, bad settings),
+        SimulationDivergedError — all before or instead of a MuJoCo traceback.
+    """
+    s = resolve_settings(settings)
+    torques = ConstantTorques.in_box(params, M1, M2) if box else ConstantTorques(M1, M2)
+    pose = static_pose(params, x, gamma)
+    F_rig, N_rig = (float(v) for v in contact_force(params, x, gamma, torques.M1, torques.M2))
+    require_pressing(N_rig)
+    model = build(params, x, gamma, s)
+    run = run_static(model, params, pose, torques, N_rig, settle_time=settle_time, hold_time=hold_time)
+    prov = provenance(params, x=x, gamma=gamma, M1=M1, M2=M2, contact_settings=s) if with_provenance else {}
+    return StaticResult(F=run.F, N=run.N, sticks=run.sticks, slip_speed=run.slip_speed, F_rigid=F_rig,
+                        N_rigid=N_rig, x=float(x), gamma=int(gamma), M1=torques.M1, M2=torques.M2,
+                        run=run, settings=s, provenance=prov)
+
+
+# --------------------------------------------------------------------------------------------
+# Maximality: torques past the optimum along the active constraint, bisection of the threshold
+# --------------------------------------------------------------------------------------------
+
+
+def threshold_path(params: LegParams, x: float, gamma: int) -> tuple[np.ndarray, np.ndarray, str]:
+    """The line M* + t·d through the optimum that the threshold search follows.
+
+    Returns (M* (2,), direction d (2,), description):
+
+    - friction edge (2.19)–(2.20): the saturated torque fixed, d along the free one (the box edge);
+    - box vertex (2.21): one torque fixed at its limit and the other moved beyond the box, the one
+      whose move leaves the cone (v_i sign f_i < 0, (2.5)), the steeper if both do; if neither does,
+      d = f̂ − v̂ (f = (f1, f2), v = (v1, v2)), which raises F (f·d > 0) and leaves the cone (v·d < 0)
+      whenever f and v are not parallel.
+    """
+    opt = max_friction(params, x, gamma)
+    regime = opt.regime[()]
+    M = np.array([float(opt.M1), float(opt.M2)])
+    if regime is Regime.FRICTION_EDGE_M2:
+        return M, np.array([1.0, 0.0]), "M2 fixed at its limit, M1 along the box edge"
+    if regime is Regime.FRICTION_EDGE_M1:
+        return M, np.array([0.0, 1.0]), "M1 fixed at its limit, M2 along the box edge"
+    k = force_coefficients(params, x, gamma)
+    f = np.array([float(k.f1), float(k.f2)])
+    v = np.array([float(k.v1), float(k.v2)])
+    leave = -v * np.sign(f)
+    if leave.max() > 0:
+        free = int(np.argmax(leave))
+        d = np.zeros(2)
+        d[free] = np.sign(f[free])
+        return M, d, f"M{2 - free} fixed at its limit, M{free + 1} beyond the box"
+    d = f / np.linalg.norm(f) - v / np.linalg.norm(v)
+    if np.linalg.norm(d) < 1e-12:
+        raise InvalidParameterError(f"at x={x} m (gamma={gamma}) f and v of (2.5) are parallel: no torque "
+                                    f"direction raises F and leaves the friction cone (2.3)")
+    return M, d, "both torques beyond the box along f/|f| - v/|v|"
+
+
+def torques_on_path(params: LegParams, x: float, gamma: int, lam: float) -> tuple[float, float]:
+    """Torques on the line of :func:`threshold_path` through the optimum where the rigid ratio F/(μN) of
+    (1.20) equals λ.
+
+    On a friction edge λ = 1 is the optimum and λ > 1 leaves the cone (2.3) along the box edge;
+    at a box vertex (2.21) the optimum sits at λ = F*/(μN*) < 1 and the torques leave the box
+    (2.1) as λ grows to 1, so λ = 1 is the rigid stick/slip threshold on every path.
+
+    Returns:
+        (M1, M2) in N·m.
+    """
+    M, d, _ = threshold_path(params, x, gamma)
+    k = force_coefficients(params, x, gamma)
+    f = np.array([float(k.f1), float(k.f2)])
+    n = np.array([float(k.n1), float(k.n2)])
+    F0 = float(f @ M + k.f0)
+    N0 = float(n @ M + k.n0)
+    t = (lam * params.mu * N0 - F0) / (f @ d - lam * params.mu * (n @ d))
+    return float(M[0] + t * d[0]), float(M[1] + t * d[1])
+
+
+@dataclass(frozen=True)
+class Threshold:
+    """The sim's stick/slip threshold on the path of :func:`torques_on_path` (rigid threshold λ = 1).
+
+    Attributes:
+        x, gamma, regime: the case. F_star, N_star: the optimum of Problem 2.1 (N).
+        path: how the torques move past the optimum (see :func:`threshold_path`).
+        lam_optimum: λ = F*/(μN*) of the optimum (1 on a friction edge, < 1 at a box vertex).
+        lam_stick, lam_slip: the bracket the bisection ended with (NaN if undetermined).
+        F_sustained: the largest simulated F among the sticking runs (N).
+        F_threshold_rigid: the rigid F at λ = 1 on the path (N); = F* on a friction edge.
+        ratio: F_sustained / F_threshold_rigid (1 when the sim's threshold is Coulomb's).
+        optimum_sticks: the foot held under M1*, M2*.
+        optimum_F_over_muN: the simulated F/(μN) under M1*, M2*.
+        runs: simulations used.
+    """
+
+    x: float
+    gamma: int
+    regime: str
+    path: str
+    F_star: float
+    N_star: float
+    lam_optimum: float
+    lam_stick: float
+    lam_slip: float
+    F_sustained: float
+    F_threshold_rigid: float
+    ratio: float
+    optimum_sticks: bool
+    optimum_F_over_muN: float
+    runs: int
+
+
+def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSettings | str = "chosen",
+                   *, rel_tol: float = 1e-4, span: float = 0.01, lam_min: float = 0.25) -> Threshold:
+    """Bisect the sim's stick/slip threshold λ on :func:`torques_on_path` to ``rel_tol`` in λ.
+
+    The bracket starts at 1 ± ``span``; a lower end that slips is moved down geometrically (not
+    below ``lam_min``: the threshold is then undetermined, NaN), an upper end that sticks up (to
+    2 at most). A diverged run, or torques whose rigid N ≤ 0, count as not holding.
+    """
+    opt = max_friction(params, x, gamma)
+    nan = math.nan
+    cache: dict[float, StaticResult | None] = {}
+
+    def sim(M1: float, M2: float) -> StaticResult | None:
+        try:
+            return simulate_static(params, x, gamma, M1, M2, settings=settings, with_provenance=False)
+        except (SimulationDivergedError, ModelError):  # diverged, or torques that lift the foot (N ≤ 0)
+            return None
+
+    def holds(lam: float) -> bool:
+        if lam not in cache:
+            cache[lam] = sim(*torques_on_path(params, x, gamma, lam))
+        r = cache[lam]
+        return r is not None and r.sticks
+
+    r_opt = sim(float(opt.M1), float(opt.M2))
+    ratio_opt = r_opt.F / (params.mu * r_opt.N) if r_opt is not None and r_opt.N > 0 else nan
+    base = dict(x=float(x), gamma=gamma, regime=opt.regime[()].name, path=threshold_path(params, x, gamma)[2],
+                F_star=float(opt.F),
+                N_star=float(opt.N), lam_optimum=float(opt.F / (params.mu * opt.N)),
+                optimum_sticks=bool(r_opt is not None and r_opt.sticks), optimum_F_over_muN=ratio_opt)
+    lo, hi = 1 - span, 1 + span
+    while not holds(lo) and lo > lam_min:
+        lo = 1 - 2 * (1 - lo)
+    while holds(hi) and hi < 2:
+        hi = 1 + 2 * (hi - 1)
+    found = holds(lo) and not holds(hi)
+    if found:
+        while hi - lo > rel_tol:
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if holds(mid) else (lo, mid)
+    stick = [r for r in cache.values() if r is not None and r.sticks]
+    F_sus = max((r.F for r in stick), default=nan)
+    F_thr = float(contact_force(params, x, gamma, *torques_on_path(params, x, gamma, 1.0))[0])
+    return Threshold(**base, lam_stick=lo if found else nan, lam_slip=hi if found else nan,
+                     F_sustained=F_sus if found else nan, F_threshold_rigid=F_thr,
+                     ratio=F_sus / F_thr if found else nan, runs=len(cache) + 1)

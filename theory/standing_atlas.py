@@ -20,8 +20,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from theory import standing
-from theory.errors import InvalidParameterError, SimulationDivergedError
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 
 ArrayLike = float | np.ndarray
 
@@ -122,7 +122,7 @@ def slip_or_liftoff(j: float, delta: float, h: float, theta0: float, omega0: flo
         raise InvalidParameterError(f"friction coefficient mu must be a finite number > 0; got {mu!r}")
     if not (isinstance(tau_max, int | float) and math.isfinite(tau_max) and tau_max > 0):
         raise InvalidParameterError(f"tau_max must be a finite number > 0; got {tau_max!r}")
-    phi0 = standing._check_start(theta0, omega0, j, delta, h)   # noqa: SLF001 - shared start check
+    phi0 = standing.check_start(theta0, omega0, j, delta, h)
     s = 1.0 if phi0 > 0 else -1.0
 
     def reactions(y):
@@ -133,7 +133,7 @@ def slip_or_liftoff(j: float, delta: float, h: float, theta0: float, omega0: flo
         return a, b
 
     def rhs(_t, y):
-        return [y[1], float(standing._theta_ddot(y[0], y[1], j, delta, h))]  # noqa: SLF001
+        return [y[1], float(standing.theta_ddot_raw(y[0], y[1], j, delta, h))]
 
     def ev_phi(_t, y):
         return j + h * math.cos(y[0]) + delta * math.sin(y[0])

@@ -32,14 +32,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from theory.static_force import (
+from legval.theory.static_force import (
     ArrayLike,
     LegParams,
     Regime,
-    _check_gamma,
-    _raise_invalid,
-    _validate_x,
+    check_gamma,
+    raise_invalid,
     require_massless,
+    validate_x,
 )
 
 #: relative tolerance of the test μh = x* that selects the critical case
@@ -112,8 +112,8 @@ class AsymptoticOptimum:
 
 def _interior(p: LegParams, x: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(x, ε = x* − |x|, σ = ±1), raising unless 0 < ε and the foot is reachable (1.24)."""
-    xa, unreachable, singular = _validate_x(p, x)
-    _raise_invalid(p, xa, unreachable, singular)
+    xa, unreachable, singular = validate_x(p, x)
+    raise_invalid(p, xa, unreachable, singular)
     return xa, p.x_star - np.abs(xa), np.where(xa >= 0, 1.0, -1.0)
 
 
@@ -123,7 +123,7 @@ def asymptotic_coefficients(p: LegParams, x: ArrayLike, gamma: int) -> Asymptoti
     Raises:
         UnreachableFootError: (1.24) violated. SingularConfigurationError: |x| = x* or x_*.
     """
-    gamma = _check_gamma(gamma)
+    gamma = check_gamma(gamma)
     xa, eps, sig = _interior(p, x)
     l12, xs = p.l1 + p.l2, p.x_star
     s = 1.0 / np.sqrt(2 * p.l1 * p.l2 * xs * eps)
@@ -166,7 +166,7 @@ def asymptotic_max_friction(p: LegParams, x: ArrayLike, gamma: int) -> Asymptoti
         UnreachableFootError, SingularConfigurationError: as :func:`asymptotic_coefficients`.
     """
     require_massless(p, "(3.20)-(3.22)")
-    gamma = _check_gamma(gamma)
+    gamma = check_gamma(gamma)
     xa, eps, sig = _interior(p, x)
     case = asymptotic_case(p, xa)
     M10, M20, l12, xs, mu_h = p.M1max, p.M2max, p.l1 + p.l2, p.x_star, p.mu * p.h

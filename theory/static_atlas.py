@@ -24,8 +24,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize_scalar
 
-from theory.errors import InvalidParameterError
-from theory.static_force import LegParams, friction_bound, max_friction
+from legval.theory.errors import InvalidParameterError
+from legval.theory.static_force import LegParams, friction_bound, max_friction
 
 #: default number of grid points on [−x*, x*]
 DEFAULT_N = 2000

@@ -32,7 +32,7 @@ from typing import Literal
 
 import numpy as np
 
-from theory.errors import (
+from legval.theory.errors import (
     InfeasibleTorqueLimitsError,
     InvalidParameterError,
     SingularConfigurationError,
@@ -172,7 +172,7 @@ class Configuration:
     c2: np.ndarray
 
 
-def _check_gamma(gamma: int) -> int:
+def check_gamma(gamma: int) -> int:
     if gamma not in (1, -1):
         raise InvalidParameterError(f"gamma (knee bend, eq. 1.23) must be +1 or -1; got {gamma!r}")
     return int(gamma)
@@ -190,7 +190,7 @@ def reachable(p: LegParams, x: ArrayLike) -> np.ndarray:
     return (abs(p.l1 - p.l2) <= r) & (r <= p.l1 + p.l2)
 
 
-def _validate_x(p: LegParams, x: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def validate_x(p: LegParams, x: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(x array, unreachable mask, singular mask)."""
     xa = np.asarray(x, dtype=float)
     if not np.all(np.isfinite(xa)):
@@ -203,7 +203,7 @@ def _validate_x(p: LegParams, x: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.
     return xa, unreachable, singular
 
 
-def _raise_invalid(p: LegParams, xa: np.ndarray, unreachable: np.ndarray,
+def raise_invalid(p: LegParams, xa: np.ndarray, unreachable: np.ndarray,
                    singular: np.ndarray) -> None:
     if np.any(unreachable):
         bad = xa[unreachable].ravel()
@@ -226,9 +226,9 @@ def inverse_kinematics(p: LegParams, x: ArrayLike, gamma: int) -> Configuration:
     Raises:
         UnreachableFootError: (1.24) is violated. SingularConfigurationError: sin q2 = 0.
     """
-    gamma = _check_gamma(gamma)
-    xa, unreachable, singular = _validate_x(p, x)
-    _raise_invalid(p, xa, unreachable, singular)
+    gamma = check_gamma(gamma)
+    xa, unreachable, singular = validate_x(p, x)
+    raise_invalid(p, xa, unreachable, singular)
     return _ik(p, xa, gamma)
 
 
@@ -467,12 +467,12 @@ def _prepare(p: LegParams, x: ArrayLike, gamma: int,
     Returns the coefficients and the masks of unreachable and singular entries (whose
     coefficients are meaningless); raises on them when ``errors == "raise"``.
     """
-    gamma = _check_gamma(gamma)
+    gamma = check_gamma(gamma)
     if errors not in ("raise", "report"):
         raise InvalidParameterError(f"errors must be 'raise' or 'report'; got {errors!r}")
-    xa, unreachable, singular = _validate_x(p, x)
+    xa, unreachable, singular = validate_x(p, x)
     if errors == "raise":
-        _raise_invalid(p, xa, unreachable, singular)
+        raise_invalid(p, xa, unreachable, singular)
     return _coefficients(p, _ik(p, xa, gamma)), unreachable, singular
 
 

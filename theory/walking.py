@@ -37,8 +37,8 @@ import numpy as np
 from scipy.integrate import quad
 from scipy.optimize import brentq
 
-from theory import standing
-from theory.errors import InvalidParameterError, LiftOffAtStartError
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError, LiftOffAtStartError
 
 ArrayLike = float | np.ndarray
 

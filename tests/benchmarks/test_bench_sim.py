@@ -1,6 +1,7 @@
 """Simulation benchmarks: correctness of what they time (never their speed)."""
 
-from experiments.bench import BENCHMARKS, BenchConfig, run
+from legval.experiments.bench.cli import run
+from legval.experiments.bench.core import BENCHMARKS, BenchConfig
 
 
 def test_static_rollout_bench_simulates_the_optimum():

@@ -7,17 +7,19 @@ assertions are about agreeing results, never about speed.
 import numpy as np
 from numpy.testing import assert_allclose
 
-from experiments import bench
-from theory import standing
+from legval.experiments.bench import cli as bench_cli
+from legval.experiments.bench import core as bench
+from legval.experiments.bench import theory as bench_theory
+from legval.theory import standing
 
-J, DELTA, H = bench.STANDING_LIFTOFF_JDH
+J, DELTA, H = bench_theory.STANDING_LIFTOFF_JDH
 
 
 def test_bench_liftoff_many_10k(benchmark):
     """10⁴ predictions in one call: every state gets a reason, lift-off states a finite τ with
     R_z = 0 there (1e-6: RK4 error at step 0.01 plus the bisection's 2⁻⁵⁰ step), and 20 spread
     states agree with the scalar solve_ivp liftoff: same reason, τ to 1e-6 relative."""
-    th, om = bench.standing_liftoff_states(bench.STANDING_LIFTOFF_POINTS)
+    th, om = bench_theory.standing_liftoff_states(bench_theory.STANDING_LIFTOFF_POINTS)
     out = benchmark(standing.liftoff_many, J, DELTA, H, th, om)
     assert out.tau.shape == (10_000,)
     rz = out.reason_code == 0
@@ -34,7 +36,7 @@ def test_bench_liftoff_many_10k(benchmark):
 
 def test_bench_registry_entry_agrees():
     """The registered benchmark on a small size: reasons all agree and τ to 1e-6 (as above)."""
-    (r,) = bench.run(bench.BenchConfig(points=200, baseline_points=10, repeat=1, progress=False),
+    (r,) = bench_cli.run(bench.BenchConfig(points=200, baseline_points=10, repeat=1, progress=False),
                      ["standing-liftoff"])
     assert r.points == 200 and r.details["reasons_agree"] == "10/10"
     assert r.max_rel_diff <= 1e-6

@@ -10,18 +10,21 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from experiments import bench, cli
-from theory.errors import InvalidParameterError
-from theory.static_force import max_friction
+from legval.experiments import commands as cli
+from legval.experiments.bench import cli as bench_cli
+from legval.experiments.bench import core as bench
+from legval.experiments.bench import theory as bench_theory
+from legval.theory.errors import InvalidParameterError
+from legval.theory.static_force import max_friction
 
-P = bench.STATIC_LP_LEG
+P = bench_theory.STATIC_LP_LEG
 
 
 def test_bench_max_friction_vectorized(benchmark):
     x = P.x_star * np.linspace(-1, 1, 10_002)[1:-1]
     opt = benchmark(max_friction, P, x, 1, errors="report")
     sub = np.linspace(0, x.size - 1, 40).astype(int)
-    F_lp = bench.linprog_max_friction(P, x[sub], 1)
+    F_lp = bench_theory.linprog_max_friction(P, x[sub], 1)
     assert np.array_equal(np.isnan(opt.F[sub]), np.isnan(F_lp)), "feasibility differs from linprog"
     # both are the same LP vertex computed in floating point: 1e-9 relative (issue §6: identical)
     assert_allclose(opt.F[sub], F_lp, rtol=1e-9, err_msg="F* vectorized vs linprog per point")
@@ -29,7 +32,7 @@ def test_bench_max_friction_vectorized(benchmark):
 
 def test_bench_linprog_baseline(benchmark):
     x = P.x_star * np.linspace(-0.9, 0.9, 20)
-    F_lp = benchmark(bench.linprog_max_friction, P, x, -1)
+    F_lp = benchmark(bench_theory.linprog_max_friction, P, x, -1)
     assert_allclose(F_lp, max_friction(P, x, -1).F, rtol=1e-9, err_msg="linprog baseline F*")
 
 
@@ -52,4 +55,4 @@ def test_bench_rejects_bad_sizes_and_names():
     with pytest.raises(InvalidParameterError, match="baseline_points"):
         bench.BenchConfig(points=10, baseline_points=20)
     with pytest.raises(InvalidParameterError, match="unknown benchmark"):
-        bench.run(bench.BenchConfig(points=10, baseline_points=5), ["no-such"])
+        bench_cli.run(bench.BenchConfig(points=10, baseline_points=5), ["no-such"])

@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from controllers.servo import StandingServo, hip_ctrl_from_body_torque, predicted_support
-from models.biped import build, qpos_index
-from sim.biped import initial_state, run
-from theory import standing
-from theory.standing import BipedParams
+from legval.controllers.servo import StandingServo, hip_ctrl_from_body_torque, predicted_support
+from legval.models.biped import build, qpos_index
+from legval.sim.biped import initial_state, run
+from legval.theory import standing
+from legval.theory.standing import BipedParams
 
 PARAMS = BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875)  # portrait а, period 0.51 s
 STATES = {"lower-left": (-3.0, 0.4), "horizontal": (-math.pi / 2, -1.0), "near-up": (-0.3, 2.0)}

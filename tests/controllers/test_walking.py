@@ -8,10 +8,10 @@ import mujoco
 import pytest
 from numpy.testing import assert_allclose
 
-from controllers.walking import WalkingController
-from experiments.walking import TYPE_SETS, si_params
-from models.biped import build, qpos_index
-from theory import walking
+from legval.controllers.walking import WalkingController
+from legval.experiments.biped.cases import TYPE_SETS, si_params
+from legval.models.biped import build, qpos_index
+from legval.theory import walking
 
 
 @pytest.mark.parametrize("t", list(TYPE_SETS), ids=[f"type{t}" for t in TYPE_SETS])

@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from experiments import atlas_standing, atlas_static
-from experiments.cli import main
-from experiments.sweep import executor, read_table
-from theory.errors import InvalidParameterError
-from theory.standing import first_integral, vertical_reaction
+from legval.experiments.biped import atlas as atlas_standing
+from legval.experiments.commands import main
+from legval.experiments.common.sweep import executor, read_table
+from legval.experiments.leg import atlas as atlas_static
+from legval.theory.errors import InvalidParameterError
+from legval.theory.standing import first_integral, vertical_reaction
 
 #: 2·1·1·2·1·2·1·2 = 16 legs: both masses, both knee bends, two M2⁰ and two l2
 TINY = atlas_static.StaticGrid(M2max=(8.6, 30.0), delta=(0.05,), m1=(0.0,), m2=(0.0, 0.3), mu=(0.2,),

@@ -9,9 +9,9 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from experiments import claims_standing as cs
-from experiments.claims import Ledger, Verdict, verdict
-from experiments.cli import main
+from legval.experiments.biped import claims as cs
+from legval.experiments.commands import main
+from legval.experiments.common.ledger import Ledger, Verdict, verdict
 
 
 @pytest.fixture(scope="module")

@@ -9,9 +9,9 @@ import pytest
 from numpy.testing import assert_allclose
 from scipy.optimize import linprog
 
-from experiments import claims_static as cs
-from experiments.claims import Ledger, Verdict, results_to_json, verdict
-from theory.static_force import LegParams, force_coefficients, friction_bound
+from legval.experiments.common.ledger import Ledger, Verdict, results_to_json, verdict
+from legval.experiments.leg import claims as cs
+from legval.theory.static_force import LegParams, force_coefficients, friction_bound
 
 
 def lp_max_friction(p: LegParams, x: float, gamma: int) -> float:
@@ -145,7 +145,7 @@ def test_random_legs_obey_the_paper_domain():
 def test_cli_writes_claims_json(tmp_path, monkeypatch):
     small = Ledger(cs.LEDGER.paper, cs.LEDGER.claims[:2])
     monkeypatch.setattr(cs, "LEDGER", small)
-    from experiments.cli import main
+    from legval.experiments.commands import main
 
     assert main(["claims", "static", "--out", str(tmp_path), "--quiet"]) == 0
     payload = json.loads((tmp_path / "claims.json").read_text())

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from experiments import design
-from experiments.cli import main
-from theory.errors import LegvalError
-from theory.static_force import inverse_kinematics, max_friction
+from legval.experiments.commands import main
+from legval.experiments.leg import design
+from legval.theory.errors import LegvalError
+from legval.theory.static_force import inverse_kinematics, max_friction
 
 SMALL = design.DesignSpec(n_l2=3, n_M2=2, stance_steps=8, step=0.08, l2_range=(0.15, 0.21),
                           M2max_range=(8.6, 30.0), mu=0.5, m1=0.3, m2=0.3, refine_points=401)

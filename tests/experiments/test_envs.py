@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from experiments import envs
-from experiments.friction import simulate_static, torques_on_path
-from theory.errors import InvalidParameterError, UnreachableFootError
-from theory.static_force import LegParams, max_friction
+from legval.sim import envs
+from legval.sim.static import simulate_static, torques_on_path
+from legval.theory.errors import InvalidParameterError, UnreachableFootError
+from legval.theory.static_force import LegParams, max_friction
 
 #: observed bit-identical (the env makes the same MuJoCo calls in the same order as
 #: sim.static); 1e-12 relative leaves room only for a reordering of the same operations
@@ -65,7 +65,7 @@ def test_leg_action_spec_is_the_torque_box():
 
 
 def test_divergence_is_a_typed_error():
-    from theory.errors import SimulationDivergedError
+    from legval.theory.errors import SimulationDivergedError
 
     p, x, gamma = LEGS["fig2-massless-gamma+"]
     env = envs.static_leg(p, x, gamma, time_limit=0.01)
@@ -89,13 +89,13 @@ def test_leg_bad_input_is_typed():
 # --------------------------------------------------------------------------------------------
 
 def _small_a(mu: float = 10.0):
-    from theory.standing import BipedParams
+    from legval.theory.standing import BipedParams
 
     return BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875, mu=mu)  # portrait а, period 0.51 s
 
 
 def test_standing_episode_matches_simulate_standing():
-    from experiments.standing import lower_equilibrium, simulate_standing
+    from legval.sim.biped import lower_equilibrium, simulate_standing
 
     p = _small_a()
     theta0 = lower_equilibrium(p) - 0.2  # rad: 0.2 rad below the stable lower equilibrium
@@ -117,8 +117,8 @@ def test_standing_episode_matches_simulate_standing():
 
 
 def test_standing_episode_ends_at_liftoff():
-    from experiments.standing import simulate_standing
-    from theory import standing
+    from legval.sim.biped import simulate_standing
+    from legval.theory import standing
 
     p = _small_a(mu=500.0)  # friction high enough not to slip before lifting off
     w0 = float(standing.to_si(p, omega=0.5).omega)  # rad/s: tau-units 0.5, R_z(0) = 0.46
@@ -133,7 +133,7 @@ def test_standing_episode_ends_at_liftoff():
 
 
 def test_standing_start_outside_the_servo_region_is_typed():
-    from theory.errors import LiftOffAtStartError
+    from legval.theory.errors import LiftOffAtStartError
 
     with pytest.raises(LiftOffAtStartError):
         envs.standing(_small_a(), -math.pi / 2, 500.0)  # huge theta': R_z(0) <= 0 (1.8)
@@ -144,8 +144,9 @@ def test_standing_start_outside_the_servo_region_is_typed():
 # --------------------------------------------------------------------------------------------
 
 def test_walking_episode_matches_simulate_walking():
-    from experiments.walking import TYPE_SETS, si_params, simulate_walking
-    from theory import walking
+    from legval.experiments.biped.cases import TYPE_SETS, si_params
+    from legval.sim.walking import simulate_walking
+    from legval.theory import walking
 
     j, delta, h = TYPE_SETS["4"]  # controllability type 4°, rho = 0.1 m keeps the steps short
     p = si_params(j, delta, h, rho=0.1)
@@ -164,8 +165,8 @@ def test_walking_episode_matches_simulate_walking():
 
 
 def test_walking_start_beyond_the_switch_limit_is_typed():
-    from experiments.walking import TYPE_SETS, si_params
-    from theory.errors import LiftOffAtStartError
+    from legval.experiments.biped.cases import TYPE_SETS, si_params
+    from legval.theory.errors import LiftOffAtStartError
 
     j, delta, h = TYPE_SETS["2"]
     p = si_params(j, delta, h, rho=0.1)

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from experiments import figures_standing as fs
-from experiments.cli import main
-from theory import standing
-from theory.errors import InvalidParameterError
+from legval.experiments.biped import figures as fs
+from legval.experiments.commands import main
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError
 
 SMALL = fs.Grids(map_n=40, portrait_n=61, strip_n=40)
 

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from experiments import figures_static as fs
-from experiments.cli import main
-from theory.errors import InvalidParameterError
-from theory.static_force import LegParams, friction_bound, max_friction
+from legval.experiments.commands import main
+from legval.experiments.leg import figures as fs
+from legval.theory.errors import InvalidParameterError
+from legval.theory.static_force import LegParams, friction_bound, max_friction
 
 
 @pytest.fixture(scope="module")

@@ -12,17 +12,17 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-import experiments.friction as friction
-from experiments.cli import main
-from experiments.friction import (
-    StaticResult,
-    find_threshold,
-    foot_positions,
-    simulate_static,
-    torques_on_path,
+import legval.experiments.leg.friction as friction
+from legval.experiments.commands import main
+from legval.experiments.leg.friction import foot_positions
+from legval.sim.static import StaticResult, find_threshold, simulate_static, torques_on_path
+from legval.theory.errors import (
+    InvalidParameterError,
+    ModelError,
+    SingularConfigurationError,
+    UnreachableFootError,
 )
-from theory.errors import InvalidParameterError, ModelError, SingularConfigurationError, UnreachableFootError
-from theory.static_force import LegParams, Regime, contact_force, max_friction
+from legval.theory.static_force import LegParams, Regime, contact_force, max_friction
 
 FIG2 = LegParams.uniform_rods(0.15, 0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
 FIG4 = LegParams.uniform_rods(0.15, 0.19, mu=1.0, h=0.28, M1max=43.0, M2max=30.0)
@@ -131,7 +131,7 @@ def test_bad_input_fails_before_any_simulation(case: str, monkeypatch: pytest.Mo
 
 def test_knee_below_case_really_has_the_knee_below() -> None:
     """The geometry behind the 'knee-below' case above, from (1.22) directly."""
-    from theory.static_force import inverse_kinematics
+    from legval.theory.static_force import inverse_kinematics
 
     c = inverse_kinematics(LegParams.uniform_rods(0.3, 0.15, mu=0.5, h=0.24, M1max=43.0, M2max=10.0), 0.3, -1)
     assert -0.3 * math.cos(float(c.q1)) < -0.24

@@ -22,8 +22,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from experiments import cli
-from experiments.report import SectionResult, render_html
+from legval.experiments import commands as cli
+from legval.experiments.report import SectionResult, render_html
 
 ARTIFACTS = Path(__file__).resolve().parents[2] / "test-artifacts"
 CHROME_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -205,7 +205,7 @@ def test_assembled_video_and_figure_play_in_chromium(browser, tmp_path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from sim.render import write_video
+    from legval.sim.render import write_video
 
     sec = tmp_path / "demo"
     sec.mkdir()

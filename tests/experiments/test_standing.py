@@ -9,17 +9,11 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from experiments.standing import (
-    StandingResult,
-    lower_equilibrium,
-    measured_period,
-    ode_trajectory,
-    predicted_forces,
-    simulate_standing,
-)
-from theory import standing
-from theory.errors import InvalidParameterError, LiftOffAtStartError, ModelError
-from theory.standing import BipedParams
+from legval.experiments.biped.standing import measured_period, ode_trajectory
+from legval.sim.biped import StandingResult, lower_equilibrium, predicted_forces, simulate_standing
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError, LiftOffAtStartError, ModelError
+from legval.theory.standing import BipedParams
 
 #: portrait а (r < j, δ < 1), scaled small so that a period is 0.51 s
 SMALL_A = BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875)
@@ -141,8 +135,8 @@ def test_five_periods_in_portraits_a_and_g(slow_scale: str) -> None:
 def test_case_contact_refines_only_the_chosen_step_of_oscillation_runs() -> None:
     """Oscillation runs on the chosen step get the step that keeps MuJoCo's θ step error within
     STEP_ERROR_SHARE of the target; named steps (dt0.5ms) and lift-off runs keep theirs."""
-    from experiments import standing as exp
-    from sim.discretization import step_error
+    from legval.experiments.biped import standing as exp
+    from legval.sim.discretization import step_error
 
     cases = {(c.name, c.amplitude, c.contact): c for c in exp.oscillation_cases(False)}
     assert exp.case_contact(cases["a-small", 0.2, "chosen"]).timestep == 1e-4   # 0.10 % at 0.1 ms
@@ -161,7 +155,7 @@ def test_case_contact_refines_only_the_chosen_step_of_oscillation_runs() -> None
 def test_five_periods_near_a_critical_angle(slow_scale: str) -> None:
     """g-narrow (portrait г, Φ(θ₁°) = 0.054), amplitude 0.1 rad, 5 periods on the refined step: the
     issue's targets (at the fixed 0.1 ms step θ is 2.2 % off, all of it MuJoCo's step error)."""
-    from experiments import standing as exp
+    from legval.experiments.biped import standing as exp
 
     case = next(c for c in exp.oscillation_cases(False) if c.name == "g-narrow" and c.contact == "chosen")
     row = exp.evaluate(case)
@@ -179,8 +173,8 @@ def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:
     path is the real one): CSVs, JSON with provenance and contact settings, figures."""
     import json
 
-    from experiments import cli
-    from experiments import standing as exp
+    from legval.experiments import commands as cli
+    from legval.experiments.biped import standing as exp
 
     lift = exp.liftoff_cases(False)[:1]   # 24 ms lift-off run
     osc = [dataclasses.replace(c, duration=1.6 * c.duration / 5.05) for c in exp.oscillation_cases(False)[:1]]

@@ -1,4 +1,4 @@
-"""Resumable sweeps (experiments.sweep): interruption, resume, refusal of a foreign folder, Dask."""
+"""Resumable sweeps (legval.experiments.common.sweep): interruption, resume, refusal of a foreign folder, Dask."""
 
 import json
 import threading
@@ -6,8 +6,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
-from experiments.sweep import executor, read_table, run_sweep, write_table
-from theory.errors import InvalidParameterError
+from legval.experiments.common.sweep import executor, read_table, run_sweep, write_table
+from legval.theory.errors import InvalidParameterError
 
 _calls: list[int] = []
 _lock = threading.Lock()

@@ -8,10 +8,12 @@ import math
 import numpy as np
 import pytest
 
-from experiments.videos import SLIP_SHOWN, fig2_leg, leg_video, write_from_args
-from sim.render import add_video_argument, read_video
-from theory.errors import InvalidParameterError
-from theory.static_force import max_friction
+from legval.experiments.common.video import write_from_args
+from legval.experiments.leg.cases import fig2_leg
+from legval.experiments.leg.video import SLIP_SHOWN, leg_video
+from legval.sim.render import add_video_argument, read_video
+from legval.theory.errors import InvalidParameterError
+from legval.theory.static_force import max_friction
 
 W, H = 160, 120  # px: small frames keep the test fast
 
@@ -38,7 +40,7 @@ def test_leg_video_shows_the_optimum_holding_and_the_overshoot_slipping(leg):
     opt = max_friction(p, 0.05, 1)
     hold, slip = leg.numbers
     # phase 1 is the optimum: the sim's F, N equal F*, N* to issue 3's 1e-4 (same static start
-    # as experiments.friction) and the foot holds to < 10 um (sim.static's stick displacement)
+    # as legval.experiments.leg.friction) and the foot holds to < 10 um (sim.static's stick displacement)
     np.testing.assert_allclose([hold["F"], hold["N"]], [float(opt.F), float(opt.N)], rtol=1e-4,
                                err_msg="F, N shown at the optimum")
     assert abs(hold["displacement"]) < 1e-5, hold
@@ -49,17 +51,15 @@ def test_leg_video_shows_the_optimum_holding_and_the_overshoot_slipping(leg):
 def test_video_option_is_a_no_op_without_video(tmp_path):
     parser = argparse.ArgumentParser()
     add_video_argument(parser)
-    assert write_from_args("friction", parser.parse_args([])) is None
+    assert write_from_args(leg_video, parser.parse_args([])) is None
     args = parser.parse_args(["--video", str(tmp_path / "v.mp4"), "--video-size", "161x120"])
     with pytest.raises(InvalidParameterError, match="even"):
-        write_from_args("friction", args)
-    with pytest.raises(InvalidParameterError, match="no video for command"):
-        write_from_args("nope", parser.parse_args(["--video", "x.mp4"]))
+        write_from_args(leg_video, args)
 
 
 @pytest.mark.parametrize("command", ["friction", "standing", "walking"])
 def test_experiment_command_takes_video_option(command):
-    from experiments import cli
+    from legval.experiments import commands as cli
 
     argv = [command, "--video", "v.mp4", "--video-speed", "0.1", "--video-size", "320x240"]
     args = cli.build_parser(argv).parse_args(argv)
@@ -67,7 +67,7 @@ def test_experiment_command_takes_video_option(command):
 
 
 def test_standing_video_shows_balance_and_the_predicted_liftoff(tmp_path):
-    from experiments.videos import standing_video
+    from legval.experiments.biped.video import standing_video
 
     info = standing_video(tmp_path / "biped.mp4", width=W, height=H, fps=10, speed=0.5, liftoff_speed=0.5,
                           balance=0.1)
@@ -80,7 +80,7 @@ def test_standing_video_shows_balance_and_the_predicted_liftoff(tmp_path):
 
 
 def test_walking_video_shows_the_walk_at_the_quadrature_step_time(tmp_path):
-    from experiments.videos import walking_video
+    from legval.experiments.biped.video import walking_video
 
     info = walking_video(tmp_path / "walk.mp4", switches=2, width=W, height=H, fps=10, speed=0.5)
     frames, _ = read_video(info.path)

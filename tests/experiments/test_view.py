@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from experiments import cli, view
+from legval.experiments import commands as cli
+from legval.experiments import view
 
 
 def test_without_display_says_so_in_one_line(monkeypatch, capsys):

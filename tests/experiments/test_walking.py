@@ -1,4 +1,4 @@
-"""Walking in place in MuJoCo (experiments.walking) vs the glued portrait of theory.walking (§5).
+"""Walking in place in MuJoCo (legval.experiments.biped.walking) vs the glued portrait of theory.walking (§5).
 
 One short walk per type 1°–4° of the region of controllability (ρ = 0.1 m keeps the periods
 short): no fall, period and switch times vs the quadrature, the normal force at each switch vs
@@ -15,10 +15,12 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from controllers.servo import predicted_support
-from experiments.walking import TYPE_SETS, liftoff_theory, si_params, simulate_walking
-from theory import standing, walking
-from theory.errors import InvalidParameterError, LiftOffAtStartError
+from legval.controllers.servo import predicted_support
+from legval.experiments.biped.cases import TYPE_SETS, si_params
+from legval.experiments.biped.walking import liftoff_theory
+from legval.sim.walking import simulate_walking
+from legval.theory import standing, walking
+from legval.theory.errors import InvalidParameterError, LiftOffAtStartError
 
 #: the walks of the regression tests: 0.4 of each type's largest switching speed, ρ = 0.1 m
 FRACTION = 0.4

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from models import model_path
-from models.biped import FOOT_RADIUS, build, leg_joint_state, nominal_leg_length, qpos_index
-from theory.errors import InvalidParameterError, ModelError
-from theory.standing import BipedParams
+from legval.models import model_path
+from legval.models.biped import FOOT_RADIUS, build, leg_joint_state, nominal_leg_length, qpos_index
+from legval.theory.errors import InvalidParameterError, ModelError
+from legval.theory.standing import BipedParams
 
 CASES = {
     "portrait-a": BipedParams(10.0, 0.5, 2.5, 0.125, 0.75),
@@ -101,7 +101,7 @@ def test_massless_legs_and_point_mass_body_are_refused() -> None:
 def test_body_shape_is_visual_and_scaled_with_rho(params: BipedParams) -> None:
     """The see-through ellipsoid keeps the MJCF's proportions per unit ρ, sits at C, and neither
     collides nor adds mass (the body's inertia is the inertial element's, checked above)."""
-    from models.biped import TORSO_SHAPE_PER_RHO
+    from legval.models.biped import TORSO_SHAPE_PER_RHO
 
     model = build(params)
     shape = model.geom("torso_shape")

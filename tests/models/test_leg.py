@@ -9,16 +9,24 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from models import model_path
-from models.leg import CHOSEN, DEFAULT, DYNAMIC_MASS, build, resolve_settings, set_penetration, static_pose
-from theory.errors import (
+from legval.models import model_path
+from legval.models.leg import (
+    CHOSEN,
+    DEFAULT,
+    DYNAMIC_MASS,
+    build,
+    resolve_settings,
+    set_penetration,
+    static_pose,
+)
+from legval.theory.errors import (
     InvalidParameterError,
     LegvalError,
     ModelError,
     SingularConfigurationError,
     UnreachableFootError,
 )
-from theory.static_force import LegParams, inverse_kinematics
+from legval.theory.static_force import LegParams, inverse_kinematics
 
 HEAVY = LegParams(l1=0.15, l2=0.19, a1=0.06, b1=0.01, a2=0.11, b2=-0.02, m1=2.0, m2=1.5, delta=0.3,
                   mu=0.5, h=0.24, M1max=43.0, M2max=10.0)

@@ -3,11 +3,11 @@
 import pytest
 from numpy.testing import assert_allclose
 
-from experiments.bench import STATIC_LP_LEG
-from experiments.friction import simulate_static, torques_on_path
-from sim.batch import StaticCase, simulate_static_batch
-from theory.errors import InvalidParameterError, ModelError
-from theory.static_force import LegParams, max_friction
+from legval.experiments.bench.core import STATIC_LP_LEG
+from legval.sim.batch import StaticCase, simulate_static_batch
+from legval.sim.static import simulate_static, torques_on_path
+from legval.theory.errors import InvalidParameterError, ModelError
+from legval.theory.static_force import LegParams, max_friction
 
 HEAVY = LegParams.uniform_rods(l1=0.15, l2=0.19, m1=0.3, m2=0.3, delta=0.1, mu=0.5, h=0.24,
                                M1max=43.0, M2max=30.0)

@@ -6,14 +6,15 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from controllers.servo import StandingServo
-from models.biped import ContactSettings, build
-from sim.biped import initial_state, run
-from sim.biped_batch import BatchServo, run_batch, start_batch
-from theory import standing
-from theory.errors import InvalidParameterError
+from legval.controllers.servo import StandingServo
+from legval.models.biped import build
+from legval.models.contact import ContactSettings
+from legval.sim.biped import initial_state, run
+from legval.sim.biped_batch import BatchServo, run_batch, start_batch
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError
 
-MEDIUM = standing.BipedParams(10.0, 0.5, 2.5, 0.125, 0.75)   # experiments.standing "a-medium"
+MEDIUM = standing.BipedParams(10.0, 0.5, 2.5, 0.125, 0.75)   # legval.experiments.biped.standing "a-medium"
 SMALL = standing.BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875)  # "a-small"
 
 

@@ -8,16 +8,17 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from experiments.standing import PARAMETER_SETS, lower_equilibrium, simulate_standing
-from models.biped import ContactSettings
-from sim.discretization import euler_trajectory, ode_trajectory, resolved_timestep, step_error
-from theory import standing
-from theory.errors import InvalidParameterError
+from legval.models.contact import ContactSettings
+from legval.sim.biped import lower_equilibrium, simulate_standing
+from legval.sim.discretization import euler_trajectory, ode_trajectory, resolved_timestep, step_error
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError
 
-#: portrait г near a critical angle (Φ(θ₁°) = 0.054): the set with the largest step error
-NARROW = PARAMETER_SETS["g-narrow"][0]
-#: portrait а, far from Φ = 0
-SMALL_A = PARAMETER_SETS["a-small"][0]
+#: portrait г near a critical angle (Φ(θ₁°) = 0.054): the set with the largest step error (SI)
+NARROW = standing.BipedParams(10.0, 0.25, 0.1875, 0.225, 0.25)
+#: portrait а, far from Φ = 0 (SI)
+SMALL_A = standing.BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875)
+SETS = {"g-narrow": NARROW, "a-small": SMALL_A}
 
 
 def _period(params: standing.BipedParams, amplitude: float) -> float:
@@ -41,7 +42,7 @@ def test_one_step_is_mujocos_semi_implicit_euler() -> None:
                          ids=["g-narrow", "a-small"])
 def test_the_step_error_is_first_order(name: str, amplitude: float) -> None:
     """Halving Δt halves the error over 5 periods (the scheme is first order for (1.2))."""
-    params = PARAMETER_SETS[name][0]
+    params = SETS[name]
     theta0, duration = lower_equilibrium(params) - amplitude, 5.05 * _period(params, amplitude)
     coarse = step_error(params, theta0, 0.0, duration, 1e-4)
     fine = step_error(params, theta0, 0.0, duration, 5e-5)
@@ -92,7 +93,7 @@ def test_resolved_timestep_refuses_bad_input(kwargs: dict, match: str) -> None:
 
 def test_resolved_timestep_accepts_the_last_shrink(monkeypatch) -> None:
     """The error after the last allowed shrink is checked too (a fake error sequence, in rad)."""
-    import sim.discretization as disc
+    import legval.sim.discretization as disc
 
     errors = iter([1.0] * disc.MAX_SHRINKS + [1e-5])   # dt_max, then one per shrink
     monkeypatch.setattr(disc, "step_error", lambda *args: next(errors))

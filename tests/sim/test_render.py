@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_array_equal
 
-from sim.render import (
+from legval.sim.render import (
     Arrow,
     FrictionCone,
     Overlay,
@@ -24,7 +24,7 @@ from sim.render import (
     render_states,
     write_video,
 )
-from theory.errors import InvalidParameterError
+from legval.theory.errors import InvalidParameterError
 
 W, H = 160, 120  # px: small frames keep the tests fast
 
@@ -170,7 +170,7 @@ def test_bad_input_is_a_typed_error(model, bad):
 _SNIPPET = """
 import os, numpy as np
 {first}
-from sim.render import render_states
+from legval.sim.render import render_states
 import mujoco
 m = mujoco.MjModel.from_xml_string('''<mujoco><worldbody><light pos="0 0 2"/>
 <geom type="box" size=".1 .1 .1"/></worldbody></mujoco>''')

@@ -9,13 +9,13 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from controllers.servo import StandingServo
-from experiments.standing import ode_trajectory, predicted_forces
-from models.biped import build
-from sim.biped import _check_finite, check_start, initial_state, run
-from theory import standing
-from theory.errors import LiftOffAtStartError, SimulationDivergedError
-from theory.standing import BipedParams
+from legval.controllers.servo import StandingServo
+from legval.experiments.biped.standing import ode_trajectory
+from legval.models.biped import build
+from legval.sim.biped import check_finite, check_start, initial_state, predicted_forces, run
+from legval.theory import standing
+from legval.theory.errors import LiftOffAtStartError, SimulationDivergedError
+from legval.theory.standing import BipedParams
 
 PARAMS = BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875)  # portrait а, period 0.51 s
 
@@ -97,4 +97,4 @@ def test_divergence_is_an_error_not_an_auto_reset() -> None:
     mujoco.mj_step(model, data)
     assert not np.all(np.isfinite(data.qpos)), "autoreset is disabled: the NaN stays visible"
     with pytest.raises(SimulationDivergedError, match="diverged"):
-        _check_finite(model, data)
+        check_finite(model, data)

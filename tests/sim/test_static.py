@@ -12,12 +12,18 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from controllers.constant import ConstantTorques
-from experiments.friction import torques_on_path
-from models.leg import build, static_pose
-from sim.static import STICK_SPEED, contact_force_paper, preload, quiet_mujoco_warnings, run_static
-from theory.errors import ModelError, SimulationDivergedError
-from theory.static_force import LegParams, Regime, contact_force, force_coefficients, max_friction
+from legval.controllers.constant import ConstantTorques
+from legval.models.leg import build, static_pose
+from legval.sim.static import (
+    STICK_SPEED,
+    contact_force_paper,
+    preload,
+    quiet_mujoco_warnings,
+    run_static,
+    torques_on_path,
+)
+from legval.theory.errors import ModelError, SimulationDivergedError
+from legval.theory.static_force import LegParams, Regime, contact_force, force_coefficients, max_friction
 
 FIG2 = LegParams.uniform_rods(0.15, 0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
 FIG4 = LegParams.uniform_rods(0.15, 0.19, mu=1.0, h=0.28, M1max=43.0, M2max=30.0)

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from theory.errors import SingularConfigurationError, UnreachableFootError
-from theory.static_force import LegParams, forward_kinematics, inverse_kinematics
+from legval.theory.errors import SingularConfigurationError, UnreachableFootError
+from legval.theory.static_force import LegParams, forward_kinematics, inverse_kinematics
 
 P = LegParams.uniform_rods(l1=0.15, l2=0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
 

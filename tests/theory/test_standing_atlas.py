@@ -7,9 +7,9 @@ import pytest
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
-from theory import standing
-from theory.errors import InvalidParameterError, LiftOffAtStartError
-from theory.standing_atlas import ContactLoss, friction_demand, phase_speed_sq, slip_or_liftoff
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError, LiftOffAtStartError
+from legval.theory.standing_atlas import ContactLoss, friction_demand, phase_speed_sq, slip_or_liftoff
 
 # type б (r < j, δ > 1): every motion spins up and lifts off (Fig. 3б)
 J, D, H = 1.5, 1.2, 0.5

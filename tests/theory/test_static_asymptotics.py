@@ -10,14 +10,14 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
-from theory.errors import InvalidParameterError, SingularConfigurationError, UnreachableFootError
-from theory.static_asymptotics import (
+from legval.theory.errors import InvalidParameterError, SingularConfigurationError, UnreachableFootError
+from legval.theory.static_asymptotics import (
     AsymptoticCase,
     asymptotic_case,
     asymptotic_coefficients,
     asymptotic_max_friction,
 )
-from theory.static_force import (
+from legval.theory.static_force import (
     LegParams,
     Regime,
     force_coefficients,

@@ -12,9 +12,9 @@ import pytest
 from numpy.testing import assert_allclose
 from scipy.optimize import brentq
 
-from theory import static_atlas as sa
-from theory.errors import InvalidParameterError
-from theory.static_force import LegParams, friction_bound, max_friction, torques_for_force
+from legval.theory import static_atlas as sa
+from legval.theory.errors import InvalidParameterError
+from legval.theory.static_force import LegParams, friction_bound, max_friction, torques_for_force
 
 
 def leg(l2: float, M2: float, mu: float, h: float) -> LegParams:

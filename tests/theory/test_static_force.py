@@ -19,13 +19,13 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 from scipy.optimize import linprog
 
-from theory.errors import (
+from legval.theory.errors import (
     InfeasibleTorqueLimitsError,
     InvalidParameterError,
     SingularConfigurationError,
     UnreachableFootError,
 )
-from theory.static_force import (
+from legval.theory.static_force import (
     LegParams,
     Regime,
     contact_force,

@@ -20,8 +20,8 @@ from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
 
-from theory import standing, walking
-from theory.errors import InvalidParameterError, LiftOffAtStartError
+from legval.theory import standing, walking
+from legval.theory.errors import InvalidParameterError, LiftOffAtStartError
 
 # one parameter set (j, δ, h) per type of the region of controllability, plus variants
 TYPE_SETS = {

@@ -28,10 +28,10 @@ from pathlib import Path
 
 import numpy as np
 
-from experiments.progress import track
-from experiments.provenance import provenance, to_jsonable, write_json
-from theory import standing
-from theory.errors import InvalidParameterError
+from legval.experiments.common.progress import track
+from legval.experiments.common.provenance import provenance, to_jsonable, write_json
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError
 
 #: (δ, h) window of the maps (dimensionless)
 DELTA_MAX, H_MAX = 2.0, 3.5

@@ -7,7 +7,7 @@ closed-form optimum (2.10)–(2.21) (:func:`theory.static_force.max_friction`, v
 ``--points`` foot positions over the reach interval (4.4) of every leg, and simulates a chosen
 subset of the (leg, x) cases in MuJoCo under the optimal torques, batched through
 ``mujoco.rollout`` (:func:`sim.batch.simulate_static_batch`). Both run as resumable sweeps
-(:mod:`experiments.sweep`) on a local process pool or a Dask cluster (``--dask``).
+(:mod:`legval.experiments.common.sweep`) on a local process pool or a Dask cluster (``--dask``).
 
 Outputs in ``--out``: ``atlas_static.csv`` (one row per leg and foot position; the simulated
 cases carry F_sim, N_sim, sticks), ``.parquet`` when pyarrow is installed, ``atlas_static.json``
@@ -26,8 +26,8 @@ from typing import Any
 
 import numpy as np
 
-from experiments.provenance import provenance, write_json
-from experiments.sweep import (
+from legval.experiments.common.provenance import provenance, write_json
+from legval.experiments.common.sweep import (
     Row,
     add_executor_arguments,
     executor_from_args,
@@ -36,12 +36,10 @@ from experiments.sweep import (
     save_figure,
     write_table,
 )
-from theory.errors import InvalidParameterError, LegvalError
-from theory.static_atlas import reach_grid
-from theory.static_force import LegParams, friction_bound, friction_bound_heavy, max_friction
-
-#: the paper's fixed leg data (4.1): l1 (m), M1⁰ (N·m)
-L1, M1MAX = 0.15, 43.0
+from legval.experiments.leg.cases import L1, M1MAX
+from legval.theory.errors import InvalidParameterError, LegvalError
+from legval.theory.static_atlas import reach_grid
+from legval.theory.static_force import LegParams, friction_bound, friction_bound_heavy, max_friction
 
 
 @dataclass(frozen=True)
@@ -124,8 +122,8 @@ def sim_chunk(tasks: list[Row]) -> list[Row]:
     Returns one row per task: ``row`` (index into the theory table), F_sim, N_sim (N), sticks,
     in_contact, rel_err_F = F_sim/F* − 1, and sim_status.
     """
-    from sim.batch import StaticCase, simulate_static_batch
-    from sim.static import quiet_mujoco_warnings
+    from legval.sim.batch import StaticCase, simulate_static_batch
+    from legval.sim.static import quiet_mujoco_warnings
 
     cases = [StaticCase(leg_params(t), t["x"], t["gamma"], t["M1"], t["M2"]) for t in tasks]
     with quiet_mujoco_warnings():

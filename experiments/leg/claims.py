@@ -24,9 +24,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from experiments.claims import ClaimResult, Ledger, Verdict, ledger_cli, verdict
-from experiments.figures_static import H_GRID, L1, L2_ATLAS, M1MAX, MU_GRID, admissible_l2, leg
-from theory.static_atlas import (
+from legval.experiments.common.ledger import ClaimResult, Ledger, Verdict, ledger_cli, verdict
+from legval.experiments.leg.cases import H_GRID, L1, L2_ATLAS, M1MAX, MU_GRID, admissible_l2, leg
+from legval.theory.static_atlas import (
     END_GAP,
     ON_BOUND_RTOL,
     CharacteristicPoints,
@@ -38,7 +38,7 @@ from theory.static_atlas import (
     reach_grid,
     x_tilde,
 )
-from theory.static_force import LegParams, friction_bound, max_friction
+from legval.theory.static_force import LegParams, friction_bound, max_friction
 
 LEDGER = Ledger("Bolotnik & Kumakshev (1997)")
 
@@ -219,7 +219,7 @@ def finite_backward() -> ClaimResult:
                                                                            "slope": slope})
     # outside (4.3): a leg whose folded foot reaches the plane (|l1 − l2| > h) has a second
     # singular end x = −x_* of (3.14)
-    fold = LegParams.uniform_rods(0.15, 0.45, 0.0, 0.0, mu=1.5, h=0.2, M1max=43.0, M2max=20.0)
+    fold = LegParams.uniform_rods(L1, 0.45, 0.0, 0.0, mu=1.5, h=0.2, M1max=M1MAX, M2max=20.0)
     F_fold, s_fold = growth(fold, 1, -fold.x_sub, -1)
     diverges = s_fold < -0.4
     summary = (f"finite on x in [-x*, 0) (grid + limit x -> -x*) for all {len(legs)} random legs with "
@@ -671,7 +671,7 @@ def asymptote_43() -> ClaimResult:
     legs = [p for p in _legs_43() if p.mu * p.h > p.x_star]
     slopes = [growth(p, -1, -p.x_star, +1)[1] for p in legs]
     no_sub = all(p.x_sub is None for p in _legs_43())
-    fold = LegParams.uniform_rods(0.15, 0.45, 0.0, 0.0, mu=1.5, h=0.2, M1max=43.0, M2max=5.0)
+    fold = LegParams.uniform_rods(L1, 0.45, 0.0, 0.0, mu=1.5, h=0.2, M1max=M1MAX, M2max=5.0)
     F_f, s_f = growth(fold, -1, -fold.x_sub, -1)
     ok = bool(legs) and max(slopes) < -0.4
     return ClaimResult(

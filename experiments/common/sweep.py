@@ -32,9 +32,9 @@ from typing import Any
 
 import numpy as np
 
-from experiments.progress import track
-from experiments.provenance import to_jsonable
-from theory.errors import InvalidParameterError
+from legval.experiments.common.progress import track
+from legval.experiments.common.provenance import to_jsonable
+from legval.theory.errors import InvalidParameterError
 
 Row = dict[str, Any]
 ChunkFn = Callable[[list[Row]], list[Row]]

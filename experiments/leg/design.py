@@ -19,7 +19,7 @@ one vectorized call each; the stance minimum is a sliding-window minimum over m 
 with the stance minimum taken on ``refine_points`` points (kept only if it does not lower the
 value). (3) confirmation in MuJoCo at a few stance points: under M1*, M2* the foot sticks with
 F = F*, and 2 % past the rigid stick/slip threshold along the path of
-:func:`experiments.friction.torques_on_path` it slips.
+:func:`legval.sim.static.torques_on_path` it slips.
 """
 
 from __future__ import annotations
@@ -34,10 +34,11 @@ from typing import Any
 import numpy as np
 from scipy.optimize import minimize_scalar
 
-from experiments.provenance import provenance, to_jsonable, write_json
-from experiments.sweep import save_figure, write_table
-from theory.errors import InvalidParameterError
-from theory.static_force import LegParams, max_friction
+from legval.experiments.common.provenance import provenance, to_jsonable, write_json
+from legval.experiments.common.sweep import save_figure, write_table
+from legval.experiments.leg.cases import M1MAX
+from legval.theory.errors import InvalidParameterError
+from legval.theory.static_force import LegParams, max_friction
 
 #: relative gap kept from the straight-knee ends ±x* where (1.20) is singular
 END_GAP = 1e-6
@@ -63,7 +64,7 @@ class DesignSpec:
     """
 
     l1: float = 0.15
-    M1max: float = 43.0
+    M1max: float = M1MAX
     l2_range: tuple[float, float] = (0.15, 0.23)
     M2max_range: tuple[float, float] = (8.6, 30.0)
     n_l2: int = 9
@@ -248,8 +249,7 @@ def confirm(spec: DesignSpec, d: Design, points: int = 3) -> list[dict[str, Any]
     Returns one row per position: x, regime, F_star, F_sim (N), sticks_at_optimum, the path's
     λ of the optimum, sticks_above (the run 2 % past the rigid threshold), F_above_rigid (N).
     """
-    from experiments.friction import _path, simulate_static, torques_on_path
-    from sim.static import quiet_mujoco_warnings
+    from legval.sim.static import quiet_mujoco_warnings, simulate_static, threshold_path, torques_on_path
 
     p = spec.leg(d.l2, d.M2max)
     rows = []
@@ -261,7 +261,7 @@ def confirm(spec: DesignSpec, d: Design, points: int = 3) -> list[dict[str, Any]
             above = simulate_static(p, float(x), d.gamma, M1, M2, with_provenance=False)
             rows.append({"x": float(x), "regime": opt.regime[()].name, "F_star": float(opt.F),
                          "F_sim": at.F, "rel_err_F": at.F / float(opt.F) - 1, "sticks_at_optimum": at.sticks,
-                         "lam_optimum": float(opt.F / (p.mu * opt.N)), "path": _path(p, float(x), d.gamma)[2],
+                         "lam_optimum": float(opt.F / (p.mu * opt.N)), "path": threshold_path(p, float(x), d.gamma)[2],
                          "M1_above": M1, "M2_above": M2, "F_above_rigid": above.F_rigid,
                          "sticks_above": above.sticks})
     return rows

@@ -18,8 +18,8 @@ environment        action (``action_spec``)                       observation
 =================  =============================================  ==================================
 
 Time steps: one control step is one MuJoCo step (``n_sub_steps=1``), so a policy acts at the
-model's timestep, exactly as the analytic controllers do in ``experiments.friction`` and
-``experiments.standing``. ``contact_force``/``contact_forces`` are the forces MuJoCo solved
+model's timestep, exactly as the analytic controllers do in ``legval.experiments.leg.friction`` and
+``legval.experiments.biped.standing``. ``contact_force``/``contact_forces`` are the forces MuJoCo solved
 *during* the last step (at the state the action was applied in, after ``mj_step2``); the
 other observations are the state after the step. The first observation (``reset``) reports
 the pre-loaded static start.
@@ -28,7 +28,7 @@ Rewards: the static leg pays F (N) while the foot holds (slip speed ≤ ``sim.st
 and 0 once it slides, so maximizing it is Problem 2.1 itself; the standing biped pays 1 per
 step while its support foot is loaded (R_z > 0) and the episode ends at lift-off; the walking
 biped pays 1 per step while a foot carries load and ends when none has for
-``experiments.walking.SWITCH_GRACE`` or the hip point O has drifted ``HIP_DRIFT_FALL`` (a fall).
+``legval.experiments.biped.walking.SWITCH_GRACE`` or the hip point O has drifted ``HIP_DRIFT_FALL`` (a fall).
 
 Plugging in another policy: any callable ``policy(time_step) -> action`` (an array matching
 ``env.action_spec()``) works with :func:`run_episode`; or drive the loop yourself::
@@ -42,7 +42,7 @@ The baselines :func:`leg_baseline`, :func:`standing_baseline` and :func:`walking
 the analytic controllers (constant optimal torques; the servo constraint (1.7) with hip-point
 stabilization; support switching at θ = 0 with that servo on the support leg). The
 servo baselines read the full MuJoCo state (``env.physics``), not only the observation, as the
-controllers of ``experiments.standing`` and ``experiments.walking`` do.
+controllers of ``legval.experiments.biped.standing`` and ``legval.experiments.biped.walking`` do.
 """
 
 from __future__ import annotations
@@ -53,7 +53,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-import sim  # noqa: F401  (sets MUJOCO_GL=egl, when unset, before mujoco and dm_control read it)
+import legval.sim  # noqa: F401  (sets MUJOCO_GL=egl, when unset, before mujoco and dm_control read it)
 
 # isort: split
 import dm_env
@@ -64,8 +64,8 @@ from dm_control.mujoco import wrapper
 from dm_control.rl import control
 from dm_env import specs
 
-from theory.errors import InvalidParameterError, SimulationDivergedError
-from theory.static_force import LegParams, contact_force, max_friction
+from legval.theory.errors import InvalidParameterError, SimulationDivergedError
+from legval.theory.static_force import LegParams, contact_force, max_friction
 
 Policy = Callable[[dm_env.TimeStep], np.ndarray]
 
@@ -147,14 +147,14 @@ def run_episode(env: control.Environment, policy: Policy) -> Episode:
 class StaticLegTask(control.Task):
     """The two-link leg with its foot on the plane at (x, −h); the policy sets the joint torques.
 
-    Each episode starts from the exact static start of ``experiments.friction.simulate_static``:
+    Each episode starts from the exact static start of ``legval.sim.static.simulate_static``:
     the IK pose with the contact pre-loaded to the rigid normal force (1.20) of the
     ``preload_torques`` (default the optimum M1*, M2* of Problem 2.1).
     """
 
     def __init__(self, params: LegParams, x: float, gamma: int,
                  preload_torques: tuple[float, float] | None = None, settings: Any = "chosen"):
-        from models.leg import resolve_settings, static_pose
+        from legval.models.leg import resolve_settings, static_pose
 
         self.params, self.x, self.gamma = params, float(x), int(gamma)
         self.pose = static_pose(params, x, gamma)  # validates the pose (typed errors)
@@ -167,8 +167,8 @@ class StaticLegTask(control.Task):
         self._x0 = math.nan
 
     def initialize_episode(self, physics: Physics) -> None:
-        from controllers.constant import ConstantTorques
-        from sim.static import contact_force_paper, preload
+        from legval.controllers.constant import ConstantTorques
+        from legval.sim.static import contact_force_paper, preload
 
         m, d = physics.model.ptr, physics.data.ptr
         M1, M2 = self.preload_torques
@@ -176,11 +176,11 @@ class StaticLegTask(control.Task):
         preload(m, d, self.params, self.pose, ConstantTorques(M1, M2), N_rigid)
         F, N, _ = contact_force_paper(m, d)
         self._force = np.array([F, N])
-        self._x0 = self._foot_x(physics)
+        self._x0 = self.foot_x(physics)
         physics.measure = self._measure
 
     def _measure(self, physics: Physics) -> None:
-        from sim.static import contact_force_paper
+        from legval.sim.static import contact_force_paper
 
         F, N, _ = contact_force_paper(physics.model.ptr, physics.data.ptr)
         self._force = np.array([F, N])
@@ -190,7 +190,7 @@ class StaticLegTask(control.Task):
         d, body = physics.data.ptr, physics.model.ptr.body("plane_frame").id
         return d.xmat[body].reshape(3, 3), d.xpos[body]
 
-    def _foot_x(self, physics: Physics) -> float:
+    def foot_x(self, physics: Physics) -> float:
         """Paper x of the foot sphere's centre (m), as ``sim.static`` measures slip."""
         rot, o1 = self._plane(physics)
         return float((rot.T @ (physics.data.ptr.xpos[physics.model.ptr.body("foot").id] - o1))[1])
@@ -213,11 +213,11 @@ class StaticLegTask(control.Task):
         q = physics.data.ptr.qpos
         return collections.OrderedDict(
             contact_force=self._force.copy(),
-            foot_slip=np.array([self._foot_x(physics) - self._x0, self._foot_speed(physics)]),
+            foot_slip=np.array([self.foot_x(physics) - self._x0, self._foot_speed(physics)]),
             joint_angles=np.array([q[0], q[1]]))
 
     def get_reward(self, physics: Physics) -> float:
-        from sim.static import STICK_SPEED
+        from legval.sim.static import STICK_SPEED
 
         held = self._force[1] > 0 and abs(self._foot_speed(physics)) <= STICK_SPEED
         return float(self._force[0]) if held else 0.0
@@ -238,7 +238,7 @@ def static_leg(params: LegParams, x: float, gamma: int, *, time_limit: float = 1
     Raises:
         UnreachableFootError, SingularConfigurationError, ModelError: bad pose (before MuJoCo).
     """
-    from models.leg import build
+    from legval.models.leg import build
 
     task = StaticLegTask(params, x, gamma, preload_torques, settings)
     physics = _physics(build(params, x, gamma, task.settings))
@@ -259,12 +259,12 @@ def leg_baseline(env: control.Environment) -> Policy:
 
 class StandingTask(control.Task):
     """The biped on its support leg 1 (foot at S = (d, 0)), started at (θ0, ω0) as in
-    ``experiments.standing.simulate_standing``: O = (0, H) at rest, the foot pre-loaded so the
+    ``legval.sim.biped.simulate_standing``: O = (0, H) at rest, the foot pre-loaded so the
     contact starts in equilibrium with the servo's first control."""
 
     def __init__(self, params: Any, theta0: float, omega0: float, gains: Any = None, contact: Any = None):
-        from models.biped import ContactSettings
-        from sim.biped import check_start
+        from legval.models.contact import ContactSettings
+        from legval.sim.biped import check_start
 
         check_start(params, theta0, omega0)  # LiftOffAtStartError before MuJoCo
         self.params, self.theta0, self.omega0 = params, float(theta0), float(omega0)
@@ -274,8 +274,8 @@ class StandingTask(control.Task):
         self._forces = np.zeros((2, 2))
 
     def initialize_episode(self, physics: Physics) -> None:
-        from controllers.servo import StandingServo
-        from sim.biped import initial_state
+        from legval.controllers.servo import StandingServo
+        from legval.sim.biped import initial_state
 
         m, d = physics.model.ptr, physics.data.ptr
         self.servo = StandingServo(m, self.params, support=1, gains=self.gains)
@@ -284,7 +284,7 @@ class StandingTask(control.Task):
         physics.measure = self._measure
 
     def _measure(self, physics: Physics) -> None:
-        from sim.biped import support_force
+        from legval.sim.biped import support_force
 
         m, d = physics.model.ptr, physics.data.ptr
         self._forces = np.array([support_force(m, d, m.geom(f"foot{k}").id) for k in (1, 2)])
@@ -304,7 +304,7 @@ class StandingTask(control.Task):
         physics.set_control(np.asarray(action, float))
 
     def get_observation(self, physics: Physics) -> collections.OrderedDict:
-        from models.biped import qpos_index
+        from legval.models.biped import qpos_index
 
         m, d = physics.model.ptr, physics.data.ptr
         ith = qpos_index(m, "theta")
@@ -328,12 +328,12 @@ def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1
         params: ``theory.standing.BipedParams`` (SI; ``leg_mass``, ``mu`` set the model).
         theta0: initial θ (rad, paper's convention). omega0: initial dθ/dt (rad/s).
         time_limit: s. gains: ``controllers.servo.ServoGains`` of the baseline.
-        contact: ``models.biped.ContactSettings`` (default: the chosen ones).
+        contact: ``legval.models.contact.ContactSettings`` (default: the chosen ones).
 
     Raises:
         LiftOffAtStartError: R_z ≤ 0 or Φ = 0 at the start (1.8), (1.3), before MuJoCo.
     """
-    from models.biped import build
+    from legval.models.biped import build
 
     task = StandingTask(params, theta0, omega0, gains, contact)
     physics = _physics(build(params, task.contact))
@@ -366,13 +366,13 @@ def _state_policy(env: control.Environment,
 # --------------------------------------------------------------------------------------------
 
 class WalkingTask(StandingTask):
-    """The biped walking in place, started as ``experiments.walking.simulate_walking``: θ = 0,
+    """The biped walking in place, started as ``legval.sim.walking.simulate_walking``: θ = 0,
     θ' = ω0, the first support leg 2 for ω0 > 0 (leg 1 otherwise), its foot pre-loaded."""
 
     def __init__(self, params: Any, omega0: float, gains: Any = None, contact: Any = None,
                  lead: float = 0.1, retract: float = 0.03):
-        from experiments.walking import check_walking_inputs
-        from models.biped import ContactSettings
+        from legval.models.contact import ContactSettings
+        from legval.sim.walking import check_walking_inputs
 
         check_walking_inputs(params, omega0, 1)  # typed errors before MuJoCo
         self.params, self.omega0, self.gains = params, float(omega0), gains
@@ -383,8 +383,8 @@ class WalkingTask(StandingTask):
         self._unloaded_since: float | None = None
 
     def initialize_episode(self, physics: Physics) -> None:
-        from controllers.walking import WalkingController
-        from experiments.walking import initial_walking_state
+        from legval.controllers.walking import WalkingController
+        from legval.sim.walking import initial_walking_state
 
         m, d = physics.model.ptr, physics.data.ptr
         self.controller = WalkingController(m, self.params, support=2 if self.omega0 > 0 else 1,
@@ -399,8 +399,8 @@ class WalkingTask(StandingTask):
         return 1.0 if np.any(self._forces[:, 1] > 0) else 0.0
 
     def get_termination(self, physics: Physics) -> float | None:
-        from experiments.walking import HIP_DRIFT_FALL, SWITCH_GRACE
-        from models.biped import qpos_index
+        from legval.models.biped import qpos_index
+        from legval.sim.walking import HIP_DRIFT_FALL, SWITCH_GRACE
 
         m, d = physics.model.ptr, physics.data.ptr
         if np.any(self._forces[:, 1] > 0):
@@ -420,12 +420,12 @@ def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any =
     Args:
         params: ``theory.standing.BipedParams`` (SI). omega0: θ' at the start θ = 0 (rad/s).
         time_limit: s. gains, lead, retract: of the baseline (``controllers.walking``).
-        contact: ``models.biped.ContactSettings``.
+        contact: ``legval.models.contact.ContactSettings``.
 
     Raises:
         InvalidParameterError, LiftOffAtStartError: as ``simulate_walking``, before MuJoCo.
     """
-    from models.biped import build
+    from legval.models.biped import build
 
     task = WalkingTask(params, omega0, gains=gains, contact=contact, lead=lead, retract=retract)
     physics = _physics(build(params, task.contact))

@@ -1,12 +1,6 @@
 """Standing on one unfixed leg in MuJoCo vs the theory of Beletsky & Golubitskaya (seed 001).
 
-Public API (contract of issue 5)::
-
-    from experiments.standing import simulate_standing
-    r = simulate_standing(params, theta0, omega0, duration)
-    r.t, r.theta, r.omega, r.Rz, r.Ry      # s, rad, rad/s; Rz, Ry: support force in units of Mg
-    r.liftoff_time, r.slip_time            # s, or None
-
+The simulation is :func:`legval.sim.biped.simulate_standing` (also ``legval.simulate_standing``).
 ``legval standing`` runs the comparisons (oscillations, periods, R_z, lift-off, slip, leg mass)
 and writes CSV/JSON/PNG; see :func:`run_cli`.
 """
@@ -19,132 +13,15 @@ import functools
 import math
 from typing import Any
 
-import mujoco
 import numpy as np
 
-from controllers.servo import ServoGains, StandingServo
-from models.biped import FOOT_RADIUS, ContactSettings, build
-from sim.biped import check_start, initial_state, run
-from sim.discretization import euler_trajectory, ode_trajectory, resolved_timestep, step_error
-from theory import standing
-from theory.errors import InvalidParameterError
-
-
-@dataclasses.dataclass(frozen=True)
-class StandingResult:
-    """One simulated standing run (SI unless stated).
-
-    Attributes:
-        t: time (s), shape (n,).
-        theta: body angle θ (rad, paper's convention), shape (n,).
-        omega: dθ/dt (rad/s), shape (n,).
-        Rz, Ry: ground force on the support foot along Z and Y, in units of Mg (the weight of
-            the body alone; the legs' own weight is included in the measured force), shape (n,).
-        liftoff_time: first time the normal force reaches zero (s, interpolated), or None.
-        slip_time: first time |tangential| reaches μ·normal (s, interpolated), or None.
-        separated: the foot left the floor after lift-off.
-        feedback_share: rms(hip feedback) / rms(hip total torque) (-).
-        hip_drift: max |O − (0, H)| (m).
-        penetration0: the foot's initial pre-load penetration (m).
-        max_penetration: the foot's largest penetration into the floor (m).
-        foot_slide: the foot's largest horizontal displacement from its start (m): creep or slip.
-        params: the BipedParams used.
-        contact: the contact settings used.
-        provenance: experiments.provenance.provenance() record.
-    """
-
-    t: np.ndarray
-    theta: np.ndarray
-    omega: np.ndarray
-    Rz: np.ndarray
-    Ry: np.ndarray
-    liftoff_time: float | None
-    slip_time: float | None
-    separated: bool
-    feedback_share: float
-    hip_drift: float
-    penetration0: float
-    max_penetration: float
-    foot_slide: float
-    params: standing.BipedParams
-    contact: ContactSettings
-    provenance: dict[str, Any]
-
-
-def simulate_standing(params: standing.BipedParams, theta0: float, omega0: float, duration: float, *,
-                      contact: ContactSettings | None = None, gains: ServoGains | None = None,
-                      stop_after_liftoff: float = 2e-3, preload: bool = True,
-                      leg_weight: bool = False) -> StandingResult:
-    """Simulate the biped standing on leg 1 (foot at S = (d, 0)) under the servo constraint.
-
-    Args:
-        params: the biped (SI); ``params.leg_mass_kg`` and ``params.mu`` set the model's legs
-            and friction.
-        theta0: initial body angle θ (rad, paper's convention: from vertical-up to OC).
-        omega0: initial dθ/dt (rad/s).
-        duration: simulated time (s), > 0; the run ends earlier, ``stop_after_liftoff`` after
-            a lift-off.
-        contact: MuJoCo contact settings (default: the chosen ones, Δt = 0.1 ms). MuJoCo's step
-            adds a θ error first order in Δt, largest near Φ = 0;
-            ``sim.discretization.resolved_timestep`` predicts the step that bounds it
-            (docs/contact-model.md, "The time step").
-        gains: servo feedback gains.
-        stop_after_liftoff: how long to keep simulating after lift-off (s).
-        preload: solve the foot's initial penetration so the contact starts in equilibrium (True);
-            False starts with the foot just touching (to measure the transient it avoids).
-        leg_weight: give the legs weight (see models.biped.build); default weightless legs.
-
-    Returns:
-        StandingResult.
-
-    Raises:
-        InvalidParameterError: duration <= 0, leg mass <= 0, a non-BipedParams.
-        LiftOffAtStartError: R_z(θ0, θ0') <= 0 or Φ(θ0) = 0 at the start ((1.8), (1.3)).
-        ModelError: the model cannot be built (J_C = 0) or the foot cannot be pre-loaded.
-        SimulationDivergedError: MuJoCo diverged.
-    """
-    from experiments.provenance import provenance  # light import, kept local to the runner
-
-    if not isinstance(params, standing.BipedParams):
-        raise InvalidParameterError(
-            f"params must be a theory.standing.BipedParams; got {type(params).__name__}")
-    if not (math.isfinite(duration) and duration > 0):
-        raise InvalidParameterError(f"duration must be > 0 s; got {duration!r}")
-    if not params.leg_mass_kg > 0:
-        raise InvalidParameterError(
-            "leg_mass must be > 0 kg in the simulation (MuJoCo bodies need mass); "
-            f"got {params.leg_mass_kg!r}")
-    check_start(params, theta0, omega0)
-    contact = ContactSettings() if contact is None else contact
-    model = build(params, contact, leg_weight=leg_weight)
-    data = mujoco.MjData(model)
-    servo = StandingServo(model, params, support=1, gains=gains)
-    pen = initial_state(model, data, params, theta0, omega0, servo, solve=preload)
-    traj = run(model, data, servo, duration, stop_after_liftoff=stop_after_liftoff)
-    mg = params.M * params.g
-    slide = np.concatenate([[0.0], np.cumsum(0.5 * (traj.foot_speed[1:] + traj.foot_speed[:-1])
-                                             * np.diff(traj.t))])
-    return StandingResult(
-        t=traj.t, theta=traj.theta, omega=traj.omega, Rz=traj.force[:, 1] / mg, Ry=traj.force[:, 0] / mg,
-        liftoff_time=traj.liftoff_time, slip_time=traj.slip_time, separated=traj.separated,
-        feedback_share=servo.feedback_share(), hip_drift=float(np.max(np.hypot(*traj.hip.T))),
-        penetration0=pen, max_penetration=float(max(0.0, -traj.foot_gap.min())),
-        foot_slide=float(np.max(np.abs(slide))), params=params, contact=contact,
-        provenance=provenance(params, theta0=theta0, omega0=omega0, duration=duration, contact=contact,
-                              gains=servo.gains, foot_radius=FOOT_RADIUS, preload=preload,
-                              leg_weight=leg_weight))
-
-
-# --------------------------------------------------------------------------------------------
-# Theory references along a run (SI in, SI out; conversions through theory.standing)
-# --------------------------------------------------------------------------------------------
-def predicted_forces(params: standing.BipedParams, theta: np.ndarray, omega: np.ndarray
-                     ) -> tuple[np.ndarray, np.ndarray]:
-    """(R_z, R_y) of the massless-leg theory (units Mg) at measured θ (rad), dθ/dt (rad/s)."""
-    j, delta, h = params.nondimensional()
-    w = np.asarray(standing.to_nondimensional(params, omega=np.asarray(omega, float)).omega)
-    return (np.asarray(standing.vertical_reaction(theta, w, j, delta, h)),
-            np.asarray(standing.horizontal_reaction(theta, w, j, delta, h)))
+from legval.controllers.servo import ServoGains
+from legval.experiments.biped.cases import PARAMETER_SETS
+from legval.models.biped import FOOT_RADIUS
+from legval.models.contact import ContactSettings
+from legval.sim.biped import StandingResult, lower_equilibrium, predicted_forces, simulate_standing
+from legval.sim.discretization import euler_trajectory, ode_trajectory, resolved_timestep, step_error
+from legval.theory import standing
 
 
 def measured_period(t: np.ndarray, theta: np.ndarray, centre: float) -> tuple[float, int]:
@@ -157,26 +34,9 @@ def measured_period(t: np.ndarray, theta: np.ndarray, centre: float) -> tuple[fl
     return float((times[-1] - times[0]) / (times.size - 1)), int(times.size - 1)
 
 
-def lower_equilibrium(params: standing.BipedParams) -> float:
-    """θ₁° of (2.2): sin θ = −δ, cos θ = −√(1 − δ²), in [−π, −π/2] (rad)."""
-    _, delta, _ = params.nondimensional()
-    if delta >= 1:
-        raise InvalidParameterError(f"(2.2) requires delta < 1 for a lower equilibrium; got delta={delta}")
-    return -math.pi + math.asin(delta)
-
-
 # --------------------------------------------------------------------------------------------
 # legval standing: the experiment tables
 # --------------------------------------------------------------------------------------------
-#: parameter sets (SI) with the amplitudes (rad below θ₁°) of their oscillation runs; portraits
-#: а and г of Fig. 2/3 (checked with standing.classify when the command runs)
-PARAMETER_SETS: dict[str, tuple[standing.BipedParams, tuple[float, ...]]] = {
-    "a-small": (standing.BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875), (0.1, 0.2, 0.4)),
-    "a-medium": (standing.BipedParams(10.0, 0.5, 2.5, 0.125, 0.75), (0.1, 0.2, 0.4)),
-    "a-heavy": (standing.BipedParams(60.0, 0.4, 4.8, 0.2, 0.48), (0.1, 0.2, 0.4)),
-    "g-wide": (standing.BipedParams(10.0, 0.5, 2.5, 0.475, 0.9), (0.1, 0.2, 0.3)),
-    "g-narrow": (standing.BipedParams(10.0, 0.25, 0.1875, 0.225, 0.25), (0.05, 0.1)),
-}
 #: contact settings compared: the chosen ones, one change at a time, and MuJoCo's defaults
 CONTACTS: dict[str, ContactSettings] = {
     "chosen": ContactSettings(),
@@ -356,8 +216,8 @@ def _simulate_case(case: Case, contact: ContactSettings, row: dict[str, Any]) ->
     MuJoCo's own warnings (the default settings diverge) are kept out of the terminal: the run
     raises on them anyway, and the row records how many there were and the first.
     """
-    from sim.static import quiet_mujoco_warnings
-    from theory.errors import LegvalError
+    from legval.sim.static import quiet_mujoco_warnings
+    from legval.theory.errors import LegvalError
 
     simulate = functools.partial(simulate_standing, case.params, case.theta0, case.omega0, case.duration,
                                  contact=contact, leg_weight=case.leg_weight)
@@ -378,7 +238,7 @@ def _simulate_case(case: Case, contact: ContactSettings, row: dict[str, Any]) ->
 
 def evaluate(case: Case) -> dict[str, Any]:
     """Run one case and compare it with the theory; a failed run is a row with its error."""
-    from theory.errors import LegvalError
+    from legval.theory.errors import LegvalError
 
     row: dict[str, Any] = {"kind": case.kind, "set": case.name, "theta0_rad": case.theta0,
                            "omega0_rad_s": case.omega0, "mu": case.params.mu,
@@ -583,8 +443,8 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
     """Run every table of ``legval standing`` into ``out``; return (and write) the JSON summary."""
     from pathlib import Path
 
-    from experiments.progress import parallel_map
-    from experiments.provenance import provenance, write_results
+    from legval.experiments.common.progress import parallel_map
+    from legval.experiments.common.provenance import provenance, write_results
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -604,7 +464,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="every parameter set x amplitude x contact setting, all lift-off starts, "
                              "leg-mass runs with and without leg weight on two sets (7 min on 2 cores)")
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
-    from sim.render import add_video_argument  # --video PATH (experiments/videos.py)
+    from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.biped.video)
 
     add_video_argument(parser)
 
@@ -613,7 +473,7 @@ def run_cli(args: argparse.Namespace) -> int:
     """``legval standing``: write oscillation/liftoff/slip/legmass CSVs, standing.json and figures."""
     import json
 
-    from experiments.provenance import to_jsonable
+    from legval.experiments.common.provenance import to_jsonable
 
     payload = run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet)
     if args.json:
@@ -622,7 +482,8 @@ def run_cli(args: argparse.Namespace) -> int:
         for contact, entry in payload["summary"].items():
             print(f"{contact}: {entry}")
         print(f"wrote {', '.join(payload['files'])} to {args.out}")
-    from experiments.videos import write_from_args  # --video PATH: balancing, then a lift-off
+    from legval.experiments.biped.video import standing_video  # --video PATH: balancing, then a lift-off
+    from legval.experiments.common.video import write_from_args
 
-    write_from_args("standing", args)
+    write_from_args(standing_video, args)
     return 0

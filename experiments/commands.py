@@ -16,29 +16,29 @@ import argparse
 import importlib
 import sys
 
-from theory.errors import LegvalError
+from legval.theory.errors import LegvalError
 
 #: (command words) -> (module, one-line help)
 COMMANDS: dict[tuple[str, ...], tuple[str, str]] = {
-    ("report",): ("experiments.report", "run every experiment (quick defaults) and write report/"),
-    ("figures", "static"): ("experiments.figures_static",
+    ("report",): ("legval.experiments.report", "run every experiment (quick defaults) and write report/"),
+    ("figures", "static"): ("legval.experiments.leg.figures",
                             "reproduce Figs. 2-6 of Bolotnik & Kumakshev (F*(x) atlas)"),
-    ("figures", "standing"): ("experiments.figures_standing",
+    ("figures", "standing"): ("legval.experiments.biped.figures",
                               "reproduce Figs. 2-7 of Beletsky & Golubitskaya (portraits)"),
-    ("claims", "static"): ("experiments.claims_static",
+    ("claims", "static"): ("legval.experiments.leg.claims",
                            "ledger of the stated results of Bolotnik & Kumakshev"),
-    ("claims", "standing"): ("experiments.claims_standing",
+    ("claims", "standing"): ("legval.experiments.biped.claims",
                              "ledger of the stated results of Beletsky & Golubitskaya"),
-    ("friction",): ("experiments.friction", "two-link leg in MuJoCo vs the analytic optimum F*"),
-    ("standing",): ("experiments.standing", "biped on one leg in MuJoCo vs theory (R_z, lift-off)"),
-    ("walking",): ("experiments.walking", "walking in place in MuJoCo vs the glued portrait"),
-    ("bench",): ("experiments.bench", "speed benchmarks, each with its baseline"),
-    ("atlas", "static"): ("experiments.atlas_static",
+    ("friction",): ("legval.experiments.leg.friction", "two-link leg in MuJoCo vs the analytic optimum F*"),
+    ("standing",): ("legval.experiments.biped.standing", "biped on one leg in MuJoCo vs theory (R_z, lift-off)"),
+    ("walking",): ("legval.experiments.biped.walking", "walking in place in MuJoCo vs the glued portrait"),
+    ("bench",): ("legval.experiments.bench.cli", "speed benchmarks, each with its baseline"),
+    ("atlas", "static"): ("legval.experiments.leg.atlas",
                           "sweep the F*(x) atlas over leg parameters (resumable)"),
-    ("atlas", "standing"): ("experiments.atlas_standing",
+    ("atlas", "standing"): ("legval.experiments.biped.atlas",
                             "sweep portraits, lift-off and periods over (j, delta, h) (resumable)"),
-    ("design", "leg"): ("experiments.design", "choose gamma, l2 and the stance maximizing min F*"),
-    ("view",): ("experiments.view", "MuJoCo's interactive viewer on a system with its analytic controller"),
+    ("design", "leg"): ("legval.experiments.leg.design", "choose gamma, l2 and the stance maximizing min F*"),
+    ("view",): ("legval.experiments.view", "MuJoCo's interactive viewer on a system with its analytic controller"),
 }
 
 

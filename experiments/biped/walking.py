@@ -1,11 +1,6 @@
 """Walking in place in MuJoCo vs the glued portrait of Beletsky & Golubitskaya (seed 001, §5).
 
-Public API (contract of issue 6)::
-
-    from experiments.walking import simulate_walking
-    r = simulate_walking(params, omega0, n_steps)  # starts at θ = 0 with dθ/dt = omega0 (rad/s)
-    r.t, r.theta, r.omega, r.switch_times, r.period   # s, rad, rad/s, s, s (mean measured period)
-
+The simulation is :func:`legval.sim.walking.simulate_walking` (also ``legval.simulate_walking``).
 ``legval walking`` runs one walk per type 1°–4° of the region of controllability (period vs
 amplitude, sim vs quadrature), starts outside the region (lift-off where theory predicts), and
 draws the trajectories over the region (Fig. 8) and the (δ, h) map of the types (Fig. 9).
@@ -18,272 +13,13 @@ import dataclasses
 import math
 from typing import Any
 
-import mujoco
 import numpy as np
-from scipy.optimize import brentq
 
-from controllers.servo import ServoGains, mirror_sign
-from controllers.walking import WalkingController
-from models.biped import ContactSettings, build, leg_joint_state, nominal_leg_length, qpos_index
-from sim.biped import _check_finite, support_force
-from theory import standing, walking
-from theory.errors import InvalidParameterError, LiftOffAtStartError, ModelError, SimulationDivergedError
-
-#: after a switch, the new support foot may still be taking up its load: a zero normal force
-#: within this time (s) is not counted as a lift-off
-SWITCH_GRACE = 5e-3
-#: the hip point O wandering farther than this (m) from (0, H) counts as a fall
-HIP_DRIFT_FALL = 0.02
-
-
-@dataclasses.dataclass(frozen=True)
-class WalkingResult:
-    """One simulated walk in place (SI).
-
-    Attributes:
-        t: time (s), shape (n,).
-        theta: body angle θ (rad), shape (n,).
-        omega: dθ/dt (rad/s), shape (n,).
-        force: ground force on each foot (leg 1 at +d, leg 2 at −d) in units of Mg, shape (n, 2, 2):
-            [:, k-1, 0] along Y, [:, k-1, 1] along Z.
-        support: the support leg (1 or 2) at each sample, shape (n,).
-        switch_times: times of the support changes θ = 0 (s), shape (m,).
-        switch_omega: dθ/dt at each switch (rad/s), shape (m,).
-        switch_rz: normal force on the old support foot just before each switch (units Mg), (m,).
-        switch_c: the first integral (1.4) of the old support's orbit at each switch (-), (m,).
-        switch_offsets: the switching angle used at each switch in the old foot's frame (rad), (m,):
-            0 without regulation.
-        regulated: whether the amplitude regulator ran.
-        period: mean measured period 2·(mean step time) from the switch times (s); nan if < 2 switches.
-        period_theory: the quadrature period of the glued orbit through (0, omega0) (s), two-sided.
-        amplitude: mean |θ| at the turning points (rad).
-        fell: True if the walk ended early: a lift-off of the support foot, O drifting more than
-            HIP_DRIFT_FALL, or the servo losing its support.
-        fall_time: when it fell (s) or None; fall_theta: θ then (rad) or None; fall_reason: text.
-        feedback_share: rms(hip feedback)/rms(hip total) of the servo (-).
-        hip_drift: max |O − (0, H)| (m).
-        params, contact, provenance: what was run.
-    """
-
-    t: np.ndarray
-    theta: np.ndarray
-    omega: np.ndarray
-    force: np.ndarray
-    support: np.ndarray
-    switch_times: np.ndarray
-    switch_omega: np.ndarray
-    switch_rz: np.ndarray
-    switch_c: np.ndarray
-    switch_offsets: np.ndarray
-    regulated: bool
-    period: float
-    period_theory: float
-    amplitude: float
-    fell: bool
-    fall_time: float | None
-    fall_theta: float | None
-    fall_reason: str
-    feedback_share: float
-    hip_drift: float
-    params: standing.BipedParams
-    contact: ContactSettings
-    provenance: dict[str, Any]
-
-    @property
-    def n_switches(self) -> int:
-        """Number of support changes (steps completed)."""
-        return int(self.switch_times.size)
-
-
-def _set_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, omega0: float,
-              ctrl: WalkingController, penetration: float) -> None:
-    """θ = 0, dθ/dt = ω0, O = (0, H) at rest; support foot at its point pressed ``penetration`` (m)
-    into the floor; swing leg retracted over the mirrored point, keeping its absolute angle."""
-    radius = float(model.geom("foot1").size[0])
-    length0 = nominal_leg_length(params, radius)
-    sup = ctrl.support
-    swing = 2 if sup == 1 else 1
-    data.qpos[:] = 0.0
-    data.qvel[:] = 0.0
-    foot = np.array([mirror_sign(sup) * params.d, radius - penetration])
-    alpha, s, alpha_dot, _ = leg_joint_state(0.0, omega0, np.array([0.0, params.H]), foot, length0)
-    servo = ctrl.servos[sup]
-    values = {"theta": 0.0, f"hip{sup}": alpha, f"knee{sup}": s,
-              f"hip{swing}": servo.swing_phi, f"knee{swing}": servo.swing_s}
-    for name, value in values.items():
-        data.qpos[qpos_index(model, name)] = value
-    dof = {n: int(model.jnt_dofadr[model.joint(n).id]) for n in ("theta", f"hip{sup}", f"hip{swing}")}
-    data.qvel[dof["theta"]] = omega0
-    data.qvel[dof[f"hip{sup}"]] = alpha_dot
-    data.qvel[dof[f"hip{swing}"]] = -omega0
-    data.time = 0.0
-    data.ctrl[:] = 0.0
-    mujoco.mj_forward(model, data)
-
-
-def _foot_acc(model: mujoco.MjModel, data: mujoco.MjData, ctrl: WalkingController) -> float:
-    """Vertical acceleration (m/s²) of the support foot's centre under the first control."""
-    ctrl.control(model, data)
-    for s in ctrl.servos.values():
-        s.u_ff.clear()
-        s.u_total.clear()
-    mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
-    mujoco.mj_rnePostConstraint(model, data)
-    acc = np.zeros(6)
-    mujoco.mj_objectAcceleration(model, data, mujoco.mjtObj.mjOBJ_SITE,
-                                 model.site(f"foot{ctrl.support}").id, acc, 0)
-    return float(acc[5] + model.opt.gravity[2])      # cacc is a − g (accelerometer convention)
-
-
-def initial_walking_state(model, data, params, omega0, ctrl) -> float:
-    """Pre-load the support foot so the contact starts in equilibrium (brentq on the penetration)."""
-    def residual(pen: float) -> float:
-        _set_pose(model, data, params, omega0, ctrl, pen)
-        return _foot_acc(model, data, ctrl)
-
-    hi = 0.05 * params.H
-    lo_v, hi_v = residual(0.0), residual(hi)
-    if not lo_v * hi_v < 0:
-        raise ModelError(f"no support-foot pre-load in [0, {hi} m] balances the contact "
-                         f"(foot acc {lo_v:.3g}, {hi_v:.3g} m/s^2)")
-    pen = brentq(residual, 0.0, hi, xtol=1e-15, rtol=1e-14, maxiter=200)
-    _set_pose(model, data, params, omega0, ctrl, pen)
-    return float(pen)
-
-
-def check_walking_inputs(params: standing.BipedParams, omega0: float, n_steps: int) -> None:
-    """Typed errors (before any MuJoCo call) for a walk that cannot start: wrong types, n_steps < 1,
-    or a start outside the oscillation/controllability region of §5."""
-    if not isinstance(params, standing.BipedParams):
-        raise InvalidParameterError(
-            f"params must be a theory.standing.BipedParams; got {type(params).__name__}")
-    if isinstance(n_steps, bool) or not isinstance(n_steps, int) or n_steps < 1:
-        raise InvalidParameterError(f"n_steps must be an integer >= 1; got {n_steps!r}")
-    j, delta, h = params.nondimensional()
-    w = float(standing.to_nondimensional(params, omega=omega0).omega) if math.isfinite(omega0) else omega0
-    # validates δ > 0, ω0 ≠ 0 finite, and the oscillation region (two-sided): InvalidParameterError
-    walking.period(j, delta, h, w, unilateral=False)
-    if w * w >= j:
-        raise LiftOffAtStartError(
-            f"at the switch theta = 0 the support force R_z = 1 - theta'^2/j must be > 0 ((1.8)): "
-            f"|omega0| < sqrt(j)/T = {math.sqrt(j) / params.time_scale:.6g} rad/s; got omega0={omega0!r}")
-
-
-def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, *,
-                     contact: ContactSettings | None = None, gains: ServoGains | None = None,
-                     lead: float = 0.1, retract: float = 0.03, regulate: bool = True) -> WalkingResult:
-    """Simulate walking in place from θ = 0 with dθ/dt = ``omega0`` for ``n_steps`` support changes.
-
-    The first support is leg 2 (foot at −d) for ω0 > 0, leg 1 (+d) for ω0 < 0 (y_s = −δ sign θ).
-    A start inside the oscillation region but outside the region of controllability is simulated:
-    the result then says ``fell`` (normally a lift-off during the first step, as theory predicts).
-
-    Args:
-        params: the biped (SI); legs weightless (MuJoCo gravcomp), mass params.leg_mass_kg.
-        omega0: dθ/dt at θ = 0 (rad/s), nonzero.
-        n_steps: support changes to simulate (≥ 1).
-        contact: MuJoCo contact settings (default: the biped's chosen ones).
-        gains: servo gains.
-        lead: swing-leg extension lead before the predicted crossing (s).
-        retract: swing-leg retraction (m).
-        regulate: hold the first integral (1.4) at its start value by moving the switching angle
-            (controllers.walking: no extra torque; offsets ≤ 1e-3 rad, reported per switch).
-
-    Returns:
-        WalkingResult.
-
-    Raises:
-        InvalidParameterError: bad params/n_steps, ω0 = 0 or non-finite, δ = 0, or the orbit is
-            outside the oscillation region (no periodic glued motion to compare with).
-        LiftOffAtStartError: |ω0| ≥ √j/T: R_z ≤ 0 at the very first instant.
-        ModelError: the model cannot be built or pre-loaded.
-        SimulationDivergedError: MuJoCo diverged.
-    """
-    from experiments.provenance import provenance
-
-    check_walking_inputs(params, omega0, n_steps)
-    if not (isinstance(lead, int | float) and lead > 0 and isinstance(retract, int | float) and retract > 0):
-        raise InvalidParameterError(
-            f"lead (s) and retract (m) must be > 0; got lead={lead!r}, retract={retract!r}")
-    contact = ContactSettings() if contact is None else contact
-    model = build(params, contact)
-    data = mujoco.MjData(model)
-    j, delta, h = params.nondimensional()
-    T = params.time_scale
-    w0 = omega0 * T
-    ctrl = WalkingController(model, params, support=2 if omega0 > 0 else 1, gains=gains, lead=lead,
-                             retract=retract, c_target=((j + h) * w0) ** 2 if regulate else None)
-    ctrl.predict_next(0.0, omega0)
-    initial_walking_state(model, data, params, omega0, ctrl)
-    step = walking.step_time(j, delta, h, w0, unilateral=False) * T
-    t_max = (n_steps + 0.5) * step
-    n = int(math.ceil(t_max / model.opt.timestep))
-    feet = (model.geom("foot1").id, model.geom("foot2").id)
-    ith, iy, iz = (qpos_index(model, q) for q in ("theta", "body_y", "body_z"))
-    mg = params.M * params.g
-    out = np.full((n + 1, 3), np.nan)
-    force = np.full((n + 1, 2, 2), np.nan)
-    sup_hist = np.zeros(n + 1, dtype=int)
-    drift = 0.0
-    switch_rz: list[float] = []
-    fell, fall_time, fall_theta, reason = False, None, None, ""
-    k = 0
-    for k in range(n + 1):
-        mujoco.mj_step1(model, data)
-        before = ctrl.support
-        t, th, om = data.time, float(data.qpos[ith]), float(data.qvel[ith])
-        try:
-            ctrl.control(model, data)
-        except SimulationDivergedError as exc:
-            fell, fall_time, fall_theta, reason = True, t, th, f"servo lost its support: {exc}"
-            break
-        if ctrl.support != before and k > 0:
-            switch_rz.append(float(force[k - 1, before - 1, 1]))
-        mujoco.mj_step2(model, data)
-        _check_finite(model, data)
-        out[k] = (t, th, om)
-        for i, g in enumerate(feet):
-            force[k, i] = np.asarray(support_force(model, data, g)) / mg
-        sup_hist[k] = ctrl.support
-        drift = max(drift, math.hypot(data.qpos[iy], data.qpos[iz]))
-        last = ctrl.switch_times[-1] if ctrl.switch_times else -math.inf
-        fz = force[k, ctrl.support - 1, 1]
-        if fz <= 0.0 and t - last > SWITCH_GRACE:
-            fz0 = force[k - 1, ctrl.support - 1, 1] if k > 0 else fz
-            frac = fz0 / (fz0 - fz) if fz0 > fz else 1.0           # interpolate the zero of F_Z
-            fall_time = out[k - 1, 0] + frac * (t - out[k - 1, 0]) if k > 0 else t
-            fall_theta = out[k - 1, 1] + frac * (th - out[k - 1, 1]) if k > 0 else th
-            fell, reason = True, "the support foot lifted off (R_z = 0)"
-            break
-        if drift > HIP_DRIFT_FALL:
-            fell, fall_time, fall_theta, reason = True, t, th, f"the hip point O drifted {drift:.3g} m"
-            break
-        if len(ctrl.switch_times) >= n_steps:
-            break
-    m = k + 1
-    out, force, sup_hist = out[:m], force[:m], sup_hist[:m]
-    keep = np.isfinite(out[:, 0])
-    out, force, sup_hist = out[keep], force[keep], sup_hist[keep]
-    sw = np.asarray(ctrl.switch_times)
-    period = float(2 * (sw[-1] - sw[0]) / (sw.size - 1)) if sw.size >= 2 else float("nan")
-    theta = out[:, 1]
-    turn = np.flatnonzero(np.diff(np.sign(np.diff(theta))) != 0)
-    amp = float(np.mean(np.abs(theta[turn + 1]))) if turn.size else float("nan")
-    return WalkingResult(
-        t=out[:, 0], theta=theta, omega=out[:, 2], force=force, support=sup_hist,
-        switch_times=sw, switch_omega=np.asarray(ctrl.switch_omega), switch_rz=np.asarray(switch_rz),
-        switch_c=np.asarray(ctrl.switch_c), switch_offsets=np.asarray(ctrl.offsets), regulated=regulate,
-        period=period, period_theory=2 * step, amplitude=amp, fell=fell, fall_time=fall_time,
-        fall_theta=fall_theta, fall_reason=reason, feedback_share=ctrl.feedback_share(), hip_drift=drift,
-        params=params, contact=contact,
-        provenance=provenance(params, omega0=omega0, n_steps=n_steps, contact=contact, gains=gains,
-                              lead=lead, retract=retract, regulate=regulate))
-
-
-def si_params(j: float, delta: float, h: float, M: float = 10.0, rho: float = 0.4, **kw: Any
-              ) -> standing.BipedParams:
-    """BipedParams (SI) with the nondimensional (j, δ, h) of (1.1): J_C = (j − 1)Mρ², d = δρ, H = hρ."""
-    return standing.BipedParams(M, rho, (j - 1) * M * rho**2, delta * rho, h * rho, **kw)
+from legval.controllers.servo import ServoGains
+from legval.experiments.biped.cases import TYPE_SETS, si_params
+from legval.models.contact import ContactSettings
+from legval.sim.walking import simulate_walking
+from legval.theory import standing, walking
 
 
 def liftoff_theory(params: standing.BipedParams, omega0: float) -> standing.LiftoffResultSI:
@@ -301,13 +37,6 @@ def liftoff_theory(params: standing.BipedParams, omega0: float) -> standing.Lift
 # --------------------------------------------------------------------------------------------
 # legval walking
 # --------------------------------------------------------------------------------------------
-#: one parameter set (j, δ, h) per type of the region of controllability (Fig. 9)
-TYPE_SETS: dict[str, tuple[float, float, float]] = {
-    "1": (2.0, 0.5, 1.0),
-    "2": (10.0, 2.5, 1.5),
-    "3": (2.0, 1.5, 1.0),
-    "4": (2.0, 3.0, 1.0),
-}
 #: the body of every run: M (kg), ρ (m) — a small ρ keeps the periods (and the runs) short; the
 #: comparison is nondimensional, so ρ only sets the time scale and the contact's relative stiffness
 BODY = {"quick": (10.0, 0.1), "full": (10.0, 0.1)}
@@ -529,8 +258,8 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
     """Run ``legval walking`` into ``out``; return (and write) the JSON payload."""
     from pathlib import Path
 
-    from experiments.progress import parallel_map
-    from experiments.provenance import provenance, write_results
+    from legval.experiments.common.progress import parallel_map
+    from legval.experiments.common.provenance import provenance, write_results
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -551,7 +280,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
                              "3 outside starts (~10-20 min); "
                              "default: one amplitude per type, 6 switches, 1 outside start (~1-2 min)")
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
-    from sim.render import add_video_argument  # --video PATH (experiments/videos.py)
+    from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.biped.video)
 
     add_video_argument(parser)
 
@@ -560,14 +289,17 @@ def run_cli(args: argparse.Namespace) -> int:
     """``legval walking``: walks.csv, outside.csv, walking.json, Fig. 8/9 and period-amplitude figures."""
     import json
 
-    from experiments.provenance import to_jsonable
+    from legval.experiments.common.provenance import to_jsonable
 
     payload = run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet)
     summary = to_jsonable(payload["summary"])
     lines = [f"{key}: {value}" for key, value in summary.items()]
     print(json.dumps(summary, indent=2) if args.json
           else "\n".join([*lines, f"wrote {', '.join(payload['files'])} to {args.out}"]))
-    from experiments.videos import write_from_args  # --video PATH: walking in place, support highlighted
+    from legval.experiments.biped.video import (
+        walking_video,  # --video PATH: walking in place, support highlighted
+    )
+    from legval.experiments.common.video import write_from_args
 
-    write_from_args("walking", args)
+    write_from_args(walking_video, args)
     return 0

@@ -35,19 +35,13 @@ from pathlib import Path
 
 import numpy as np
 
-from experiments.progress import track
-from experiments.provenance import provenance, to_jsonable, write_json
-from theory.errors import InvalidParameterError
-from theory.static_atlas import characteristic_points, reach_grid
-from theory.static_force import LegParams, friction_bound, max_friction
+from legval.experiments.common.progress import track
+from legval.experiments.common.provenance import provenance, to_jsonable, write_json
+from legval.experiments.leg.cases import H_GRID, L1, L2_ATLAS, M1MAX, MU_GRID, admissible_l2, leg
+from legval.theory.errors import InvalidParameterError
+from legval.theory.static_atlas import characteristic_points, reach_grid
+from legval.theory.static_force import LegParams, friction_bound, max_friction
 
-#: the paper's fixed leg data (4.1): l1 (m), M1⁰ (N·m)
-L1, M1MAX = 0.15, 43.0
-#: the (h, μ) grid of the panels of Figs. 3–6 (m, –): see the module docstring for the choice
-H_GRID = (0.20, 0.24, 0.28)
-MU_GRID = (0.2, 0.5, 1.0)
-#: l2 of Figs. 3–6 (m)
-L2_ATLAS = (0.15, 0.17, 0.19, 0.21)
 #: plot window: the paper's origin is x = −0.25 m, F* = 0; F* ticks every 100 N
 X_LIM = (-0.25, 0.30)
 DEFAULT_POINTS = 2000
@@ -82,16 +76,6 @@ class CurveData:
     gamma: int
     x: np.ndarray
     F: np.ndarray
-
-
-def admissible_l2(l2: float, h: float, l1: float = L1) -> bool:
-    """The paper's range (4.5) of the second link: max(l1, h − l1) ≤ l2 < h."""
-    return max(l1, h - l1) <= l2 < h
-
-
-def leg(l2: float, h: float, mu: float, M2max: float) -> LegParams:
-    """The massless §4 leg of uniform rods with (4.1)."""
-    return LegParams.uniform_rods(L1, l2, 0.0, 0.0, mu=mu, h=h, M1max=M1MAX, M2max=M2max)
 
 
 def figure_specs() -> tuple[FigureSpec, ...]:

@@ -7,9 +7,9 @@ else 0, and θ'0 from the grid — the first loss of contact along (1.2) (:func:
 R_z = 0, Φ = 0, or a bounded orbit that never lifts off) and, for bounded oscillations from rest
 about a stable θ°₁, the exact period (:func:`theory.standing.period_lower`). Everything is
 nondimensional (τ units). A subset of the cases (``--sim N``) is simulated in MuJoCo
-(:func:`experiments.standing.simulate_standing`, the biped scaled to M = 10 kg, ρ = 0.5 m, μ = 200):
+(:func:`legval.sim.biped.simulate_standing`, the biped scaled to M = 10 kg, ρ = 0.5 m, μ = 200):
 the simulated lift-off time against τ·T. Both sweeps are resumable and run on any executor
-(:mod:`experiments.sweep`).
+(:mod:`legval.experiments.common.sweep`).
 
 Outputs in ``--out``: ``atlas_standing.csv`` (one row per case; ``.parquet`` with pyarrow),
 ``atlas_standing.json`` (grid, counts, provenance), ``atlas_standing_map.png`` (portrait type over
@@ -27,8 +27,8 @@ from typing import Any
 
 import numpy as np
 
-from experiments.provenance import provenance, write_json
-from experiments.sweep import (
+from legval.experiments.common.provenance import provenance, write_json
+from legval.experiments.common.sweep import (
     Row,
     add_executor_arguments,
     executor_from_args,
@@ -37,9 +37,9 @@ from experiments.sweep import (
     save_figure,
     write_table,
 )
-from theory import standing
-from theory.errors import LegvalError
-from theory.standing import (
+from legval.theory import standing
+from legval.theory.errors import LegvalError
+from legval.theory.standing import (
     classify,
     liftoff,
     lower_equilibrium_stable,
@@ -124,13 +124,13 @@ def sim_params(j: float, delta: float, h: float) -> standing.BipedParams:
 
 
 def sim_chunk(tasks: list[Row]) -> list[Row]:
-    """MuJoCo runs (experiments.standing.simulate_standing) of the chunk's cases.
+    """MuJoCo runs (legval.sim.biped.simulate_standing) of the chunk's cases.
 
     Returns per task: ``row``, the predicted lift-off time t_liftoff_theory = τ·T (s, NaN if none
     within the run), the simulated liftoff time and slip time (s, NaN if none), hip drift (m),
     feedback share, and sim_status.
     """
-    from experiments.standing import simulate_standing
+    from legval.sim.biped import simulate_standing
 
     out: list[Row] = []
     for t in tasks:

@@ -29,9 +29,9 @@ import numpy as np
 from scipy.ndimage import label
 from scipy.optimize import brentq
 
-from experiments.claims import ClaimResult, Ledger, Verdict, ledger_cli, verdict
-from theory import standing
-from theory.standing_atlas import ContactLoss, friction_demand, phase_speed_sq, slip_or_liftoff
+from legval.experiments.common.ledger import ClaimResult, Ledger, Verdict, ledger_cli, verdict
+from legval.theory import standing
+from legval.theory.standing_atlas import ContactLoss, friction_demand, phase_speed_sq, slip_or_liftoff
 
 LEDGER = Ledger("Beletsky & Golubitskaya, standing on one unfixed leg (§2–§4)")
 

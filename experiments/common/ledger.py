@@ -21,7 +21,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from experiments.provenance import to_jsonable
+from legval.experiments.common.provenance import to_jsonable
 
 
 class Verdict(enum.Enum):
@@ -66,7 +66,7 @@ class Ledger:
 
     def run(self, progress: bool = False) -> list[ClaimResult]:
         """Evaluate every claim; a claim that raises is reported as ``ERROR`` with the traceback."""
-        from experiments.progress import track
+        from legval.experiments.common.progress import track
 
         out = []
         for ref, statement, fn in track(self.claims, f"claims: {self.paper}", enabled=progress):
@@ -101,7 +101,7 @@ def ledger_cli(ledger: Ledger, args: Any) -> int:
     import json
     from pathlib import Path
 
-    from experiments.provenance import provenance, write_json
+    from legval.experiments.common.provenance import provenance, write_json
 
     results = ledger.run(progress=not args.quiet)
     payload = results_to_json(ledger.paper, results)

@@ -9,7 +9,8 @@ planes, at ≥ 15 foot positions per curve across (−x*, x*) and both knee bend
 
 with the chosen contact settings and with MuJoCo's defaults side by side (CSV, JSON, PNG, SVG).
 
-Public API (a contract): :func:`simulate_static` → :class:`StaticResult`.
+The simulation itself is :func:`legval.sim.static.simulate_static`; the threshold search is
+:func:`legval.sim.static.find_threshold`.
 """
 
 from __future__ import annotations
@@ -26,226 +27,17 @@ from typing import Any
 
 import numpy as np
 
-from controllers.constant import ConstantTorques
-from experiments.progress import parallel_map
-from experiments.provenance import provenance, to_jsonable, write_csv, write_json
-from models.leg import ContactSettings, build, resolve_settings, static_pose
-from sim.static import HOLD_TIME, SETTLE_TIME, StaticRun, quiet_mujoco_warnings, require_pressing, run_static
-from theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
-from theory.static_force import LegParams, Regime, contact_force, force_coefficients, max_friction
-
-
-@dataclass(frozen=True)
-class StaticResult:
-    """One static run of the leg under constant torques (SI units).
-
-    Attributes:
-        F, N: the plane's force on the foot in O1xy at equilibrium (N): along x and along y.
-        sticks: the foot holds (see :mod:`sim.static`). slip_speed: over the hold window (m/s).
-        F_rigid, N_rigid: the rigid prediction (1.20) for the same torques (N).
-        x, gamma, M1, M2: the case (m, ±1, N·m, N·m).
-        run: the full measurement (pre-load, displacement, penetration, ...).
-        settings: the contact settings used. provenance: parameters, versions, git revision.
-    """
-
-    F: float
-    N: float
-    sticks: bool
-    slip_speed: float
-    F_rigid: float
-    N_rigid: float
-    x: float
-    gamma: int
-    M1: float
-    M2: float
-    run: StaticRun
-    settings: ContactSettings
-    provenance: dict[str, Any]
-
-    @property
-    def rel_error_F(self) -> float:
-        """F/F_rigid − 1."""
-        return self.F / self.F_rigid - 1 if self.F_rigid != 0 else math.nan
-
-    @property
-    def rel_error_N(self) -> float:
-        """N/N_rigid − 1."""
-        return self.N / self.N_rigid - 1
-
-
-def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: float, *,
-                    settings: ContactSettings | str = "chosen", box: bool = False,
-                    settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME,
-                    with_provenance: bool = True) -> StaticResult:
-    """Simulate the leg with its foot at (x, −h) under constant torques M1, M2.
-
-    The contact is pre-loaded to the rigid normal force of (1.20), the torques act from t = 0,
-    the leg settles for ``settle_time`` and the stick/slip verdict is taken over ``hold_time``.
-
-    Args:
-        params: the leg. x: foot position (m). gamma: knee bend ±1. M1, M2: torques (N·m).
-        settings: contact settings or preset name (``"chosen"``, ``"default"``).
-        box: require |M1| ≤ M1⁰, |M2| ≤ M2⁰ (2.1). with_provenance: record provenance().
-
-    Raises:
-        UnreachableFootError, SingularConfigurationError, ModelError (pose, or N ≤ 0 (1.18)),
-        InvalidParameterError (torques outside the requested box, bad settings),
-        SimulationDivergedError — all before or instead of a MuJoCo traceback.
-    """
-    s = resolve_settings(settings)
-    torques = ConstantTorques.in_box(params, M1, M2) if box else ConstantTorques(M1, M2)
-    pose = static_pose(params, x, gamma)
-    F_rig, N_rig = (float(v) for v in contact_force(params, x, gamma, torques.M1, torques.M2))
-    require_pressing(N_rig)
-    model = build(params, x, gamma, s)
-    run = run_static(model, params, pose, torques, N_rig, settle_time=settle_time, hold_time=hold_time)
-    prov = provenance(params, x=x, gamma=gamma, M1=M1, M2=M2, contact_settings=s) if with_provenance else {}
-    return StaticResult(F=run.F, N=run.N, sticks=run.sticks, slip_speed=run.slip_speed, F_rigid=F_rig,
-                        N_rigid=N_rig, x=float(x), gamma=int(gamma), M1=torques.M1, M2=torques.M2,
-                        run=run, settings=s, provenance=prov)
-
-
-# --------------------------------------------------------------------------------------------
-# Maximality: torques past the optimum along the active constraint, bisection of the threshold
-# --------------------------------------------------------------------------------------------
-
-
-def _path(params: LegParams, x: float, gamma: int) -> tuple[np.ndarray, np.ndarray, str]:
-    """The line M* + t·d through the optimum that the threshold search follows.
-
-    Returns (M* (2,), direction d (2,), description):
-
-    - friction edge (2.19)–(2.20): the saturated torque fixed, d along the free one (the box edge);
-    - box vertex (2.21): one torque fixed at its limit and the other moved beyond the box, the one
-      whose move leaves the cone (v_i sign f_i < 0, (2.5)), the steeper if both do; if neither does,
-      d = f̂ − v̂ (f = (f1, f2), v = (v1, v2)), which raises F (f·d > 0) and leaves the cone (v·d < 0)
-      whenever f and v are not parallel.
-    """
-    opt = max_friction(params, x, gamma)
-    regime = opt.regime[()]
-    M = np.array([float(opt.M1), float(opt.M2)])
-    if regime is Regime.FRICTION_EDGE_M2:
-        return M, np.array([1.0, 0.0]), "M2 fixed at its limit, M1 along the box edge"
-    if regime is Regime.FRICTION_EDGE_M1:
-        return M, np.array([0.0, 1.0]), "M1 fixed at its limit, M2 along the box edge"
-    k = force_coefficients(params, x, gamma)
-    f = np.array([float(k.f1), float(k.f2)])
-    v = np.array([float(k.v1), float(k.v2)])
-    leave = -v * np.sign(f)
-    if leave.max() > 0:
-        free = int(np.argmax(leave))
-        d = np.zeros(2)
-        d[free] = np.sign(f[free])
-        return M, d, f"M{2 - free} fixed at its limit, M{free + 1} beyond the box"
-    d = f / np.linalg.norm(f) - v / np.linalg.norm(v)
-    if np.linalg.norm(d) < 1e-12:
-        raise InvalidParameterError(f"at x={x} m (gamma={gamma}) f and v of (2.5) are parallel: no torque "
-                                    f"direction raises F and leaves the friction cone (2.3)")
-    return M, d, "both torques beyond the box along f/|f| - v/|v|"
-
-
-def torques_on_path(params: LegParams, x: float, gamma: int, lam: float) -> tuple[float, float]:
-    """Torques on the line of :func:`_path` through the optimum where the rigid ratio F/(μN) of
-    (1.20) equals λ.
-
-    On a friction edge λ = 1 is the optimum and λ > 1 leaves the cone (2.3) along the box edge;
-    at a box vertex (2.21) the optimum sits at λ = F*/(μN*) < 1 and the torques leave the box
-    (2.1) as λ grows to 1, so λ = 1 is the rigid stick/slip threshold on every path.
-
-    Returns:
-        (M1, M2) in N·m.
-    """
-    M, d, _ = _path(params, x, gamma)
-    k = force_coefficients(params, x, gamma)
-    f = np.array([float(k.f1), float(k.f2)])
-    n = np.array([float(k.n1), float(k.n2)])
-    F0 = float(f @ M + k.f0)
-    N0 = float(n @ M + k.n0)
-    t = (lam * params.mu * N0 - F0) / (f @ d - lam * params.mu * (n @ d))
-    return float(M[0] + t * d[0]), float(M[1] + t * d[1])
-
-
-@dataclass(frozen=True)
-class Threshold:
-    """The sim's stick/slip threshold on the path of :func:`torques_on_path` (rigid threshold λ = 1).
-
-    Attributes:
-        x, gamma, regime: the case. F_star, N_star: the optimum of Problem 2.1 (N).
-        path: how the torques move past the optimum (see :func:`_path`).
-        lam_optimum: λ = F*/(μN*) of the optimum (1 on a friction edge, < 1 at a box vertex).
-        lam_stick, lam_slip: the bracket the bisection ended with (NaN if undetermined).
-        F_sustained: the largest simulated F among the sticking runs (N).
-        F_threshold_rigid: the rigid F at λ = 1 on the path (N); = F* on a friction edge.
-        ratio: F_sustained / F_threshold_rigid (1 when the sim's threshold is Coulomb's).
-        optimum_sticks: the foot held under M1*, M2*.
-        optimum_F_over_muN: the simulated F/(μN) under M1*, M2*.
-        runs: simulations used.
-    """
-
-    x: float
-    gamma: int
-    regime: str
-    path: str
-    F_star: float
-    N_star: float
-    lam_optimum: float
-    lam_stick: float
-    lam_slip: float
-    F_sustained: float
-    F_threshold_rigid: float
-    ratio: float
-    optimum_sticks: bool
-    optimum_F_over_muN: float
-    runs: int
-
-
-def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSettings | str = "chosen",
-                   *, rel_tol: float = 1e-4, span: float = 0.01, lam_min: float = 0.25) -> Threshold:
-    """Bisect the sim's stick/slip threshold λ on :func:`torques_on_path` to ``rel_tol`` in λ.
-
-    The bracket starts at 1 ± ``span``; a lower end that slips is moved down geometrically (not
-    below ``lam_min``: the threshold is then undetermined, NaN), an upper end that sticks up (to
-    2 at most). A diverged run, or torques whose rigid N ≤ 0, count as not holding.
-    """
-    opt = max_friction(params, x, gamma)
-    nan = math.nan
-    cache: dict[float, StaticResult | None] = {}
-
-    def sim(M1: float, M2: float) -> StaticResult | None:
-        try:
-            return simulate_static(params, x, gamma, M1, M2, settings=settings, with_provenance=False)
-        except (SimulationDivergedError, ModelError):  # diverged, or torques that lift the foot (N ≤ 0)
-            return None
-
-    def holds(lam: float) -> bool:
-        if lam not in cache:
-            cache[lam] = sim(*torques_on_path(params, x, gamma, lam))
-        r = cache[lam]
-        return r is not None and r.sticks
-
-    r_opt = sim(float(opt.M1), float(opt.M2))
-    ratio_opt = r_opt.F / (params.mu * r_opt.N) if r_opt is not None and r_opt.N > 0 else nan
-    base = dict(x=float(x), gamma=gamma, regime=opt.regime[()].name, path=_path(params, x, gamma)[2],
-                F_star=float(opt.F),
-                N_star=float(opt.N), lam_optimum=float(opt.F / (params.mu * opt.N)),
-                optimum_sticks=bool(r_opt is not None and r_opt.sticks), optimum_F_over_muN=ratio_opt)
-    lo, hi = 1 - span, 1 + span
-    while not holds(lo) and lo > lam_min:
-        lo = 1 - 2 * (1 - lo)
-    while holds(hi) and hi < 2:
-        hi = 1 + 2 * (hi - 1)
-    found = holds(lo) and not holds(hi)
-    if found:
-        while hi - lo > rel_tol:
-            mid = 0.5 * (lo + hi)
-            lo, hi = (mid, hi) if holds(mid) else (lo, mid)
-    stick = [r for r in cache.values() if r is not None and r.sticks]
-    F_sus = max((r.F for r in stick), default=nan)
-    F_thr = float(contact_force(params, x, gamma, *torques_on_path(params, x, gamma, 1.0))[0])
-    return Threshold(**base, lam_stick=lo if found else nan, lam_slip=hi if found else nan,
-                     F_sustained=F_sus if found else nan, F_threshold_rigid=F_thr,
-                     ratio=F_sus / F_thr if found else nan, runs=len(cache) + 1)
-
+from legval.experiments.common.progress import parallel_map
+from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
+from legval.models.leg import resolve_settings
+from legval.sim.static import (
+    Threshold,
+    find_threshold,
+    quiet_mujoco_warnings,
+    simulate_static,
+)
+from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
+from legval.theory.static_force import LegParams, Regime, max_friction
 
 # --------------------------------------------------------------------------------------------
 # The sweep of `legval friction`
@@ -363,7 +155,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="only the curves whose label matches REGEX (e.g. 'heavy', 'Fig2')")
     parser.add_argument("--no-default", action="store_true",
                         help="skip the comparison with MuJoCo's default contact settings")
-    from sim.render import add_video_argument  # --video PATH (experiments/videos.py)
+    from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.leg.video)
 
     add_video_argument(parser)
 
@@ -516,7 +308,8 @@ def run_cli(args: argparse.Namespace) -> int:
                   f"max F/(mu N) = {s['box_vertex_max_F_over_muN']:.4g}")
         print(f"wrote {out}/friction.json, agreement.csv, thresholds.csv, friction.png/svg "
               f"({result['wall_time_s']:.1f} s)")
-    from experiments.videos import write_from_args  # --video PATH: the leg at and past the optimum
+    from legval.experiments.common.video import write_from_args
+    from legval.experiments.leg.video import leg_video  # --video PATH: the leg at and past the optimum
 
-    write_from_args("friction", args)
+    write_from_args(leg_video, args)
     return 0

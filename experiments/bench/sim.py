@@ -1,4 +1,4 @@
-"""Simulation benchmarks of ``legval bench`` (registered into :data:`experiments.bench.BENCHMARKS`).
+"""Simulation benchmarks of ``legval bench`` (registered into :data:`legval.experiments.bench.core.BENCHMARKS`).
 
 - ``static-rollout``: the project's batched static sweep (:func:`sim.batch.simulate_static_batch`,
   end to end: validation, model build/copy, contact pre-load, rollout, verdicts) against a bare
@@ -25,11 +25,12 @@ import mujoco
 import mujoco.rollout
 import numpy as np
 
-from experiments.bench import BENCHMARKS, STATIC_LP_LEG, BenchConfig, BenchResult, best_time, register
-from models.leg import resolve_settings
-from sim.batch import StaticCase, prepare, simulate_static_batch
-from sim.static import HOLD_TIME, SETTLE_TIME, quiet_mujoco_warnings
-from theory.static_force import max_friction
+from legval.experiments.bench.core import BENCHMARKS, BenchConfig, BenchResult, best_time, register
+from legval.experiments.bench.theory import STATIC_LP_LEG
+from legval.models.leg import resolve_settings
+from legval.sim.batch import StaticCase, prepare, simulate_static_batch
+from legval.sim.static import HOLD_TIME, SETTLE_TIME, quiet_mujoco_warnings
+from legval.theory.static_force import max_friction
 
 #: the issue's target: batched sweep ≥ 80 % of the bare rollout's steps/s
 STATIC_ROLLOUT_TARGET = 0.8
@@ -89,11 +90,12 @@ SERVO_BATCH_TARGET = 0.5
 def bench_servo_batch(config: BenchConfig) -> BenchResult:
     """K = points/150 robots, clamped to [8, 128] (quick: 66, default: 128), of the "a-medium" biped
     for 0.03 s (300 steps each). K matters: the controller's numpy evaluation is shared by all K."""
-    from controllers.servo import StandingServo
-    from models.biped import ContactSettings, build
-    from sim.biped import initial_state, run
-    from sim.biped_batch import BatchServo, run_batch, start_batch
-    from theory import standing
+    from legval.controllers.servo import StandingServo
+    from legval.models.biped import build
+    from legval.models.contact import ContactSettings
+    from legval.sim.biped import initial_state, run
+    from legval.sim.biped_batch import BatchServo, run_batch, start_batch
+    from legval.theory import standing
 
     params = standing.BipedParams(10.0, 0.5, 2.5, 0.125, 0.75)
     K = min(128, max(8, config.points // 150))
@@ -147,7 +149,7 @@ def bench_report_quick(config: BenchConfig) -> BenchResult:
 
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        proc = subprocess.run([sys.executable, "-m", "experiments.cli", "report", "--out", f"{tmp}/report",
+        proc = subprocess.run([sys.executable, "-m", "legval", "report", "--out", f"{tmp}/report",
                                "--quiet"], capture_output=True, text=True)
         cand_s = time.perf_counter() - t0
         results = json.loads((Path(tmp) / "report" / "results.json").read_text())

@@ -1,4 +1,4 @@
-"""Provenance stamped on every output: parameters, package versions, git revision.
+"""Provenance stamped on every result: parameters, package versions, git revision.
 
 Every JSON/CSV written by legval carries :func:`provenance` so a number can be traced to the
 inputs, the MuJoCo version and the source revision that produced it.
@@ -8,10 +8,8 @@ from __future__ import annotations
 
 import dataclasses
 import enum
-import json
 import platform
 import subprocess
-from collections.abc import Callable
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -102,53 +100,3 @@ def to_jsonable(obj: Any) -> Any:
     if isinstance(obj, Path):
         return str(obj)
     return obj
-
-
-def write_json(path: str | Path, payload: Any) -> Path:
-    """Write ``payload`` (converted with :func:`to_jsonable`) as indented, key-sorted JSON."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(to_jsonable(payload), indent=2, sort_keys=True) + "\n")
-    return path
-
-
-def write_csv(path: str | Path, rows: Any, fields: Any, prov: dict[str, Any], details_in: str) -> Path:
-    """Write one table as CSV whose first line is a ``# provenance:`` comment (git revision and
-    MuJoCo version), naming the JSON file ``details_in`` that holds the full parameters.
-
-    Args:
-        path: the CSV file. rows: dicts (extra keys are ignored). fields: the column order.
-        prov: a :func:`provenance` record. details_in: e.g. ``"friction.json"``.
-    """
-    import csv
-
-    path = Path(path)
-    with path.open("w", newline="") as fh:
-        fh.write(f"# provenance: git {prov['git_revision']}, mujoco {prov['versions']['mujoco']}; "
-                 f"parameters and contact settings in {details_in}\n")
-        w = csv.DictWriter(fh, fieldnames=list(fields), extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
-    return path
-
-
-def write_results(out: Path, stem: str, tables: dict[str, tuple[Any, Any]], figures: Callable[[], list[str]],
-                  summary: dict[str, Any], rows: list[dict[str, Any]], prov: dict[str, Any]
-                  ) -> dict[str, Any]:
-    """Write an experiment's tables and ``<stem>.json``; return the JSON payload.
-
-    Args:
-        out: the output folder. stem: e.g. ``"standing"`` (the JSON file is ``<stem>.json``).
-        tables: ``name -> (rows, fields)``, each written as ``<name>.csv`` (:func:`write_csv`).
-        figures: called once the tables are on disk; returns the figure file names it wrote.
-        summary: the summary entry. rows: every row; their ``"trace"`` (plot data) stays out.
-        prov: the :func:`provenance` record.
-    """
-    details = f"{stem}.json"
-    for name, (sel, fields) in tables.items():
-        write_csv(out / f"{name}.csv", sel, fields, prov, details)
-    files = [f"{name}.csv" for name in tables] + figures()
-    payload = {"summary": summary, "rows": [{k: v for k, v in r.items() if k != "trace"} for r in rows],
-               "files": files + [details], "provenance": prov}
-    write_json(out / details, payload)
-    return payload

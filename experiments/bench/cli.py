@@ -1,0 +1,76 @@
+"""``legval bench``: run the registered benchmarks (theory and simulation), print them, write bench.json."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from legval.experiments.bench import sim as _sim_benchmarks  # noqa: F401  (registers its benchmarks)
+from legval.experiments.bench import theory as _theory_benchmarks  # noqa: F401  (registers its benchmarks)
+from legval.experiments.bench.core import BENCHMARKS, BenchConfig, BenchResult
+from legval.experiments.common.provenance import provenance, to_jsonable, write_json
+from legval.theory.errors import InvalidParameterError
+
+# --------------------------------------------------------------------------------------------
+# running and printing
+# --------------------------------------------------------------------------------------------
+
+
+def run(config: BenchConfig, only: list[str] | None = None) -> list[BenchResult]:
+    """Run the named benchmarks (default: all) in registration order."""
+    names = list(BENCHMARKS) if not only else only
+    unknown = [n for n in names if n not in BENCHMARKS]
+    if unknown:
+        raise InvalidParameterError(
+            f"unknown benchmark(s) {unknown}; registered: {', '.join(BENCHMARKS)}")
+    return [BENCHMARKS[n].run(config) for n in names]
+
+
+def format_result(r: BenchResult) -> str:
+    """Human-readable lines for one result."""
+    how = (f"measured on {r.baseline_points} of the points, extrapolated linearly to {r.points}"
+           if r.baseline_extrapolated else f"measured on all {r.points} points")
+    return "\n".join([
+        f"{r.name}: {r.description}",
+        f"  candidate: {r.candidate}: {r.candidate_s:.4g} s (best of {r.details.get('repeat', 1)})",
+        f"  baseline:  {r.baseline}: {r.baseline_s:.4g} s ({how})",
+        f"  speedup:   {r.speedup:.4g}x",
+        f"  max relative difference on the {r.baseline_points} compared points: {r.max_rel_diff:.3g}",
+    ] + [f"  {k.replace('_', ' ')}: {v}" for k, v in r.details.items()
+         if k in ("candidate_per_point_s", "baseline_per_point_s", "feasibility_agrees",
+                  "reasons_agree")])
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    """Options of ``legval bench``."""
+    d = BenchConfig()
+    parser.add_argument("--only", nargs="+", metavar="NAME",
+                        help=f"benchmarks to run (default all: {', '.join(BENCHMARKS)})")
+    parser.add_argument("--points", type=int, default=d.points,
+                        help=f"problem size of the fast side (default {d.points})")
+    parser.add_argument("--baseline-points", type=int, default=d.baseline_points,
+                        help=f"subsample timed for the slow baseline (default {d.baseline_points})")
+    parser.add_argument("--repeat", type=int, default=d.repeat,
+                        help=f"time the fast side this many times, keep the best (default {d.repeat})")
+    parser.add_argument("--quick", action="store_true",
+                        help="10^4 points, 50 baseline points (a fast smoke run)")
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """Entry point of ``legval bench``: print the results, write ``--out``/bench.json."""
+    if args.quick:
+        config = BenchConfig(points=10_000, baseline_points=50, repeat=args.repeat,
+                             progress=not args.quiet)
+    else:
+        config = BenchConfig(points=args.points, baseline_points=args.baseline_points,
+                             repeat=args.repeat, progress=not args.quiet)
+    results = run(config, args.only)
+    payload = {"benchmarks": results, "provenance": provenance(config, only=args.only)}
+    write_json(Path(args.out) / "bench.json", payload)
+    if args.json:
+        print(json.dumps(to_jsonable(payload), indent=2))
+    else:
+        print("\n\n".join(format_result(r) for r in results))
+        print(f"\nwrote {Path(args.out) / 'bench.json'}")
+    return 0

@@ -1,0 +1,186 @@
+"""The videos of ``legval standing --video`` (balancing, then lifting off) and ``legval walking --video``
+(walking in place, the support leg highlighted)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from legval.experiments.biped.cases import small_a_biped
+from legval.experiments.common.video import VideoInfo, finish
+from legval.sim.render import Arrow, Overlay, VideoRecorder, frame_camera
+
+# --------------------------------------------------------------------------------------------
+# The biped on one leg (Beletsky & Golubitskaya): balancing, then lifting off
+# --------------------------------------------------------------------------------------------
+
+def standing_video(path: str | Path, *, width: int = 640, height: int = 480, fps: float = 30.0,
+                   speed: float = 0.5, liftoff_speed: float = 0.1, balance: float = 0.6,
+                   amplitude: float = 0.2) -> VideoInfo:
+    """The biped balancing on leg 1 under the servo (1.7), then a start that lifts off.
+
+    Phase 1: the small type-а biped started ``amplitude`` rad below its lower equilibrium θ₁°
+    oscillates for ``balance`` s. Phase 2: the same biped with μ = 500 (so the foot does not
+    slip first) started at θ = −π/2 with θ' = 0.5 (τ units) leaves the R_z > 0 region; the
+    episode ends at the simulated lift-off, shown against the first zero of R_z of the theory
+    (``theory.standing.liftoff``) and held for a second. On screen: the support foot
+    highlighted, the ground force on it (arrow, R_y and R_z in units of Mg) and θ, θ', R_z of
+    the sim beside R_z of the theory at the measured state. Runs as
+    :func:`legval.sim.envs.standing` under its baseline, i.e. as ``simulate_standing``.
+    """
+    from legval.sim import envs
+    from legval.sim.biped import lower_equilibrium, predicted_forces
+    from legval.theory import standing as st
+
+    p1 = small_a_biped()
+    p2 = small_a_biped(mu=500.0)
+    j, delta, h = p2.nondimensional()
+    lift = st.liftoff(j, delta, h, -math.pi / 2, 0.5).to_si(p2)
+    w2 = float(st.to_si(p2, omega=0.5).omega)
+    phases = [("balancing about the lower equilibrium", p1, lower_equilibrium(p1) - amplitude, 0.0, balance,
+               speed),
+              (f"lifting off (theory: R_z = 0 at t = {lift.t:.4f} s)", p2, -math.pi / 2, w2,
+               (lift.t or 0.5) + 0.05, liftoff_speed)]
+    rec: VideoRecorder | None = None
+    numbers: list[dict[str, float]] = []
+    lines: list[str] = []
+    sim_time = 0.0
+    for label, p, th0, w0, duration, spd in phases:
+        env = envs.standing(p, th0, w0, time_limit=duration)
+        policy = envs.standing_baseline(env)
+        m, d = env.physics.model.ptr, env.physics.data.ptr
+        ts = env.reset()
+        mg = p.M * p.g
+        scale = 0.4 * p.H  # m per Mg: the static load is an arrow of 0.4 H
+        if rec is None:
+            rec = _biped_recorder(env, p, scale, width, height, fps, spd)
+        rec.new_segment(m, speed=spd)
+
+        def overlay(dd: mujoco.MjData, p=p, task=env.task, label=label, mg=mg, scale=scale, m=m) -> Overlay:
+            return _biped_overlay(m, dd, p, task.contact_forces / mg, scale, label)
+
+        rec.capture(d, overlay)
+        t_lift = None
+        while not ts.last():
+            ts = env.step(policy(ts))
+            if ts.last():
+                rec.new_segment()  # the final state is always shown
+            rec.capture(d, overlay)
+            if ts.discount == 0.0:
+                t_lift = d.time - m.opt.timestep  # the last step's force was the first N <= 0
+        sim_time += d.time
+        rz_theory = float(predicted_forces(p, np.array(d.qpos[2]), np.array(d.qvel[2]))[0])
+        numbers.append({"t_end": d.time, "liftoff_time": math.nan if t_lift is None else t_lift,
+                        "liftoff_theory": math.nan if lift.t is None else lift.t,
+                        "Rz_end": float(env.task.contact_forces[0, 1] / mg), "Rz_theory_end": rz_theory})
+        lines.append(f"{label}: " + (f"sim lift-off at t = {t_lift:.4f} s" if t_lift is not None
+                                     else f"stood {d.time:.3g} s"))
+        if t_lift is not None:  # hold the lift-off frame for a second
+            last = rec.frames[-1]
+            rec.frames.extend(_stamp(last, f"LIFT-OFF: sim t = {t_lift:.4f} s, theory {lift.t:.4f} s")
+                              for _ in range(int(fps)))
+    return finish(rec, path, fps, sim_time, "; ".join(lines), tuple(numbers))
+
+
+def _stamp(frame: np.ndarray, line: str) -> np.ndarray:
+    from legval.sim.render import draw_text
+
+    return draw_text(frame, [line], top=frame.shape[0] // 2)
+
+
+def _biped_recorder(env: Any, p: Any, scale: float, width: int, height: int, fps: float,
+                    speed: float) -> VideoRecorder:
+    m, d = env.physics.model.ptr, env.physics.data.ptr
+    mujoco.mj_forward(m, d)
+    pts = np.array([[0.0, -1.5 * p.d - 0.05, 0.0], [0.0, 1.5 * p.d + 0.05, 0.0],
+                    [0.0, 0.0, p.H + 1.3 * p.rho], [0.0, p.d, scale * 1.3]])
+    cam = frame_camera(m, d.qpos.copy(), aspect=width / height, points=pts, margin=1.2)
+    return VideoRecorder(m, width, height, fps=fps, speed=speed, camera=cam)
+
+
+def _biped_overlay(m: mujoco.MjModel, d: mujoco.MjData, p: Any, forces_mg: np.ndarray, scale: float,
+                   label: str) -> Overlay:
+    from legval.models.biped import qpos_index
+    from legval.sim.biped import predicted_forces
+
+    ith = qpos_index(m, "theta")
+    th, om = float(d.qpos[ith]), float(d.qvel[m.jnt_dofadr[m.joint("theta").id]])
+    rz_th, ry_th = (float(v) for v in predicted_forces(p, np.array(th), np.array(om)))
+    ry, rz = forces_mg[0]
+    foot = d.site_xpos[m.site("foot1").id] - np.array([0.0, 0.0, float(m.geom("foot1").size[0])])
+    text = [f"Beletsky & Golubitskaya biped: {label}", f"t = {d.time:.4f} s, theta = {th:.4f} rad, "
+            f"theta' = {om:.3f} rad/s", f"sim: R_z = {rz:.4f} Mg, R_y = {ry:+.4f} Mg",
+            f"theory (1.8) at this state: R_z = {rz_th:.4f} Mg, R_y = {ry_th:+.4f} Mg"]
+    arrows = (Arrow(foot, np.array([0.0, ry, rz]) * scale, width=0.004),) if rz > 0 else ()
+    return Overlay(text=text, arrows=arrows, highlight=("foot1",))
+
+
+# --------------------------------------------------------------------------------------------
+# Walking in place (§5): the support foot highlighted
+# --------------------------------------------------------------------------------------------
+
+def walking_video(path: str | Path, *, kind: str = "4", fraction: float = 0.4, switches: int = 4,
+                  width: int = 640, height: int = 480, fps: float = 30.0, speed: float = 0.25) -> VideoInfo:
+    """The biped walking in place: support switching at θ = 0 (``controllers.walking``).
+
+    The biped of controllability type ``kind`` (``legval.experiments.biped.walking.TYPE_SETS``, ρ = 0.4 m)
+    starts at θ = 0 with θ' at ``fraction`` of the largest switching speed and walks for
+    ``switches`` support changes, as :func:`legval.sim.envs.walking` under its baseline (i.e.
+    as ``simulate_walking``). On screen: the support foot highlighted, the ground force on
+    each loaded foot (arrows, in units of Mg), θ, θ', the switch count, and the measured half
+    period (switch to switch) beside the quadrature's step time (``theory.walking.step_time``).
+    """
+    from legval.experiments.biped.cases import TYPE_SETS, si_params
+    from legval.sim import envs
+    from legval.theory import walking as wk
+
+    j, delta, h = TYPE_SETS[kind]
+    p = si_params(j, delta, h)
+    w0 = fraction * wk.boundary(j, delta, h).omega_switch / p.time_scale
+    step = wk.step_time(j, delta, h, w0 * p.time_scale, unilateral=False) * p.time_scale
+    env = envs.walking(p, w0, time_limit=(switches + 0.5) * step)
+    policy = envs.walking_baseline(env)
+    m, d = env.physics.model.ptr, env.physics.data.ptr
+    ts = env.reset()
+    mg, scale = p.M * p.g, 0.4 * p.H  # N; m per Mg
+    pts = np.array([[0.0, -1.5 * p.d - 0.1, 0.0], [0.0, 1.5 * p.d + 0.1, 0.0],
+                    [0.0, 0.0, p.H + 1.3 * p.rho], [0.0, 0.0, 1.3 * scale]])
+    mujoco.mj_forward(m, d)
+    cam = frame_camera(m, d.qpos.copy(), aspect=width / height, points=pts, margin=1.2)
+    rec = VideoRecorder(m, width, height, fps=fps, speed=speed, camera=cam)
+    task = env.task
+
+    def overlay(dd: mujoco.MjData) -> Overlay:
+        ctrl = task.controller
+        th, om = float(dd.qpos[2]), float(dd.qvel[2])
+        sw = ctrl.switch_times
+        half = f"{sw[-1] - sw[-2]:.4f} s" if len(sw) >= 2 else "-"
+        text = [f"Beletsky & Golubitskaya: walking in place, type {kind}, support leg {ctrl.support} "
+                "(highlighted)", f"t = {dd.time:.4f} s, theta = {th:+.4f} rad, theta' = {om:+.3f} rad/s",
+                f"switches {len(sw)}; last step {half}, quadrature step time {step:.4f} s"]
+        arrows = []
+        for k in (1, 2):
+            fy, fz = task.contact_forces[k - 1] / mg
+            if fz > 0:
+                foot = dd.site_xpos[m.site(f"foot{k}").id] - [0.0, 0.0, float(m.geom(f"foot{k}").size[0])]
+                arrows.append(Arrow(foot, np.array([0.0, fy, fz]) * scale, width=0.006))
+        leg = ctrl.support  # the whole support leg is highlighted: its 1 cm foot alone is hard to see
+        return Overlay(text=text, arrows=tuple(arrows),
+                       highlight=(f"thigh{leg}", f"shank{leg}", f"foot{leg}"))
+
+    rec.capture(d, overlay)
+    while not ts.last():
+        ts = env.step(policy(ts))
+        rec.capture(d, overlay)
+    sw = np.asarray(task.controller.switch_times)
+    measured = float(np.mean(np.diff(sw))) if sw.size >= 2 else math.nan
+    fell = ts.discount == 0.0
+    numbers = ({"switches": float(sw.size), "step_time": measured, "step_time_theory": step,
+                "fell": float(fell)},)
+    summary = (f"type {kind}: {sw.size} switches, mean step {measured:.5g} s vs quadrature {step:.5g} s"
+               + (" (fell)" if fell else ""))
+    return finish(rec, path, fps, float(d.time), summary, numbers)

@@ -1,0 +1,88 @@
+"""legval: two classic analytic results of walking-robot mechanics checked in MuJoCo.
+
+The public face. Everything a user needs is importable from here, and these names stay stable
+across internal moves::
+
+    from legval import LegParams, max_friction, friction_bound        # Bolotnik & Kumakshev (1997)
+    from legval import BipedParams                                    # Beletsky & Golubitskaya
+    from legval import simulate_static, simulate_standing, simulate_walking, envs
+
+The analytic names come from :mod:`legval.theory` (numpy/scipy only); the simulation names
+(``simulate_*``, ``envs``) import MuJoCo and are loaded on first use, so ``import legval`` and
+``legval --help`` stay light. Every error raised on bad input or a failed run is a subclass of
+:class:`LegvalError` (a :class:`ValueError`).
+
+Layers, each importing only those before it: ``legval.theory`` -> ``legval.models`` ->
+``legval.controllers`` -> ``legval.sim`` -> ``legval.experiments`` -> ``legval`` (this face,
+``legval.cli``).
+"""
+
+from __future__ import annotations
+
+import importlib
+from importlib import metadata as _metadata
+from typing import Any
+
+from legval.sim import use_headless_gl  # sets MUJOCO_GL=egl (when unset) before MuJoCo is imported
+from legval.theory.errors import (
+    InfeasibleTorqueLimitsError,
+    InvalidParameterError,
+    LegvalError,
+    LiftOffAtStartError,
+    ModelError,
+    SimulationDivergedError,
+    SingularConfigurationError,
+    UnreachableFootError,
+)
+from legval.theory.standing import BipedParams
+from legval.theory.static_force import LegParams, friction_bound, max_friction
+
+use_headless_gl()
+
+try:
+    __version__ = _metadata.version("legval")
+except _metadata.PackageNotFoundError:  # pragma: no cover - running from a source tree
+    __version__ = "0+unknown"
+
+#: name -> (module, attribute or None for the module itself), imported on first access
+_LAZY: dict[str, tuple[str, str | None]] = {
+    "simulate_static": ("legval.sim.static", "simulate_static"),
+    "simulate_standing": ("legval.sim.biped", "simulate_standing"),
+    "simulate_walking": ("legval.sim.walking", "simulate_walking"),
+    "envs": ("legval.sim.envs", None),
+}
+
+__all__ = [
+    "BipedParams",
+    "InfeasibleTorqueLimitsError",
+    "InvalidParameterError",
+    "LegParams",
+    "LegvalError",
+    "LiftOffAtStartError",
+    "ModelError",
+    "SimulationDivergedError",
+    "SingularConfigurationError",
+    "UnreachableFootError",
+    "__version__",
+    "envs",
+    "friction_bound",
+    "max_friction",
+    "simulate_standing",
+    "simulate_static",
+    "simulate_walking",
+]
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        module, attr = _LAZY[name]
+        value = importlib.import_module(module)
+        if attr is not None:
+            value = getattr(value, attr)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'legval' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
