@@ -10,10 +10,14 @@ One compiled model per distinct (leg, γ, settings): the model of another foot p
 in the keyframe pose and in the foot/plane offsets of the pre-load (:func:`models.leg.build` uses
 the pose for nothing else), so each case gets a copy of that model with those fields rewritten.
 
-The contact force is read the way a plain ``mj_step`` loop leaves it: after a step, ``data`` holds
-the constraint forces computed at the state *before* that step, so F, N are evaluated by
-``mj_forward`` at the second-to-last recorded state (its solver warm start differs from the loop's:
-agreement is to the solver tolerance, not bitwise).
+Every quantity is read the way the plain ``mj_step`` loop of :func:`sim.static.run_static` leaves
+it: after a run of k ≥ 1 steps, ``data`` holds the kinematics, contacts and constraint forces
+computed at the state *before* the last step (after k − 1 steps), so the foot positions of the
+hold window and the end, the contact and F, N are all evaluated at those states (:func:`_verdict`).
+The trajectories are the same computation (``Rollout.rollout`` steps with ``mj_step`` from the same
+state, warm start and controls): the foot positions, hence displacement and slip speed, agree
+bitwise. F, N re-solve the constraint at that state with another solver warm start: they agree to
+the solver tolerance, not bitwise.
 """
 
 from __future__ import annotations
@@ -110,23 +114,31 @@ def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepar
 def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, n_hold: int,
              data: mujoco.MjData) -> StaticRun:
     """Read a case's rollout states (``data``: scratch MjData of a model of the same sizes; every
-    field read here is set from the state first)."""
+    field read here is set from the state first).
+
+    ``states[i]`` is the state after i + 1 steps. Each reading is taken at the state the loop's
+    ``data`` shows after the same number of steps (see the module docstring): after k steps, the
+    state after max(k − 1, 0) steps (k = 0: the pre-loaded start, which ``preload`` left forwarded).
+    Reading the state after k steps instead shifts x_hold and x_end by one step (0.5 ms): a sliding
+    foot moves by up to centimetres in that time.
+    """
     model = p.model
     dt = model.opt.timestep
     if not np.all(np.isfinite(states)):
         raise SimulationDivergedError(f"the static run of case x={case.x} m, gamma={case.gamma}, "
                                       f"M1={case.M1}, M2={case.M2} diverged (non-finite rollout state)")
+    traj = np.concatenate([p.state0[None, :], states])  # traj[k]: the state after k steps
 
-    def at(i: int, forward: bool = False) -> None:
-        mujoco.mj_setState(model, data, states[i], _STATE)
+    def after(k: int, forward: bool = False) -> None:
+        """``data`` as the loop leaves it after k steps."""
+        mujoco.mj_setState(model, data, traj[max(k - 1, 0)], _STATE)
         data.ctrl[:] = p.ctrl
         (mujoco.mj_forward if forward else mujoco.mj_kinematics)(model, data)
 
-    at(n_settle - 1)
+    after(n_settle)
     x_hold = foot_x(model, data)
-    at(n_settle + n_hold - 1)
+    after(n_settle + n_hold, forward=True)
     x_end = foot_x(model, data)
-    at(n_settle + n_hold - 2, forward=True)  # the forces a plain mj_step loop leaves in data
     F, N, _ = contact_force_paper(model, data)
     slip_speed = abs(x_end - x_hold) / (n_hold * dt)
     displacement = x_end - p.x_start

@@ -1,9 +1,8 @@
-"""sim.batch: the batched rollout gives the same F, N and stick/slip verdicts as simulate_static."""
+"""sim.batch: the batched rollout gives simulate_static's F, N, trajectory and stick/slip verdicts."""
 
 import pytest
 from numpy.testing import assert_allclose
 
-from legval.experiments.bench.core import STATIC_LP_LEG
 from legval.sim.batch import StaticCase, simulate_static_batch
 from legval.sim.static import simulate_static, torques_on_path
 from legval.theory.errors import InvalidParameterError, ModelError
@@ -12,10 +11,14 @@ from legval.theory.static_force import LegParams, max_friction
 HEAVY = LegParams.uniform_rods(l1=0.15, l2=0.19, m1=0.3, m2=0.3, delta=0.1, mu=0.5, h=0.24,
                                M1max=43.0, M2max=30.0)
 
+#: the Fig. 2 leg (l2 = 0.17 m) with light uniform links on a slightly tilted plane (SI)
+LIGHT = LegParams.uniform_rods(l1=0.15, l2=0.17, m1=0.3, m2=0.3, delta=0.05, mu=0.2, h=0.24, M1max=43.0,
+                               M2max=8.6)
+
 
 def _cases():
     out = []
-    for p, gamma, x in ((STATIC_LP_LEG, 1, -0.1), (STATIC_LP_LEG, 1, 0.15), (HEAVY, -1, 0.05)):
+    for p, gamma, x in ((LIGHT, 1, -0.1), (LIGHT, 1, 0.15), (HEAVY, -1, 0.05)):
         o = max_friction(p, x, gamma)
         out.append(StaticCase(p, x, gamma, float(o.M1), float(o.M2)))            # at the optimum: sticks
         out.append(StaticCase(p, x, gamma, *torques_on_path(p, x, gamma, 1.02)))  # 2 % past: slips
@@ -37,18 +40,48 @@ def test_same_verdicts(both):
 
 
 def test_same_forces(both):
+    """F, N at the end and the pre-load: the same up to a re-solve of the constraint.
+
+    Tolerance 1e-9 relative + 1e-9 N: the batch reads F, N by ``mj_forward`` at the state where the
+    loop's last ``mj_step`` solved them, but with another solver warm start, so they agree to the
+    solver tolerance (1e-12) times the load, not bitwise. Measured (mujoco 4.0.1 and 4.1.0): at most
+    8e-11 N (the whirling case x = 0.15, γ = 1, 2 % past the optimum, whose foot strikes the plane
+    with F = 36 N at the end on 4.1.0), ≤ 3e-14 N in the other cases. The pre-load is the same
+    bracketing and Brent solve on the same model on both paths: measured bitwise equal, rtol 1e-12.
+    """
     cases, batch, loop = both
     for c, b, r in zip(cases, batch, loop, strict=True):
         ids = f"x={c.x}, gamma={c.gamma}, M=({c.M1:.4g}, {c.M2:.4g})"
-        # identical initial state and steps; the force read-out re-solves the constraint at the last
-        # pre-step state with another warm start: equal to the solver tolerance (1e-12) — 1e-9 abs in N
         assert_allclose([b.F, b.N], [r.F, r.N], rtol=1e-9, atol=1e-9, err_msg=f"F, N for {ids}")
         assert_allclose([b.F_start, b.N_start, b.penetration], [r.F_start, r.N_start, r.penetration],
                         rtol=1e-12, err_msg=f"pre-load for {ids}")
-        if r.sticks:  # a held foot: the same equilibrium to 1e-12 m
-            assert_allclose(b.displacement, r.displacement, atol=1e-12, err_msg=f"displacement for {ids}")
-        else:  # a sliding foot amplifies the warm-start difference (measured 0.3 % over 2 cm): 2 %
-            assert_allclose(b.displacement, r.displacement, rtol=0.02, err_msg=f"slip distance for {ids}")
+
+
+def test_same_trajectory(both):
+    """Slip distance, slip speed and the end contact: the batch steps the loop's trajectory.
+
+    ``Rollout.rollout`` runs ``mj_step`` from the loop's pre-loaded state with its warm start and
+    controls, and the batch reads each quantity at the state where the loop's ``data`` stands, so
+    these agree to round-off of the read-out: rtol 1e-12, atol 1e-15 m (m/s). Measured: bitwise
+    equal in all six cases on mujoco 4.0.1 and 4.1.0.
+
+    No looser tolerance would measure anything physical. The slipping case x = 0.15, γ = 1 is not a
+    foot sliding to a stop: the foot leaves the plane within 0.05 s and the leg whirls (the hip
+    turns over 20 times in 1.5 s, striking the plane again and again), a chaotic motion. Measured
+    with the loop alone, 1e-15 rad added to q1 at t = 0 changes its slip distance by 86 % (4.1.0)
+    to 20× (4.0.1), and the loop's own slip distance is +0.021 m on 4.0.1 and −0.142 m on 4.1.0:
+    any difference of the trajectories shows as O(1), so a per-cent tolerance would only pass by
+    chance. What is robust about this case is its verdict (slip speed 0.01-0.5 m/s under those
+    perturbations, against the 1e-6 m/s threshold), checked by test_same_verdicts.
+    """
+    cases, batch, loop = both
+    for c, b, r in zip(cases, batch, loop, strict=True):
+        ids = f"x={c.x}, gamma={c.gamma}, M=({c.M1:.4g}, {c.M2:.4g})"
+        assert_allclose([b.displacement, b.slip_speed, b.depth_end],
+                        [r.displacement, r.slip_speed, r.depth_end], rtol=1e-12, atol=1e-15,
+                        err_msg=f"displacement, slip speed, end depth for {ids}")
+        assert b.in_contact == r.in_contact, f"end contact for {ids}"
+        assert (b.settle_time, b.hold_time) == (r.settle_time, r.hold_time), f"windows for {ids}"
 
 
 def test_bad_input():
@@ -56,7 +89,7 @@ def test_bad_input():
         simulate_static_batch([])
     with pytest.raises(InvalidParameterError, match="nthread"):
         simulate_static_batch(_cases()[:1], nthread=0)
-    p = STATIC_LP_LEG
+    p = LIGHT
     with pytest.raises(ModelError, match=r"\(1.18\)"):  # torques pulling the foot off the plane
         o = max_friction(p, 0.05, 1)
         simulate_static_batch([StaticCase(p, 0.05, 1, -float(o.M1) * 5, -float(o.M2) * 5)])
@@ -64,7 +97,7 @@ def test_bad_input():
 
 def test_errors_report_keeps_the_good_cases(both):
     cases, _, loop = both
-    p = STATIC_LP_LEG
+    p = LIGHT
     o = max_friction(p, 0.05, 1)
     bad = StaticCase(p, 0.05, 1, -float(o.M1) * 5, -float(o.M2) * 5)  # lifts the foot: N < 0 (1.18)
     out = simulate_static_batch([cases[0], bad, cases[1]], errors="report")
