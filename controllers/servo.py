@@ -1,11 +1,11 @@
-"""Servo-constraint controller of the biped (Beletsky & Golubitskaya, seed 001, eq. (1.7)).
+"""Servo-constraint controller of the biped (Beletsky & Golubitskaya, eq. (1.7)).
 
 The support leg's hip O and foot S must stay fixed. The controller applies
 
 * feedforward: the hip torque of (1.7) and the leg-length force of the massless leg, both
   computed by :mod:`theory.standing` from the measured (θ, θ');
 * feedback: the correction that makes the hip point O accelerate as Ö = −kp·ΔO − kd·Ȯ
-  (Cartesian stabilization of O, MUJOCO-NOTES "Biped on one light leg"). Each step the two
+  (Cartesian stabilization of O, docs/contact-model.md, "Biped"). Each step the two
   support actuators (hip torque, leg force) are solved from MuJoCo's own constrained response
   (two extra acceleration-stage evaluations, exact because the response is affine in ctrl while
   the contact stays in the interior of the friction cone).

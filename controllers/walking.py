@@ -1,4 +1,4 @@
-"""Two-leg switching controller for walking in place (Beletsky & Golubitskaya, seed 001, §5).
+"""Two-leg switching controller for walking in place (Beletsky & Golubitskaya, §5).
 
 The support is on the side the body leans to: leg 1 (foot at +d) while θ < 0, leg 2 (foot at −d)
 while θ > 0, i.e. y_s = −δ·sign θ (theory.walking; the printed "δ sign θ" has the wrong sign,

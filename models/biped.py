@@ -1,4 +1,4 @@
-"""Builder of the biped of Beletsky & Golubitskaya (seed 001): ``BipedParams -> mujoco.MjModel``.
+"""Builder of the biped of Beletsky & Golubitskaya: ``BipedParams -> mujoco.MjModel``.
 
 The canonical MJCF is ``models/biped.xml`` (read its header for the frames). :func:`build` loads
 it into a :class:`mujoco.MjSpec` and edits masses, inertia, the hip height H, the leg geometry

@@ -1,5 +1,5 @@
 <!--
-  Biped of Beletsky & Golubitskaya (seed 001): a heavy rigid body on two identical light
+  Biped of Beletsky & Golubitskaya: a heavy rigid body on two identical light
   telescopic legs hinged at the hip point O, point feet on a level floor (unilateral contact
   with Coulomb friction mu). The body is NOT attached to the world: planar slides y, z and a
   hinge about x at O; only the support foot's contact holds it.

@@ -182,12 +182,15 @@ PRELOAD_SPAN = 0.2
 
 
 def preload_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, theta0: float,
-                 omega0: float, controller: Any, support: int, swing_phi: float, swing_s: float,
-                 solve: bool = True) -> float:
+                 omega0: float, controller: Any, servo: StandingServo, solve: bool = True) -> float:
     """:func:`set_pose` with the support foot's penetration solved (brentq) so that the foot
     centre's vertical acceleration under the controller's first control is zero: the soft contact
     then starts in equilibrium at the normal force the controller needs (no impact transient).
     ``solve=False`` starts with the foot just touching.
+
+    ``servo`` is the support leg's servo: its ``support`` is the support leg and its current
+    swing targets (``swing_phi``, ``swing_s``, which the controller may move as it runs) place
+    the swing leg at every trial pose.
 
     Returns:
         The penetration (m).
@@ -196,7 +199,7 @@ def preload_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.Bi
         ModelError: no pre-load in [0, PRELOAD_SPAN·H] puts the foot in equilibrium.
     """
     def pose(pen: float) -> None:
-        set_pose(model, data, params, theta0, omega0, support, pen, swing_phi, swing_s)
+        set_pose(model, data, params, theta0, omega0, servo.support, pen, servo.swing_phi, servo.swing_s)
 
     if not solve:
         pose(0.0)
@@ -204,7 +207,7 @@ def preload_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.Bi
 
     def residual(pen: float) -> float:
         pose(pen)
-        return foot_normal_acc(model, data, controller, support)
+        return foot_normal_acc(model, data, controller, servo.support)
 
     hi = PRELOAD_SPAN * params.H
     lo_val, hi_val = residual(0.0), residual(hi)
@@ -221,8 +224,7 @@ def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.B
                   omega0: float, servo: StandingServo, solve: bool = True) -> float:
     """The standing start: :func:`preload_pose` on the servo's support leg, the swing leg at the
     servo's targets. Returns the penetration (m); raises ModelError as :func:`preload_pose`."""
-    return preload_pose(model, data, params, theta0, omega0, servo, servo.support, servo.swing_phi,
-                        servo.swing_s, solve=solve)
+    return preload_pose(model, data, params, theta0, omega0, servo, servo, solve=solve)
 
 
 def check_finite(model: mujoco.MjModel, data: mujoco.MjData) -> None:

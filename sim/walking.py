@@ -98,8 +98,7 @@ def initial_walking_state(model: mujoco.MjModel, data: mujoco.MjData, params: st
     """The walking start θ = 0, dθ/dt = ω0 on ``ctrl.support``, the foot pre-loaded
     (:func:`legval.sim.biped.preload_pose`); the swing leg retracted over the mirrored point.
     Returns the penetration (m)."""
-    servo = ctrl.servos[ctrl.support]
-    return preload_pose(model, data, params, 0.0, omega0, ctrl, ctrl.support, servo.swing_phi, servo.swing_s)
+    return preload_pose(model, data, params, 0.0, omega0, ctrl, ctrl.servos[ctrl.support])
 
 
 def check_walking_inputs(params: standing.BipedParams, omega0: float, n_steps: int) -> None:

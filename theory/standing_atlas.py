@@ -1,6 +1,6 @@
-"""Phase curves and the friction the foot needs — helpers around :mod:`theory.standing` (seed 001).
+"""Phase curves and the friction the foot needs — helpers around :mod:`theory.standing`.
 
-Beyond the paper (issue 4 §3): the paper treats the foot as a unilateral point contact that is
+Beyond the paper: the paper treats the foot as a unilateral point contact that is
 lost only when R_z = 0. A real foot has a finite friction coefficient μ; it slips as soon as the
 ratio |R_y|/R_z it needs reaches μ. Since R_y stays finite where R_z → 0 (generically), the
 needed friction grows without bound before lift-off, so for every finite μ the foot slips first.

@@ -1,4 +1,4 @@
-"""Walking in place on two legs — §5 of Beletsky & Golubitskaya (seed ``001_e61d58d1d54209be``).
+"""Walking in place on two legs — §5 of Beletsky & Golubitskaya.
 
 The body of :mod:`theory.standing` stands alternately on the foot at S = (+d, 0) and on its mirror
 image (−d, 0). The support is always on the side the body leans to: with C = O + ρ(−sin θ, cos θ)

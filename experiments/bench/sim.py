@@ -32,7 +32,7 @@ from legval.sim.batch import StaticCase, prepare, simulate_static_batch
 from legval.sim.static import HOLD_TIME, SETTLE_TIME, quiet_mujoco_warnings
 from legval.theory.static_force import max_friction
 
-#: the issue's target: batched sweep ≥ 80 % of the bare rollout's steps/s
+#: the target: batched sweep ≥ 80 % of the bare rollout's steps/s
 STATIC_ROLLOUT_TARGET = 0.8
 
 
@@ -82,7 +82,7 @@ def bench_static_rollout(config: BenchConfig) -> BenchResult:
                  "compared": "max |F_sim/F* - 1| over the cases"})
 
 
-#: the issue's target: batched closed loop ≥ 50 % of bare mj_step's steps/s
+#: the target: batched closed loop ≥ 50 % of bare mj_step's steps/s
 SERVO_BATCH_TARGET = 0.5
 
 

@@ -80,7 +80,7 @@ def bench_static_lp(config: BenchConfig) -> BenchResult:
 #: (j, δ, h) of the lift-off benchmark: portrait а (stable lower equilibrium, no critical points),
 #: where initial states give a mix of bounded orbits and lift-offs
 STANDING_LIFTOFF_JDH = (1.5, 0.3, 0.8)
-#: the issue's size: 10⁴ lift-off predictions (``--points`` caps it further)
+#: the benchmark's size: 10⁴ lift-off predictions (``--points`` caps it further)
 STANDING_LIFTOFF_POINTS = 10_000
 
 

@@ -111,7 +111,7 @@ def theory_chunk(tasks: list[Row]) -> list[Row]:
 #: follow from (j, δ, h) by (1.1): J_C = (j − 1)Mρ², d = δρ, H = hρ
 SIM_M, SIM_RHO = 10.0, 0.5
 #: foot friction of the simulated cases: high, so that the foot lifts off before it slips (as
-#: R_z → 0, |R_y/R_z| → ∞: any finite μ slips first, MUJOCO-NOTES)
+#: R_z → 0, |R_y/R_z| → ∞: any finite μ slips first, measured)
 SIM_MU = 200.0
 #: simulated time after the predicted lift-off, and the horizon of cases that do not lift off (s)
 SIM_MARGIN, SIM_HORIZON = 0.01, 0.1

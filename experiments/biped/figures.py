@@ -1,4 +1,4 @@
-"""``legval figures standing``: Figs. 2–7 of Beletsky & Golubitskaya (seed 001), from theory.standing.
+"""``legval figures standing``: Figs. 2–7 of Beletsky & Golubitskaya, from theory.standing.
 
 * ``fig2`` — the regime map (Fig. 2): planes j = 1.5 and j = 3 on (δ, h) axes, coloured by
   :func:`theory.standing.classify` on a grid, with the surfaces δ = 1, h = (j − δ²)/√(1 − δ²)

@@ -1,4 +1,4 @@
-"""Standing on one unfixed leg in MuJoCo vs the theory of Beletsky & Golubitskaya (seed 001).
+"""Standing on one unfixed leg in MuJoCo vs the theory of Beletsky & Golubitskaya.
 
 The simulation is :func:`legval.sim.biped.simulate_standing` (also ``legval.simulate_standing``).
 ``legval standing`` runs the comparisons (oscillations, periods, R_z, lift-off, slip, leg mass)
@@ -51,7 +51,7 @@ CONTACTS: dict[str, ContactSettings] = {
 #: R_z(0) > 0.05 whose orbit reaches R_z = 0 (standing.liftoff) within 1 s are used
 LIFTOFF_GRID = (np.linspace(-2.4, -0.6, 7), np.array([-1.0, -0.5, 0.5, 1.0]))
 LEG_MASS_RATIOS = (1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1)
-#: the issue's θ target: max |θ_sim − θ_(1.2)| ≤ 1 % of the amplitude over the run (5 periods for
+#: the θ agreement target: max |θ_sim − θ_(1.2)| ≤ 1 % of the amplitude over the run (5 periods for
 #: the oscillation table, 1.6 for the leg-mass table)
 THETA_TARGET = 0.01
 #: the share of THETA_TARGET left to MuJoCo's time-step error: oscillation and leg-mass runs on
@@ -306,7 +306,7 @@ _CSV_FIELDS = {
 
 
 def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
-    """Worst-case numbers per table and contact setting, against the issue's targets."""
+    """Worst-case numbers per table and contact setting, against the agreement targets."""
     out: dict[str, Any] = {}
     for contact in CONTACTS:
         done = [r for r in rows if r["contact"] == contact and r["status"] == "ok"]

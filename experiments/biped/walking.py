@@ -1,4 +1,4 @@
-"""Walking in place in MuJoCo vs the glued portrait of Beletsky & Golubitskaya (seed 001, §5).
+"""Walking in place in MuJoCo vs the glued portrait of Beletsky & Golubitskaya (§5).
 
 The simulation is :func:`legval.sim.walking.simulate_walking` (also ``legval.simulate_walking``).
 ``legval walking`` runs one walk per type 1°–4° of the region of controllability (period vs
@@ -46,7 +46,7 @@ FRACTIONS = {"quick": (0.6,), "full": (0.3, 0.6, 0.9)}
 STEPS = {"quick": 6, "full": 22}
 #: outside-the-region starts: type 3, between the boundary's switching speed and √j (fraction of the gap)
 OUTSIDE = {"quick": (0.5,), "full": (0.25, 0.5, 0.75)}
-#: lift-off tolerance (the standing issue's): max(2 ms, 1 % of the predicted time)
+#: lift-off tolerance (as for standing): max(2 ms, 1 % of the predicted time)
 LIFTOFF_TOL = (2e-3, 0.01)
 #: friction of the outside-the-region starts (high: with finite μ the foot slips as R_z → 0)
 MU_LIFTOFF = 500.0
@@ -138,7 +138,7 @@ _FIELDS = {
 
 
 def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
-    """Targets of issue 6, measured: period within 0.5 % of the quadrature, ≥ 20 switches without a
+    """The walking targets, measured: period within 0.5 % of the quadrature, ≥ 20 switches without a
     fall in every type (--full; the quick run walks fewer), lift-off outside the region in tolerance.
     The targets are judged on the regulated walks; the unregulated ones (--full) show the drift."""
     walks = [r for r in rows if r["kind"] == "walk" and r["regulated"]]

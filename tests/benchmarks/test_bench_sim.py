@@ -7,7 +7,7 @@ from legval.experiments.bench.core import BENCHMARKS, BenchConfig
 def test_static_rollout_bench_simulates_the_optimum():
     (r,) = run(BenchConfig(points=10, baseline_points=1, repeat=1, progress=False), ["static-rollout"])
     assert r.details["sticks"] == "8/8", "every foot under its optimal torques must hold"
-    # static equilibrium makes F exact up to pose drift (~1e-5 relative, MUJOCO-NOTES)
+    # static equilibrium makes F exact up to pose drift (~1e-5 relative, measured)
     assert r.max_rel_diff < 1e-5, f"batched F vs F*: {r.max_rel_diff}"
     assert r.candidate_s > 0 and r.baseline_s > 0
 

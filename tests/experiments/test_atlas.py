@@ -61,7 +61,7 @@ def test_static_F_star_nondecreasing_in_M2max(static_run):
 def test_static_simulated_cases_stick_at_F_star(static_run):
     sim = [r for r in static_run[2] if r.get("sim_status")]
     assert len(sim) == 2 and all(r["sim_status"] == "ok" and r["sticks"] == "True" for r in sim)
-    # static equilibrium makes the contact force exact up to pose drift (~1e-5 relative, MUJOCO-NOTES)
+    # static equilibrium makes the contact force exact up to pose drift (~1e-5 relative, measured)
     assert_allclose(_num(sim, "F_sim"), _num(sim, "F_star"), rtol=1e-5, err_msg="simulated F vs F*")
 
 
@@ -132,7 +132,7 @@ def test_standing_simulated_cases_lift_off_when_theory_says(standing_rows):
         if r["reason"] == "BOUNDED":  # R_z > 0 on the whole orbit: no lift-off within the horizon
             assert r["t_liftoff_sim"] == "nan", f"simulated lift-off where theory has none: {r}"
         else:
-            # soft-contact lag (~2.5 time constants, MUJOCO-NOTES) and slip onset as R_z -> 0 shift the
+            # soft-contact lag (~2.5 time constants, measured) and slip onset as R_z -> 0 shift the
             # simulated zero of F_Z by ~0.5 ms (measured -0.48 ms at delta = 1.2, h = 2): 2 ms
             assert abs(float(r["t_liftoff_sim"]) - float(r["t_liftoff_theory"])) < 2e-3, f"lift-off time {r}"
 

@@ -105,7 +105,7 @@ def test_chosen_design_confirmed_in_mujoco(slow_scale):
     rows = design.confirm(SMALL, res.best, points=2 if slow_scale == "reduced" else 3)
     for r in rows:
         assert r["sticks_at_optimum"], f"foot slipped under the optimal torques at x = {r['x']}"
-        # static equilibrium: F exact up to pose drift (~1e-5 relative, MUJOCO-NOTES)
+        # static equilibrium: F exact up to pose drift (~1e-5 relative, measured)
         assert_allclose(r["F_sim"], r["F_star"], rtol=1e-5, err_msg=f"F at the optimum, x = {r['x']}")
         assert not r["sticks_above"], f"foot held 2 % past the Coulomb threshold at x = {r['x']}"
 

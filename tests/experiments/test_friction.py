@@ -1,4 +1,4 @@
-"""experiments/friction.py: the public simulate_static API, the maximality search and `legval friction`."""
+"""The simulate_static API (legval.sim.static), the maximality search and `legval friction`."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 import legval.experiments.leg.friction as friction
+import legval.sim.static as static_sim
 from legval.experiments.commands import main
 from legval.experiments.leg.friction import foot_positions
 from legval.sim.static import StaticResult, find_threshold, simulate_static, torques_on_path
@@ -104,7 +105,7 @@ def _no_sim(*_a, **_k):
 
 @pytest.mark.parametrize("case", ["unreachable", "singular", "knee-below", "box", "lifts-off", "no-settings"])
 def test_bad_input_fails_before_any_simulation(case: str, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(friction, "run_static", _no_sim)
+    monkeypatch.setattr(static_sim, "run_static", _no_sim)
     monkeypatch.setattr(friction, "build", _no_sim)
     if case == "unreachable":
         with pytest.raises(UnreachableFootError):
@@ -143,7 +144,7 @@ def test_cli_writes_tables_and_figures(tmp_path, capsys) -> None:
                "--out", str(out), "--quiet", "--json"])
     assert rc == 0
     summary = json.loads(capsys.readouterr().out)["summary"]
-    # agreement measured ≤ 1e-13 over the quick sweep; the issue's target is 1e-4
+    # agreement measured ≤ 1e-13 over the quick sweep; the agreement target is 1e-4
     assert summary["chosen"]["max_abs_rel_err_F"] < 1e-9 and summary["chosen"]["max_abs_rel_err_N"] < 1e-9
     assert summary["chosen"]["stuck_at_optimum"] == summary["chosen"]["cases"] == 2
     assert summary["default"]["cases"] == 2, "MuJoCo's defaults reported beside the chosen settings"
@@ -168,7 +169,7 @@ def test_foot_positions_are_feasible_and_span_the_reach() -> None:
 
 @pytest.mark.slow
 def test_sweep_meets_the_issue_targets(slow_scale: str) -> None:
-    """The issue's targets: |F/F*-1|, |N/N*-1| <= 1e-4 at the optimum, threshold within 0.2 %."""
+    """The agreement targets: |F/F*-1|, |N/N*-1| <= 1e-4 at the optimum, threshold within 0.2 %."""
     kwargs = ({"full": True} if slow_scale == "full"
               else {"select": "heavy|Fig4", "threshold_points": 1, "with_default": False})
     result = friction.run(points=15, **kwargs)

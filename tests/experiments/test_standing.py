@@ -1,4 +1,4 @@
-"""simulate_standing (issue 5's public API) vs the theory of Beletsky & Golubitskaya §1–§3."""
+"""simulate_standing (the public API) vs the theory of Beletsky & Golubitskaya §1–§3."""
 
 from __future__ import annotations
 
@@ -38,7 +38,7 @@ def test_portraits_of_the_parameter_sets() -> None:
 def test_normal_and_tangential_force_follow_the_theory(oscillation: StandingResult) -> None:
     rz, ry = predicted_forces(SMALL_A, oscillation.theta, oscillation.omega)
     # measured max |dR_z| = 6.1e-7, |dR_y| = 2.1e-6 over these 2 periods (leg_mass/M = 1e-3, the soft
-    # contact of a light foot); 2e-5 bounds them 10x (the issue's target is 0.01)
+    # contact of a light foot); 2e-5 bounds them 10x (the agreement target is 0.01)
     assert_allclose(oscillation.Rz, rz, atol=2e-5, err_msg="R_z (units Mg) vs (1.8) at the measured state")
     assert_allclose(oscillation.Ry, ry, atol=2e-5, err_msg="R_y (units Mg) vs theory at the measured state")
     assert oscillation.Rz.min() > 0.5, "the run stays well inside R_z > 0"
@@ -55,7 +55,7 @@ def test_normal_and_tangential_force_follow_the_theory(oscillation: StandingResu
 def test_theta_follows_the_equation_of_motion(oscillation: StandingResult) -> None:
     theta, _ = ode_trajectory(SMALL_A, oscillation.theta[0], 0.0, oscillation.t)
     # measured max |dtheta| = 0.07 % of the amplitude over these 2 periods (halves with dt: MuJoCo's
-    # first-order integrator); 0.5 % bounds it 7x, the issue's target is 1 % over 5 periods
+    # first-order integrator); 0.5 % bounds it 7x, the agreement target is 1 % over 5 periods
     assert_allclose(oscillation.theta, theta, atol=0.005 * AMPLITUDE, err_msg="theta(t) vs ODE (1.2) (rad)")
 
 
@@ -64,7 +64,7 @@ def test_period_matches_the_quadrature(oscillation: StandingResult) -> None:
     exact = standing.period_lower(j, delta, h, AMPLITUDE) * SMALL_A.time_scale
     sim, n = measured_period(oscillation.t, oscillation.theta, lower_equilibrium(SMALL_A))
     assert n >= 1
-    # measured -2.6e-6 relative (portrait а); 1e-4 bounds it 40x (the issue's target is 0.5 %); the
+    # measured -2.6e-6 relative (portrait а); 1e-4 bounds it 40x (the agreement target is 0.5 %); the
     # linear period (2.3) is 1.0 % off at this amplitude, so the check resolves the amplitude effect
     assert_allclose(sim, exact, rtol=1e-4, err_msg="oscillation period (s) vs quadrature of (1.4)")
     linear = standing.period_lower_linear(j, delta, h) * SMALL_A.time_scale
@@ -86,7 +86,7 @@ def test_liftoff_time_matches_the_first_zero_of_rz() -> None:
     assert theory.t is not None
     r = simulate_standing(params, theta0, float(standing.to_si(params, omega=w0).omega), theory.t + 0.01)
     assert r.liftoff_time is not None and r.separated
-    # measured -0.08 ms (soft contact, time constant 0.5 ms); the issue's target is max(2 ms, 1 %)
+    # measured -0.08 ms (soft contact, time constant 0.5 ms); the agreement target is max(2 ms, 1 %)
     assert abs(r.liftoff_time - theory.t) < max(2e-3, 0.01 * theory.t), (r.liftoff_time, theory.t)
 
 
@@ -116,7 +116,7 @@ def test_bad_input_is_refused_before_simulating() -> None:
 
 @pytest.mark.slow
 def test_five_periods_in_portraits_a_and_g(slow_scale: str) -> None:
-    """The issue's targets over 5 periods: theta within 1 % of the amplitude, period 0.5 %, R_z 0.01."""
+    """The agreement targets over 5 periods: theta within 1 % of the amplitude, period 0.5 %, R_z 0.01."""
     cases = [SMALL_A] if slow_scale == "reduced" else [SMALL_A, PORTRAIT_G]
     for params in cases:
         j, delta, h = params.nondimensional()
@@ -154,7 +154,7 @@ def test_case_contact_refines_only_the_chosen_step_of_oscillation_runs() -> None
 @pytest.mark.slow
 def test_five_periods_near_a_critical_angle(slow_scale: str) -> None:
     """g-narrow (portrait г, Φ(θ₁°) = 0.054), amplitude 0.1 rad, 5 periods on the refined step: the
-    issue's targets (at the fixed 0.1 ms step θ is 2.2 % off, all of it MuJoCo's step error)."""
+    agreement targets (at the fixed 0.1 ms step θ is 2.2 % off, all of it MuJoCo's step error)."""
     from legval.experiments.biped import standing as exp
 
     case = next(c for c in exp.oscillation_cases(False) if c.name == "g-narrow" and c.contact == "chosen")
@@ -189,7 +189,7 @@ def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:
     for name in ("oscillation.csv", "liftoff.csv", "theta_Rz.png", "phase_plane.png", "liftoff.png"):
         assert (tmp_path / name).stat().st_size > 0, name
     chosen = payload["summary"]["chosen"]
-    # the issue's targets (these cases over 5 periods in the quick run: theta 0.07 %, R_z 2.7e-7 Mg;
+    # the agreement targets (these cases over 5 periods in the quick run: theta 0.07 %, R_z 2.7e-7 Mg;
     # lift-off -0.03 ms)
     assert chosen["theta_err_over_amplitude_max"] < 0.01
     assert chosen["Rz_err_max"] < 0.01

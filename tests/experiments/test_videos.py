@@ -39,7 +39,7 @@ def test_leg_video_shows_the_optimum_holding_and_the_overshoot_slipping(leg):
     p = fig2_leg()
     opt = max_friction(p, 0.05, 1)
     hold, slip = leg.numbers
-    # phase 1 is the optimum: the sim's F, N equal F*, N* to issue 3's 1e-4 (same static start
+    # phase 1 is the optimum: the sim's F, N equal F*, N* to the friction target 1e-4 (same static start
     # as legval.experiments.leg.friction) and the foot holds to < 10 um (sim.static's stick displacement)
     np.testing.assert_allclose([hold["F"], hold["N"]], [float(opt.F), float(opt.N)], rtol=1e-4,
                                err_msg="F, N shown at the optimum")
@@ -75,7 +75,7 @@ def test_standing_video_shows_balance_and_the_predicted_liftoff(tmp_path):
     assert len(frames) == info.frames and np.all(frames.reshape(len(frames), -1).std(axis=1) > 10)
     balance, lift = info.numbers
     assert math.isnan(balance["liftoff_time"]), "the balancing phase lifted off"
-    # issue 5's lift-off target: within max(2 ms, 1 % of the time to lift-off) of the theory
+    # the lift-off target: within max(2 ms, 1 % of the time to lift-off) of the theory
     assert abs(lift["liftoff_time"] - lift["liftoff_theory"]) < max(2e-3, 0.01 * lift["liftoff_theory"]), lift
 
 
@@ -87,5 +87,5 @@ def test_walking_video_shows_the_walk_at_the_quadrature_step_time(tmp_path):
     assert len(frames) == info.frames and np.all(frames.reshape(len(frames), -1).std(axis=1) > 10)
     (walk,) = info.numbers
     assert walk["fell"] == 0.0 and walk["switches"] >= 2, walk
-    # issue 6's target: the period (here one step, switch to switch) within 0.5 % of the quadrature
+    # the walking target: the period (here one step, switch to switch) within 0.5 % of the quadrature
     assert abs(walk["step_time"] / walk["step_time_theory"] - 1) < 5e-3, walk

@@ -56,7 +56,7 @@ def test_walks_without_falling(t):
 
 @pytest.mark.parametrize("t", TYPES, ids=[f"type{t}" for t in TYPES])
 def test_period_and_switch_times_match_the_quadrature(t):
-    """Mean measured period within 0.5 % of the quadrature (issue 6 target; measured 0.1–0.3 % at
+    """Mean measured period within 0.5 % of the quadrature (the walking target; measured 0.1–0.3 % at
     ρ = 0.1 m: the soft contact and the 1e-3·M legs), and each switch k (k = 1, 2, ...) at k·τ_k·T
     from the start within 0.5 % of the elapsed time + 2 steps of dt (the hand-over happens on the
     control step after the crossing; switch times are interpolated to θ = 0)."""
@@ -99,7 +99,7 @@ def test_determinism():
 def test_start_outside_the_region_lifts_off_where_theory_predicts():
     """Type 3 between the boundary's switching speed and √j: theory (standing.liftoff on the first
     support) puts R_z = 0 inside the first step; the sim (μ = 500, so the foot does not slip first)
-    reports a fall by lift-off within the standing issue's tolerance max(2 ms, 1 %) (measured +0.35 ms:
+    reports a fall by lift-off within the lift-off tolerance max(2 ms, 1 %) (measured +0.35 ms:
     the soft contact's lag)."""
     j, delta, h = TYPE_SETS["3"]
     b = walking.boundary(j, delta, h)
@@ -152,7 +152,7 @@ def test_regulator_moves_the_switching_angle_only_slightly(t):
 
 @pytest.mark.slow
 def test_twenty_steps_without_falling(slow_scale):
-    """Issue 6 target: ≥ 20 consecutive support changes without a fall, period within 0.5 % of the
+    """The walking target: ≥ 20 consecutive support changes without a fall, period within 0.5 % of the
     quadrature (regulated). Without the regulator the same walk drifts: c changes by > 1 % over 20
     switches (measured −3.3 % for type 4 at 0.6; the soft contact's load transfer loses energy),
     so the regulator is needed for the 0.5 % target. Reduced: type 4 (the shortest step); full:

@@ -58,7 +58,7 @@ def test_preloaded_start_has_no_transient() -> None:
     traj, mg = _run(PARAMS, -3.0, 0.4, 0.02)
     rz, ry = predicted_forces(PARAMS, traj.theta, traj.omega)
     # measured |dR_z(0)| = 8.6e-8 (leg_mass/M = 1e-3); a zero-penetration start is off by O(1) (a 2 Mg
-    # spike, MUJOCO-NOTES): 1e-6 separates the two by far
+    # spike, measured): 1e-6 separates the two by far
     assert_allclose(traj.force[0, 1] / mg, rz[0], atol=1e-6, err_msg="R_z at t = 0")
     # over the first 20 ms: measured max 8.6e-8 for R_z, 6.1e-7 for R_y; 5e-6 bounds them 8x
     assert_allclose(traj.force[:, 1] / mg, rz, atol=5e-6, err_msg="R_z(t), first 20 ms")
@@ -80,7 +80,7 @@ def test_slip_onset_where_the_needed_friction_reaches_mu() -> None:
     traj, _ = _run(params, theta0, omega0, t_slip + 0.02)
     assert traj.slip_time is not None
     # the foot is still at rest up to the slip: friction saturates within the contact's time
-    # constant (0.5 ms); measured dt = -0.05 ms -> 1 ms bound (the lift-off target is 2 ms)
+    # constant (0.5 ms); measured dt = -0.05 ms -> 1 ms bound (the lift-off target is 2 ms)
     assert abs(traj.slip_time - t_slip) < 1e-3, (traj.slip_time, t_slip)
 
 

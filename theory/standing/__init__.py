@@ -1,4 +1,4 @@
-"""Standing on one unfixed leg — Beletsky & Golubitskaya (seed ``001_e61d58d1d54209be``).
+"""Standing on one unfixed leg — Beletsky & Golubitskaya.
 
 A heavy rigid body (mass M, centre of mass C at distance ρ from the hip O, moment of inertia J
 about O) stands on one massless leg whose hip O = (0, H) and foot S = (d, 0) are held fixed by
