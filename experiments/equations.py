@@ -1,0 +1,183 @@
+"""The equation ledger ``docs/equations.md``: read it and count its statuses.
+
+The ledger has one section per paper, headed ``## <title> (seed <id>)`` where ``<id>`` is the
+seed's file stem (``000_2bd186259faa4106``), each with one table
+
+    | eq. | what it is | status | evidence |
+
+and one row per numbered equation of the seed, in order. The status is one of :data:`STATUSES`.
+The evidence cites tests as ``tests/<path>.py::<test name>`` in backticks and links rows of
+``docs/errata.md`` as ``errata «<eq. cell of that row>»`` (a row of the errata ledger is named by
+its first cell, which is unique within its paper's table).
+
+Standard library only, so that the report can import it without the scientific stack.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+#: the four statuses of a ledger row
+STATUSES = ("confirmed", "corrected", "definition", "not checked")
+
+#: ``(seed 000_2bd186259faa4106)`` in a section heading of the ledger
+_SEED = re.compile(r"\(seed (\d{3}_[0-9a-f]{16})\)")
+#: ``(seed 000)`` in a section heading of docs/errata.md
+_ERRATA_SEED = re.compile(r"\(seed (\d{3})\)")
+#: an equation number in parentheses, e.g. ``(2.19)``
+_NUMBER = re.compile(r"\((\d+)\.(\d+)\)")
+#: a cited test: `tests/…/test_x.py::test_name` (optionally [param]) inside backticks
+_CITED_TEST = re.compile(r"`(tests/[\w/]+\.py)::(\w+)(?:\[[^\]`]*\])?`")
+#: a link to a row of docs/errata.md
+_ERRATA_LINK = re.compile(r"errata «([^»]+)»")
+#: a cell separator: a pipe not escaped as ``\|``
+_PIPE = re.compile(r"(?<!\\)\|")
+
+
+@dataclass(frozen=True)
+class LedgerRow:
+    """One row of the equation ledger.
+
+    Attributes:
+        number: the equation number without parentheses, e.g. ``"2.19"``.
+        what: what the equation is, in a few words.
+        status: one of :data:`STATUSES`.
+        evidence: the evidence cell as written (Markdown).
+        line: its line number in the file (1-based).
+    """
+
+    number: str
+    what: str
+    status: str
+    evidence: str
+    line: int
+
+    @property
+    def tests(self) -> list[tuple[str, str]]:
+        """The tests the evidence cites, as (path, function name)."""
+        return _CITED_TEST.findall(self.evidence)
+
+    @property
+    def errata(self) -> list[str]:
+        """The errata rows the evidence links (their first cells)."""
+        return [link.strip() for link in _ERRATA_LINK.findall(self.evidence)]
+
+
+@dataclass(frozen=True)
+class PaperLedger:
+    """The table of one paper: its seed id, the section title and the rows in file order."""
+
+    seed: str
+    title: str
+    rows: tuple[LedgerRow, ...]
+
+
+def _cells(line: str) -> list[str] | None:
+    """The cells of a Markdown table row, or None when ``line`` is not one."""
+    s = line.strip()
+    if not (s.startswith("|") and s.endswith("|")):
+        return None
+    return [c.strip() for c in _PIPE.split(s[1:-1])]
+
+
+def _is_header_or_rule(cells: list[str]) -> bool:
+    return cells[0] == "eq." or all(set(c) <= set("-: ") for c in cells)
+
+
+def parse_ledger(text: str) -> dict[str, PaperLedger]:
+    """Parse the text of an equation ledger; keyed by seed id, in file order.
+
+    Raises:
+        ValueError: a table row outside a paper's section, a row without four cells, an equation
+            cell that is not ``(N.M)``, an unknown status, or two sections for one seed — naming
+            the line.
+    """
+    papers: dict[str, PaperLedger] = {}
+    seed, title, rows = None, "", []
+
+    def close() -> None:
+        if seed is not None:
+            papers[seed] = PaperLedger(seed, title, tuple(rows))
+
+    for lineno, line in enumerate(text.splitlines(), start=1):
+        if line.startswith("## "):
+            close()
+            m = _SEED.search(line)
+            if not m:
+                raise ValueError(f"line {lineno}: a paper's heading must name its seed, "
+                                 f"'(seed <id>)'; got {line!r}")
+            seed, title, rows = m.group(1), line[3:].strip(), []
+            if seed in papers:
+                raise ValueError(f"line {lineno}: a second section for seed {seed}")
+            continue
+        cells = _cells(line)
+        if cells is None or _is_header_or_rule(cells):
+            continue
+        if seed is None:
+            raise ValueError(f"line {lineno}: a table row before any paper's heading")
+        if len(cells) != 4:
+            raise ValueError(f"line {lineno}: a ledger row has 4 cells (eq., what it is, status, "
+                             f"evidence); got {len(cells)}")
+        m = _NUMBER.fullmatch(cells[0])
+        if not m:
+            raise ValueError(f"line {lineno}: the eq. cell must be an equation number like (2.19); "
+                             f"got {cells[0]!r}")
+        if cells[2] not in STATUSES:
+            raise ValueError(f"line {lineno}: status must be one of {', '.join(STATUSES)}; "
+                             f"got {cells[2]!r}")
+        rows.append(LedgerRow(f"{m.group(1)}.{m.group(2)}", cells[1], cells[2], cells[3], lineno))
+    close()
+    return papers
+
+
+def read_ledger(path: str | Path) -> dict[str, PaperLedger]:
+    """:func:`parse_ledger` of the file at ``path`` (UTF-8)."""
+    return parse_ledger(Path(path).read_text(encoding="utf-8"))
+
+
+def equation_counts(path: str | Path) -> dict[str, dict[str, int]]:
+    """How many equations of each paper have each status: {seed id: {status: count}}.
+
+    Every status of :data:`STATUSES` is present (0 where unused), in that order.
+
+    Raises:
+        ValueError: the ledger is malformed (see :func:`parse_ledger`).
+    """
+    counts = {}
+    for seed, paper in read_ledger(path).items():
+        counts[seed] = {s: sum(r.status == s for r in paper.rows) for s in STATUSES}
+    return counts
+
+
+def equation_numbers(text: str) -> list[str]:
+    """The equation numbers of a paper's text (e.g. a seed), unique, in numeric order.
+
+    Every parenthesized ``(N.M)`` counts: in these papers each number the text cites is one it
+    tags, so the cited and the tagged numbers are the same set.
+    """
+    found = {(int(a), int(b)) for a, b in _NUMBER.findall(text)}
+    return [f"{a}.{b}" for a, b in sorted(found)]
+
+
+def errata_entries(path: str | Path) -> dict[str, set[str]]:
+    """The rows of ``docs/errata.md`` by paper: {seed prefix ("000"): {first cells}}.
+
+    Raises:
+        ValueError: a table row before any heading that names its seed.
+    """
+    entries: dict[str, set[str]] = {}
+    seed = None
+    for lineno, line in enumerate(Path(path).read_text(encoding="utf-8").splitlines(), start=1):
+        if line.startswith("## "):
+            m = _ERRATA_SEED.search(line)
+            seed = m.group(1) if m else None
+            continue
+        cells = _cells(line)
+        if cells is None or _is_header_or_rule(cells):
+            continue
+        if seed is None:
+            raise ValueError(f"line {lineno}: an errata row outside a paper's '(seed NNN)' section")
+        entries.setdefault(seed, set()).add(cells[0])
+    return entries

@@ -1,0 +1,114 @@
+"""experiments/equations.py: the parser and the status counts of the equation ledger."""
+
+from __future__ import annotations
+
+import ast
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+from experiments import equations
+from experiments.equations import (
+    STATUSES,
+    equation_counts,
+    equation_numbers,
+    errata_entries,
+    parse_ledger,
+    read_ledger,
+)
+
+ROOT = Path(__file__).resolve().parents[2]
+
+SMALL = """# Ledger
+
+Some text with a number (9.9) outside any table.
+
+## First paper (seed 000_0123456789abcdef)
+
+| eq. | what it is | status | evidence |
+|---|---|---|---|
+| (1.1) | \\|x\\| ≤ 1 | confirmed | `tests/a.py::test_a`, `tests/b.py::test_b[case-1]` |
+| (1.2) | a rule | definition | definition of the rule |
+| (1.10) | a law | corrected | errata «(1.10), sign»: `tests/a.py::test_c` |
+
+## Second paper (seed 001_fedcba9876543210)
+
+| eq. | what it is | status | evidence |
+|---|---|---|---|
+| (2.1) | a law | not checked | needs a model we do not have |
+| (2.2) | a law | corrected | errata «§2 text» and errata «(2.2)» |
+"""
+
+
+def test_parse_ledger_reads_rows_in_order(tmp_path):
+    ledger = parse_ledger(SMALL)
+    assert list(ledger) == ["000_0123456789abcdef", "001_fedcba9876543210"]
+    first = ledger["000_0123456789abcdef"]
+    assert first.title == "First paper (seed 000_0123456789abcdef)"
+    assert [r.number for r in first.rows] == ["1.1", "1.2", "1.10"]
+    assert first.rows[0].what == "\\|x\\| ≤ 1", "an escaped pipe stays inside its cell"
+    assert first.rows[0].tests == [("tests/a.py", "test_a"), ("tests/b.py", "test_b")]
+    assert first.rows[2].errata == ["(1.10), sign"] and first.rows[2].line == 11
+    assert ledger["001_fedcba9876543210"].rows[1].errata == ["§2 text", "(2.2)"]
+    path = tmp_path / "ledger.md"
+    path.write_text(SMALL, encoding="utf-8")
+    assert read_ledger(path) == ledger
+
+
+def test_equation_counts_per_paper_and_status(tmp_path):
+    path = tmp_path / "ledger.md"
+    path.write_text(SMALL, encoding="utf-8")
+    counts = equation_counts(path)
+    assert counts == {
+        "000_0123456789abcdef": {"confirmed": 1, "corrected": 1, "definition": 1, "not checked": 0},
+        "001_fedcba9876543210": {"confirmed": 0, "corrected": 1, "definition": 0, "not checked": 1}}
+    assert all(list(c) == list(STATUSES) for c in counts.values()), "every status, in order"
+
+
+def test_equation_counts_of_the_repository_ledger():
+    counts = equation_counts(ROOT / "docs" / "equations.md")
+    numbers = json.loads((ROOT / "tests" / "data" / "equation_numbers.json").read_text(encoding="utf-8"))
+    assert {s: sum(c.values()) for s, c in counts.items()} == {s: len(v) for s, v in numbers.items()}
+
+
+@pytest.mark.parametrize("bad, match", [
+    ("| (1.1) | a | confirmed | x |", "before any paper"),
+    ("## P (seed 000_0123456789abcdef)\n| (1.1) | a | done | x |", "status must be one of"),
+    ("## P (seed 000_0123456789abcdef)\n| 1.1 | a | confirmed | x |", "equation number like"),
+    ("## P (seed 000_0123456789abcdef)\n| (1.1) | a | confirmed |", "4 cells"),
+    ("## P without a seed\n| (1.1) | a | confirmed | x |", "must name its seed"),
+    ("## P (seed 000_0123456789abcdef)\n## Q (seed 000_0123456789abcdef)", "second section"),
+], ids=["no-heading", "status", "number", "cells", "seedless-heading", "two-sections"])
+def test_malformed_ledger_raises_naming_the_line(bad, match, tmp_path):
+    with pytest.raises(ValueError, match=match):
+        parse_ledger(bad)
+    path = tmp_path / "bad.md"
+    path.write_text(bad, encoding="utf-8")
+    with pytest.raises(ValueError, match=r"line \d+"):
+        equation_counts(path)
+
+
+def test_equation_numbers_are_unique_and_in_numeric_order():
+    text = "$$ a = b \\quad (1.10) $$ see (1.2) and (1.2); (2.1) (1.9) (0,15 м) (фиг. 5,1) (3.1.2)"
+    # (3.1.2) is no equation number: "(3.1" is not closed; "1.2)" is not opened
+    assert equation_numbers(text) == ["1.2", "1.9", "1.10", "2.1"]
+
+
+def test_errata_entries_by_paper(tmp_path):
+    entries = errata_entries(ROOT / "docs" / "errata.md")
+    assert set(entries) == {"000", "001"}
+    assert "(3.19), f1" in entries["000"] and "(2.8)" in entries["001"]
+    assert "eq." not in entries["000"], "the header row is not an entry"
+    bad = tmp_path / "errata.md"
+    bad.write_text("# E\n| eq. | a |\n|---|---|\n| (1.1) | b |\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="outside a paper"):
+        errata_entries(bad)
+
+
+def test_module_depends_only_on_the_standard_library():
+    tree = ast.parse(Path(equations.__file__).read_text(encoding="utf-8"))
+    imported = {a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    imported |= {n.module.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+    assert imported and imported <= set(sys.stdlib_module_names) | {"__future__"}, imported
