@@ -2,7 +2,7 @@
 
 The equation numbers come from the seed texts (``../shared/seeds`` beside the repository, where
 present) and, always, from ``tests/data/equation_numbers.json``, the same list generated once
-from the seeds by ``experiments.equations.equation_numbers``:
+from the seeds by ``legval.experiments.common.equations.equation_numbers``:
 
     {p.stem: equation_numbers(p.read_text(encoding="utf-8")) for p in seeds.glob("*.txt")}
 
@@ -20,7 +20,7 @@ from pathlib import Path
 
 import pytest
 
-from experiments.equations import (
+from legval.experiments.common.equations import (
     STATUSES,
     PaperLedger,
     equation_numbers,

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from experiments import equations
-from experiments.equations import (
+from legval.experiments import equations
+from legval.experiments.common.equations import (
     STATUSES,
     equation_counts,
     equation_numbers,

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import brentq
 
-from theory.standing import Phi, dPhi
+from legval.theory.standing import Phi, dPhi
 
 
 def _roots_of_phi(j: float, delta: float, h: float) -> list[float]:

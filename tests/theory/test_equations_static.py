@@ -20,7 +20,7 @@ import sympy as sp
 from numpy.testing import assert_allclose
 from scipy.optimize import linprog
 
-from theory.static_force import (
+from legval.theory.static_force import (
     LegParams,
     contact_force,
     force_coefficients,
