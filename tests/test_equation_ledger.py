@@ -1,10 +1,8 @@
-"""docs/equations.md stays whole: one row per numbered equation of each seed, and its evidence exists.
+"""docs/equations.md stays whole: one row per numbered equation of each paper, and its evidence exists.
 
-The equation numbers come from the seed texts (``../shared/seeds`` beside the repository, where
-present) and, always, from ``tests/data/equation_numbers.json``, the same list generated once
-from the seeds by ``legval.experiments.common.equations.equation_numbers``:
-
-    {p.stem: equation_numbers(p.read_text(encoding="utf-8")) for p in seeds.glob("*.txt")}
+The equation numbers come from ``tests/data/equation_numbers.json``: every ``(N.M)`` of each
+paper's text, listed once with ``legval.experiments.common.equations.equation_numbers`` and keyed
+by paper (``bolotnik-kumakshev``: 73 numbers, ``beletsky-golubitskaya``: 30).
 
 Each check is a function that returns the problems it finds, so that it is also run on broken
 ledgers below and shown to find them.
@@ -33,7 +31,6 @@ ROOT = Path(__file__).resolve().parents[1]
 LEDGER = ROOT / "docs" / "equations.md"
 ERRATA = ROOT / "docs" / "errata.md"
 NUMBERS = ROOT / "tests" / "data" / "equation_numbers.json"
-SEEDS = ROOT.parent / "shared" / "seeds"
 
 #: how a definition row says which kind it is (the first words of its evidence)
 DEFINITION_KINDS = ("definition", "restatement", "model assumption")
@@ -59,46 +56,46 @@ def _functions(path: Path) -> frozenset[str]:
 
 
 def row_problems(ledger: dict[str, PaperLedger], numbers: dict[str, list[str]]) -> list[str]:
-    """Each seed has its table, with exactly one row per equation number, in the seed's order."""
-    problems = [f"no table for seed {s}" for s in numbers if s not in ledger]
-    problems += [f"a table for seed {s}, which is not in the list" for s in ledger if s not in numbers]
-    for seed in set(ledger) & set(numbers):
-        got = [r.number for r in ledger[seed].rows]
-        want = numbers[seed]
+    """Each paper has its table, with exactly one row per equation number, in the paper's order."""
+    problems = [f"no table for paper {s}" for s in numbers if s not in ledger]
+    problems += [f"a table for paper {s}, which is not in the list" for s in ledger if s not in numbers]
+    for paper in set(ledger) & set(numbers):
+        got = [r.number for r in ledger[paper].rows]
+        want = numbers[paper]
         missing = [n for n in want if n not in got]
         extra = [n for n in got if n not in want]
         doubled = sorted({n for n in got if got.count(n) > 1})
-        problems += [f"{seed}: no row for ({n})" for n in missing]
-        problems += [f"{seed}: a row for ({n}), which the seed does not number" for n in extra]
-        problems += [f"{seed}: more than one row for ({n})" for n in doubled]
+        problems += [f"{paper}: no row for ({n})" for n in missing]
+        problems += [f"{paper}: a row for ({n}), which the paper does not number" for n in extra]
+        problems += [f"{paper}: more than one row for ({n})" for n in doubled]
         if not (missing or extra or doubled) and got != want:
-            problems.append(f"{seed}: rows out of the seed's order")
+            problems.append(f"{paper}: rows out of the paper's order")
     return problems
 
 
 def citation_problems(ledger: dict[str, PaperLedger], root: Path) -> list[str]:
     """Every cited `tests/…py::name` is a file of the repository defining a function ``name``."""
     problems = []
-    for seed, paper in ledger.items():
+    for paper, paper in ledger.items():
         for row in paper.rows:
             for path, name in row.tests:
                 file = root / path
                 if not file.is_file():
-                    problems.append(f"{seed} ({row.number}): cites {path}, which does not exist")
+                    problems.append(f"{paper} ({row.number}): cites {path}, which does not exist")
                 elif name not in _functions(file):
-                    problems.append(f"{seed} ({row.number}): cites {path}::{name}, not defined there")
+                    problems.append(f"{paper} ({row.number}): cites {path}::{name}, not defined there")
     return problems
 
 
 def errata_problems(ledger: dict[str, PaperLedger], errata: dict[str, set[str]]) -> list[str]:
     """Every corrected row links an errata entry; every link names an entry of its paper."""
     problems = []
-    for seed, paper in ledger.items():
-        entries = errata.get(seed[:3], set())
+    for paper, paper in ledger.items():
+        entries = errata.get(paper, set())
         for row in paper.rows:
             if row.status == "corrected" and not row.errata:
-                problems.append(f"{seed} ({row.number}): corrected, but links no errata entry")
-            problems += [f"{seed} ({row.number}): links errata «{e}», which docs/errata.md lacks"
+                problems.append(f"{paper} ({row.number}): corrected, but links no errata entry")
+            problems += [f"{paper} ({row.number}): links errata «{e}», which docs/errata.md lacks"
                          for e in row.errata if e not in entries]
     return problems
 
@@ -107,9 +104,9 @@ def evidence_problems(ledger: dict[str, PaperLedger]) -> list[str]:
     """A confirmed row cites a test or an experiment; a not-checked row gives its reason; a
     definition row says which kind of definition it is; a corrected row cites a test."""
     problems = []
-    for seed, paper in ledger.items():
+    for paper, paper in ledger.items():
         for row in paper.rows:
-            where = f"{seed} ({row.number})"
+            where = f"{paper} ({row.number})"
             words = _CITATION.sub(" ", row.evidence).split()
             experiment = CITED_COMMAND.search(row.evidence)
             if row.status in ("confirmed", "corrected") and not (row.tests or experiment):
@@ -132,17 +129,8 @@ def test_number_list_has_both_papers():
     numbers = _numbers()
     # the papers number 73 and 30 equations; a truncated or empty list would make the checks
     # below vacuous
-    assert {s: len(v) for s, v in numbers.items()} == {"000_2bd186259faa4106": 73,
-                                                       "001_e61d58d1d54209be": 30}
-
-
-@pytest.mark.parametrize("seed", sorted(_numbers()))
-def test_number_list_matches_the_seed(seed):
-    path = SEEDS / f"{seed}.txt"
-    if not path.is_file():
-        pytest.skip(f"seed text {path} not present (checked against {NUMBERS.name} only)")
-    assert equation_numbers(path.read_text(encoding="utf-8")) == _numbers()[seed], \
-        f"{NUMBERS.name} is out of date for {seed}: regenerate it (module docstring)"
+    assert {s: len(v) for s, v in numbers.items()} == {"bolotnik-kumakshev": 73,
+                                                       "beletsky-golubitskaya": 30}
 
 
 def test_one_row_per_equation():
@@ -175,7 +163,7 @@ def test_every_status_is_known():
 # The checks find what they are meant to find
 # ------------------------------------------------------------------------------------------
 
-BROKEN = """## Paper (seed 000_0123456789abcdef)
+BROKEN = """## Paper (paper 000_0123456789abcdef)
 
 | eq. | what it is | status | evidence |
 |---|---|---|---|
@@ -195,16 +183,16 @@ BROKEN_ERRATA = {"000": {"(2.1)", "(3.19), f1"}}
 
 def test_checks_find_missing_doubled_and_extra_rows():
     problems = row_problems(parse_ledger(BROKEN), BROKEN_NUMBERS)
-    assert set(problems) == {"no table for seed 001_fedcba9876543210",
+    assert set(problems) == {"no table for paper 001_fedcba9876543210",
                              "000_0123456789abcdef: no row for (1.2)",
                              "000_0123456789abcdef: more than one row for (1.3)",
-                             "000_0123456789abcdef: a row for (2.5), which the seed does not number"}
-    swapped = """## Paper (seed 000_0123456789abcdef)
+                             "000_0123456789abcdef: a row for (2.5), which the paper does not number"}
+    swapped = """## Paper (paper 000_0123456789abcdef)
 | (1.2) | a law | definition | definition of it |
 | (1.1) | a law | definition | definition of it |
 """
     assert row_problems(parse_ledger(swapped), {"000_0123456789abcdef": ["1.1", "1.2"]}) == [
-        "000_0123456789abcdef: rows out of the seed's order"]
+        "000_0123456789abcdef: rows out of the paper's order"]
 
 
 def test_checks_find_missing_tests_and_errata():

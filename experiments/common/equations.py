@@ -1,11 +1,11 @@
 """The equation ledger ``docs/equations.md``: read it and count its statuses.
 
-The ledger has one section per paper, headed ``## <title> (seed <id>)`` where ``<id>`` is the
-seed's file stem (``000_2bd186259faa4106``), each with one table
+The ledger has one section per paper, headed ``## <authors> ...`` where ``<authors>`` is one of
+:data:`PAPERS` (``Bolotnik & Kumakshev``, ``Beletsky & Golubitskaya``), each with one table
 
     | eq. | what it is | status | evidence |
 
-and one row per numbered equation of the seed, in order. The status is one of :data:`STATUSES`.
+and one row per numbered equation of the paper, in order. The status is one of :data:`STATUSES`.
 The evidence cites tests as ``tests/<path>.py::<test name>`` in backticks and links rows of
 ``docs/errata.md`` as ``errata «<eq. cell of that row>»`` (a row of the errata ledger is named by
 its first cell, which is unique within its paper's table).
@@ -22,10 +22,17 @@ from pathlib import Path
 #: the four statuses of a ledger row
 STATUSES = ("confirmed", "corrected", "definition", "not checked")
 
-#: ``(seed 000_2bd186259faa4106)`` in a section heading of the ledger
-_SEED = re.compile(r"\(seed (\d{3}_[0-9a-f]{16})\)")
-#: ``(seed 000)`` in a section heading of docs/errata.md
-_ERRATA_SEED = re.compile(r"\(seed (\d{3})\)")
+#: paper key -> the authors that open its section headings (in the ledger and in docs/errata.md)
+PAPERS = {"bolotnik-kumakshev": "Bolotnik & Kumakshev", "beletsky-golubitskaya": "Beletsky & Golubitskaya"}
+
+
+def paper_of_heading(line: str) -> str | None:
+    """The paper key of a ``## `` heading that opens with a paper's authors, else None."""
+    for key, authors in PAPERS.items():
+        if line[3:].startswith(authors):
+            return key
+    return None
+
 #: an equation number in parentheses, e.g. ``(2.19)``
 _NUMBER = re.compile(r"\((\d+)\.(\d+)\)")
 #: a cited test: `tests/…/test_x.py::test_name` (optionally [param]) inside backticks
@@ -67,7 +74,7 @@ class LedgerRow:
 
 @dataclass(frozen=True)
 class PaperLedger:
-    """The table of one paper: its seed id, the section title and the rows in file order."""
+    """The table of one paper: its paper key, the section title and the rows in file order."""
 
     seed: str
     title: str
@@ -87,11 +94,11 @@ def _is_header_or_rule(cells: list[str]) -> bool:
 
 
 def parse_ledger(text: str) -> dict[str, PaperLedger]:
-    """Parse the text of an equation ledger; keyed by seed id, in file order.
+    """Parse the text of an equation ledger; keyed by paper (:data:`PAPERS`), in file order.
 
     Raises:
         ValueError: a table row outside a paper's section, a row without four cells, an equation
-            cell that is not ``(N.M)``, an unknown status, or two sections for one seed — naming
+            cell that is not ``(N.M)``, an unknown status, or two sections for one paper — naming
             the line.
     """
     papers: dict[str, PaperLedger] = {}
@@ -104,13 +111,13 @@ def parse_ledger(text: str) -> dict[str, PaperLedger]:
     for lineno, line in enumerate(text.splitlines(), start=1):
         if line.startswith("## "):
             close()
-            m = _SEED.search(line)
-            if not m:
-                raise ValueError(f"line {lineno}: a paper's heading must name its seed, "
-                                 f"'(seed <id>)'; got {line!r}")
-            seed, title, rows = m.group(1), line[3:].strip(), []
+            key = paper_of_heading(line)
+            if key is None:
+                raise ValueError(f"line {lineno}: a paper's heading must open with its authors, one of "
+                                 f"{', '.join(PAPERS.values())}; got {line!r}")
+            seed, title, rows = key, line[3:].strip(), []
             if seed in papers:
-                raise ValueError(f"line {lineno}: a second section for seed {seed}")
+                raise ValueError(f"line {lineno}: a second section for paper {seed}")
             continue
         cells = _cells(line)
         if cells is None or _is_header_or_rule(cells):
@@ -138,7 +145,7 @@ def read_ledger(path: str | Path) -> dict[str, PaperLedger]:
 
 
 def equation_counts(path: str | Path) -> dict[str, dict[str, int]]:
-    """How many equations of each paper have each status: {seed id: {status: count}}.
+    """How many equations of each paper have each status: {paper key: {status: count}}.
 
     Every status of :data:`STATUSES` is present (0 where unused), in that order.
 
@@ -152,7 +159,7 @@ def equation_counts(path: str | Path) -> dict[str, dict[str, int]]:
 
 
 def equation_numbers(text: str) -> list[str]:
-    """The equation numbers of a paper's text (e.g. a seed), unique, in numeric order.
+    """The equation numbers of a paper's text, unique, in numeric order.
 
     Every parenthesized ``(N.M)`` counts: in these papers each number the text cites is one it
     tags, so the cited and the tagged numbers are the same set.
@@ -162,7 +169,7 @@ def equation_numbers(text: str) -> list[str]:
 
 
 def errata_entries(path: str | Path) -> dict[str, set[str]]:
-    """The rows of ``docs/errata.md`` by paper: {seed prefix ("000"): {first cells}}.
+    """The rows of ``docs/errata.md`` by paper: {paper key: {first cells}}.
 
     Raises:
         ValueError: a table row before any heading that names its seed.
@@ -171,13 +178,12 @@ def errata_entries(path: str | Path) -> dict[str, set[str]]:
     seed = None
     for lineno, line in enumerate(Path(path).read_text(encoding="utf-8").splitlines(), start=1):
         if line.startswith("## "):
-            m = _ERRATA_SEED.search(line)
-            seed = m.group(1) if m else None
+            seed = paper_of_heading(line)
             continue
         cells = _cells(line)
         if cells is None or _is_header_or_rule(cells):
             continue
         if seed is None:
-            raise ValueError(f"line {lineno}: an errata row outside a paper's '(seed NNN)' section")
+            raise ValueError(f"line {lineno}: an errata row outside a paper's section")
         entries.setdefault(seed, set()).add(cells[0])
     return entries

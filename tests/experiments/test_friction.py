@@ -106,7 +106,7 @@ def _no_sim(*_a, **_k):
 @pytest.mark.parametrize("case", ["unreachable", "singular", "knee-below", "box", "lifts-off", "no-settings"])
 def test_bad_input_fails_before_any_simulation(case: str, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(static_sim, "run_static", _no_sim)
-    monkeypatch.setattr(friction, "build", _no_sim)
+    monkeypatch.setattr(static_sim, "build", _no_sim)
     if case == "unreachable":
         with pytest.raises(UnreachableFootError):
             simulate_static(FIG2, 1.0, 1, 0.0, 0.0)

@@ -10,7 +10,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from legval.controllers.servo import StandingServo
-from legval.experiments.biped.standing import ode_trajectory
+from legval.sim.discretization import ode_trajectory
 from legval.models.biped import build
 from legval.sim.biped import check_finite, check_start, initial_state, predicted_forces, run
 from legval.theory import standing

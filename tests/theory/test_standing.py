@@ -22,7 +22,7 @@ from scipy.optimize import brentq, minimize_scalar
 
 from legval.theory import standing
 from legval.theory.errors import InvalidParameterError, LiftOffAtStartError
-from legval.theory.standing import liftoff as liftoff_module
+from legval.theory.standing import orbits as orbits_module
 
 # physical parameter sets (SI): (M kg, rho m, J_C kg m^2, d m, H m); readable ids
 PARAMS = {
@@ -735,12 +735,12 @@ def test_period_lower_matches_direct_integration(jdh, amplitude):
                     rtol=1e-12, atol=1e-13, events=[ev])
     zeros = sol.t_events[0][sol.t_events[0] > 1e-9]
     assert_allclose(T, zeros[1], rtol=1e-9, err_msg="period vs ODE")
-    nodes = liftoff_module.PERIOD_NODES
+    nodes = orbits_module.PERIOD_NODES
     try:
-        liftoff_module.PERIOD_NODES = 2 * nodes
+        orbits_module.PERIOD_NODES = 2 * nodes
         assert_allclose(standing.period_lower(j, delta, h, amplitude), T, rtol=1e-10, err_msg="quadrature")
     finally:
-        liftoff_module.PERIOD_NODES = nodes
+        orbits_module.PERIOD_NODES = nodes
 
 
 @pytest.mark.parametrize("jdh", [(1.5, 0.3, 0.8), (1.2, 0.5, 0.9), (3.0, 0.8, 2.0)],

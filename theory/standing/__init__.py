@@ -20,7 +20,8 @@ eliminating Q yields (1.2). Printed disagreements are recorded in docs/errata.md
 At a critical angle Φ(θ) = 0 the laws that divide by Φ return ±inf (or NaN for 0/0) without a
 warning; :func:`liftoff` stops before reaching such a point.
 
-Modules: :mod:`.law`, :mod:`.portraits`, :mod:`.liftoff`. Contents: pointwise laws (Phi, dPhi, d2Phi, theta_ddot, F_potential, first_integral, hip_torque,
+Modules: :mod:`.law`, :mod:`.portraits`, :mod:`.orbits`. Contents: pointwise laws (Phi, dPhi, d2Phi, theta_ddot, F_potential, first_integral,
+hip_torque,
 vertical_reaction, horizontal_reaction; SupportLaw, the last three fused for control loops);
 parameters and units (BipedParams, to_si, to_nondimensional — every τ, θ', q, R result converts
 through these two); §2 stationary_points, critical_points, stability_bound_h,
@@ -52,7 +53,7 @@ from legval.theory.standing.law import (  # noqa: F401
     to_si,
     vertical_reaction,
 )
-from legval.theory.standing.liftoff import (  # noqa: F401
+from legval.theory.standing.orbits import (  # noqa: F401
     REASON_CODES,
     LiftoffBatch,
     LiftoffReason,

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from legval.experiments import equations
+from legval.experiments.common import equations
 from legval.experiments.common.equations import (
     STATUSES,
     equation_counts,
@@ -25,7 +25,7 @@ SMALL = """# Ledger
 
 Some text with a number (9.9) outside any table.
 
-## First paper (seed 000_0123456789abcdef)
+## Bolotnik & Kumakshev, first paper
 
 | eq. | what it is | status | evidence |
 |---|---|---|---|
@@ -33,7 +33,7 @@ Some text with a number (9.9) outside any table.
 | (1.2) | a rule | definition | definition of the rule |
 | (1.10) | a law | corrected | errata «(1.10), sign»: `tests/a.py::test_c` |
 
-## Second paper (seed 001_fedcba9876543210)
+## Beletsky & Golubitskaya, second paper
 
 | eq. | what it is | status | evidence |
 |---|---|---|---|
@@ -44,14 +44,14 @@ Some text with a number (9.9) outside any table.
 
 def test_parse_ledger_reads_rows_in_order(tmp_path):
     ledger = parse_ledger(SMALL)
-    assert list(ledger) == ["000_0123456789abcdef", "001_fedcba9876543210"]
-    first = ledger["000_0123456789abcdef"]
-    assert first.title == "First paper (seed 000_0123456789abcdef)"
+    assert list(ledger) == ["bolotnik-kumakshev", "beletsky-golubitskaya"]
+    first = ledger["bolotnik-kumakshev"]
+    assert first.title == "Bolotnik & Kumakshev, first paper"
     assert [r.number for r in first.rows] == ["1.1", "1.2", "1.10"]
     assert first.rows[0].what == "\\|x\\| ≤ 1", "an escaped pipe stays inside its cell"
     assert first.rows[0].tests == [("tests/a.py", "test_a"), ("tests/b.py", "test_b")]
     assert first.rows[2].errata == ["(1.10), sign"] and first.rows[2].line == 11
-    assert ledger["001_fedcba9876543210"].rows[1].errata == ["§2 text", "(2.2)"]
+    assert ledger["beletsky-golubitskaya"].rows[1].errata == ["§2 text", "(2.2)"]
     path = tmp_path / "ledger.md"
     path.write_text(SMALL, encoding="utf-8")
     assert read_ledger(path) == ledger
@@ -62,8 +62,8 @@ def test_equation_counts_per_paper_and_status(tmp_path):
     path.write_text(SMALL, encoding="utf-8")
     counts = equation_counts(path)
     assert counts == {
-        "000_0123456789abcdef": {"confirmed": 1, "corrected": 1, "definition": 1, "not checked": 0},
-        "001_fedcba9876543210": {"confirmed": 0, "corrected": 1, "definition": 0, "not checked": 1}}
+        "bolotnik-kumakshev": {"confirmed": 1, "corrected": 1, "definition": 1, "not checked": 0},
+        "beletsky-golubitskaya": {"confirmed": 0, "corrected": 1, "definition": 0, "not checked": 1}}
     assert all(list(c) == list(STATUSES) for c in counts.values()), "every status, in order"
 
 
@@ -75,11 +75,11 @@ def test_equation_counts_of_the_repository_ledger():
 
 @pytest.mark.parametrize("bad, match", [
     ("| (1.1) | a | confirmed | x |", "before any paper"),
-    ("## P (seed 000_0123456789abcdef)\n| (1.1) | a | done | x |", "status must be one of"),
-    ("## P (seed 000_0123456789abcdef)\n| 1.1 | a | confirmed | x |", "equation number like"),
-    ("## P (seed 000_0123456789abcdef)\n| (1.1) | a | confirmed |", "4 cells"),
+    ("## Bolotnik & Kumakshev P\n| (1.1) | a | done | x |", "status must be one of"),
+    ("## Bolotnik & Kumakshev P\n| 1.1 | a | confirmed | x |", "equation number like"),
+    ("## Bolotnik & Kumakshev P\n| (1.1) | a | confirmed |", "4 cells"),
     ("## P without a seed\n| (1.1) | a | confirmed | x |", "must name its seed"),
-    ("## P (seed 000_0123456789abcdef)\n## Q (seed 000_0123456789abcdef)", "second section"),
+    ("## Bolotnik & Kumakshev P\n## Q (seed bolotnik-kumakshev)", "second section"),
 ], ids=["no-heading", "status", "number", "cells", "seedless-heading", "two-sections"])
 def test_malformed_ledger_raises_naming_the_line(bad, match, tmp_path):
     with pytest.raises(ValueError, match=match):
