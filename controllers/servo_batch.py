@@ -1,4 +1,4 @@
-"""The servo-constraint law (1.7) of :class:`~legval.controllers.servo.StandingServo`, vectorized over K robots.
+"""The servo-constraint law (1.7) of :class:`~legval.controllers.servo.StandingServo`, for K robots.
 
 :class:`BatchServo` computes, from K states at once, the feed-forward support torques of the
 massless-leg theory, the swing leg's PD torques and the hip point's target acceleration; the

@@ -30,7 +30,8 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str]] = {
     ("claims", "standing"): ("legval.experiments.biped.claims",
                              "ledger of the stated results of Beletsky & Golubitskaya"),
     ("friction",): ("legval.experiments.leg.friction", "two-link leg in MuJoCo vs the analytic optimum F*"),
-    ("standing",): ("legval.experiments.biped.standing", "biped on one leg in MuJoCo vs theory (R_z, lift-off)"),
+    ("standing",): ("legval.experiments.biped.standing",
+                    "biped on one leg in MuJoCo vs theory (R_z, lift-off)"),
     ("walking",): ("legval.experiments.biped.walking", "walking in place in MuJoCo vs the glued portrait"),
     ("bench",): ("legval.experiments.bench.cli", "speed benchmarks, each with its baseline"),
     ("atlas", "static"): ("legval.experiments.leg.atlas",
@@ -38,7 +39,8 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str]] = {
     ("atlas", "standing"): ("legval.experiments.biped.atlas",
                             "sweep portraits, lift-off and periods over (j, delta, h) (resumable)"),
     ("design", "leg"): ("legval.experiments.leg.design", "choose gamma, l2 and the stance maximizing min F*"),
-    ("view",): ("legval.experiments.view", "MuJoCo's interactive viewer on a system with its analytic controller"),
+    ("view",): ("legval.experiments.view",
+                "MuJoCo's interactive viewer on a system with its analytic controller"),
 }
 
 

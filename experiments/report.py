@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from legval.experiments.common.equations import PAPERS, STATUSES, equation_counts
 from legval.experiments.common.provenance import provenance, write_json
 
 #: (section id, command words, title) in page order
@@ -37,7 +38,7 @@ SECTIONS: tuple[tuple[str, tuple[str, ...], str], ...] = (
     ("walking", ("walking",), "Walking in place in MuJoCo"),
 )
 
-_DOCS = ("errata.md", "contact-model.md")
+_DOCS = ("equations.md", "errata.md", "contact-model.md")
 
 #: file name of the video a section's command is asked for (``--video``), when it takes one
 VIDEO = "video.mp4"
@@ -75,10 +76,12 @@ def run_cli(args: argparse.Namespace) -> int:
                if not args.only or sid in args.only]
     wall = time.perf_counter() - t0
     docs = {name: _read_doc(name) for name in _DOCS}
+    equations = equation_ledger_counts()
     prov = provenance({"full": bool(args.full), "sections": [r.id for r in results]},
                       wall_time_s=wall)
-    write_json(out / "results.json", {"provenance": prov, "sections": results, "docs": docs})
-    (out / "index.html").write_text(render_html(results, docs, prov, out))
+    write_json(out / "results.json", {"provenance": prov, "sections": results, "docs": docs,
+                                      "equations": equations})
+    (out / "index.html").write_text(render_html(results, docs, prov, out, equations))
     failed = [r.id for r in results if r.status == "failed"]
     summary = {"report": str(out / "index.html"), "wall_time_s": round(wall, 1),
                "sections": {r.id: r.status for r in results}}
@@ -150,12 +153,36 @@ def _csv_rows(path: Path) -> list[list[str]]:
         return []
 
 
-def _read_doc(name: str) -> str:
+def _doc_path(name: str) -> Path | None:
     for root in (Path.cwd(), Path(__file__).resolve().parent.parent):
         path = root / "docs" / name
         if path.exists():
-            return path.read_text()
-    return f"(docs/{name} not found)"
+            return path
+    return None
+
+
+def _read_doc(name: str) -> str:
+    path = _doc_path(name)
+    return path.read_text() if path is not None else f"(docs/{name} not found)"
+
+
+def equation_ledger_counts() -> dict[str, dict[str, int]]:
+    """Per paper, how many equations of ``docs/equations.md`` are confirmed, corrected, definitions
+    or not checked ({} when the ledger is not found)."""
+    path = _doc_path("equations.md")
+    return equation_counts(path) if path is not None else {}
+
+
+def _equations_table(counts: dict[str, dict[str, int]]) -> str:
+    if not counts:
+        return ""
+    head = "".join(f"<th>{html.escape(s)}</th>" for s in STATUSES)
+    rows = "".join(f"<tr><td>{html.escape(PAPERS.get(k, k))}</td>"
+                   + "".join(f"<td>{c[s]}</td>" for s in STATUSES) + f"<td>{sum(c.values())}</td></tr>"
+                   for k, c in counts.items())
+    return ("<p>Numbered equations of each paper by status (<a href='#equations.md'>the equation "
+            "ledger</a>):</p>"
+            f"<table><tr><th>paper</th>{head}<th>all</th></tr>{rows}</table>")
 
 
 # --------------------------------------------------------------------------------------------
@@ -174,12 +201,12 @@ pre{background:#f6f6f6;padding:0.5em;overflow-x:auto;font-size:0.85em}
 
 
 def render_html(results: list[SectionResult], docs: dict[str, str], prov: dict[str, Any],
-                out: Path) -> str:
+                out: Path, equations: dict[str, dict[str, int]] | None = None) -> str:
     """The report page; links (relative to ``out``) the files each section wrote."""
     body = ["<h1>legval report</h1>",
             "<p>Two classic analytic results of walking-robot mechanics checked in MuJoCo. "
             "Every number below was produced by the command shown in its section.</p>",
-            _toc(results)]
+            _toc(results), _equations_table(equations or {})]
     for r in results:
         body.append(_section_html(r, out))
     for name, text in docs.items():

@@ -37,7 +37,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
         bip.add_argument(f"--{name}", type=float, default=default, help=f"{unit} (default {default})")
     walk = parser.add_argument_group("walking (the standing biped's M, rho, J_C, d, H are not used)")
     walk.add_argument("--type", default="4", choices=("1", "2", "3", "4"),
-                      help="controllability type of legval.experiments.biped.walking.TYPE_SETS (rho = 0.4 m) (default 4)")
+                      help="controllability type of legval.experiments.biped.cases.TYPE_SETS (rho = 0.4 m) "
+                           "(default 4)")
     walk.add_argument("--fraction", type=float, default=0.4,
                       help="theta' at the switch as a fraction of its largest value, - (default 0.4)")
     parser.add_argument("--episode", type=float, default=None, metavar="S",
@@ -51,7 +52,7 @@ def has_display() -> bool:
     return True
 
 
-def _env(args: argparse.Namespace):
+def env_and_policy(args: argparse.Namespace):
     from legval.sim import envs
 
     if args.system == "leg":
@@ -85,7 +86,7 @@ def run_cli(args: argparse.Namespace) -> int:
         print("legval view: no display (DISPLAY/WAYLAND_DISPLAY unset): the interactive viewer needs one; "
               "for a headless video use --video PATH on an experiment command", file=sys.stderr)
         return 2
-    env, policy = _env(args)  # bad parameters raise LegvalError: one line from the CLI
+    env, policy = env_and_policy(args)  # bad parameters raise LegvalError: one line from the CLI
     import mujoco
     import mujoco.viewer
 

@@ -67,7 +67,8 @@ def _set_point_mass(body: Any, mass: float, pos: tuple[float, float, float]) -> 
     body.inertia = (inertia, inertia, inertia)
 
 
-def build_spec(params: Any, contact: ContactSettings | None = None, leg_weight: bool = False) -> mujoco.MjSpec:
+def build_spec(params: Any, contact: ContactSettings | None = None,
+               leg_weight: bool = False) -> mujoco.MjSpec:
     """The edited :class:`mujoco.MjSpec` of the biped for ``params`` (see :func:`build`)."""
     contact = ContactSettings() if contact is None else contact
     foot_radius = contact.foot_radius

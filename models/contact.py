@@ -62,7 +62,8 @@ class ContactSettings:
 
     def __post_init__(self) -> None:
         if self.cone not in CONES:
-            raise InvalidParameterError(f"ContactSettings.cone must be one of {sorted(CONES)}; got {self.cone!r}")
+            raise InvalidParameterError(
+                f"ContactSettings.cone must be one of {sorted(CONES)}; got {self.cone!r}")
         if self.integrator not in INTEGRATORS:
             raise InvalidParameterError(
                 f"ContactSettings.integrator must be one of {sorted(INTEGRATORS)}; got {self.integrator!r}")
@@ -70,7 +71,8 @@ class ContactSettings:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int | float) or not (math.isfinite(value)
                                                                                       and value > 0):
-                raise InvalidParameterError(f"ContactSettings.{name} must be a finite number > 0; got {value!r}")
+                raise InvalidParameterError(
+                    f"ContactSettings.{name} must be a finite number > 0; got {value!r}")
 
     def replace(self, **changes: object) -> ContactSettings:
         """A copy with some fields changed (validated again)."""

@@ -170,7 +170,8 @@ def foot_normal_acc(model: mujoco.MjModel, data: mujoco.MjData, controller: Any,
     mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
     mujoco.mj_rnePostConstraint(model, data)  # fills cacc for mj_objectAcceleration
     acc = np.zeros(6)
-    mujoco.mj_objectAcceleration(model, data, mujoco.mjtObj.mjOBJ_SITE, model.site(f"foot{support}").id, acc, 0)
+    site = model.site(f"foot{support}").id
+    mujoco.mj_objectAcceleration(model, data, mujoco.mjtObj.mjOBJ_SITE, site, acc, 0)
     # MuJoCo's RNE starts from the world accelerating at -gravity, so cacc is the accelerometer
     # reading a - g; the foot's true acceleration is acc + gravity
     return float(acc[5] + model.opt.gravity[2])

@@ -35,7 +35,8 @@ STICK_SPEED = 1e-6
 STICK_DISPLACEMENT = 1e-5
 #: settle time before the hold window (s)
 SETTLE_TIME = 0.5
-#: hold window (s); gross slip can start 0.25-0.6 s after loading (measured with the chosen contact settings), hence >= 1 s
+#: hold window (s); gross slip can start 0.25-0.6 s after loading (measured with the chosen contact
+#: settings), hence >= 1 s
 HOLD_TIME = 1.0
 
 

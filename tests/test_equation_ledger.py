@@ -16,12 +16,9 @@ import json
 import re
 from pathlib import Path
 
-import pytest
-
 from legval.experiments.common.equations import (
     STATUSES,
     PaperLedger,
-    equation_numbers,
     errata_entries,
     parse_ledger,
     read_ledger,
@@ -76,26 +73,26 @@ def row_problems(ledger: dict[str, PaperLedger], numbers: dict[str, list[str]]) 
 def citation_problems(ledger: dict[str, PaperLedger], root: Path) -> list[str]:
     """Every cited `tests/…py::name` is a file of the repository defining a function ``name``."""
     problems = []
-    for paper, paper in ledger.items():
+    for key, paper in ledger.items():
         for row in paper.rows:
             for path, name in row.tests:
                 file = root / path
                 if not file.is_file():
-                    problems.append(f"{paper} ({row.number}): cites {path}, which does not exist")
+                    problems.append(f"{key} ({row.number}): cites {path}, which does not exist")
                 elif name not in _functions(file):
-                    problems.append(f"{paper} ({row.number}): cites {path}::{name}, not defined there")
+                    problems.append(f"{key} ({row.number}): cites {path}::{name}, not defined there")
     return problems
 
 
 def errata_problems(ledger: dict[str, PaperLedger], errata: dict[str, set[str]]) -> list[str]:
     """Every corrected row links an errata entry; every link names an entry of its paper."""
     problems = []
-    for paper, paper in ledger.items():
-        entries = errata.get(paper, set())
+    for key, paper in ledger.items():
+        entries = errata.get(key, set())
         for row in paper.rows:
             if row.status == "corrected" and not row.errata:
-                problems.append(f"{paper} ({row.number}): corrected, but links no errata entry")
-            problems += [f"{paper} ({row.number}): links errata «{e}», which docs/errata.md lacks"
+                problems.append(f"{key} ({row.number}): corrected, but links no errata entry")
+            problems += [f"{key} ({row.number}): links errata «{e}», which docs/errata.md lacks"
                          for e in row.errata if e not in entries]
     return problems
 
@@ -104,9 +101,9 @@ def evidence_problems(ledger: dict[str, PaperLedger]) -> list[str]:
     """A confirmed row cites a test or an experiment; a not-checked row gives its reason; a
     definition row says which kind of definition it is; a corrected row cites a test."""
     problems = []
-    for paper, paper in ledger.items():
+    for key, paper in ledger.items():
         for row in paper.rows:
-            where = f"{paper} ({row.number})"
+            where = f"{key} ({row.number})"
             words = _CITATION.sub(" ", row.evidence).split()
             experiment = CITED_COMMAND.search(row.evidence)
             if row.status in ("confirmed", "corrected") and not (row.tests or experiment):
@@ -163,7 +160,7 @@ def test_every_status_is_known():
 # The checks find what they are meant to find
 # ------------------------------------------------------------------------------------------
 
-BROKEN = """## Paper (paper 000_0123456789abcdef)
+BROKEN = """## Bolotnik & Kumakshev, a broken table
 
 | eq. | what it is | status | evidence |
 |---|---|---|---|
@@ -176,39 +173,53 @@ BROKEN = """## Paper (paper 000_0123456789abcdef)
 | (2.4) | a law | definition | it is what it is |
 | (2.5) | a law | confirmed | looks right |
 """
-BROKEN_NUMBERS = {"000_0123456789abcdef": ["1.1", "1.2", "1.3", "2.1", "2.2", "2.3", "2.4"],
-                  "001_fedcba9876543210": ["1.1"]}
-BROKEN_ERRATA = {"000": {"(2.1)", "(3.19), f1"}}
+BROKEN_NUMBERS = {"bolotnik-kumakshev": ["1.1", "1.2", "1.3", "2.1", "2.2", "2.3", "2.4"],
+                  "beletsky-golubitskaya": ["1.1"]}
+BROKEN_ERRATA = {"bolotnik-kumakshev": {"(2.1)", "(3.19), f1"}}
+
+
+def test_broken_ledger_is_keyed_by_paper():
+    # the checks below are only meaningful if the broken ledger parses into the paper they expect
+    assert list(parse_ledger(BROKEN)) == ["bolotnik-kumakshev"]
 
 
 def test_checks_find_missing_doubled_and_extra_rows():
     problems = row_problems(parse_ledger(BROKEN), BROKEN_NUMBERS)
-    assert set(problems) == {"no table for paper 001_fedcba9876543210",
-                             "000_0123456789abcdef: no row for (1.2)",
-                             "000_0123456789abcdef: more than one row for (1.3)",
-                             "000_0123456789abcdef: a row for (2.5), which the paper does not number"}
-    swapped = """## Paper (paper 000_0123456789abcdef)
+    assert set(problems) == {"no table for paper beletsky-golubitskaya",
+                             "bolotnik-kumakshev: no row for (1.2)",
+                             "bolotnik-kumakshev: more than one row for (1.3)",
+                             "bolotnik-kumakshev: a row for (2.5), which the paper does not number"}
+    assert row_problems(parse_ledger(BROKEN), {"beletsky-golubitskaya": ["1.1"]}) == [
+        "no table for paper beletsky-golubitskaya",
+        "a table for paper bolotnik-kumakshev, which is not in the list"]
+    swapped = """## Bolotnik & Kumakshev, rows swapped
 | (1.2) | a law | definition | definition of it |
 | (1.1) | a law | definition | definition of it |
 """
-    assert row_problems(parse_ledger(swapped), {"000_0123456789abcdef": ["1.1", "1.2"]}) == [
-        "000_0123456789abcdef: rows out of the paper's order"]
+    assert row_problems(parse_ledger(swapped), {"bolotnik-kumakshev": ["1.1", "1.2"]}) == [
+        "bolotnik-kumakshev: rows out of the paper's order"]
 
 
 def test_checks_find_missing_tests_and_errata():
     ledger = parse_ledger(BROKEN)
     assert citation_problems(ledger, ROOT) == [
-        "000_0123456789abcdef (1.3): cites tests/test_equation_ledger.py::no_such_test, not defined there",
-        "000_0123456789abcdef (1.3): cites tests/no_such_file.py, which does not exist"]
+        "bolotnik-kumakshev (1.3): cites tests/test_equation_ledger.py::no_such_test, not defined there",
+        "bolotnik-kumakshev (1.3): cites tests/no_such_file.py, which does not exist"]
     assert errata_problems(ledger, BROKEN_ERRATA) == [
-        "000_0123456789abcdef (2.1): corrected, but links no errata entry",
-        "000_0123456789abcdef (2.2): links errata «(9.9), no such row», which docs/errata.md lacks"]
+        "bolotnik-kumakshev (2.1): corrected, but links no errata entry",
+        "bolotnik-kumakshev (2.2): links errata «(9.9), no such row», which docs/errata.md lacks"]
+    # an entry of the other paper does not count: links are looked up in their own paper's table
+    assert errata_problems(ledger, {"beletsky-golubitskaya": {"(9.9), no such row"}}) == [
+        "bolotnik-kumakshev (2.1): corrected, but links no errata entry",
+        "bolotnik-kumakshev (2.2): links errata «(9.9), no such row», which docs/errata.md lacks"]
+    assert errata_problems(ledger, {"bolotnik-kumakshev": {"(9.9), no such row"}}) == [
+        "bolotnik-kumakshev (2.1): corrected, but links no errata entry"]
 
 
 def test_checks_find_rows_without_evidence_or_reason():
     assert evidence_problems(parse_ledger(BROKEN)) == [
-        "000_0123456789abcdef (2.1): corrected, but cites no test or experiment",
-        "000_0123456789abcdef (2.3): not checked, without a reason",
-        "000_0123456789abcdef (2.4): a definition row says which (definition, restatement, "
+        "bolotnik-kumakshev (2.1): corrected, but cites no test or experiment",
+        "bolotnik-kumakshev (2.3): not checked, without a reason",
+        "bolotnik-kumakshev (2.4): a definition row says which (definition, restatement, "
         "model assumption)",
-        "000_0123456789abcdef (2.5): confirmed, but cites no test or experiment"]
+        "bolotnik-kumakshev (2.5): confirmed, but cites no test or experiment"]

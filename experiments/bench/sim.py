@@ -1,4 +1,4 @@
-"""Simulation benchmarks of ``legval bench`` (registered into :data:`legval.experiments.bench.core.BENCHMARKS`).
+"""Simulation benchmarks of ``legval bench`` (registered in :data:`~legval.experiments.bench.core.BENCHMARKS`).
 
 - ``static-rollout``: the project's batched static sweep (:func:`sim.batch.simulate_static_batch`,
   end to end: validation, model build/copy, contact pre-load, rollout, verdicts) against a bare

@@ -1,4 +1,5 @@
-"""Benchmarks of the analytic laws: the closed-form optimum vs linprog, batched lift-off vs one ODE per start."""
+"""Benchmarks of the analytic laws: the closed-form optimum vs linprog, batched lift-off vs one ODE
+per start."""
 
 from __future__ import annotations
 

@@ -17,6 +17,7 @@ import numpy as np
 
 from legval.controllers.servo import ServoGains
 from legval.experiments.biped.cases import PARAMETER_SETS
+from legval.experiments.common.rows import Status, row_dict
 from legval.models.biped import FOOT_RADIUS
 from legval.models.contact import ContactSettings
 from legval.sim.biped import StandingResult, lower_equilibrium, predicted_forces, simulate_standing
@@ -199,6 +200,102 @@ def _settings_row(name: str, c: ContactSettings) -> dict[str, Any]:
             "impratio": c.impratio, "solref_timeconst_s": c.solref[0]}
 
 
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class StandingRow:
+    """A row of every table: the case, its contact settings and status; alone, a run that failed.
+
+    The fields after ``status`` are None where the run did not get that far (``error``: only a
+    failed run has one; ``preload_error``: only a run whose pre-loaded start failed); such a None
+    field is left out of the JSON row (:func:`_as_dict`), as it always was.
+    """
+
+    kind: str                    # Case.kind
+    set: str                     # parameter-set name
+    theta0_rad: float
+    omega0_rad_s: float
+    mu: float
+    leg_mass_ratio: float        # leg_mass / M
+    leg_weight: bool
+    amplitude_rad: float         # NaN for lift-off and slip runs
+    j: float
+    delta: float
+    h: float
+    portrait: str                # standing.Portrait value
+    contact: str                 # name in CONTACTS
+    timestep_s: float
+    integrator: str
+    cone: str
+    impratio: float
+    solref_timeconst_s: float
+    status: Status               # Status.OK or Status.FAILED
+    preloaded: bool | None = None
+    preload_error: str | None = None
+    mujoco_warnings: int | None = None
+    mujoco_warning: str | None = None
+    error: str | None = None
+
+
+#: the fields of :class:`StandingRow` that a row holds only when set (None: not in the JSON row)
+_OMITTED_IF_NONE = ("preloaded", "preload_error", "mujoco_warnings", "mujoco_warning", "error")
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class SimulatedRow(StandingRow):
+    """A run that completed (status ok): what MuJoCo measured, and R_z, R_y vs theory (units Mg)."""
+
+    feedback_share: float
+    hip_drift_m: float
+    penetration0_m: float
+    max_penetration_m: float
+    foot_slide_m: float
+    liftoff_time_s: float | None
+    slip_time_s: float | None
+    sim_end_s: float
+    Rz_err_max: float            # NaN if R_z > 0 nowhere
+    Ry_err_max: float
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class OscillationRow(SimulatedRow):
+    """An oscillation or leg-mass run: θ vs (1.2) over the amplitude, the period vs (1.4) and (2.3)."""
+
+    theta_step_err_over_amplitude: float
+    theta_step_err_at_named_dt: float
+    theta_err_vs_euler_over_amplitude: float
+    theta_err_over_amplitude: float
+    periods_measured: int
+    period_sim_s: float          # NaN if fewer than two crossings
+    period_quadrature_s: float
+    period_linear_s: float
+    period_rel_err: float
+    period_linear_rel_err: float
+    trace: dict[str, np.ndarray]  # plot data (every 20th sample); not written
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class LiftoffRow(SimulatedRow):
+    """A lift-off run: the sim's first R_z = 0 vs theory's."""
+
+    liftoff_theory_s: float | None
+    liftoff_err_s: float | None  # None if the sim did not lift off
+    separated: bool
+    liftoff_tolerance_s: float
+    trace: dict[str, np.ndarray]  # plot data (every 10th sample); not written
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class SlipRow(SimulatedRow):
+    """A slip run: the sim's slip onset vs theory's |R_y| = μ R_z along (1.2)."""
+
+    slip_theory_s: float | None
+    slip_err_s: float | None     # None if either does not slip
+
+
+def _as_dict(row: StandingRow) -> dict[str, Any]:
+    """The dict the writers take (rows.row_dict), without the unset fields of :data:`_OMITTED_IF_NONE`."""
+    return {k: v for k, v in row_dict(row).items() if not (v is None and k in _OMITTED_IF_NONE)}
+
+
 def _step_error_row(case: Case, r: StandingResult, theta_ode: np.ndarray) -> dict[str, Any]:
     """θ error split into MuJoCo's step error (predicted) and the rest (the model's), / amplitude."""
     dt, dt_max = r.contact.timestep, CONTACTS[case.contact].timestep
@@ -210,8 +307,10 @@ def _step_error_row(case: Case, r: StandingResult, theta_ode: np.ndarray) -> dic
                 float(np.max(np.abs(r.theta - theta_euler))) / case.amplitude}
 
 
-def _simulate_case(case: Case, contact: ContactSettings, row: dict[str, Any]) -> StandingResult | None:
-    """Simulate pre-loaded, else from a just-touching foot; None (row marked failed) if both fail.
+def _simulate_case(case: Case, contact: ContactSettings) -> tuple[StandingResult | None, dict[str, Any]]:
+    """Simulate pre-loaded, else from a just-touching foot; None if both fail. Also returns the
+    attempt's row fields: preloaded, preload_error, mujoco_warnings, mujoco_warning, and error
+    (the last failure) when both fail.
 
     MuJoCo's own warnings (the default settings diverge) are kept out of the terminal: the run
     raises on them anyway, and the row records how many there were and the first.
@@ -221,68 +320,73 @@ def _simulate_case(case: Case, contact: ContactSettings, row: dict[str, Any]) ->
 
     simulate = functools.partial(simulate_standing, case.params, case.theta0, case.omega0, case.duration,
                                  contact=contact, leg_weight=case.leg_weight)
+    r: StandingResult | None = None
+    preload_error = error = None
     with quiet_mujoco_warnings() as messages:
         try:
             r = simulate()
-            row["preloaded"] = True
         except LegvalError as exc:
-            row.update(preload_error=str(exc), preloaded=False)
+            preload_error = str(exc)
             try:
                 r = simulate(preload=False)
             except LegvalError as exc2:
-                row.update(status="failed", error=str(exc2))
-                r = None
-    row.update(mujoco_warnings=len(messages), mujoco_warning=messages[0] if messages else "")
-    return r
+                error = str(exc2)
+    return r, {"preloaded": preload_error is None, "preload_error": preload_error, "error": error,
+               "mujoco_warnings": len(messages), "mujoco_warning": messages[0] if messages else ""}
 
 
-def evaluate(case: Case) -> dict[str, Any]:
-    """Run one case and compare it with the theory; a failed run is a row with its error."""
+def evaluate(case: Case) -> StandingRow:
+    """Run one case and compare it with the theory; a failed run is a :class:`StandingRow` with
+    its error, a completed one an :class:`OscillationRow`, :class:`LiftoffRow` or :class:`SlipRow`."""
     from legval.theory.errors import LegvalError
 
-    row: dict[str, Any] = {"kind": case.kind, "set": case.name, "theta0_rad": case.theta0,
-                           "omega0_rad_s": case.omega0, "mu": case.params.mu,
-                           "leg_mass_ratio": case.params.leg_mass_kg / case.params.M,
-                           "leg_weight": case.leg_weight, "amplitude_rad": case.amplitude}
     j, delta, h = _jdh(case.params)
-    row.update(j=j, delta=delta, h=h, portrait=standing.classify(j, delta, h).value)
+    head: dict[str, Any] = {"kind": case.kind, "set": case.name, "theta0_rad": case.theta0,
+                            "omega0_rad_s": case.omega0, "mu": case.params.mu,
+                            "leg_mass_ratio": case.params.leg_mass_kg / case.params.M,
+                            "leg_weight": case.leg_weight, "amplitude_rad": case.amplitude,
+                            "j": j, "delta": delta, "h": h,
+                            "portrait": standing.classify(j, delta, h).value}
     try:
         contact = case_contact(case)
     except LegvalError as exc:
-        row.update(_settings_row(case.contact, CONTACTS[case.contact]), status="failed", error=str(exc))
-        return row
-    row.update(_settings_row(case.contact, contact))
-    r = _simulate_case(case, contact, row)
+        return StandingRow(**head, **_settings_row(case.contact, CONTACTS[case.contact]),
+                           status=Status.FAILED, error=str(exc))
+    head.update(_settings_row(case.contact, contact))
+    r, attempt = _simulate_case(case, contact)
     if r is None:
-        return row
-    row.update(status="ok", feedback_share=r.feedback_share, hip_drift_m=r.hip_drift,
-               penetration0_m=r.penetration0, max_penetration_m=r.max_penetration, foot_slide_m=r.foot_slide,
-               liftoff_time_s=r.liftoff_time, slip_time_s=r.slip_time, sim_end_s=float(r.t[-1]))
+        return StandingRow(**head, **attempt, status=Status.FAILED)
     r_z, r_y = predicted_forces(case.params, r.theta, r.omega)
     ok = r.Rz > 0
-    row.update(Rz_err_max=float(np.max(np.abs(r.Rz - r_z)[ok])) if ok.any() else float("nan"),
-               Ry_err_max=float(np.max(np.abs(r.Ry - r_y)[ok])) if ok.any() else float("nan"))
+    sim: dict[str, Any] = {
+        **head, **attempt, "status": Status.OK, "feedback_share": r.feedback_share,
+        "hip_drift_m": r.hip_drift, "penetration0_m": r.penetration0, "max_penetration_m": r.max_penetration,
+        "foot_slide_m": r.foot_slide, "liftoff_time_s": r.liftoff_time, "slip_time_s": r.slip_time,
+        "sim_end_s": float(r.t[-1]),
+        "Rz_err_max": float(np.max(np.abs(r.Rz - r_z)[ok])) if ok.any() else float("nan"),
+        "Ry_err_max": float(np.max(np.abs(r.Ry - r_y)[ok])) if ok.any() else float("nan")}
     if case.kind in ("oscillation", "legmass"):
         theta, _ = ode_trajectory(case.params, case.theta0, case.omega0, r.t)
         centre = lower_equilibrium(case.params)
         t_sim, n = measured_period(r.t, r.theta, centre)
         t_quad = standing.period_lower(j, delta, h, case.amplitude) * case.params.time_scale
         t_lin = standing.period_lower_linear(j, delta, h) * case.params.time_scale
-        row.update(_step_error_row(case, r, theta))
-        row.update(theta_err_over_amplitude=float(np.max(np.abs(r.theta - theta)) / case.amplitude),
-                   periods_measured=n, period_sim_s=t_sim, period_quadrature_s=t_quad, period_linear_s=t_lin,
-                   period_rel_err=t_sim / t_quad - 1.0, period_linear_rel_err=t_lin / t_quad - 1.0,
-                   trace={"t": r.t[::20], "theta": r.theta[::20], "omega": r.omega[::20], "Rz": r.Rz[::20],
-                          "theta_ode": theta[::20], "Rz_theory": r_z[::20]})
-    elif case.kind == "liftoff":
+        return OscillationRow(
+            **sim, **_step_error_row(case, r, theta),
+            theta_err_over_amplitude=float(np.max(np.abs(r.theta - theta)) / case.amplitude),
+            periods_measured=n, period_sim_s=t_sim, period_quadrature_s=t_quad, period_linear_s=t_lin,
+            period_rel_err=t_sim / t_quad - 1.0, period_linear_rel_err=t_lin / t_quad - 1.0,
+            trace={"t": r.t[::20], "theta": r.theta[::20], "omega": r.omega[::20], "Rz": r.Rz[::20],
+                   "theta_ode": theta[::20], "Rz_theory": r_z[::20]})
+    if case.kind == "liftoff":
         err = None if r.liftoff_time is None else r.liftoff_time - case.t_theory
-        row.update(liftoff_theory_s=case.t_theory, liftoff_err_s=err, separated=r.separated,
-                   liftoff_tolerance_s=max(2e-3, 0.01 * case.t_theory),
-                   trace={"t": r.t[::10], "Rz": r.Rz[::10], "Rz_theory": r_z[::10]})
-    elif case.kind == "slip":
+        return LiftoffRow(**sim, liftoff_theory_s=case.t_theory, liftoff_err_s=err, separated=r.separated,
+                          liftoff_tolerance_s=max(2e-3, 0.01 * case.t_theory),
+                          trace={"t": r.t[::10], "Rz": r.Rz[::10], "Rz_theory": r_z[::10]})
+    if case.kind == "slip":
         err = None if (r.slip_time is None or case.t_theory is None) else r.slip_time - case.t_theory
-        row.update(slip_theory_s=case.t_theory, slip_err_s=err)
-    return row
+        return SlipRow(**sim, slip_theory_s=case.t_theory, slip_err_s=err)
+    return SimulatedRow(**sim)
 
 
 _CSV_FIELDS = {
@@ -305,33 +409,32 @@ _CSV_FIELDS = {
 }
 
 
-def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
+def summarize(rows: list[StandingRow]) -> dict[str, Any]:
     """Worst-case numbers per table and contact setting, against the agreement targets."""
     out: dict[str, Any] = {}
     for contact in CONTACTS:
-        done = [r for r in rows if r["contact"] == contact and r["status"] == "ok"]
-        osc_all = [r for r in done if r["kind"] == "oscillation"]
-        osc = [r for r in osc_all if r["liftoff_time_s"] is None]  # ran the whole 5 periods
-        lift = [r for r in done if r["kind"] == "liftoff"]
+        done = [r for r in rows if r.contact == contact and r.status is Status.OK]
+        osc_all = [r for r in done if r.kind == "oscillation" and isinstance(r, OscillationRow)]
+        osc = [r for r in osc_all if r.liftoff_time_s is None]  # ran the whole 5 periods
+        lift = [r for r in done if r.kind == "liftoff" and isinstance(r, LiftoffRow)]
         entry: dict[str, Any] = {"oscillation_runs_lost_contact": len(osc_all) - len(osc)}
         if osc:
-            entry.update(theta_err_over_amplitude_max=max(r["theta_err_over_amplitude"] for r in osc),
-                         theta_err_vs_euler_over_amplitude_max=max(r["theta_err_vs_euler_over_amplitude"]
+            entry.update(theta_err_over_amplitude_max=max(r.theta_err_over_amplitude for r in osc),
+                         theta_err_vs_euler_over_amplitude_max=max(r.theta_err_vs_euler_over_amplitude
                                                                    for r in osc),
-                         timestep_s=[min(r["timestep_s"] for r in osc), max(r["timestep_s"] for r in osc)],
-                         period_rel_err_max=max(abs(r["period_rel_err"]) for r in osc),
-                         Rz_err_max=max(r["Rz_err_max"] for r in osc),
-                         feedback_share_max=max(r["feedback_share"] for r in osc),
+                         timestep_s=[min(r.timestep_s for r in osc), max(r.timestep_s for r in osc)],
+                         period_rel_err_max=max(abs(r.period_rel_err) for r in osc),
+                         Rz_err_max=max(r.Rz_err_max for r in osc),
+                         feedback_share_max=max(r.feedback_share for r in osc),
                          runs=len(osc))
         if lift:
-            missed = [r for r in lift if r["liftoff_err_s"] is None]
-            found = [r for r in lift if r["liftoff_err_s"] is not None]
+            missed = [r for r in lift if r.liftoff_err_s is None]
+            found = [(r.liftoff_err_s, r.liftoff_tolerance_s) for r in lift if r.liftoff_err_s is not None]
             entry.update(liftoff_runs=len(lift), liftoff_missed=len(missed),
-                         liftoff_err_s=[min(r["liftoff_err_s"] for r in found) if found else None,
-                                        max(r["liftoff_err_s"] for r in found) if found else None],
-                         liftoff_within_tolerance=all(abs(r["liftoff_err_s"]) <= r["liftoff_tolerance_s"]
-                                                      for r in found) and not missed)
-        failed = [r for r in rows if r["contact"] == contact and r["status"] != "ok"]
+                         liftoff_err_s=[min(e for e, _ in found) if found else None,
+                                        max(e for e, _ in found) if found else None],
+                         liftoff_within_tolerance=all(abs(e) <= tol for e, tol in found) and not missed)
+        failed = [r for r in rows if r.contact == contact and r.status is not Status.OK]
         entry["failed_runs"] = len(failed)
         out[contact] = entry
     out["targets"] = {"theta_err_over_amplitude": THETA_TARGET, "step_error_share": STEP_ERROR_SHARE,
@@ -340,22 +443,22 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
     return out
 
 
-def _period_figure(osc: list[dict[str, Any]], out: Any, plt: Any) -> list[str]:
+def _period_figure(osc: list[OscillationRow], out: Any, plt: Any) -> list[str]:
     """Period vs amplitude: simulation, quadrature of (1.4), linearization (2.3), per set."""
-    names = sorted({r["set"] for r in osc if sum(q["set"] == r["set"] for q in osc) > 1})
+    names = sorted({r.set for r in osc if sum(q.set == r.set for q in osc) > 1})
     if not names:
         return []
     fig, axes = plt.subplots(1, len(names), figsize=(4.5 * len(names), 3.4), squeeze=False)
     for ax, name in zip(axes[0], names, strict=True):
         params = PARAMETER_SETS[name][0]
         j, delta, h = params.nondimensional()
-        mine = sorted((r for r in osc if r["set"] == name), key=lambda r: r["amplitude_rad"])
-        amp = np.linspace(0.02, max(r["amplitude_rad"] for r in mine), 40)
+        mine = sorted((r for r in osc if r.set == name), key=lambda r: r.amplitude_rad)
+        amp = np.linspace(0.02, max(r.amplitude_rad for r in mine), 40)
         quad = [standing.period_lower(j, delta, h, float(a)) * params.time_scale for a in amp]
         ax.plot(amp, quad, "k-", label="quadrature (1.4)")
         ax.axhline(standing.period_lower_linear(j, delta, h) * params.time_scale, color="0.5", ls=":",
                    label="linear (2.3)")
-        ax.plot([r["amplitude_rad"] for r in mine], [r["period_sim_s"] for r in mine], "ro", label="MuJoCo")
+        ax.plot([r.amplitude_rad for r in mine], [r.period_sim_s for r in mine], "ro", label="MuJoCo")
         ax.set_xlabel("amplitude θ₁° − θ_min (rad)")
         ax.set_ylabel("period (s)")
         ax.set_title(name, fontsize=9)
@@ -366,22 +469,23 @@ def _period_figure(osc: list[dict[str, Any]], out: Any, plt: Any) -> list[str]:
     return ["period_amplitude.png"]
 
 
-def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
+def _figures(rows: list[StandingRow], out: Any) -> list[str]:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     files = []
-    osc = [r for r in rows if r["kind"] == "oscillation" and r["contact"] == "chosen" and r["status"] == "ok"]
+    osc = [r for r in rows if r.kind == "oscillation" and r.contact == "chosen" and r.status is Status.OK
+           and isinstance(r, OscillationRow)]
     files += _period_figure(osc, out, plt)
     fig, axes = plt.subplots(len(osc), 2, figsize=(11, 2.3 * len(osc)), squeeze=False)
     for ax, r in zip(axes, osc, strict=True):
-        tr = r["trace"]
+        tr = r.trace
         ax[0].plot(tr["t"], tr["theta_ode"], "k-", lw=2, label="ODE (1.2)")
         ax[0].plot(tr["t"], tr["theta"], "r--", lw=1, label="MuJoCo")
         ax[0].set_ylabel("θ (rad)")
-        ax[0].set_title(f"{r['set']} (portrait {r['portrait']}), amplitude {r['amplitude_rad']} rad",
+        ax[0].set_title(f"{r.set} (portrait {r.portrait}), amplitude {r.amplitude_rad} rad",
                         fontsize=9)
         ax[1].plot(tr["t"], tr["Rz_theory"], "k-", lw=2, label="theory (1.8)")
         ax[1].plot(tr["t"], tr["Rz"], "r--", lw=1, label="MuJoCo")
@@ -395,7 +499,7 @@ def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
     plt.close(fig)
     files.append("theta_Rz.png")
 
-    names = sorted({r["set"] for r in osc})
+    names = sorted({r.set for r in osc})
     fig, axes = plt.subplots(1, len(names), figsize=(4.2 * len(names), 3.6), squeeze=False)
     for ax, name in zip(axes[0], names, strict=True):
         params = PARAMETER_SETS[name][0]
@@ -408,8 +512,8 @@ def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
         rz = np.asarray(standing.vertical_reaction(T, W, j, delta, h))
         ax.contourf(T, W, np.where(rz > 0, 0.0, 1.0), levels=[0.5, 1.5], colors=["0.85"])
         ax.contour(T, W, c, levels=15, colors="0.5", linewidths=0.5)
-        for r in (r for r in osc if r["set"] == name):
-            tr = r["trace"]
+        for r in (r for r in osc if r.set == name):
+            tr = r.trace
             ax.plot(tr["theta"], np.asarray(tr["omega"]) * params.time_scale, "r-", lw=1)
         ax.set_title(f"{name}: level sets of c (1.4); grey R_z ≤ 0", fontsize=8)
         ax.set_xlabel("θ (rad)")
@@ -419,14 +523,15 @@ def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
     plt.close(fig)
     files.append("phase_plane.png")
 
-    lift = [r for r in rows if r["kind"] == "liftoff" and r["contact"] == "chosen" and r["status"] == "ok"]
+    lift = [r for r in rows if r.kind == "liftoff" and r.contact == "chosen" and r.status is Status.OK
+            and isinstance(r, LiftoffRow)]
     if lift:
         fig, ax = plt.subplots(figsize=(6, 3.6))
         for r in lift:
-            tr = r["trace"]
+            tr = r.trace
             line, = ax.plot(tr["t"], tr["Rz_theory"], "-", lw=2, alpha=0.5)
             ax.plot(tr["t"], tr["Rz"], "--", color=line.get_color(), lw=1)
-            ax.axvline(r["liftoff_theory_s"], color=line.get_color(), lw=0.5)
+            ax.axvline(r.liftoff_theory_s, color=line.get_color(), lw=0.5)
         ax.axhline(0.0, color="k", lw=0.5)
         ax.set_ylim(-0.1, None)
         ax.set_xlabel("t (s)")
@@ -454,8 +559,9 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
                       contacts=CONTACTS, gains=ServoGains(), foot_radius=FOOT_RADIUS, full=full,
                       step_rule={"theta_target": THETA_TARGET, "step_error_share": STEP_ERROR_SHARE,
                                  "method": "sim.discretization.resolved_timestep"})
-    tables = {kind: ([r for r in rows if r["kind"] == kind], fields) for kind, fields in _CSV_FIELDS.items()}
-    return write_results(out, "standing", tables, lambda: _figures(rows, out), summarize(rows), rows, prov)
+    dicts = [_as_dict(r) for r in rows]
+    tables = {kind: ([d for d in dicts if d["kind"] == kind], fields) for kind, fields in _CSV_FIELDS.items()}
+    return write_results(out, "standing", tables, lambda: _figures(rows, out), summarize(rows), dicts, prov)
 
 
 def configure(parser: argparse.ArgumentParser) -> None:

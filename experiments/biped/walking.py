@@ -17,6 +17,7 @@ import numpy as np
 
 from legval.controllers.servo import ServoGains
 from legval.experiments.biped.cases import TYPE_SETS, si_params
+from legval.experiments.common.rows import Status, row_dict
 from legval.models.contact import ContactSettings
 from legval.sim.walking import simulate_walking
 from legval.theory import standing, walking
@@ -75,44 +76,106 @@ def _case_params(case: Case) -> tuple[standing.BipedParams, float]:
     return params, w / params.time_scale
 
 
-def evaluate(case: Case) -> dict[str, Any]:
-    """Run one case; a row of the tables (with the trajectory under "trace")."""
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class WalkingRow:
+    """A row of both tables: the case and its status; alone, a run refused or aborted with an error."""
+
+    kind: str                    # Case.kind: "walk" or "outside"
+    type: str                    # controllability type "1".."4" (TYPE_SETS)
+    j: float
+    delta: float
+    h: float
+    rho_m: float
+    mu: float
+    omega0_rad_s: float
+    omega0_tau: float            # per unit τ
+    fraction: float
+    regulated: bool
+    status: Status               # Status.WALKED, Status.FELL or Status.ERROR
+    error: str                   # "" unless status is Status.ERROR
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class SimulatedWalkRow(WalkingRow):
+    """A run that completed (walked or fell)."""
+
+    n_switches: int
+    fell: bool
+    fall_reason: str | None
+    fall_time_s: float | None
+    fall_theta_rad: float | None
+    feedback_share: float
+    hip_drift_m: float
+    trace: dict[str, np.ndarray]  # θ and θ' (per unit τ), every 20th sample; not written
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class WalkRow(SimulatedWalkRow):
+    """A walk inside the region of controllability: period and amplitude vs the quadrature."""
+
+    period_sim_s: float
+    period_quadrature_s: float
+    period_rel_err: float
+    amplitude_sim_rad: float
+    amplitude_quadrature_rad: float
+    amplitude_rel_err: float
+    switch_omega_drift: float    # NaN without a switch
+    c_drift: float               # NaN without a switch
+    max_offset_rad: float
+    switch_Rz_sim: float         # units Mg; NaN without a switch
+    switch_Rz_theory: float      # units Mg
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class OutsideRow(SimulatedWalkRow):
+    """A start outside the region: the sim's lift-off vs theory's."""
+
+    liftoff_theory_s: float | None
+    liftoff_theta_theory_rad: float | None
+    liftoff_time_s: float | None
+    liftoff_err_s: float          # NaN if either has no lift-off
+    liftoff_tolerance_s: float
+    liftoff_within_tolerance: bool
+
+
+def evaluate(case: Case) -> WalkingRow:
+    """Run one case; a row of the tables (a :class:`WalkRow` or :class:`OutsideRow`, with the
+    trajectory under ``trace``; a bare :class:`WalkingRow` if the run raised)."""
     params, omega0 = _case_params(case)
     j, delta, h = params.nondimensional()
     w0 = omega0 * params.time_scale
-    row: dict[str, Any] = {"kind": case.kind, "type": case.type_, "j": j, "delta": delta, "h": h,
-                           "rho_m": params.rho, "mu": params.mu, "omega0_rad_s": omega0, "omega0_tau": w0,
-                           "fraction": case.fraction, "regulated": case.regulate}
+    head: dict[str, Any] = {"kind": case.kind, "type": case.type_, "j": j, "delta": delta, "h": h,
+                            "rho_m": params.rho, "mu": params.mu, "omega0_rad_s": omega0, "omega0_tau": w0,
+                            "fraction": case.fraction, "regulated": case.regulate}
     try:
         r = simulate_walking(params, omega0, case.n_steps, regulate=case.regulate)
     except (ValueError, ArithmeticError) as exc:       # LegvalError is a ValueError
-        row.update(status="error", error=f"{type(exc).__name__}: {exc}")
-        return row
-    row.update(status="fell" if r.fell else "walked", n_switches=r.n_switches, fell=r.fell,
-               fall_reason=r.fall_reason, fall_time_s=r.fall_time, fall_theta_rad=r.fall_theta,
-               feedback_share=r.feedback_share, hip_drift_m=r.hip_drift, error="",
-               trace={"theta": r.theta[::20], "omega": r.omega[::20] * params.time_scale})
+        return WalkingRow(**head, status=Status.ERROR, error=f"{type(exc).__name__}: {exc}")
+    sim: dict[str, Any] = {
+        **head, "status": Status.FELL if r.fell else Status.WALKED, "n_switches": r.n_switches,
+        "fell": r.fell, "fall_reason": r.fall_reason, "fall_time_s": r.fall_time,
+        "fall_theta_rad": r.fall_theta, "feedback_share": r.feedback_share, "hip_drift_m": r.hip_drift,
+        "error": "", "trace": {"theta": r.theta[::20], "omega": r.omega[::20] * params.time_scale}}
     if case.kind == "walk":
         amp_th = walking.amplitude(j, delta, h, w0)
         rz_th = 1.0 - w0**2 / j
         sw_w = np.abs(r.switch_omega) * params.time_scale
-        row.update(period_sim_s=r.period, period_quadrature_s=r.period_theory,
-                   period_rel_err=r.period / r.period_theory - 1.0, amplitude_sim_rad=r.amplitude,
-                   amplitude_quadrature_rad=amp_th, amplitude_rel_err=r.amplitude / amp_th - 1.0,
-                   switch_omega_drift=float(sw_w[-1] / w0 - 1.0) if sw_w.size else float("nan"),
-                   c_drift=(float(r.switch_c[-1] / ((j + h) * w0) ** 2 - 1.0) if r.switch_c.size
-                            else float("nan")),
-                   max_offset_rad=float(np.max(np.abs(r.switch_offsets))) if r.switch_offsets.size else 0.0,
-                   switch_Rz_sim=float(np.mean(r.switch_rz)) if r.switch_rz.size else float("nan"),
-                   switch_Rz_theory=rz_th)
-    else:
-        th = liftoff_theory(params, omega0)
-        tol = max(LIFTOFF_TOL[0], LIFTOFF_TOL[1] * (th.t or 0.0))
-        err = (r.fall_time - th.t) if (r.fall_time is not None and th.t is not None) else float("nan")
-        row.update(liftoff_theory_s=th.t, liftoff_theta_theory_rad=th.theta, liftoff_time_s=r.fall_time,
-                   liftoff_err_s=err, liftoff_tolerance_s=tol,
-                   liftoff_within_tolerance=bool(abs(err) <= tol) if math.isfinite(err) else False)
-    return row
+        return WalkRow(
+            **sim, period_sim_s=r.period, period_quadrature_s=r.period_theory,
+            period_rel_err=r.period / r.period_theory - 1.0, amplitude_sim_rad=r.amplitude,
+            amplitude_quadrature_rad=amp_th, amplitude_rel_err=r.amplitude / amp_th - 1.0,
+            switch_omega_drift=float(sw_w[-1] / w0 - 1.0) if sw_w.size else float("nan"),
+            c_drift=(float(r.switch_c[-1] / ((j + h) * w0) ** 2 - 1.0) if r.switch_c.size
+                     else float("nan")),
+            max_offset_rad=float(np.max(np.abs(r.switch_offsets))) if r.switch_offsets.size else 0.0,
+            switch_Rz_sim=float(np.mean(r.switch_rz)) if r.switch_rz.size else float("nan"),
+            switch_Rz_theory=rz_th)
+    th = liftoff_theory(params, omega0)
+    tol = max(LIFTOFF_TOL[0], LIFTOFF_TOL[1] * (th.t or 0.0))
+    err = (r.fall_time - th.t) if (r.fall_time is not None and th.t is not None) else float("nan")
+    return OutsideRow(**sim, liftoff_theory_s=th.t, liftoff_theta_theory_rad=th.theta,
+                      liftoff_time_s=r.fall_time, liftoff_err_s=err, liftoff_tolerance_s=tol,
+                      liftoff_within_tolerance=bool(abs(err) <= tol) if math.isfinite(err) else False)
 
 
 def cases(full: bool) -> list[Case]:
@@ -137,35 +200,41 @@ _FIELDS = {
 }
 
 
-def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
+def summarize(rows: list[WalkingRow]) -> dict[str, Any]:
     """The walking targets, measured: period within 0.5 % of the quadrature, ≥ 20 switches without a
     fall in every type (--full; the quick run walks fewer), lift-off outside the region in tolerance.
-    The targets are judged on the regulated walks; the unregulated ones (--full) show the drift."""
-    walks = [r for r in rows if r["kind"] == "walk" and r["regulated"]]
-    free = [r for r in rows if r["kind"] == "walk" and not r["regulated"]]
-    outside = [r for r in rows if r["kind"] == "outside"]
-    errs = [abs(r["period_rel_err"]) for r in walks if r["status"] == "walked"]
+    The targets are judged on the regulated walks; the unregulated ones (--full) show the drift.
+    A run that raised (a bare :class:`WalkingRow`) counts with 0 switches, NaN feedback share and
+    period error, no lift-off."""
+    nan = float("nan")
+    walks = [r for r in rows if r.kind == "walk" and r.regulated]
+    free = [r for r in rows if r.kind == "walk" and not r.regulated]
+    outside = [r for r in rows if r.kind == "outside"]
+    errs = [abs(r.period_rel_err) for r in walks if r.status is Status.WALKED and isinstance(r, WalkRow)]
     return {
         "walks": len(walks),
-        "walked_without_fall": sum(r["status"] == "walked" for r in walks),
-        "min_switches": min((r.get("n_switches", 0) for r in walks), default=0),
+        "walked_without_fall": sum(r.status is Status.WALKED for r in walks),
+        "min_switches": min((r.n_switches if isinstance(r, SimulatedWalkRow) else 0 for r in walks),
+                            default=0),
         "max_abs_period_rel_err": max(errs) if errs else float("nan"),
         "period_within_0.5pct": bool(errs) and max(errs) <= 5e-3 and len(errs) == len(walks),
-        "max_feedback_share": max((r.get("feedback_share", float("nan")) for r in walks),
-                                  default=float("nan")),
-        "max_switching_offset_rad": max((r.get("max_offset_rad", 0.0) for r in walks), default=0.0),
+        "max_feedback_share": max((r.feedback_share if isinstance(r, SimulatedWalkRow) else nan
+                                   for r in walks), default=float("nan")),
+        "max_switching_offset_rad": max((r.max_offset_rad if isinstance(r, WalkRow) else 0.0 for r in walks),
+                                        default=0.0),
         "unregulated_walks": len(free),
-        "unregulated_max_abs_period_rel_err": max((abs(r.get("period_rel_err", float("nan"))) for r in free),
-                                                  default=float("nan")),
-        "unregulated_max_abs_c_drift": max((abs(r.get("c_drift", float("nan"))) for r in free),
+        "unregulated_max_abs_period_rel_err": max((abs(r.period_rel_err if isinstance(r, WalkRow) else nan)
+                                                   for r in free), default=float("nan")),
+        "unregulated_max_abs_c_drift": max((abs(r.c_drift if isinstance(r, WalkRow) else nan) for r in free),
                                            default=float("nan")),
-        "outside_lifted_off": sum(bool(r.get("fell")) for r in outside),
-        "outside_liftoff_within_tolerance": all(r.get("liftoff_within_tolerance", False) for r in outside),
+        "outside_lifted_off": sum(isinstance(r, SimulatedWalkRow) and bool(r.fell) for r in outside),
+        "outside_liftoff_within_tolerance": all(isinstance(r, OutsideRow) and r.liftoff_within_tolerance
+                                                for r in outside),
         "outside": len(outside),
     }
 
 
-def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
+def _figures(rows: list[WalkingRow], out: Any) -> list[str]:
     """Fig. 8 (trajectories over each type's region of controllability) and Fig. 9 (the (δ, h) map)."""
     import matplotlib
 
@@ -184,11 +253,11 @@ def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
         ax.plot(th, k, "r--", lw=1, label="κ (R_z = 0)")
         ax.plot(th, -k, "r--", lw=1)
         for r in rows:
-            if r["type"] == t and "trace" in r:
-                style = "-" if r["kind"] == "walk" else ":"
-                ax.plot(r["trace"]["theta"], r["trace"]["omega"], style, lw=0.8)
-                if r["kind"] == "outside" and r.get("fall_theta_rad") is not None:
-                    ax.plot(r["fall_theta_rad"], r["trace"]["omega"][-1], "rx")
+            if r.type == t and isinstance(r, SimulatedWalkRow):
+                style = "-" if r.kind == "walk" else ":"
+                ax.plot(r.trace["theta"], r.trace["omega"], style, lw=0.8)
+                if r.kind == "outside" and r.fall_theta_rad is not None:
+                    ax.plot(r.fall_theta_rad, r.trace["omega"][-1], "rx")
         ax.set_title(f"type {t}: j={j:g}, δ={delta:g}, h={h:g}")
         ax.set_xlabel("θ (rad)")
         ax.set_ylabel("θ' = dθ/dτ")
@@ -238,10 +307,11 @@ def _figures(rows: list[dict[str, Any]], out: Any) -> list[str]:
         fr = np.linspace(0.05, 0.995, 60)
         ax.plot([walking.amplitude(j, delta, h, f * b.omega_switch) for f in fr],
                 [walking.period(j, delta, h, f * b.omega_switch) for f in fr], label=f"type {t} (quadrature)")
-        pts = [r for r in rows if r["kind"] == "walk" and r["type"] == t and r["status"] == "walked"]
+        pts = [r for r in rows if r.kind == "walk" and r.type == t and r.status is Status.WALKED
+               and isinstance(r, WalkRow)]
         if pts:
-            per = [r["period_sim_s"] / si_params(j, delta, h, rho=r["rho_m"]).time_scale for r in pts]
-            ax.plot([r["amplitude_sim_rad"] for r in pts], per, "ko", ms=4)
+            per = [r.period_sim_s / si_params(j, delta, h, rho=r.rho_m).time_scale for r in pts]
+            ax.plot([r.amplitude_sim_rad for r in pts], per, "ko", ms=4)
     ax.set_xlabel("amplitude |θ_a| (rad)")
     ax.set_ylabel("period (τ units)")
     ax.set_title("period vs amplitude: quadrature (lines), MuJoCo (dots)")
@@ -268,9 +338,10 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
                       contact=ContactSettings(), gains=ServoGains(), full=full, lead_s=0.1,
                       retract_m=0.03, fractions=FRACTIONS, outside=OUTSIDE, mu_liftoff=MU_LIFTOFF,
                       liftoff_tolerance=LIFTOFF_TOL)
-    tables = {kind: ([r for r in rows if r["kind"] == ("walk" if kind == "walks" else "outside")], fields)
+    dicts = [row_dict(r) for r in rows]
+    tables = {kind: ([d for d in dicts if d["kind"] == ("walk" if kind == "walks" else "outside")], fields)
               for kind, fields in _FIELDS.items()}
-    return write_results(out, "walking", tables, lambda: _figures(rows, out), summarize(rows), rows, prov)
+    return write_results(out, "walking", tables, lambda: _figures(rows, out), summarize(rows), dicts, prov)
 
 
 def configure(parser: argparse.ArgumentParser) -> None:

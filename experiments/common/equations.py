@@ -33,6 +33,7 @@ def paper_of_heading(line: str) -> str | None:
             return key
     return None
 
+
 #: an equation number in parentheses, e.g. ``(2.19)``
 _NUMBER = re.compile(r"\((\d+)\.(\d+)\)")
 #: a cited test: `tests/…/test_x.py::test_name` (optionally [param]) inside backticks
@@ -76,7 +77,7 @@ class LedgerRow:
 class PaperLedger:
     """The table of one paper: its paper key, the section title and the rows in file order."""
 
-    seed: str
+    key: str
     title: str
     rows: tuple[LedgerRow, ...]
 
@@ -102,11 +103,11 @@ def parse_ledger(text: str) -> dict[str, PaperLedger]:
             the line.
     """
     papers: dict[str, PaperLedger] = {}
-    seed, title, rows = None, "", []
+    key, title, rows = None, "", []
 
     def close() -> None:
-        if seed is not None:
-            papers[seed] = PaperLedger(seed, title, tuple(rows))
+        if key is not None:
+            papers[key] = PaperLedger(key, title, tuple(rows))
 
     for lineno, line in enumerate(text.splitlines(), start=1):
         if line.startswith("## "):
@@ -115,14 +116,14 @@ def parse_ledger(text: str) -> dict[str, PaperLedger]:
             if key is None:
                 raise ValueError(f"line {lineno}: a paper's heading must open with its authors, one of "
                                  f"{', '.join(PAPERS.values())}; got {line!r}")
-            seed, title, rows = key, line[3:].strip(), []
-            if seed in papers:
-                raise ValueError(f"line {lineno}: a second section for paper {seed}")
+            title, rows = line[3:].strip(), []
+            if key in papers:
+                raise ValueError(f"line {lineno}: a second section for paper {key}")
             continue
         cells = _cells(line)
         if cells is None or _is_header_or_rule(cells):
             continue
-        if seed is None:
+        if key is None:
             raise ValueError(f"line {lineno}: a table row before any paper's heading")
         if len(cells) != 4:
             raise ValueError(f"line {lineno}: a ledger row has 4 cells (eq., what it is, status, "
@@ -153,8 +154,8 @@ def equation_counts(path: str | Path) -> dict[str, dict[str, int]]:
         ValueError: the ledger is malformed (see :func:`parse_ledger`).
     """
     counts = {}
-    for seed, paper in read_ledger(path).items():
-        counts[seed] = {s: sum(r.status == s for r in paper.rows) for s in STATUSES}
+    for key, paper in read_ledger(path).items():
+        counts[key] = {s: sum(r.status == s for r in paper.rows) for s in STATUSES}
     return counts
 
 
@@ -172,18 +173,19 @@ def errata_entries(path: str | Path) -> dict[str, set[str]]:
     """The rows of ``docs/errata.md`` by paper: {paper key: {first cells}}.
 
     Raises:
-        ValueError: a table row before any heading that names its seed.
+        ValueError: a table row outside a paper's section (before any heading, or under a
+            ``## `` heading that names no paper of :data:`PAPERS`).
     """
     entries: dict[str, set[str]] = {}
-    seed = None
+    key = None
     for lineno, line in enumerate(Path(path).read_text(encoding="utf-8").splitlines(), start=1):
         if line.startswith("## "):
-            seed = paper_of_heading(line)
+            key = paper_of_heading(line)
             continue
         cells = _cells(line)
         if cells is None or _is_header_or_rule(cells):
             continue
-        if seed is None:
+        if key is None:
             raise ValueError(f"line {lineno}: an errata row outside a paper's section")
-        entries.setdefault(seed, set()).add(cells[0])
+        entries.setdefault(key, set()).add(cells[0])
     return entries

@@ -14,7 +14,8 @@ from typing import Any
 
 from legval.sim.provenance import git_revision, provenance, to_jsonable, versions
 
-__all__ = ["git_revision", "provenance", "to_jsonable", "versions", "write_csv", "write_json", "write_results"]
+__all__ = ["git_revision", "provenance", "to_jsonable", "versions", "write_csv", "write_json",
+           "write_results"]
 
 
 def write_json(path: str | Path, payload: Any) -> Path:

@@ -261,7 +261,8 @@ def confirm(spec: DesignSpec, d: Design, points: int = 3) -> list[dict[str, Any]
             above = simulate_static(p, float(x), d.gamma, M1, M2, with_provenance=False)
             rows.append({"x": float(x), "regime": opt.regime[()].name, "F_star": float(opt.F),
                          "F_sim": at.F, "rel_err_F": at.F / float(opt.F) - 1, "sticks_at_optimum": at.sticks,
-                         "lam_optimum": float(opt.F / (p.mu * opt.N)), "path": threshold_path(p, float(x), d.gamma)[2],
+                         "lam_optimum": float(opt.F / (p.mu * opt.N)),
+                         "path": threshold_path(p, float(x), d.gamma)[2],
                          "M1_above": M1, "M2_above": M2, "F_above_rigid": above.F_rigid,
                          "sticks_above": above.sticks})
     return rows

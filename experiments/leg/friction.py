@@ -29,6 +29,7 @@ import numpy as np
 
 from legval.experiments.common.progress import parallel_map
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
+from legval.experiments.common.rows import Status, row_dict
 from legval.models.leg import resolve_settings
 from legval.sim.static import (
     Threshold,
@@ -117,24 +118,89 @@ def _settings_columns(name: str) -> dict[str, Any]:
             for f, v in dataclasses.asdict(s).items() if f in _SETTINGS_FIELDS}
 
 
-def _agreement_row(curve: Curve, x: float, settings: str) -> dict[str, Any]:
+@dataclass(frozen=True)
+class AgreementRow:
+    """One agreement case: the simulated F, N under the optimal torques M1*, M2* against F*, N*.
+
+    Attributes:
+        curve, settings, x, gamma, regime: the case (``regime``: a :class:`Regime` name).
+        params: the leg (written as its own columns l1 … M2max).
+        M1, M2, F_star, N_star: the optimum of Problem 2.1 (N·m, N).
+        F_sim, N_sim, rel_err_F, rel_err_N, sticks, slip_speed, penetration: the simulation under
+            M1*, M2* (NaN and ``sticks`` False when it did not run to the end).
+        status: how the simulation ended. message: the error's text when it did not end ``ok``
+            (None when it did).
+    """
+
+    curve: str
+    settings: str
+    x: float
+    gamma: int
+    regime: str
+    params: LegParams
+    M1: float
+    M2: float
+    F_star: float
+    N_star: float
+    F_sim: float
+    N_sim: float
+    rel_err_F: float
+    rel_err_N: float
+    sticks: bool
+    slip_speed: float
+    penetration: float
+    status: Status
+    message: str | None = None
+
+    @property
+    def status_text(self) -> str:
+        """The ``status`` column: ``"ok"``, or e.g. ``"diverged: <the error's message>"``."""
+        return self.status.value if self.message is None else f"{self.status.value}: {self.message}"
+
+    def to_dict(self) -> dict[str, Any]:
+        """The row as the writers take it: the leg's fields as columns, ``status`` as its text."""
+        out: dict[str, Any] = {}
+        for name, value in row_dict(self).items():
+            if name == "params":
+                out |= dataclasses.asdict(value)
+            elif name == "status":
+                out[name] = self.status_text
+            elif name != "message":
+                out[name] = value
+        return out
+
+
+@dataclass(frozen=True)
+class ThresholdRow:
+    """One threshold case: the sim's stick/slip threshold bisected at a foot position."""
+
+    curve: str
+    settings: str
+    threshold: Threshold
+
+    def to_dict(self) -> dict[str, Any]:
+        """The row as the writers take it: the :class:`Threshold` fields as columns."""
+        return {"curve": self.curve, "settings": self.settings, **to_jsonable(self.threshold)}
+
+
+def _agreement_row(curve: Curve, x: float, settings: str) -> AgreementRow:
     p = curve.params
     opt = max_friction(p, x, curve.gamma)
-    row: dict[str, Any] = {"curve": curve.label, "settings": settings, "x": float(x), "gamma": curve.gamma,
-                           "regime": opt.regime[()].name, **dataclasses.asdict(p),
-                           "M1": float(opt.M1), "M2": float(opt.M2), "F_star": float(opt.F),
-                           "N_star": float(opt.N)}
+    F_star, N_star = float(opt.F), float(opt.N)
+    case = {"curve": curve.label, "settings": settings, "x": float(x), "gamma": curve.gamma,
+            "regime": opt.regime[()].name, "params": p, "M1": float(opt.M1), "M2": float(opt.M2),
+            "F_star": F_star, "N_star": N_star}
     try:
         r = simulate_static(p, x, curve.gamma, float(opt.M1), float(opt.M2), settings=settings,
                             with_provenance=False)
     except (SimulationDivergedError, ModelError) as exc:  # diverged, or no pre-load reaches N*
         nan = math.nan
-        what = "diverged" if isinstance(exc, SimulationDivergedError) else "no static start"
-        return row | {"F_sim": nan, "N_sim": nan, "rel_err_F": nan, "rel_err_N": nan, "sticks": False,
-                      "slip_speed": nan, "penetration": nan, "status": f"{what}: {exc}"}
-    return row | {"F_sim": r.F, "N_sim": r.N, "rel_err_F": r.F / float(opt.F) - 1,
-                  "rel_err_N": r.N / float(opt.N) - 1, "sticks": r.sticks, "slip_speed": r.slip_speed,
-                  "penetration": r.run.penetration, "status": "ok"}
+        status = Status.DIVERGED if isinstance(exc, SimulationDivergedError) else Status.NO_STATIC_START
+        return AgreementRow(**case, F_sim=nan, N_sim=nan, rel_err_F=nan, rel_err_N=nan, sticks=False,
+                            slip_speed=nan, penetration=nan, status=status, message=str(exc))
+    return AgreementRow(**case, F_sim=r.F, N_sim=r.N, rel_err_F=r.F / F_star - 1, rel_err_N=r.N / N_star - 1,
+                        sticks=r.sticks, slip_speed=r.slip_speed, penetration=r.run.penetration,
+                        status=Status.OK)
 
 
 def _pmap(fn: Callable[[Any], Any], items: Sequence[Any], label: str, quiet: bool, threads: int) -> list[Any]:
@@ -162,7 +228,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 def run(full: bool = False, points: int = 15, threshold_points: int | None = None, threads: int = 2,
         with_default: bool = True, quiet: bool = True, select: str | None = None) -> dict[str, Any]:
-    """Run the agreement and maximality sweeps; returns a summary with all rows.
+    """Run the agreement and maximality sweeps; returns a summary with all rows
+    (``"agreement"``: :class:`AgreementRow`, ``"thresholds"``: :class:`ThresholdRow`).
 
     Args:
         full: every curve of :func:`curves` (else the quick subset). points: foot positions per
@@ -178,18 +245,17 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
         raise InvalidParameterError(f"--curves {select!r} matches none of the curves")
     cases = [(c, float(x)) for c in cs for x in foot_positions(c.params, c.gamma, points)]
     names = ["chosen", "default"] if with_default else ["chosen"]
-    rows: list[dict[str, Any]] = []
+    rows: list[AgreementRow] = []
     for name in names:
         rows += _pmap(lambda cx, name=name: _agreement_row(cx[0], cx[1], name), cases,
                       f"agreement ({name} settings)", quiet, threads)
     n_thr = threshold_points or (5 if full else 3)
     thr_cases = [(c, float(x)) for c in cs for x in _threshold_positions(c, points, n_thr)]
-    thresholds: list[dict[str, Any]] = []
+    thresholds: list[ThresholdRow] = []
     for name in names:
         res = _pmap(lambda cx, name=name: find_threshold(cx[0].params, cx[1], cx[0].gamma, name), thr_cases,
                     f"threshold ({name} settings)", quiet, threads)
-        thresholds += [{"curve": c.label, "settings": name, **to_jsonable(r)}
-                       for (c, _), r in zip(thr_cases, res, strict=True)]
+        thresholds += [ThresholdRow(c.label, name, r) for (c, _), r in zip(thr_cases, res, strict=True)]
     summary = _summarize(rows, thresholds, names)
     return {"summary": summary, "agreement": rows, "thresholds": thresholds,
             "curves": [{"label": c.label, "gamma": c.gamma, "params": c.params} for c in cs],
@@ -197,42 +263,36 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
             "wall_time_s": time.perf_counter() - t0}
 
 
-def _summarize(rows: list[dict[str, Any]], thresholds: list[dict[str, Any]],
-               names: list[str]) -> dict[str, Any]:
+def _summarize(rows: list[AgreementRow], thresholds: list[ThresholdRow], names: list[str]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for name in names:
-        rs = [r for r in rows if r["settings"] == name]
-        ok = [r for r in rs if r["status"] == "ok"]
-        th = [t for t in thresholds if t["settings"] == name]
-        edge = [t for t in th if t["regime"] != "BOX_VERTEX" and np.isfinite(_num(t["ratio"]))]
-        vert = [t for t in th if t["regime"] == "BOX_VERTEX"]
+        rs = [r for r in rows if r.settings == name]
+        ok = [r for r in rs if r.status is Status.OK]
+        th = [t.threshold for t in thresholds if t.settings == name]
+        edge = [t for t in th if t.regime != "BOX_VERTEX" and np.isfinite(float(t.ratio))]
+        vert = [t for t in th if t.regime == "BOX_VERTEX"]
         out[name] = {
-            "cases": len(rs), "diverged": sum(r["status"].startswith("diverged") for r in rs),
-            "no_static_start": sum(r["status"].startswith("no static start") for r in rs),
-            "stuck_at_optimum": sum(r["sticks"] for r in ok),
-            "max_abs_rel_err_F": max((abs(r["rel_err_F"]) for r in ok), default=math.nan),
-            "max_abs_rel_err_N": max((abs(r["rel_err_N"]) for r in ok), default=math.nan),
+            "cases": len(rs), "diverged": sum(r.status is Status.DIVERGED for r in rs),
+            "no_static_start": sum(r.status is Status.NO_STATIC_START for r in rs),
+            "stuck_at_optimum": sum(r.sticks for r in ok),
+            "max_abs_rel_err_F": max((abs(r.rel_err_F) for r in ok), default=math.nan),
+            "max_abs_rel_err_N": max((abs(r.rel_err_N) for r in ok), default=math.nan),
             "threshold_cases": len(th),
-            "threshold_undetermined": sum(1 for t in th if not np.isfinite(_num(t["ratio"]))),
-            "max_abs_threshold_err_edge": max((abs(_num(t["ratio"]) - 1) for t in edge), default=math.nan),
+            "threshold_undetermined": sum(1 for t in th if not np.isfinite(float(t.ratio))),
+            "max_abs_threshold_err_edge": max((abs(float(t.ratio) - 1) for t in edge), default=math.nan),
             # the sim's threshold lies in [lam_stick, lam_slip] (rigid: 1); the widest bracket ends
-            "min_lam_stick": min(_finite(t["lam_stick"] for t in th), default=math.nan),
-            "max_lam_slip": max(_finite(t["lam_slip"] for t in th), default=math.nan),
+            "min_lam_stick": min(_finite(t.lam_stick for t in th), default=math.nan),
+            "max_lam_slip": max(_finite(t.lam_slip for t in th), default=math.nan),
             "box_vertex_cases": len(vert),
-            "box_vertex_max_F_over_muN": max((_num(t["optimum_F_over_muN"]) for t in vert), default=math.nan),
-            "box_vertex_all_stick": all(t["optimum_sticks"] for t in vert),
+            "box_vertex_max_F_over_muN": max((float(t.optimum_F_over_muN) for t in vert), default=math.nan),
+            "box_vertex_all_stick": all(t.optimum_sticks for t in vert),
         }
     return out
 
 
 def _finite(values: Any) -> list[float]:
-    """The finite ones of some numbers written by :func:`to_jsonable`."""
-    return [v for v in map(_num, values) if math.isfinite(v)]
-
-
-def _num(v: Any) -> float:
-    """A number back from :func:`to_jsonable` (which writes non-finite floats as strings)."""
-    return float(v)
+    """The finite ones of some numbers, as floats."""
+    return [v for v in map(float, values) if math.isfinite(v)]
 
 
 def _figure(result: dict[str, Any], out: Path) -> list[Path]:
@@ -251,9 +311,9 @@ def _figure(result: dict[str, Any], out: Path) -> list[Path]:
         opt = max_friction(p, xs, c["gamma"], errors="report")
         ax.plot(xs, opt.F, "k-", lw=1, label="F* theory")
         for name, mark in (("chosen", "o"), ("default", "x")):
-            pts = [r for r in result["agreement"] if r["curve"] == c["label"] and r["settings"] == name]
+            pts = [r for r in result["agreement"] if r.curve == c["label"] and r.settings == name]
             if pts:
-                ax.plot([r["x"] for r in pts], [r["F_sim"] for r in pts], mark, ms=4, mfc="none",
+                ax.plot([r.x for r in pts], [r.F_sim for r in pts], mark, ms=4, mfc="none",
                         label=f"sim ({name})")
         ax.set_title(c["label"], fontsize=8)
         ax.set_xlabel("x (m)", fontsize=8)
@@ -282,11 +342,14 @@ def run_cli(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     prov = provenance({"full": args.full, "points": args.points, "threshold_points": args.threshold_points,
                        "curves": args.curves}, contact_settings=result["contact_settings"])
-    write_json(out / "friction.json", {**result, "provenance": prov})
-    with_settings = [r | _settings_columns(r["settings"]) for r in result["agreement"]]
+    agreement = [r.to_dict() for r in result["agreement"]]  # the writers take dicts
+    thresholds = [t.to_dict() for t in result["thresholds"]]
+    write_json(out / "friction.json", {**result, "agreement": agreement, "thresholds": thresholds,
+                                       "provenance": prov})
+    with_settings = [r | _settings_columns(r["settings"]) for r in agreement]
     write_csv(out / "agreement.csv", with_settings, _CSV_FIELDS + _SETTINGS_FIELDS, prov, "friction.json")
     params = {c["label"]: dataclasses.asdict(c["params"]) for c in result["curves"]}
-    th_rows = [t | params[t["curve"]] | _settings_columns(t["settings"]) for t in result["thresholds"]]
+    th_rows = [t | params[t["curve"]] | _settings_columns(t["settings"]) for t in thresholds]
     th_fields = (["curve", "settings"] + [f.name for f in dataclasses.fields(LegParams)]
                  + [f.name for f in dataclasses.fields(Threshold)] + list(_SETTINGS_FIELDS))
     write_csv(out / "thresholds.csv", th_rows, th_fields, prov, "friction.json")

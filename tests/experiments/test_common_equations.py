@@ -1,4 +1,4 @@
-"""experiments/equations.py: the parser and the status counts of the equation ledger."""
+"""experiments/common/equations.py: the parser and the status counts of the equation ledger."""
 
 from __future__ import annotations
 
@@ -78,9 +78,12 @@ def test_equation_counts_of_the_repository_ledger():
     ("## Bolotnik & Kumakshev P\n| (1.1) | a | done | x |", "status must be one of"),
     ("## Bolotnik & Kumakshev P\n| 1.1 | a | confirmed | x |", "equation number like"),
     ("## Bolotnik & Kumakshev P\n| (1.1) | a | confirmed |", "4 cells"),
-    ("## P without a seed\n| (1.1) | a | confirmed | x |", "must name its seed"),
-    ("## Bolotnik & Kumakshev P\n## Q (seed bolotnik-kumakshev)", "second section"),
-], ids=["no-heading", "status", "number", "cells", "seedless-heading", "two-sections"])
+    ("## Some paper\n| (1.1) | a | confirmed | x |",
+     r"line 1: a paper's heading must open with its authors, one of Bolotnik & Kumakshev, "
+     r"Beletsky & Golubitskaya; got '## Some paper'"),
+    ("## Bolotnik & Kumakshev P\n| (1.1) | a | confirmed | x |\n## Beletsky & Golubitskaya Q\n"
+     "## Bolotnik & Kumakshev again", "line 4: a second section for paper bolotnik-kumakshev"),
+], ids=["no-heading", "status", "number", "cells", "unknown-paper-heading", "two-sections"])
 def test_malformed_ledger_raises_naming_the_line(bad, match, tmp_path):
     with pytest.raises(ValueError, match=match):
         parse_ledger(bad)
@@ -98,12 +101,18 @@ def test_equation_numbers_are_unique_and_in_numeric_order():
 
 def test_errata_entries_by_paper(tmp_path):
     entries = errata_entries(ROOT / "docs" / "errata.md")
-    assert set(entries) == {"000", "001"}
-    assert "(3.19), f1" in entries["000"] and "(2.8)" in entries["001"]
-    assert "eq." not in entries["000"], "the header row is not an entry"
+    assert set(entries) == {"bolotnik-kumakshev", "beletsky-golubitskaya"}
+    assert "(3.19), f1" in entries["bolotnik-kumakshev"] and "(2.8)" in entries["beletsky-golubitskaya"]
+    assert "(2.8)" not in entries["bolotnik-kumakshev"], "each row belongs to its own paper"
+    assert "eq." not in entries["bolotnik-kumakshev"], "the header row is not an entry"
     bad = tmp_path / "errata.md"
     bad.write_text("# E\n| eq. | a |\n|---|---|\n| (1.1) | b |\n", encoding="utf-8")
-    with pytest.raises(ValueError, match="outside a paper"):
+    with pytest.raises(ValueError, match="line 4: an errata row outside a paper"):
+        errata_entries(bad)
+    # a section whose heading names no known paper is outside every paper, too
+    bad.write_text("# E\n## Bolotnik & Kumakshev\n| (1.1) | b |\n## Some paper\n| (2.1) | c |\n",
+                   encoding="utf-8")
+    with pytest.raises(ValueError, match="line 5: an errata row outside a paper"):
         errata_entries(bad)
 
 

@@ -15,11 +15,13 @@ from numpy.testing import assert_allclose
 import legval.experiments.leg.friction as friction
 import legval.sim.static as static_sim
 from legval.experiments.commands import main
-from legval.experiments.leg.friction import foot_positions
+from legval.experiments.common.rows import Status
+from legval.experiments.leg.friction import AgreementRow, Curve, ThresholdRow, foot_positions
 from legval.sim.static import StaticResult, find_threshold, simulate_static, torques_on_path
 from legval.theory.errors import (
     InvalidParameterError,
     ModelError,
+    SimulationDivergedError,
     SingularConfigurationError,
     UnreachableFootError,
 )
@@ -156,9 +158,64 @@ def test_cli_writes_tables_and_figures(tmp_path, capsys) -> None:
                   "timestep"):
         assert rows[0][field] != "", field
     assert float(rows[0]["delta"]) == 0.3 and {r["settings"] for r in rows} == {"chosen", "default"}
+    assert all(r["status"] == "ok" for r in rows if r["settings"] == "chosen"), "the status column's text"
     payload = json.loads((out / "friction.json").read_text())
+    assert set(payload["agreement"][0]) == set(friction._CSV_FIELDS), "JSON rows: the CSV columns, no more"
+    assert payload["agreement"][0]["status"] == "ok" and payload["agreement"][0]["l2"] == 0.17
+    assert {"curve", "settings", "lam_stick", "ratio", "runs"} <= set(payload["thresholds"][0])
     assert payload["provenance"]["versions"]["mujoco"] == mujoco.__version__
     assert set(payload["contact_settings"]) == {"chosen", "default"}
+
+
+def test_agreement_row_is_a_frozen_typed_row() -> None:
+    row = friction._agreement_row(Curve("heavy", HEAVY, 1), -0.042, "chosen")
+    assert isinstance(row, AgreementRow) and row.status is Status.OK and row.message is None
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        row.status = Status.DIVERGED  # type: ignore[misc]
+    assert row.params == HEAVY and row.sticks
+    d = row.to_dict()
+    assert set(d) == set(friction._CSV_FIELDS), "the writers' dict: the leg's fields as columns"
+    assert d["status"] == "ok" and d["l1"] == 0.15 and d["delta"] == 0.3 and d["F_star"] == row.F_star
+    # agreement measured ≤ 1e-13 over the quick sweep (test_cli_writes_tables_and_figures)
+    assert abs(row.rel_err_F) < 1e-9 and abs(row.rel_err_N) < 1e-9
+
+
+@pytest.mark.parametrize(("exc", "status", "text"),
+                         [(SimulationDivergedError("NaN in qacc"), Status.DIVERGED, "diverged: NaN in qacc"),
+                          (ModelError("no pre-load reaches N*"), Status.NO_STATIC_START,
+                           "no static start: no pre-load reaches N*")])
+def test_failed_case_row_splits_status_and_message(exc, status, text, monkeypatch) -> None:
+    def fail(*_a, **_k):
+        raise exc
+
+    monkeypatch.setattr(friction, "simulate_static", fail)
+    row = friction._agreement_row(Curve("heavy", HEAVY, 1), -0.042, "default")
+    assert row.status is status and row.message == str(exc)
+    assert row.status_text == text and row.to_dict()["status"] == text, "the CSV/JSON text as before"
+    assert not row.sticks and math.isnan(row.F_sim) and math.isnan(row.rel_err_N)
+    ok = dataclasses.replace(row, status=Status.OK, message=None, sticks=True, F_sim=1.0, rel_err_F=0.5,
+                             rel_err_N=-0.25)
+    th = ThresholdRow("heavy", "default", _nan_threshold())
+    s = friction._summarize([row, row, ok], [th], ["default"])["default"]
+    assert (s["cases"], s["diverged"], s["no_static_start"], s["stuck_at_optimum"]) == (
+        3, 2 * (status is Status.DIVERGED), 2 * (status is Status.NO_STATIC_START), 1), "counted by enum"
+    assert s["max_abs_rel_err_F"] == 0.5 and s["max_abs_rel_err_N"] == 0.25, "over the ok rows only"
+    assert s["threshold_cases"] == s["threshold_undetermined"] == 1 and math.isnan(s["min_lam_stick"])
+
+
+def _nan_threshold() -> static_sim.Threshold:
+    """An undetermined threshold (NaN bracket), as find_threshold reports one."""
+    nan = math.nan
+    return static_sim.Threshold(x=-0.042, gamma=1, regime="FRICTION_EDGE_M2", path="M1", F_star=1.0,
+                                N_star=2.0, lam_optimum=1.0, lam_stick=nan, lam_slip=nan, F_sustained=nan,
+                                F_threshold_rigid=1.0, ratio=nan, optimum_sticks=False,
+                                optimum_F_over_muN=nan, runs=3)
+
+
+def test_threshold_row_writes_non_finite_numbers_as_strings() -> None:
+    d = ThresholdRow("heavy", "default", _nan_threshold()).to_dict()
+    assert d["curve"] == "heavy" and d["settings"] == "default" and d["runs"] == 3
+    assert d["ratio"] == d["lam_stick"] == "nan", "as to_jsonable writes them (JSON and CSV)"
 
 
 def test_foot_positions_are_feasible_and_span_the_reach() -> None:

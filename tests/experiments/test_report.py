@@ -239,3 +239,17 @@ def test_a_missing_image_is_caught(browser, tmp_path):
     assert [i["w"] for i in seen["imgs"]] == [0]
     with pytest.raises(AssertionError, match="did not load"):
         _check_page(page, seen, tmp_path)
+
+
+def test_equation_ledger_counts_are_on_the_page(tmp_path) -> None:
+    """The page shows, per paper, the ledger's status counts as docs/equations.md has them."""
+    from legval.experiments.common.equations import STATUSES, equation_counts
+    from legval.experiments.report import equation_ledger_counts, render_html
+
+    counts = equation_ledger_counts()
+    assert counts == equation_counts(Path(__file__).resolve().parents[2] / "docs" / "equations.md")
+    assert set(counts) == {"bolotnik-kumakshev", "beletsky-golubitskaya"}
+    page = render_html([], {}, {}, tmp_path, counts)
+    for c in counts.values():
+        row = "".join(f"<td>{c[s]}</td>" for s in STATUSES) + f"<td>{sum(c.values())}</td>"
+        assert row in page, row

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 
 import numpy as np
@@ -10,6 +11,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from legval.experiments.biped.standing import measured_period, ode_trajectory
+from legval.experiments.common.rows import Status, row_dict
 from legval.sim.biped import StandingResult, lower_equilibrium, predicted_forces, simulate_standing
 from legval.theory import standing
 from legval.theory.errors import InvalidParameterError, LiftOffAtStartError, ModelError
@@ -159,13 +161,65 @@ def test_five_periods_near_a_critical_angle(slow_scale: str) -> None:
 
     case = next(c for c in exp.oscillation_cases(False) if c.name == "g-narrow" and c.contact == "chosen")
     row = exp.evaluate(case)
-    assert row["status"] == "ok" and row["liftoff_time_s"] is None
+    assert isinstance(row, exp.OscillationRow)
+    assert row.status is Status.OK and row.liftoff_time_s is None
     # measured at dt = 21 µs: θ 0.50 % (target 1 %), of which the predicted step error 0.49 % and
     # MuJoCo vs the scheme 0.024 %; period +1.1e-4 (target 5e-3); R_z 7.8e-4 Mg (target 0.01)
-    assert row["theta_err_over_amplitude"] < exp.THETA_TARGET
-    assert row["theta_err_vs_euler_over_amplitude"] < 0.1 * exp.THETA_TARGET
-    assert abs(row["period_rel_err"]) < 5e-3 and row["Rz_err_max"] < 0.01
-    assert row["theta_step_err_at_named_dt"] > exp.THETA_TARGET, "the fixed 0.1 ms step alone misses it"
+    assert row.theta_err_over_amplitude < exp.THETA_TARGET
+    assert row.theta_err_vs_euler_over_amplitude < 0.1 * exp.THETA_TARGET
+    assert abs(row.period_rel_err) < 5e-3 and row.Rz_err_max < 0.01
+    assert row.theta_step_err_at_named_dt > exp.THETA_TARGET, "the fixed 0.1 ms step alone misses it"
+
+
+def test_rows_are_frozen_and_write_only_the_fields_they_hold() -> None:
+    """evaluate's rows are frozen; the writers get every field, except that a failed run's row leaves
+    out the attempt fields it never reached (preloaded, mujoco_warnings, ...) and an ok row the
+    error it does not have; the status is written as its text."""
+    from legval.experiments.biped import standing as exp
+
+    case = exp.liftoff_cases(False)[0]
+    head = {"kind": case.kind, "set": case.name, "theta0_rad": case.theta0, "omega0_rad_s": case.omega0,
+            "mu": case.params.mu, "leg_mass_ratio": 1e-3, "leg_weight": False, "amplitude_rad": math.nan,
+            "j": 1.0, "delta": 0.1, "h": 0.5, "portrait": "a", "contact": "chosen", "timestep_s": 1e-4,
+            "integrator": "implicitfast", "cone": "elliptic", "impratio": 1.0, "solref_timeconst_s": 5e-4}
+    failed = exp.StandingRow(**head, status=Status.FAILED, error="no step meets the budget")
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        failed.status = Status.OK  # type: ignore[misc]
+    assert exp._as_dict(failed) == {**head, "status": "failed", "error": "no step meets the budget"}
+    assert set(row_dict(failed)) == {f.name for f in dataclasses.fields(exp.StandingRow)}
+    assert f"{failed.status}" == "failed" and json.dumps(failed.status) == '"failed"'
+    ok = exp.SlipRow(**head, status=Status.OK, preloaded=True, mujoco_warnings=0, mujoco_warning="",
+                     feedback_share=0.0, hip_drift_m=0.0, penetration0_m=0.0, max_penetration_m=0.0,
+                     foot_slide_m=0.0, liftoff_time_s=None, slip_time_s=None, sim_end_s=0.1,
+                     Rz_err_max=0.0, Ry_err_max=0.0, slip_theory_s=None, slip_err_s=None)
+    written = exp._as_dict(ok)
+    assert "error" not in written and "preload_error" not in written
+    assert written["liftoff_time_s"] is None and written["slip_err_s"] is None, "None results stay"
+
+
+def test_failed_runs_are_bare_rows(monkeypatch) -> None:
+    """No contact step, or neither start simulates: evaluate returns a StandingRow with status
+    failed and the error; the attempt's fields are in the row only once it got that far."""
+    from legval.experiments.biped import standing as exp
+
+    case = exp.liftoff_cases(False)[0]
+
+    def refuse(*args, **kwargs):
+        raise InvalidParameterError("refused")
+
+    monkeypatch.setattr(exp, "case_contact", refuse)
+    row = exp.evaluate(case)
+    assert type(row) is exp.StandingRow and row.status is Status.FAILED and row.error == "refused"
+    assert row.preloaded is None and "preloaded" not in exp._as_dict(row)
+    monkeypatch.undo()
+    monkeypatch.setattr(exp, "simulate_standing", refuse)
+    row = exp.evaluate(case)
+    assert type(row) is exp.StandingRow and row.status is Status.FAILED
+    written = exp._as_dict(row)
+    assert {k: written[k] for k in ("status", "error", "preloaded", "preload_error", "mujoco_warnings")} == {
+        "status": "failed", "error": "refused", "preloaded": False, "preload_error": "refused",
+        "mujoco_warnings": 0}
+    assert exp.summarize([row])["chosen"]["failed_runs"] == 1
 
 
 def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:

@@ -1,4 +1,4 @@
-"""Resumable sweeps (legval.experiments.common.sweep): interruption, resume, refusal of a foreign folder, Dask."""
+"""Resumable sweeps (legval.experiments.common.sweep): interruption, resume, a foreign folder, Dask."""
 
 import json
 import threading

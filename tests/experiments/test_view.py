@@ -28,7 +28,7 @@ def test_bad_parameter_is_one_line_before_the_viewer(monkeypatch, capsys):
 
 def test_leg_viewer_environment_runs_the_optimum():
     args = cli.build_parser(["view", "leg"]).parse_args(["view", "leg", "--episode", "0.05"])
-    env, policy = view._env(args)
+    env, policy = view.env_and_policy(args)
     ts = env.reset()
     while not ts.last():
         ts = env.step(policy(ts))
@@ -48,7 +48,7 @@ def test_system_is_required_and_checked(argv):
 @pytest.mark.parametrize("system", ["standing", "walking"])
 def test_biped_viewer_environments_run_their_baseline(system):
     argv = ["view", system, "--episode", "0.01"]
-    env, policy = view._env(cli.build_parser(argv).parse_args(argv))
+    env, policy = view.env_and_policy(cli.build_parser(argv).parse_args(argv))
     ts = env.reset()
     while not ts.last():
         ts = env.step(policy(ts))

@@ -168,3 +168,25 @@ def test_twenty_steps_without_falling(slow_scale):
         free = simulate_walking(params, w, 20, regulate=False)
         assert not free.fell
         assert abs(free.switch_c[-1] / c0 - 1) > 0.01, f"type {t}: unregulated drift"
+
+
+def test_a_run_that_raised_is_a_bare_row_the_summary_counts():
+    """evaluate turns an error into a frozen WalkingRow (status "error", the message in error) that
+    the summary counts as a walk with 0 switches and no period; its dict has only the common fields."""
+    import dataclasses
+
+    from legval.experiments.biped import walking as exp
+    from legval.experiments.common.rows import Status, row_dict
+
+    case = exp.Case("walk", "1", 0.6, "quick", 0)        # n_steps = 0: refused before any MuJoCo call
+    row = exp.evaluate(case)
+    assert type(row) is exp.WalkingRow and row.status is Status.ERROR
+    assert row.error.startswith("InvalidParameterError") and "n_steps" in row.error
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        row.error = ""  # type: ignore[misc]
+    assert set(row_dict(row)) == {f.name for f in dataclasses.fields(exp.WalkingRow)}
+    assert row_dict(row)["status"] == "error"
+    summary = exp.summarize([row])
+    assert summary["walks"] == 1 and summary["walked_without_fall"] == 0 and summary["min_switches"] == 0
+    assert math.isnan(summary["max_abs_period_rel_err"]) and summary["period_within_0.5pct"] is False
+    assert math.isnan(summary["max_feedback_share"]) and summary["outside"] == 0

@@ -33,7 +33,8 @@ def test_python_m_legval_is_the_cli() -> None:
             "try:\n    runpy.run_module('legval', run_name='__main__')\n"
             "except SystemExit as e:\n    assert e.code == 0, e.code\n"
             "assert 'mujoco' not in sys.modules, 'legval --help imported MuJoCo'\n")
-    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True, timeout=120)
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True,
+                         timeout=120)
     assert "report" in out.stdout and "friction" in out.stdout, out.stdout
 
 

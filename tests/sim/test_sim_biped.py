@@ -10,9 +10,9 @@ import pytest
 from numpy.testing import assert_allclose
 
 from legval.controllers.servo import StandingServo
-from legval.sim.discretization import ode_trajectory
 from legval.models.biped import build
 from legval.sim.biped import check_finite, check_start, initial_state, predicted_forces, run
+from legval.sim.discretization import ode_trajectory
 from legval.theory import standing
 from legval.theory.errors import LiftOffAtStartError, SimulationDivergedError
 from legval.theory.standing import BipedParams

@@ -1,4 +1,4 @@
-"""Stationary and critical points, stability, phase portraits and R_z regions (Beletsky & Golubitskaya, §2-§4).
+"""Stationary and critical points, stability, portraits and R_z regions (Beletsky & Golubitskaya, §2-§4).
 
 stationary_points (2.2), critical_points (2.1), stability_bound_h, lower_equilibrium_stable,
 linear_coefficient, continuous_passage (2.8), omega_at_critical (2.9), c_star,
