@@ -1,6 +1,7 @@
-"""Simulation benchmarks of ``legval bench`` (registered in :data:`~legval.experiments.bench.core.BENCHMARKS`).
+"""Simulation benchmarks of ``legval bench`` (registered in
+:data:`~legval.experiments.bench.core.BENCHMARKS`).
 
-- ``static-rollout``: the project's batched static sweep (:func:`sim.batch.simulate_static_batch`,
+- ``static-rollout``: the project's batched static sweep (:func:`legval.sim.batch.simulate_static_batch`,
   end to end: validation, model build/copy, contact pre-load, rollout, verdicts) against a bare
   ``mujoco.rollout`` of the same models, initial states and controls, timed in the same run;
   compared in steps per second (target ≥ 80 % of the bare rollout).

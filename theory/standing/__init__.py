@@ -20,15 +20,15 @@ eliminating Q yields (1.2). Printed disagreements are recorded in docs/errata.md
 At a critical angle Φ(θ) = 0 the laws that divide by Φ return ±inf (or NaN for 0/0) without a
 warning; :func:`liftoff` stops before reaching such a point.
 
-Modules: :mod:`.law` — pointwise laws (Phi, dPhi, d2Phi, theta_ddot, F_potential,
-first_integral, hip_torque, vertical_reaction, horizontal_reaction; SupportLaw, the last three
-fused for control loops), parameters and units (BipedParams, to_si, to_nondimensional — every τ,
-θ', q, R result converts through these two); :mod:`.portraits` — §2 stationary_points, critical_points, stability_bound_h,
-lower_equilibrium_stable, linear_coefficient, continuous_passage (2.8), omega_at_critical (2.9),
-c_star, theta_ddot_at_critical, classify (Portrait); §3 kappa_f, kappa, kappa_poles,
-kappa_roots, kappa_type (KappaType), rz_positive, stability_deltas, fig5_region (Fig5Region); §4
-single_connected(_si); :mod:`.orbits` — lift-off: liftoff (LiftoffResult), liftoff_many (LiftoffBatch); periods:
-period_lower, period_lower_linear.
+Modules: :mod:`.law` — pointwise laws (Phi, dPhi, d2Phi, theta_ddot, F_potential, first_integral,
+hip_torque, vertical_reaction, horizontal_reaction; SupportLaw, the last three fused for control
+loops), parameters and units (BipedParams, to_si, to_nondimensional — every τ, θ', q, R result
+converts through these two); :mod:`.portraits` — §2 stationary_points, critical_points,
+stability_bound_h, lower_equilibrium_stable, linear_coefficient, continuous_passage (2.8),
+omega_at_critical (2.9), c_star, theta_ddot_at_critical, classify (Portrait); §3 kappa_f, kappa,
+kappa_poles, kappa_roots, kappa_type (KappaType), rz_positive, stability_deltas, fig5_region
+(Fig5Region); §4 single_connected(_si); :mod:`.orbits` — lift-off: liftoff (LiftoffResult),
+liftoff_many (LiftoffBatch); periods: period_lower, period_lower_linear.
 """
 
 from legval.theory.standing.law import (  # noqa: F401
