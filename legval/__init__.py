@@ -21,7 +21,17 @@ from __future__ import annotations
 
 import importlib
 from importlib import metadata as _metadata
+from pathlib import Path as _Path
 from typing import Any
+
+# From a source checkout put first on sys.path (``python -m pytest`` or ``python -m legval`` in the
+# repository root), this folder shadows the installed package; the layers are then the sibling
+# folders of the checkout (theory/, models/, ...), which this adds to the package's search path.
+# Installed (wheel or editable), the layers come from the install and nothing is added.
+_CHECKOUT = _Path(__file__).resolve().parent.parent
+if (_CHECKOUT / "pyproject.toml").is_file() and (_CHECKOUT / "theory" / "__init__.py").is_file() \
+        and str(_CHECKOUT) not in __path__:
+    __path__.append(str(_CHECKOUT))
 
 from legval.sim import use_headless_gl  # sets MUJOCO_GL=egl (when unset) before MuJoCo is imported
 from legval.theory.errors import (

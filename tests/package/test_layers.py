@@ -23,7 +23,7 @@ def package_modules() -> dict[str, Path]:
     """Every module of the installed package: dotted name -> source file."""
     mods: dict[str, Path] = {}
     spec = importlib.util.find_spec("legval")
-    roots = [("legval", Path(p)) for p in spec.submodule_search_locations]
+    roots = [("legval", Path(spec.origin).parent)]  # the face: legval/ itself, not a checkout's root
     for sub in LAYERS:
         s = importlib.util.find_spec(f"legval.{sub}")
         roots += [(f"legval.{sub}", Path(p)) for p in s.submodule_search_locations]
@@ -32,12 +32,9 @@ def package_modules() -> dict[str, Path]:
         for f in root.rglob("*.py"):
             rel = f.relative_to(root).with_suffix("")
             parts = [p for p in rel.parts if p != "__init__"]
-            if prefix == "legval" and parts and parts[0] in LAYERS:
-                continue  # a source checkout: those folders are found through their own mapping
-            name = ".".join([prefix, *parts])
-            if depth == 0 and parts[:1] in (["tests"],):
-                continue
-            mods[name] = f
+            if depth == 0 and f.parent != root:
+                continue  # the face has no subpackages of its own
+            mods[".".join([prefix, *parts])] = f
     return mods
 
 
