@@ -33,8 +33,9 @@ if (_CHECKOUT / "pyproject.toml").is_file() and (_CHECKOUT / "theory" / "__init_
         and str(_CHECKOUT) not in __path__:
     __path__.append(str(_CHECKOUT))
 
-from legval.sim import use_headless_gl  # sets MUJOCO_GL=egl (when unset) before MuJoCo is imported
-from legval.theory.errors import (
+# the imports below need the search path above: E402
+from legval.sim import use_headless_gl  # noqa: E402  (sets MUJOCO_GL=egl, when unset, before MuJoCo is imported)
+from legval.theory.errors import (  # noqa: E402
     InfeasibleTorqueLimitsError,
     InvalidParameterError,
     LegvalError,
@@ -44,8 +45,8 @@ from legval.theory.errors import (
     SingularConfigurationError,
     UnreachableFootError,
 )
-from legval.theory.standing import BipedParams
-from legval.theory.static_force import LegParams, friction_bound, max_friction
+from legval.theory.standing import BipedParams  # noqa: E402
+from legval.theory.static_force import LegParams, friction_bound, max_friction  # noqa: E402
 
 use_headless_gl()
 
