@@ -2,7 +2,7 @@
 
 The torques are applied through the motors ``hip_motor`` (M1, on q1, exerted by the base) and
 ``knee_motor`` (M2, on q2, between the links) of ``models/two_link_leg.xml``, counter-clockwise
-positive, from t = 0 of an exact static start (see :func:`sim.static.preload`).
+positive, from t = 0 of an exact static start (see :func:`legval.sim.static.preload`).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from legval.theory.errors import InvalidParameterError
 from legval.theory.static_force import LegParams, Optimum
 
 #: relative allowance when checking a torque against its limit of the box (2.1): the optimum of
-#: :func:`theory.static_force.max_friction` lies on the box boundary up to round-off
+#: :func:`legval.theory.static_force.max_friction` lies on the box boundary up to round-off
 BOX_RTOL = 1e-9
 
 

@@ -3,7 +3,7 @@
 The support leg's hip O and foot S must stay fixed. The controller applies
 
 * feedforward: the hip torque of (1.7) and the leg-length force of the massless leg, both
-  computed by :mod:`theory.standing` from the measured (θ, θ');
+  computed by :mod:`legval.theory.standing` from the measured (θ, θ');
 * feedback: the correction that makes the hip point O accelerate as Ö = −kp·ΔO − kd·Ȯ
   (Cartesian stabilization of O, docs/contact-model.md, "Biped"). Each step the two
   support actuators (hip torque, leg force) are solved from MuJoCo's own constrained response
@@ -97,7 +97,7 @@ class StandingServo:
                  gains: ServoGains | None = None, hip_ref: tuple[float, float] = (0.0, 0.0),
                  swing_retract: float = 0.03) -> None:
         """Args:
-            model: a model from :func:`models.biped.build` for ``params``.
+            model: a model from :func:`legval.models.biped.build` for ``params``.
             params: the biped (SI).
             support: the support leg, 1 (foot at +d) or 2 (foot at −d).
             gains: feedback gains.

@@ -18,7 +18,7 @@ from legval.theory.errors import InvalidParameterError
 
 
 class BatchServo:
-    """The :class:`~controllers.servo.StandingServo` law (support leg 1) for K robots at once."""
+    """The :class:`~legval.controllers.servo.StandingServo` law (support leg 1) for K robots at once."""
 
     def __init__(self, model: mujoco.MjModel, params: standing.BipedParams, servo: StandingServo) -> None:
         """Args: the model, the biped and a ``StandingServo`` of that model (gains, swing targets)."""

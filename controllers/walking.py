@@ -55,7 +55,7 @@ class WalkingController:
                  gains: ServoGains | None = None, lead: float = 0.1, retract: float = 0.03,
                  c_target: float | None = None, max_offset: float = 1e-3) -> None:
         """Args:
-            model: a model from :func:`models.biped.build` for ``params``.
+            model: a model from :func:`legval.models.biped.build` for ``params``.
             params: the biped (SI).
             support: the initial support leg: 2 if the body starts into θ > 0, else 1.
             gains: the servo's feedback gains (both legs).

@@ -7,7 +7,7 @@ Each command lives in its own module, which provides::
 
 The registry below maps command words to those modules, so a module is imported only when its
 command runs (``legval --help`` stays fast). Every command gets ``--out DIR`` and ``--json``.
-Errors of the :class:`theory.errors.LegvalError` family are printed as one readable line.
+Errors of the :class:`legval.theory.errors.LegvalError` family are printed as one readable line.
 """
 
 from __future__ import annotations

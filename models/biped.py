@@ -118,7 +118,7 @@ def build(params: Any, contact: ContactSettings | None = None, leg_weight: bool 
     """Compile the biped for ``params``.
 
     Args:
-        params: a :class:`theory.standing.BipedParams` (SI): body mass M (kg), CoM distance rho
+        params: a :class:`legval.theory.standing.BipedParams` (SI): body mass M (kg), CoM distance rho
             from the hip O (m), central inertia J_C (kg*m^2), support offset d (m), hip height H
             (m), g (m/s^2), leg_mass_kg (kg per leg), friction coefficient mu (-).
         contact: the contact/integration settings (default: the chosen ones, see

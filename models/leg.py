@@ -1,7 +1,7 @@
 """MuJoCo model of the two-link leg of Bolotnik & Kumakshev (1997), built from LegParams.
 
 :func:`build` loads the canonical ``two_link_leg.xml`` into a :class:`mujoco.MjSpec`, edits it for
-the given :class:`~theory.static_force.LegParams`, foot position x and knee bend γ, and compiles
+the given :class:`~legval.theory.static_force.LegParams`, foot position x and knee bend γ, and compiles
 it. The static body ``plane_frame`` is the paper's frame O1xy rotated by δ about the hinge axis,
 so ``qpos[0:2] = (q1, q2)`` (§1, counter-clockwise positive) and gravity stays vertical.
 

@@ -3,8 +3,8 @@
 Importing this package selects headless OpenGL for MuJoCo's offscreen renderer: MuJoCo reads
 ``MUJOCO_GL`` once, when ``mujoco`` itself is first imported, so the variable has to be set
 before that import. :func:`use_headless_gl` runs here, at ``sim`` import, because this file
-imports nothing of MuJoCo; ``sim.render`` also repairs the choice if ``mujoco`` was imported
-before ``sim`` (see :func:`sim.render.ensure_egl`).
+imports nothing of MuJoCo; ``legval.sim.render`` also repairs the choice if ``mujoco`` was imported
+before ``sim`` (see :func:`legval.sim.render.ensure_egl`).
 """
 
 import os as _os

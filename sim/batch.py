@@ -1,16 +1,16 @@
 """Batched static runs of the two-link leg through ``mujoco.rollout`` (many cases, one call, threads).
 
 :func:`simulate_static_batch` gives, for each case (leg, foot position, knee bend, constant
-torques), the same measurement as :func:`sim.static.run_static` inside
+torques), the same measurement as :func:`legval.sim.static.run_static` inside
 :func:`legval.sim.static.simulate_static` — pre-load to the rigid N of (1.20), torques from
 t = 0, settle, hold, stick/slip verdict — but integrates all cases in one
 ``mujoco.rollout.Rollout.rollout`` call on ``nthread`` threads.
 
 One compiled model per distinct (leg, γ, settings): the model of another foot position differs only
-in the keyframe pose and in the foot/plane offsets of the pre-load (:func:`models.leg.build` uses
+in the keyframe pose and in the foot/plane offsets of the pre-load (:func:`legval.models.leg.build` uses
 the pose for nothing else), so each case gets a copy of that model with those fields rewritten.
 
-Every quantity is read the way the plain ``mj_step`` loop of :func:`sim.static.run_static` leaves
+Every quantity is read the way the plain ``mj_step`` loop of :func:`legval.sim.static.run_static` leaves
 it: after a run of k ≥ 1 steps, ``data`` holds the kinematics, contacts and constraint forces
 computed at the state *before* the last step (after k − 1 steps), so the foot positions of the
 hold window and the end, the contact and F, N are all evaluated at those states (:func:`_verdict`).
@@ -81,7 +81,7 @@ class _Prepared:
 def _model_for(cache: dict, case: StaticCase, s: ContactSettings,
                pose: StaticPose) -> tuple[mujoco.MjModel, mujoco.MjData]:
     """A copy of the case's compiled model (one build per leg, γ and settings) with its static pose,
-    and a scratch MjData of that build (fully reset by :func:`sim.static.preload` before use)."""
+    and a scratch MjData of that build (fully reset by :func:`legval.sim.static.preload` before use)."""
     key = (case.params, case.gamma, s)
     if key not in cache:
         built = build(case.params, case.x, case.gamma, s)
@@ -94,7 +94,8 @@ def _model_for(cache: dict, case: StaticCase, s: ContactSettings,
 
 
 def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepared:
-    """Validate a case, build (or copy) its model and pre-load its contact (:func:`sim.static.preload`)."""
+    """Validate a case, build (or copy) its model and pre-load its contact
+    (:func:`legval.sim.static.preload`)."""
     torques = ConstantTorques(case.M1, case.M2)
     pose = static_pose(case.params, case.x, case.gamma)
     _, N_rig = (float(v) for v in contact_force(case.params, case.x, case.gamma, torques.M1, torques.M2))
@@ -165,7 +166,7 @@ def rollout_cases(prepared: Sequence[_Prepared], nstep: int, nthread: int = 2) -
 def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSettings | str = "chosen",
                           settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME, nthread: int = 2,
                           errors: str = "raise") -> list[StaticRun | LegvalError]:
-    """Static runs of many cases in one threaded rollout; one :class:`~sim.static.StaticRun` per case.
+    """Static runs of many cases in one threaded rollout; one :class:`~legval.sim.static.StaticRun` per case.
 
     Args:
         cases: the runs (each validated as by ``simulate_static``; all with the same settings).

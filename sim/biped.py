@@ -347,7 +347,7 @@ def simulate_standing(params: standing.BipedParams, theta0: float, omega0: float
             a lift-off.
         contact: MuJoCo contact settings (default: the chosen ones, Δt = 0.1 ms). MuJoCo's step
             adds a θ error first order in Δt, largest near Φ = 0;
-            ``sim.discretization.resolved_timestep`` predicts the step that bounds it
+            ``legval.sim.discretization.resolved_timestep`` predicts the step that bounds it
             (docs/contact-model.md, "The time step").
         gains: servo feedback gains.
         stop_after_liftoff: how long to keep simulating after lift-off (s).

@@ -1,6 +1,6 @@
 """The servo-controlled biped batched over K independent ``MjData``, one vectorized controller per step.
 
-:class:`controllers.servo.StandingServo` evaluates, per robot and step, the feedforward of (1.7)
+:class:`legval.controllers.servo.StandingServo` evaluates, per robot and step, the feedforward of (1.7)
 (theory.standing at the measured θ, θ'), the swing-leg PD, and the Cartesian stabilization of the
 hip point O solved from MuJoCo's constrained response (two extra acceleration-stage evaluations per
 step). :func:`run_batch` runs K robots (same model, different initial states) and evaluates that
@@ -78,7 +78,7 @@ def _response(model: mujoco.MjModel, data: mujoco.MjData, sup: np.ndarray,
 
 def start_batch(model: mujoco.MjModel, params: standing.BipedParams, theta0: Sequence[float],
                 omega0: Sequence[float], servo: StandingServo) -> list[mujoco.MjData]:
-    """K MjData at the pre-loaded starts of :func:`sim.biped.initial_state`."""
+    """K MjData at the pre-loaded starts of :func:`legval.sim.biped.initial_state`."""
     if len(theta0) != len(omega0) or len(theta0) == 0:
         raise InvalidParameterError(f"theta0 and omega0 must be non-empty and equally long; got "
                                     f"{len(theta0)} and {len(omega0)}")
@@ -97,7 +97,7 @@ def run_batch(model: mujoco.MjModel, datas: Sequence[mujoco.MjData], ctrl: Batch
     """Step K robots for ``duration`` s under the batched servo (see the module docstring).
 
     A robot whose support force F_Z reaches 0 is stepped ``stop_after_liftoff`` s more (as in
-    :func:`sim.biped.run`) and then left alone; its later samples are NaN.
+    :func:`legval.sim.biped.run`) and then left alone; its later samples are NaN.
 
     Raises:
         InvalidParameterError: duration ≤ 0, response_every < 1.

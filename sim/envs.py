@@ -10,7 +10,7 @@ environment        action (``action_spec``)                       observation
                                                                     the plane since the start m,
                                                                     speed m/s); ``joint_angles``
                                                                     (q1, q2) rad
-:func:`standing`    the biped's actuators in ``models.biped``        ``theta`` rad, ``omega`` rad/s,
+:func:`standing`    the biped's actuators in ``legval.models.biped``        ``theta`` rad, ``omega`` rad/s,
                     order: hip torques (hip1, hip2) N·m, leg-        ``contact_forces`` (2, 2): ground
                     length forces (knee1, knee2) N                  force on foot 1 and foot 2 in
                                                                     N(Y, Z), N; ``hip`` O − (0, H), m
@@ -24,7 +24,7 @@ model's timestep, exactly as the analytic controllers do in ``legval.experiments
 other observations are the state after the step. The first observation (``reset``) reports
 the pre-loaded static start.
 
-Rewards: the static leg pays F (N) while the foot holds (slip speed ≤ ``sim.static.STICK_SPEED``)
+Rewards: the static leg pays F (N) while the foot holds (slip speed ≤ ``legval.sim.static.STICK_SPEED``)
 and 0 once it slides, so maximizing it is Problem 2.1 itself; the standing biped pays 1 per
 step while its support foot is loaded (R_z > 0) and the episode ends at lift-off; the walking
 biped pays 1 per step while a foot carries load and ends when none has for
@@ -77,7 +77,7 @@ class Physics(dm_mujoco.Physics):
     contact list of the new state before its forces are solved, so forces read after a step
     would pair the new contacts with the old solve. Here each sub-step calls ``measure(physics)``
     between the two halves, when the solved forces and the contacts belong to the same state.
-    MuJoCo warnings (NaN, unstable state) raise :class:`~theory.errors.SimulationDivergedError`.
+    MuJoCo warnings (NaN, unstable state) raise :class:`~legval.theory.errors.SimulationDivergedError`.
     """
 
     measure: Callable[[Physics], None] | None = None
@@ -191,7 +191,7 @@ class StaticLegTask(control.Task):
         return d.xmat[body].reshape(3, 3), d.xpos[body]
 
     def foot_x(self, physics: Physics) -> float:
-        """Paper x of the foot sphere's centre (m), as ``sim.static`` measures slip."""
+        """Paper x of the foot sphere's centre (m), as ``legval.sim.static`` measures slip."""
         rot, o1 = self._plane(physics)
         return float((rot.T @ (physics.data.ptr.xpos[physics.model.ptr.body("foot").id] - o1))[1])
 
@@ -230,10 +230,10 @@ def static_leg(params: LegParams, x: float, gamma: int, *, time_limit: float = 1
 
     Args:
         params: the leg (SI). x: foot position (m). gamma: knee bend ±1.
-        time_limit: episode length (s); the default is ``sim.static``'s settle + hold window.
+        time_limit: episode length (s); the default is ``legval.sim.static``'s settle + hold window.
         preload_torques: the torques (N·m) whose rigid normal force pre-loads the contact at
             reset (default: the optimum M1*, M2*, i.e. the baseline's).
-        settings: contact settings or preset name of ``models.leg``.
+        settings: contact settings or preset name of ``legval.models.leg``.
 
     Raises:
         UnreachableFootError, SingularConfigurationError, ModelError: bad pose (before MuJoCo).
@@ -325,9 +325,9 @@ def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1
     """The biped standing on one leg as a ``dm_control.rl.control.Environment``.
 
     Args:
-        params: ``theory.standing.BipedParams`` (SI; ``leg_mass``, ``mu`` set the model).
+        params: ``legval.theory.standing.BipedParams`` (SI; ``leg_mass``, ``mu`` set the model).
         theta0: initial θ (rad, paper's convention). omega0: initial dθ/dt (rad/s).
-        time_limit: s. gains: ``controllers.servo.ServoGains`` of the baseline.
+        time_limit: s. gains: ``legval.controllers.servo.ServoGains`` of the baseline.
         contact: ``legval.models.contact.ContactSettings`` (default: the chosen ones).
 
     Raises:
@@ -342,7 +342,7 @@ def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1
 
 def standing_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: the servo constraint (1.7) feedforward with hip-point
-    stabilization (``controllers.servo.StandingServo``), evaluated on the env's MuJoCo state."""
+    stabilization (``legval.controllers.servo.StandingServo``), evaluated on the env's MuJoCo state."""
     return _state_policy(env, lambda: env.task.servo.control)
 
 
@@ -418,8 +418,8 @@ def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any =
     """The biped walking in place as a ``dm_control.rl.control.Environment``.
 
     Args:
-        params: ``theory.standing.BipedParams`` (SI). omega0: θ' at the start θ = 0 (rad/s).
-        time_limit: s. gains, lead, retract: of the baseline (``controllers.walking``).
+        params: ``legval.theory.standing.BipedParams`` (SI). omega0: θ' at the start θ = 0 (rad/s).
+        time_limit: s. gains, lead, retract: of the baseline (``legval.controllers.walking``).
         contact: ``legval.models.contact.ContactSettings``.
 
     Raises:
@@ -433,6 +433,6 @@ def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any =
 
 
 def walking_baseline(env: control.Environment) -> Policy:
-    """The analytic baseline: ``controllers.walking.WalkingController`` (support switching at
+    """The analytic baseline: ``legval.controllers.walking.WalkingController`` (support switching at
     θ = 0, servo (1.7) on the support leg, timed swing leg), on the env's MuJoCo state."""
     return _state_policy(env, lambda: env.task.controller.control)

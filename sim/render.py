@@ -1,7 +1,7 @@
 """Headless video of any MuJoCo model: frames with overlays, camera framing, MP4 output.
 
 Import order matters for headless OpenGL. MuJoCo picks its OpenGL backend once, when
-``mujoco`` is first imported, from ``MUJOCO_GL``. Importing ``sim.render`` first runs
+``mujoco`` is first imported, from ``MUJOCO_GL``. Importing ``legval.sim.render`` first runs
 ``sim/__init__.py``, which sets ``MUJOCO_GL=egl`` when unset, *before* the ``import mujoco``
 below. When ``mujoco`` was already imported by someone else without ``MUJOCO_GL`` (so it chose
 GLFW, which needs a display), :func:`ensure_egl` switches the offscreen renderer to EGL if

@@ -199,7 +199,7 @@ def run_static(model: mujoco.MjModel, params: LegParams, pose: StaticPose, contr
     """Pre-load the contact to ``N_target``, apply the torques from t = 0, settle and hold.
 
     Args:
-        model: from :func:`models.leg.build` (modified in place by the pre-load).
+        model: from :func:`legval.models.leg.build` (modified in place by the pre-load).
         params, pose: the leg and its static start. controller: the constant torques.
         N_target: the rigid normal force (N) the contact is pre-loaded to (1.20).
         settle_time, hold_time: s; the verdict is taken over the hold window.
@@ -251,7 +251,7 @@ class StaticResult:
 
     Attributes:
         F, N: the plane's force on the foot in O1xy at equilibrium (N): along x and along y.
-        sticks: the foot holds (see :mod:`sim.static`). slip_speed: over the hold window (m/s).
+        sticks: the foot holds (see :mod:`legval.sim.static`). slip_speed: over the hold window (m/s).
         F_rigid, N_rigid: the rigid prediction (1.20) for the same torques (N).
         x, gamma, M1, M2: the case (m, ±1, N·m, N·m).
         run: the full measurement (pre-load, displacement, penetration, ...).

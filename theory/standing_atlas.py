@@ -1,4 +1,4 @@
-"""Phase curves and the friction the foot needs — helpers around :mod:`theory.standing`.
+"""Phase curves and the friction the foot needs — helpers around :mod:`legval.theory.standing`.
 
 Beyond the paper: the paper treats the foot as a unilateral point contact that is
 lost only when R_z = 0. A real foot has a finite friction coefficient μ; it slips as soon as the
@@ -8,7 +8,7 @@ needed friction grows without bound before lift-off, so for every finite μ the 
 of (1.2), which comes first.
 
 Every function takes ``(..., j, delta, h)`` in the nondimensional units (1.1) and validates them
-through :mod:`theory.standing`. Pure numpy/scipy.
+through :mod:`legval.theory.standing`. Pure numpy/scipy.
 """
 
 from __future__ import annotations
@@ -49,7 +49,7 @@ def phase_speed_sq(theta: ArrayLike, c: float, j: float, delta: float, h: float)
 def friction_demand(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """The friction coefficient the foot needs to stay put, |R_y|/R_z (dimensionless).
 
-    R_y and R_z are the corrected reactions of :mod:`theory.standing` ((1.8) and the horizontal
+    R_y and R_z are the corrected reactions of :mod:`legval.theory.standing` ((1.8) and the horizontal
     reaction derived there). Where R_z ≤ 0 no friction coefficient holds the foot (it has lifted
     off): +inf is returned there, never a negative or NaN ratio.
 
@@ -116,7 +116,7 @@ def slip_or_liftoff(j: float, delta: float, h: float, theta0: float, omega0: flo
 
     Raises:
         InvalidParameterError: μ ≤ 0, bad tau_max, bad parameters.
-        LiftOffAtStartError: R_z ≤ 0 or Φ = 0 at τ = 0 (as :func:`theory.standing.liftoff`).
+        LiftOffAtStartError: R_z ≤ 0 or Φ = 0 at τ = 0 (as :func:`legval.theory.standing.liftoff`).
     """
     if not (isinstance(mu, int | float) and math.isfinite(mu) and mu > 0):
         raise InvalidParameterError(f"friction coefficient mu must be a finite number > 0; got {mu!r}")

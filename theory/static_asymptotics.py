@@ -95,7 +95,7 @@ class AsymptoticOptimum:
     Attributes:
         x: foot positions (m). gamma: knee bend. eps: x* − |x| (m).
         case: object array of :class:`AsymptoticCase`.
-        regime: object array of :class:`theory.static_force.Regime` that the exact optimum has
+        regime: object array of :class:`legval.theory.static_force.Regime` that the exact optimum has
             near the end.
         F: leading term of F* (N). M1, M2: limits of the optimal torques (N·m), error O(√ε).
     """

@@ -12,7 +12,7 @@ foot position x) by the points where a curve touches or leaves the upper bound (
 * x̃ (§4.1): left of x̃ the family F*(x, l2) decreases with l2.
 
 All of these are found numerically on a dense grid of x and refined by bisection. The curves are
-evaluated with :func:`theory.static_force.max_friction` (``errors="report"``), so unreachable
+evaluated with :func:`legval.theory.static_force.max_friction` (``errors="report"``), so unreachable
 feet are simply absent. Pure numpy/scipy; SI units (m, N).
 """
 

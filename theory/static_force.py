@@ -14,11 +14,11 @@ are the components along x and y of the plane's force on the foot. The plane ris
 Contents: kinematics (1.13), (1.22)–(1.24); statics (1.16), (1.20), (2.5); Problem 2.1 in
 general (:func:`max_friction`, (2.10)–(2.21)) and for the massless leg in closed form
 (:func:`max_friction_massless`, (3.15)–(3.17)); solvability (2.6), (2.7), (2.9); the bound (3.12)
-and jamming. The asymptotics as x → ±x*, (3.20)–(3.22), are in :mod:`theory.static_asymptotics`.
+and jamming. The asymptotics as x → ±x*, (3.20)–(3.22), are in :mod:`legval.theory.static_asymptotics`.
 Where the printed paper is wrong the code follows the derivation (docs/errata.md).
 
 Every function accepts a float or an array of foot positions ``x`` and returns arrays shaped
-like ``x``. Invalid entries raise a typed :mod:`theory.errors` error naming the condition, or —
+like ``x``. Invalid entries raise a typed :mod:`legval.theory.errors` error naming the condition, or —
 with ``errors="report"`` — are flagged per element in ``regime`` (and hold NaN).
 """
 

@@ -1,6 +1,6 @@
 """Walking in place on two legs — §5 of Beletsky & Golubitskaya.
 
-The body of :mod:`theory.standing` stands alternately on the foot at S = (+d, 0) and on its mirror
+The body of :mod:`legval.theory.standing` stands alternately on the foot at S = (+d, 0) and on its mirror
 image (−d, 0). The support is always on the side the body leans to: with C = O + ρ(−sin θ, cos θ)
 the body leans to +Y when θ < 0, so
 
@@ -24,7 +24,7 @@ it where the unilateral contact holds, R_z > 0, on the whole orbit. Its type 1°
 fixed by δ = 1, h = (j − 4)/3 and δ = δ_p(j, h) through the sign of p(cos θ) (5.3) on (θ_v, 0).
 
 Every function takes the nondimensional (j, δ, h) of (1.1) (validated as in
-:mod:`theory.standing`); θ in rad, θ' in rad per unit τ, times in units of τ.
+:mod:`legval.theory.standing`); θ in rad, θ' in rad per unit τ, times in units of τ.
 """
 
 from __future__ import annotations

@@ -6,10 +6,10 @@
   ``mujoco.rollout`` of the same models, initial states and controls, timed in the same run;
   compared in steps per second (target ≥ 80 % of the bare rollout).
 - ``servo-batch``: the servo-controlled biped batched over K MjData with one vectorized controller
-  evaluation per step (:func:`sim.biped_batch.run_batch`) against bare ``mj_step`` on the same
+  evaluation per step (:func:`legval.sim.biped_batch.run_batch`) against bare ``mj_step`` on the same
   model replaying the batched run's controls open-loop (same states, no controller), in robot-steps
   per second (target ≥ 50 %); for reference also the per-robot Python servo
-  (:func:`sim.biped.run` with :class:`controllers.servo.StandingServo`) on one robot.
+  (:func:`legval.sim.biped.run` with :class:`legval.controllers.servo.StandingServo`) on one robot.
 - ``report-quick``: wall time of ``legval report`` (quick mode) in a temporary folder; its
   baseline is the sum of the sections' own wall times measured by that same report run.
 """

@@ -100,7 +100,7 @@ def standing_liftoff_states(n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarr
 @register("standing-liftoff", "liftoff_many (vectorized RK4) vs liftoff (solve_ivp, events) per state")
 def bench_standing_liftoff(config: BenchConfig) -> BenchResult:
     """min(points, 10⁴) lift-off predictions of Beletsky & Golubitskaya §3–4 in one vectorized
-    call vs the scalar event-located :func:`theory.standing.liftoff` on a subsample."""
+    call vs the scalar event-located :func:`legval.theory.standing.liftoff` on a subsample."""
     j, delta, h = STANDING_LIFTOFF_JDH
     n = min(config.points, STANDING_LIFTOFF_POINTS)
     th, om = standing_liftoff_states(n)

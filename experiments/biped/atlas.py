@@ -1,11 +1,11 @@
 """``legval atlas standing``: the theory of Beletsky & Golubitskaya swept over (j, δ, h) and initial states.
 
-For every (j, δ, h) of the grid: the portrait type of Fig. 2/3 (:func:`theory.standing.classify`),
+For every (j, δ, h) of the grid: the portrait type of Fig. 2/3 (:func:`legval.theory.standing.classify`),
 whether the lower equilibrium θ°₁ is stable (2.6), its small-oscillation period (2.3); and for
 every initial state — at rest or moving, θ0 = θ_ref − a with θ_ref = θ°₁ where it exists (δ < 1),
-else 0, and θ'0 from the grid — the first loss of contact along (1.2) (:func:`theory.standing.liftoff`:
+else 0, and θ'0 from the grid — the first loss of contact along (1.2) (:func:`legval.theory.standing.liftoff`:
 R_z = 0, Φ = 0, or a bounded orbit that never lifts off) and, for bounded oscillations from rest
-about a stable θ°₁, the exact period (:func:`theory.standing.period_lower`). Everything is
+about a stable θ°₁, the exact period (:func:`legval.theory.standing.period_lower`). Everything is
 nondimensional (τ units). A subset of the cases (``--sim N``) is simulated in MuJoCo
 (:func:`legval.sim.biped.simulate_standing`, the biped scaled to M = 10 kg, ρ = 0.5 m, μ = 200):
 the simulated lift-off time against τ·T. Both sweeps are resumable and run on any executor
@@ -56,7 +56,7 @@ class StandingGrid:
     Attributes:
         j: inertia ratios j ≥ 1. delta: support shifts δ ≥ 0. h: hip heights h > 0.
         amplitude: offsets a of the start θ0 = θ_ref − a (rad). omega0: initial θ' (rad per τ).
-        tau_max: integration horizon of :func:`theory.standing.liftoff` (τ units).
+        tau_max: integration horizon of :func:`legval.theory.standing.liftoff` (τ units).
     """
 
     j: tuple[float, ...]

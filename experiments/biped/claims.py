@@ -16,7 +16,7 @@ extrapolation (≈1e-6 relative); the linearization uses central differences wit
 magnitude is CONTRADICTED, with the counterexample and the corrected formula in the evidence.
 
 Beyond the paper: the friction the foot needs, |R_y|/R_z, along lift-off trajectories
-(:func:`theory.standing_atlas.friction_demand`, :func:`theory.standing_atlas.slip_or_liftoff`).
+(:func:`legval.theory.standing_atlas.friction_demand`, :func:`legval.theory.standing_atlas.slip_or_liftoff`).
 """
 
 from __future__ import annotations

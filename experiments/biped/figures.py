@@ -1,14 +1,14 @@
 """``legval figures standing``: Figs. 2–7 of Beletsky & Golubitskaya, from theory.standing.
 
 * ``fig2`` — the regime map (Fig. 2): planes j = 1.5 and j = 3 on (δ, h) axes, coloured by
-  :func:`theory.standing.classify` on a grid, with the surfaces δ = 1, h = (j − δ²)/√(1 − δ²)
+  :func:`legval.theory.standing.classify` on a grid, with the surfaces δ = 1, h = (j − δ²)/√(1 − δ²)
   (2.6) and r = j, regions labelled а–д.
 * ``fig3`` — phase portraits of types а–д (Fig. 3) on θ ∈ [−2π, 0]: level sets of the first
   integral (1.4), the region R_z > 0 shaded (corrected (1.8)), critical lines θ*₁,₂ (2.1),
   stationary points (2.2), κ(θ) (3.3) dashed and the continuous curve θ'(c*₂, θ) bold.
 * ``fig4`` — the κ-curve variants 1°–3° (Fig. 4) for j = 1.2: f(θ) (3.4), poles, roots.
 * ``fig5`` — the strip map (Fig. 5) for j = 1.2 (< 2) and j = 2 (≥ 2): sub-regions labelled by
-  :func:`theory.standing.fig5_region` (strip 1°–3° + letter), strips solid, portraits dashed.
+  :func:`legval.theory.standing.fig5_region` (strip 1°–3° + letter), strips solid, portraits dashed.
 * ``fig6``, ``fig7`` — regions R_z > 0 in the strips 2°б, 2°в (Fig. 6) and 3°в (Fig. 7).
 
 Every figure states its parameters. Outputs: ``figN.png``/``.svg``, ``fig2_regimes.csv`` (the
@@ -112,7 +112,7 @@ def classify_grid(j: float, n: int, dmax: float = DELTA_MAX, hmax: float = H_MAX
 
 def fig5_grid(j: float, n: int, dmax: float = DELTA_MAX, hmax: float = H_MAX
               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[str]]:
-    """(δ, h, codes, labels) of :func:`theory.standing.fig5_region` on a map grid."""
+    """(δ, h, codes, labels) of :func:`legval.theory.standing.fig5_region` on a map grid."""
     deltas, hs = _map_axes(n, dmax, hmax)
     names = [[standing.fig5_region(j, float(d), float(h)).label for d in deltas] for h in hs]
     labels = sorted({x for row in names for x in row})

@@ -27,7 +27,7 @@ def standing_video(path: str | Path, *, width: int = 640, height: int = 480, fps
     oscillates for ``balance`` s. Phase 2: the same biped with μ = 500 (so the foot does not
     slip first) started at θ = −π/2 with θ' = 0.5 (τ units) leaves the R_z > 0 region; the
     episode ends at the simulated lift-off, shown against the first zero of R_z of the theory
-    (``theory.standing.liftoff``) and held for a second. On screen: the support foot
+    (``legval.theory.standing.liftoff``) and held for a second. On screen: the support foot
     highlighted, the ground force on it (arrow, R_y and R_z in units of Mg) and θ, θ', R_z of
     the sim beside R_z of the theory at the measured state. Runs as
     :func:`legval.sim.envs.standing` under its baseline, i.e. as ``simulate_standing``.
@@ -125,14 +125,14 @@ def _biped_overlay(m: mujoco.MjModel, d: mujoco.MjData, p: Any, forces_mg: np.nd
 
 def walking_video(path: str | Path, *, kind: str = "4", fraction: float = 0.4, switches: int = 4,
                   width: int = 640, height: int = 480, fps: float = 30.0, speed: float = 0.25) -> VideoInfo:
-    """The biped walking in place: support switching at θ = 0 (``controllers.walking``).
+    """The biped walking in place: support switching at θ = 0 (``legval.controllers.walking``).
 
     The biped of controllability type ``kind`` (``legval.experiments.biped.walking.TYPE_SETS``, ρ = 0.4 m)
     starts at θ = 0 with θ' at ``fraction`` of the largest switching speed and walks for
     ``switches`` support changes, as :func:`legval.sim.envs.walking` under its baseline (i.e.
     as ``simulate_walking``). On screen: the support foot highlighted, the ground force on
     each loaded foot (arrows, in units of Mg), θ, θ', the switch count, and the measured half
-    period (switch to switch) beside the quadrature's step time (``theory.walking.step_time``).
+    period (switch to switch) beside the quadrature's step time (``legval.theory.walking.step_time``).
     """
     from legval.experiments.biped.cases import TYPE_SETS, si_params
     from legval.sim import envs

@@ -8,7 +8,7 @@ thread pool (:func:`executor`), or a Dask cluster through ``distributed.Client(a
 written to a temporary name, then renamed) next to a ``manifest.json`` that records what the sweep
 is (a hash of its name, tasks and chunk size). Run again on the same folder, the sweep computes
 only the chunks that are missing, so an interrupted sweep continues from what it wrote; a folder
-holding a different sweep is refused (:class:`~theory.errors.InvalidParameterError`) unless
+holding a different sweep is refused (:class:`~legval.theory.errors.InvalidParameterError`) unless
 ``restart=True``. No scheduling of our own: ordering, retries and placement are the executor's.
 
 Rows come back in task order whatever the completion order, so the table is the same on every

@@ -3,10 +3,10 @@
 The paper (end of §4.1): varying M2⁰, δ, m1, m2, γ, h (and l2, μ) gives an atlas of diagrams like
 Fig. 2, from which l2, M2⁰, γ, the step s and the stance position are chosen. This command sweeps
 the Cartesian grid of those parameters (l1 and M1⁰ fixed at (4.1) unless given), evaluates the
-closed-form optimum (2.10)–(2.21) (:func:`theory.static_force.max_friction`, vectorized over x) at
+closed-form optimum (2.10)–(2.21) (:func:`legval.theory.static_force.max_friction`, vectorized over x) at
 ``--points`` foot positions over the reach interval (4.4) of every leg, and simulates a chosen
 subset of the (leg, x) cases in MuJoCo under the optimal torques, batched through
-``mujoco.rollout`` (:func:`sim.batch.simulate_static_batch`). Both run as resumable sweeps
+``mujoco.rollout`` (:func:`legval.sim.batch.simulate_static_batch`). Both run as resumable sweeps
 (:mod:`legval.experiments.common.sweep`) on a local process pool or a Dask cluster (``--dask``).
 
 Outputs in ``--out``: ``atlas_static.csv`` (one row per leg and foot position; the simulated
@@ -117,7 +117,7 @@ def theory_chunk(tasks: list[Row]) -> list[Row]:
 
 def sim_chunk(tasks: list[Row]) -> list[Row]:
     """MuJoCo runs of the chunk's (leg, x) cases under their optimal torques M1*, M2*, batched in one
-    rollout (:func:`sim.batch.simulate_static_batch`; the same F, N, verdicts as ``simulate_static``).
+    rollout (:func:`legval.sim.batch.simulate_static_batch`; the same F, N, verdicts as ``simulate_static``).
 
     Returns one row per task: ``row`` (index into the theory table), F_sim, N_sim (N), sticks,
     in_contact, rel_err_F = F_sim/F* − 1, and sim_status.
@@ -143,7 +143,7 @@ def sim_subset(rows: list[Row], n: int) -> list[int]:
     """Indices of ``n`` valid theory rows spread evenly over the table (deterministic).
 
     The two ends of each leg's reach grid are left out: there the knee is straight to within
-    :data:`theory.static_atlas.END_GAP` and (1.20) is nearly singular (sin q2 → 0), so N* and the
+    :data:`legval.theory.static_atlas.END_GAP` and (1.20) is nearly singular (sin q2 → 0), so N* and the
     torques are ill-conditioned (measured: the simulated foot lost contact at x = 0.9999 x*).
     """
     ends = {0, rows[0]["points"] - 1} if rows and "points" in rows[0] else set()

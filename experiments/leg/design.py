@@ -7,7 +7,7 @@ stance interval [x0, x0 + s] maximizing the traction the leg can guarantee over 
 
     max over (γ, l2, M2⁰, x0) of  min over x ∈ [x0, x0 + s] of F*(x),
 
-F* from the closed form of Problem 2.1 (:func:`theory.static_force.max_friction`). Feasible stances
+F* from the closed form of Problem 2.1 (:func:`legval.theory.static_force.max_friction`). Feasible stances
 lie inside the reach interval (4.4) with the knee strictly above the plane at every x (so link 1
 does not cross Π). F* cannot decrease as M2⁰ grows (a larger box (2.1) contains the smaller), so
 without ``target_F`` the largest M2⁰ of the range wins; with ``target_F`` the design is the one

@@ -1,4 +1,4 @@
-"""dm_control environments (experiments/envs.py): with the analytic baselines an episode gives
+"""dm_control environments (legval.sim.envs): with the analytic baselines an episode gives
 the same numbers as the corresponding simulate_* function."""
 
 from __future__ import annotations

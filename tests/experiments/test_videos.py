@@ -1,4 +1,5 @@
-"""Videos of the experiments (experiments/videos.py): what they show is what the sim measured."""
+"""Videos of the experiments (experiments/leg/video.py, experiments/biped/video.py): what they show
+is what the sim measured."""
 
 from __future__ import annotations
 

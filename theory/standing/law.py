@@ -3,7 +3,7 @@
 Pointwise laws (1.2)-(1.8): Phi, dPhi, d2Phi, theta_ddot, F_potential, first_integral, hip_torque,
 vertical_reaction, horizontal_reaction; SupportLaw (the last three fused for control loops);
 parameters and units: BipedParams, to_si, to_nondimensional. The frames, variables and the
-derivation are described in :mod:`theory.standing` (the package docstring).
+derivation are described in :mod:`legval.theory.standing` (the package docstring).
 """
 
 
