@@ -1,4 +1,4 @@
-"""Two-leg switching controller for walking in place (Beletsky & Golubitskaya, seed 001, §5).
+"""Two-leg switching controller for walking in place (Beletsky & Golubitskaya, §5).
 
 The support is on the side the body leans to: leg 1 (foot at +d) while θ < 0, leg 2 (foot at −d)
 while θ > 0, i.e. y_s = −δ·sign θ (theory.walking; the printed "δ sign θ" has the wrong sign,
@@ -36,9 +36,9 @@ import math
 
 import mujoco
 
-from controllers.servo import ServoGains, StandingServo, mirror_sign
-from models.biped import qpos_index
-from theory import standing, walking
+from legval.controllers.servo import ServoGains, StandingServo, mirror_sign
+from legval.models.biped import qpos_index
+from legval.theory import standing, walking
 
 
 class WalkingController:
@@ -55,7 +55,7 @@ class WalkingController:
                  gains: ServoGains | None = None, lead: float = 0.1, retract: float = 0.03,
                  c_target: float | None = None, max_offset: float = 1e-3) -> None:
         """Args:
-            model: a model from :func:`models.biped.build` for ``params``.
+            model: a model from :func:`legval.models.biped.build` for ``params``.
             params: the biped (SI).
             support: the initial support leg: 2 if the body starts into θ > 0, else 1.
             gains: the servo's feedback gains (both legs).
@@ -123,6 +123,11 @@ class WalkingController:
         servo = self.servos[self.support]
         servo.swing_s = 0.0 if data.time >= self.t_next - self.lead else -self.retract
         servo.control(model, data)
+
+    def clear_history(self) -> None:
+        """Forget both servos' recorded torques (after a trial control, e.g. the pre-load search)."""
+        for s in self.servos.values():
+            s.clear_history()
 
     def feedback_share(self) -> float:
         """rms(hip feedback)/rms(hip total) over both legs' support phases (-)."""

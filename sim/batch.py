@@ -1,19 +1,23 @@
 """Batched static runs of the two-link leg through ``mujoco.rollout`` (many cases, one call, threads).
 
 :func:`simulate_static_batch` gives, for each case (leg, foot position, knee bend, constant
-torques), the same measurement as :func:`sim.static.run_static` inside
-:func:`experiments.friction.simulate_static` — pre-load to the rigid N of (1.20), torques from
+torques), the same measurement as :func:`legval.sim.static.run_static` inside
+:func:`legval.sim.static.simulate_static` — pre-load to the rigid N of (1.20), torques from
 t = 0, settle, hold, stick/slip verdict — but integrates all cases in one
 ``mujoco.rollout.Rollout.rollout`` call on ``nthread`` threads.
 
 One compiled model per distinct (leg, γ, settings): the model of another foot position differs only
-in the keyframe pose and in the foot/plane offsets of the pre-load (:func:`models.leg.build` uses
+in the keyframe pose and in the foot/plane offsets of the pre-load (:func:`legval.models.leg.build` uses
 the pose for nothing else), so each case gets a copy of that model with those fields rewritten.
 
-The contact force is read the way a plain ``mj_step`` loop leaves it: after a step, ``data`` holds
-the constraint forces computed at the state *before* that step, so F, N are evaluated by
-``mj_forward`` at the second-to-last recorded state (its solver warm start differs from the loop's:
-agreement is to the solver tolerance, not bitwise).
+Every quantity is read the way the plain ``mj_step`` loop of :func:`legval.sim.static.run_static` leaves
+it: after a run of k ≥ 1 steps, ``data`` holds the kinematics, contacts and constraint forces
+computed at the state *before* the last step (after k − 1 steps), so the foot positions of the
+hold window and the end, the contact and F, N are all evaluated at those states (:func:`_verdict`).
+The trajectories are the same computation (``Rollout.rollout`` steps with ``mj_step`` from the same
+state, warm start and controls): the foot positions, hence displacement and slip speed, agree
+bitwise. F, N re-solve the constraint at that state with another solver warm start: they agree to
+the solver tolerance, not bitwise.
 """
 
 from __future__ import annotations
@@ -27,23 +31,24 @@ import mujoco
 import mujoco.rollout
 import numpy as np
 
-from controllers.constant import ConstantTorques
-from models.leg import ContactSettings, StaticPose, build, resolve_settings, set_penetration, static_pose
-from sim.static import (
+from legval.controllers.constant import ConstantTorques
+from legval.models.contact import ContactSettings
+from legval.models.leg import StaticPose, build, resolve_settings, set_penetration, static_pose
+from legval.sim.static import (
     HOLD_TIME,
     SETTLE_TIME,
     STICK_DISPLACEMENT,
     STICK_SPEED,
     StaticRun,
-    _depth,
-    _foot_contact,
-    _foot_x,
     contact_force_paper,
+    foot_contact,
+    foot_x,
+    penetration_depth,
     preload,
     require_pressing,
 )
-from theory.errors import InvalidParameterError, LegvalError, SimulationDivergedError
-from theory.static_force import LegParams, contact_force
+from legval.theory.errors import InvalidParameterError, LegvalError, SimulationDivergedError
+from legval.theory.static_force import LegParams, contact_force
 
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
@@ -76,7 +81,7 @@ class _Prepared:
 def _model_for(cache: dict, case: StaticCase, s: ContactSettings,
                pose: StaticPose) -> tuple[mujoco.MjModel, mujoco.MjData]:
     """A copy of the case's compiled model (one build per leg, γ and settings) with its static pose,
-    and a scratch MjData of that build (fully reset by :func:`sim.static.preload` before use)."""
+    and a scratch MjData of that build (fully reset by :func:`legval.sim.static.preload` before use)."""
     key = (case.params, case.gamma, s)
     if key not in cache:
         built = build(case.params, case.x, case.gamma, s)
@@ -89,7 +94,8 @@ def _model_for(cache: dict, case: StaticCase, s: ContactSettings,
 
 
 def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepared:
-    """Validate a case, build (or copy) its model and pre-load its contact (:func:`sim.static.preload`)."""
+    """Validate a case, build (or copy) its model and pre-load its contact
+    (:func:`legval.sim.static.preload`)."""
     torques = ConstantTorques(case.M1, case.M2)
     pose = static_pose(case.params, case.x, case.gamma)
     _, N_rig = (float(v) for v in contact_force(case.params, case.x, case.gamma, torques.M1, torques.M2))
@@ -103,36 +109,44 @@ def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepar
     return _Prepared(model=model, pose=pose, state0=state0, warmstart=data.qacc_warmstart.copy(),
                      ctrl=data.ctrl.copy(), F0=F0, N0=N0,
                      offset=float(math.hypot(p0[0] - pose.x, p0[1] + case.params.h)), eps=eps,
-                     x_start=_foot_x(model, data))
+                     x_start=foot_x(model, data))
 
 
 def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, n_hold: int,
              data: mujoco.MjData) -> StaticRun:
     """Read a case's rollout states (``data``: scratch MjData of a model of the same sizes; every
-    field read here is set from the state first)."""
+    field read here is set from the state first).
+
+    ``states[i]`` is the state after i + 1 steps. Each reading is taken at the state the loop's
+    ``data`` shows after the same number of steps (see the module docstring): after k steps, the
+    state after max(k − 1, 0) steps (k = 0: the pre-loaded start, which ``preload`` left forwarded).
+    Reading the state after k steps instead shifts x_hold and x_end by one step (0.5 ms): a sliding
+    foot moves by up to centimetres in that time.
+    """
     model = p.model
     dt = model.opt.timestep
     if not np.all(np.isfinite(states)):
         raise SimulationDivergedError(f"the static run of case x={case.x} m, gamma={case.gamma}, "
                                       f"M1={case.M1}, M2={case.M2} diverged (non-finite rollout state)")
+    traj = np.concatenate([p.state0[None, :], states])  # traj[k]: the state after k steps
 
-    def at(i: int, forward: bool = False) -> None:
-        mujoco.mj_setState(model, data, states[i], _STATE)
+    def after(k: int, forward: bool = False) -> None:
+        """``data`` as the loop leaves it after k steps."""
+        mujoco.mj_setState(model, data, traj[max(k - 1, 0)], _STATE)
         data.ctrl[:] = p.ctrl
         (mujoco.mj_forward if forward else mujoco.mj_kinematics)(model, data)
 
-    at(n_settle - 1)
-    x_hold = _foot_x(model, data)
-    at(n_settle + n_hold - 1)
-    x_end = _foot_x(model, data)
-    at(n_settle + n_hold - 2, forward=True)  # the forces a plain mj_step loop leaves in data
+    after(n_settle)
+    x_hold = foot_x(model, data)
+    after(n_settle + n_hold, forward=True)
+    x_end = foot_x(model, data)
     F, N, _ = contact_force_paper(model, data)
     slip_speed = abs(x_end - x_hold) / (n_hold * dt)
     displacement = x_end - p.x_start
-    in_contact = _foot_contact(model, data) is not None
+    in_contact = foot_contact(model, data) is not None
     sticks = in_contact and slip_speed <= STICK_SPEED and abs(displacement) <= STICK_DISPLACEMENT
     return StaticRun(F=F, N=N, F_start=p.F0, N_start=p.N0, sticks=bool(sticks), slip_speed=slip_speed,
-                     displacement=displacement, penetration=p.eps, depth_end=_depth(model, data),
+                     displacement=displacement, penetration=p.eps, depth_end=penetration_depth(model, data),
                      contact_offset=p.offset, in_contact=in_contact, settle_time=n_settle * dt,
                      hold_time=n_hold * dt)
 
@@ -152,7 +166,7 @@ def rollout_cases(prepared: Sequence[_Prepared], nstep: int, nthread: int = 2) -
 def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSettings | str = "chosen",
                           settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME, nthread: int = 2,
                           errors: str = "raise") -> list[StaticRun | LegvalError]:
-    """Static runs of many cases in one threaded rollout; one :class:`~sim.static.StaticRun` per case.
+    """Static runs of many cases in one threaded rollout; one :class:`~legval.sim.static.StaticRun` per case.
 
     Args:
         cases: the runs (each validated as by ``simulate_static``; all with the same settings).

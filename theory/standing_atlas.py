@@ -1,6 +1,6 @@
-"""Phase curves and the friction the foot needs — helpers around :mod:`theory.standing` (seed 001).
+"""Phase curves and the friction the foot needs — helpers around :mod:`legval.theory.standing`.
 
-Beyond the paper (issue 4 §3): the paper treats the foot as a unilateral point contact that is
+Beyond the paper: the paper treats the foot as a unilateral point contact that is
 lost only when R_z = 0. A real foot has a finite friction coefficient μ; it slips as soon as the
 ratio |R_y|/R_z it needs reaches μ. Since R_y stays finite where R_z → 0 (generically), the
 needed friction grows without bound before lift-off, so for every finite μ the foot slips first.
@@ -8,7 +8,7 @@ needed friction grows without bound before lift-off, so for every finite μ the 
 of (1.2), which comes first.
 
 Every function takes ``(..., j, delta, h)`` in the nondimensional units (1.1) and validates them
-through :mod:`theory.standing`. Pure numpy/scipy.
+through :mod:`legval.theory.standing`. Pure numpy/scipy.
 """
 
 from __future__ import annotations
@@ -20,8 +20,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from theory import standing
-from theory.errors import InvalidParameterError, SimulationDivergedError
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 
 ArrayLike = float | np.ndarray
 
@@ -49,7 +49,7 @@ def phase_speed_sq(theta: ArrayLike, c: float, j: float, delta: float, h: float)
 def friction_demand(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """The friction coefficient the foot needs to stay put, |R_y|/R_z (dimensionless).
 
-    R_y and R_z are the corrected reactions of :mod:`theory.standing` ((1.8) and the horizontal
+    R_y and R_z are the corrected reactions of :mod:`legval.theory.standing` ((1.8) and the horizontal
     reaction derived there). Where R_z ≤ 0 no friction coefficient holds the foot (it has lifted
     off): +inf is returned there, never a negative or NaN ratio.
 
@@ -116,13 +116,13 @@ def slip_or_liftoff(j: float, delta: float, h: float, theta0: float, omega0: flo
 
     Raises:
         InvalidParameterError: μ ≤ 0, bad tau_max, bad parameters.
-        LiftOffAtStartError: R_z ≤ 0 or Φ = 0 at τ = 0 (as :func:`theory.standing.liftoff`).
+        LiftOffAtStartError: R_z ≤ 0 or Φ = 0 at τ = 0 (as :func:`legval.theory.standing.liftoff`).
     """
     if not (isinstance(mu, int | float) and math.isfinite(mu) and mu > 0):
         raise InvalidParameterError(f"friction coefficient mu must be a finite number > 0; got {mu!r}")
     if not (isinstance(tau_max, int | float) and math.isfinite(tau_max) and tau_max > 0):
         raise InvalidParameterError(f"tau_max must be a finite number > 0; got {tau_max!r}")
-    phi0 = standing._check_start(theta0, omega0, j, delta, h)   # noqa: SLF001 - shared start check
+    phi0 = standing.check_start(theta0, omega0, j, delta, h)
     s = 1.0 if phi0 > 0 else -1.0
 
     def reactions(y):
@@ -133,7 +133,7 @@ def slip_or_liftoff(j: float, delta: float, h: float, theta0: float, omega0: flo
         return a, b
 
     def rhs(_t, y):
-        return [y[1], float(standing._theta_ddot(y[0], y[1], j, delta, h))]  # noqa: SLF001
+        return [y[1], float(standing.theta_ddot_raw(y[0], y[1], j, delta, h))]
 
     def ev_phi(_t, y):
         return j + h * math.cos(y[0]) + delta * math.sin(y[0])

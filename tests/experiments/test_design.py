@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from experiments import design
-from experiments.cli import main
-from theory.errors import LegvalError
-from theory.static_force import inverse_kinematics, max_friction
+from legval.experiments.commands import main
+from legval.experiments.leg import design
+from legval.theory.errors import LegvalError
+from legval.theory.static_force import inverse_kinematics, max_friction
 
 SMALL = design.DesignSpec(n_l2=3, n_M2=2, stance_steps=8, step=0.08, l2_range=(0.15, 0.21),
                           M2max_range=(8.6, 30.0), mu=0.5, m1=0.3, m2=0.3, refine_points=401)
@@ -105,7 +105,7 @@ def test_chosen_design_confirmed_in_mujoco(slow_scale):
     rows = design.confirm(SMALL, res.best, points=2 if slow_scale == "reduced" else 3)
     for r in rows:
         assert r["sticks_at_optimum"], f"foot slipped under the optimal torques at x = {r['x']}"
-        # static equilibrium: F exact up to pose drift (~1e-5 relative, MUJOCO-NOTES)
+        # static equilibrium: F exact up to pose drift (~1e-5 relative, measured)
         assert_allclose(r["F_sim"], r["F_star"], rtol=1e-5, err_msg=f"F at the optimum, x = {r['x']}")
         assert not r["sticks_above"], f"foot held 2 % past the Coulomb threshold at x = {r['x']}"
 

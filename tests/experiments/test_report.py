@@ -22,8 +22,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from experiments import cli
-from experiments.report import SectionResult, render_html
+from legval.experiments import commands as cli
+from legval.experiments.report import SectionResult, render_html
 
 ARTIFACTS = Path(__file__).resolve().parents[2] / "test-artifacts"
 CHROME_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -205,7 +205,7 @@ def test_assembled_video_and_figure_play_in_chromium(browser, tmp_path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from sim.render import write_video
+    from legval.sim.render import write_video
 
     sec = tmp_path / "demo"
     sec.mkdir()
@@ -239,3 +239,17 @@ def test_a_missing_image_is_caught(browser, tmp_path):
     assert [i["w"] for i in seen["imgs"]] == [0]
     with pytest.raises(AssertionError, match="did not load"):
         _check_page(page, seen, tmp_path)
+
+
+def test_equation_ledger_counts_are_on_the_page(tmp_path) -> None:
+    """The page shows, per paper, the ledger's status counts as docs/equations.md has them."""
+    from legval.experiments.common.equations import STATUSES, equation_counts
+    from legval.experiments.report import equation_ledger_counts, render_html
+
+    counts = equation_ledger_counts()
+    assert counts == equation_counts(Path(__file__).resolve().parents[2] / "docs" / "equations.md")
+    assert set(counts) == {"bolotnik-kumakshev", "beletsky-golubitskaya"}
+    page = render_html([], {}, {}, tmp_path, counts)
+    for c in counts.values():
+        row = "".join(f"<td>{c[s]}</td>" for s in STATUSES) + f"<td>{sum(c.values())}</td>"
+        assert row in page, row

@@ -1,25 +1,21 @@
-"""simulate_standing (issue 5's public API) vs the theory of Beletsky & Golubitskaya §1–§3."""
+"""simulate_standing (the public API) vs the theory of Beletsky & Golubitskaya §1–§3."""
 
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from experiments.standing import (
-    StandingResult,
-    lower_equilibrium,
-    measured_period,
-    ode_trajectory,
-    predicted_forces,
-    simulate_standing,
-)
-from theory import standing
-from theory.errors import InvalidParameterError, LiftOffAtStartError, ModelError
-from theory.standing import BipedParams
+from legval.experiments.biped.standing import measured_period, ode_trajectory
+from legval.experiments.common.rows import Status, row_dict
+from legval.sim.biped import StandingResult, lower_equilibrium, predicted_forces, simulate_standing
+from legval.theory import standing
+from legval.theory.errors import InvalidParameterError, LiftOffAtStartError, ModelError
+from legval.theory.standing import BipedParams
 
 #: portrait а (r < j, δ < 1), scaled small so that a period is 0.51 s
 SMALL_A = BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875)
@@ -44,7 +40,7 @@ def test_portraits_of_the_parameter_sets() -> None:
 def test_normal_and_tangential_force_follow_the_theory(oscillation: StandingResult) -> None:
     rz, ry = predicted_forces(SMALL_A, oscillation.theta, oscillation.omega)
     # measured max |dR_z| = 6.1e-7, |dR_y| = 2.1e-6 over these 2 periods (leg_mass/M = 1e-3, the soft
-    # contact of a light foot); 2e-5 bounds them 10x (the issue's target is 0.01)
+    # contact of a light foot); 2e-5 bounds them 10x (the agreement target is 0.01)
     assert_allclose(oscillation.Rz, rz, atol=2e-5, err_msg="R_z (units Mg) vs (1.8) at the measured state")
     assert_allclose(oscillation.Ry, ry, atol=2e-5, err_msg="R_y (units Mg) vs theory at the measured state")
     assert oscillation.Rz.min() > 0.5, "the run stays well inside R_z > 0"
@@ -61,7 +57,7 @@ def test_normal_and_tangential_force_follow_the_theory(oscillation: StandingResu
 def test_theta_follows_the_equation_of_motion(oscillation: StandingResult) -> None:
     theta, _ = ode_trajectory(SMALL_A, oscillation.theta[0], 0.0, oscillation.t)
     # measured max |dtheta| = 0.07 % of the amplitude over these 2 periods (halves with dt: MuJoCo's
-    # first-order integrator); 0.5 % bounds it 7x, the issue's target is 1 % over 5 periods
+    # first-order integrator); 0.5 % bounds it 7x, the agreement target is 1 % over 5 periods
     assert_allclose(oscillation.theta, theta, atol=0.005 * AMPLITUDE, err_msg="theta(t) vs ODE (1.2) (rad)")
 
 
@@ -70,7 +66,7 @@ def test_period_matches_the_quadrature(oscillation: StandingResult) -> None:
     exact = standing.period_lower(j, delta, h, AMPLITUDE) * SMALL_A.time_scale
     sim, n = measured_period(oscillation.t, oscillation.theta, lower_equilibrium(SMALL_A))
     assert n >= 1
-    # measured -2.6e-6 relative (portrait а); 1e-4 bounds it 40x (the issue's target is 0.5 %); the
+    # measured -2.6e-6 relative (portrait а); 1e-4 bounds it 40x (the agreement target is 0.5 %); the
     # linear period (2.3) is 1.0 % off at this amplitude, so the check resolves the amplitude effect
     assert_allclose(sim, exact, rtol=1e-4, err_msg="oscillation period (s) vs quadrature of (1.4)")
     linear = standing.period_lower_linear(j, delta, h) * SMALL_A.time_scale
@@ -92,7 +88,7 @@ def test_liftoff_time_matches_the_first_zero_of_rz() -> None:
     assert theory.t is not None
     r = simulate_standing(params, theta0, float(standing.to_si(params, omega=w0).omega), theory.t + 0.01)
     assert r.liftoff_time is not None and r.separated
-    # measured -0.08 ms (soft contact, time constant 0.5 ms); the issue's target is max(2 ms, 1 %)
+    # measured -0.08 ms (soft contact, time constant 0.5 ms); the agreement target is max(2 ms, 1 %)
     assert abs(r.liftoff_time - theory.t) < max(2e-3, 0.01 * theory.t), (r.liftoff_time, theory.t)
 
 
@@ -122,7 +118,7 @@ def test_bad_input_is_refused_before_simulating() -> None:
 
 @pytest.mark.slow
 def test_five_periods_in_portraits_a_and_g(slow_scale: str) -> None:
-    """The issue's targets over 5 periods: theta within 1 % of the amplitude, period 0.5 %, R_z 0.01."""
+    """The agreement targets over 5 periods: theta within 1 % of the amplitude, period 0.5 %, R_z 0.01."""
     cases = [SMALL_A] if slow_scale == "reduced" else [SMALL_A, PORTRAIT_G]
     for params in cases:
         j, delta, h = params.nondimensional()
@@ -141,8 +137,8 @@ def test_five_periods_in_portraits_a_and_g(slow_scale: str) -> None:
 def test_case_contact_refines_only_the_chosen_step_of_oscillation_runs() -> None:
     """Oscillation runs on the chosen step get the step that keeps MuJoCo's θ step error within
     STEP_ERROR_SHARE of the target; named steps (dt0.5ms) and lift-off runs keep theirs."""
-    from experiments import standing as exp
-    from sim.discretization import step_error
+    from legval.experiments.biped import standing as exp
+    from legval.sim.discretization import step_error
 
     cases = {(c.name, c.amplitude, c.contact): c for c in exp.oscillation_cases(False)}
     assert exp.case_contact(cases["a-small", 0.2, "chosen"]).timestep == 1e-4   # 0.10 % at 0.1 ms
@@ -160,18 +156,70 @@ def test_case_contact_refines_only_the_chosen_step_of_oscillation_runs() -> None
 @pytest.mark.slow
 def test_five_periods_near_a_critical_angle(slow_scale: str) -> None:
     """g-narrow (portrait г, Φ(θ₁°) = 0.054), amplitude 0.1 rad, 5 periods on the refined step: the
-    issue's targets (at the fixed 0.1 ms step θ is 2.2 % off, all of it MuJoCo's step error)."""
-    from experiments import standing as exp
+    agreement targets (at the fixed 0.1 ms step θ is 2.2 % off, all of it MuJoCo's step error)."""
+    from legval.experiments.biped import standing as exp
 
     case = next(c for c in exp.oscillation_cases(False) if c.name == "g-narrow" and c.contact == "chosen")
     row = exp.evaluate(case)
-    assert row["status"] == "ok" and row["liftoff_time_s"] is None
+    assert isinstance(row, exp.OscillationRow)
+    assert row.status is Status.OK and row.liftoff_time_s is None
     # measured at dt = 21 µs: θ 0.50 % (target 1 %), of which the predicted step error 0.49 % and
     # MuJoCo vs the scheme 0.024 %; period +1.1e-4 (target 5e-3); R_z 7.8e-4 Mg (target 0.01)
-    assert row["theta_err_over_amplitude"] < exp.THETA_TARGET
-    assert row["theta_err_vs_euler_over_amplitude"] < 0.1 * exp.THETA_TARGET
-    assert abs(row["period_rel_err"]) < 5e-3 and row["Rz_err_max"] < 0.01
-    assert row["theta_step_err_at_named_dt"] > exp.THETA_TARGET, "the fixed 0.1 ms step alone misses it"
+    assert row.theta_err_over_amplitude < exp.THETA_TARGET
+    assert row.theta_err_vs_euler_over_amplitude < 0.1 * exp.THETA_TARGET
+    assert abs(row.period_rel_err) < 5e-3 and row.Rz_err_max < 0.01
+    assert row.theta_step_err_at_named_dt > exp.THETA_TARGET, "the fixed 0.1 ms step alone misses it"
+
+
+def test_rows_are_frozen_and_write_only_the_fields_they_hold() -> None:
+    """evaluate's rows are frozen; the writers get every field, except that a failed run's row leaves
+    out the attempt fields it never reached (preloaded, mujoco_warnings, ...) and an ok row the
+    error it does not have; the status is written as its text."""
+    from legval.experiments.biped import standing as exp
+
+    case = exp.liftoff_cases(False)[0]
+    head = {"kind": case.kind, "set": case.name, "theta0_rad": case.theta0, "omega0_rad_s": case.omega0,
+            "mu": case.params.mu, "leg_mass_ratio": 1e-3, "leg_weight": False, "amplitude_rad": math.nan,
+            "j": 1.0, "delta": 0.1, "h": 0.5, "portrait": "a", "contact": "chosen", "timestep_s": 1e-4,
+            "integrator": "implicitfast", "cone": "elliptic", "impratio": 1.0, "solref_timeconst_s": 5e-4}
+    failed = exp.StandingRow(**head, status=Status.FAILED, error="no step meets the budget")
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        failed.status = Status.OK  # type: ignore[misc]
+    assert exp._as_dict(failed) == {**head, "status": "failed", "error": "no step meets the budget"}
+    assert set(row_dict(failed)) == {f.name for f in dataclasses.fields(exp.StandingRow)}
+    assert f"{failed.status}" == "failed" and json.dumps(failed.status) == '"failed"'
+    ok = exp.SlipRow(**head, status=Status.OK, preloaded=True, mujoco_warnings=0, mujoco_warning="",
+                     feedback_share=0.0, hip_drift_m=0.0, penetration0_m=0.0, max_penetration_m=0.0,
+                     foot_slide_m=0.0, liftoff_time_s=None, slip_time_s=None, sim_end_s=0.1,
+                     Rz_err_max=0.0, Ry_err_max=0.0, slip_theory_s=None, slip_err_s=None)
+    written = exp._as_dict(ok)
+    assert "error" not in written and "preload_error" not in written
+    assert written["liftoff_time_s"] is None and written["slip_err_s"] is None, "None results stay"
+
+
+def test_failed_runs_are_bare_rows(monkeypatch) -> None:
+    """No contact step, or neither start simulates: evaluate returns a StandingRow with status
+    failed and the error; the attempt's fields are in the row only once it got that far."""
+    from legval.experiments.biped import standing as exp
+
+    case = exp.liftoff_cases(False)[0]
+
+    def refuse(*args, **kwargs):
+        raise InvalidParameterError("refused")
+
+    monkeypatch.setattr(exp, "case_contact", refuse)
+    row = exp.evaluate(case)
+    assert type(row) is exp.StandingRow and row.status is Status.FAILED and row.error == "refused"
+    assert row.preloaded is None and "preloaded" not in exp._as_dict(row)
+    monkeypatch.undo()
+    monkeypatch.setattr(exp, "simulate_standing", refuse)
+    row = exp.evaluate(case)
+    assert type(row) is exp.StandingRow and row.status is Status.FAILED
+    written = exp._as_dict(row)
+    assert {k: written[k] for k in ("status", "error", "preloaded", "preload_error", "mujoco_warnings")} == {
+        "status": "failed", "error": "refused", "preloaded": False, "preload_error": "refused",
+        "mujoco_warnings": 0}
+    assert exp.summarize([row])["chosen"]["failed_runs"] == 1
 
 
 def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:
@@ -179,8 +227,8 @@ def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:
     path is the real one): CSVs, JSON with provenance and contact settings, figures."""
     import json
 
-    from experiments import cli
-    from experiments import standing as exp
+    from legval.experiments import commands as cli
+    from legval.experiments.biped import standing as exp
 
     lift = exp.liftoff_cases(False)[:1]   # 24 ms lift-off run
     osc = [dataclasses.replace(c, duration=1.6 * c.duration / 5.05) for c in exp.oscillation_cases(False)[:1]]
@@ -195,7 +243,7 @@ def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:
     for name in ("oscillation.csv", "liftoff.csv", "theta_Rz.png", "phase_plane.png", "liftoff.png"):
         assert (tmp_path / name).stat().st_size > 0, name
     chosen = payload["summary"]["chosen"]
-    # the issue's targets (these cases over 5 periods in the quick run: theta 0.07 %, R_z 2.7e-7 Mg;
+    # the agreement targets (these cases over 5 periods in the quick run: theta 0.07 %, R_z 2.7e-7 Mg;
     # lift-off -0.03 ms)
     assert chosen["theta_err_over_amplitude_max"] < 0.01
     assert chosen["Rz_err_max"] < 0.01

@@ -1,4 +1,5 @@
-"""Videos of the experiments (experiments/videos.py): what they show is what the sim measured."""
+"""Videos of the experiments (experiments/leg/video.py, experiments/biped/video.py): what they show
+is what the sim measured."""
 
 from __future__ import annotations
 
@@ -8,10 +9,12 @@ import math
 import numpy as np
 import pytest
 
-from experiments.videos import SLIP_SHOWN, fig2_leg, leg_video, write_from_args
-from sim.render import add_video_argument, read_video
-from theory.errors import InvalidParameterError
-from theory.static_force import max_friction
+from legval.experiments.common.video import write_from_args
+from legval.experiments.leg.cases import fig2_leg
+from legval.experiments.leg.video import SLIP_SHOWN, leg_video
+from legval.sim.render import add_video_argument, read_video
+from legval.theory.errors import InvalidParameterError
+from legval.theory.static_force import max_friction
 
 W, H = 160, 120  # px: small frames keep the test fast
 
@@ -37,8 +40,8 @@ def test_leg_video_shows_the_optimum_holding_and_the_overshoot_slipping(leg):
     p = fig2_leg()
     opt = max_friction(p, 0.05, 1)
     hold, slip = leg.numbers
-    # phase 1 is the optimum: the sim's F, N equal F*, N* to issue 3's 1e-4 (same static start
-    # as experiments.friction) and the foot holds to < 10 um (sim.static's stick displacement)
+    # phase 1 is the optimum: the sim's F, N equal F*, N* to the friction target 1e-4 (same static start
+    # as legval.experiments.leg.friction) and the foot holds to < 10 um (sim.static's stick displacement)
     np.testing.assert_allclose([hold["F"], hold["N"]], [float(opt.F), float(opt.N)], rtol=1e-4,
                                err_msg="F, N shown at the optimum")
     assert abs(hold["displacement"]) < 1e-5, hold
@@ -49,17 +52,15 @@ def test_leg_video_shows_the_optimum_holding_and_the_overshoot_slipping(leg):
 def test_video_option_is_a_no_op_without_video(tmp_path):
     parser = argparse.ArgumentParser()
     add_video_argument(parser)
-    assert write_from_args("friction", parser.parse_args([])) is None
+    assert write_from_args(leg_video, parser.parse_args([])) is None
     args = parser.parse_args(["--video", str(tmp_path / "v.mp4"), "--video-size", "161x120"])
     with pytest.raises(InvalidParameterError, match="even"):
-        write_from_args("friction", args)
-    with pytest.raises(InvalidParameterError, match="no video for command"):
-        write_from_args("nope", parser.parse_args(["--video", "x.mp4"]))
+        write_from_args(leg_video, args)
 
 
 @pytest.mark.parametrize("command", ["friction", "standing", "walking"])
 def test_experiment_command_takes_video_option(command):
-    from experiments import cli
+    from legval.experiments import commands as cli
 
     argv = [command, "--video", "v.mp4", "--video-speed", "0.1", "--video-size", "320x240"]
     args = cli.build_parser(argv).parse_args(argv)
@@ -67,7 +68,7 @@ def test_experiment_command_takes_video_option(command):
 
 
 def test_standing_video_shows_balance_and_the_predicted_liftoff(tmp_path):
-    from experiments.videos import standing_video
+    from legval.experiments.biped.video import standing_video
 
     info = standing_video(tmp_path / "biped.mp4", width=W, height=H, fps=10, speed=0.5, liftoff_speed=0.5,
                           balance=0.1)
@@ -75,17 +76,17 @@ def test_standing_video_shows_balance_and_the_predicted_liftoff(tmp_path):
     assert len(frames) == info.frames and np.all(frames.reshape(len(frames), -1).std(axis=1) > 10)
     balance, lift = info.numbers
     assert math.isnan(balance["liftoff_time"]), "the balancing phase lifted off"
-    # issue 5's lift-off target: within max(2 ms, 1 % of the time to lift-off) of the theory
+    # the lift-off target: within max(2 ms, 1 % of the time to lift-off) of the theory
     assert abs(lift["liftoff_time"] - lift["liftoff_theory"]) < max(2e-3, 0.01 * lift["liftoff_theory"]), lift
 
 
 def test_walking_video_shows_the_walk_at_the_quadrature_step_time(tmp_path):
-    from experiments.videos import walking_video
+    from legval.experiments.biped.video import walking_video
 
     info = walking_video(tmp_path / "walk.mp4", switches=2, width=W, height=H, fps=10, speed=0.5)
     frames, _ = read_video(info.path)
     assert len(frames) == info.frames and np.all(frames.reshape(len(frames), -1).std(axis=1) > 10)
     (walk,) = info.numbers
     assert walk["fell"] == 0.0 and walk["switches"] >= 2, walk
-    # issue 6's target: the period (here one step, switch to switch) within 0.5 % of the quadrature
+    # the walking target: the period (here one step, switch to switch) within 0.5 % of the quadrature
     assert abs(walk["step_time"] / walk["step_time_theory"] - 1) < 5e-3, walk

@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from experiments import cli, view
+from legval.experiments import commands as cli
+from legval.experiments import view
 
 
 def test_without_display_says_so_in_one_line(monkeypatch, capsys):
@@ -27,7 +28,7 @@ def test_bad_parameter_is_one_line_before_the_viewer(monkeypatch, capsys):
 
 def test_leg_viewer_environment_runs_the_optimum():
     args = cli.build_parser(["view", "leg"]).parse_args(["view", "leg", "--episode", "0.05"])
-    env, policy = view._env(args)
+    env, policy = view.env_and_policy(args)
     ts = env.reset()
     while not ts.last():
         ts = env.step(policy(ts))
@@ -47,7 +48,7 @@ def test_system_is_required_and_checked(argv):
 @pytest.mark.parametrize("system", ["standing", "walking"])
 def test_biped_viewer_environments_run_their_baseline(system):
     argv = ["view", system, "--episode", "0.01"]
-    env, policy = view._env(cli.build_parser(argv).parse_args(argv))
+    env, policy = view.env_and_policy(cli.build_parser(argv).parse_args(argv))
     ts = env.reset()
     while not ts.last():
         ts = env.step(policy(ts))

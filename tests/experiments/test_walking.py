@@ -1,4 +1,4 @@
-"""Walking in place in MuJoCo (experiments.walking) vs the glued portrait of theory.walking (§5).
+"""Walking in place in MuJoCo (legval.experiments.biped.walking) vs the glued portrait of theory.walking (§5).
 
 One short walk per type 1°–4° of the region of controllability (ρ = 0.1 m keeps the periods
 short): no fall, period and switch times vs the quadrature, the normal force at each switch vs
@@ -15,10 +15,12 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from controllers.servo import predicted_support
-from experiments.walking import TYPE_SETS, liftoff_theory, si_params, simulate_walking
-from theory import standing, walking
-from theory.errors import InvalidParameterError, LiftOffAtStartError
+from legval.controllers.servo import predicted_support
+from legval.experiments.biped.cases import TYPE_SETS, si_params
+from legval.experiments.biped.walking import liftoff_theory
+from legval.sim.walking import simulate_walking
+from legval.theory import standing, walking
+from legval.theory.errors import InvalidParameterError, LiftOffAtStartError
 
 #: the walks of the regression tests: 0.4 of each type's largest switching speed, ρ = 0.1 m
 FRACTION = 0.4
@@ -54,7 +56,7 @@ def test_walks_without_falling(t):
 
 @pytest.mark.parametrize("t", TYPES, ids=[f"type{t}" for t in TYPES])
 def test_period_and_switch_times_match_the_quadrature(t):
-    """Mean measured period within 0.5 % of the quadrature (issue 6 target; measured 0.1–0.3 % at
+    """Mean measured period within 0.5 % of the quadrature (the walking target; measured 0.1–0.3 % at
     ρ = 0.1 m: the soft contact and the 1e-3·M legs), and each switch k (k = 1, 2, ...) at k·τ_k·T
     from the start within 0.5 % of the elapsed time + 2 steps of dt (the hand-over happens on the
     control step after the crossing; switch times are interpolated to θ = 0)."""
@@ -97,7 +99,7 @@ def test_determinism():
 def test_start_outside_the_region_lifts_off_where_theory_predicts():
     """Type 3 between the boundary's switching speed and √j: theory (standing.liftoff on the first
     support) puts R_z = 0 inside the first step; the sim (μ = 500, so the foot does not slip first)
-    reports a fall by lift-off within the standing issue's tolerance max(2 ms, 1 %) (measured +0.35 ms:
+    reports a fall by lift-off within the lift-off tolerance max(2 ms, 1 %) (measured +0.35 ms:
     the soft contact's lag)."""
     j, delta, h = TYPE_SETS["3"]
     b = walking.boundary(j, delta, h)
@@ -150,7 +152,7 @@ def test_regulator_moves_the_switching_angle_only_slightly(t):
 
 @pytest.mark.slow
 def test_twenty_steps_without_falling(slow_scale):
-    """Issue 6 target: ≥ 20 consecutive support changes without a fall, period within 0.5 % of the
+    """The walking target: ≥ 20 consecutive support changes without a fall, period within 0.5 % of the
     quadrature (regulated). Without the regulator the same walk drifts: c changes by > 1 % over 20
     switches (measured −3.3 % for type 4 at 0.6; the soft contact's load transfer loses energy),
     so the regulator is needed for the 0.5 % target. Reduced: type 4 (the shortest step); full:
@@ -166,3 +168,25 @@ def test_twenty_steps_without_falling(slow_scale):
         free = simulate_walking(params, w, 20, regulate=False)
         assert not free.fell
         assert abs(free.switch_c[-1] / c0 - 1) > 0.01, f"type {t}: unregulated drift"
+
+
+def test_a_run_that_raised_is_a_bare_row_the_summary_counts():
+    """evaluate turns an error into a frozen WalkingRow (status "error", the message in error) that
+    the summary counts as a walk with 0 switches and no period; its dict has only the common fields."""
+    import dataclasses
+
+    from legval.experiments.biped import walking as exp
+    from legval.experiments.common.rows import Status, row_dict
+
+    case = exp.Case("walk", "1", 0.6, "quick", 0)        # n_steps = 0: refused before any MuJoCo call
+    row = exp.evaluate(case)
+    assert type(row) is exp.WalkingRow and row.status is Status.ERROR
+    assert row.error.startswith("InvalidParameterError") and "n_steps" in row.error
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        row.error = ""  # type: ignore[misc]
+    assert set(row_dict(row)) == {f.name for f in dataclasses.fields(exp.WalkingRow)}
+    assert row_dict(row)["status"] == "error"
+    summary = exp.summarize([row])
+    assert summary["walks"] == 1 and summary["walked_without_fall"] == 0 and summary["min_switches"] == 0
+    assert math.isnan(summary["max_abs_period_rel_err"]) and summary["period_within_0.5pct"] is False
+    assert math.isnan(summary["max_feedback_share"]) and summary["outside"] == 0

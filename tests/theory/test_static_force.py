@@ -19,13 +19,13 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 from scipy.optimize import linprog
 
-from theory.errors import (
+from legval.theory.errors import (
     InfeasibleTorqueLimitsError,
     InvalidParameterError,
     SingularConfigurationError,
     UnreachableFootError,
 )
-from theory.static_force import (
+from legval.theory.static_force import (
     LegParams,
     Regime,
     contact_force,
@@ -532,7 +532,7 @@ def test_bound_not_attained_at_reach_ends_when_kappa_lt_1():
 
 
 # ------------------------------------------------------------------------------------------
-# §5 of the issue: bad input
+# bad input
 # ------------------------------------------------------------------------------------------
 
 

@@ -1,0 +1,166 @@
+"""Simulation benchmarks of ``legval bench`` (registered in
+:data:`~legval.experiments.bench.core.BENCHMARKS`).
+
+- ``static-rollout``: the project's batched static sweep (:func:`legval.sim.batch.simulate_static_batch`,
+  end to end: validation, model build/copy, contact pre-load, rollout, verdicts) against a bare
+  ``mujoco.rollout`` of the same models, initial states and controls, timed in the same run;
+  compared in steps per second (target ≥ 80 % of the bare rollout).
+- ``servo-batch``: the servo-controlled biped batched over K MjData with one vectorized controller
+  evaluation per step (:func:`legval.sim.biped_batch.run_batch`) against bare ``mj_step`` on the same
+  model replaying the batched run's controls open-loop (same states, no controller), in robot-steps
+  per second (target ≥ 50 %); for reference also the per-robot Python servo
+  (:func:`legval.sim.biped.run` with :class:`legval.controllers.servo.StandingServo`) on one robot.
+- ``report-quick``: wall time of ``legval report`` (quick mode) in a temporary folder; its
+  baseline is the sum of the sections' own wall times measured by that same report run.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import mujoco
+import mujoco.rollout
+import numpy as np
+
+from legval.experiments.bench.core import BENCHMARKS, BenchConfig, BenchResult, best_time, register
+from legval.experiments.bench.theory import STATIC_LP_LEG
+from legval.models.leg import resolve_settings
+from legval.sim.batch import StaticCase, prepare, simulate_static_batch
+from legval.sim.static import HOLD_TIME, SETTLE_TIME, quiet_mujoco_warnings
+from legval.theory.static_force import max_friction
+
+#: the target: batched sweep ≥ 80 % of the bare rollout's steps/s
+STATIC_ROLLOUT_TARGET = 0.8
+
+
+def static_cases(n: int) -> list[StaticCase]:
+    """n cases of the bench leg under its optimal torques at foot positions across the reach (γ = +1)."""
+    p = STATIC_LP_LEG
+    x = p.x_star * np.linspace(-0.8, 0.8, n)
+    opt = max_friction(p, x, 1)
+    return [StaticCase(p, float(x[i]), 1, float(opt.M1[i]), float(opt.M2[i])) for i in range(n)]
+
+
+@register("static-rollout", "batched static sweep (sim.batch) vs a bare mujoco.rollout, steps/s")
+def bench_static_rollout(config: BenchConfig) -> BenchResult:
+    """simulate_static_batch on n cases vs mujoco.rollout on the same prepared models (2 threads)."""
+    n = 8 if config.points <= 10_000 else 32
+    nthread = 2
+    cases = static_cases(n)
+    s = resolve_settings("chosen")
+    nstep = round(SETTLE_TIME / s.timestep) + round(HOLD_TIME / s.timestep)
+    with quiet_mujoco_warnings():
+        cand_s, runs = best_time(lambda: simulate_static_batch(cases, nthread=nthread), config.repeat)
+        cache: dict = {}
+        prepared = [prepare(c, s, cache) for c in cases]
+        models = [pr.model for pr in prepared]
+        state0 = np.stack([pr.state0 for pr in prepared])
+        ctrl = np.stack([pr.ctrl for pr in prepared])[:, None, :]
+        warm = np.stack([pr.warmstart for pr in prepared])
+
+        def bare() -> np.ndarray:
+            datas = [mujoco.MjData(models[0]) for _ in range(nthread)]
+            with mujoco.rollout.Rollout(nthread=nthread) as r:
+                return r.rollout(models, datas, state0, ctrl, nstep=nstep, initial_warmstart=warm)[0]
+
+        base_s, _ = best_time(bare, config.repeat)
+    steps = n * nstep
+    F_star = np.array([float(max_friction(c.params, c.x, 1).F) for c in cases])
+    rel = np.abs(np.array([r.F for r in runs]) / F_star - 1)
+    return BenchResult(
+        name="static-rollout", description=BENCHMARKS["static-rollout"].description,
+        candidate=f"simulate_static_batch: {n} cases x {nstep} steps, {nthread} threads, end to end",
+        baseline=f"bare mujoco.rollout.Rollout(nthread={nthread}) of the same models and states",
+        points=n, baseline_points=n, candidate_s=cand_s, baseline_s=base_s, baseline_extrapolated=False,
+        speedup=base_s / cand_s, max_rel_diff=float(rel.max()),
+        details={"candidate_steps_per_s": steps / cand_s, "baseline_steps_per_s": steps / base_s,
+                 "fraction_of_bare": base_s / cand_s, "target_fraction": STATIC_ROLLOUT_TARGET,
+                 "sticks": f"{sum(r.sticks for r in runs)}/{n}", "repeat": config.repeat,
+                 "compared": "max |F_sim/F* - 1| over the cases"})
+
+
+#: the target: batched closed loop ≥ 50 % of bare mj_step's steps/s
+SERVO_BATCH_TARGET = 0.5
+
+
+@register("servo-batch", "batched closed-loop biped (sim.biped_batch) vs bare mj_step replaying its controls")
+def bench_servo_batch(config: BenchConfig) -> BenchResult:
+    """K = points/150 robots, clamped to [8, 128] (quick: 66, default: 128), of the "a-medium" biped
+    for 0.03 s (300 steps each). K matters: the controller's numpy evaluation is shared by all K."""
+    from legval.controllers.servo import StandingServo
+    from legval.models.biped import build
+    from legval.models.contact import ContactSettings
+    from legval.sim.biped import initial_state, run
+    from legval.sim.biped_batch import BatchServo, run_batch, start_batch
+    from legval.theory import standing
+
+    params = standing.BipedParams(10.0, 0.5, 2.5, 0.125, 0.75)
+    K = min(128, max(8, config.points // 150))
+    duration = 0.03
+    model = build(params, ContactSettings())
+    servo = StandingServo(model, params)
+    theta0, omega0 = np.linspace(0.1, 0.4, K), np.zeros(K)
+    best_c = best_b = np.inf
+    for _ in range(config.repeat):
+        datas = start_batch(model, params, theta0, omega0, servo)
+        t0 = time.perf_counter()
+        traj = run_batch(model, datas, BatchServo(model, params, servo), duration)
+        best_c = min(best_c, time.perf_counter() - t0)
+        replay = start_batch(model, params, theta0, omega0, servo)
+        n = traj.t.size
+        t0 = time.perf_counter()
+        for k in range(n):
+            for i, d in enumerate(replay):
+                d.ctrl[:] = traj.ctrl[i, k]
+                mujoco.mj_step(model, d)
+        best_b = min(best_b, time.perf_counter() - t0)
+    d1 = mujoco.MjData(model)
+    sv = StandingServo(model, params)
+    initial_state(model, d1, params, float(theta0[0]), 0.0, sv)
+    t0 = time.perf_counter()
+    single = run(model, d1, sv, 0.01)
+    single_rate = single.t.size / (time.perf_counter() - t0)
+    steps = traj.steps
+    hip = float(np.nanmax(np.abs(traj.hip)))
+    return BenchResult(
+        name="servo-batch", description=BENCHMARKS["servo-batch"].description,
+        candidate=f"run_batch: {K} robots x {n} steps, vectorized servo",
+        baseline=f"mj_step per robot ({K} MjData), replaying the batched controls open-loop",
+        points=K, baseline_points=K, candidate_s=best_c, baseline_s=best_b, baseline_extrapolated=False,
+        speedup=best_b / best_c, max_rel_diff=hip,
+        details={"candidate_steps_per_s": steps / best_c, "baseline_steps_per_s": steps / best_b,
+                 "fraction_of_bare": best_b / best_c, "target_fraction": SERVO_BATCH_TARGET,
+                 "per_robot_python_servo_steps_per_s": single_rate, "repeat": config.repeat,
+                 "compared": "max |hip point offset| (m) over the batched run (servo constraint)"})
+
+
+@register("report-quick", "wall time of `legval report` (quick) vs the sum of its sections' own times")
+def bench_report_quick(config: BenchConfig) -> BenchResult:
+    """``legval report`` quick mode in a temporary folder, once, as a separate process.
+
+    Baseline: the sum of the sections' wall times as the report itself measured them in the same
+    run (``results.json``), so the difference is the report's own overhead (process start, imports,
+    page assembly). A failed section is reported in ``details``, not raised.
+    """
+    import json
+
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        proc = subprocess.run([sys.executable, "-m", "legval", "report", "--out", f"{tmp}/report",
+                               "--quiet"], capture_output=True, text=True)
+        cand_s = time.perf_counter() - t0
+        results = json.loads((Path(tmp) / "report" / "results.json").read_text())
+    sections = results["sections"]
+    base_s = float(sum(float(r["wall_s"]) for r in sections))
+    return BenchResult(
+        name="report-quick", description=BENCHMARKS["report-quick"].description,
+        candidate="legval report (quick, all sections), end to end in a subprocess",
+        baseline="sum of the sections' wall times measured by that report run",
+        points=len(sections), baseline_points=len(sections), candidate_s=cand_s, baseline_s=base_s,
+        baseline_extrapolated=False, speedup=base_s / cand_s, max_rel_diff=0.0,
+        details={"repeat": 1, "exit_code": proc.returncode,
+                 "sections": {r["id"]: {"status": r["status"], "wall_s": r["wall_s"]} for r in sections}})

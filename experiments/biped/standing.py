@@ -1,0 +1,595 @@
+"""Standing on one unfixed leg in MuJoCo vs the theory of Beletsky & Golubitskaya.
+
+The simulation is :func:`legval.sim.biped.simulate_standing` (also ``legval.simulate_standing``).
+``legval standing`` runs the comparisons (oscillations, periods, R_z, lift-off, slip, leg mass)
+and writes CSV/JSON/PNG; see :func:`run_cli`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import functools
+import math
+from typing import Any
+
+import numpy as np
+
+from legval.controllers.servo import ServoGains
+from legval.experiments.biped.cases import PARAMETER_SETS
+from legval.experiments.common.rows import Status, row_dict
+from legval.models.biped import FOOT_RADIUS
+from legval.models.contact import ContactSettings
+from legval.sim.biped import StandingResult, lower_equilibrium, predicted_forces, simulate_standing
+from legval.sim.discretization import euler_trajectory, ode_trajectory, resolved_timestep, step_error
+from legval.theory import standing
+
+
+def measured_period(t: np.ndarray, theta: np.ndarray, centre: float) -> tuple[float, int]:
+    """Mean period (s) from the upward crossings of θ = centre (interpolated); and their count − 1."""
+    x = np.asarray(theta) - centre
+    k = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
+    times = t[k] - x[k] * (t[k + 1] - t[k]) / (x[k + 1] - x[k])
+    if times.size < 2:
+        return float("nan"), 0
+    return float((times[-1] - times[0]) / (times.size - 1)), int(times.size - 1)
+
+
+# --------------------------------------------------------------------------------------------
+# legval standing: the experiment tables
+# --------------------------------------------------------------------------------------------
+#: contact settings compared: the chosen ones, one change at a time, and MuJoCo's defaults
+CONTACTS: dict[str, ContactSettings] = {
+    "chosen": ContactSettings(),
+    "dt0.5ms": ContactSettings(timestep=5e-4, solref=(2e-3, 1.0)),
+    "impedance0.999": ContactSettings(solimp=(0.99, 0.999, 5e-4, 0.5, 2.0)),
+    "default-softness": ContactSettings(solref=ContactSettings.mujoco_default().solref,
+                                        solimp=ContactSettings.mujoco_default().solimp),
+    "pyramidal": ContactSettings(cone="pyramidal", impratio=1.0),
+    "mujoco-default": ContactSettings.mujoco_default(),
+}
+#: lift-off start grid, nondimensional (θ0 rad, θ'0 per unit τ) on a-small; the starts with
+#: R_z(0) > 0.05 whose orbit reaches R_z = 0 (standing.liftoff) within 1 s are used
+LIFTOFF_GRID = (np.linspace(-2.4, -0.6, 7), np.array([-1.0, -0.5, 0.5, 1.0]))
+LEG_MASS_RATIOS = (1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1)
+#: the θ agreement target: max |θ_sim − θ_(1.2)| ≤ 1 % of the amplitude over the run (5 periods for
+#: the oscillation table, 1.6 for the leg-mass table)
+THETA_TARGET = 0.01
+#: the share of THETA_TARGET left to MuJoCo's time-step error: oscillation and leg-mass runs on
+#: settings that do not name their own step refine the chosen 0.1 ms step
+#: (sim.discretization.resolved_timestep) until the step's predicted θ error is at most this
+#: share, so the comparison measures the model, not the step
+STEP_ERROR_SHARE = 0.5
+#: the contact settings whose time step is part of what they test (never refined)
+NAMED_STEP = ("dt0.5ms", "mujoco-default")
+SLIP_MUS = (0.5, 1.0, 3.0, 10.0)
+
+
+@dataclasses.dataclass(frozen=True)
+class Case:
+    """One run of the experiment: what to simulate and which comparison it feeds."""
+
+    kind: str            # "oscillation", "liftoff", "slip", "legmass"
+    name: str            # parameter-set name
+    params: standing.BipedParams
+    theta0: float        # rad
+    omega0: float        # rad/s
+    duration: float      # s
+    contact: str = "chosen"
+    amplitude: float = float("nan")
+    t_theory: float | None = None   # predicted event time (s) for liftoff / slip cases
+    leg_weight: bool = False
+
+
+def _jdh(params: standing.BipedParams) -> tuple[float, float, float]:
+    return params.nondimensional()
+
+
+def oscillation_cases(full: bool) -> list[Case]:
+    """Oscillations about θ₁° over 5 periods: every set, amplitude and contact setting (full) or,
+    quick, four sets (portraits а and г) at their middle amplitude, every amplitude of a-small and
+    every contact setting at a-small's middle amplitude."""
+    cases = []
+    for name, (params, amplitudes) in PARAMETER_SETS.items():
+        if not full and name == "a-heavy":
+            continue
+        middle = amplitudes[len(amplitudes) // 2]
+        amps = amplitudes if (full or name == "a-small") else (middle,)
+        for amp in amps:
+            period = standing.period_lower(*_jdh(params), amp) * params.time_scale
+            contacts = CONTACTS if (full or (name == "a-small" and amp == middle)) else ("chosen",)
+            for contact in contacts:
+                cases.append(Case("oscillation", name, params, lower_equilibrium(params) - amp, 0.0,
+                                  5.05 * period, contact=contact, amplitude=amp))
+    return cases
+
+
+def liftoff_starts(params: standing.BipedParams) -> list[tuple[float, float]]:
+    """The starts of :data:`LIFTOFF_GRID` that leave R_z > 0: (θ0 rad, θ'0 per unit τ)."""
+    j, delta, h = _jdh(params)
+    starts = []
+    for theta0 in LIFTOFF_GRID[0]:
+        for w0 in LIFTOFF_GRID[1]:
+            if not standing.vertical_reaction(theta0, w0, j, delta, h) > 0.05:
+                continue
+            event = standing.liftoff(j, delta, h, float(theta0), float(w0))
+            if (event.reason is standing.LiftoffReason.RZ_ZERO
+                    and event.to_si(params).t < 1.0):
+                starts.append((float(theta0), float(w0)))
+    return starts
+
+
+def liftoff_cases(full: bool) -> list[Case]:
+    """Starts that leave R_z > 0 (on a-small, μ = 500 so the foot does not slip first); quick: every
+    4th start, all contact settings on the first two."""
+    params = PARAMETER_SETS["a-small"][0].replace(mu=500.0)
+    cases = []
+    starts = liftoff_starts(params)[slice(None) if full else slice(0, None, 4)]
+    for i, (theta0, w0) in enumerate(starts):
+        event = standing.liftoff(*_jdh(params), theta0, w0).to_si(params)
+        omega0 = float(standing.to_si(params, omega=w0).omega)
+        for contact in (CONTACTS if (full or i < 2) else ("chosen", "dt0.5ms")):
+            cases.append(Case("liftoff", "a-small", params, theta0, omega0, event.t + 0.01,
+                              contact=contact, t_theory=event.t))
+    return cases
+
+
+def theory_slip_time(params: standing.BipedParams, theta0: float, omega0: float, horizon: float
+                     ) -> float | None:
+    """First time (s) the needed friction |R_y|/R_z along (1.2) reaches μ (sampled every 10 µs)."""
+    t = np.arange(0.0, horizon, 1e-5)
+    theta, omega = ode_trajectory(params, theta0, omega0, t)
+    r_z, r_y = predicted_forces(params, theta, omega)
+    need = np.where(r_z > 0, np.abs(r_y) - params.mu * r_z, np.inf)
+    k = np.flatnonzero(need >= 0)
+    if k.size == 0 or k[0] == 0:
+        return None
+    i = int(k[0])
+    if not np.isfinite(need[i]):
+        return float(t[i])
+    return float(t[i - 1] - need[i - 1] * (t[i] - t[i - 1]) / (need[i] - need[i - 1]))
+
+
+def slip_cases(full: bool) -> list[Case]:
+    """Slip onset vs theory on a-small from the first lift-off start, for several μ."""
+    base = PARAMETER_SETS["a-small"][0]
+    theta0, w0 = -math.pi / 2, 0.5  # lifts off at tau = 1.61 (standing.liftoff)
+    cases = []
+    for mu in (SLIP_MUS if full else SLIP_MUS[:2]):
+        params = base.replace(mu=mu)
+        omega0 = float(standing.to_si(params, omega=w0).omega)
+        lift = standing.liftoff(*_jdh(params), theta0, w0).to_si(params).t
+        t_slip = theory_slip_time(params, theta0, omega0, lift)
+        cases.append(Case("slip", "a-small", params, theta0, omega0, lift + 0.01, t_theory=t_slip))
+    return cases
+
+
+def legmass_cases(full: bool) -> list[Case]:
+    """1.6 periods at amplitude 0.2 rad per leg_mass/M: a-small with weightless legs (quick); full
+    adds weighted legs and the set g-wide (docs/contact-model.md, "Biped")."""
+    cases = []
+    for name in (("a-small", "g-wide") if full else ("a-small",)):
+        base, amplitudes = PARAMETER_SETS[name]
+        amp = amplitudes[1]
+        period = standing.period_lower(*_jdh(base), amp) * base.time_scale
+        for ratio in LEG_MASS_RATIOS:
+            for weight in ((False, True) if full else (False,)):
+                cases.append(Case("legmass", name, base.replace(leg_mass=ratio * base.M),
+                                  lower_equilibrium(base) - amp, 0.0, 1.6 * period, amplitude=amp,
+                                  leg_weight=weight))
+    return cases
+
+
+def case_contact(case: Case) -> ContactSettings:
+    """The contact settings a case runs with: its named settings, with the time step refined by
+    :data:`STEP_ERROR_SHARE` for oscillation and leg-mass runs on settings not in :data:`NAMED_STEP`.
+
+    Raises:
+        InvalidParameterError: no step meets the budget (sim.discretization.resolved_timestep).
+    """
+    c = CONTACTS[case.contact]
+    if case.kind in ("oscillation", "legmass") and case.contact not in NAMED_STEP:
+        tolerance = STEP_ERROR_SHARE * THETA_TARGET * case.amplitude
+        dt = resolved_timestep(case.params, case.theta0, case.omega0, case.duration, tolerance, c.timestep)
+        c = dataclasses.replace(c, timestep=dt)
+    return c
+
+
+def _settings_row(name: str, c: ContactSettings) -> dict[str, Any]:
+    return {"contact": name, "timestep_s": c.timestep, "integrator": c.integrator, "cone": c.cone,
+            "impratio": c.impratio, "solref_timeconst_s": c.solref[0]}
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class StandingRow:
+    """A row of every table: the case, its contact settings and status; alone, a run that failed.
+
+    The fields after ``status`` are None where the run did not get that far (``error``: only a
+    failed run has one; ``preload_error``: only a run whose pre-loaded start failed); such a None
+    field is left out of the JSON row (:func:`_as_dict`), as it always was.
+    """
+
+    kind: str                    # Case.kind
+    set: str                     # parameter-set name
+    theta0_rad: float
+    omega0_rad_s: float
+    mu: float
+    leg_mass_ratio: float        # leg_mass / M
+    leg_weight: bool
+    amplitude_rad: float         # NaN for lift-off and slip runs
+    j: float
+    delta: float
+    h: float
+    portrait: str                # standing.Portrait value
+    contact: str                 # name in CONTACTS
+    timestep_s: float
+    integrator: str
+    cone: str
+    impratio: float
+    solref_timeconst_s: float
+    status: Status               # Status.OK or Status.FAILED
+    preloaded: bool | None = None
+    preload_error: str | None = None
+    mujoco_warnings: int | None = None
+    mujoco_warning: str | None = None
+    error: str | None = None
+
+
+#: the fields of :class:`StandingRow` that a row holds only when set (None: not in the JSON row)
+_OMITTED_IF_NONE = ("preloaded", "preload_error", "mujoco_warnings", "mujoco_warning", "error")
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class SimulatedRow(StandingRow):
+    """A run that completed (status ok): what MuJoCo measured, and R_z, R_y vs theory (units Mg)."""
+
+    feedback_share: float
+    hip_drift_m: float
+    penetration0_m: float
+    max_penetration_m: float
+    foot_slide_m: float
+    liftoff_time_s: float | None
+    slip_time_s: float | None
+    sim_end_s: float
+    Rz_err_max: float            # NaN if R_z > 0 nowhere
+    Ry_err_max: float
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class OscillationRow(SimulatedRow):
+    """An oscillation or leg-mass run: θ vs (1.2) over the amplitude, the period vs (1.4) and (2.3)."""
+
+    theta_step_err_over_amplitude: float
+    theta_step_err_at_named_dt: float
+    theta_err_vs_euler_over_amplitude: float
+    theta_err_over_amplitude: float
+    periods_measured: int
+    period_sim_s: float          # NaN if fewer than two crossings
+    period_quadrature_s: float
+    period_linear_s: float
+    period_rel_err: float
+    period_linear_rel_err: float
+    trace: dict[str, np.ndarray]  # plot data (every 20th sample); not written
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class LiftoffRow(SimulatedRow):
+    """A lift-off run: the sim's first R_z = 0 vs theory's."""
+
+    liftoff_theory_s: float | None
+    liftoff_err_s: float | None  # None if the sim did not lift off
+    separated: bool
+    liftoff_tolerance_s: float
+    trace: dict[str, np.ndarray]  # plot data (every 10th sample); not written
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class SlipRow(SimulatedRow):
+    """A slip run: the sim's slip onset vs theory's |R_y| = μ R_z along (1.2)."""
+
+    slip_theory_s: float | None
+    slip_err_s: float | None     # None if either does not slip
+
+
+def _as_dict(row: StandingRow) -> dict[str, Any]:
+    """The dict the writers take (rows.row_dict), without the unset fields of :data:`_OMITTED_IF_NONE`."""
+    return {k: v for k, v in row_dict(row).items() if not (v is None and k in _OMITTED_IF_NONE)}
+
+
+def _step_error_row(case: Case, r: StandingResult, theta_ode: np.ndarray) -> dict[str, Any]:
+    """θ error split into MuJoCo's step error (predicted) and the rest (the model's), / amplitude."""
+    dt, dt_max = r.contact.timestep, CONTACTS[case.contact].timestep
+    theta_euler, _ = euler_trajectory(case.params, case.theta0, case.omega0, dt, len(r.t) - 1)
+    return {"theta_step_err_over_amplitude": float(np.max(np.abs(theta_euler - theta_ode))) / case.amplitude,
+            "theta_step_err_at_named_dt": step_error(case.params, case.theta0, case.omega0, float(r.t[-1]),
+                                                     dt_max) / case.amplitude,
+            "theta_err_vs_euler_over_amplitude":
+                float(np.max(np.abs(r.theta - theta_euler))) / case.amplitude}
+
+
+def _simulate_case(case: Case, contact: ContactSettings) -> tuple[StandingResult | None, dict[str, Any]]:
+    """Simulate pre-loaded, else from a just-touching foot; None if both fail. Also returns the
+    attempt's row fields: preloaded, preload_error, mujoco_warnings, mujoco_warning, and error
+    (the last failure) when both fail.
+
+    MuJoCo's own warnings (the default settings diverge) are kept out of the terminal: the run
+    raises on them anyway, and the row records how many there were and the first.
+    """
+    from legval.sim.static import quiet_mujoco_warnings
+    from legval.theory.errors import LegvalError
+
+    simulate = functools.partial(simulate_standing, case.params, case.theta0, case.omega0, case.duration,
+                                 contact=contact, leg_weight=case.leg_weight)
+    r: StandingResult | None = None
+    preload_error = error = None
+    with quiet_mujoco_warnings() as messages:
+        try:
+            r = simulate()
+        except LegvalError as exc:
+            preload_error = str(exc)
+            try:
+                r = simulate(preload=False)
+            except LegvalError as exc2:
+                error = str(exc2)
+    return r, {"preloaded": preload_error is None, "preload_error": preload_error, "error": error,
+               "mujoco_warnings": len(messages), "mujoco_warning": messages[0] if messages else ""}
+
+
+def evaluate(case: Case) -> StandingRow:
+    """Run one case and compare it with the theory; a failed run is a :class:`StandingRow` with
+    its error, a completed one an :class:`OscillationRow`, :class:`LiftoffRow` or :class:`SlipRow`."""
+    from legval.theory.errors import LegvalError
+
+    j, delta, h = _jdh(case.params)
+    head: dict[str, Any] = {"kind": case.kind, "set": case.name, "theta0_rad": case.theta0,
+                            "omega0_rad_s": case.omega0, "mu": case.params.mu,
+                            "leg_mass_ratio": case.params.leg_mass_kg / case.params.M,
+                            "leg_weight": case.leg_weight, "amplitude_rad": case.amplitude,
+                            "j": j, "delta": delta, "h": h,
+                            "portrait": standing.classify(j, delta, h).value}
+    try:
+        contact = case_contact(case)
+    except LegvalError as exc:
+        return StandingRow(**head, **_settings_row(case.contact, CONTACTS[case.contact]),
+                           status=Status.FAILED, error=str(exc))
+    head.update(_settings_row(case.contact, contact))
+    r, attempt = _simulate_case(case, contact)
+    if r is None:
+        return StandingRow(**head, **attempt, status=Status.FAILED)
+    r_z, r_y = predicted_forces(case.params, r.theta, r.omega)
+    ok = r.Rz > 0
+    sim: dict[str, Any] = {
+        **head, **attempt, "status": Status.OK, "feedback_share": r.feedback_share,
+        "hip_drift_m": r.hip_drift, "penetration0_m": r.penetration0, "max_penetration_m": r.max_penetration,
+        "foot_slide_m": r.foot_slide, "liftoff_time_s": r.liftoff_time, "slip_time_s": r.slip_time,
+        "sim_end_s": float(r.t[-1]),
+        "Rz_err_max": float(np.max(np.abs(r.Rz - r_z)[ok])) if ok.any() else float("nan"),
+        "Ry_err_max": float(np.max(np.abs(r.Ry - r_y)[ok])) if ok.any() else float("nan")}
+    if case.kind in ("oscillation", "legmass"):
+        theta, _ = ode_trajectory(case.params, case.theta0, case.omega0, r.t)
+        centre = lower_equilibrium(case.params)
+        t_sim, n = measured_period(r.t, r.theta, centre)
+        t_quad = standing.period_lower(j, delta, h, case.amplitude) * case.params.time_scale
+        t_lin = standing.period_lower_linear(j, delta, h) * case.params.time_scale
+        return OscillationRow(
+            **sim, **_step_error_row(case, r, theta),
+            theta_err_over_amplitude=float(np.max(np.abs(r.theta - theta)) / case.amplitude),
+            periods_measured=n, period_sim_s=t_sim, period_quadrature_s=t_quad, period_linear_s=t_lin,
+            period_rel_err=t_sim / t_quad - 1.0, period_linear_rel_err=t_lin / t_quad - 1.0,
+            trace={"t": r.t[::20], "theta": r.theta[::20], "omega": r.omega[::20], "Rz": r.Rz[::20],
+                   "theta_ode": theta[::20], "Rz_theory": r_z[::20]})
+    if case.kind == "liftoff":
+        err = None if r.liftoff_time is None else r.liftoff_time - case.t_theory
+        return LiftoffRow(**sim, liftoff_theory_s=case.t_theory, liftoff_err_s=err, separated=r.separated,
+                          liftoff_tolerance_s=max(2e-3, 0.01 * case.t_theory),
+                          trace={"t": r.t[::10], "Rz": r.Rz[::10], "Rz_theory": r_z[::10]})
+    if case.kind == "slip":
+        err = None if (r.slip_time is None or case.t_theory is None) else r.slip_time - case.t_theory
+        return SlipRow(**sim, slip_theory_s=case.t_theory, slip_err_s=err)
+    return SimulatedRow(**sim)
+
+
+_CSV_FIELDS = {
+    "oscillation": ("set", "portrait", "j", "delta", "h", "amplitude_rad", "contact", "timestep_s",
+                    "solref_timeconst_s", "status", "preloaded", "periods_measured", "period_sim_s",
+                    "period_quadrature_s", "period_linear_s", "period_rel_err", "period_linear_rel_err",
+                    "theta_err_over_amplitude", "theta_step_err_over_amplitude",
+                    "theta_err_vs_euler_over_amplitude", "theta_step_err_at_named_dt", "Rz_err_max",
+                    "Ry_err_max", "feedback_share", "hip_drift_m",
+                    "max_penetration_m", "foot_slide_m", "liftoff_time_s", "mujoco_warnings", "error"),
+    "liftoff": ("set", "theta0_rad", "omega0_rad_s", "mu", "contact", "timestep_s", "solref_timeconst_s",
+                "status", "preloaded", "liftoff_theory_s", "liftoff_time_s", "liftoff_err_s",
+                "liftoff_tolerance_s", "separated", "slip_time_s", "Rz_err_max", "feedback_share",
+                "mujoco_warnings", "error"),
+    "slip": ("set", "theta0_rad", "omega0_rad_s", "mu", "contact", "status", "slip_theory_s", "slip_time_s",
+             "slip_err_s", "liftoff_time_s", "mujoco_warnings", "error"),
+    "legmass": ("set", "leg_mass_ratio", "leg_weight", "timestep_s", "status", "theta_err_over_amplitude",
+                "theta_err_vs_euler_over_amplitude", "period_rel_err", "Rz_err_max", "Ry_err_max",
+                "feedback_share", "max_penetration_m", "foot_slide_m", "mujoco_warnings", "error"),
+}
+
+
+def summarize(rows: list[StandingRow]) -> dict[str, Any]:
+    """Worst-case numbers per table and contact setting, against the agreement targets."""
+    out: dict[str, Any] = {}
+    for contact in CONTACTS:
+        done = [r for r in rows if r.contact == contact and r.status is Status.OK]
+        osc_all = [r for r in done if r.kind == "oscillation" and isinstance(r, OscillationRow)]
+        osc = [r for r in osc_all if r.liftoff_time_s is None]  # ran the whole 5 periods
+        lift = [r for r in done if r.kind == "liftoff" and isinstance(r, LiftoffRow)]
+        entry: dict[str, Any] = {"oscillation_runs_lost_contact": len(osc_all) - len(osc)}
+        if osc:
+            entry.update(theta_err_over_amplitude_max=max(r.theta_err_over_amplitude for r in osc),
+                         theta_err_vs_euler_over_amplitude_max=max(r.theta_err_vs_euler_over_amplitude
+                                                                   for r in osc),
+                         timestep_s=[min(r.timestep_s for r in osc), max(r.timestep_s for r in osc)],
+                         period_rel_err_max=max(abs(r.period_rel_err) for r in osc),
+                         Rz_err_max=max(r.Rz_err_max for r in osc),
+                         feedback_share_max=max(r.feedback_share for r in osc),
+                         runs=len(osc))
+        if lift:
+            missed = [r for r in lift if r.liftoff_err_s is None]
+            found = [(r.liftoff_err_s, r.liftoff_tolerance_s) for r in lift if r.liftoff_err_s is not None]
+            entry.update(liftoff_runs=len(lift), liftoff_missed=len(missed),
+                         liftoff_err_s=[min(e for e, _ in found) if found else None,
+                                        max(e for e, _ in found) if found else None],
+                         liftoff_within_tolerance=all(abs(e) <= tol for e, tol in found) and not missed)
+        failed = [r for r in rows if r.contact == contact and r.status is not Status.OK]
+        entry["failed_runs"] = len(failed)
+        out[contact] = entry
+    out["targets"] = {"theta_err_over_amplitude": THETA_TARGET, "step_error_share": STEP_ERROR_SHARE,
+                      "period_rel_err": 0.005, "Rz_err": 0.01,
+                      "liftoff": "max(2 ms, 1 % of the time to lift-off)"}
+    return out
+
+
+def _period_figure(osc: list[OscillationRow], out: Any, plt: Any) -> list[str]:
+    """Period vs amplitude: simulation, quadrature of (1.4), linearization (2.3), per set."""
+    names = sorted({r.set for r in osc if sum(q.set == r.set for q in osc) > 1})
+    if not names:
+        return []
+    fig, axes = plt.subplots(1, len(names), figsize=(4.5 * len(names), 3.4), squeeze=False)
+    for ax, name in zip(axes[0], names, strict=True):
+        params = PARAMETER_SETS[name][0]
+        j, delta, h = params.nondimensional()
+        mine = sorted((r for r in osc if r.set == name), key=lambda r: r.amplitude_rad)
+        amp = np.linspace(0.02, max(r.amplitude_rad for r in mine), 40)
+        quad = [standing.period_lower(j, delta, h, float(a)) * params.time_scale for a in amp]
+        ax.plot(amp, quad, "k-", label="quadrature (1.4)")
+        ax.axhline(standing.period_lower_linear(j, delta, h) * params.time_scale, color="0.5", ls=":",
+                   label="linear (2.3)")
+        ax.plot([r.amplitude_rad for r in mine], [r.period_sim_s for r in mine], "ro", label="MuJoCo")
+        ax.set_xlabel("amplitude θ₁° − θ_min (rad)")
+        ax.set_ylabel("period (s)")
+        ax.set_title(name, fontsize=9)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "period_amplitude.png", dpi=110)
+    plt.close(fig)
+    return ["period_amplitude.png"]
+
+
+def _figures(rows: list[StandingRow], out: Any) -> list[str]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    files = []
+    osc = [r for r in rows if r.kind == "oscillation" and r.contact == "chosen" and r.status is Status.OK
+           and isinstance(r, OscillationRow)]
+    files += _period_figure(osc, out, plt)
+    fig, axes = plt.subplots(len(osc), 2, figsize=(11, 2.3 * len(osc)), squeeze=False)
+    for ax, r in zip(axes, osc, strict=True):
+        tr = r.trace
+        ax[0].plot(tr["t"], tr["theta_ode"], "k-", lw=2, label="ODE (1.2)")
+        ax[0].plot(tr["t"], tr["theta"], "r--", lw=1, label="MuJoCo")
+        ax[0].set_ylabel("θ (rad)")
+        ax[0].set_title(f"{r.set} (portrait {r.portrait}), amplitude {r.amplitude_rad} rad",
+                        fontsize=9)
+        ax[1].plot(tr["t"], tr["Rz_theory"], "k-", lw=2, label="theory (1.8)")
+        ax[1].plot(tr["t"], tr["Rz"], "r--", lw=1, label="MuJoCo")
+        ax[1].set_ylabel("R_z (Mg)")
+    axes[0][0].legend(fontsize=8)
+    axes[0][1].legend(fontsize=8)
+    axes[-1][0].set_xlabel("t (s)")
+    axes[-1][1].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(out / "theta_Rz.png", dpi=110)
+    plt.close(fig)
+    files.append("theta_Rz.png")
+
+    names = sorted({r.set for r in osc})
+    fig, axes = plt.subplots(1, len(names), figsize=(4.2 * len(names), 3.6), squeeze=False)
+    for ax, name in zip(axes[0], names, strict=True):
+        params = PARAMETER_SETS[name][0]
+        j, delta, h = params.nondimensional()
+        centre = lower_equilibrium(params)
+        th = np.linspace(centre - 1.0, centre + 1.0, 301)
+        w = np.linspace(-2.5, 2.5, 301)
+        T, W = np.meshgrid(th, w)
+        c = np.asarray(standing.first_integral(T, W, j, delta, h))
+        rz = np.asarray(standing.vertical_reaction(T, W, j, delta, h))
+        ax.contourf(T, W, np.where(rz > 0, 0.0, 1.0), levels=[0.5, 1.5], colors=["0.85"])
+        ax.contour(T, W, c, levels=15, colors="0.5", linewidths=0.5)
+        for r in (r for r in osc if r.set == name):
+            tr = r.trace
+            ax.plot(tr["theta"], np.asarray(tr["omega"]) * params.time_scale, "r-", lw=1)
+        ax.set_title(f"{name}: level sets of c (1.4); grey R_z ≤ 0", fontsize=8)
+        ax.set_xlabel("θ (rad)")
+        ax.set_ylabel("θ' (per unit τ)")
+    fig.tight_layout()
+    fig.savefig(out / "phase_plane.png", dpi=110)
+    plt.close(fig)
+    files.append("phase_plane.png")
+
+    lift = [r for r in rows if r.kind == "liftoff" and r.contact == "chosen" and r.status is Status.OK
+            and isinstance(r, LiftoffRow)]
+    if lift:
+        fig, ax = plt.subplots(figsize=(6, 3.6))
+        for r in lift:
+            tr = r.trace
+            line, = ax.plot(tr["t"], tr["Rz_theory"], "-", lw=2, alpha=0.5)
+            ax.plot(tr["t"], tr["Rz"], "--", color=line.get_color(), lw=1)
+            ax.axvline(r.liftoff_theory_s, color=line.get_color(), lw=0.5)
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_ylim(-0.1, None)
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("R_z (Mg)")
+        ax.set_title("lift-off: theory (solid) vs MuJoCo (dashed)", fontsize=9)
+        fig.tight_layout()
+        fig.savefig(out / "liftoff.png", dpi=110)
+        plt.close(fig)
+        files.append("liftoff.png")
+    return files
+
+
+def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
+    """Run every table of ``legval standing`` into ``out``; return (and write) the JSON summary."""
+    from pathlib import Path
+
+    from legval.experiments.common.progress import parallel_map
+    from legval.experiments.common.provenance import provenance, write_results
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    cases = oscillation_cases(full) + liftoff_cases(full) + slip_cases(full) + legmass_cases(full)
+    rows = parallel_map(evaluate, cases, "standing", quiet, workers)
+    prov = provenance({name: {"params": p, "amplitudes": a} for name, (p, a) in PARAMETER_SETS.items()},
+                      contacts=CONTACTS, gains=ServoGains(), foot_radius=FOOT_RADIUS, full=full,
+                      step_rule={"theta_target": THETA_TARGET, "step_error_share": STEP_ERROR_SHARE,
+                                 "method": "sim.discretization.resolved_timestep"})
+    dicts = [_as_dict(r) for r in rows]
+    tables = {kind: ([d for d in dicts if d["kind"] == kind], fields) for kind, fields in _CSV_FIELDS.items()}
+    return write_results(out, "standing", tables, lambda: _figures(rows, out), summarize(rows), dicts, prov)
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    """Options of ``legval standing``."""
+    parser.add_argument("--full", action="store_true",
+                        help="every parameter set x amplitude x contact setting, all lift-off starts, "
+                             "leg-mass runs with and without leg weight on two sets (7 min on 2 cores)")
+    parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.biped.video)
+
+    add_video_argument(parser)
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """``legval standing``: write oscillation/liftoff/slip/legmass CSVs, standing.json and figures."""
+    import json
+
+    from legval.experiments.common.provenance import to_jsonable
+
+    payload = run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet)
+    if args.json:
+        print(json.dumps(to_jsonable(payload["summary"]), indent=2))
+    else:
+        for contact, entry in payload["summary"].items():
+            print(f"{contact}: {entry}")
+        print(f"wrote {', '.join(payload['files'])} to {args.out}")
+    from legval.experiments.biped.video import standing_video  # --video PATH: balancing, then a lift-off
+    from legval.experiments.common.video import write_from_args
+
+    write_from_args(standing_video, args)
+    return 0

@@ -1,0 +1,376 @@
+"""Walking in place in MuJoCo vs the glued portrait of Beletsky & Golubitskaya (§5).
+
+The simulation is :func:`legval.sim.walking.simulate_walking` (also ``legval.simulate_walking``).
+``legval walking`` runs one walk per type 1°–4° of the region of controllability (period vs
+amplitude, sim vs quadrature), starts outside the region (lift-off where theory predicts), and
+draws the trajectories over the region (Fig. 8) and the (δ, h) map of the types (Fig. 9).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import math
+from typing import Any
+
+import numpy as np
+
+from legval.controllers.servo import ServoGains
+from legval.experiments.biped.cases import TYPE_SETS, si_params
+from legval.experiments.common.rows import Status, row_dict
+from legval.models.contact import ContactSettings
+from legval.sim.walking import simulate_walking
+from legval.theory import standing, walking
+
+
+def liftoff_theory(params: standing.BipedParams, omega0: float) -> standing.LiftoffResultSI:
+    """Where theory puts the lift-off of a walk started at (θ = 0, dθ/dt = ω0) outside the region
+    of controllability: (1.2) on the first support until R_z = 0 (standing.liftoff on the foot +δ
+    from (0, −|ω0|), mirrored to the sim's first support for ω0 > 0), in SI."""
+    j, delta, h = params.nondimensional()
+    w = abs(float(standing.to_nondimensional(params, omega=omega0).omega))
+    res = standing.liftoff(j, delta, h, 0.0, -w).to_si(params)
+    sign = 1.0 if omega0 < 0 else -1.0
+    theta = None if res.theta is None else sign * res.theta
+    return dataclasses.replace(res, theta=theta, omega=None if res.omega is None else sign * res.omega)
+
+
+# --------------------------------------------------------------------------------------------
+# legval walking
+# --------------------------------------------------------------------------------------------
+#: the body of every run: M (kg), ρ (m) — a small ρ keeps the periods (and the runs) short; the
+#: comparison is nondimensional, so ρ only sets the time scale and the contact's relative stiffness
+BODY = {"quick": (10.0, 0.1), "full": (10.0, 0.1)}
+#: walks at these fractions of the boundary's switching speed
+FRACTIONS = {"quick": (0.6,), "full": (0.3, 0.6, 0.9)}
+#: support changes per walk
+STEPS = {"quick": 6, "full": 22}
+#: outside-the-region starts: type 3, between the boundary's switching speed and √j (fraction of the gap)
+OUTSIDE = {"quick": (0.5,), "full": (0.25, 0.5, 0.75)}
+#: lift-off tolerance (as for standing): max(2 ms, 1 % of the predicted time)
+LIFTOFF_TOL = (2e-3, 0.01)
+#: friction of the outside-the-region starts (high: with finite μ the foot slips as R_z → 0)
+MU_LIFTOFF = 500.0
+
+
+@dataclasses.dataclass(frozen=True)
+class Case:
+    kind: str                 # "walk" or "outside"
+    type_: str
+    fraction: float
+    scale: str                # "quick" or "full"
+    n_steps: int
+    regulate: bool = True
+
+
+def _case_params(case: Case) -> tuple[standing.BipedParams, float]:
+    j, delta, h = TYPE_SETS[case.type_]
+    M, rho = BODY[case.scale]
+    mu = MU_LIFTOFF if case.kind == "outside" else 10.0
+    params = si_params(j, delta, h, M=M, rho=rho, mu=mu)
+    b = walking.boundary(j, delta, h)
+    if case.kind == "walk":
+        w = case.fraction * b.omega_switch
+    else:
+        w = b.omega_switch + case.fraction * (math.sqrt(j) - b.omega_switch)
+    return params, w / params.time_scale
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class WalkingRow:
+    """A row of both tables: the case and its status; alone, a run refused or aborted with an error."""
+
+    kind: str                    # Case.kind: "walk" or "outside"
+    type: str                    # controllability type "1".."4" (TYPE_SETS)
+    j: float
+    delta: float
+    h: float
+    rho_m: float
+    mu: float
+    omega0_rad_s: float
+    omega0_tau: float            # per unit τ
+    fraction: float
+    regulated: bool
+    status: Status               # Status.WALKED, Status.FELL or Status.ERROR
+    error: str                   # "" unless status is Status.ERROR
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class SimulatedWalkRow(WalkingRow):
+    """A run that completed (walked or fell)."""
+
+    n_switches: int
+    fell: bool
+    fall_reason: str | None
+    fall_time_s: float | None
+    fall_theta_rad: float | None
+    feedback_share: float
+    hip_drift_m: float
+    trace: dict[str, np.ndarray]  # θ and θ' (per unit τ), every 20th sample; not written
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class WalkRow(SimulatedWalkRow):
+    """A walk inside the region of controllability: period and amplitude vs the quadrature."""
+
+    period_sim_s: float
+    period_quadrature_s: float
+    period_rel_err: float
+    amplitude_sim_rad: float
+    amplitude_quadrature_rad: float
+    amplitude_rel_err: float
+    switch_omega_drift: float    # NaN without a switch
+    c_drift: float               # NaN without a switch
+    max_offset_rad: float
+    switch_Rz_sim: float         # units Mg; NaN without a switch
+    switch_Rz_theory: float      # units Mg
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class OutsideRow(SimulatedWalkRow):
+    """A start outside the region: the sim's lift-off vs theory's."""
+
+    liftoff_theory_s: float | None
+    liftoff_theta_theory_rad: float | None
+    liftoff_time_s: float | None
+    liftoff_err_s: float          # NaN if either has no lift-off
+    liftoff_tolerance_s: float
+    liftoff_within_tolerance: bool
+
+
+def evaluate(case: Case) -> WalkingRow:
+    """Run one case; a row of the tables (a :class:`WalkRow` or :class:`OutsideRow`, with the
+    trajectory under ``trace``; a bare :class:`WalkingRow` if the run raised)."""
+    params, omega0 = _case_params(case)
+    j, delta, h = params.nondimensional()
+    w0 = omega0 * params.time_scale
+    head: dict[str, Any] = {"kind": case.kind, "type": case.type_, "j": j, "delta": delta, "h": h,
+                            "rho_m": params.rho, "mu": params.mu, "omega0_rad_s": omega0, "omega0_tau": w0,
+                            "fraction": case.fraction, "regulated": case.regulate}
+    try:
+        r = simulate_walking(params, omega0, case.n_steps, regulate=case.regulate)
+    except (ValueError, ArithmeticError) as exc:       # LegvalError is a ValueError
+        return WalkingRow(**head, status=Status.ERROR, error=f"{type(exc).__name__}: {exc}")
+    sim: dict[str, Any] = {
+        **head, "status": Status.FELL if r.fell else Status.WALKED, "n_switches": r.n_switches,
+        "fell": r.fell, "fall_reason": r.fall_reason, "fall_time_s": r.fall_time,
+        "fall_theta_rad": r.fall_theta, "feedback_share": r.feedback_share, "hip_drift_m": r.hip_drift,
+        "error": "", "trace": {"theta": r.theta[::20], "omega": r.omega[::20] * params.time_scale}}
+    if case.kind == "walk":
+        amp_th = walking.amplitude(j, delta, h, w0)
+        rz_th = 1.0 - w0**2 / j
+        sw_w = np.abs(r.switch_omega) * params.time_scale
+        return WalkRow(
+            **sim, period_sim_s=r.period, period_quadrature_s=r.period_theory,
+            period_rel_err=r.period / r.period_theory - 1.0, amplitude_sim_rad=r.amplitude,
+            amplitude_quadrature_rad=amp_th, amplitude_rel_err=r.amplitude / amp_th - 1.0,
+            switch_omega_drift=float(sw_w[-1] / w0 - 1.0) if sw_w.size else float("nan"),
+            c_drift=(float(r.switch_c[-1] / ((j + h) * w0) ** 2 - 1.0) if r.switch_c.size
+                     else float("nan")),
+            max_offset_rad=float(np.max(np.abs(r.switch_offsets))) if r.switch_offsets.size else 0.0,
+            switch_Rz_sim=float(np.mean(r.switch_rz)) if r.switch_rz.size else float("nan"),
+            switch_Rz_theory=rz_th)
+    th = liftoff_theory(params, omega0)
+    tol = max(LIFTOFF_TOL[0], LIFTOFF_TOL[1] * (th.t or 0.0))
+    err = (r.fall_time - th.t) if (r.fall_time is not None and th.t is not None) else float("nan")
+    return OutsideRow(**sim, liftoff_theory_s=th.t, liftoff_theta_theory_rad=th.theta,
+                      liftoff_time_s=r.fall_time, liftoff_err_s=err, liftoff_tolerance_s=tol,
+                      liftoff_within_tolerance=bool(abs(err) <= tol) if math.isfinite(err) else False)
+
+
+def cases(full: bool) -> list[Case]:
+    scale = "full" if full else "quick"
+    out = [Case("walk", t, f, scale, STEPS[scale]) for t in TYPE_SETS for f in FRACTIONS[scale]]
+    if full:        # the same walks without amplitude regulation: the drift it corrects
+        out += [Case("walk", t, 0.6, scale, STEPS[scale], regulate=False) for t in TYPE_SETS]
+    out += [Case("outside", "3", f, scale, 2) for f in OUTSIDE[scale]]
+    return out
+
+
+_FIELDS = {
+    "walks": ("type", "j", "delta", "h", "rho_m", "fraction", "regulated", "omega0_rad_s", "omega0_tau",
+              "status", "n_switches", "period_sim_s", "period_quadrature_s", "period_rel_err",
+              "amplitude_sim_rad", "amplitude_quadrature_rad", "amplitude_rel_err", "switch_omega_drift",
+              "switch_Rz_sim", "switch_Rz_theory", "c_drift", "max_offset_rad", "feedback_share",
+              "hip_drift_m", "fall_reason", "error"),
+    "outside": ("type", "j", "delta", "h", "rho_m", "mu", "fraction", "omega0_rad_s", "omega0_tau", "status",
+                "liftoff_theory_s", "liftoff_time_s", "liftoff_err_s", "liftoff_tolerance_s",
+                "liftoff_within_tolerance", "liftoff_theta_theory_rad", "fall_theta_rad", "fall_reason",
+                "error"),
+}
+
+
+def summarize(rows: list[WalkingRow]) -> dict[str, Any]:
+    """The walking targets, measured: period within 0.5 % of the quadrature, ≥ 20 switches without a
+    fall in every type (--full; the quick run walks fewer), lift-off outside the region in tolerance.
+    The targets are judged on the regulated walks; the unregulated ones (--full) show the drift.
+    A run that raised (a bare :class:`WalkingRow`) counts with 0 switches, NaN feedback share and
+    period error, no lift-off."""
+    nan = float("nan")
+    walks = [r for r in rows if r.kind == "walk" and r.regulated]
+    free = [r for r in rows if r.kind == "walk" and not r.regulated]
+    outside = [r for r in rows if r.kind == "outside"]
+    errs = [abs(r.period_rel_err) for r in walks if r.status is Status.WALKED and isinstance(r, WalkRow)]
+    return {
+        "walks": len(walks),
+        "walked_without_fall": sum(r.status is Status.WALKED for r in walks),
+        "min_switches": min((r.n_switches if isinstance(r, SimulatedWalkRow) else 0 for r in walks),
+                            default=0),
+        "max_abs_period_rel_err": max(errs) if errs else float("nan"),
+        "period_within_0.5pct": bool(errs) and max(errs) <= 5e-3 and len(errs) == len(walks),
+        "max_feedback_share": max((r.feedback_share if isinstance(r, SimulatedWalkRow) else nan
+                                   for r in walks), default=float("nan")),
+        "max_switching_offset_rad": max((r.max_offset_rad if isinstance(r, WalkRow) else 0.0 for r in walks),
+                                        default=0.0),
+        "unregulated_walks": len(free),
+        "unregulated_max_abs_period_rel_err": max((abs(r.period_rel_err if isinstance(r, WalkRow) else nan)
+                                                   for r in free), default=float("nan")),
+        "unregulated_max_abs_c_drift": max((abs(r.c_drift if isinstance(r, WalkRow) else nan) for r in free),
+                                           default=float("nan")),
+        "outside_lifted_off": sum(isinstance(r, SimulatedWalkRow) and bool(r.fell) for r in outside),
+        "outside_liftoff_within_tolerance": all(isinstance(r, OutsideRow) and r.liftoff_within_tolerance
+                                                for r in outside),
+        "outside": len(outside),
+    }
+
+
+def _figures(rows: list[WalkingRow], out: Any) -> list[str]:
+    """Fig. 8 (trajectories over each type's region of controllability) and Fig. 9 (the (δ, h) map)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    files = []
+    fig, axes = plt.subplots(1, len(TYPE_SETS), figsize=(4.2 * len(TYPE_SETS), 3.8))
+    for ax, (t, (j, delta, h)) in zip(axes, TYPE_SETS.items(), strict=True):
+        b = walking.boundary(j, delta, h)
+        poly = b.polygon()
+        ax.fill(poly[0], poly[1], color="0.9", label="region of controllability")
+        ax.plot(poly[0], poly[1], "k-", lw=2)
+        th = np.linspace(-1.3 * b.theta_max, 1.3 * b.theta_max, 801)
+        k = np.asarray(standing.kappa(-np.abs(th), j, delta, h))
+        ax.plot(th, k, "r--", lw=1, label="κ (R_z = 0)")
+        ax.plot(th, -k, "r--", lw=1)
+        for r in rows:
+            if r.type == t and isinstance(r, SimulatedWalkRow):
+                style = "-" if r.kind == "walk" else ":"
+                ax.plot(r.trace["theta"], r.trace["omega"], style, lw=0.8)
+                if r.kind == "outside" and r.fall_theta_rad is not None:
+                    ax.plot(r.fall_theta_rad, r.trace["omega"][-1], "rx")
+        ax.set_title(f"type {t}: j={j:g}, δ={delta:g}, h={h:g}")
+        ax.set_xlabel("θ (rad)")
+        ax.set_ylabel("θ' = dθ/dτ")
+        ax.set_ylim(-1.6 * math.sqrt(j), 1.6 * math.sqrt(j))
+    axes[0].legend(fontsize=7, loc="lower left")
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(out / f"fig8_regions.{ext}", dpi=110)
+        files.append(f"fig8_regions.{ext}")
+    plt.close(fig)
+
+    js = sorted({v[0] for v in TYPE_SETS.values()})
+    fig, axes = plt.subplots(1, len(js), figsize=(5 * len(js), 4))
+    colors = {"1": "#c6dbef", "2": "#fdd0a2", "3": "#c7e9c0", "4": "#dadaeb"}
+    for ax, j in zip(np.atleast_1d(axes), js, strict=True):
+        ds = np.linspace(0.05, 3 * j / 2 + 1, 220)
+        hs = np.linspace(0.05, 1.5 * j, 200)
+        grid = np.array([[int(walking.control_type(j, d, hh)) for d in ds] for hh in hs])
+        from matplotlib.colors import ListedColormap
+
+        ax.pcolormesh(ds, hs, grid, cmap=ListedColormap([colors[c] for c in "1234"]), vmin=0.5, vmax=4.5,
+                      shading="auto", rasterized=True)  # a grid: raster keeps the SVG small
+        ax.axvline(1.0, color="k", lw=1)
+        if j > 4:
+            ax.axhline((j - 4) / 3, color="k", lw=1)
+        hp = hs[(hs < j) & ((j <= 4) | (hs > (j - 4) / 3))]
+        ax.plot([walking.delta_p(j, hh) for hh in hp], hp, "k-", lw=1, label="δ = δ_p(j, h)")
+        for t, (jj, d, hh) in TYPE_SETS.items():
+            if jj == j:
+                ax.plot(d, hh, "ko")
+                ax.annotate(f"{t}°", (d, hh), textcoords="offset points", xytext=(4, 4))
+        ax.set_xlim(ds[0], ds[-1])
+        ax.set_ylim(hs[0], hs[-1])
+        ax.set_xlabel("δ")
+        ax.set_ylabel("h")
+        ax.set_title(f"types of the region of controllability, j = {j:g}")
+        ax.legend(fontsize=7, loc="upper right")
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(out / f"fig9_types.{ext}", dpi=110)
+        files.append(f"fig9_types.{ext}")
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(5, 3.8))
+    for t, (j, delta, h) in TYPE_SETS.items():
+        b = walking.boundary(j, delta, h)
+        fr = np.linspace(0.05, 0.995, 60)
+        ax.plot([walking.amplitude(j, delta, h, f * b.omega_switch) for f in fr],
+                [walking.period(j, delta, h, f * b.omega_switch) for f in fr], label=f"type {t} (quadrature)")
+        pts = [r for r in rows if r.kind == "walk" and r.type == t and r.status is Status.WALKED
+               and isinstance(r, WalkRow)]
+        if pts:
+            per = [r.period_sim_s / si_params(j, delta, h, rho=r.rho_m).time_scale for r in pts]
+            ax.plot([r.amplitude_sim_rad for r in pts], per, "ko", ms=4)
+    ax.set_xlabel("amplitude |θ_a| (rad)")
+    ax.set_ylabel("period (τ units)")
+    ax.set_title("period vs amplitude: quadrature (lines), MuJoCo (dots)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(out / f"period_amplitude.{ext}", dpi=110)
+        files.append(f"period_amplitude.{ext}")
+    plt.close(fig)
+    return files
+
+
+def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
+    """Run ``legval walking`` into ``out``; return (and write) the JSON payload."""
+    from pathlib import Path
+
+    from legval.experiments.common.progress import parallel_map
+    from legval.experiments.common.provenance import provenance, write_results
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = parallel_map(evaluate, cases(full), "walking", quiet, workers)
+    prov = provenance({"type_sets": TYPE_SETS, "body": BODY["full" if full else "quick"]},
+                      contact=ContactSettings(), gains=ServoGains(), full=full, lead_s=0.1,
+                      retract_m=0.03, fractions=FRACTIONS, outside=OUTSIDE, mu_liftoff=MU_LIFTOFF,
+                      liftoff_tolerance=LIFTOFF_TOL)
+    dicts = [row_dict(r) for r in rows]
+    tables = {kind: ([d for d in dicts if d["kind"] == ("walk" if kind == "walks" else "outside")], fields)
+              for kind, fields in _FIELDS.items()}
+    return write_results(out, "walking", tables, lambda: _figures(rows, out), summarize(rows), dicts, prov)
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    """Options of ``legval walking``."""
+    parser.add_argument("--full", action="store_true",
+                        help="3 amplitudes per type, 22 switches each, plus unregulated walks at 0.6, "
+                             "3 outside starts (~10-20 min); "
+                             "default: one amplitude per type, 6 switches, 1 outside start (~1-2 min)")
+    parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.biped.video)
+
+    add_video_argument(parser)
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """``legval walking``: walks.csv, outside.csv, walking.json, Fig. 8/9 and period-amplitude figures."""
+    import json
+
+    from legval.experiments.common.provenance import to_jsonable
+
+    payload = run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet)
+    summary = to_jsonable(payload["summary"])
+    lines = [f"{key}: {value}" for key, value in summary.items()]
+    print(json.dumps(summary, indent=2) if args.json
+          else "\n".join([*lines, f"wrote {', '.join(payload['files'])} to {args.out}"]))
+    from legval.experiments.biped.video import (
+        walking_video,  # --video PATH: walking in place, support highlighted
+    )
+    from legval.experiments.common.video import write_from_args
+
+    write_from_args(walking_video, args)
+    return 0

@@ -1,0 +1,378 @@
+"""The two-link leg in MuJoCo against the analytic optimum F* of Bolotnik & Kumakshev (1997).
+
+``legval friction`` checks, for the parameter sets of Figs. 2–6 and for heavy rods on inclined
+planes, at ≥ 15 foot positions per curve across (−x*, x*) and both knee bends γ:
+
+- agreement: the simulated F, N under the optimal torques M1*, M2* against F*, N* (2.19)–(2.21);
+- maximality: the torques pushed past the optimum along the active constraint, the sim's
+  stick/slip threshold bisected and the largest F it sustains compared with F*;
+
+with the chosen contact settings and with MuJoCo's defaults side by side (CSV, JSON, PNG, SVG).
+
+The simulation itself is :func:`legval.sim.static.simulate_static`; the threshold search is
+:func:`legval.sim.static.find_threshold`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import math
+import re
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from legval.experiments.common.progress import parallel_map
+from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
+from legval.experiments.common.rows import Status, row_dict
+from legval.models.leg import resolve_settings
+from legval.sim.static import (
+    Threshold,
+    find_threshold,
+    quiet_mujoco_warnings,
+    simulate_static,
+)
+from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
+from legval.theory.static_force import LegParams, Regime, max_friction
+
+# --------------------------------------------------------------------------------------------
+# The sweep of `legval friction`
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Curve:
+    """One F*(x) curve: a parameter set and a knee bend."""
+
+    label: str
+    params: LegParams
+    gamma: int
+
+
+def _rods(l2: float, h: float, mu: float, M2max: float, m1: float = 0.0, m2: float = 0.0,
+          delta: float = 0.0) -> LegParams:
+    """§4's uniform rods with (4.1) l1 = 0.15 m, M1⁰ = 43 N·m."""
+    return LegParams.uniform_rods(0.15, l2, m1, m2, mu=mu, h=h, M1max=43.0, M2max=M2max, delta=delta)
+
+
+#: (h, μ) panels used for Figs. 3–6 (the paper does not print its grid): μh < x* and μh ≥ x*
+FIG36_PANELS: tuple[tuple[float, float], ...] = ((0.2, 0.2), (0.24, 0.5), (0.28, 1.0))
+#: heavy rods (kg) on inclined planes (rad)
+HEAVY = {"m1": 2.0, "m2": 1.5, "deltas": (-0.3, 0.3)}
+
+
+def curves(full: bool) -> list[Curve]:
+    """The curves of the sweep: Fig. 2, Figs. 3–6, heavy rods on δ ≠ 0 (a subset unless ``full``)."""
+    out: list[Curve] = []
+    fig2_l2 = [0.15 + 0.01 * i for i in range(8)] if full else [0.15, 0.22]
+    for gamma in (1, -1):
+        out += [Curve(f"Fig2 l2={l2:.2f} g={gamma:+d}", _rods(l2, 0.24, 0.2, 8.6), gamma) for l2 in fig2_l2]
+    panels = FIG36_PANELS if full else FIG36_PANELS[1:]
+    l2s = (0.15, 0.17, 0.19, 0.21) if full else (0.17,)
+    for fig, gamma, M2max in ((3, 1, 10.0), (4, 1, 30.0), (5, -1, 10.0), (6, -1, 30.0)):
+        for h, mu in panels:
+            for l2 in l2s:
+                if max(0.15, h - 0.15) <= l2 < h:  # (4.5)
+                    out.append(Curve(f"Fig{fig} h={h} mu={mu} l2={l2}", _rods(l2, h, mu, M2max), gamma))
+    for delta in HEAVY["deltas"]:
+        for gamma in (1, -1):
+            p = _rods(0.17, 0.24, 0.5, 10.0, HEAVY["m1"], HEAVY["m2"], delta)
+            out.append(Curve(f"heavy delta={delta:+.1f} g={gamma:+d}", p, gamma))
+    return out
+
+
+def foot_positions(params: LegParams, gamma: int, n: int) -> np.ndarray:
+    """n feasible foot positions across (−x*, x*), evenly spaced, avoiding |x| ≤ x_* and the
+    ends where sin q2 → 0 (m)."""
+    xs = params.x_star
+    grid = np.linspace(-xs, xs, n + 2)[1:-1]
+    ok = max_friction(params, grid, gamma, errors="report").valid
+    return grid[ok]
+
+
+def _threshold_positions(curve: Curve, points: int, n: int) -> list[float]:
+    """n of the curve's foot positions, evenly spread, plus its first box-vertex one if any."""
+    xs = foot_positions(curve.params, curve.gamma, points)
+    picked = list(xs[np.linspace(0, len(xs) - 1, min(n, len(xs))).round().astype(int)]) if len(xs) else []
+    regimes = max_friction(curve.params, xs, curve.gamma).regime if len(xs) else []
+    vertex = [x for x, r in zip(xs, regimes, strict=True) if r is Regime.BOX_VERTEX and x not in picked]
+    return [float(x) for x in picked + vertex[:1]]
+
+
+_CSV_FIELDS = ("curve", "settings", "x", "gamma", "regime", "l1", "l2", "a1", "b1", "a2", "b2", "m1", "m2",
+               "g", "delta", "mu", "h", "M1max", "M2max", "M1", "M2", "F_star", "N_star", "F_sim", "N_sim",
+               "rel_err_F", "rel_err_N", "sticks", "slip_speed", "penetration", "status")
+#: contact-settings columns of every CSV row
+_SETTINGS_FIELDS = ("cone", "impratio", "solref", "solimp", "noslip_iterations", "timestep", "integrator",
+                    "lateral_slide", "foot_radius")
+
+
+def _settings_columns(name: str) -> dict[str, Any]:
+    s = resolve_settings(name)
+    return {f: " ".join(map(str, v)) if isinstance(v, tuple) else v
+            for f, v in dataclasses.asdict(s).items() if f in _SETTINGS_FIELDS}
+
+
+@dataclass(frozen=True)
+class AgreementRow:
+    """One agreement case: the simulated F, N under the optimal torques M1*, M2* against F*, N*.
+
+    Attributes:
+        curve, settings, x, gamma, regime: the case (``regime``: a :class:`Regime` name).
+        params: the leg (written as its own columns l1 … M2max).
+        M1, M2, F_star, N_star: the optimum of Problem 2.1 (N·m, N).
+        F_sim, N_sim, rel_err_F, rel_err_N, sticks, slip_speed, penetration: the simulation under
+            M1*, M2* (NaN and ``sticks`` False when it did not run to the end).
+        status: how the simulation ended. message: the error's text when it did not end ``ok``
+            (None when it did).
+    """
+
+    curve: str
+    settings: str
+    x: float
+    gamma: int
+    regime: str
+    params: LegParams
+    M1: float
+    M2: float
+    F_star: float
+    N_star: float
+    F_sim: float
+    N_sim: float
+    rel_err_F: float
+    rel_err_N: float
+    sticks: bool
+    slip_speed: float
+    penetration: float
+    status: Status
+    message: str | None = None
+
+    @property
+    def status_text(self) -> str:
+        """The ``status`` column: ``"ok"``, or e.g. ``"diverged: <the error's message>"``."""
+        return self.status.value if self.message is None else f"{self.status.value}: {self.message}"
+
+    def to_dict(self) -> dict[str, Any]:
+        """The row as the writers take it: the leg's fields as columns, ``status`` as its text."""
+        out: dict[str, Any] = {}
+        for name, value in row_dict(self).items():
+            if name == "params":
+                out |= dataclasses.asdict(value)
+            elif name == "status":
+                out[name] = self.status_text
+            elif name != "message":
+                out[name] = value
+        return out
+
+
+@dataclass(frozen=True)
+class ThresholdRow:
+    """One threshold case: the sim's stick/slip threshold bisected at a foot position."""
+
+    curve: str
+    settings: str
+    threshold: Threshold
+
+    def to_dict(self) -> dict[str, Any]:
+        """The row as the writers take it: the :class:`Threshold` fields as columns."""
+        return {"curve": self.curve, "settings": self.settings, **to_jsonable(self.threshold)}
+
+
+def _agreement_row(curve: Curve, x: float, settings: str) -> AgreementRow:
+    p = curve.params
+    opt = max_friction(p, x, curve.gamma)
+    F_star, N_star = float(opt.F), float(opt.N)
+    case = {"curve": curve.label, "settings": settings, "x": float(x), "gamma": curve.gamma,
+            "regime": opt.regime[()].name, "params": p, "M1": float(opt.M1), "M2": float(opt.M2),
+            "F_star": F_star, "N_star": N_star}
+    try:
+        r = simulate_static(p, x, curve.gamma, float(opt.M1), float(opt.M2), settings=settings,
+                            with_provenance=False)
+    except (SimulationDivergedError, ModelError) as exc:  # diverged, or no pre-load reaches N*
+        nan = math.nan
+        status = Status.DIVERGED if isinstance(exc, SimulationDivergedError) else Status.NO_STATIC_START
+        return AgreementRow(**case, F_sim=nan, N_sim=nan, rel_err_F=nan, rel_err_N=nan, sticks=False,
+                            slip_speed=nan, penetration=nan, status=status, message=str(exc))
+    return AgreementRow(**case, F_sim=r.F, N_sim=r.N, rel_err_F=r.F / F_star - 1, rel_err_N=r.N / N_star - 1,
+                        sticks=r.sticks, slip_speed=r.slip_speed, penetration=r.run.penetration,
+                        status=Status.OK)
+
+
+def _pmap(fn: Callable[[Any], Any], items: Sequence[Any], label: str, quiet: bool, threads: int) -> list[Any]:
+    """Map over items on a thread pool (MuJoCo releases the GIL in mj_step), with a progress bar."""
+    with quiet_mujoco_warnings():
+        return parallel_map(fn, items, label, quiet, threads, kind="thread")
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    """Options of ``legval friction``."""
+    parser.add_argument("--full", action="store_true",
+                        help="every curve of Figs. 2-6 and all foot positions (default: a quick subset)")
+    parser.add_argument("--points", type=int, default=15, help="foot positions per curve (default 15)")
+    parser.add_argument("--threshold-points", type=int, default=None,
+                        help="foot positions per curve for the threshold bisection (default 3, --full: 5)")
+    parser.add_argument("--threads", type=int, default=2, help="worker threads (default 2)")
+    parser.add_argument("--curves", default=None, metavar="REGEX",
+                        help="only the curves whose label matches REGEX (e.g. 'heavy', 'Fig2')")
+    parser.add_argument("--no-default", action="store_true",
+                        help="skip the comparison with MuJoCo's default contact settings")
+    from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.leg.video)
+
+    add_video_argument(parser)
+
+
+def run(full: bool = False, points: int = 15, threshold_points: int | None = None, threads: int = 2,
+        with_default: bool = True, quiet: bool = True, select: str | None = None) -> dict[str, Any]:
+    """Run the agreement and maximality sweeps; returns a summary with all rows
+    (``"agreement"``: :class:`AgreementRow`, ``"thresholds"``: :class:`ThresholdRow`).
+
+    Args:
+        full: every curve of :func:`curves` (else the quick subset). points: foot positions per
+            curve. threshold_points: positions per curve bisected for the threshold (default 3,
+            5 with ``full``). threads: worker threads. with_default: also run MuJoCo's
+            default contact settings. quiet: no progress bar. select: regex on curve labels.
+    """
+    if points < 1:
+        raise InvalidParameterError(f"--points must be >= 1; got {points}")
+    t0 = time.perf_counter()
+    cs = [c for c in curves(full) if select is None or re.search(select, c.label)]
+    if not cs:
+        raise InvalidParameterError(f"--curves {select!r} matches none of the curves")
+    cases = [(c, float(x)) for c in cs for x in foot_positions(c.params, c.gamma, points)]
+    names = ["chosen", "default"] if with_default else ["chosen"]
+    rows: list[AgreementRow] = []
+    for name in names:
+        rows += _pmap(lambda cx, name=name: _agreement_row(cx[0], cx[1], name), cases,
+                      f"agreement ({name} settings)", quiet, threads)
+    n_thr = threshold_points or (5 if full else 3)
+    thr_cases = [(c, float(x)) for c in cs for x in _threshold_positions(c, points, n_thr)]
+    thresholds: list[ThresholdRow] = []
+    for name in names:
+        res = _pmap(lambda cx, name=name: find_threshold(cx[0].params, cx[1], cx[0].gamma, name), thr_cases,
+                    f"threshold ({name} settings)", quiet, threads)
+        thresholds += [ThresholdRow(c.label, name, r) for (c, _), r in zip(thr_cases, res, strict=True)]
+    summary = _summarize(rows, thresholds, names)
+    return {"summary": summary, "agreement": rows, "thresholds": thresholds,
+            "curves": [{"label": c.label, "gamma": c.gamma, "params": c.params} for c in cs],
+            "contact_settings": {n: resolve_settings(n) for n in names},
+            "wall_time_s": time.perf_counter() - t0}
+
+
+def _summarize(rows: list[AgreementRow], thresholds: list[ThresholdRow], names: list[str]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for name in names:
+        rs = [r for r in rows if r.settings == name]
+        ok = [r for r in rs if r.status is Status.OK]
+        th = [t.threshold for t in thresholds if t.settings == name]
+        edge = [t for t in th if t.regime != "BOX_VERTEX" and np.isfinite(float(t.ratio))]
+        vert = [t for t in th if t.regime == "BOX_VERTEX"]
+        out[name] = {
+            "cases": len(rs), "diverged": sum(r.status is Status.DIVERGED for r in rs),
+            "no_static_start": sum(r.status is Status.NO_STATIC_START for r in rs),
+            "stuck_at_optimum": sum(r.sticks for r in ok),
+            "max_abs_rel_err_F": max((abs(r.rel_err_F) for r in ok), default=math.nan),
+            "max_abs_rel_err_N": max((abs(r.rel_err_N) for r in ok), default=math.nan),
+            "threshold_cases": len(th),
+            "threshold_undetermined": sum(1 for t in th if not np.isfinite(float(t.ratio))),
+            "max_abs_threshold_err_edge": max((abs(float(t.ratio) - 1) for t in edge), default=math.nan),
+            # the sim's threshold lies in [lam_stick, lam_slip] (rigid: 1); the widest bracket ends
+            "min_lam_stick": min(_finite(t.lam_stick for t in th), default=math.nan),
+            "max_lam_slip": max(_finite(t.lam_slip for t in th), default=math.nan),
+            "box_vertex_cases": len(vert),
+            "box_vertex_max_F_over_muN": max((float(t.optimum_F_over_muN) for t in vert), default=math.nan),
+            "box_vertex_all_stick": all(t.optimum_sticks for t in vert),
+        }
+    return out
+
+
+def _finite(values: Any) -> list[float]:
+    """The finite ones of some numbers, as floats."""
+    return [v for v in map(float, values) if math.isfinite(v)]
+
+
+def _figure(result: dict[str, Any], out: Path) -> list[Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cs = result["curves"]
+    ncol = 4
+    nrow = math.ceil(len(cs) / ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4 * ncol, 3 * nrow), squeeze=False)
+    for ax, c in zip(axes.ravel(), cs, strict=False):
+        p: LegParams = c["params"]
+        xs = np.linspace(-p.x_star, p.x_star, 800)[1:-1]
+        opt = max_friction(p, xs, c["gamma"], errors="report")
+        ax.plot(xs, opt.F, "k-", lw=1, label="F* theory")
+        for name, mark in (("chosen", "o"), ("default", "x")):
+            pts = [r for r in result["agreement"] if r.curve == c["label"] and r.settings == name]
+            if pts:
+                ax.plot([r.x for r in pts], [r.F_sim for r in pts], mark, ms=4, mfc="none",
+                        label=f"sim ({name})")
+        ax.set_title(c["label"], fontsize=8)
+        ax.set_xlabel("x (m)", fontsize=8)
+        ax.set_ylabel("F (N)", fontsize=8)
+        ax.tick_params(labelsize=7)
+        top = np.nanmax(np.where(np.isfinite(opt.F), opt.F, np.nan))
+        ax.set_ylim(0, min(top * 1.1, 3 * np.nanmedian(opt.F)) if np.isfinite(top) else None)
+    for ax in axes.ravel()[len(cs):]:
+        ax.axis("off")
+    axes[0, 0].legend(fontsize=7)
+    fig.suptitle("two-link leg in MuJoCo: simulated F at M1*, M2* on the theoretical F*(x)", fontsize=10)
+    fig.tight_layout()
+    paths = [out / "friction.png", out / "friction.svg"]
+    for path in paths:
+        fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return paths
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """``legval friction``: run, write friction.json / agreement.csv / thresholds.csv / figures."""
+    result = run(full=args.full, points=args.points, threshold_points=args.threshold_points,
+                 threads=args.threads, with_default=not args.no_default, quiet=args.quiet,
+                 select=args.curves)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    prov = provenance({"full": args.full, "points": args.points, "threshold_points": args.threshold_points,
+                       "curves": args.curves}, contact_settings=result["contact_settings"])
+    agreement = [r.to_dict() for r in result["agreement"]]  # the writers take dicts
+    thresholds = [t.to_dict() for t in result["thresholds"]]
+    write_json(out / "friction.json", {**result, "agreement": agreement, "thresholds": thresholds,
+                                       "provenance": prov})
+    with_settings = [r | _settings_columns(r["settings"]) for r in agreement]
+    write_csv(out / "agreement.csv", with_settings, _CSV_FIELDS + _SETTINGS_FIELDS, prov, "friction.json")
+    params = {c["label"]: dataclasses.asdict(c["params"]) for c in result["curves"]}
+    th_rows = [t | params[t["curve"]] | _settings_columns(t["settings"]) for t in thresholds]
+    th_fields = (["curve", "settings"] + [f.name for f in dataclasses.fields(LegParams)]
+                 + [f.name for f in dataclasses.fields(Threshold)] + list(_SETTINGS_FIELDS))
+    write_csv(out / "thresholds.csv", th_rows, th_fields, prov, "friction.json")
+    figs = _figure(result, out)
+    summary = result["summary"]
+    if args.json:
+        import json
+
+        print(json.dumps(to_jsonable({"summary": summary, "outputs": [str(p) for p in figs]}), indent=2))
+    else:
+        for name, s in summary.items():
+            print(f"[{name}] {s['cases']} cases ({s['diverged']} diverged, {s['no_static_start']} without a "
+                  f"static start, {s['stuck_at_optimum']} held): "
+                  f"max |F/F*-1| = {s['max_abs_rel_err_F']:.3g}, "
+                  f"max |N/N*-1| = {s['max_abs_rel_err_N']:.3g}; "
+                  f"threshold: max |F_sus/F_thr-1| = {s['max_abs_threshold_err_edge']:.3g}, lambda in "
+                  f"[{s['min_lam_stick']:.6f}, {s['max_lam_slip']:.6f}] over "
+                  f"{s['threshold_cases']} cases ({s['threshold_undetermined']} undetermined); box vertex "
+                  f"max F/(mu N) = {s['box_vertex_max_F_over_muN']:.4g}")
+        print(f"wrote {out}/friction.json, agreement.csv, thresholds.csv, friction.png/svg "
+              f"({result['wall_time_s']:.1f} s)")
+    from legval.experiments.common.video import write_from_args
+    from legval.experiments.leg.video import leg_video  # --video PATH: the leg at and past the optimum
+
+    write_from_args(leg_video, args)
+    return 0
