@@ -7,7 +7,9 @@ Each command lives in its own module, which provides::
 
 The registry below maps command words to those modules, so a module is imported only when its
 command runs (``legval --help`` stays fast). Every command gets ``--out DIR`` and ``--json``.
-Errors of the :class:`theory.errors.LegvalError` family are printed as one readable line.
+Every :class:`theory.errors.LegvalError`, every OSError about a path and every usage error is
+printed as one line ``legval: error: ...`` with exit code 2; ``--out`` (and ``--video``) are
+checked for writability before a command starts (:func:`check_common`).
 """
 
 from __future__ import annotations
@@ -15,7 +17,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+from typing import NoReturn
 
+from legval.theory import validate
 from legval.theory.errors import LegvalError
 
 #: (command words) -> (module, one-line help)
@@ -44,6 +48,13 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str]] = {
 }
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with its usage errors as one line, ``legval: error: ...``, exit code 2."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"legval: error: {self.prog}: {message} (see '{self.prog} --help')\n")
+
+
 def _add_common(parser: argparse.ArgumentParser, default_out: str) -> None:
     parser.add_argument("--out", default=default_out, metavar="DIR",
                         help=f"output folder (default: {default_out})")
@@ -58,7 +69,7 @@ def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
     Only the module of the command named in ``argv`` is imported (to add its options), so
     ``legval --help`` never imports MuJoCo. ``argv=None`` configures every command.
     """
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="legval", description="legval: walking-robot mechanics (two classic papers) checked in MuJoCo.")
     top = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     groups: dict[str, argparse._SubParsersAction] = {}
@@ -98,10 +109,32 @@ def main(argv: list[str] | None = None) -> int:
         print(f"legval: '{args._module}' is not implemented yet", file=sys.stderr)
         return 2
     try:
+        check_common(args)
         return int(importlib.import_module(args._module).run_cli(args) or 0)
     except LegvalError as exc:
         print(f"legval: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:
+        if exc.filename is None:
+            raise
+        where = exc.filename if exc.filename2 is None else f"{exc.filename} -> {exc.filename2}"
+        print(f"legval: error: {exc.strerror or exc}: {where}", file=sys.stderr)
+        return 2
+
+
+def check_common(args: argparse.Namespace) -> None:
+    """The checks every command needs before its work: ``--out`` a writable folder and, with
+    ``--video PATH``, a writable file and a parsed ``--video-size``/``--video-speed``.
+
+    Raises:
+        InvalidParameterError: the first option that fails, named with its value.
+    """
+    validate.writable_dir("--out", args.out)
+    if getattr(args, "video", None):
+        from legval.sim.render import video_options
+
+        video_options(args)
+        validate.writable_file("--video", args.video)
 
 
 if __name__ == "__main__":

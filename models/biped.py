@@ -32,6 +32,13 @@ TORSO_SHAPE_PER_RHO = (0.25, 0.375, 0.625)
 #: radius (m) of the small spheres that carry each half of a leg's mass (for their inertia)
 _MASS_SPHERE_RADIUS = 0.01
 
+#: MuJoCo's mjMINVAL: moving bodies need mass and inertia above it (kg, kg·m²)
+MJ_MINVAL = 1e-15
+#: the lightest legs the model represents, as leg_mass/M: the mass matrix then spans at most 1e6,
+#: which leaves ~10 significant digits of the legs' accelerations in double precision; the
+#: experiments use 1e-4 to 1e-1 (MuJoCo itself refuses a leg mass below ~5e-11 kg)
+MIN_LEG_MASS_RATIO = 1e-6
+
 #: qpos / dof addresses of the joints (the model's joint order is fixed by biped.xml)
 JOINTS = ("body_y", "body_z", "theta", "hip1", "knee1", "hip2", "knee2")
 #: actuator names in ctrl order
@@ -52,6 +59,13 @@ def _check(params: Any, foot_radius: float) -> None:
             raise InvalidParameterError(
                 f"biped model requires {name} > 0 (finite; massless legs are the theory's limit, "
                 f"not a model); got {name}={value!r}")
+    ratio = params.leg_mass_kg / params.M
+    half_inertia = 0.4 * 0.5 * params.leg_mass_kg * _MASS_SPHERE_RADIUS ** 2
+    if not (ratio >= MIN_LEG_MASS_RATIO and half_inertia > MJ_MINVAL):
+        raise InvalidParameterError(
+            f"biped model requires leg_mass/M >= {MIN_LEG_MASS_RATIO:g} and each leg's half-mass inertia "
+            f"0.4 (leg_mass/2) ({_MASS_SPHERE_RADIUS} m)^2 > {MJ_MINVAL:g} kg m^2 (MuJoCo's smallest); got "
+            f"leg_mass={params.leg_mass_kg!r} kg, M={params.M!r} kg (ratio {ratio:.3g})")
     if not params.J_C > 0:
         raise ModelError(
             f"biped model requires J_C > 0, i.e. j > 1 in (1.1) (MuJoCo needs positive inertia); "

@@ -12,11 +12,11 @@ from ``models/two_link_leg.xml`` (:data:`legval.models.leg.CHOSEN`, :data:`legva
 from __future__ import annotations
 
 import dataclasses
-import math
 from dataclasses import dataclass
 
 import mujoco
 
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 
 #: MJCF spelling -> MuJoCo enum
@@ -24,6 +24,13 @@ INTEGRATORS = {"Euler": mujoco.mjtIntegrator.mjINT_EULER, "RK4": mujoco.mjtInteg
                "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
                "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}
 CONES = {"elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC, "pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL}
+
+
+#: largest accepted time step (s): MuJoCo's default 2 ms is the coarsest preset; 10 ms leaves room
+#: for studies while refusing steps no contact of these models resolves
+MAX_TIMESTEP = 0.01
+#: largest accepted solver iteration count (per step); the presets use 100
+MAX_ITERATIONS = 100_000
 
 
 @dataclass(frozen=True)
@@ -68,11 +75,22 @@ class ContactSettings:
             raise InvalidParameterError(
                 f"ContactSettings.integrator must be one of {sorted(INTEGRATORS)}; got {self.integrator!r}")
         for name in ("impratio", "timestep", "foot_radius", "tolerance", "noslip_tolerance"):
+            validate.positive(f"ContactSettings.{name}", getattr(self, name))
+        if not self.timestep <= MAX_TIMESTEP:
+            raise InvalidParameterError(
+                f"ContactSettings.timestep must be <= {MAX_TIMESTEP} s; got {self.timestep!r}")
+        validate.count("ContactSettings.iterations", self.iterations, lo=1, hi=MAX_ITERATIONS)
+        validate.count("ContactSettings.noslip_iterations", self.noslip_iterations, lo=0, hi=MAX_ITERATIONS)
+        for name, size in (("solref", 2), ("solimp", 5)):
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int | float) or not (math.isfinite(value)
-                                                                                      and value > 0):
+            if not (isinstance(value, tuple | list) and len(value) == size):
                 raise InvalidParameterError(
-                    f"ContactSettings.{name} must be a finite number > 0; got {value!r}")
+                    f"ContactSettings.{name} must be a sequence of {size} numbers; got {value!r}")
+            for i, v in enumerate(value):
+                validate.real(f"ContactSettings.{name}[{i}]", v)
+        if not isinstance(self.lateral_slide, bool):
+            raise InvalidParameterError(
+                f"ContactSettings.lateral_slide must be True or False; got {self.lateral_slide!r}")
 
     def replace(self, **changes: object) -> ContactSettings:
         """A copy with some fields changed (validated again)."""

@@ -19,7 +19,6 @@ The pose and pre-load path (:func:`set_pose`, :func:`preload_pose`) serves stand
 from __future__ import annotations
 
 import dataclasses
-import math
 from typing import Any
 
 import mujoco
@@ -30,7 +29,7 @@ from legval.controllers.servo import ServoGains, StandingServo, mirror_sign, pre
 from legval.models.biped import FOOT_RADIUS, build, leg_joint_state, nominal_leg_length, qpos_index
 from legval.models.contact import ContactSettings
 from legval.sim.provenance import provenance
-from legval.theory import standing
+from legval.theory import standing, validate
 from legval.theory.errors import (
     InvalidParameterError,
     LiftOffAtStartError,
@@ -106,15 +105,22 @@ def crossing_time(t: np.ndarray, y: np.ndarray) -> float | None:
     return float(t[k - 1] + (t[k] - t[k - 1]) * y[k - 1] / (y[k - 1] - y[k]))
 
 
+#: memory a standing run takes per MuJoCo step (bytes), an upper estimate: the 9-column float64
+#: record, the servo's two lists of Python floats and the result's arrays and their temporaries
+BYTES_PER_STEP = 512
+
+
 def check_start(params: standing.BipedParams, theta0: float, omega0: float) -> float:
     """R_z(0) of the start; raises LiftOffAtStartError when the servo constraint cannot hold.
 
     Raises:
         LiftOffAtStartError: Φ(θ0) = 0 (a critical angle (2.1)) or R_z(θ0, θ0') <= 0 ((1.8)).
     """
+    if not isinstance(params, standing.BipedParams):
+        raise InvalidParameterError(
+            f"params must be a theory.standing.BipedParams; got {type(params).__name__}")
     for name, value in (("theta0", theta0), ("omega0", omega0)):
-        if not math.isfinite(value):
-            raise LiftOffAtStartError(f"{name} must be finite; got {value!r}")
+        validate.real(name, value)
     j, delta, h = params.nondimensional()
     phi = standing.Phi(theta0, j, delta, h)
     if abs(phi) < 1e-9:
@@ -359,7 +365,9 @@ def simulate_standing(params: standing.BipedParams, theta0: float, omega0: float
         StandingResult.
 
     Raises:
-        InvalidParameterError: duration <= 0, leg mass <= 0, a non-BipedParams.
+        InvalidParameterError: a non-number argument, duration <= 0 or more steps than memory
+            holds (:func:`legval.theory.validate.steps`), leg mass <= 0 or below what the model
+            represents (models.biped), a non-BipedParams.
         LiftOffAtStartError: R_z(θ0, θ0') <= 0 or Φ(θ0) = 0 at the start ((1.8), (1.3)).
         ModelError: the model cannot be built (J_C = 0) or the foot cannot be pre-loaded.
         SimulationDivergedError: MuJoCo diverged.
@@ -367,14 +375,16 @@ def simulate_standing(params: standing.BipedParams, theta0: float, omega0: float
     if not isinstance(params, standing.BipedParams):
         raise InvalidParameterError(
             f"params must be a theory.standing.BipedParams; got {type(params).__name__}")
-    if not (math.isfinite(duration) and duration > 0):
-        raise InvalidParameterError(f"duration must be > 0 s; got {duration!r}")
     if not params.leg_mass_kg > 0:
         raise InvalidParameterError(
             "leg_mass must be > 0 kg in the simulation (MuJoCo bodies need mass); "
             f"got {params.leg_mass_kg!r}")
     check_start(params, theta0, omega0)
     contact = ContactSettings() if contact is None else contact
+    if not isinstance(contact, ContactSettings):
+        raise InvalidParameterError(f"contact must be a ContactSettings; got {type(contact).__name__}")
+    validate.steps("duration", duration, contact.timestep, BYTES_PER_STEP)
+    validate.real("stop_after_liftoff", stop_after_liftoff, lo=0.0, hi=float(duration), unit="s")
     model = build(params, contact, leg_weight=leg_weight)
     data = mujoco.MjData(model)
     servo = StandingServo(model, params, support=1, gains=gains)

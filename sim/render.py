@@ -274,9 +274,14 @@ def _check_timing(fps: float, speed: float) -> None:
 
 
 def _check_size(width: int, height: int) -> None:
-    if width < 16 or height < 16 or width % 2 or height % 2:
+    if not (16 <= width <= MAX_SIZE and 16 <= height <= MAX_SIZE) or width % 2 or height % 2:
         raise InvalidParameterError(
-            f"video: width and height must be even and >= 16 px (H.264); got {width}x{height}")
+            f"video: width and height must be even and in [16, {MAX_SIZE}] px (H.264; an offscreen "
+            f"frame of that size takes {MAX_SIZE**2 * 3 / 2**20:.0f} MiB); got {width}x{height}")
+
+
+#: largest video width or height (px)
+MAX_SIZE = 8192
 
 
 # --------------------------------------------------------------------------------------------
@@ -471,8 +476,30 @@ def add_video_argument(parser: argparse.ArgumentParser) -> None:
     g.add_argument("--video-speed", type=float, default=None, metavar="S",
                    help="sim seconds per video second (1 = real time, 0.1 = 10x slow motion; "
                         "default: the command's choice)")
-    g.add_argument("--video-size", default="640x480", metavar="WxH",
+    g.add_argument("--video-size", default="640x480", metavar="WxH", type=_size_arg,
                    help="frame size in pixels, even numbers (default 640x480)")
+
+
+def parse_video_size(text: object) -> tuple[int, int]:
+    """(width, height) from ``"WxH"`` (e.g. ``"640x480"``), checked as the renderer needs.
+
+    Raises:
+        InvalidParameterError: not two integers joined by ``x``, or a size the renderer refuses.
+    """
+    try:
+        w, h = (int(v) for v in str(text).lower().split("x"))
+    except ValueError:
+        raise InvalidParameterError(f"--video-size must be WxH, e.g. 640x480; got {text!r}") from None
+    _check_size(w, h)
+    return w, h
+
+
+def _size_arg(text: str) -> tuple[int, int]:
+    """argparse type of ``--video-size``: parsed when the command line is, before any run."""
+    try:
+        return parse_video_size(text)
+    except InvalidParameterError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def video_options(args: argparse.Namespace) -> dict | None:
@@ -481,11 +508,8 @@ def video_options(args: argparse.Namespace) -> dict | None:
     path = getattr(args, "video", None)
     if not path:
         return None
-    try:
-        w, h = (int(v) for v in str(args.video_size).lower().split("x"))
-    except ValueError:
-        raise InvalidParameterError(f"--video-size must be WxH, e.g. 640x480; got {args.video_size!r}") \
-            from None
+    size = args.video_size
+    w, h = size if isinstance(size, tuple) else parse_video_size(size)
     _check_size(w, h)
     opts = {"path": path, "width": w, "height": h}
     if args.video_speed is not None:

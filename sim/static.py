@@ -24,8 +24,16 @@ from legval.controllers.constant import ConstantTorques
 from legval.models.contact import ContactSettings
 from legval.models.leg import StaticPose, build, resolve_settings, set_penetration, static_pose
 from legval.sim.provenance import provenance
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
-from legval.theory.static_force import LegParams, Regime, contact_force, force_coefficients, max_friction
+from legval.theory.static_force import (
+    LegParams,
+    Regime,
+    check_gamma,
+    contact_force,
+    force_coefficients,
+    max_friction,
+)
 
 #: slip-speed threshold (m/s) of the stick verdict: 1 µm/s. With the chosen contact settings a
 #: holding foot creeps < 1e-9 m/s and a slipping one > 1e-3 m/s within the hold window
@@ -35,6 +43,9 @@ STICK_SPEED = 1e-6
 STICK_DISPLACEMENT = 1e-5
 #: settle time before the hold window (s)
 SETTLE_TIME = 0.5
+#: the most MuJoCo steps of one static run (settle + hold): 1e8 steps take hours (a step of the
+#: leg costs ~10 µs); the experiments run 1.5e4
+MAX_STATIC_STEPS = 10**8
 #: hold window (s); gross slip can start 0.25-0.6 s after loading (measured with the chosen contact
 #: settings), hence >= 1 s
 HOLD_TIME = 1.0
@@ -283,6 +294,32 @@ class StaticResult:
         return self.N / self.N_rigid - 1
 
 
+def check_static_inputs(params: LegParams, x: float, gamma: int, M1: float, M2: float,
+                        settle_time: float, hold_time: float) -> None:
+    """Typed errors for the arguments of :func:`simulate_static`, before any MuJoCo call."""
+    if not isinstance(params, LegParams):
+        raise InvalidParameterError(f"params must be a LegParams; got {type(params).__name__}")
+    validate.real("x", x, unit="m")
+    check_gamma(gamma)
+    validate.real("M1", M1, unit="N·m")
+    validate.real("M2", M2, unit="N·m")
+    validate.real("settle_time", settle_time, lo=0.0, unit="s")
+    validate.positive("hold_time", hold_time, "s")
+
+
+def check_durations(settle_time: float, hold_time: float, dt: float) -> None:
+    """The hold window spans at least one time step ``dt`` (the slip speed divides by it), and the
+    whole run at most :data:`MAX_STATIC_STEPS` steps."""
+    if not hold_time >= dt:
+        raise InvalidParameterError(f"hold_time must be >= one time step ({dt:g} s): the slip speed is "
+                                    f"measured over it; got {hold_time!r} s")
+    total = (settle_time + hold_time) / dt
+    if not total <= MAX_STATIC_STEPS:
+        raise InvalidParameterError(
+            f"settle_time + hold_time = {settle_time + hold_time!r} s is {total:.3g} steps of {dt:g} s; "
+            f"at most {MAX_STATIC_STEPS:.0e} steps (<= {MAX_STATIC_STEPS * dt:.6g} s) are run")
+
+
 def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: float, *,
                     settings: ContactSettings | str = "chosen", box: bool = False,
                     settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME,
@@ -299,10 +336,14 @@ def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: floa
 
     Raises:
         UnreachableFootError, SingularConfigurationError, ModelError (pose, or N ≤ 0 (1.18)),
-        InvalidParameterError (torques outside the requested box, bad settings),
+        InvalidParameterError (a non-number or non-finite argument, hold_time shorter than one
+        step, settle_time < 0, more than MAX_STATIC_STEPS steps, torques outside the requested
+        box, bad settings),
         SimulationDivergedError — all before or instead of a MuJoCo traceback.
     """
+    check_static_inputs(params, x, gamma, M1, M2, settle_time, hold_time)
     s = resolve_settings(settings)
+    check_durations(settle_time, hold_time, s.timestep)
     torques = ConstantTorques.in_box(params, M1, M2) if box else ConstantTorques(M1, M2)
     pose = static_pose(params, x, gamma)
     F_rig, N_rig = (float(v) for v in contact_force(params, x, gamma, torques.M1, torques.M2))

@@ -24,7 +24,7 @@ from legval.models.biped import build, qpos_index
 from legval.models.contact import ContactSettings
 from legval.sim.biped import check_finite, preload_pose, support_force
 from legval.sim.provenance import provenance
-from legval.theory import standing, walking
+from legval.theory import standing, validate, walking
 from legval.theory.errors import InvalidParameterError, LiftOffAtStartError, SimulationDivergedError
 
 #: after a switch, the new support foot may still be taking up its load: a zero normal force
@@ -101,16 +101,21 @@ def initial_walking_state(model: mujoco.MjModel, data: mujoco.MjData, params: st
     return preload_pose(model, data, params, 0.0, omega0, ctrl, ctrl.servos[ctrl.support])
 
 
+#: memory a walk takes per MuJoCo step (bytes), an upper estimate: the (t, θ, θ') and two-foot
+#: force records (7 float64), the support history and the controller's per-step lists
+BYTES_PER_STEP = 256
+
+
 def check_walking_inputs(params: standing.BipedParams, omega0: float, n_steps: int) -> None:
     """Typed errors (before any MuJoCo call) for a walk that cannot start: wrong types, n_steps < 1,
     or a start outside the oscillation/controllability region of §5."""
     if not isinstance(params, standing.BipedParams):
         raise InvalidParameterError(
             f"params must be a theory.standing.BipedParams; got {type(params).__name__}")
-    if isinstance(n_steps, bool) or not isinstance(n_steps, int) or n_steps < 1:
-        raise InvalidParameterError(f"n_steps must be an integer >= 1; got {n_steps!r}")
+    validate.count("n_steps", n_steps, lo=1)
+    validate.real("omega0", omega0, unit="rad/s")
     j, delta, h = params.nondimensional()
-    w = float(standing.to_nondimensional(params, omega=omega0).omega) if math.isfinite(omega0) else omega0
+    w = float(standing.to_nondimensional(params, omega=omega0).omega)
     # validates δ > 0, ω0 ≠ 0 finite, and the oscillation region (two-sided): InvalidParameterError
     walking.period(j, delta, h, w, unilateral=False)
     if w * w >= j:
@@ -143,27 +148,37 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
         WalkingResult.
 
     Raises:
-        InvalidParameterError: bad params/n_steps, ω0 = 0 or non-finite, δ = 0, or the orbit is
-            outside the oscillation region (no periodic glued motion to compare with).
+        InvalidParameterError: bad params/n_steps (more switches than memory holds), ω0 = 0 or
+            non-finite, δ = 0, or the orbit is outside the oscillation region (no periodic glued
+            motion to compare with).
         LiftOffAtStartError: |ω0| ≥ √j/T: R_z ≤ 0 at the very first instant.
         ModelError: the model cannot be built or pre-loaded.
         SimulationDivergedError: MuJoCo diverged.
     """
     check_walking_inputs(params, omega0, n_steps)
-    if not (isinstance(lead, int | float) and lead > 0 and isinstance(retract, int | float) and retract > 0):
-        raise InvalidParameterError(
-            f"lead (s) and retract (m) must be > 0; got lead={lead!r}, retract={retract!r}")
+    validate.positive("lead", lead, "s")
+    validate.positive("retract", retract, "m")
     contact = ContactSettings() if contact is None else contact
-    model = build(params, contact)
-    data = mujoco.MjData(model)
+    if not isinstance(contact, ContactSettings):
+        raise InvalidParameterError(f"contact must be a ContactSettings; got {type(contact).__name__}")
     j, delta, h = params.nondimensional()
     T = params.time_scale
     w0 = omega0 * T
+    step = walking.step_time(j, delta, h, w0, unilateral=False) * T
+    cap = validate.max_steps(BYTES_PER_STEP)
+    n_mj = (n_steps + 0.5) * step / contact.timestep
+    if not n_mj <= cap:
+        raise InvalidParameterError(
+            f"n_steps = {n_steps!r} switches of {step:.4g} s are {n_mj:.3g} MuJoCo steps of "
+            f"{contact.timestep:g} s; their records ({BYTES_PER_STEP} B per step) must fit in "
+            f"{validate.record_budget() / 2**30:.3g} GiB: "
+            f"n_steps <= {int(cap * contact.timestep / step - 0.5)}")
+    model = build(params, contact)
+    data = mujoco.MjData(model)
     ctrl = WalkingController(model, params, support=2 if omega0 > 0 else 1, gains=gains, lead=lead,
                              retract=retract, c_target=((j + h) * w0) ** 2 if regulate else None)
     ctrl.predict_next(0.0, omega0)
     initial_walking_state(model, data, params, omega0, ctrl)
-    step = walking.step_time(j, delta, h, w0, unilateral=False) * T
     t_max = (n_steps + 0.5) * step
     n = int(math.ceil(t_max / model.opt.timestep))
     feet = (model.geom("foot1").id, model.geom("foot2").id)

@@ -32,6 +32,7 @@ from typing import Literal
 
 import numpy as np
 
+from legval.theory import validate
 from legval.theory.errors import (
     InfeasibleTorqueLimitsError,
     InvalidParameterError,
@@ -79,12 +80,8 @@ class LegParams:
     M2max: float
 
     def __post_init__(self) -> None:
-        for f in dataclasses.fields(self):
-            value = getattr(self, f.name)
-            if not isinstance(value, int | float | np.floating | np.integer) or not math.isfinite(
-                value
-            ):
-                raise InvalidParameterError(f"LegParams.{f.name} must be a finite number; got {value!r}")
+        for f in dataclasses.fields(self):  # finite reals: no bools (True is not 1 m), no strings
+            validate.real(f"LegParams.{f.name}", getattr(self, f.name))
         positive = {"l1": "link length", "l2": "link length", "h": "hip height above the plane",
                     "mu": "friction coefficient", "M1max": "torque limit M1⁰ of (2.1)",
                     "M2max": "torque limit M2⁰ of (2.1)"}
@@ -104,6 +101,8 @@ class LegParams:
     def uniform_rods(cls, l1: float, l2: float, m1: float = 0.0, m2: float = 0.0,
                      **kwargs: float) -> LegParams:
         """Links that are uniform rods: a_i = l_i/2, b_i = 0 (the case of §4)."""
+        validate.real("LegParams.l1", l1)
+        validate.real("LegParams.l2", l2)
         return cls(l1=l1, l2=l2, a1=l1 / 2, b1=0.0, a2=l2 / 2, b2=0.0, m1=m1, m2=m2, **kwargs)
 
     def replace(self, **changes: float) -> LegParams:
@@ -190,13 +189,34 @@ def reachable(p: LegParams, x: ArrayLike) -> np.ndarray:
     return (abs(p.l1 - p.l2) <= r) & (r <= p.l1 + p.l2)
 
 
-def validate_x(p: LegParams, x: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(x array, unreachable mask, singular mask)."""
-    xa = np.asarray(x, dtype=float)
-    if not np.all(np.isfinite(xa)):
-        raise InvalidParameterError(f"foot position x must be finite; got {xa[~np.isfinite(xa)]}")
+def foot_positions(x: ArrayLike) -> np.ndarray:
+    """``x`` as a float array: real numbers only (no bools, strings or complex), any shape (m)."""
+    try:
+        xa = np.asarray(x)
+    except (TypeError, ValueError) as exc:  # ragged nested sequences
+        raise InvalidParameterError(f"foot position x must be a real number or array; got {x!r}") from exc
+    if xa.dtype.kind not in "iuf":
+        raise InvalidParameterError(f"foot position x must be a real number or array (m); got {x!r} "
+                                    f"(dtype {xa.dtype})")
+    return xa.astype(float)
+
+
+def validate_x(p: LegParams, x: ArrayLike, errors: str = "raise"
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(x array, unreachable mask, singular mask).
+
+    A non-finite x raises with ``errors="raise"``; with ``"report"`` it is flagged unreachable
+    (no NaN or infinite position satisfies (1.24)) and its entry of the returned array is 0.0, so
+    that the arithmetic on it stays quiet — the callers mask it out.
+    """
+    xa = foot_positions(x)
+    bad = ~np.isfinite(xa)
+    if np.any(bad):
+        if errors == "raise":
+            raise InvalidParameterError(f"foot position x must be finite; got {xa[bad]}")
+        xa = np.where(bad, 0.0, xa)
     a2 = radical_A(p, xa)
-    unreachable = ~reachable(p, xa)
+    unreachable = ~reachable(p, xa) | bad
     # sin q2 = 0 (straight or folded knee, x = ±x*, ±x_*): relative tolerance on A²
     scale = 4 * (p.l1 * p.l2) ** 2
     singular = ~unreachable & (a2 <= 1e-14 * scale)
@@ -438,7 +458,8 @@ def max_friction(p: LegParams, x: ArrayLike, gamma: int,
     Args:
         p: leg parameters. x: foot position(s) (m). gamma: knee bend, +1 or −1.
         errors: ``"raise"`` (default) raises on the first invalid entry; ``"report"`` marks it
-            in ``regime`` (UNREACHABLE, SINGULAR, INFEASIBLE) and fills its numbers with NaN.
+            in ``regime`` (UNREACHABLE — also for a NaN or infinite x —, SINGULAR, INFEASIBLE)
+            and fills its numbers with NaN, element by element.
 
     Returns:
         :class:`Optimum` with arrays shaped like x.
@@ -470,10 +491,13 @@ def _prepare(p: LegParams, x: ArrayLike, gamma: int,
     gamma = check_gamma(gamma)
     if errors not in ("raise", "report"):
         raise InvalidParameterError(f"errors must be 'raise' or 'report'; got {errors!r}")
-    xa, unreachable, singular = validate_x(p, x)
+    xa, unreachable, singular = validate_x(p, x, errors)
     if errors == "raise":
         raise_invalid(p, xa, unreachable, singular)
-    return _coefficients(p, _ik(p, xa, gamma)), unreachable, singular
+    k = _coefficients(p, _ik(p, xa, gamma))
+    if np.any(unreachable):  # report the positions as given (NaN, inf), not the 0.0 computed on
+        k = dataclasses.replace(k, config=dataclasses.replace(k.config, x=foot_positions(x)))
+    return k, unreachable, singular
 
 
 def _assemble(k: ForceCoefficients, M1: np.ndarray, M2: np.ndarray, F: np.ndarray,
@@ -544,8 +568,9 @@ def require_massless(p: LegParams, what: str) -> None:
     """Raise unless G1 = G2 = 0 identically (the case of §3 that ``what`` assumes)."""
     if not p.massless:
         raise InvalidParameterError(
-            f"{what} hold for the massless leg G1 = G2 = 0 of §3; got m1={p.m1} kg, m2={p.m2} kg, "
-            f"g={p.g} m/s^2 (use max_friction, or p.replace(m1=0, m2=0))")
+            f"{what} hold(s) only for the massless leg G1 = G2 = 0 of §3; got m1={p.m1} kg, "
+            f"m2={p.m2} kg, g={p.g} m/s^2 (use max_friction or friction_bound_heavy, or "
+            f"p.replace(m1=0, m2=0))")
 
 
 def _raise_infeasible(p: LegParams, k: ForceCoefficients, xa: np.ndarray,
@@ -592,10 +617,15 @@ def friction_bound(p: LegParams, x: ArrayLike) -> np.ndarray:
     """The upper bound (3.12) of F for the massless leg: M1⁰ μ / |x + μh| where x ≥ 0 or
     x < −μh; +inf on the jamming interval −μh ≤ x < 0, where (3.3)–(3.5) give no finite bound.
 
-    It depends on neither l1, l2, γ nor M2⁰. For a heavy leg (G1 ≠ 0) it is not a bound: use
-    :func:`friction_bound_heavy`.
+    It depends on neither l1, l2, γ nor M2⁰. It holds for the massless leg only: a heavy leg
+    (G1 ≠ 0) is refused, because there F* can exceed it (measured: by 13 % on a heavy leg at
+    x = 0.1 m); use :func:`friction_bound_heavy`, its true bound for G1 ≠ 0.
+
+    Raises:
+        InvalidParameterError: the leg has mass (not ``p.massless``).
     """
-    xa = np.asarray(x, dtype=float)
+    require_massless(p, "the bound (3.12)")
+    xa = foot_positions(x)
     jam = jamming(p, xa)
     with np.errstate(divide="ignore"):
         return np.where(jam, np.inf, p.M1max * p.mu / np.abs(np.where(jam, 1.0, xa + p.mu * p.h)))

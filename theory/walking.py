@@ -177,6 +177,9 @@ def delta_p(j: float, h: float) -> float:
         if hi > 1e12:
             return math.inf
     lo_eval = lo * (1 + 1e-12) + 1e-300
+    if gap(lo_eval) >= 0:
+        # the root is the lower end itself: at j = 1, p(−h/j) = 0 puts θ_p at θ_h2, so δ_p = √(1 − h²)
+        return lo
     return brentq(gap, lo_eval, hi, xtol=1e-14, rtol=4 * np.finfo(float).eps)
 
 
@@ -220,8 +223,11 @@ def _turning_point(c: float, j: float, delta: float, h: float) -> float:
     lo = tv if math.isfinite(tv) else -1.0
     while not math.isfinite(tv) and float(standing.F_potential(lo, j, delta, h)) > -c:
         lo *= 2
+    # near θ = 0, F ≈ F'(0)θ with F'(0) = 2j(j + h)δ, so θa ≈ −c/F'(0); an absolute xtol of 1e-15
+    # would swallow a tiny θa (θ'(0) = 1e-8 gives θa ~ 1e-16) and return 0: keep it below θa's size
+    xtol = min(1e-15, 1e-6 * c / (2 * j * (j + h) * delta))
     return brentq(lambda t: float(standing.F_potential(t, j, delta, h)) + c, lo, 0.0,
-                  xtol=1e-15, rtol=4 * np.finfo(float).eps)
+                  xtol=xtol, rtol=4 * np.finfo(float).eps)
 
 
 def _quarter_time(c: float, j: float, delta: float, h: float) -> float:
@@ -240,12 +246,21 @@ def _check_omega(omega0: float) -> float:
     return abs(float(omega0))
 
 
+#: the smallest first-integral constant c = ((j + h)θ'(0))² resolved: the turning point θa ≈ −c/F'(0)
+#: and the brentq tolerance 1e-6·|θa| stay normal floating-point numbers above it
+_C_MIN = 1e-280
+
+
 def _orbit_c(j: float, delta: float, h: float, omega0: float, unilateral: bool) -> float:
     """c of the glued orbit through (0, ω0), after checking that it is an oscillation (and, if
     ``unilateral``, a controllable one)."""
     _check(j, delta, h)
     w = _check_omega(omega0)
     c = _c_of(j, h, w)
+    if not c >= _C_MIN:
+        raise InvalidParameterError(
+            f"|omega0| = {w!r} is too small to resolve: the first-integral constant c = ((j+h) omega0)^2 "
+            f"= {c!r} must be >= {_C_MIN:g} (floating point underflows below it); got j={j}, h={h}")
     c_v = _c_oscillation(j, delta, h)
     if not c < c_v:
         raise InvalidParameterError(

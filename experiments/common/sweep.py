@@ -6,10 +6,15 @@ cuts the tasks into fixed chunks, submits them to the executor it is given — a
 thread pool (:func:`executor`), or a Dask cluster through ``distributed.Client(addr).get_executor()``
 (``--dask ADDRESS``) — and writes each finished chunk to ``chunks/chunk_NNNNN.json`` (atomically:
 written to a temporary name, then renamed) next to a ``manifest.json`` that records what the sweep
-is (a hash of its name, tasks and chunk size). Run again on the same folder, the sweep computes
-only the chunks that are missing, so an interrupted sweep continues from what it wrote; a folder
-holding a different sweep is refused (:class:`~theory.errors.InvalidParameterError`) unless
-``restart=True``. No scheduling of our own: ordering, retries and placement are the executor's.
+is (a hash of its name, tasks and chunk size: its key) and the SHA-256 of every chunk file written.
+Each chunk file records the sweep's key and its own index. Run again on the same folder, the sweep
+reuses only the chunks that verify — content hash as recorded, same key, same index, rows of the
+right count — and recomputes the others (missing, truncated, malformed, swapped between indices,
+edited), naming each on stderr; so an interrupted sweep continues from what it wrote and a damaged
+one repairs itself. A folder holding a different sweep, or a manifest that is not one (corrupt
+JSON, wrong shape, missing fields), is refused (:class:`~theory.errors.InvalidParameterError`)
+unless ``restart=True``. No scheduling of our own: ordering, retries and placement are the
+executor's.
 
 Rows come back in task order whatever the completion order, so the table is the same on every
 executor and after any interruption.
@@ -19,11 +24,13 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 import enum
 import hashlib
 import json
 import os
 import shutil
+import sys
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
@@ -40,6 +47,8 @@ Row = dict[str, Any]
 ChunkFn = Callable[[list[Row]], list[Row]]
 
 MANIFEST = "manifest.json"
+#: seconds a sweep waits for a Dask scheduler to answer before refusing ``--dask ADDRESS``
+DASK_CONNECT_TIMEOUT = 5.0
 
 
 @dataclass(frozen=True)
@@ -49,8 +58,10 @@ class SweepResult:
     Attributes:
         rows: the table, in task order (only the finished chunks' rows if ``complete`` is False).
         chunks: number of chunks of the sweep. computed: chunks computed in this call.
-        reused: chunks read back from an earlier (interrupted) call.
+        reused: chunks read back from an earlier (interrupted) call, each verified.
         complete: every chunk is on disk.
+        rejected: chunk index -> why its file on disk was not reused (truncated, edited, swapped,
+            malformed, ...); each of them was recomputed (within ``max_chunks``).
     """
 
     rows: list[Row]
@@ -58,6 +69,7 @@ class SweepResult:
     computed: int
     reused: int
     complete: bool
+    rejected: dict[int, str] = dataclasses.field(default_factory=dict)
 
 
 def sweep_key(name: str, tasks: Sequence[Row], chunk_size: int) -> str:
@@ -89,35 +101,99 @@ def _encode(payload: Any) -> str:
 
 
 def _write_atomic(path: Path, text: str) -> None:
+    """Write ``text`` to a temporary file next to ``path``, flush it to disk, then rename it over
+    ``path``: a reader (or a rerun after a kill) sees the old file or the new one, never half."""
     tmp = path.with_name(path.name + f".tmp{os.getpid()}")
-    tmp.write_text(text)
-    tmp.replace(path)
+    with tmp.open("w") as fh:
+        fh.write(text)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def content_hash(text: str) -> str:
+    """SHA-256 of a chunk file's text: what the manifest records for it."""
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def _bad_manifest(folder: Path, why: str) -> InvalidParameterError:
+    return InvalidParameterError(
+        f"{folder / MANIFEST} is not a sweep manifest ({why}): pass --restart (restart=True) to "
+        f"discard the folder's chunks and rebuild it, or choose another --out")
+
+
+def _read_manifest(folder: Path) -> dict[str, Any] | None:
+    """The manifest as a dict (None when absent), its fields checked."""
+    path = folder / MANIFEST
+    if not path.exists():
+        return None
+    try:
+        old = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise _bad_manifest(folder, f"unreadable JSON: {exc}") from None
+    if not isinstance(old, dict):
+        raise _bad_manifest(folder, f"a JSON {type(old).__name__}, not an object")
+    missing = [k for k in ("name", "key", "chunks", "hashes") if k not in old]
+    if missing:
+        raise _bad_manifest(folder, f"no {', '.join(missing)}")
+    if not isinstance(old["key"], str) or not isinstance(old["hashes"], dict) or not all(
+            isinstance(k, str) and isinstance(v, str) for k, v in old["hashes"].items()):
+        raise _bad_manifest(folder, "key or hashes of the wrong type")
+    return old
 
 
 def _prepare_folder(folder: Path, key: str, name: str, n_chunks: int, chunk_size: int, n_tasks: int,
-                    restart: bool) -> None:
-    manifest = folder / MANIFEST
-    if manifest.exists():
-        old = json.loads(manifest.read_text())
-        if old.get("key") == key and not restart:
-            return
-        if not restart:
-            raise InvalidParameterError(
-                f"{folder} holds a different sweep ({old.get('name')!r}, key {str(old.get('key'))[:12]}…) "
-                f"than the one requested ({name!r}, key {key[:12]}…): choose another --out or pass "
-                f"--restart to discard it")
+                    restart: bool) -> dict[str, Any]:
+    """The manifest of the sweep in ``folder``: the existing one when it is this sweep's, else a
+    new one (``restart``, or an empty folder). Raises on a foreign or malformed manifest."""
+    old = None if restart else _read_manifest(folder)
+    if old is not None:
+        if old["key"] == key:
+            return old
+        raise InvalidParameterError(
+            f"{folder} holds a different sweep ({old.get('name')!r}, key {str(old.get('key'))[:12]}…) "
+            f"than the one requested ({name!r}, key {key[:12]}…): choose another --out or pass "
+            f"--restart to discard it")
+    if restart:
         shutil.rmtree(folder / "chunks", ignore_errors=True)
     (folder / "chunks").mkdir(parents=True, exist_ok=True)
-    _write_atomic(manifest, _encode({"name": name, "key": key, "chunks": n_chunks,
-                                     "chunk_size": chunk_size, "tasks": n_tasks}))
+    manifest = {"name": name, "key": key, "chunks": n_chunks, "chunk_size": chunk_size, "tasks": n_tasks,
+                "hashes": {}}
+    _write_atomic(folder / MANIFEST, _encode(manifest))
+    return manifest
 
 
-def _read_chunk(path: Path, key: str) -> list[Row] | None:
+def _read_chunk(path: Path, key: str, index: int,
+                expected_hash: str | None) -> tuple[list[Row] | None, str]:
+    """(rows, "") of a chunk file that verifies, or (None, why not).
+
+    A chunk verifies when it parses to an object with this sweep's key, its own index and a list
+    of row objects, and its text has the content hash the manifest recorded for it.
+    """
+    if not path.exists():
+        return None, "missing"
     try:
-        payload = json.loads(path.read_text())
-    except (OSError, json.JSONDecodeError):
-        return None
-    return payload["rows"] if payload.get("key") == key else None
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        return None, f"unreadable ({exc})"
+    try:
+        payload = json.loads(text)
+    except json.JSONDecodeError as exc:
+        return None, f"truncated or malformed JSON ({exc})"
+    if not isinstance(payload, dict) or not {"key", "chunk", "rows"} <= set(payload):
+        return None, "malformed (not an object with key, chunk and rows)"
+    if payload["key"] != key:
+        return None, "from another sweep (its key differs)"
+    if payload["chunk"] != index:
+        return None, f"swapped (it holds chunk {payload['chunk']!r})"
+    if expected_hash is None:
+        return None, "not recorded in the manifest (written by a run that stopped before recording it)"
+    if content_hash(text) != expected_hash:
+        return None, "edited (its content hash differs from the one the manifest recorded)"
+    rows = payload["rows"]
+    if not (isinstance(rows, list) and all(isinstance(r, dict) for r in rows)):
+        return None, "malformed (rows is not a list of objects)"
+    return rows, ""
 
 
 def run_sweep(name: str, fn: ChunkFn, tasks: Sequence[Row], folder: str | Path, executor: Executor, *,
@@ -139,7 +215,8 @@ def run_sweep(name: str, fn: ChunkFn, tasks: Sequence[Row], folder: str | Path, 
         :class:`SweepResult`; rows in task order.
 
     Raises:
-        InvalidParameterError: chunk_size < 1, max_chunks < 0, or the folder holds another sweep.
+        InvalidParameterError: chunk_size < 1, max_chunks < 0, the folder holds another sweep,
+            or its manifest is malformed.
         Exception: the first (lowest-numbered) chunk's error when chunks failed — raised after
             every chunk that did finish has been written, so a rerun recomputes only the failed ones.
     """
@@ -150,12 +227,19 @@ def run_sweep(name: str, fn: ChunkFn, tasks: Sequence[Row], folder: str | Path, 
     folder = Path(folder)
     chunks = [list(tasks[i:i + chunk_size]) for i in range(0, len(tasks), chunk_size)]
     key = sweep_key(name, tasks, chunk_size)
-    _prepare_folder(folder, key, name, len(chunks), chunk_size, len(tasks), restart)
+    manifest = _prepare_folder(folder, key, name, len(chunks), chunk_size, len(tasks), restart)
+    hashes: dict[str, str] = dict(manifest["hashes"])
     done: dict[int, list[Row]] = {}
+    rejected: dict[int, str] = {}
     for i in range(len(chunks)):
-        rows = _read_chunk(_chunk_path(folder, i), key)
+        rows, why = _read_chunk(_chunk_path(folder, i), key, i, hashes.get(str(i)))
         if rows is not None:
             done[i] = rows
+        elif why != "missing":
+            rejected[i] = why
+    for i, why in sorted(rejected.items()):
+        hashes.pop(str(i), None)
+        print(f"{name} sweep: recomputing chunk {i} ({_chunk_path(folder, i).name}): {why}", file=sys.stderr)
     reused = len(done)
     missing = [i for i in range(len(chunks)) if i not in done]
     if max_chunks is not None:
@@ -171,13 +255,16 @@ def run_sweep(name: str, fn: ChunkFn, tasks: Sequence[Row], folder: str | Path, 
         rows = fut.result()
         text = _encode({"key": key, "chunk": i, "rows": rows})
         _write_atomic(_chunk_path(folder, i), text)
+        hashes[str(i)] = content_hash(text)
+        # the chunk file first, then its hash: a kill in between leaves a chunk the next run recomputes
+        _write_atomic(folder / MANIFEST, _encode({**manifest, "hashes": hashes}))
         done[i] = json.loads(text)["rows"]  # exactly what a resumed run reads back
     if failed:
         i, exc = min(failed, key=lambda f: f[0])
         raise exc
     table = [row for i in sorted(done) for row in done[i]]
     return SweepResult(rows=table, chunks=len(chunks), computed=len(futures), reused=reused,
-                       complete=len(done) == len(chunks))
+                       complete=len(done) == len(chunks), rejected=dict(sorted(rejected.items())))
 
 
 # --------------------------------------------------------------------------------------------
@@ -196,7 +283,8 @@ def executor(workers: int = 2, kind: str = "process", dask: str | None = None) -
             through ``distributed.Client(dask).get_executor()`` (needs ``legval[distributed]``).
 
     Raises:
-        InvalidParameterError: bad workers/kind, or ``dask`` given without ``distributed`` installed.
+        InvalidParameterError: bad workers/kind, ``dask`` given without ``distributed`` installed,
+            or no scheduler answering at ``dask`` within :data:`DASK_CONNECT_TIMEOUT` s.
     """
     if dask is not None:
         try:
@@ -205,7 +293,13 @@ def executor(workers: int = 2, kind: str = "process", dask: str | None = None) -
             raise InvalidParameterError(
                 f"--dask {dask} needs the optional 'distributed' package: pip install 'legval[distributed]'"
             ) from exc
-        with distributed.Client(dask) as client:
+        try:
+            client = distributed.Client(dask, timeout=DASK_CONNECT_TIMEOUT)
+        except (OSError, TimeoutError, ValueError, TypeError) as exc:
+            raise InvalidParameterError(
+                f"--dask {dask!r}: no Dask scheduler answered there within {DASK_CONNECT_TIMEOUT:g} s "
+                f"({type(exc).__name__}: {exc}); start one (dask scheduler) or check the address") from None
+        with client:
             yield client.get_executor()
         return
     if not (isinstance(workers, int) and workers >= 1):

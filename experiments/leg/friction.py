@@ -18,7 +18,6 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import math
-import re
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -37,6 +36,7 @@ from legval.sim.static import (
     quiet_mujoco_warnings,
     simulate_static,
 )
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
 from legval.theory.static_force import LegParams, Regime, max_friction
 
@@ -60,6 +60,8 @@ def _rods(l2: float, h: float, mu: float, M2max: float, m1: float = 0.0, m2: flo
     return LegParams.uniform_rods(0.15, l2, m1, m2, mu=mu, h=h, M1max=43.0, M2max=M2max, delta=delta)
 
 
+#: most foot positions per curve (each is a MuJoCo run of ~0.1 s; the default is 15)
+MAX_POINTS = 10_000
 #: (h, μ) panels used for Figs. 3–6 (the paper does not print its grid): μh < x* and μh ≥ x*
 FIG36_PANELS: tuple[tuple[float, float], ...] = ((0.2, 0.2), (0.24, 0.5), (0.28, 1.0))
 #: heavy rods (kg) on inclined planes (rad)
@@ -237,10 +239,13 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
             5 with ``full``). threads: worker threads. with_default: also run MuJoCo's
             default contact settings. quiet: no progress bar. select: regex on curve labels.
     """
-    if points < 1:
-        raise InvalidParameterError(f"--points must be >= 1; got {points}")
+    validate.count("--points", points, lo=1, hi=MAX_POINTS)
+    if threshold_points is not None:
+        validate.count("--threshold-points", threshold_points, lo=0, hi=MAX_POINTS)
+    validate.count("--threads", threads, lo=1, hi=256)
+    pattern = None if select is None else validate.regex("--curves", select)
     t0 = time.perf_counter()
-    cs = [c for c in curves(full) if select is None or re.search(select, c.label)]
+    cs = [c for c in curves(full) if pattern is None or pattern.search(c.label)]
     if not cs:
         raise InvalidParameterError(f"--curves {select!r} matches none of the curves")
     cases = [(c, float(x)) for c in cs for x in foot_positions(c.params, c.gamma, points)]

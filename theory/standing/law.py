@@ -15,6 +15,7 @@ from dataclasses import KW_ONLY, dataclass
 
 import numpy as np
 
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 
 ArrayLike = float | np.ndarray
@@ -23,8 +24,7 @@ ArrayLike = float | np.ndarray
 def check_jdh(j: float, delta: float, h: float) -> None:
     """Validate the nondimensional parameters of (1.1): j ≥ 1, δ ≥ 0, h > 0, all finite."""
     for name, value in (("j", j), ("delta", delta), ("h", h)):
-        if not np.isscalar(value) or not math.isfinite(value):
-            raise InvalidParameterError(f"{name} must be a finite scalar; got {value!r}")
+        validate.real(name, value)  # a finite real scalar: no bool, string or array
     if j < 1:
         raise InvalidParameterError(
             f"(1.1) requires j = J/(M rho^2) = 1 + J_C/(M rho^2) >= 1; got j={j!r}")

@@ -16,6 +16,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, LiftOffAtStartError, SimulationDivergedError
 from legval.theory.standing.law import ArrayLike, BipedParams, Phi, check_jdh, to_si, vertical_reaction
 from legval.theory.standing.portraits import (
@@ -95,11 +96,19 @@ def _rz_numerator_rate(th: ArrayLike, p: ArrayLike, j: float, delta: float, h: f
     return p * (2 * phi * dphi * A + phi**2 * dA - 2 * j * B * phi * (delta + s) - p**2 * dB)
 
 
+#: the longest horizon (τ units) of a lift-off integration: 100 times the default; a longer one
+#: (an orbit that neither closes nor lifts off, integrated at max_step) would not end in reasonable time
+TAU_MAX_LIMIT = 1e4
+
+
+def _check_tau_max(tau_max: object) -> None:
+    validate.real("tau_max", tau_max, lo=0.0, lo_open=True, hi=TAU_MAX_LIMIT)
+
+
 def check_start(theta0: float, omega0: float, j: float, delta: float, h: float) -> float:
     """Validate the initial state (§4); return Φ(θ0)."""
     for name, v in (("theta0", theta0), ("omega0", omega0)):
-        if not np.isscalar(v) or not math.isfinite(v):
-            raise InvalidParameterError(f"{name} must be a finite scalar; got {v!r}")
+        validate.real(name, v)  # a finite real scalar: no bool, string or array
     phi0 = float(Phi(theta0, j, delta, h))
     if abs(phi0) < 1e-12:
         raise LiftOffAtStartError(
@@ -152,8 +161,9 @@ def liftoff(j: float, delta: float, h: float, theta0: float, omega0: float, tau_
         LiftOffAtStartError: R_z(θ0, θ'0) ≤ 0 or Φ(θ0) = 0 — the constraint does not hold at τ = 0.
     """
     check_jdh(j, delta, h)
-    if not (isinstance(tau_max, int | float) and math.isfinite(tau_max) and tau_max > 0):
-        raise InvalidParameterError(f"tau_max must be a finite number > 0; got {tau_max!r}")
+    _check_tau_max(tau_max)
+    validate.tolerance("rtol", rtol)
+    validate.positive("max_step", max_step)
     phi0 = check_start(theta0, omega0, j, delta, h)
     s0 = 1.0 if phi0 > 0 else -1.0
 
@@ -441,9 +451,8 @@ def liftoff_many(j: float, delta: float, h: float, theta0: ArrayLike, omega0: Ar
         LiftOffAtStartError: some state has R_z ≤ 0 or Φ = 0 at τ = 0 (the first one is named).
     """
     check_jdh(j, delta, h)
-    if not (isinstance(tau_max, int | float) and math.isfinite(tau_max) and tau_max > 0):
-        raise InvalidParameterError(f"tau_max must be a finite number > 0; got {tau_max!r}")
-    if not (isinstance(step, int | float) and 0 < step <= 0.1):
+    _check_tau_max(tau_max)
+    if not (validate.is_real(step) and 0 < step <= 0.1):
         raise InvalidParameterError(f"step must satisfy 0 < step <= 0.1; got {step!r}")
     th0, om0 = (np.ravel(a).astype(float) for a in np.broadcast_arrays(theta0, omega0))
     if not (np.all(np.isfinite(th0)) and np.all(np.isfinite(om0))):
