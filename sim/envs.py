@@ -17,6 +17,13 @@ environment        action (``action_spec``)                       observation
 :func:`walking`     as :func:`standing`                             as :func:`standing`
 =================  =============================================  ==================================
 
+Action specs are bounded and enforced: the leg's is the torque box (2.1), the biped's is
+±:data:`ACTION_LIMIT` body weights per actuator (hips: the weight's moment at the arm H + ρ).
+An action outside its spec — or of the wrong shape, or not finite — is rejected with
+:class:`~theory.errors.InvalidParameterError` naming the entry and the bound, before MuJoCo
+steps; nothing is clipped, so no reward is ever paid for torques outside the box. Every value
+the specs generate (``generate_value()``) steps, and the baselines work on a fresh env.
+
 Time steps: one control step is one MuJoCo step (``n_sub_steps=1``), so a policy acts at the
 model's timestep, exactly as the analytic controllers do in ``legval.experiments.leg.friction`` and
 ``legval.experiments.biped.standing``. ``contact_force``/``contact_forces`` are the forces MuJoCo solved
@@ -64,6 +71,7 @@ from dm_control.mujoco import wrapper
 from dm_control.rl import control
 from dm_env import specs
 
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 from legval.theory.static_force import LegParams, contact_force, max_friction
 
@@ -98,15 +106,37 @@ class Physics(dm_mujoco.Physics):
             raise SimulationDivergedError(f"envs: MuJoCo diverged at t = {d.time:.6g} s: {exc}") from exc
 
 
+def check_action(action: Any, spec: specs.BoundedArray) -> np.ndarray:
+    """``action`` as a float array, after checking it against ``spec``: its shape, finite real
+    entries, each within [minimum, maximum] exactly (no clipping: an action outside the spec is
+    an error, not a silently changed command).
+
+    Raises:
+        InvalidParameterError: naming the entry, its value and the bound it violates.
+    """
+    try:
+        a = np.asarray(action, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidParameterError(f"envs: the action must be a real array of shape {spec.shape} "
+                                    f"({spec.name}); got {action!r}") from None
+    if a.shape != spec.shape:
+        raise InvalidParameterError(f"envs: the action must have shape {spec.shape} ({spec.name}); "
+                                    f"got shape {a.shape}")
+    bad = ~np.isfinite(a) | (a < spec.minimum) | (a > spec.maximum)
+    if np.any(bad):
+        i = int(np.flatnonzero(bad)[0])
+        raise InvalidParameterError(
+            f"envs: action[{i}] = {float(a[i])!r} is outside the action spec [{spec.minimum[i]:.6g}, "
+            f"{spec.maximum[i]:.6g}] ({spec.name}); actions are checked, not clipped")
+    return a
+
+
 def _physics(model: mujoco.MjModel) -> Physics:
     return Physics.from_model(wrapper.MjModel(model))
 
 
 def _time_limit(time_limit: float) -> float:
-    if not (math.isfinite(time_limit) and time_limit > 0):
-        raise InvalidParameterError(f"envs: time_limit must be a finite number of seconds > 0; "
-                                    f"got {time_limit}")
-    return time_limit
+    return validate.positive("envs: time_limit", time_limit, "s")
 
 
 @dataclass(frozen=True)
@@ -162,7 +192,8 @@ class StaticLegTask(control.Task):
         if preload_torques is None:
             opt = max_friction(params, x, gamma)
             preload_torques = (float(opt.M1), float(opt.M2))
-        self.preload_torques = tuple(float(v) for v in preload_torques)
+        self.preload_torques = tuple(validate.real(f"preload_torques[{i}]", v, unit="N·m")
+                                     for i, v in enumerate(preload_torques))
         self._force = np.zeros(2)
         self._x0 = math.nan
 
@@ -207,7 +238,7 @@ class StaticLegTask(control.Task):
         return specs.BoundedArray((2,), float, -lim, lim, name="M1,M2 (N m)")
 
     def before_step(self, action: np.ndarray, physics: Physics) -> None:
-        physics.set_control(np.asarray(action, float))
+        physics.set_control(check_action(action, self.action_spec(physics)))
 
     def get_observation(self, physics: Physics) -> collections.OrderedDict:
         q = physics.data.ptr.qpos
@@ -257,6 +288,14 @@ def leg_baseline(env: control.Environment) -> Policy:
 # The standing biped (Beletsky & Golubitskaya)
 # --------------------------------------------------------------------------------------------
 
+#: bound of the biped's actions in body weights: each hip torque within ±ACTION_LIMIT·Mg(H + ρ)
+#: (the weight's moment at the arm H + ρ), each leg force within ±ACTION_LIMIT·Mg. Measured, the
+#: analytic baselines of the standing, lift-off and walking episodes use at most 0.34, 0.69 and
+#: 1.09 of the hip unit and 0.99, 0.61 and 1.32 of the leg unit: ten leaves them a wide margin,
+#: and an action beyond it is no command a body of that weight can carry out at rest
+ACTION_LIMIT = 10.0
+
+
 class StandingTask(control.Task):
     """The biped on its support leg 1 (foot at S = (d, 0)), started at (θ0, ω0) as in
     ``legval.sim.biped.simulate_standing``: O = (0, H) at rest, the foot pre-loaded so the
@@ -295,13 +334,19 @@ class StandingTask(control.Task):
         return self._forces.copy()
 
     def action_spec(self, physics: Physics) -> specs.BoundedArray:
+        """Hip torques within ±:data:`ACTION_LIMIT`·Mg(H + ρ) N·m, leg forces within
+        ±:data:`ACTION_LIMIT`·Mg N, in the actuator order of ``models.biped``."""
         m = physics.model.ptr
-        names = ",".join(m.actuator(i).name for i in range(m.nu))
-        return specs.BoundedArray((m.nu,), float, np.full(m.nu, -np.inf), np.full(m.nu, np.inf),
-                                  name=f"{names} (N m for hips, N for knees)")
+        names = [m.actuator(i).name for i in range(m.nu)]
+        p = self.params
+        weight = p.M * p.g
+        lim = np.array([ACTION_LIMIT * weight * ((p.H + p.rho) if n.startswith("hip") else 1.0)
+                        for n in names])
+        return specs.BoundedArray((m.nu,), float, -lim, lim,
+                                  name=f"{','.join(names)} (N m for hips, N for knees)")
 
     def before_step(self, action: np.ndarray, physics: Physics) -> None:
-        physics.set_control(np.asarray(action, float))
+        physics.set_control(check_action(action, self.action_spec(physics)))
 
     def get_observation(self, physics: Physics) -> collections.OrderedDict:
         from legval.models.biped import qpos_index
@@ -343,19 +388,25 @@ def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1
 def standing_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: the servo constraint (1.7) feedforward with hip-point
     stabilization (``controllers.servo.StandingServo``), evaluated on the env's MuJoCo state."""
-    return _state_policy(env, lambda: env.task.servo.control)
+    return _state_policy(env, lambda: None if env.task.servo is None else env.task.servo.control)
 
 
 def _state_policy(env: control.Environment,
-                  controller: Callable[[], Callable[[mujoco.MjModel, mujoco.MjData], None]]) -> Policy:
+                  controller: Callable[[], Callable[[mujoco.MjModel, mujoco.MjData], None] | None]
+                  ) -> Policy:
     """A policy that runs ``controller()(model, data)`` (which sets ``data.ctrl``) on the env's
     MuJoCo state and returns the ctrl; ``controller`` is looked up at each call because the
-    task builds its controller at every reset."""
+    task builds its controller at every reset. Before the first reset there is no controller
+    and no state: the policy returns zeros, which the fresh env's first ``step`` ignores (it
+    resets, as dm_env specifies)."""
     physics = env.physics
 
     def policy(ts: dm_env.TimeStep) -> np.ndarray:
         d = physics.data.ptr
-        controller()(physics.model.ptr, d)
+        ctrl = controller()
+        if ctrl is None:  # a fresh env: its first step() resets it and ignores the action
+            return np.zeros(physics.model.ptr.nu)
+        ctrl(physics.model.ptr, d)
         return d.ctrl.copy()
 
     return policy
@@ -435,4 +486,4 @@ def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any =
 def walking_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: ``controllers.walking.WalkingController`` (support switching at
     θ = 0, servo (1.7) on the support leg, timed swing leg), on the env's MuJoCo state."""
-    return _state_policy(env, lambda: env.task.controller.control)
+    return _state_policy(env, lambda: None if env.task.controller is None else env.task.controller.control)

@@ -69,9 +69,28 @@ def test_divergence_is_a_typed_error():
 
     p, x, gamma = LEGS["fig2-massless-gamma+"]
     env = envs.static_leg(p, x, gamma, time_limit=0.01)
-    # 1e12 N m is a "huge value" to MuJoCo (mjWARN_BADCTRL): dm_control's PhysicsError becomes legval's
+    env.reset()
+    # 1e12 N m is a "huge value" to MuJoCo (mjWARN_BADCTRL); set on the physics directly (the env's
+    # step refuses it: outside the box), dm_control's PhysicsError becomes legval's
+    env.physics.set_control(np.array([1e12, -1e12]))
     with pytest.raises(SimulationDivergedError, match="diverged"):
-        envs.run_episode(env, lambda ts: np.array([1e12, -1e12]))
+        env.physics.step()
+
+
+def test_leg_action_outside_the_box_is_refused_not_rewarded():
+    p, x, gamma = LEGS["fig2-massless-gamma+"]
+    env = envs.static_leg(p, x, gamma, time_limit=0.01)
+    env.reset()
+    # twice the box (2.1): once applied, and paid more than the optimum of Problem 2.1
+    with pytest.raises(InvalidParameterError, match=r"action\[0\] = 86.* outside the action spec"):
+        env.step(np.array([2 * p.M1max, 2 * p.M2max]))
+    with pytest.raises(InvalidParameterError, match="shape"):
+        env.step(np.zeros(3))
+    with pytest.raises(InvalidParameterError, match=r"action\[1\] = nan"):
+        env.step(np.array([0.0, np.nan]))
+    # the corners of the box itself are admissible: a step, a finite reward
+    ts = env.step(np.array([p.M1max, -p.M2max]))
+    assert ts.reward is not None and math.isfinite(ts.reward)
 
 
 def test_leg_bad_input_is_typed():
@@ -172,3 +191,61 @@ def test_walking_start_beyond_the_switch_limit_is_typed():
     p = si_params(j, delta, h, rho=0.1)
     with pytest.raises(LiftOffAtStartError):  # |omega0| >= sqrt(j)/T: R_z = 1 - theta'^2/j <= 0 (1.8)
         envs.walking(p, 1.01 * math.sqrt(j) / p.time_scale)
+
+
+# --------------------------------------------------------------------------------------------
+# dm_env's own conformance suite on every environment
+# --------------------------------------------------------------------------------------------
+
+def _conformance_envs():
+    from legval.experiments.biped.cases import TYPE_SETS, si_params
+    from legval.sim.biped import lower_equilibrium
+    from legval.theory import walking
+
+    p, x, gamma = LEGS["fig2-massless-gamma+"]
+    b = _small_a()
+    j, delta, h = TYPE_SETS["4"]
+    pw = si_params(j, delta, h, rho=0.1)
+    w = 0.4 * walking.boundary(j, delta, h).omega_switch / pw.time_scale
+    # 2 ms (20 steps): the suite's 20-action sequences reach the end of an episode
+    return {
+        "static_leg": lambda: envs.static_leg(p, x, gamma, time_limit=2e-3),
+        "standing": lambda: envs.standing(b, lower_equilibrium(b) - 0.2, 0.0, time_limit=2e-3),
+        "walking": lambda: envs.walking(pw, w, time_limit=2e-3),
+    }
+
+
+def _conformance_class(name, make):
+    from absl.testing import absltest
+    from dm_env import test_utils
+
+    class Conformance(test_utils.EnvironmentTestMixin, absltest.TestCase):
+        def make_object_under_test(self):
+            return make()
+
+        def test_every_generated_action_steps(self):
+            """generate_value() (the spec's minimum corner), zeros and the maximum corner all step."""
+            spec = self.environment.action_spec()
+            self.reset_environment()
+            for action in (spec.generate_value(), np.zeros(spec.shape), spec.maximum.copy()):
+                ts = self.step_environment(action)
+                if ts.last():
+                    self.reset_environment()
+
+        def test_baseline_on_a_fresh_environment(self):
+            baseline = {"static_leg": envs.leg_baseline, "standing": envs.standing_baseline,
+                        "walking": envs.walking_baseline}[name]
+            env = self.environment
+            policy = baseline(env)
+            ts = env.step(policy(None))  # a fresh env: the first step resets
+            self.assertTrue(ts.first())
+            for _ in range(3):
+                ts = env.step(policy(ts))
+                self.assertValidStep(ts)
+
+    Conformance.__name__ = Conformance.__qualname__ = f"TestConformance_{name}"
+    return Conformance
+
+
+for _name, _make in _conformance_envs().items():
+    globals()[f"TestConformance_{_name}"] = _conformance_class(_name, _make)
