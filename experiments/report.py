@@ -12,11 +12,13 @@ whose command fails is shown as failed with its error, never silently dropped.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import csv
 import html
 import importlib
 import json
 import re
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -72,8 +74,10 @@ def run_cli(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    results = [_run_section(sid, words, title, out, args) for sid, words, title in SECTIONS
-               if not args.only or sid in args.only]
+    # with --json, stdout carries the summary alone: the sections' own lines go to stderr
+    with contextlib.redirect_stdout(sys.stderr) if args.json else contextlib.nullcontext():
+        results = [_run_section(sid, words, title, out, args) for sid, words, title in SECTIONS
+                   if not args.only or sid in args.only]
     wall = time.perf_counter() - t0
     docs = {name: _read_doc(name) for name in _DOCS}
     equations = equation_ledger_counts()

@@ -618,8 +618,8 @@ def friction_bound(p: LegParams, x: ArrayLike) -> np.ndarray:
     x < −μh; +inf on the jamming interval −μh ≤ x < 0, where (3.3)–(3.5) give no finite bound.
 
     It depends on neither l1, l2, γ nor M2⁰. It holds for the massless leg only: a heavy leg
-    (G1 ≠ 0) is refused, because there F* can exceed it (measured: by 13 % on a heavy leg at
-    x = 0.1 m); use :func:`friction_bound_heavy`, its true bound for G1 ≠ 0.
+    (G1 ≠ 0) is refused, because F* can exceed it there (the weight adds G1 to the hip torque);
+    use :func:`friction_bound_heavy`, the true bound for G1 ≠ 0.
 
     Raises:
         InvalidParameterError: the leg has mass (not ``p.massless``).

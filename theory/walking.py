@@ -512,7 +512,8 @@ def boundary(j: float, delta: float, h: float, n: int = 401) -> Boundary:
     else:
         th_max = -_turning_point(c, j, delta, h)
     tl = -np.cos(np.linspace(0.0, 0.5 * np.pi, n // 2 + 1)) * th_max          # −θ_max … 0
-    with np.errstate(invalid="ignore"):
+    # tl[0] = −θ_max may be a critical angle (Φ = 0, type 4°): its 0/0 or x/0 is replaced by the edge
+    with np.errstate(invalid="ignore", divide="ignore"):
         rad = np.asarray(standing.F_potential(tl, j, delta, h)) + c
         om = np.sqrt(np.clip(rad, 0.0, None)) / np.asarray(standing.Phi(tl, j, delta, h))
     om[0] = edge

@@ -1,0 +1,286 @@
+"""Bad input at the boundaries: a typed error naming the parameter, its value and the condition,
+raised before any long work — never a raw exception, a silent wrong answer or a hang.
+
+One test per class of failure found by probing the API and the CLI as a careless user would;
+each failed before the validation layer (``legval.theory.validate``) and passes with it. The
+"before any long work" claims are checked by wall time with a bound 100x above the measured
+cost of the check (~1 ms) and far below the work it prevents (seconds to hours).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pytest
+
+from legval import BipedParams, LegParams, friction_bound, max_friction
+from legval.experiments import commands as cli
+from legval.theory.errors import InvalidParameterError, LegvalError
+
+FIG2 = dict(l1=0.15, l2=0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
+LEG = LegParams.uniform_rods(**FIG2)
+SMALL_A = BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875, mu=10.0)
+#: a refusal is a few checks (~1 ms measured); 0.5 s leaves room for a loaded machine
+FAST = 0.5
+
+
+def _refused(fn, *args, match: str, **kwargs) -> None:
+    t0 = time.perf_counter()
+    with pytest.raises(InvalidParameterError, match=match):
+        fn(*args, **kwargs)
+    dt = time.perf_counter() - t0
+    assert dt < FAST, f"{fn.__name__} refused only after {dt:.2f} s"
+
+
+# --------------------------------------------------------------------------------------------
+# numbers: finite reals, no bools, no strings
+# --------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("value, what", [(True, "bool"), ("0.15", "str"), (None, "NoneType"),
+                                         (1j, "complex")])
+def test_leg_params_refuse_bools_and_strings(value, what):
+    with pytest.raises(InvalidParameterError, match=rf"LegParams.l1 must be a real number.*\({what}\)"):
+        LegParams.uniform_rods(**{**FIG2, "l1": value})
+    with pytest.raises(InvalidParameterError, match="LegParams.mu must be a real number"):
+        LegParams.uniform_rods(**{**FIG2, "mu": value})
+
+
+def test_nondimensional_laws_refuse_strings():
+    from legval.theory import standing
+
+    with pytest.raises(InvalidParameterError, match="j must be a real number"):
+        standing.Phi(0.0, "2", 0.5, 1.0)
+    with pytest.raises(InvalidParameterError, match="theta0 must be a real number"):
+        standing.liftoff(1.5, 0.3, 0.8, "x", 0.0)
+
+
+# --------------------------------------------------------------------------------------------
+# durations, steps, counts: positive and bounded by memory
+# --------------------------------------------------------------------------------------------
+
+def test_static_run_refuses_nonpositive_times():
+    from legval import simulate_static
+
+    opt = max_friction(LEG, 0.05, 1)
+    M = (float(opt.M1), float(opt.M2))
+    # before: sticks=True without simulating (negative), ZeroDivisionError (hold_time = 0)
+    _refused(simulate_static, LEG, 0.05, 1, *M, settle_time=-1.0, hold_time=-1.0,
+             match="settle_time must be >= 0")
+    _refused(simulate_static, LEG, 0.05, 1, *M, hold_time=0.0, match="hold_time must be > 0")
+    _refused(simulate_static, LEG, 0.05, 1, *M, hold_time=1e-5, match="hold_time must be >= one time step")
+    _refused(simulate_static, LEG, 0.05, 1, *M, hold_time=1e9, match="at most 1e\\+08 steps")
+
+
+def test_standing_duration_bounded_by_memory():
+    from legval import simulate_standing
+    from legval.theory import validate
+
+    # before: MemoryError after trying to allocate TiB
+    _refused(simulate_standing, SMALL_A, -3.0, 0.0, 1e7, match=r"duration = 1.*must fit in .* GiB")
+    assert validate.record_budget() <= validate.MAX_RECORD_BYTES
+
+
+def test_walking_switch_count_bounded_by_memory():
+    from legval import simulate_walking
+    from legval.experiments.biped.cases import TYPE_SETS, si_params
+    from legval.theory import walking
+
+    j, delta, h = TYPE_SETS["4"]
+    p = si_params(j, delta, h, rho=0.1)
+    w = 0.4 * walking.boundary(j, delta, h).omega_switch / p.time_scale
+    _refused(simulate_walking, p, w, 10**9, match=r"n_steps = 1000000000 switches.*must fit")
+    _refused(simulate_walking, p, w, True, match="n_steps must be an integer")
+    _refused(simulate_walking, p, "1", 2, match="omega0 must be a real number")
+
+
+# --------------------------------------------------------------------------------------------
+# tolerances and iteration counts
+# --------------------------------------------------------------------------------------------
+
+def test_liftoff_tolerance_is_bounded():
+    from legval.theory import standing
+
+    # before: rtol = 0 (atol = 0) stalls the integrator: a hang
+    _refused(standing.liftoff, 1.5, 0.3, 0.8, -2.8, 0.0, rtol=0.0, match=r"rtol must be >= 2.2\d*e-14")
+    _refused(standing.liftoff, 1.5, 0.3, 0.8, -2.8, 0.0, rtol=0.5, match="rtol must be <= 0.001")
+    _refused(standing.liftoff, 1.5, 0.3, 0.8, -2.8, 0.0, tau_max=1e12, match="tau_max must be <= 10000")
+
+
+@pytest.mark.parametrize("field, value", [("iterations", -5), ("iterations", 0), ("noslip_iterations", -3),
+                                          ("iterations", 2.5), ("timestep", -1e-4), ("timestep", 1.0),
+                                          ("solref", (0.02,)), ("solimp", (0.9, 0.95, "a", 0.5, 2.0))])
+def test_contact_settings_refuse_bad_solver_options(field, value):
+    from legval.models.contact import ContactSettings
+
+    # before: negative iteration counts were accepted and a run returned a result
+    with pytest.raises(InvalidParameterError, match=f"ContactSettings.{field}"):
+        ContactSettings(**{field: value})
+
+
+# --------------------------------------------------------------------------------------------
+# leg-mass ratios the model can represent
+# --------------------------------------------------------------------------------------------
+
+def test_tiny_leg_mass_is_a_typed_error():
+    from legval import simulate_standing
+
+    # before: a raw MuJoCo ValueError ("mass and inertia of moving bodies must be larger than mjMINVAL")
+    _refused(simulate_standing, SMALL_A.replace(leg_mass=1e-12), -3.0, 0.0, 0.01,
+             match=r"leg_mass/M >= 1e-06.*got leg_mass=1e-12 kg")
+
+
+# --------------------------------------------------------------------------------------------
+# contracts: errors="report", massless-only functions, tiny theta'(0), delta_p at j = 1
+# --------------------------------------------------------------------------------------------
+
+def test_report_mode_flags_nan_element_wise():
+    from legval.theory.static_force import Regime
+
+    x = np.array([0.05, np.nan, 0.1, np.inf])
+    # before: one NaN raised for the whole call
+    opt = max_friction(LEG, x, 1, errors="report")
+    ref = max_friction(LEG, np.array([0.05, 0.1]), 1)
+    assert opt.regime[1] is Regime.UNREACHABLE and opt.regime[3] is Regime.UNREACHABLE
+    assert np.isnan(opt.F[1]) and np.isnan(opt.F[3]) and np.isnan(opt.x[1]) and opt.x[3] == np.inf
+    # the finite entries are exactly what they are alone (same arithmetic, element-wise)
+    assert opt.F[0] == ref.F[0] and opt.F[2] == ref.F[1]
+    with pytest.raises(InvalidParameterError, match="foot position x must be finite"):
+        max_friction(LEG, x, 1)
+
+
+def test_friction_bound_refuses_a_heavy_leg():
+    from legval.theory.static_force import friction_bound_heavy
+
+    heavy = LEG.replace(m1=0.6, m2=0.4)
+    x = np.linspace(0.0, 0.9 * heavy.x_star, 200)
+    F = max_friction(heavy, x, 1, errors="report").F
+    # the massless bound (3.12) is no bound here: F* exceeds it (measured: by 2.1 % at x = 0.134 m) ...
+    massless_bound = friction_bound(LEG, x)
+    assert np.nanmax(F / massless_bound) > 1.02
+    # ... so it is refused, and the heavy-leg bound holds (to round-off of (1.20), 1e-12)
+    with pytest.raises(InvalidParameterError, match=r"\(3.12\) hold\(s\) only for the massless leg"):
+        friction_bound(heavy, x)
+    ok = np.isfinite(F)
+    assert np.all(F[ok] <= friction_bound_heavy(heavy, x[ok], 1) * (1 + 1e-12))
+
+
+@pytest.mark.parametrize("omega0", [1e-8, 1e-12, 1e-100])
+def test_period_at_tiny_theta_dot_is_its_linear_limit(omega0):
+    from legval.theory import walking
+
+    j, delta, h = 1.5, 0.6, 1.2
+    # near the switch θ'' ≈ jδ/(j + h) on either support (F ≈ 2j(j+h)δθ in (1.4)), so the glued
+    # period is 4(j + h)|θ'(0)|/(jδ) with a relative correction O(θ'(0)); before: 0.0 at 1e-8
+    limit = 4 * (j + h) * omega0 / (j * delta)
+    assert walking.period(j, delta, h, omega0, unilateral=False) == pytest.approx(limit, rel=1e-7)
+    with pytest.raises(InvalidParameterError, match="too small to resolve"):
+        walking.period(j, delta, h, 1e-300, unilateral=False)
+
+
+@pytest.mark.parametrize("h", [0.3, 0.5, 0.9])
+def test_delta_p_at_j_one(h):
+    from legval.theory import walking
+
+    # j = 1: p(−h/j) = (j − 1)(h² − j²)/j = 0, so θ_p = θ_h2 and δ_p is the lower end √(1 − h²)
+    # of the bracket itself; before: brentq raised (f(a), f(b) of one sign)
+    assert walking.delta_p(1.0, h) == pytest.approx(math.sqrt(1 - h * h), rel=1e-12)
+    assert walking.control_type(1.0, 1.5, h) is walking.ControlType.FOUR
+    b = walking.boundary(1.0, 1.5, h, n=5)
+    assert b.control_type is walking.ControlType.FOUR
+
+
+# --------------------------------------------------------------------------------------------
+# the CLI: one line "legval: error: ...", exit 2, before the work
+# --------------------------------------------------------------------------------------------
+
+def _cli_error(argv, capsys) -> tuple[str, float]:
+    """(the one stderr line, seconds) of a command that must fail with exit code 2; argparse's
+    usage errors leave main() as SystemExit(2), the others as its return value."""
+    t0 = time.perf_counter()
+    try:
+        rc = cli.main(argv)
+    except SystemExit as exc:
+        rc = exc.code
+    elapsed = time.perf_counter() - t0
+    err = capsys.readouterr().err.strip()
+    assert rc == 2, f"{argv}: exit {rc}"
+    assert err.startswith("legval: error:") and "\n" not in err and "Traceback" not in err, err
+    return err, elapsed
+
+
+def test_cli_out_that_is_a_file(tmp_path, capsys):
+    f = tmp_path / "file"
+    f.write_text("x")
+    err, dt = _cli_error(["friction", "--out", str(f), "--points", "1"], capsys)
+    assert "--out" in err and "is a file" in err and dt < 5, (err, dt)
+    err, _ = _cli_error(["atlas", "static", "--out", str(f / "sub"), "--points", "5"], capsys)
+    assert "is a file" in err
+
+
+def test_cli_out_under_an_unwritable_folder(capsys):
+    # /proc refuses new files even for root: the probe file cannot be created
+    err, _ = _cli_error(["design", "leg", "--out", "/proc/legval-out"], capsys)
+    assert "--out" in err and "must be writable" in err
+
+
+def test_cli_bad_curves_regex(tmp_path, capsys):
+    err, dt = _cli_error(["friction", "--curves", "(", "--out", str(tmp_path)], capsys)
+    assert "--curves must be a valid regular expression" in err and dt < 5
+
+
+def test_cli_video_path_and_size_checked_before_the_run(tmp_path, capsys):
+    # before: an unwritable --video failed after a 23 s render, --video-size abc after the run
+    err, dt = _cli_error(["friction", "--video", str(tmp_path), "--out", str(tmp_path)], capsys)
+    assert "--video" in err and "is a folder" in err and dt < 5
+    err, dt = _cli_error(["friction", "--video", "/proc/x.mp4", "--out", str(tmp_path)], capsys)
+    assert "must be writable" in err and dt < 5
+    err, dt = _cli_error(["friction", "--video", str(tmp_path / "v.mp4"), "--video-size", "abc",
+                          "--out", str(tmp_path)], capsys)
+    assert "--video-size must be WxH" in err and dt < 5
+    err, _ = _cli_error(["standing", "--video", str(tmp_path / "v.mp4"), "--video-size", "15x16",
+                         "--out", str(tmp_path)], capsys)
+    assert "even" in err
+
+
+def test_cli_unreachable_dask_scheduler(tmp_path, capsys):
+    pytest.importorskip("distributed", reason="needs the optional extra legval[distributed]")
+    from legval.experiments.common.sweep import DASK_CONNECT_TIMEOUT
+
+    # before: an OSError traceback after 30 s
+    err, dt = _cli_error(["atlas", "standing", "--out", str(tmp_path), "--dask", "tcp://127.0.0.1:1",
+                          "--quiet"], capsys)
+    assert "no Dask scheduler answered" in err and dt < DASK_CONNECT_TIMEOUT + 10, (err, dt)
+
+
+def test_cli_usage_errors_are_one_line(capsys):
+    err, _ = _cli_error(["friction", "--points", "abc"], capsys)
+    assert "invalid int value" in err
+    err, _ = _cli_error(["nonsense"], capsys)
+    assert "invalid choice" in err
+
+
+def test_cli_oserror_about_a_path_is_one_line(tmp_path, capsys, monkeypatch):
+    from legval.experiments.leg import design
+
+    def denied(args):
+        raise PermissionError(13, "Permission denied", str(tmp_path / "design_leg.png"))
+
+    monkeypatch.setattr(design, "run_cli", denied)
+    err, _ = _cli_error(["design", "leg", "--out", str(tmp_path)], capsys)
+    assert err == f"legval: error: Permission denied: {tmp_path / 'design_leg.png'}"
+
+
+def test_legval_errors_are_value_errors():
+    assert issubclass(LegvalError, ValueError) and issubclass(InvalidParameterError, LegvalError)
+
+
+def test_bad_manifest_is_a_clear_error(tmp_path, capsys):
+    # before: AttributeError / KeyError / JSONDecodeError tracebacks
+    (tmp_path / "theory").mkdir()
+    for text in ("[]", '{"name": "atlas-standing"}', "{corrupt"):
+        (tmp_path / "theory" / "manifest.json").write_text(text)
+        err, _ = _cli_error(["atlas", "standing", "--out", str(tmp_path), "--threads", "--max-chunks", "1",
+                             "--quiet"], capsys)
+        assert "is not a sweep manifest" in err and "--restart" in err, err
