@@ -81,7 +81,7 @@ class LegParams:
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):  # finite reals: no bools (True is not 1 m), no strings
-            validate.real(f"LegParams.{f.name}", getattr(self, f.name))
+            validate.real(f"LegParams.{f.name}", getattr(self, f.name), physical=f.name != "delta")
         positive = {"l1": "link length", "l2": "link length", "h": "hip height above the plane",
                     "mu": "friction coefficient", "M1max": "torque limit M1⁰ of (2.1)",
                     "M2max": "torque limit M2⁰ of (2.1)"}
@@ -622,10 +622,12 @@ def friction_bound(p: LegParams, x: ArrayLike) -> np.ndarray:
     use :func:`friction_bound_heavy`, the true bound for G1 ≠ 0.
 
     Raises:
-        InvalidParameterError: the leg has mass (not ``p.massless``).
+        InvalidParameterError: the leg has mass (not ``p.massless``), or x is not finite.
     """
     require_massless(p, "the bound (3.12)")
     xa = foot_positions(x)
+    if not np.all(np.isfinite(xa)):
+        raise InvalidParameterError(f"foot position x must be finite; got {xa[~np.isfinite(xa)]}")
     jam = jamming(p, xa)
     with np.errstate(divide="ignore"):
         return np.where(jam, np.inf, p.M1max * p.mu / np.abs(np.where(jam, 1.0, xa + p.mu * p.h)))

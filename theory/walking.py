@@ -37,7 +37,7 @@ import numpy as np
 from scipy.integrate import quad
 from scipy.optimize import brentq
 
-from legval.theory import standing
+from legval.theory import standing, validate
 from legval.theory.errors import InvalidParameterError, LiftOffAtStartError
 
 ArrayLike = float | np.ndarray
@@ -237,8 +237,7 @@ def _quarter_time(c: float, j: float, delta: float, h: float) -> float:
 
 
 def _check_omega(omega0: float) -> float:
-    if isinstance(omega0, bool) or not np.isscalar(omega0) or not math.isfinite(omega0):
-        raise InvalidParameterError(f"omega0 must be a finite scalar; got {omega0!r}")
+    validate.real("omega0", omega0, lo=-validate.MAX_MAGNITUDE, hi=validate.MAX_MAGNITUDE)
     if omega0 == 0:
         raise InvalidParameterError(
             "omega0 = theta'(0) must be nonzero: the glued orbit through (0, 0) is the switching "

@@ -134,3 +134,119 @@ def test_resumed_rows_equal_fresh_rows_with_nan_and_numpy(tmp_path, pool):
         assert type(a["v"]) is float and type(b["v"]) is float, "numpy scalars and NaN come back as floats"
         assert a["w"] == b["w"] == float("inf")
         assert (a["v"] == b["v"]) or (a["v"] != a["v"] and b["v"] != b["v"]), f"{a} vs {b}"
+
+
+# --------------------------------------------------------------------------------------------
+# A resume verifies what it reuses
+# --------------------------------------------------------------------------------------------
+
+def _fresh(tmp_path, pool):
+    res = run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
+    assert res.complete and not res.rejected
+    return res
+
+
+def test_manifest_records_each_chunks_hash_and_chunks_their_index_and_key(tmp_path, pool):
+    import hashlib
+
+    _fresh(tmp_path, pool)
+    manifest = json.loads((tmp_path / "manifest.json").read_text())
+    assert sorted(manifest["hashes"], key=int) == [str(i) for i in range(7)]
+    for i in range(7):
+        text = (tmp_path / "chunks" / f"chunk_{i:05d}.json").read_text()
+        assert manifest["hashes"][str(i)] == hashlib.sha256(text.encode()).hexdigest()
+        payload = json.loads(text)
+        assert payload["chunk"] == i and payload["key"] == manifest["key"]
+
+
+def test_a_swapped_chunk_is_recomputed(tmp_path, pool, capsys):
+    _fresh(tmp_path, pool)
+    c = tmp_path / "chunks"
+    (c / "chunk_00001.json").write_text((c / "chunk_00004.json").read_text())  # copied over another
+    _calls.clear()
+    res = run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
+    # before: the copy was reused, rows 3..5 held 12..14 squared, exit 0
+    assert res.computed == 1 and res.reused == 6
+    assert list(res.rejected) == [1] and "swapped" in res.rejected[1]
+    assert [r["k2"] for r in res.rows] == [k * k for k in range(20)]
+    assert "recomputing chunk 1" in capsys.readouterr().err
+
+
+def test_an_edited_value_is_recomputed(tmp_path, pool):
+    _fresh(tmp_path, pool)
+    path = tmp_path / "chunks" / "chunk_00003.json"
+    payload = json.loads(path.read_text())
+    payload["rows"][0]["k2"] += 1  # one value edited, the file still well-formed
+    path.write_text(json.dumps(payload, sort_keys=True))
+    res = run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
+    assert res.computed == 1 and "edited" in res.rejected[3]
+    assert [r["k2"] for r in res.rows] == [k * k for k in range(20)]
+
+
+@pytest.mark.parametrize("text", ["[]", '{"key": "x", "rows": []}', "{corrupt", '{"key": "trunc', "",
+                                  '{"chunk": 2, "key": null, "rows": 5}'],
+                         ids=["list", "missing-chunk", "corrupt", "truncated", "empty", "wrong-types"])
+def test_a_malformed_chunk_is_recomputed(tmp_path, pool, text):
+    _fresh(tmp_path, pool)
+    (tmp_path / "chunks" / "chunk_00002.json").write_text(text)
+    # before: AttributeError ('list' has no 'get') or KeyError tracebacks
+    res = run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
+    assert res.computed == 1 and list(res.rejected) == [2]
+    assert [r["k2"] for r in res.rows] == [k * k for k in range(20)]
+
+
+@pytest.mark.parametrize("text", ["[]", '{"name": "sq", "key": 3}', "{corrupt", '{"key": "abc"}'],
+                         ids=["list", "key-not-a-string", "corrupt", "missing-fields"])
+def test_a_bad_manifest_is_refused_unless_restart(tmp_path, pool, text):
+    _fresh(tmp_path, pool)
+    (tmp_path / "manifest.json").write_text(text)
+    with pytest.raises(InvalidParameterError, match=r"is not a sweep manifest .*--restart"):
+        run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
+    res = run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, restart=True, progress=False)
+    assert res.computed == 7 and [r["k2"] for r in res.rows] == [k * k for k in range(20)]
+
+
+class _Killed(BaseException):
+    """Stands for SIGKILL: nothing after it runs (not an Exception, so nothing catches it)."""
+
+
+def test_a_kill_mid_write_leaves_no_half_file(tmp_path, pool, monkeypatch):
+    import legval.experiments.common.sweep as sweep_mod
+
+    real_replace = sweep_mod.os.replace
+    renames: list[str] = []
+
+    def replace(src, dst):
+        renames.append(str(dst))
+        if str(dst).endswith("chunk_00002.json"):  # killed after the temp file, before its rename
+            raise _Killed
+        real_replace(src, dst)
+
+    monkeypatch.setattr(sweep_mod.os, "replace", replace)
+    with pytest.raises(_Killed):
+        run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
+    monkeypatch.setattr(sweep_mod.os, "replace", real_replace)
+    assert not (tmp_path / "chunks" / "chunk_00002.json").exists(), "a half-written chunk under its name"
+    res = run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
+    assert res.reused == 2 and res.computed == 5 and not res.rejected
+    assert [r["k2"] for r in res.rows] == [k * k for k in range(20)]
+
+
+def test_a_kill_between_chunk_and_manifest_recomputes_that_chunk(tmp_path, pool, monkeypatch):
+    import legval.experiments.common.sweep as sweep_mod
+
+    real_replace = sweep_mod.os.replace
+    seen = {"chunk": False}
+
+    def replace(src, dst):
+        if seen["chunk"] and str(dst).endswith("manifest.json"):  # chunk 0 renamed, its hash not yet
+            raise _Killed
+        seen["chunk"] |= str(dst).endswith("chunk_00000.json")
+        real_replace(src, dst)
+
+    monkeypatch.setattr(sweep_mod.os, "replace", replace)
+    with pytest.raises(_Killed):
+        run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
+    monkeypatch.setattr(sweep_mod.os, "replace", real_replace)
+    res = run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
+    assert res.computed == 7 and "not recorded in the manifest" in res.rejected[0]
