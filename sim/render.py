@@ -476,7 +476,7 @@ def add_video_argument(parser: argparse.ArgumentParser) -> None:
     g.add_argument("--video-speed", type=float, default=None, metavar="S",
                    help="sim seconds per video second (1 = real time, 0.1 = 10x slow motion; "
                         "default: the command's choice)")
-    g.add_argument("--video-size", default="640x480", metavar="WxH", type=_size_arg,
+    g.add_argument("--video-size", default="640x480", metavar="WxH",
                    help="frame size in pixels, even numbers (default 640x480)")
 
 
@@ -494,23 +494,13 @@ def parse_video_size(text: object) -> tuple[int, int]:
     return w, h
 
 
-def _size_arg(text: str) -> tuple[int, int]:
-    """argparse type of ``--video-size``: parsed when the command line is, before any run."""
-    try:
-        return parse_video_size(text)
-    except InvalidParameterError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
-
-
 def video_options(args: argparse.Namespace) -> dict | None:
     """The keyword arguments for a ``video_*`` function from the parsed ``--video`` options,
     or ``None`` when no video was asked for."""
     path = getattr(args, "video", None)
     if not path:
         return None
-    size = args.video_size
-    w, h = size if isinstance(size, tuple) else parse_video_size(size)
-    _check_size(w, h)
+    w, h = parse_video_size(args.video_size)
     opts = {"path": path, "width": w, "height": h}
     if args.video_speed is not None:
         _check_timing(30.0, args.video_speed)

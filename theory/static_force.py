@@ -81,7 +81,8 @@ class LegParams:
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):  # finite reals: no bools (True is not 1 m), no strings
-            validate.real(f"LegParams.{f.name}", getattr(self, f.name), physical=f.name != "delta")
+            validate.real(f"LegParams.{f.name}", getattr(self, f.name), physical=True,
+                          divisor=f.name in ("l1", "l2", "h"))
         positive = {"l1": "link length", "l2": "link length", "h": "hip height above the plane",
                     "mu": "friction coefficient", "M1max": "torque limit M1⁰ of (2.1)",
                     "M2max": "torque limit M2⁰ of (2.1)"}

@@ -40,9 +40,10 @@ MIN_RTOL = 100 * float(np.finfo(float).eps)
 MAX_RTOL = 1e-3
 
 
-#: magnitudes of physical parameters (SI): 0, or between 1e-12 and 1e12; their fourth powers,
-#: as in (1.23), and products of a few of them stay normal floating-point numbers (1e308 or
-#: 1e-320 overflow or lose all digits in the first formula)
+#: magnitudes of physical parameters (SI): at most 1e12, and scales that formulas divide by
+#: (lengths, masses of the body, g) 0 or at least 1e-12; their fourth powers, as in (1.23), and
+#: products of a few of them stay normal floating-point numbers (1e308 or 1e-320 overflow, or
+#: lose all digits, in the first formula)
 MIN_MAGNITUDE = 1e-12
 MAX_MAGNITUDE = 1e12
 
@@ -65,9 +66,11 @@ def is_real(value: object) -> bool:
 
 
 def real(name: str, value: object, *, lo: float | None = None, hi: float | None = None,
-         lo_open: bool = False, hi_open: bool = False, unit: str = "", physical: bool = False) -> float:
-    """``value`` as a float, after checking that it is a finite real in [lo, hi] (ends open if asked)
-    and, if ``physical``, 0 or of magnitude in [:data:`MIN_MAGNITUDE`, :data:`MAX_MAGNITUDE`].
+         lo_open: bool = False, hi_open: bool = False, unit: str = "", physical: bool = False,
+         divisor: bool = False) -> float:
+    """``value`` as a float, after checking that it is a finite real in [lo, hi] (ends open if asked),
+    if ``physical`` of magnitude at most :data:`MAX_MAGNITUDE`, and if ``divisor`` (a scale that
+    formulas divide by) 0 or of magnitude at least :data:`MIN_MAGNITUDE`.
 
     Raises:
         InvalidParameterError: a bool, a string or another non-number, NaN/inf, or out of range.
@@ -83,9 +86,12 @@ def real(name: str, value: object, *, lo: float | None = None, hi: float | None 
         raise InvalidParameterError(f"{name} must be {'>' if lo_open else '>='} {lo:g}{u}; got {value!r}")
     if hi is not None and not (v < hi if hi_open else v <= hi):
         raise InvalidParameterError(f"{name} must be {'<' if hi_open else '<='} {hi:g}{u}; got {value!r}")
-    if physical and v != 0 and not MIN_MAGNITUDE <= abs(v) <= MAX_MAGNITUDE:
-        raise InvalidParameterError(f"{name} must be 0 or of magnitude in [{MIN_MAGNITUDE:g}, "
-                                    f"{MAX_MAGNITUDE:g}]{u} (SI); got {value!r}")
+    if (physical or divisor) and not abs(v) <= MAX_MAGNITUDE:
+        raise InvalidParameterError(f"{name} must be of magnitude <= {MAX_MAGNITUDE:g}{u} (SI); "
+                                    f"got {value!r}")
+    if divisor and v != 0 and not abs(v) >= MIN_MAGNITUDE:
+        raise InvalidParameterError(f"{name} must be 0 or of magnitude >= {MIN_MAGNITUDE:g}{u} (SI): "
+                                    f"formulas divide by it; got {value!r}")
     return v
 
 

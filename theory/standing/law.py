@@ -24,7 +24,7 @@ ArrayLike = float | np.ndarray
 def check_jdh(j: float, delta: float, h: float) -> None:
     """Validate the nondimensional parameters of (1.1): j ≥ 1, δ ≥ 0, h > 0, all finite."""
     for name, value in (("j", j), ("delta", delta), ("h", h)):
-        validate.real(name, value, physical=True)  # a finite real scalar: no bool, string or array
+        validate.real(name, value, physical=True, divisor=name == "h")  # a finite real scalar
     if j < 1:
         raise InvalidParameterError(
             f"(1.1) requires j = J/(M rho^2) = 1 + J_C/(M rho^2) >= 1; got j={j!r}")
@@ -275,7 +275,8 @@ class BipedParams:
             value = getattr(self, f.name)
             if f.name == "leg_mass" and value is None:
                 continue
-            validate.real(f"BipedParams.{f.name}", value, physical=True)  # finite real, SI magnitude
+            validate.real(f"BipedParams.{f.name}", value, physical=True,  # finite real, SI magnitude
+                          divisor=f.name in ("M", "rho", "H", "g"))
         rules = {"M": ("body mass", "> 0"), "rho": ("hip-to-centre-of-mass distance", "> 0"),
                  "J_C": ("central moment of inertia", ">= 0"), "d": ("support shift", ">= 0"),
                  "H": ("hip height", "> 0"), "g": ("gravity", "> 0"),
