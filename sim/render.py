@@ -274,9 +274,14 @@ def _check_timing(fps: float, speed: float) -> None:
 
 
 def _check_size(width: int, height: int) -> None:
-    if width < 16 or height < 16 or width % 2 or height % 2:
+    if not (16 <= width <= MAX_SIZE and 16 <= height <= MAX_SIZE) or width % 2 or height % 2:
         raise InvalidParameterError(
-            f"video: width and height must be even and >= 16 px (H.264); got {width}x{height}")
+            f"video: width and height must be even and in [16, {MAX_SIZE}] px (H.264; an offscreen "
+            f"frame of that size takes {MAX_SIZE**2 * 3 / 2**20:.0f} MiB); got {width}x{height}")
+
+
+#: largest video width or height (px)
+MAX_SIZE = 8192
 
 
 # --------------------------------------------------------------------------------------------
@@ -475,18 +480,27 @@ def add_video_argument(parser: argparse.ArgumentParser) -> None:
                    help="frame size in pixels, even numbers (default 640x480)")
 
 
+def parse_video_size(text: object) -> tuple[int, int]:
+    """(width, height) from ``"WxH"`` (e.g. ``"640x480"``), checked as the renderer needs.
+
+    Raises:
+        InvalidParameterError: not two integers joined by ``x``, or a size the renderer refuses.
+    """
+    try:
+        w, h = (int(v) for v in str(text).lower().split("x"))
+    except ValueError:
+        raise InvalidParameterError(f"--video-size must be WxH, e.g. 640x480; got {text!r}") from None
+    _check_size(w, h)
+    return w, h
+
+
 def video_options(args: argparse.Namespace) -> dict | None:
     """The keyword arguments for a ``video_*`` function from the parsed ``--video`` options,
     or ``None`` when no video was asked for."""
     path = getattr(args, "video", None)
     if not path:
         return None
-    try:
-        w, h = (int(v) for v in str(args.video_size).lower().split("x"))
-    except ValueError:
-        raise InvalidParameterError(f"--video-size must be WxH, e.g. 640x480; got {args.video_size!r}") \
-            from None
-    _check_size(w, h)
+    w, h = parse_video_size(args.video_size)
     opts = {"path": path, "width": w, "height": h}
     if args.video_speed is not None:
         _check_timing(30.0, args.video_speed)

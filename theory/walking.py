@@ -37,7 +37,7 @@ import numpy as np
 from scipy.integrate import quad
 from scipy.optimize import brentq
 
-from legval.theory import standing
+from legval.theory import standing, validate
 from legval.theory.errors import InvalidParameterError, LiftOffAtStartError
 
 ArrayLike = float | np.ndarray
@@ -177,6 +177,9 @@ def delta_p(j: float, h: float) -> float:
         if hi > 1e12:
             return math.inf
     lo_eval = lo * (1 + 1e-12) + 1e-300
+    if gap(lo_eval) >= 0:
+        # the root is the lower end itself: at j = 1, p(−h/j) = 0 puts θ_p at θ_h2, so δ_p = √(1 − h²)
+        return lo
     return brentq(gap, lo_eval, hi, xtol=1e-14, rtol=4 * np.finfo(float).eps)
 
 
@@ -220,8 +223,11 @@ def _turning_point(c: float, j: float, delta: float, h: float) -> float:
     lo = tv if math.isfinite(tv) else -1.0
     while not math.isfinite(tv) and float(standing.F_potential(lo, j, delta, h)) > -c:
         lo *= 2
+    # near θ = 0, F ≈ F'(0)θ with F'(0) = 2j(j + h)δ, so θa ≈ −c/F'(0); an absolute xtol of 1e-15
+    # would swallow a tiny θa (θ'(0) = 1e-8 gives θa ~ 1e-16) and return 0: keep it below θa's size
+    xtol = min(1e-15, 1e-6 * c / (2 * j * (j + h) * delta))
     return brentq(lambda t: float(standing.F_potential(t, j, delta, h)) + c, lo, 0.0,
-                  xtol=1e-15, rtol=4 * np.finfo(float).eps)
+                  xtol=xtol, rtol=4 * np.finfo(float).eps)
 
 
 def _quarter_time(c: float, j: float, delta: float, h: float) -> float:
@@ -231,13 +237,17 @@ def _quarter_time(c: float, j: float, delta: float, h: float) -> float:
 
 
 def _check_omega(omega0: float) -> float:
-    if isinstance(omega0, bool) or not np.isscalar(omega0) or not math.isfinite(omega0):
-        raise InvalidParameterError(f"omega0 must be a finite scalar; got {omega0!r}")
+    validate.real("omega0", omega0, lo=-validate.MAX_MAGNITUDE, hi=validate.MAX_MAGNITUDE)
     if omega0 == 0:
         raise InvalidParameterError(
             "omega0 = theta'(0) must be nonzero: the glued orbit through (0, 0) is the switching "
             "point itself (§5), no oscillation")
     return abs(float(omega0))
+
+
+#: the smallest first-integral constant c = ((j + h)θ'(0))² resolved: the turning point θa ≈ −c/F'(0)
+#: and the brentq tolerance 1e-6·|θa| stay normal floating-point numbers above it
+_C_MIN = 1e-280
 
 
 def _orbit_c(j: float, delta: float, h: float, omega0: float, unilateral: bool) -> float:
@@ -246,6 +256,10 @@ def _orbit_c(j: float, delta: float, h: float, omega0: float, unilateral: bool) 
     _check(j, delta, h)
     w = _check_omega(omega0)
     c = _c_of(j, h, w)
+    if not c >= _C_MIN:
+        raise InvalidParameterError(
+            f"|omega0| = {w!r} is too small to resolve: the first-integral constant c = ((j+h) omega0)^2 "
+            f"= {c!r} must be >= {_C_MIN:g} (floating point underflows below it); got j={j}, h={h}")
     c_v = _c_oscillation(j, delta, h)
     if not c < c_v:
         raise InvalidParameterError(
@@ -497,7 +511,8 @@ def boundary(j: float, delta: float, h: float, n: int = 401) -> Boundary:
     else:
         th_max = -_turning_point(c, j, delta, h)
     tl = -np.cos(np.linspace(0.0, 0.5 * np.pi, n // 2 + 1)) * th_max          # −θ_max … 0
-    with np.errstate(invalid="ignore"):
+    # tl[0] = −θ_max may be a critical angle (Φ = 0, type 4°): its 0/0 or x/0 is replaced by the edge
+    with np.errstate(invalid="ignore", divide="ignore"):
         rad = np.asarray(standing.F_potential(tl, j, delta, h)) + c
         om = np.sqrt(np.clip(rad, 0.0, None)) / np.asarray(standing.Phi(tl, j, delta, h))
     om[0] = edge

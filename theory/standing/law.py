@@ -15,6 +15,7 @@ from dataclasses import KW_ONLY, dataclass
 
 import numpy as np
 
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 
 ArrayLike = float | np.ndarray
@@ -23,8 +24,7 @@ ArrayLike = float | np.ndarray
 def check_jdh(j: float, delta: float, h: float) -> None:
     """Validate the nondimensional parameters of (1.1): j ≥ 1, δ ≥ 0, h > 0, all finite."""
     for name, value in (("j", j), ("delta", delta), ("h", h)):
-        if not np.isscalar(value) or not math.isfinite(value):
-            raise InvalidParameterError(f"{name} must be a finite scalar; got {value!r}")
+        validate.real(name, value, physical=True, divisor=name == "h")  # a finite real scalar
     if j < 1:
         raise InvalidParameterError(
             f"(1.1) requires j = J/(M rho^2) = 1 + J_C/(M rho^2) >= 1; got j={j!r}")
@@ -275,9 +275,8 @@ class BipedParams:
             value = getattr(self, f.name)
             if f.name == "leg_mass" and value is None:
                 continue
-            if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer) \
-                    or not math.isfinite(value):
-                raise InvalidParameterError(f"BipedParams.{f.name} must be a finite number; got {value!r}")
+            validate.real(f"BipedParams.{f.name}", value, physical=True,  # finite real, SI magnitude
+                          divisor=f.name in ("M", "rho", "H", "g"))
         rules = {"M": ("body mass", "> 0"), "rho": ("hip-to-centre-of-mass distance", "> 0"),
                  "J_C": ("central moment of inertia", ">= 0"), "d": ("support shift", ">= 0"),
                  "H": ("hip height", "> 0"), "g": ("gravity", "> 0"),
