@@ -6,6 +6,7 @@ across internal moves::
     from legval import LegParams, max_friction, friction_bound        # Bolotnik & Kumakshev (1997)
     from legval import BipedParams                                    # Beletsky & Golubitskaya
     from legval import simulate_static, simulate_standing, simulate_walking, envs
+    from legval import simulate_spatial_walking                       # the spatial walk (§5, end)
 
 The analytic names come from :mod:`legval.theory` (numpy/scipy only); the simulation names
 (``simulate_*``, ``envs``) import MuJoCo and are loaded on first use, so ``import legval`` and
@@ -49,6 +50,7 @@ _LAZY: dict[str, tuple[str, str | None]] = {
     "simulate_static": ("legval.sim.static", "simulate_static"),
     "simulate_standing": ("legval.sim.biped", "simulate_standing"),
     "simulate_walking": ("legval.sim.walking", "simulate_walking"),
+    "simulate_spatial_walking": ("legval.sim.spatial_walking", "simulate_spatial_walking"),
     "envs": ("legval.sim.envs", None),
 }
 
@@ -67,6 +69,7 @@ __all__ = [
     "envs",
     "friction_bound",
     "max_friction",
+    "simulate_spatial_walking",
     "simulate_standing",
     "simulate_static",
     "simulate_walking",

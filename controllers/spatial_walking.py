@@ -1,0 +1,298 @@
+"""Spatial walk of the point-mass biped (Beletsky & Golubitskaya, §5, last paragraph):
+support switching at θ = 0, a servo-constrained support leg, a foot-placing swing leg.
+
+Support leg (every step, after ``mj_step1``):
+
+* feedforward — the massless theory's ground force R = λ(C − S) on the line S→C with
+  λ = (Mg/ρ)(cos θ − θ'²)/Φ(θ) (j = 1; theory.spatial_walking.stiffness on the support's side),
+  mapped to the three support actuators as the massless leg's equilibrium u = −J_Sᵀ R (J_S the
+  Jacobian of the contact point S w.r.t. the leg's hinge and slide dofs). Its lateral hinge
+  component is (1.7) with j = 1 (the printed q, i.e. the torque on the leg, times Mgρ, as in the
+  planar servo); the second hinge holds the rod against R_X; the slide carries −R·e_leg.
+* feedback — the three support actuators are solved from MuJoCo's own constrained response (three
+  extra acceleration-stage evaluations) so that the hip point O follows Ö_Y = −kp·O_Y − kd·Ȯ_Y,
+  Ö_Z = −kp·(O_Z − H) − kd·Ȯ_Z and the rod's forward tilt p = (C − O)_X obeys p̈ = −kp·p − kd·ṗ.
+  O_X is free: the walk. The rotation of the body about the line S→C is not among the targets: no
+  actuator can reach it (docs/contact-model.md, "Spatial biped").
+
+Switching (as the planar walk, controllers.walking): the support is on the side the body leans to,
+leg 1 (foot +d) while θ < 0, leg 2 (−d) while θ > 0 (y_s = −δ sign θ, docs/errata.md); the hand-over
+is at the control step nearest the θ = 0 crossing, optionally shifted by the amplitude regulator's
+offset (first integral (1.4) held by moving the switching angle, no extra torque).
+
+Foot placement: at each switch the new stance's entry state (ξ, ξ') = ((X_O − X_S)/ρ, Ẋ_O T/ρ) and
+the stance's transfer matrix P (theory.spatial_walking.stance at the measured switching speed) give
+its exit state; the swing leg's foot is placed a = ρα ahead of the predicted exit position of the
+hip with α = (P22 ξ'_x − ξ'*)/P21 (theory.spatial_walking.placement_for_speed): the symmetric
+placement (S2) when the exit speed ξ'_x already equals the gait's entry speed ξ'*, otherwise the
+one-stance correction towards it. The forward motion is shaped by foot placement alone.
+
+Swing leg: its foot centre follows a world-fixed minimum-jerk path from where it lifted to the
+placement point, raised by ``clearance`` in between and lowered to just touching ``lead`` seconds
+before the predicted crossing; tracking is critically damped at ``gains.swing_omega`` in world
+coordinates, u = J_Fᵀ m_f (P̈* + ω²(P* − F) + 2ω(Ṗ* − Ḟ)) (the leg's mass sits at O and at the foot;
+the legs are weightless by gravity compensation).
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from legval.controllers.servo import ServoGains
+from legval.models.biped_3d import dof_index
+from legval.theory import spatial_walking, standing, walking
+from legval.theory.errors import InvalidParameterError, SimulationDivergedError
+
+
+def mirror_sign(support: int) -> float:
+    """+1 for leg 1 (foot at +d), −1 for leg 2 (foot at −d)."""
+    if support not in (1, 2):
+        raise InvalidParameterError(f"support leg must be 1 or 2; got {support!r}")
+    return 1.0 if support == 1 else -1.0
+
+
+def body_angle(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float]:
+    """(θ, dθ/dt) of the torso from its z axis (along OC) projected on the plane Y-Z (rad, rad/s):
+    θ = atan2(−z_Y, z_Z), the paper's angle."""
+    tid = _torso_id(model)
+    rot = data.xmat[tid].reshape(3, 3)
+    z = rot[:, 2]
+    omega = rot @ data.qvel[3:6]                   # freejoint: angular velocity in the body frame
+    zdot = np.cross(omega, z)
+    den = z[1] ** 2 + z[2] ** 2
+    return math.atan2(-z[1], z[2]), float((-zdot[1] * z[2] + z[1] * zdot[2]) / den)
+
+
+def _torso_id(model: mujoco.MjModel) -> int:
+    return int(model.body("torso").id)
+
+
+def _min_jerk(s: float) -> tuple[float, float, float]:
+    """(σ, dσ/ds, d²σ/ds²) of the minimum-jerk blend σ(s) = 10s³ − 15s⁴ + 6s⁵ on [0, 1]."""
+    if s <= 0.0:
+        return 0.0, 0.0, 0.0
+    if s >= 1.0:
+        return 1.0, 0.0, 0.0
+    return (s**3 * (10 - 15 * s + 6 * s * s), 30 * s * s * (1 - s) ** 2, 60 * s * (1 - s) * (1 - 2 * s))
+
+
+class SpatialWalkingController:
+    """Switching at θ = 0, servo-constrained support leg, foot-placing swing leg.
+
+    Call :meth:`start` once at the initial switch state, then :meth:`control` after every
+    ``mj_step1``. Attributes after a run: ``switch_times`` (s, θ = 0 at each hand-over, linearly
+    extrapolated), ``switch_omega`` (rad/s), ``switch_c`` (first integral (1.4) of the old
+    support's orbit), ``offsets`` (rad), ``placements`` (α planned for the next foot, units ρ),
+    ``entries`` ((ξ, ξ') measured at each switch for the new stance), ``support``.
+    """
+
+    def __init__(self, model: mujoco.MjModel, params: standing.BipedParams, support: int,
+                 entry_speed: float, gains: ServoGains | None = None, lead: float = 0.1,
+                 clearance: float = 0.03, c_target: float | None = None, max_offset: float = 1e-3,
+                 foot_radius: float | None = None) -> None:
+        """Args:
+            model: a model from :func:`models.biped_3d.build` for ``params``.
+            params: the biped (SI), j = 1.
+            support: the initial support leg (2 if the body starts into θ > 0, else 1).
+            entry_speed: the gait's hip speed dX/dt at the switches (m/s), from
+                theory.spatial_walking.gait.
+            gains: servo and swing gains (kp 1/s², kd 1/s, swing_omega rad/s).
+            lead: how long before the predicted crossing the swing foot is down (s), > 0.
+            clearance: swing foot lift (m), > 0.
+            c_target: the first integral (1.4) to hold by switching-angle offsets; None: none.
+            max_offset: the regulator's largest offset (rad).
+            foot_radius: foot-sphere radius (m); default: read from the model.
+        """
+        self.params = params
+        self.model = model
+        self.gains = ServoGains() if gains is None else gains
+        self.support = support
+        self.lead = lead
+        self.clearance = clearance
+        self.c_target = c_target
+        self.max_offset = max_offset
+        j, self.delta, self.h = params.nondimensional()
+        spatial_walking.check_point_mass(j)
+        self.T = params.time_scale
+        self.entry_nd = entry_speed * self.T / params.rho          # ξ'* (per unit τ)
+        self.radius = float(model.geom("foot1").size[0]) if foot_radius is None else foot_radius
+        self._torso = _torso_id(model)
+        self._shin = {k: int(model.body(f"shin{k}").id) for k in (1, 2)}
+        self._foot_site = {k: int(model.site(f"foot{k}").id) for k in (1, 2)}
+        self._c_site = int(model.site("C").id)
+        self._dofs = {k: [dof_index(model, f"{n}{k}{x}") for n, x in (("hip", "_x"), ("hip", "_y"),
+                                                                       ("knee", ""))] for k in (1, 2)}
+        self._acts = {k: [int(model.actuator(f"{n}{k}{x}").id) for n, x in (("hip", "_x"), ("hip", "_y"),
+                                                                           ("knee", ""))] for k in (1, 2)}
+        self._m_foot = float(model.body_mass[self._shin[1]])
+        self._jac = np.zeros((3, model.nv))
+        self.switch_times: list[float] = []
+        self.switch_omega: list[float] = []
+        self.switch_c: list[float] = []
+        self.offsets: list[float] = []
+        self.placements: list[float] = []
+        self.entries: list[tuple[float, float]] = []
+        self.offset = 0.0
+        self.t_next = math.inf
+        self.u_ff: list[np.ndarray] = []
+        self.u_total: list[np.ndarray] = []
+        self._path: tuple[np.ndarray, np.ndarray, float, float] | None = None
+
+    # ------------------------------------------------------------------ measurements
+    def support_point(self, data: mujoco.MjData, leg: int | None = None) -> np.ndarray:
+        """The contact point S of a foot: the sphere's lowest point (world, m)."""
+        k = self.support if leg is None else leg
+        return data.site_xpos[self._foot_site[k]] - np.array([0.0, 0.0, self.radius])
+
+    def ground_force(self, data: mujoco.MjData, theta: float, theta_dot: float) -> np.ndarray:
+        """R = λ(C − S) (N) of the massless theory at the measured state on the current support."""
+        s = mirror_sign(self.support)
+        k = float(spatial_walking.stiffness(s * theta, s * theta_dot * self.T, self.delta, self.h))
+        lam = self.params.M * self.params.g / self.params.rho * k       # N/m
+        return lam * (data.site_xpos[self._c_site] - self.support_point(data))
+
+    # ------------------------------------------------------------------ switching and placement
+    def start(self, data: mujoco.MjData, omega: float) -> None:
+        """Plan the first stance from the state at t = data.time (a switch at θ = 0)."""
+        self._plan(data, data.time, omega)
+
+    def _plan(self, data: mujoco.MjData, t_sw: float, omega: float) -> None:
+        """Predict the next crossing and the swing foot's placement from the new stance's entry."""
+        rho, T = self.params.rho, self.T
+        w = abs(omega) * T
+        try:
+            tau_k = walking.step_time(1.0, self.delta, self.h, w, unilateral=False)
+            stance = spatial_walking.stance(self.delta, self.h, w, n=3)
+        except ValueError:
+            self.t_next = math.inf
+            self._path = None
+            return
+        self.t_next = t_sw + tau_k * T
+        s_pt = self.support_point(data)
+        xi0 = (data.qpos[0] - s_pt[0]) / rho
+        v0 = data.qvel[0] * T / rho
+        P = stance.transfer
+        xi_x = P[0, 0] * xi0 + P[0, 1] * v0
+        v_x = P[1, 0] * xi0 + P[1, 1] * v0
+        alpha = spatial_walking.placement_for_speed(P, v_x, self.entry_nd)
+        self.entries.append((float(xi0), float(v0)))
+        self.placements.append(alpha)
+        swing = 2 if self.support == 1 else 1
+        start = data.site_xpos[self._foot_site[swing]].copy()
+        target = np.array([s_pt[0] + (xi_x + alpha) * rho, mirror_sign(swing) * self.params.d, self.radius])
+        self._path = (start, target, data.time, max(self.t_next - self.lead, data.time + 1e-3))
+
+    def _regulate(self, theta_f: float, omega_f: float) -> float:
+        """The first integral (1.4) of the old support's orbit at the switch; sets the next offset
+        (deadbeat on c, as controllers.walking)."""
+        w = omega_f * self.T
+        c = float(standing.first_integral(theta_f, w, 1.0, self.delta, self.h))
+        if self.c_target is not None and w != 0:
+            sens = 4 * self.delta * (1.0 - w * w) / ((1.0 + self.h) * w * w)
+            eps = -(c / self.c_target - 1.0) / sens if sens > 0 else 0.0
+            self.offset = max(-self.max_offset, min(self.max_offset, eps))
+        return c
+
+    # ------------------------------------------------------------------ the legs
+    def _swing_target(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        start, target, t0, t1 = self._path
+        s = (t - t0) / (t1 - t0)
+        sig, dsig, ddsig = _min_jerk(s)
+        span = t1 - t0
+        pos = start + (target - start) * sig
+        vel = (target - start) * dsig / span
+        acc = (target - start) * ddsig / span**2
+        if 0.0 < s < 1.0:                                   # the lift: clearance·sin²(πs)
+            pos[2] += self.clearance * math.sin(math.pi * s) ** 2
+            vel[2] += self.clearance * math.pi * math.sin(2 * math.pi * s) / span
+            acc[2] += self.clearance * 2 * math.pi**2 * math.cos(2 * math.pi * s) / span**2
+        return pos, vel, acc
+
+    def _swing_ctrl(self, model: mujoco.MjModel, data: mujoco.MjData, leg: int) -> np.ndarray:
+        site = self._foot_site[leg]
+        mujoco.mj_jacSite(model, data, self._jac, None, site)
+        foot = data.site_xpos[site]
+        foot_v = self._jac @ data.qvel
+        if self._path is None:
+            pos, vel, acc = foot.copy(), np.zeros(3), np.zeros(3)
+        else:
+            pos, vel, acc = self._swing_target(data.time)
+        w = self.gains.swing_omega
+        force = self._m_foot * (acc + w * w * (pos - foot) + 2 * w * (vel - foot_v))
+        return self._jac[:, self._dofs[leg]].T @ force
+
+    def _pitch_terms(self, data: mujoco.MjData) -> tuple[float, float, np.ndarray]:
+        """p = (C − O)_X, ṗ, and (p̈ offset, ∂p̈/∂α_body) for the body-frame angular acceleration α."""
+        rho = self.params.rho
+        rot = data.xmat[self._torso].reshape(3, 3)
+        wb = data.qvel[3:6]
+        ez = np.array([0.0, 0.0, 1.0])
+        p = rho * rot[0, 2]
+        pdot = rho * (rot @ np.cross(wb, ez))[0]
+        bias = rho * (rot @ np.cross(wb, np.cross(wb, ez)))[0]
+        # p̈ = ρ [R (α × e_z)]_X + bias, linear in α: row = ρ R[0] · (α × e_z) = ρ (e_z × R[0]) · α
+        row = rho * np.cross(ez, rot[0])
+        return p, pdot, np.concatenate([[bias], row])
+
+    def _targets(self, data: mujoco.MjData, pitch_row: np.ndarray) -> np.ndarray:
+        """(Ö_Y, Ö_Z, p̈) from data.qacc."""
+        acc = data.qacc
+        return np.array([acc[1], acc[2], pitch_row[0] + pitch_row[1:] @ acc[3:6]])
+
+    def control(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """Hand over at the θ = 0 crossing, time the swing leg, apply the support servo."""
+        theta, theta_dot = body_angle(model, data)
+        s = mirror_sign(self.support)
+        if s * theta_dot > 0 and s * (theta + 0.5 * theta_dot * model.opt.timestep) > self.offset:
+            t_sw = data.time - theta / theta_dot if theta_dot != 0 else data.time
+            self.offsets.append(self.offset)
+            self.switch_c.append(self._regulate(s * theta, s * theta_dot))
+            self.support = 2 if self.support == 1 else 1
+            self.switch_times.append(t_sw)
+            self.switch_omega.append(theta_dot)
+            self._plan(data, t_sw, theta_dot)
+        sup = self.support
+        swing = 2 if sup == 1 else 1
+        data.ctrl[:] = 0.0
+        data.ctrl[self._acts[swing]] = self._swing_ctrl(model, data, swing)
+        r_force = self.ground_force(data, theta, theta_dot)
+        mujoco.mj_jac(model, data, self._jac, None, self.support_point(data), self._shin[sup])
+        u_ff = -self._jac[:, self._dofs[sup]].T @ r_force
+        acts = self._acts[sup]
+        data.ctrl[acts] = u_ff
+        p, pdot, pitch_row = self._pitch_terms(data)
+        mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
+        a0 = self._targets(data, pitch_row)
+        response = np.empty((3, 3))
+        for col, act in enumerate(acts):
+            data.ctrl[act] += 1.0
+            mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
+            response[:, col] = self._targets(data, pitch_row) - a0
+            data.ctrl[act] -= 1.0
+        g = self.gains
+        err = np.array([data.qpos[1], data.qpos[2] - self.params.H, p])
+        rate = np.array([data.qvel[1], data.qvel[2], pdot])
+        target = -g.kp * err - g.kd * rate
+        try:
+            du = np.linalg.solve(response, target - a0)
+        except np.linalg.LinAlgError as exc:
+            raise SimulationDivergedError(
+                f"spatial servo: the support actuators' response is singular at t={data.time:.6f} s "
+                "(the support foot has no contact?)") from exc
+        total = u_ff + du
+        data.ctrl[acts] = total
+        self.u_ff.append(u_ff)
+        self.u_total.append(total)
+
+    def feedback_share(self) -> float:
+        """rms(feedback)/rms(total) of the support actuators' ctrl over the run (each column
+        scaled by its own rms total, so hip torques and leg forces weigh alike) (-)."""
+        if not self.u_total:
+            return float("nan")
+        ff, tot = np.asarray(self.u_ff), np.asarray(self.u_total)
+        scale = np.sqrt(np.mean(tot**2, axis=0))
+        scale[scale == 0] = 1.0
+        return float(np.sqrt(np.mean(((tot - ff) / scale) ** 2)))

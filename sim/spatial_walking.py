@@ -1,0 +1,380 @@
+"""Spatial walk of the point-mass biped in MuJoCo (Beletsky & Golubitskaya, §5, last
+paragraph): walking in place carried along NX by foot placement.
+
+Public API (a contract)::
+
+    from legval import simulate_spatial_walking
+    r = simulate_spatial_walking(params, omega0, speed, n_steps)
+    r.t, r.theta, r.theta_dot, r.hip, r.force, r.switch_times, r.period, r.forward_speed, r.fell
+
+The walk starts at a switch: θ = 0, dθ/dt = ω0, the hip O = (0, 0, H) moving at the gait's entry
+speed along +X, the support foot pre-loaded a ahead of the hip (theory.spatial_walking.gait), the
+swing foot just lifted a behind. The fall rules (lift-off after :data:`legval.sim.walking.SWITCH_GRACE`,
+the hip drifting more than :data:`legval.sim.walking.HIP_DRIFT_FALL`) and the divergence check
+(:func:`legval.sim.biped.check_finite`) are the planar walk's.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+import mujoco
+import numpy as np
+from scipy.optimize import brentq
+
+from legval.controllers.servo import ServoGains
+from legval.controllers.spatial_walking import SpatialWalkingController, body_angle, mirror_sign
+from legval.models.biped_3d import (
+    SPATIAL_CONTACT,
+    build,
+    dof_index,
+    leg_joints,
+    leg_length_limits,
+    nominal_leg_length,
+    qpos_index,
+)
+from legval.models.contact import ContactSettings
+from legval.sim.biped import check_finite
+from legval.sim.provenance import provenance
+from legval.sim.walking import HIP_DRIFT_FALL, SWITCH_GRACE
+from legval.theory import spatial_walking, standing, walking
+from legval.theory.errors import (
+    InvalidParameterError,
+    ModelError,
+    SimulationDivergedError,
+    UnreachableFootError,
+)
+
+#: the torso's x axis (the lateral hinge) turned farther than this (rad) from NX counts as a fall
+YAW_FALL = 0.2
+#: penetration (m) of a start whose just-touching foot already carries the theory's load (below the
+#: loaded penetrations measured with these contact settings, ~0.4 µm)
+TOUCH_PRELOAD = 1e-7
+#: largest n_steps accepted (a run of ~10⁶ MuJoCo steps per 20 switches at ρ = 0.4 m)
+MAX_STEPS = 1000
+
+
+@dataclasses.dataclass(frozen=True)
+class SpatialWalkResult:
+    """One simulated spatial walk (SI).
+
+    Attributes:
+        t: time (s), shape (K,).
+        theta: θ (rad), the torso's OC direction projected on Y-Z, shape (K,).
+        theta_dot: dθ/dt (rad/s), shape (K,).
+        hip: hip point O (X, Y, Z) (m), shape (K, 3).
+        force: ground force on each foot (world X, Y, Z) (N), shape (K, 2, 3): [:, 0] leg 1 (+d side),
+            [:, 1] leg 2.
+        support: support leg (1 or 2) at each sample, shape (K,).
+        support_ctrl: the support leg's actuator ctrl (hip_x N·m, hip_y N·m, knee N), shape (K, 3);
+            support_ctrl_ff: its feedforward part (the massless theory's −J_Sᵀ R), shape (K, 3).
+        yaw: angle of the torso's x axis from NX (rad), shape (K,) — the unactuated orientation.
+        switch_times: times of the support changes θ = 0 (s), shape (m,).
+        switch_omega: dθ/dt at each switch (rad/s), shape (m,).
+        placements: the foot offset ahead of the hip planned at each switch (m), shape (m + 1,)
+            (the first is the start's).
+        period: mean lateral period over the full cycles between the first and the last switch
+            (s); nan with fewer than 3 switches.
+        forward_speed: mean dX_O/dt over the same whole cycles (m/s); nan likewise.
+        period_theory: theory.walking.period(1, δ, h, ω0·T) in s.
+        gait: the theory's :class:`theory.spatial_walking.Gait` for (ω0, speed).
+        fell: the walk ended early (lift-off of the support foot, O drifting, yaw, servo lost).
+        fall_time (s), fall_reason: when and why, or None / "".
+        feedback_share: rms share of the feedback in the support actuators' ctrl (-).
+        friction_used: max |F_XY|/F_Z of the support foot over the single-support samples (-).
+        min_normal: min F_Z of the support foot over the single-support samples (N).
+        hip_drift: max distance of O from the line Y = 0, Z = H (m).
+        params, contact, provenance: what was run.
+    """
+
+    t: np.ndarray
+    theta: np.ndarray
+    theta_dot: np.ndarray
+    hip: np.ndarray
+    force: np.ndarray
+    support: np.ndarray
+    support_ctrl: np.ndarray
+    support_ctrl_ff: np.ndarray
+    yaw: np.ndarray
+    switch_times: np.ndarray
+    switch_omega: np.ndarray
+    placements: np.ndarray
+    period: float
+    forward_speed: float
+    period_theory: float
+    gait: spatial_walking.Gait
+    fell: bool
+    fall_time: float | None
+    fall_reason: str
+    feedback_share: float
+    friction_used: float
+    min_normal: float
+    hip_drift: float
+    params: standing.BipedParams
+    contact: ContactSettings
+    provenance: dict[str, Any]
+
+    @property
+    def n_switches(self) -> int:
+        """Number of support changes completed."""
+        return int(self.switch_times.size)
+
+
+def foot_forces(model: mujoco.MjModel, data: mujoco.MjData, geoms: tuple[int, ...]) -> np.ndarray:
+    """Ground force on each of ``geoms`` in world coordinates (N), shape (len(geoms), 3).
+
+    MuJoCo's contact frame rows are (normal, tangent1, tangent2), the normal from geom1 to geom2;
+    mj_contactForce gives the force of geom1 on geom2 in that frame (as sim/biped.py): the force on
+    geom2 is +frameᵀf, on geom1 −frameᵀf. The one place this conversion is made for the 3-D model."""
+    out = np.zeros((len(geoms), 3))
+    buf = np.zeros(6)
+    for i in range(data.ncon):
+        con = data.contact[i]
+        if con.exclude != 0 or con.efc_address < 0:
+            continue
+        for k, g in enumerate(geoms):
+            if g in (con.geom1, con.geom2):
+                mujoco.mj_contactForce(model, data, i, buf)
+                world = con.frame.reshape(3, 3).T @ buf[:3]
+                out[k] += world if con.geom2 == g else -world
+    return out
+
+
+def check_inputs(params: Any, omega0: Any, speed: Any, n_steps: Any) -> None:
+    """Typed errors before any MuJoCo call.
+
+    Raises:
+        InvalidParameterError: params not a BipedParams; j ≠ 1 (J_C ≠ 0); omega0 or speed
+            non-finite, bool or not a real number; speed < 0; omega0 = 0; n_steps not an int in
+            [1, MAX_STEPS]; an orbit outside the oscillation region.
+        LiftOffAtStartError: omega0 outside the region of controllability for j = 1.
+    """
+    if not isinstance(params, standing.BipedParams):
+        raise InvalidParameterError(
+            f"params must be a theory.standing.BipedParams; got {type(params).__name__}")
+    spatial_walking.check_point_mass(params.nondimensional()[0])
+    for name, value in (("omega0", omega0), ("speed", speed)):
+        if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer) \
+                or not math.isfinite(value):
+            raise InvalidParameterError(f"{name} must be a finite real number; got {name}={value!r}")
+    if speed < 0:
+        raise InvalidParameterError(f"speed (m/s along +NX) must be >= 0; got speed={speed!r}")
+    if isinstance(n_steps, bool) or not isinstance(n_steps, int | np.integer) \
+            or not 1 <= n_steps <= MAX_STEPS:
+        raise InvalidParameterError(
+            f"n_steps (support switches) must be an integer in [1, {MAX_STEPS}]; got n_steps={n_steps!r}")
+
+
+def _set_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, omega0: float,
+               g: spatial_walking.Gait, support: int, penetration: float, lift: float) -> None:
+    """θ = 0, dθ/dt = ω0, O = (0, 0, H) moving at the entry speed; support foot a ahead pressed
+    ``penetration`` (m) into the floor and still; swing foot a behind, ``lift`` (m) up, still."""
+    radius = float(model.geom("foot1").size[0])
+    length0 = nominal_leg_length(params, radius)
+    swing = 2 if support == 1 else 1
+    a = g.foot_offset
+    data.qpos[:] = 0.0
+    data.qvel[:] = 0.0
+    data.qpos[0:3] = (0.0, 0.0, params.H)
+    data.qpos[3:7] = (1.0, 0.0, 0.0, 0.0)
+    feet = {support: np.array([a, mirror_sign(support) * params.d, radius - penetration - params.H]),
+            swing: np.array([-a, mirror_sign(swing) * params.d, radius + lift - params.H])}
+    for leg, rel in feet.items():
+        ja, jb, s = leg_joints(rel, length0)
+        for name, value in ((f"hip{leg}_x", ja), (f"hip{leg}_y", jb), (f"knee{leg}", s)):
+            data.qpos[qpos_index(model, name)] = value
+    data.qvel[0] = g.entry_speed
+    data.qvel[3] = omega0                     # body-frame angular velocity about x = NX at θ = 0
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_comPos(model, data)
+    jac = np.zeros((3, model.nv))
+    for leg in (1, 2):                       # each foot still: J_leg q̇_leg = −J_root q̇_root
+        mujoco.mj_jacSite(model, data, jac, None, model.site(f"foot{leg}").id)
+        dofs = [dof_index(model, n) for n in (f"hip{leg}_x", f"hip{leg}_y", f"knee{leg}")]
+        data.qvel[dofs] = np.linalg.solve(jac[:, dofs], -jac[:, 0:6] @ data.qvel[0:6])
+    data.time = 0.0
+    data.ctrl[:] = 0.0
+    mujoco.mj_forward(model, data)
+
+
+def _normal_force_excess(model: mujoco.MjModel, data: mujoco.MjData, ctrl: SpatialWalkingController,
+                         expected: float) -> float:
+    """Support foot's normal force under the first control minus the theory's R_z·Mg (N)."""
+    ctrl.control(model, data)
+    ctrl.u_ff.clear()
+    ctrl.u_total.clear()
+    mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
+    geom = model.geom(f"foot{ctrl.support}").id
+    return float(foot_forces(model, data, (geom,))[0, 2]) - expected
+
+
+def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, omega0: float,
+                  g: spatial_walking.Gait, ctrl: SpatialWalkingController, lift: float = 2e-3) -> float:
+    """Pre-load the support foot (Brent on the penetration) so that its first normal force is the
+    theory's R_z(0, ω0)·Mg = (1 − θ'²)·Mg ((1.8) corrected, j = 1): the soft contact starts at the
+    load the servo needs (a zero-penetration start spikes the normal force). The planar walk
+    zeroes the foot's vertical acceleration instead; at speed the moving leg's centripetal terms
+    make that residual positive at every penetration (no root at 1 m/s), the force residual always
+    changes sign. Returns the penetration (m).
+
+    Raises:
+        ModelError: no penetration in [0, 0.05 H] gives that force.
+    """
+    w = omega0 * params.time_scale
+    expected = (1.0 - w * w) * params.M * params.g
+
+    def residual(pen: float) -> float:
+        _set_state(model, data, params, omega0, g, ctrl.support, pen, lift)
+        return _normal_force_excess(model, data, ctrl, expected)
+
+    hi = 0.05 * params.H
+    lo_v = residual(0.0)
+    if lo_v >= 0.0:
+        # the foot just touching already carries the load: MuJoCo's solver gives a touching contact
+        # (a_ref = 0) the force that stops the foot, here at least the theory's (measured excess at
+        # 1 m/s: 3e-5 of it). Start TOUCH_PRELOAD deep so the contact is detected at the first step
+        _set_state(model, data, params, omega0, g, ctrl.support, TOUCH_PRELOAD, lift)
+        return TOUCH_PRELOAD
+    hi_v = residual(hi)
+    if not lo_v * hi_v < 0:
+        raise ModelError(f"no support-foot pre-load in [0, {hi} m] gives the normal force {expected:.4g} N "
+                         f"(excess {lo_v:.3g}, {hi_v:.3g} N)")
+    pen = brentq(residual, 0.0, hi, xtol=1e-15, rtol=1e-14, maxiter=200)
+    _set_state(model, data, params, omega0, g, ctrl.support, pen, lift)
+    return float(pen)
+
+
+def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed: float, n_steps: int, *,
+                             contact: ContactSettings | None = None, gains: ServoGains | None = None,
+                             lead: float = 0.1, clearance: float = 0.03, regulate: bool = True,
+                             orientation_inertia: float | None = None,
+                             allow_inertia: bool = False) -> SpatialWalkResult:
+    """Simulate the spatial walk for ``n_steps`` support switches.
+
+    Args:
+        params: the biped (SI) with J_C = 0 (j = 1); legs weightless, mass params.leg_mass_kg.
+        omega0: dθ/dt at the start θ = 0 (rad/s), nonzero, inside the region of controllability.
+        speed: the asked mean forward speed of the hip (m/s), ≥ 0 (0: walking in place).
+        n_steps: support switches to simulate, an int in [1, MAX_STEPS].
+        contact: MuJoCo settings (default :data:`legval.models.biped_3d.SPATIAL_CONTACT`: the planar
+            biped's chosen ones with a 0.5 mm foot). The foot sphere (radius
+            ``contact.foot_radius``) is fixed to the shin, so it rolls by r per radian of leg
+            rotation: over a stance at speed the contact point S creeps forward by r·Δ(leg pitch)
+            (docs/contact-model.md, "Spatial biped").
+        gains: servo gains (kp, kd of the hip point and rod tilt; swing_omega).
+        lead: the swing foot is down this long before the predicted crossing (s).
+        clearance: swing foot lift (m).
+        regulate: hold the first integral (1.4) by switching-angle offsets (≤ 1e-3 rad).
+        orientation_inertia: Iyy/(Mρ²) = Izz/(Mρ²) of the body (models.biped_3d default).
+        allow_inertia: run a body with J_C > 0 too (j > 1, outside the paper's spatial model; the
+            controller still uses the j = 1 laws) — to measure how far independence breaks.
+
+    Returns:
+        SpatialWalkResult.
+
+    Raises:
+        InvalidParameterError: bad inputs (see :func:`check_inputs`).
+        LiftOffAtStartError: ω0 outside the region of controllability (j = 1).
+        UnreachableFootError: the speed needs a leg longer than the model's limit.
+        ModelError, SimulationDivergedError: the model cannot be built/pre-loaded, or MuJoCo diverged.
+    """
+    if allow_inertia and isinstance(params, standing.BipedParams):
+        law_params = params.replace(J_C=0.0)
+    else:
+        law_params = params
+    check_inputs(law_params, omega0, speed, n_steps)
+    if omega0 == 0:
+        raise InvalidParameterError("omega0 = dtheta/dt at the switch must be nonzero (§5); got omega0=0")
+    contact = SPATIAL_CONTACT if contact is None else contact
+    foot_radius = contact.foot_radius
+    _, delta, h = law_params.nondimensional()
+    T = law_params.time_scale
+    w0 = float(omega0) * T
+    lo, hi = leg_length_limits(params, foot_radius)
+    g = spatial_walking.gait(law_params, float(omega0), float(speed), leg_length_max=hi - 0.01)
+    if g.leg_length_max - 0.03 < lo:
+        raise UnreachableFootError(f"the swing leg cannot retract 3 cm within its length limit {lo:.4g} m")
+    model = build(params, contact, orientation_inertia=orientation_inertia)
+    data = mujoco.MjData(model)
+    ctrl = SpatialWalkingController(model, law_params, support=2 if omega0 > 0 else 1,
+                                    entry_speed=g.entry_speed, gains=gains, lead=lead, clearance=clearance,
+                                    c_target=((1.0 + h) * w0) ** 2 if regulate else None)
+    initial_state(model, data, params, float(omega0), g, ctrl)
+    ctrl.switch_times.clear()
+    ctrl.placements.clear()
+    ctrl.entries.clear()
+    ctrl.start(data, float(omega0))
+    t_max = (n_steps + 0.5) * g.step_time
+    n = int(math.ceil(t_max / model.opt.timestep))
+    geoms = (model.geom("foot1").id, model.geom("foot2").id)
+    tid = model.body("torso").id
+    out = np.full((n + 1, 7), np.nan)
+    force = np.full((n + 1, 2, 3), np.nan)
+    sup_hist = np.zeros(n + 1, dtype=int)
+    u_hist = np.full((n + 1, 2, 3), np.nan)
+    single = np.zeros(n + 1, dtype=bool)
+    drift = 0.0
+    fell, fall_time, reason = False, None, ""
+    k = 0
+    for k in range(n + 1):
+        mujoco.mj_step1(model, data)
+        t = data.time
+        th, thd = body_angle(model, data)
+        yaw = math.atan2(data.xmat[tid][3], data.xmat[tid][0])   # torso x axis in the X-Y plane
+        hip = data.qpos[0:3].copy()
+        try:
+            ctrl.control(model, data)
+        except SimulationDivergedError as exc:
+            fell, fall_time, reason = True, t, f"servo lost its support: {exc}"
+            break
+        u_hist[k] = (ctrl.u_total[-1], ctrl.u_ff[-1])
+        mujoco.mj_step2(model, data)
+        check_finite(model, data)
+        out[k] = (t, th, thd, *hip, yaw)
+        force[k] = foot_forces(model, data, geoms)
+        sup_hist[k] = ctrl.support
+        other = 1 if ctrl.support == 1 else 0
+        single[k] = force[k, other, 2] == 0.0
+        drift = max(drift, math.hypot(hip[1], hip[2] - params.H))
+        last = ctrl.switch_times[-1] if ctrl.switch_times else -math.inf
+        if force[k, ctrl.support - 1, 2] <= 0.0 and t - last > SWITCH_GRACE:
+            fell, fall_time, reason = True, t, "the support foot lifted off (R_z = 0)"
+            break
+        if drift > HIP_DRIFT_FALL:
+            fell, fall_time, reason = True, t, f"the hip point O drifted {drift:.3g} m from Y = 0, Z = H"
+            break
+        if abs(yaw) > YAW_FALL:
+            fell, fall_time, reason = True, t, f"the torso turned {yaw:.3g} rad about the vertical"
+            break
+        if len(ctrl.switch_times) >= n_steps:
+            break
+    m = k + 1
+    keep = np.isfinite(out[:m, 0])
+    out, force, sup_hist, single = out[:m][keep], force[:m][keep], sup_hist[:m][keep], single[:m][keep]
+    u_hist = u_hist[:m][keep]
+    sw = np.asarray(ctrl.switch_times)
+    period = speed_mean = float("nan")
+    if sw.size >= 3:
+        n_cyc = (sw.size - 1) // 2
+        t0, t1 = sw[0], sw[2 * n_cyc]
+        period = float((t1 - t0) / n_cyc)
+        x0, x1 = np.interp([t0, t1], out[:, 0], out[:, 3])
+        speed_mean = float((x1 - x0) / (t1 - t0))
+    idx = np.arange(out.shape[0])
+    f_sup = force[idx, sup_hist - 1]
+    sel = single & (f_sup[:, 2] > 0)
+    fr = float(np.max(np.hypot(f_sup[sel, 0], f_sup[sel, 1]) / f_sup[sel, 2])) if sel.any() else float("nan")
+    min_n = float(np.min(f_sup[single, 2])) if single.any() else float("nan")
+    return SpatialWalkResult(
+        t=out[:, 0], theta=out[:, 1], theta_dot=out[:, 2], hip=out[:, 3:6], force=force, support=sup_hist,
+        support_ctrl=u_hist[:, 0], support_ctrl_ff=u_hist[:, 1],
+        yaw=out[:, 6], switch_times=sw, switch_omega=np.asarray(ctrl.switch_omega),
+        placements=np.asarray(ctrl.placements) * law_params.rho, period=period, forward_speed=speed_mean,
+        period_theory=walking.period(1.0, delta, h, w0, unilateral=False) * T, gait=g, fell=fell,
+        fall_time=fall_time, fall_reason=reason, feedback_share=ctrl.feedback_share(), friction_used=fr,
+        min_normal=min_n, hip_drift=drift, params=params, contact=contact,
+        provenance=provenance(params, omega0=omega0, speed=speed, n_steps=n_steps, contact=contact,
+                              gains=gains, lead=lead, clearance=clearance, regulate=regulate,
+                              orientation_inertia=orientation_inertia, allow_inertia=allow_inertia))

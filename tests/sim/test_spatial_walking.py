@@ -1,0 +1,66 @@
+"""sim.spatial_walking: typed errors, determinism, and a short walk at speed against theory."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from legval.models.contact import ContactSettings
+from legval.sim.spatial_walking import simulate_spatial_walking
+from legval.theory.errors import InvalidParameterError, UnreachableFootError
+from legval.theory.standing import BipedParams
+
+#: a small body (ρ = 0.1 m: T_s = 0.1 s) so a walk takes seconds; δ = 0.5, h = 1 as the study
+SMALL = BipedParams(10.0, 0.1, 0.0, 0.05, 0.1)
+W0 = 0.2 / SMALL.time_scale
+#: dt and foot radius scaled with ρ from the study's (0.1 ms, 0.5 mm at ρ = 0.4 m): the same step
+#: error per unit τ and the same foot rolling r/H
+CI_KW = {"contact": ContactSettings(timestep=5e-5, solref=(2.5e-4, 1.0), foot_radius=1.25e-4)}
+
+
+def test_short_walk_at_speed_follows_theory() -> None:
+    speed = 0.25                        # Froude-similar to 0.5 m/s at ρ = 0.4 m
+    r = simulate_spatial_walking(SMALL, W0, speed, 3, **CI_KW)   # 3: one full cycle after the start
+    assert not r.fell and r.n_switches == 3
+    # the targets of the study: period within 0.5 % of theory.walking.period (j = 1), mean forward
+    # speed within 1 % of the asked one; the measured errors (−0.15 %, −0.8 % at ρ = 0.4 m) are
+    # MuJoCo's first-order step error (they halve with dt, docs/contact-model.md)
+    assert r.period == pytest.approx(r.period_theory, rel=5e-3)
+    assert r.forward_speed == pytest.approx(speed, rel=1e-2)
+    # servo: O held on Y = 0, Z = H to far below the foot size (1 µm)
+    assert r.hip_drift < 1e-6
+    # the unilateral contact holds with margin: theory's min R_z = 1 − θ'² ≈ 0.96 Mg at the switches
+    assert r.min_normal > 0.9 * SMALL.M * SMALL.g
+    # friction used vs the geometric law |R_XY|/R_Z = |C − S|_XY/Z_C: 3 % (soft-contact hand-over
+    # transients, measured +1.1 % at ρ = 0.4 m)
+    assert r.friction_used == pytest.approx(r.gait.friction_at_speed, rel=3e-2)
+
+
+def test_two_runs_are_bit_identical() -> None:
+    a = simulate_spatial_walking(SMALL, W0, 0.25, 1)
+    b = simulate_spatial_walking(SMALL, W0, 0.25, 1)
+    for name in ("t", "theta", "theta_dot", "hip", "force", "switch_times"):
+        assert np.array_equal(getattr(a, name), getattr(b, name)), name
+
+
+@pytest.mark.parametrize("kwargs, error, match", [
+    ({"params": SMALL.replace(J_C=0.01)}, InvalidParameterError, "J_C = 0"),
+    ({"speed": 50.0}, UnreachableFootError, "length limit"),
+    ({"omega0": 0.9 / SMALL.time_scale}, InvalidParameterError, "oscillation region"),
+    ({"omega0": math.nan}, InvalidParameterError, "omega0"),
+    ({"omega0": True}, InvalidParameterError, "omega0"),
+    ({"speed": math.inf}, InvalidParameterError, "speed"),
+    ({"speed": -1.0}, InvalidParameterError, "speed"),
+    ({"n_steps": 0}, InvalidParameterError, "n_steps"),
+    ({"n_steps": 10**6}, InvalidParameterError, "n_steps"),
+    ({"n_steps": 2.0}, InvalidParameterError, "n_steps"),
+    ({"n_steps": True}, InvalidParameterError, "n_steps"),
+    ({"params": "biped"}, InvalidParameterError, "BipedParams"),
+])
+def test_typed_errors(kwargs: dict, error: type, match: str) -> None:
+    args = {"params": SMALL, "omega0": W0, "speed": 0.25, "n_steps": 2} | kwargs
+    with pytest.raises(error, match=match):
+        simulate_spatial_walking(args["params"], args["omega0"], args["speed"], args["n_steps"])
+    assert issubclass(error, ValueError)
