@@ -33,6 +33,8 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str]] = {
     ("standing",): ("legval.experiments.biped.standing",
                     "biped on one leg in MuJoCo vs theory (R_z, lift-off)"),
     ("walking",): ("legval.experiments.biped.walking", "walking in place in MuJoCo vs the glued portrait"),
+    ("spatial",): ("legval.experiments.biped.spatial",
+                   "the point-mass biped walking along NX in 3-D vs walking in place (j = 1)"),
     ("bench",): ("legval.experiments.bench.cli", "speed benchmarks, each with its baseline"),
     ("atlas", "static"): ("legval.experiments.leg.atlas",
                           "sweep the F*(x) atlas over leg parameters (resumable)"),

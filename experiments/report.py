@@ -36,6 +36,7 @@ SECTIONS: tuple[tuple[str, tuple[str, ...], str], ...] = (
     ("standing-claims", ("claims", "standing"), "Beletsky & Golubitskaya — claims ledger"),
     ("standing", ("standing",), "Biped on one leg in MuJoCo: balance, R_z, lift-off"),
     ("walking", ("walking",), "Walking in place in MuJoCo"),
+    ("spatial", ("spatial",), "Spatial walk along NX in MuJoCo (j = 1): lateral motion vs walking in place"),
 )
 
 _DOCS = ("equations.md", "errata.md", "contact-model.md")

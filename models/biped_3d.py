@@ -33,6 +33,8 @@ from legval.theory.errors import InvalidParameterError, ModelError
 POINT_INERTIA = 1e-6
 #: Iyy/(Mρ²) = Izz/(Mρ²) of the body (the inertia that holds its orientation about S→C)
 ORIENTATION_INERTIA = 0.1
+#: share of each leg's mass at its foot (the rest at the hip O); see :func:`build`
+FOOT_MASS_SHARE = 0.5
 #: longest leg over the nominal in-place length L0 = |O − (0, d, r)| (the slide's upper limit)
 LEG_STRETCH = 1.5
 #: shortest leg over L0 (the slide's lower limit; the swing leg retracts a few cm)
@@ -41,8 +43,18 @@ LEG_SHRINK = 0.5
 #: per radian of leg pitch and the contact point S creeps forward by r·Δβ over a stance at speed
 #: (measured: −5.5 % of the mean speed at r = 1 cm, 0.5 m/s; docs/contact-model.md "Spatial biped")
 SPATIAL_FOOT_RADIUS = 5e-4
-#: the spatial biped's contact settings: the planar biped's chosen ones with the small foot
-SPATIAL_CONTACT = ContactSettings(name="spatial", foot_radius=SPATIAL_FOOT_RADIUS)
+#: solimp dmax = dmin of the spatial biped's contact. MuJoCo's constraint dynamics leave out the
+#: term J̇q̇: the support foot, a point of a leg pivoting about the moving hip, has a centripetal
+#: acceleration ≈ v²H/L² upwards (v the hip's speed relative to the foot, L the leg length),
+#: which only the soft contact's leak (1 − dmax)·N/m_foot can hold down. At 0.9999 (the planar
+#: biped's) the leak is 1.9 m/s² and the foot floats off at the start of any walk faster than
+#: 0.85 m/s (measured J̇q̇ on the normal 2.5 m/s² at 1 m/s, 11.8 at 2.5 m/s); 0.999 holds it to
+#: 18.8 m/s², past the legs' length limit (docs/contact-model.md, "Spatial biped")
+SPATIAL_DMAX = 0.999
+#: the spatial biped's contact settings: the planar biped's chosen ones with the small foot and
+#: :data:`SPATIAL_DMAX`
+SPATIAL_CONTACT = ContactSettings(name="spatial", foot_radius=SPATIAL_FOOT_RADIUS,
+                                  solimp=(SPATIAL_DMAX, SPATIAL_DMAX, 5e-4, 0.5, 2.0))
 #: radius (m) of the small spheres that carry each half of a leg's mass (for their inertia)
 _MASS_SPHERE_RADIUS = 0.01
 
@@ -97,7 +109,7 @@ def _set_point_mass(body: Any, mass: float, pos: tuple[float, float, float]) -> 
 
 
 def build_spec(params: Any, contact: ContactSettings | None = None, *,
-               orientation_inertia: float | None = None) -> mujoco.MjSpec:
+               orientation_inertia: float | None = None, foot_share: float | None = None) -> mujoco.MjSpec:
     """The edited :class:`mujoco.MjSpec` of the spatial biped for ``params`` (see :func:`build`)."""
     contact = SPATIAL_CONTACT if contact is None else contact
     foot_radius = contact.foot_radius
@@ -119,10 +131,12 @@ def build_spec(params: Any, contact: ContactSettings | None = None, *,
 
     length = nominal_leg_length(params, foot_radius)
     lo, hi = leg_length_limits(params, foot_radius)
-    half = 0.5 * params.leg_mass_kg
+    share = FOOT_MASS_SHARE if foot_share is None else foot_share
+    if not (isinstance(share, int | float) and not isinstance(share, bool) and 0 < share < 1):
+        raise InvalidParameterError(f"foot_share must be a number in (0, 1); got foot_share={share!r}")
     for k in (1, 2):
-        _set_point_mass(spec.body(f"leg{k}"), half, (0.0, 0.0, 0.0))
-        _set_point_mass(spec.body(f"shin{k}"), half, (0.0, 0.0, -length))
+        _set_point_mass(spec.body(f"leg{k}"), (1.0 - share) * params.leg_mass_kg, (0.0, 0.0, 0.0))
+        _set_point_mass(spec.body(f"shin{k}"), share * params.leg_mass_kg, (0.0, 0.0, -length))
         for body in (f"leg{k}", f"shin{k}"):
             spec.body(body).gravcomp = 1.0   # weightless legs: only their small inertia remains
         spec.joint(f"knee{k}").range = (lo - length, hi - length)
@@ -143,7 +157,7 @@ def build_spec(params: Any, contact: ContactSettings | None = None, *,
 
 
 def build(params: Any, contact: ContactSettings | None = None, *,
-          orientation_inertia: float | None = None) -> mujoco.MjModel:
+          orientation_inertia: float | None = None, foot_share: float | None = None) -> mujoco.MjModel:
     """Compile the spatial biped for ``params``.
 
     Args:
@@ -165,7 +179,8 @@ def build(params: Any, contact: ContactSettings | None = None, *,
             walk needs a support shift).
         ModelError: H too small for the foot.
     """
-    return build_spec(params, contact, orientation_inertia=orientation_inertia).compile()
+    return build_spec(params, contact, orientation_inertia=orientation_inertia,
+                      foot_share=foot_share).compile()
 
 
 def foot_direction(a: float, b: float) -> np.ndarray:

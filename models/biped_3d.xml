@@ -32,7 +32,7 @@
 
   Units: SI (m, kg, s, N, N*m); angles in radians.
   Contact settings: those of the planar biped (models/contact.py ContactSettings): elliptic cone,
-  impratio 100, dt 0.1 ms, implicitfast, solref 0.5 ms, stiff solimp.
+  impratio 100, dt 0.1 ms, implicitfast, solref 0.5 ms, solimp dmax 0.999 (models/biped_3d.py SPATIAL_DMAX).
 -->
 <mujoco model="biped_3d">
   <compiler angle="radian" autolimits="true"/>
@@ -45,7 +45,7 @@
 
   <default>
     <!-- solref (s, -); solimp (-); condim 3: sliding friction only, the paper's point contact -->
-    <geom condim="3" solref="0.0005 1" solimp="0.9999 0.9999 0.0005 0.5 2" friction="10 0 0"
+    <geom condim="3" solref="0.0005 1" solimp="0.999 0.999 0.0005 0.5 2" friction="10 0 0"
           contype="0" conaffinity="0"/>
     <joint damping="0" armature="0"/>
     <default class="visual">

@@ -49,9 +49,6 @@ from legval.theory.errors import (
 
 #: the torso's x axis (the lateral hinge) turned farther than this (rad) from NX counts as a fall
 YAW_FALL = 0.2
-#: penetration (m) of a start whose just-touching foot already carries the theory's load (below the
-#: loaded penetrations measured with these contact settings, ~0.4 µm)
-TOUCH_PRELOAD = 1e-7
 #: largest n_steps accepted (a run of ~10⁶ MuJoCo steps per 20 switches at ρ = 0.4 m)
 MAX_STEPS = 1000
 
@@ -71,6 +68,7 @@ class SpatialWalkResult:
         support_ctrl: the support leg's actuator ctrl (hip_x N·m, hip_y N·m, knee N), shape (K, 3);
             support_ctrl_ff: its feedforward part (the massless theory's −J_Sᵀ R), shape (K, 3).
         yaw: angle of the torso's x axis from NX (rad), shape (K,) — the unactuated orientation.
+        qpos: MuJoCo's generalized positions at each sample, shape (K, nq) (for rendering).
         switch_times: times of the support changes θ = 0 (s), shape (m,).
         switch_omega: dθ/dt at each switch (rad/s), shape (m,).
         placements: the foot offset ahead of the hip planned at each switch (m), shape (m + 1,)
@@ -98,6 +96,7 @@ class SpatialWalkResult:
     support_ctrl: np.ndarray
     support_ctrl_ff: np.ndarray
     yaw: np.ndarray
+    qpos: np.ndarray
     switch_times: np.ndarray
     switch_omega: np.ndarray
     placements: np.ndarray
@@ -190,8 +189,9 @@ def _set_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.Bipe
     mujoco.mj_kinematics(model, data)
     mujoco.mj_comPos(model, data)
     jac = np.zeros((3, model.nv))
-    for leg in (1, 2):                       # each foot still: J_leg q̇_leg = −J_root q̇_root
-        mujoco.mj_jacSite(model, data, jac, None, model.site(f"foot{leg}").id)
+    for leg in (1, 2):                       # each foot's lowest point still: J_leg q̇_leg = −J_root q̇_root
+        point = data.site_xpos[model.site(f"foot{leg}").id] - np.array([0.0, 0.0, radius])
+        mujoco.mj_jac(model, data, jac, None, point, model.body(f"shin{leg}").id)
         dofs = [dof_index(model, n) for n in (f"hip{leg}_x", f"hip{leg}_y", f"knee{leg}")]
         data.qvel[dofs] = np.linalg.solve(jac[:, dofs], -jac[:, 0:6] @ data.qvel[0:6])
     data.time = 0.0
@@ -199,49 +199,59 @@ def _set_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.Bipe
     mujoco.mj_forward(model, data)
 
 
-def _normal_force_excess(model: mujoco.MjModel, data: mujoco.MjData, ctrl: SpatialWalkingController,
-                         expected: float) -> float:
-    """Support foot's normal force under the first control minus the theory's R_z·Mg (N)."""
+def foot_normal_acceleration(model: mujoco.MjModel, data: mujoco.MjData, ctrl: SpatialWalkingController
+                             ) -> tuple[float, float]:
+    """(a_n, a_Jdot) of the support foot's contact point under the controller's first control (m/s²).
+
+    a_n = n·(J q̈ + J̇ q̇) is the point's true normal acceleration (n = +Z): the quantity the soft
+    contact drives to zero in steady contact. a_Jdot = n·J̇ q̇ is its velocity-product part, which
+    MuJoCo's constraint dynamics leave out: for a leg pivoting about a moving hip it is the foot's
+    centripetal acceleration ≈ v²H/L² upwards, and only the contact's leak (1 − dmax)·N/m_foot
+    holds the foot down against it. NaN, NaN without a contact on the support foot."""
     ctrl.control(model, data)
     ctrl.u_ff.clear()
     ctrl.u_total.clear()
     mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
     geom = model.geom(f"foot{ctrl.support}").id
-    return float(foot_forces(model, data, (geom,))[0, 2]) - expected
+    body = model.body(f"shin{ctrl.support}").id
+    jac = np.zeros((3, model.nv))
+    jdot = np.zeros((3, model.nv))
+    for i in range(data.ncon):
+        con = data.contact[i]
+        if geom in (con.geom1, con.geom2) and con.exclude == 0 and con.efc_address >= 0:
+            mujoco.mj_jac(model, data, jac, None, con.pos, body)
+            mujoco.mj_jacDot(model, data, jdot, None, con.pos, body)
+            a_jdot = float((jdot @ data.qvel)[2])
+            return float((jac @ data.qacc)[2]) + a_jdot, a_jdot
+    return float("nan"), float("nan")
 
 
 def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, omega0: float,
                   g: spatial_walking.Gait, ctrl: SpatialWalkingController, lift: float = 2e-3) -> float:
-    """Pre-load the support foot (Brent on the penetration) so that its first normal force is the
-    theory's R_z(0, ω0)·Mg = (1 − θ'²)·Mg ((1.8) corrected, j = 1): the soft contact starts at the
-    load the servo needs (a zero-penetration start spikes the normal force). The planar walk
-    zeroes the foot's vertical acceleration instead; at speed the moving leg's centripetal terms
-    make that residual positive at every penetration (no root at 1 m/s), the force residual always
-    changes sign. Returns the penetration (m).
+    """Pre-load the support foot (Brent on the penetration) so that its contact point's true normal
+    acceleration under the first control is zero (:func:`foot_normal_acceleration`): the soft
+    contact starts in its steady state, as the planar walk's pre-load. Returns the penetration (m).
 
     Raises:
-        ModelError: no penetration in [0, 0.05 H] gives that force.
+        ModelError: no penetration in (0, 0.05 H] holds the foot: its centripetal acceleration
+            exceeds the contact's leak (the walk is too fast for these contact settings; the
+            message gives both).
     """
-    w = omega0 * params.time_scale
-    expected = (1.0 - w * w) * params.M * params.g
-
     def residual(pen: float) -> float:
         _set_state(model, data, params, omega0, g, ctrl.support, pen, lift)
-        return _normal_force_excess(model, data, ctrl, expected)
+        return foot_normal_acceleration(model, data, ctrl)[0]
 
-    hi = 0.05 * params.H
-    lo_v = residual(0.0)
-    if lo_v >= 0.0:
-        # the foot just touching already carries the load: MuJoCo's solver gives a touching contact
-        # (a_ref = 0) the force that stops the foot, here at least the theory's (measured excess at
-        # 1 m/s: 3e-5 of it). Start TOUCH_PRELOAD deep so the contact is detected at the first step
-        _set_state(model, data, params, omega0, g, ctrl.support, TOUCH_PRELOAD, lift)
-        return TOUCH_PRELOAD
-    hi_v = residual(hi)
+    lo, hi = 1e-12, 0.05 * params.H
+    lo_v, hi_v = residual(lo), residual(hi)
     if not lo_v * hi_v < 0:
-        raise ModelError(f"no support-foot pre-load in [0, {hi} m] gives the normal force {expected:.4g} N "
-                         f"(excess {lo_v:.3g}, {hi_v:.3g} N)")
-    pen = brentq(residual, 0.0, hi, xtol=1e-15, rtol=1e-14, maxiter=200)
+        _set_state(model, data, params, omega0, g, ctrl.support, lo, lift)
+        _, a_jdot = foot_normal_acceleration(model, data, ctrl)
+        raise ModelError(
+            f"no support-foot pre-load in [{lo:g}, {hi:g}] m holds the foot at the start: its normal "
+            f"acceleration is {lo_v:.4g} .. {hi_v:.4g} m/s^2, of which J'q' = {a_jdot:.4g} m/s^2 (the "
+            "foot's centripetal acceleration about the moving hip, which MuJoCo's soft contact holds "
+            "only up to (1 - dmax) N/m_foot: lower solimp dmax or the speed)")
+    pen = brentq(residual, lo, hi, xtol=1e-15, rtol=1e-12, maxiter=200)
     _set_state(model, data, params, omega0, g, ctrl.support, pen, lift)
     return float(pen)
 
@@ -249,7 +259,7 @@ def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.B
 def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed: float, n_steps: int, *,
                              contact: ContactSettings | None = None, gains: ServoGains | None = None,
                              lead: float = 0.1, clearance: float = 0.03, regulate: bool = True,
-                             orientation_inertia: float | None = None,
+                             orientation_inertia: float | None = None, foot_share: float | None = None,
                              allow_inertia: bool = False) -> SpatialWalkResult:
     """Simulate the spatial walk for ``n_steps`` support switches.
 
@@ -268,6 +278,7 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
         clearance: swing foot lift (m).
         regulate: hold the first integral (1.4) by switching-angle offsets (≤ 1e-3 rad).
         orientation_inertia: Iyy/(Mρ²) = Izz/(Mρ²) of the body (models.biped_3d default).
+        foot_share: the share of each leg's mass at its foot (models.biped_3d.FOOT_MASS_SHARE).
         allow_inertia: run a body with J_C > 0 too (j > 1, outside the paper's spatial model; the
             controller still uses the j = 1 laws) — to measure how far independence breaks.
 
@@ -296,7 +307,7 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     g = spatial_walking.gait(law_params, float(omega0), float(speed), leg_length_max=hi - 0.01)
     if g.leg_length_max - 0.03 < lo:
         raise UnreachableFootError(f"the swing leg cannot retract 3 cm within its length limit {lo:.4g} m")
-    model = build(params, contact, orientation_inertia=orientation_inertia)
+    model = build(params, contact, orientation_inertia=orientation_inertia, foot_share=foot_share)
     data = mujoco.MjData(model)
     ctrl = SpatialWalkingController(model, law_params, support=2 if omega0 > 0 else 1,
                                     entry_speed=g.entry_speed, gains=gains, lead=lead, clearance=clearance,
@@ -306,7 +317,12 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     ctrl.placements.clear()
     ctrl.entries.clear()
     ctrl.start(data, float(omega0))
-    t_max = (n_steps + 0.5) * g.step_time
+    step = g.step_time
+    if allow_inertia:                 # the body's own j sets its period (longer than the j = 1 laws')
+        j_own, _, _ = params.nondimensional()
+        step = max(step, walking.step_time(j_own, delta, h, float(omega0) * params.time_scale,
+                                           unilateral=False) * params.time_scale)
+    t_max = (n_steps + 0.5) * step
     n = int(math.ceil(t_max / model.opt.timestep))
     geoms = (model.geom("foot1").id, model.geom("foot2").id)
     tid = model.body("torso").id
@@ -314,6 +330,7 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     force = np.full((n + 1, 2, 3), np.nan)
     sup_hist = np.zeros(n + 1, dtype=int)
     u_hist = np.full((n + 1, 2, 3), np.nan)
+    q_hist = np.full((n + 1, model.nq), np.nan)
     single = np.zeros(n + 1, dtype=bool)
     drift = 0.0
     fell, fall_time, reason = False, None, ""
@@ -324,6 +341,7 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
         th, thd = body_angle(model, data)
         yaw = math.atan2(data.xmat[tid][3], data.xmat[tid][0])   # torso x axis in the X-Y plane
         hip = data.qpos[0:3].copy()
+        q_hist[k] = data.qpos
         try:
             ctrl.control(model, data)
         except SimulationDivergedError as exc:
@@ -353,7 +371,7 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     m = k + 1
     keep = np.isfinite(out[:m, 0])
     out, force, sup_hist, single = out[:m][keep], force[:m][keep], sup_hist[:m][keep], single[:m][keep]
-    u_hist = u_hist[:m][keep]
+    u_hist, q_hist = u_hist[:m][keep], q_hist[:m][keep]
     sw = np.asarray(ctrl.switch_times)
     period = speed_mean = float("nan")
     if sw.size >= 3:
@@ -370,11 +388,12 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     return SpatialWalkResult(
         t=out[:, 0], theta=out[:, 1], theta_dot=out[:, 2], hip=out[:, 3:6], force=force, support=sup_hist,
         support_ctrl=u_hist[:, 0], support_ctrl_ff=u_hist[:, 1],
-        yaw=out[:, 6], switch_times=sw, switch_omega=np.asarray(ctrl.switch_omega),
+        yaw=out[:, 6], qpos=q_hist, switch_times=sw, switch_omega=np.asarray(ctrl.switch_omega),
         placements=np.asarray(ctrl.placements) * law_params.rho, period=period, forward_speed=speed_mean,
         period_theory=walking.period(1.0, delta, h, w0, unilateral=False) * T, gait=g, fell=fell,
         fall_time=fall_time, fall_reason=reason, feedback_share=ctrl.feedback_share(), friction_used=fr,
         min_normal=min_n, hip_drift=drift, params=params, contact=contact,
         provenance=provenance(params, omega0=omega0, speed=speed, n_steps=n_steps, contact=contact,
                               gains=gains, lead=lead, clearance=clearance, regulate=regulate,
-                              orientation_inertia=orientation_inertia, allow_inertia=allow_inertia))
+                              orientation_inertia=orientation_inertia, foot_share=foot_share,
+                              allow_inertia=allow_inertia))

@@ -184,3 +184,68 @@ def walking_video(path: str | Path, *, kind: str = "4", fraction: float = 0.4, s
     summary = (f"type {kind}: {sw.size} switches, mean step {measured:.5g} s vs quadrature {step:.5g} s"
                + (" (fell)" if fell else ""))
     return finish(rec, path, fps, float(d.time), summary, numbers)
+
+
+# --------------------------------------------------------------------------------------------
+# The spatial walk (§5, last paragraph): walking along NX, the support leg highlighted
+# --------------------------------------------------------------------------------------------
+
+def spatial_video(path: str | Path, *, body: str = "1", walk_speed: float = 1.0, switches: int = 4,
+                  width: int = 640, height: int = 480, fps: float = 30.0, speed: float = 0.5) -> VideoInfo:
+    """The point-mass biped walking along NX (``legval.sim.spatial_walking``).
+
+    The body ``body`` of :data:`legval.experiments.biped.cases.SPATIAL_BODIES` walks ``switches``
+    support changes at the asked mean speed ``walk_speed`` (m/s); the video plays at ``speed``
+    sim seconds per video second. The camera follows the body from the side and a little behind;
+    the support leg is highlighted and the ground force on each loaded foot drawn (units Mg). On
+    screen: θ, the hip's X and dX/dt, the switch count, the measured mean speed so far and the
+    lateral half period beside the theory's step time.
+    """
+    from legval.experiments.biped.cases import spatial_body
+    from legval.models.biped_3d import build
+    from legval.sim.render import render_states
+    from legval.sim.spatial_walking import simulate_spatial_walking
+
+    params, omega0 = spatial_body(body)
+    r = simulate_spatial_walking(params, omega0, walk_speed, switches)
+    model = build(params, r.contact)
+    step = 0.5 * r.period_theory
+    idx = np.unique(np.searchsorted(r.t, np.arange(r.t[0], r.t[-1], speed / fps)))
+    idx = idx[idx < r.t.size]
+    vx = np.gradient(r.hip[:, 0], r.t)
+    mg, scale = params.M * params.g, 0.3 * params.H      # N; m per Mg
+    radius = float(model.geom("foot1").size[0])
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+    cam.trackbodyid = model.body("torso").id
+    cam.distance, cam.azimuth, cam.elevation = 2.2, -120.0, -15.0
+
+    def overlay(k: int, dd: mujoco.MjData) -> Overlay:
+        i = int(idx[k])
+        leg = int(r.support[i])
+        sw = r.switch_times[r.switch_times <= r.t[i]]
+        half = f"{sw[-1] - sw[-2]:.4f} s" if sw.size >= 2 else "-"
+        mean = (r.hip[i, 0] - r.hip[0, 0]) / (r.t[i] - r.t[0]) if r.t[i] > r.t[0] else 0.0
+        text = [f"Beletsky & Golubitskaya spatial walk: body {body}, {walk_speed:g} m/s asked",
+                f"support leg {leg} (highlighted); switches {sw.size}",
+                f"t = {r.t[i]:.3f} s, theta = {r.theta[i]:+.4f} rad, X = {r.hip[i, 0]:.3f} m",
+                f"dX/dt = {vx[i]:.3f} m/s, mean so far {mean:.3f} m/s",
+                f"last half period {half}, theory {step:.4f} s"]
+        arrows = []
+        for k2 in (1, 2):
+            f = r.force[i, k2 - 1] / mg
+            if f[2] > 0:
+                foot = dd.site_xpos[model.site(f"foot{k2}").id] - [0.0, 0.0, radius]
+                arrows.append(Arrow(foot, f * scale, width=0.006))
+        return Overlay(text=text, arrows=tuple(arrows),
+                       highlight=(f"thigh{leg}", f"shank{leg}", f"foot{leg}"))
+
+    frames = render_states(model, r.qpos[idx], overlay, width=width, height=height, camera=cam)
+    rec = VideoRecorder(model, width, height, fps=fps, speed=speed)
+    rec.frames.extend(frames)
+    numbers = ({"switches": float(r.n_switches), "period": r.period, "period_theory": r.period_theory,
+                "forward_speed": r.forward_speed, "asked_speed": walk_speed, "fell": float(r.fell)},)
+    summary = (f"body {body} at {walk_speed:g} m/s: {r.n_switches} switches, period {r.period:.5g} s vs "
+               f"theory {r.period_theory:.5g} s, mean speed {r.forward_speed:.4g} m/s"
+               + (" (fell)" if r.fell else ""))
+    return finish(rec, path, fps, float(r.t[-1]), summary, numbers)

@@ -57,7 +57,7 @@ def test_video_option_is_a_no_op_without_video(tmp_path):
         write_from_args(leg_video, args)
 
 
-@pytest.mark.parametrize("command", ["friction", "standing", "walking"])
+@pytest.mark.parametrize("command", ["friction", "standing", "walking", "spatial"])
 def test_experiment_command_takes_video_option(command):
     from legval.experiments import commands as cli
 
@@ -89,3 +89,13 @@ def test_walking_video_shows_the_walk_at_the_quadrature_step_time(tmp_path):
     assert walk["fell"] == 0.0 and walk["switches"] >= 2, walk
     # the walking target: the period (here one step, switch to switch) within 0.5 % of the quadrature
     assert abs(walk["step_time"] / walk["step_time_theory"] - 1) < 5e-3, walk
+
+
+def test_spatial_video_follows_the_walk_forward(tmp_path):
+    from legval.experiments.biped.video import spatial_video
+
+    info = spatial_video(tmp_path / "spatial.mp4", switches=1, width=W, height=H, fps=10, speed=0.5)
+    frames, _ = read_video(info.path)
+    assert len(frames) == info.frames and np.all(frames.reshape(len(frames), -1).std(axis=1) > 10)
+    (walk,) = info.numbers
+    assert walk["fell"] == 0.0 and walk["switches"] == 1, walk

@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from legval.models.contact import ContactSettings
+from legval.models.biped_3d import SPATIAL_CONTACT
 from legval.sim.spatial_walking import simulate_spatial_walking
-from legval.theory.errors import InvalidParameterError, UnreachableFootError
+from legval.theory.errors import InvalidParameterError, ModelError, UnreachableFootError
 from legval.theory.standing import BipedParams
 
 #: a small body (ρ = 0.1 m: T_s = 0.1 s) so a walk takes seconds; δ = 0.5, h = 1 as the study
@@ -17,7 +17,7 @@ SMALL = BipedParams(10.0, 0.1, 0.0, 0.05, 0.1)
 W0 = 0.2 / SMALL.time_scale
 #: dt and foot radius scaled with ρ from the study's (0.1 ms, 0.5 mm at ρ = 0.4 m): the same step
 #: error per unit τ and the same foot rolling r/H
-CI_KW = {"contact": ContactSettings(timestep=5e-5, solref=(2.5e-4, 1.0), foot_radius=1.25e-4)}
+CI_KW = {"contact": SPATIAL_CONTACT.replace(timestep=5e-5, solref=(2.5e-4, 1.0), foot_radius=1.25e-4)}
 
 
 def test_short_walk_at_speed_follows_theory() -> None:
@@ -64,3 +64,24 @@ def test_typed_errors(kwargs: dict, error: type, match: str) -> None:
     with pytest.raises(error, match=match):
         simulate_spatial_walking(args["params"], args["omega0"], args["speed"], args["n_steps"])
     assert issubclass(error, ValueError)
+
+
+def test_the_planar_contact_cannot_hold_the_foot_at_speed():
+    """MuJoCo's constraint dynamics leave out J̇q̇: the support foot's centripetal acceleration
+    about the moving hip (≈ 2.5 m/s² upwards at 1 m/s for the ρ = 0.4 m body) exceeds the leak
+    (1 − dmax)·N/m_foot = 1.9 m/s² of the planar biped's solimp 0.9999, so no pre-load holds the
+    foot; SPATIAL_CONTACT's 0.999 (leak 19 m/s²) does. A typed error before the walk."""
+    from legval.models.biped_3d import SPATIAL_DMAX
+
+    body = BipedParams(10.0, 0.4, 0.0, 0.2, 0.4)
+    planar = SPATIAL_CONTACT.replace(solimp=(0.9999, 0.9999, 5e-4, 0.5, 2.0))
+    with pytest.raises(ModelError, match="centripetal"):
+        simulate_spatial_walking(body, 0.2 / body.time_scale, 1.0, 1, contact=planar)
+    assert SPATIAL_CONTACT.solimp[:2] == (SPATIAL_DMAX, SPATIAL_DMAX)
+
+
+def test_the_facade_exports_it():
+    import legval
+
+    assert legval.simulate_spatial_walking is simulate_spatial_walking
+    assert "simulate_spatial_walking" in legval.__all__
