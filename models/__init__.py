@@ -1,4 +1,4 @@
-"""Canonical MJCF models (``two_link_leg.xml``, ``biped.xml``) and MjSpec builders."""
+"""Canonical MJCF models (``two_link_leg.xml``, ``biped.xml``, ``biped_3d.xml``) and MjSpec builders."""
 
 from importlib import resources
 

@@ -12,10 +12,11 @@ from legval.sim.spatial_walking import simulate_spatial_walking
 from legval.theory.errors import InvalidParameterError, ModelError, UnreachableFootError
 from legval.theory.standing import BipedParams
 
-#: a small body (ρ = 0.1 m: T_s = 0.1 s) so a walk takes seconds; δ = 0.5, h = 1 as the study
+#: a small body (ρ = 0.1 m: T_s = 0.1 s) so a walk takes seconds; δ = 0.5, h = 1 as legval spatial's
+#: type-1° body
 SMALL = BipedParams(10.0, 0.1, 0.0, 0.05, 0.1)
 W0 = 0.2 / SMALL.time_scale
-#: dt and foot radius scaled with ρ from the study's (0.1 ms, 0.5 mm at ρ = 0.4 m): the same step
+#: dt and foot radius scaled with ρ from legval spatial's (0.1 ms, 0.5 mm at ρ = 0.4 m): the same step
 #: error per unit τ and the same foot rolling r/H
 CI_KW = {"contact": SPATIAL_CONTACT.replace(timestep=5e-5, solref=(2.5e-4, 1.0), foot_radius=1.25e-4)}
 
@@ -24,9 +25,10 @@ def test_short_walk_at_speed_follows_theory() -> None:
     speed = 0.25                        # Froude-similar to 0.5 m/s at ρ = 0.4 m
     r = simulate_spatial_walking(SMALL, W0, speed, 3, **CI_KW)   # 3: one full cycle after the start
     assert not r.fell and r.n_switches == 3
-    # the targets of the study: period within 0.5 % of theory.walking.period (j = 1), mean forward
-    # speed within 1 % of the asked one; the measured errors (−0.15 %, −0.8 % at ρ = 0.4 m) are
-    # MuJoCo's first-order step error (they halve with dt, docs/contact-model.md)
+    # the targets of legval spatial: period within 0.5 % of theory.walking.period (j = 1), mean
+    # forward speed within 1 % of the asked one; measured there (ρ = 0.4 m, 22 switches) −0.1 % and
+    # −0.6 … −0.8 %: MuJoCo's first-order step (both about halve at half the step) and the rolling
+    # foot (docs/contact-model.md, "Spatial biped")
     assert r.period == pytest.approx(r.period_theory, rel=5e-3)
     assert r.forward_speed == pytest.approx(speed, rel=1e-2)
     # servo: O held on Y = 0, Z = H to far below the foot size (1 µm)
@@ -34,14 +36,14 @@ def test_short_walk_at_speed_follows_theory() -> None:
     # the unilateral contact holds with margin: theory's min R_z = 1 − θ'² ≈ 0.96 Mg at the switches
     assert r.min_normal > 0.9 * SMALL.M * SMALL.g
     # friction used vs the geometric law |R_XY|/R_Z = |C − S|_XY/Z_C: 3 % (soft-contact hand-over
-    # transients, measured +1.1 % at ρ = 0.4 m)
+    # transients, measured +1 … +2 % at ρ = 0.4 m up to 2 m/s)
     assert r.friction_used == pytest.approx(r.gait.friction_at_speed, rel=3e-2)
 
 
 def test_two_runs_are_bit_identical() -> None:
     a = simulate_spatial_walking(SMALL, W0, 0.25, 1)
     b = simulate_spatial_walking(SMALL, W0, 0.25, 1)
-    for name in ("t", "theta", "theta_dot", "hip", "force", "switch_times"):
+    for name in ("t", "theta", "theta_dot", "hip", "force", "qpos", "switch_times"):
         assert np.array_equal(getattr(a, name), getattr(b, name)), name
 
 
