@@ -11,7 +11,7 @@
   :func:`theory.standing.fig5_region` (strip 1°–3° + letter), strips solid, portraits dashed.
 * ``fig6``, ``fig7`` — regions R_z > 0 in the strips 2°б, 2°в (Fig. 6) and 3°в (Fig. 7).
 
-Every figure states its parameters. Outputs: ``figN.png``/``.svg``, ``fig2_regimes.csv`` (the
+Every figure states its parameters. Outputs: ``figN.png``/``.svg``, ``fig2_regimes.csv.gz`` (the
 plotted classification grid; line 1 ``# provenance: {json}``) and ``figures_standing.json`` (the
 key numbers of every example: stationary/critical points, c*₂, θ'(c*₂, θ*₂), κ roots and poles,
 δ₁, δ₂; provenance). Quick by default; ``--full`` uses dense grids.
@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import gzip
 import json
 import math
 from dataclasses import dataclass
@@ -28,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from legval.experiments.common.figstyle import readable, save
 from legval.experiments.common.progress import track
 from legval.experiments.common.provenance import provenance, to_jsonable, write_json
 from legval.theory import standing
@@ -177,7 +179,8 @@ def draw_fig2(grids: Grids, out: Path) -> tuple[list[Path], list[tuple]]:
     _legend_below(fig, axes[0], 3)
     fig.suptitle("Beletsky & Golubitskaya, Fig. 2: phase-portrait types а–д in the plane j = const "
                  f"(grid {grids.map_n}×{grids.map_n}, standing.classify)", fontsize=10)
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    readable(fig)
+    fig.tight_layout(rect=(0, 0.9 / fig.get_figheight(), 1, 1))
     return _save(fig, out, "fig2"), rows
 
 
@@ -232,7 +235,7 @@ def draw_portrait(ax, ex: Example, n: int, *, curves: int = 14,
     ax.set_ylabel("θ' (per unit τ)")
     region = standing.fig5_region(j, delta, h)
     zoom = "" if window == (-2 * math.pi, 0.0) else f"\nzoom θ ∈ [{window[0]:.2f}, {window[1]:.2f}]"
-    ax.set_title(f"{ex.name}: j = {j:g}, δ = {delta:g}, h = {h:g} (r = {math.hypot(delta, h):.3f}; "
+    ax.set_title(f"{ex.name}: j = {j:g}, δ = {delta:g}, h = {h:g}\n(r = {math.hypot(delta, h):.3f}; "
                  f"type {region.portrait.cyrillic}, {region.label}){zoom}", fontsize=8.5)
     return key_numbers(ex)
 
@@ -254,9 +257,20 @@ def key_numbers(ex: Example) -> dict:
             "stability_deltas": standing.stability_deltas(j, h)}
 
 
-_LEGEND = ("shaded: R_z > 0 (corrected (1.8)); grey: level sets of (1.4); black: separatrices;\n"
-           "orange: θ'(c*₂, θ); green dashed: ±κ(θ) (3.3); red: θ*₁,₂ (2.1); "
-           "● stable / ○ unstable stationary point (2.2)")
+def _phase_legend(fig, ncol: int) -> None:
+    """The key of the phase portraits (Figs. 3, 6, 7), under the panels."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    handles = [Patch(fc="#9ecae1", alpha=0.55, label="R_z > 0 (corrected (1.8))"),
+               Line2D([], [], color="0.35", lw=0.8, label="level sets of (1.4)"),
+               Line2D([], [], color="k", lw=1.1, label="separatrices"),
+               Line2D([], [], color="tab:orange", lw=2.2, label="θ'(c*₂, θ)"),
+               Line2D([], [], color="tab:green", ls="--", lw=1.3, label="±κ(θ) (3.3)"),
+               Line2D([], [], color="tab:red", lw=1.2, label="critical angles θ*₁,₂ (2.1)"),
+               Line2D([], [], ls="", marker="o", mfc="k", mec="k", label="stable stationary point (2.2)"),
+               Line2D([], [], ls="", marker="o", mfc="white", mec="k", label="unstable stationary point")]
+    fig.legend(handles=handles, loc="lower center", ncol=ncol, frameon=False)
 
 
 def draw_phase_figure(name: str, title: str, examples: tuple[Example, ...], grids: Grids, out: Path,
@@ -267,7 +281,7 @@ def draw_phase_figure(name: str, title: str, examples: tuple[Example, ...], grid
     nrows = 2 if zoom else math.ceil(len(examples) / ncols)
     if zoom and len(examples) == 1:      # one example: full plane and zoom side by side
         nrows, ncols = 1, 2
-    fig, axes = plt.subplots(nrows, ncols, figsize=(5.6 * ncols, 4.0 * nrows + 1.0), squeeze=False)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(4.6 * ncols, 3.7 * nrows + 1.7), squeeze=False)
     full_axes = list(axes.flat)[:len(examples)] if not zoom else axes[0][:len(examples)]
     numbers = [draw_portrait(ax, ex, grids.portrait_n) for ax, ex in zip(full_axes, examples, strict=True)]
     if zoom:
@@ -276,15 +290,18 @@ def draw_phase_figure(name: str, title: str, examples: tuple[Example, ...], grid
             draw_portrait(ax, ex, grids.portrait_n, window=zoom_window(ex))
     for ax in list(axes.flat)[len(examples) * (2 if zoom else 1):]:
         ax.axis("off")
-    fig.suptitle(f"Beletsky & Golubitskaya, {title}\n{_LEGEND}", fontsize=8.5)
-    fig.tight_layout()
+    fig.suptitle(f"Beletsky & Golubitskaya, {title}")
+    ncol_key = 4 if fig.get_figwidth() > 10 else 2
+    _phase_legend(fig, ncol_key)
+    readable(fig)
+    fig.tight_layout(rect=(0, (0.25 + 0.32 * math.ceil(8 / ncol_key)) / fig.get_figheight(), 1, 1))
     return _save(fig, out, name), numbers
 
 
 def draw_fig4(out: Path) -> tuple[list[Path], list[dict]]:
     """Fig. 4: κ(θ) = ±√f(θ) of (3.4) for the strips 1°–3° at j = 1.2 (δ does not enter)."""
     plt = _plt()
-    fig, axes = plt.subplots(1, len(FIG4), figsize=(15, 4.2))
+    fig, axes = plt.subplots(1, len(FIG4), figsize=(13, 4.4))
     th = np.linspace(-2 * math.pi, 0.0, 4001)
     numbers = []
     for ax, ex in zip(axes, FIG4, strict=True):
@@ -303,15 +320,16 @@ def draw_fig4(out: Path) -> tuple[list[Path], list[dict]]:
         ax.set_xticks(np.arange(-2, 0.01, 0.5) * math.pi)
         ax.set_xticklabels(["−2π", "−3π/2", "−π", "−π/2", "0"])
         ax.set_xlabel("θ (rad)")
-        ax.set_title(f"{ex.name}: j = {j:g}, h = {h:g} (κ type {standing.kappa_type(j, h).value}); "
+        ax.set_title(f"{ex.name}: j = {j:g}, h = {h:g} (κ type {standing.kappa_type(j, h).value})\n"
                      "dotted: poles θ_h", fontsize=9)
         numbers.append({"name": ex.name, "j": j, "h": h, "kappa_type": standing.kappa_type(j, h).value,
                         "roots": roots, "poles": standing.kappa_poles(j, h)})
     axes[0].set_ylabel("θ' (per unit τ)")
-    axes[0].legend(fontsize=7, loc="lower left")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=2, frameon=False)
     fig.suptitle("Beletsky & Golubitskaya, Fig. 4: variants of the curve κ(θ) (3.3)–(3.4); "
                  "j = 1.2, 2√(j − 1) = 0.894", fontsize=10)
-    fig.tight_layout()
+    readable(fig)
+    fig.tight_layout(rect=(0, 0.6 / fig.get_figheight(), 1, 1))
     return _save(fig, out, "fig4"), numbers
 
 
@@ -329,7 +347,8 @@ def draw_fig5(grids: Grids, out: Path) -> list[Path]:
     _legend_below(fig, axes[0], 5)
     fig.suptitle("Beletsky & Golubitskaya, Fig. 5: strips 1°–3° of the κ-curve (solid) and portrait "
                  f"sectors (dashed); labels from standing.fig5_region (grid {grids.strip_n}²)", fontsize=9.5)
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    readable(fig)
+    fig.tight_layout(rect=(0, 0.9 / fig.get_figheight(), 1, 1))
     return _save(fig, out, "fig5")
 
 
@@ -343,7 +362,7 @@ def _save(fig, out: Path, name: str) -> list[Path]:
     plt = _plt()
     paths = [out / f"{name}.{ext}" for ext in ("png", "svg")]
     for path in paths:
-        fig.savefig(path, dpi=120 if path.suffix == ".png" else None)
+        save(fig, path)
     plt.close(fig)
     return paths
 
@@ -365,8 +384,10 @@ def check_examples() -> None:
 
 
 def write_regimes_csv(path: Path, rows: list[tuple], prov: dict) -> Path:
-    """The Fig. 2 grid: j, δ, h, portrait value (a b v g d); line 1 is provenance."""
-    with path.open("w", newline="") as fh:
+    """The Fig. 2 grid: j, δ, h, portrait value (a b v g d: theory.standing.Portrait); line 1 is
+    provenance; a path ending in ``.gz`` is written gzip-compressed."""
+    opener = gzip.open if path.suffix == ".gz" else open
+    with opener(path, "wt", newline="") as fh:
         fh.write("# provenance: " + json.dumps(to_jsonable(prov), sort_keys=True) + "\n")
         w = csv.writer(fh)
         w.writerow(["j", "delta", "h", "portrait"])
@@ -390,7 +411,7 @@ def run(out: Path, grids: Grids = QUICK, progress: bool = True) -> dict:
     for step in track(steps, "figures standing", enabled=progress):
         if step == "fig2":
             paths, rows = draw_fig2(grids, out)
-            files += paths + [write_regimes_csv(out / "fig2_regimes.csv", rows, prov)]
+            files += paths + [write_regimes_csv(out / "fig2_regimes.csv.gz", rows, prov)]
         elif step == "fig3":
             paths, numbers["fig3"] = draw_phase_figure(
                 "fig3", "Fig. 3: phase portraits of types а–д (support fixed at +δ)", FIG3, grids, out, 3)

@@ -445,28 +445,82 @@ def summarize(rows: list[StandingRow]) -> dict[str, Any]:
 
 def _period_figure(osc: list[OscillationRow], out: Any, plt: Any) -> list[str]:
     """Period vs amplitude: simulation, quadrature of (1.4), linearization (2.3), per set."""
+    from legval.experiments.common.figstyle import readable, save
+
     names = sorted({r.set for r in osc if sum(q.set == r.set for q in osc) > 1})
     if not names:
         return []
-    fig, axes = plt.subplots(1, len(names), figsize=(4.5 * len(names), 3.4), squeeze=False)
+    fig, axes = plt.subplots(1, len(names), figsize=(4.5 * len(names), 3.6), squeeze=False)
     for ax, name in zip(axes[0], names, strict=True):
         params = PARAMETER_SETS[name][0]
         j, delta, h = params.nondimensional()
         mine = sorted((r for r in osc if r.set == name), key=lambda r: r.amplitude_rad)
         amp = np.linspace(0.02, max(r.amplitude_rad for r in mine), 40)
         quad = [standing.period_lower(j, delta, h, float(a)) * params.time_scale for a in amp]
-        ax.plot(amp, quad, "k-", label="quadrature (1.4)")
+        ax.plot(amp, quad, "k-", label="theory: quadrature (1.4)")
         ax.axhline(standing.period_lower_linear(j, delta, h) * params.time_scale, color="0.5", ls=":",
-                   label="linear (2.3)")
+                   label="theory: linear (2.3)")
         ax.plot([r.amplitude_rad for r in mine], [r.period_sim_s for r in mine], "ro", label="MuJoCo")
         ax.set_xlabel("amplitude θ₁° − θ_min (rad)")
         ax.set_ylabel("period (s)")
-        ax.set_title(name, fontsize=9)
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "period_amplitude.png", dpi=110)
+        ax.set_title(name)
+    fig.legend(*axes[0][0].get_legend_handles_labels(), loc="lower center", ncol=3, frameon=False)
+    readable(fig)
+    fig.tight_layout(rect=(0, 0.5 / fig.get_figheight(), 1, 1))
+    save(fig, out / "period_amplitude.png")
     plt.close(fig)
     return ["period_amplitude.png"]
+
+
+def _portrait(value: str) -> str:
+    """A portrait's letter as the papers write it (а–д)."""
+    return standing.Portrait(value).cyrillic
+
+
+def _theta_rz_figure(osc: list[OscillationRow], out: Any, plt: Any) -> str:
+    """θ(t) and R_z(t) of each run, sim over theory, each with its residual panel below."""
+    from legval.experiments.common.figstyle import readable, save
+
+    fig = plt.figure(figsize=(11, 3.0 * len(osc) + 0.8))
+    grid = fig.add_gridspec(2 * len(osc), 2, height_ratios=[2, 1] * len(osc))
+    for k, r in enumerate(osc):
+        tr = r.trace
+        t = np.asarray(tr["t"])
+        for col, (sim, th, name, unit, theory) in enumerate(
+                ((tr["theta"], tr["theta_ode"], "θ", "rad", "theory: ODE (1.2)"),
+                 (tr["Rz"], tr["Rz_theory"], "R_z", "Mg", "theory: corrected (1.8)"))):
+            top = fig.add_subplot(grid[2 * k, col])
+            bot = fig.add_subplot(grid[2 * k + 1, col], sharex=top)
+            top.plot(t, th, "k-", lw=2.2, label=theory)
+            top.plot(t, sim, "r--", lw=1.0, label="MuJoCo")
+            top.set_ylabel(f"{name} ({unit})")
+            top.tick_params(labelbottom=False)
+            res = np.asarray(sim) - np.asarray(th)
+            bot.plot(t, res, "-", color="tab:purple", lw=0.9, label="residual sim − theory")
+            bot.axhline(0.0, color="0.6", lw=0.6)
+            bot.set_ylabel(f"Δ{name} ({unit})")
+            bot.ticklabel_format(axis="y", style="sci", scilimits=(-2, 2))
+            if col == 0:
+                top.set_title(f"{r.set} (portrait {_portrait(r.portrait)}), amplitude "
+                              f"{r.amplitude_rad:g} "
+                              f"rad: max |Δθ| / amplitude = {100 * r.theta_err_over_amplitude:.2g} %",
+                              loc="left")
+            else:
+                top.set_title(f"max |ΔR_z| = {r.Rz_err_max:.2g} Mg", loc="left")
+            if k == len(osc) - 1:
+                bot.set_xlabel("t (s)")
+    handles_all, labels_all = [], []
+    for ax in fig.axes[:4]:
+        for h_, l_ in zip(*ax.get_legend_handles_labels(), strict=True):
+            if l_ not in labels_all:
+                handles_all.append(h_)
+                labels_all.append(l_)
+    fig.legend(handles_all, labels_all, loc="lower center", ncol=4, frameon=False)
+    readable(fig)
+    fig.tight_layout(rect=(0, 0.5 / fig.get_figheight(), 1, 1))
+    save(fig, out / "theta_Rz.png")
+    plt.close(fig)
+    return "theta_Rz.png"
 
 
 def _figures(rows: list[StandingRow], out: Any) -> list[str]:
@@ -474,33 +528,18 @@ def _figures(rows: list[StandingRow], out: Any) -> list[str]:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
+
+    from legval.experiments.common.figstyle import readable, save
 
     files = []
     osc = [r for r in rows if r.kind == "oscillation" and r.contact == "chosen" and r.status is Status.OK
            and isinstance(r, OscillationRow)]
     files += _period_figure(osc, out, plt)
-    fig, axes = plt.subplots(len(osc), 2, figsize=(11, 2.3 * len(osc)), squeeze=False)
-    for ax, r in zip(axes, osc, strict=True):
-        tr = r.trace
-        ax[0].plot(tr["t"], tr["theta_ode"], "k-", lw=2, label="ODE (1.2)")
-        ax[0].plot(tr["t"], tr["theta"], "r--", lw=1, label="MuJoCo")
-        ax[0].set_ylabel("θ (rad)")
-        ax[0].set_title(f"{r.set} (portrait {r.portrait}), amplitude {r.amplitude_rad} rad",
-                        fontsize=9)
-        ax[1].plot(tr["t"], tr["Rz_theory"], "k-", lw=2, label="theory (1.8)")
-        ax[1].plot(tr["t"], tr["Rz"], "r--", lw=1, label="MuJoCo")
-        ax[1].set_ylabel("R_z (Mg)")
-    axes[0][0].legend(fontsize=8)
-    axes[0][1].legend(fontsize=8)
-    axes[-1][0].set_xlabel("t (s)")
-    axes[-1][1].set_xlabel("t (s)")
-    fig.tight_layout()
-    fig.savefig(out / "theta_Rz.png", dpi=110)
-    plt.close(fig)
-    files.append("theta_Rz.png")
+    files.append(_theta_rz_figure(osc, out, plt))
 
     names = sorted({r.set for r in osc})
-    fig, axes = plt.subplots(1, len(names), figsize=(4.2 * len(names), 3.6), squeeze=False)
+    fig, axes = plt.subplots(1, len(names), figsize=(3.8 * len(names), 3.9), squeeze=False)
     for ax, name in zip(axes[0], names, strict=True):
         params = PARAMETER_SETS[name][0]
         j, delta, h = params.nondimensional()
@@ -515,30 +554,46 @@ def _figures(rows: list[StandingRow], out: Any) -> list[str]:
         for r in (r for r in osc if r.set == name):
             tr = r.trace
             ax.plot(tr["theta"], np.asarray(tr["omega"]) * params.time_scale, "r-", lw=1)
-        ax.set_title(f"{name}: level sets of c (1.4); grey R_z ≤ 0", fontsize=8)
+        ax.set_title(name)
         ax.set_xlabel("θ (rad)")
         ax.set_ylabel("θ' (per unit τ)")
-    fig.tight_layout()
-    fig.savefig(out / "phase_plane.png", dpi=110)
+        ax.xaxis.set_major_locator(MaxNLocator(4))
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    fig.legend(handles=[Line2D([], [], color="0.5", lw=0.8, label="theory: level sets of (1.4)"),
+                        Patch(fc="0.85", label="theory: R_z ≤ 0"),
+                        Line2D([], [], color="r", lw=1, label="MuJoCo orbits")],
+               loc="lower center", ncol=3, frameon=False)
+    readable(fig)
+    fig.tight_layout(rect=(0, 0.5 / fig.get_figheight(), 1, 1))
+    save(fig, out / "phase_plane.png")
     plt.close(fig)
     files.append("phase_plane.png")
 
     lift = [r for r in rows if r.kind == "liftoff" and r.contact == "chosen" and r.status is Status.OK
             and isinstance(r, LiftoffRow)]
     if lift:
-        fig, ax = plt.subplots(figsize=(6, 3.6))
+        fig, ax = plt.subplots(figsize=(9, 4.2))
         for r in lift:
             tr = r.trace
-            line, = ax.plot(tr["t"], tr["Rz_theory"], "-", lw=2, alpha=0.5)
+            line, = ax.plot(tr["t"], tr["Rz_theory"], "-", lw=2.2, alpha=0.55,
+                            label=f"{r.set}: θ₀ = {r.theta0_rad:.2f} rad, θ'₀ = {r.omega0_rad_s:.2f} rad/s")
             ax.plot(tr["t"], tr["Rz"], "--", color=line.get_color(), lw=1)
-            ax.axvline(r.liftoff_theory_s, color=line.get_color(), lw=0.5)
+            ax.axvline(r.liftoff_theory_s, color=line.get_color(), lw=0.6)
         ax.axhline(0.0, color="k", lw=0.5)
         ax.set_ylim(-0.1, None)
         ax.set_xlabel("t (s)")
         ax.set_ylabel("R_z (Mg)")
-        ax.set_title("lift-off: theory (solid) vs MuJoCo (dashed)", fontsize=9)
+        style = [Line2D([], [], color="0.3", lw=2.2, alpha=0.55, label="theory (corrected (1.8))"),
+                 Line2D([], [], color="0.3", ls="--", lw=1, label="MuJoCo"),
+                 Line2D([], [], color="0.3", lw=0.6, label="predicted lift-off")]
+        first = ax.legend(handles=style, loc="upper right")
+        ax.add_artist(first)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, title="starts (colour)")
+        readable(fig)
         fig.tight_layout()
-        fig.savefig(out / "liftoff.png", dpi=110)
+        save(fig, out / "liftoff.png")
         plt.close(fig)
         files.append("liftoff.png")
     return files

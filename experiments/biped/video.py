@@ -11,7 +11,7 @@ import mujoco
 import numpy as np
 
 from legval.experiments.biped.cases import small_a_biped
-from legval.experiments.common.video import VideoInfo, finish
+from legval.experiments.common.video import VideoInfo, finish, speed_text
 from legval.sim.render import Arrow, Overlay, VideoRecorder, frame_camera
 
 # --------------------------------------------------------------------------------------------
@@ -60,10 +60,12 @@ def standing_video(path: str | Path, *, width: int = 640, height: int = 480, fps
             rec = _biped_recorder(env, p, scale, width, height, fps, spd)
         rec.new_segment(m, speed=spd)
 
-        def overlay(dd: mujoco.MjData, p=p, task=env.task, label=label, mg=mg, scale=scale, m=m) -> Overlay:
-            return _biped_overlay(m, dd, p, task.contact_forces / mg, scale, label)
+        def overlay(dd: mujoco.MjData, p=p, task=env.task, label=label, mg=mg, scale=scale, m=m,
+                    spd=spd) -> Overlay:
+            return _biped_overlay(m, dd, p, task.contact_forces / mg, scale, label, spd)
 
-        rec.capture(d, overlay)
+        # no frame at the reset: the contact force is read after a step (at the reset it is 0,
+        # while the pre-loaded contact carries the static load from the first step on)
         t_lift = None
         while not ts.last():
             ts = env.step(policy(ts))
@@ -103,7 +105,7 @@ def _biped_recorder(env: Any, p: Any, scale: float, width: int, height: int, fps
 
 
 def _biped_overlay(m: mujoco.MjModel, d: mujoco.MjData, p: Any, forces_mg: np.ndarray, scale: float,
-                   label: str) -> Overlay:
+                   label: str, speed: float) -> Overlay:
     from legval.models.biped import qpos_index
     from legval.sim.biped import predicted_forces
 
@@ -114,7 +116,7 @@ def _biped_overlay(m: mujoco.MjModel, d: mujoco.MjData, p: Any, forces_mg: np.nd
     foot = d.site_xpos[m.site("foot1").id] - np.array([0.0, 0.0, float(m.geom("foot1").size[0])])
     text = [f"Beletsky & Golubitskaya biped: {label}", f"t = {d.time:.4f} s, theta = {th:.4f} rad, "
             f"theta' = {om:.3f} rad/s", f"sim: R_z = {rz:.4f} Mg, R_y = {ry:+.4f} Mg",
-            f"theory (1.8) at this state: R_z = {rz_th:.4f} Mg, R_y = {ry_th:+.4f} Mg"]
+            f"theory (1.8) at this state: R_z = {rz_th:.4f} Mg, R_y = {ry_th:+.4f} Mg", speed_text(speed)]
     arrows = (Arrow(foot, np.array([0.0, ry, rz]) * scale, width=0.004),) if rz > 0 else ()
     return Overlay(text=text, arrows=arrows, highlight=("foot1",))
 
@@ -123,7 +125,7 @@ def _biped_overlay(m: mujoco.MjModel, d: mujoco.MjData, p: Any, forces_mg: np.nd
 # Walking in place (§5): the support foot highlighted
 # --------------------------------------------------------------------------------------------
 
-def walking_video(path: str | Path, *, kind: str = "4", fraction: float = 0.4, switches: int = 4,
+def walking_video(path: str | Path, *, kind: str = "1", fraction: float = 0.4, switches: int = 4,
                   width: int = 640, height: int = 480, fps: float = 30.0, speed: float = 0.25) -> VideoInfo:
     """The biped walking in place: support switching at θ = 0 (``controllers.walking``).
 
@@ -147,10 +149,11 @@ def walking_video(path: str | Path, *, kind: str = "4", fraction: float = 0.4, s
     m, d = env.physics.model.ptr, env.physics.data.ptr
     ts = env.reset()
     mg, scale = p.M * p.g, 0.4 * p.H  # N; m per Mg
-    pts = np.array([[0.0, -1.5 * p.d - 0.1, 0.0], [0.0, 1.5 * p.d + 0.1, 0.0],
-                    [0.0, 0.0, p.H + 1.3 * p.rho], [0.0, 0.0, 1.3 * scale]])
+    # frame the biped itself (feet at ±d, the body up to H + ρ) and the force arrows, not the plane
+    pts = np.array([[0.0, -p.d - 0.05, 0.0], [0.0, p.d + 0.05, 0.0],
+                    [0.0, 0.0, p.H + 1.1 * p.rho], [0.0, 0.0, 1.1 * scale]])
     mujoco.mj_forward(m, d)
-    cam = frame_camera(m, d.qpos.copy(), aspect=width / height, points=pts, margin=1.2)
+    cam = frame_camera(m, d.qpos.copy(), aspect=width / height, points=pts, margin=1.08)
     rec = VideoRecorder(m, width, height, fps=fps, speed=speed, camera=cam)
     task = env.task
 
@@ -159,9 +162,9 @@ def walking_video(path: str | Path, *, kind: str = "4", fraction: float = 0.4, s
         th, om = float(dd.qpos[2]), float(dd.qvel[2])
         sw = ctrl.switch_times
         half = f"{sw[-1] - sw[-2]:.4f} s" if len(sw) >= 2 else "-"
-        text = [f"Beletsky & Golubitskaya: walking in place, type {kind}, support leg {ctrl.support} "
+        text = [f"Beletsky & Golubitskaya: walking in place, type {kind}°, support leg {ctrl.support} "
                 "(highlighted)", f"t = {dd.time:.4f} s, theta = {th:+.4f} rad, theta' = {om:+.3f} rad/s",
-                f"switches {len(sw)}; last step {half}, quadrature step time {step:.4f} s"]
+                f"switches {len(sw)}; last step {half}, quadrature step time {step:.4f} s", speed_text(speed)]
         arrows = []
         for k in (1, 2):
             fy, fz = task.contact_forces[k - 1] / mg
@@ -172,8 +175,7 @@ def walking_video(path: str | Path, *, kind: str = "4", fraction: float = 0.4, s
         return Overlay(text=text, arrows=tuple(arrows),
                        highlight=(f"thigh{leg}", f"shank{leg}", f"foot{leg}"))
 
-    rec.capture(d, overlay)
-    while not ts.last():
+    while not ts.last():  # the first frame after the first step: the contact forces are read after a step
         ts = env.step(policy(ts))
         rec.capture(d, overlay)
     sw = np.asarray(task.controller.switch_times)

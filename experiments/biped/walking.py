@@ -49,6 +49,9 @@ STEPS = {"quick": 6, "full": 22}
 OUTSIDE = {"quick": (0.5,), "full": (0.25, 0.5, 0.75)}
 #: lift-off tolerance (as for standing): max(2 ms, 1 % of the predicted time)
 LIFTOFF_TOL = (2e-3, 0.01)
+#: the walking targets: |period/quadrature − 1|, and switches without a fall per walk (--full; the
+#: quick run walks STEPS["quick"])
+TARGETS = {"period_rel_err": 5e-3, "switches": 20, "liftoff": "max(2 ms, 1 % of the predicted time)"}
 #: friction of the outside-the-region starts (high: with finite μ the foot slips as R_z → 0)
 MU_LIFTOFF = 500.0
 
@@ -217,7 +220,8 @@ def summarize(rows: list[WalkingRow]) -> dict[str, Any]:
         "min_switches": min((r.n_switches if isinstance(r, SimulatedWalkRow) else 0 for r in walks),
                             default=0),
         "max_abs_period_rel_err": max(errs) if errs else float("nan"),
-        "period_within_0.5pct": bool(errs) and max(errs) <= 5e-3 and len(errs) == len(walks),
+        "period_within_0.5pct": bool(errs) and max(errs) <= TARGETS["period_rel_err"]
+        and len(errs) == len(walks),
         "max_feedback_share": max((r.feedback_share if isinstance(r, SimulatedWalkRow) else nan
                                    for r in walks), default=float("nan")),
         "max_switching_offset_rad": max((r.max_offset_rad if isinstance(r, WalkRow) else 0.0 for r in walks),
@@ -231,6 +235,7 @@ def summarize(rows: list[WalkingRow]) -> dict[str, Any]:
         "outside_liftoff_within_tolerance": all(isinstance(r, OutsideRow) and r.liftoff_within_tolerance
                                                 for r in outside),
         "outside": len(outside),
+        "targets": TARGETS,
     }
 
 
@@ -240,9 +245,13 @@ def _figures(rows: list[WalkingRow], out: Any) -> list[str]:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    from legval.experiments.common.figstyle import readable, save
 
     files = []
-    fig, axes = plt.subplots(1, len(TYPE_SETS), figsize=(4.2 * len(TYPE_SETS), 3.8))
+    fig, axes = plt.subplots(1, len(TYPE_SETS), figsize=(3.3 * len(TYPE_SETS), 3.9))
     for ax, (t, (j, delta, h)) in zip(axes, TYPE_SETS.items(), strict=True):
         b = walking.boundary(j, delta, h)
         poly = b.polygon()
@@ -258,14 +267,20 @@ def _figures(rows: list[WalkingRow], out: Any) -> list[str]:
                 ax.plot(r.trace["theta"], r.trace["omega"], style, lw=0.8)
                 if r.kind == "outside" and r.fall_theta_rad is not None:
                     ax.plot(r.fall_theta_rad, r.trace["omega"][-1], "rx")
-        ax.set_title(f"type {t}: j={j:g}, δ={delta:g}, h={h:g}")
+        ax.set_title(f"type {t}°: j = {j:g}, δ = {delta:g}, h = {h:g}")
         ax.set_xlabel("θ (rad)")
         ax.set_ylabel("θ' = dθ/dτ")
         ax.set_ylim(-1.6 * math.sqrt(j), 1.6 * math.sqrt(j))
-    axes[0].legend(fontsize=7, loc="lower left")
-    fig.tight_layout()
+    key = [Patch(fc="0.9", ec="k", lw=2, label="theory: region of controllability"),
+           Line2D([], [], color="r", ls="--", lw=1, label="theory: κ (R_z = 0)"),
+           Line2D([], [], color="tab:blue", lw=0.8, label="MuJoCo: walks (one colour per walk)"),
+           Line2D([], [], color="tab:blue", ls=":", lw=0.8, label="MuJoCo: start outside the region"),
+           Line2D([], [], color="r", marker="x", ls="", label="MuJoCo: the foot lifted off")]
+    fig.legend(handles=key, loc="lower center", ncol=3, frameon=False)
+    readable(fig)
+    fig.tight_layout(rect=(0, 0.75 / fig.get_figheight(), 1, 1))
     for ext in ("png", "svg"):
-        fig.savefig(out / f"fig8_regions.{ext}", dpi=110)
+        save(fig, out / f"fig8_regions.{ext}")
         files.append(f"fig8_regions.{ext}")
     plt.close(fig)
 
@@ -284,7 +299,7 @@ def _figures(rows: list[WalkingRow], out: Any) -> list[str]:
         if j > 4:
             ax.axhline((j - 4) / 3, color="k", lw=1)
         hp = hs[(hs < j) & ((j <= 4) | (hs > (j - 4) / 3))]
-        ax.plot([walking.delta_p(j, hh) for hh in hp], hp, "k-", lw=1, label="δ = δ_p(j, h)")
+        ax.plot([walking.delta_p(j, hh) for hh in hp], hp, "k-", lw=1)
         for t, (jj, d, hh) in TYPE_SETS.items():
             if jj == j:
                 ax.plot(d, hh, "ko")
@@ -293,32 +308,39 @@ def _figures(rows: list[WalkingRow], out: Any) -> list[str]:
         ax.set_ylim(hs[0], hs[-1])
         ax.set_xlabel("δ")
         ax.set_ylabel("h")
-        ax.set_title(f"types of the region of controllability, j = {j:g}")
-        ax.legend(fontsize=7, loc="upper right")
-    fig.tight_layout()
+        ax.set_title(f"j = {j:g}")
+    key = [Patch(fc=colors[c], label=f"type {c}°") for c in "1234"]
+    key += [Line2D([], [], color="k", lw=1, label="δ = 1 and δ = δ_p(j, h)"),
+            Line2D([], [], color="k", marker="o", ls="", label="simulated parameter sets")]
+    fig.legend(handles=key, loc="lower center", ncol=6, frameon=False)
+    fig.suptitle("Types of the region of controllability over (δ, h) (theory)")
+    readable(fig)
+    fig.tight_layout(rect=(0, 0.55 / fig.get_figheight(), 1, 1))
     for ext in ("png", "svg"):
-        fig.savefig(out / f"fig9_types.{ext}", dpi=110)
+        save(fig, out / f"fig9_types.{ext}")
         files.append(f"fig9_types.{ext}")
     plt.close(fig)
 
-    fig, ax = plt.subplots(figsize=(5, 3.8))
+    fig, ax = plt.subplots(figsize=(7.5, 4.0))
     for t, (j, delta, h) in TYPE_SETS.items():
         b = walking.boundary(j, delta, h)
         fr = np.linspace(0.05, 0.995, 60)
         ax.plot([walking.amplitude(j, delta, h, f * b.omega_switch) for f in fr],
-                [walking.period(j, delta, h, f * b.omega_switch) for f in fr], label=f"type {t} (quadrature)")
+                [walking.period(j, delta, h, f * b.omega_switch) for f in fr], label=f"type {t}°: theory "
+                                                                                     f"(quadrature)")
         pts = [r for r in rows if r.kind == "walk" and r.type == t and r.status is Status.WALKED
                and isinstance(r, WalkRow)]
         if pts:
             per = [r.period_sim_s / si_params(j, delta, h, rho=r.rho_m).time_scale for r in pts]
-            ax.plot([r.amplitude_sim_rad for r in pts], per, "ko", ms=4)
+            ax.plot([r.amplitude_sim_rad for r in pts], per, "ko", ms=4,
+                    label="MuJoCo" if "MuJoCo" not in ax.get_legend_handles_labels()[1] else None)
     ax.set_xlabel("amplitude |θ_a| (rad)")
     ax.set_ylabel("period (τ units)")
-    ax.set_title("period vs amplitude: quadrature (lines), MuJoCo (dots)")
-    ax.legend(fontsize=7)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    readable(fig)
     fig.tight_layout()
     for ext in ("png", "svg"):
-        fig.savefig(out / f"period_amplitude.{ext}", dpi=110)
+        save(fig, out / f"period_amplitude.{ext}")
         files.append(f"period_amplitude.{ext}")
     plt.close(fig)
     return files

@@ -189,3 +189,64 @@ def errata_entries(path: str | Path) -> dict[str, set[str]]:
             raise ValueError(f"line {lineno}: an errata row outside a paper's section")
         entries.setdefault(key, set()).add(cells[0])
     return entries
+
+
+#: kinds of an errata row, by the parenthesis that closes its first ("eq.") cell: a row marked
+#: "(note, …)" or "(… note, …)" is a note; "(simulation evidence for …)" supports the row(s)
+#: above it; any other row is a correction of the printed text (a misprint or a false statement)
+ERRATA_KINDS = ("correction", "note", "evidence")
+_ERRATA_KIND = re.compile(r"\(([^()]*\b(note|evidence)\b[^()]*)\)\s*$")
+
+
+@dataclass(frozen=True)
+class ErrataRow:
+    """One row of ``docs/errata.md``.
+
+    Attributes:
+        paper: the paper key (:data:`PAPERS`). eq: the first cell (without the kind's
+            parenthesis). kind: one of :data:`ERRATA_KINDS`. printed, corrected, evidence: the
+            other cells as written (Markdown). line: its line number (1-based).
+    """
+
+    paper: str
+    eq: str
+    kind: str
+    printed: str
+    corrected: str
+    evidence: str
+    line: int
+
+
+def parse_errata(text: str) -> list[ErrataRow]:
+    """The rows of an errata ledger (four cells: eq. | printed | corrected | evidence), in file order.
+
+    Raises:
+        ValueError: a table row outside a paper's section or without four cells, naming the line.
+    """
+    rows: list[ErrataRow] = []
+    key = None
+    for lineno, line in enumerate(text.splitlines(), start=1):
+        if line.startswith("## "):
+            key = paper_of_heading(line)
+            continue
+        cells = _cells(line)
+        if cells is None or _is_header_or_rule(cells):
+            continue
+        if key is None:
+            raise ValueError(f"line {lineno}: an errata row outside a paper's section")
+        if len(cells) != 4:
+            raise ValueError(f"line {lineno}: an errata row has 4 cells (eq., printed, corrected, "
+                             f"evidence); got {len(cells)}")
+        m = _ERRATA_KIND.search(cells[0])
+        kind = "correction" if m is None else m.group(2)
+        eq = cells[0] if m is None else cells[0][:m.start()].strip()
+        rows.append(ErrataRow(key, eq, kind, cells[1], cells[2], cells[3], lineno))
+    return rows
+
+
+def errata_counts(text: str) -> dict[str, dict[str, int]]:
+    """Per paper, how many errata rows are of each kind of :data:`ERRATA_KINDS` (0 where none)."""
+    counts = {key: dict.fromkeys(ERRATA_KINDS, 0) for key in PAPERS}
+    for row in parse_errata(text):
+        counts[row.paper][row.kind] += 1
+    return counts

@@ -42,6 +42,7 @@ class ClaimResult:
     evidence: dict[str, Any] = field(default_factory=dict)
     ref: str = ""
     statement: str = ""
+    english: str = ""  # the statement in English when ``statement`` quotes the paper in Russian
 
 
 def verdict(ok: bool, summary: str, **evidence: Any) -> ClaimResult:
@@ -54,6 +55,8 @@ class Ledger:
     """An ordered collection of claims of one paper."""
 
     paper: str
+    #: ref -> the statement in English, for the claims whose statement quotes the paper in Russian
+    english: dict[str, str] = field(default_factory=dict)
     claims: list[tuple[str, str, Callable[[], ClaimResult]]] = field(default_factory=list)
 
     def claim(self, ref: str, statement: str) -> Callable[[Callable[[], ClaimResult]],
@@ -75,7 +78,8 @@ class Ledger:
             except Exception as exc:  # noqa: BLE001 - a failing check is itself a result
                 res = ClaimResult(Verdict.ERROR, f"{type(exc).__name__}: {exc}",
                                   {"traceback": traceback.format_exc()})
-            out.append(ClaimResult(res.verdict, res.summary, res.evidence, ref, statement))
+            out.append(ClaimResult(res.verdict, res.summary, res.evidence, ref, statement,
+                                   self.english.get(ref, "")))
         return out
 
 

@@ -44,6 +44,12 @@ def finish(rec: VideoRecorder | None, path: str | Path, fps: float, sim_time: fl
                      numbers=numbers)
 
 
+def speed_text(speed: float) -> str:
+    """The playback speed as written on every frame, e.g. 'playback 0.1x real time (10x slow motion)'."""
+    slow = f" ({1 / speed:.3g}x slow motion)" if speed < 1 else ""
+    return f"playback {speed:.3g}x real time{slow}"
+
+
 # --------------------------------------------------------------------------------------------
 # The command-line hook
 # --------------------------------------------------------------------------------------------

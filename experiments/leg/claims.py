@@ -26,6 +26,7 @@ import numpy as np
 
 from legval.experiments.common.ledger import ClaimResult, Ledger, Verdict, ledger_cli, verdict
 from legval.experiments.leg.cases import H_GRID, L1, L2_ATLAS, M1MAX, MU_GRID, admissible_l2, leg
+from legval.experiments.leg.claims_en import ENGLISH
 from legval.theory.static_atlas import (
     END_GAP,
     ON_BOUND_RTOL,
@@ -40,7 +41,7 @@ from legval.theory.static_atlas import (
 )
 from legval.theory.static_force import LegParams, friction_bound, max_friction
 
-LEDGER = Ledger("Bolotnik & Kumakshev (1997)")
+LEDGER = Ledger("Bolotnik & Kumakshev (1997)", english=ENGLISH)
 
 SEED = 1997
 N_RANDOM = 40  # random legs per claim

@@ -5,8 +5,9 @@ h = 0.24 m, l2 = l1 + 0.01(i − 1), i = 1…8 (each curve labelled i), the boun
 
 Figs. 3–6: γ = +1 (Figs. 3, 4) and γ = −1 (Figs. 5, 6) with M2⁰ = 10 N·m (Figs. 3, 5) and
 30 N·m (Figs. 4, 6); l2 ∈ {0.15, 0.17, 0.19, 0.21} m, dropping an l2 that violates (4.5)
-max(l1, h − l1) ≤ l2 < h (so three curves at h = 0.2 m, as in the paper); x = 0 dashed,
-x = −μh solid, (3.12) dotted. The paper does not print its (h, μ) grid; ours is
+max(l1, h − l1) ≤ l2 < h (so three curves at h = 0.2 m, as in the paper). The paper draws x = 0
+dashed and (3.12) dotted in Figs. 3–6; here every figure uses one notation: (3.12) dashed black,
+x = 0 dotted grey, x = −μh solid grey. The paper does not print its (h, μ) grid; ours is
 h ∈ {0.20, 0.24, 0.28} m × μ ∈ {0.2, 0.5, 1.0}, chosen so that the panels show every behaviour
 §4.1–§4.4 describes:
 
@@ -29,7 +30,9 @@ from __future__ import annotations
 
 import argparse
 import csv
+import gzip
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -45,6 +48,10 @@ from legval.theory.static_force import LegParams, friction_bound, max_friction
 #: plot window: the paper's origin is x = −0.25 m, F* = 0; F* ticks every 100 N
 X_LIM = (-0.25, 0.30)
 DEFAULT_POINTS = 2000
+#: the curves CSV holds every CSV_EVERY-th plotted point of each curve and its last one, as exact
+#: doubles (rounding x moves a foot next to ±x* off the reach, or F* by 2.6× next to an asymptote);
+#: all 2000 points of a curve are 1.7 MB of CSV per figure even gzip-compressed
+CSV_EVERY = 8
 QUICK_POINTS = 200
 
 
@@ -82,7 +89,7 @@ def figure_specs() -> tuple[FigureSpec, ...]:
     """Figs. 2–6 as stated in §4 (Fig. 2) and chosen here (the panel grid of Figs. 3–6)."""
     fig2 = FigureSpec("fig2", 1, 8.6, (0.24,), (0.2,),
                       tuple(round(L1 + 0.01 * (i - 1), 10) for i in range(1, 9)), "--", True, 200.0)
-    atlas = [FigureSpec(f"fig{n}", g, m2, H_GRID, MU_GRID, L2_ATLAS, ":", False)
+    atlas = [FigureSpec(f"fig{n}", g, m2, H_GRID, MU_GRID, L2_ATLAS, "--", False)
              for n, g, m2 in ((3, 1, 10.0), (4, 1, 30.0), (5, -1, 10.0), (6, -1, 30.0))]
     return (fig2, *atlas)
 
@@ -111,68 +118,103 @@ def _bound_curve(h: float, mu: float) -> tuple[np.ndarray, np.ndarray]:
     return x, np.where(np.isfinite(b), b, np.nan)
 
 
+#: the line styles of every panel (one notation for Figs. 2–6): the bound (3.12) dashed black,
+#: x = 0 dotted grey, x = −μh solid grey
+BOUND_STYLE, ZERO_STYLE, MU_H_STYLE = "--", ":", "-"
+
+
+def draw_panel(ax, spec: FigureSpec, h: float, mu: float, curves: list[CurveData],
+               sim: dict[float, tuple[np.ndarray, np.ndarray]] | None = None,
+               sim_error: float | None = None, annotate: bool = True) -> None:
+    """One (h, μ) panel of a figure: the bound (3.12), the lines x = 0 and x = −μh, the curves F*(x)
+    of ``curves`` on that panel (one colour per l2 of ``spec``) and, if given, simulated points
+    ``sim[l2] = (x, F)`` (m, N) in the colour of their curve, with ``sim_error`` written on the panel."""
+    import matplotlib.pyplot as plt
+
+    colors = plt.get_cmap("viridis")(np.linspace(0, 0.9, len(spec.l2s)))
+    xb, b = _bound_curve(h, mu)
+    ax.plot(xb, b, BOUND_STYLE, color="black", lw=1.4, label="bound (3.12)")
+    ax.axvline(0.0, ls=ZERO_STYLE, color="gray", lw=1.0, label="x = 0")
+    ax.axvline(-mu * h, ls=MU_H_STYLE, color="gray", lw=0.8, label="x = −μh")
+    for cd in (cd for cd in curves if cd.h == h and cd.mu == mu):
+        k = spec.l2s.index(cd.l2)
+        label = f"i = {cd.label}" if spec.numbered else f"l2 = {cd.l2:.2f} m"
+        ax.plot(cd.x, cd.F, "-", color=colors[k], lw=1.3, label=label)
+        if spec.numbered and annotate:
+            ax.annotate(cd.label, (cd.x[-1], cd.F[-1]), textcoords="offset points",
+                        xytext=(3, -2 + 3 * (k % 2)), color=colors[k])
+    for l2, (xs, Fs) in (sim or {}).items():
+        k = spec.l2s.index(min(spec.l2s, key=lambda v: abs(v - l2)))
+        ax.plot(xs, Fs, "o", ms=5, mfc="none", mec=colors[k], mew=1.3, zorder=5)
+    if sim:
+        ax.plot([], [], "o", ms=5, mfc="none", mec="k", label="MuJoCo F at M1*, M2*")
+        if sim_error is not None:
+            ax.text(0.03, 0.96, f"sim: worst |F/F* − 1| = {sim_error:.2g}", transform=ax.transAxes,
+                    va="top", bbox={"fc": "white", "ec": "0.7", "pad": 2})
+    ax.set_xlim(*X_LIM)
+    ax.set_ylim(0.0, spec.F_top)
+    ax.set_yticks(np.arange(0.0, spec.F_top + 1, 100.0))
+    ax.grid(alpha=0.25)
+
+
+def panel_title(spec: FigureSpec, h: float, mu: float, with_figure: bool = False) -> str:
+    """'h = 0.24 m, μ = 0.5 (μh = 0.120 m)', prefixed by the figure when ``with_figure``."""
+    head = f"{spec.name.replace('fig', 'Fig. ')}, " if with_figure else ""
+    return f"{head}h = {h:.2f} m, μ = {mu:g} (μh = {mu * h:.3f} m)"
+
+
 def draw(spec: FigureSpec, curves: list[CurveData], out: Path) -> list[Path]:
-    """Render one figure to ``out/<name>.png`` and ``.svg``."""
+    """Render one figure to ``out/<name>.png`` and ``.svg`` (legend under the panels)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from legval.experiments.common.figstyle import readable, save
+
     nr, nc = len(spec.hs), len(spec.mus)
-    size = (9.0, 6.0) if nr * nc == 1 else (4.2 * nc + 0.6, 3.3 * nr + 1.0)
-    fig, axes = plt.subplots(nr, nc, figsize=size, squeeze=False,
-                             sharex=True, sharey=True)
-    colors = plt.get_cmap("viridis")(np.linspace(0, 0.9, len(spec.l2s)))
+    size = (8.0, 5.2) if nr * nc == 1 else (3.9 * nc + 0.6, 3.0 * nr + 1.4)
+    fig, axes = plt.subplots(nr, nc, figsize=size, squeeze=False, sharex=True, sharey=True)
     for r, h in enumerate(spec.hs):
         for c, mu in enumerate(spec.mus):
             ax = axes[r][c]
-            xb, b = _bound_curve(h, mu)
-            ax.plot(xb, b, spec.bound_style, color="black", lw=1.2, label="bound (3.12)")
-            ax.axvline(0.0, ls="--", color="gray", lw=0.8)
-            ax.axvline(-mu * h, ls="-", color="gray", lw=0.8)
-            for cd in (cd for cd in curves if cd.h == h and cd.mu == mu):
-                k = spec.l2s.index(cd.l2)
-                ax.plot(cd.x, cd.F, "-", color=colors[k], lw=1.3, label=cd.label)
-                if spec.numbered:
-                    ax.annotate(cd.label, (cd.x[-1], cd.F[-1]), textcoords="offset points",
-                                xytext=(3, -2 + 3 * (k % 2)), fontsize=7, color=colors[k])
-            ax.set_xlim(*X_LIM)
-            ax.set_ylim(0.0, spec.F_top)
-            ax.set_yticks(np.arange(0.0, spec.F_top + 1, 100.0))
-            ax.set_title(f"h = {h:.2f} m, μ = {mu:g}  (μh = {mu * h:.3f} m)", fontsize=9)
-            ax.grid(alpha=0.25)
+            draw_panel(ax, spec, h, mu, curves)
+            ax.set_title(panel_title(spec, h, mu))
             if r == nr - 1:
                 ax.set_xlabel("foot position x (m)")
             if c == 0:
                 ax.set_ylabel("F* (N)")
     full = max(range(nr * nc), key=lambda k: len(axes[k // nc][k % nc].get_lines()))  # most curves
-    axes[full // nc][full % nc].legend(fontsize=7, loc="upper right", ncol=2 if spec.numbered else 1)
-    knee = "γ = +1 (knee bent forward)" if spec.gamma == 1 else "γ = −1 (knee bent backward)"
-    grid = "" if spec.numbered else (f"; panel grid h ∈ {{{', '.join(f'{v:g}' for v in spec.hs)}}} m"
-                                     f" × μ ∈ {{{', '.join(f'{v:g}' for v in spec.mus)}}}")
-    fam = ("l2 = l1 + 0.01(i−1) m, i = 1…8" if spec.numbered
-           else "l2 ∈ {0.15, 0.17, 0.19, 0.21} m (those obeying (4.5))")
-    fig.suptitle(f"Bolotnik & Kumakshev (1997) {spec.name.replace('fig', 'Fig. ')}: F*(x), {knee}, "
-                 f"l1 = {L1} m, M1⁰ = {M1MAX:g} N·m, M2⁰ = {spec.M2max:g} N·m, m1 = m2 = 0\n"
-                 f"{fam}{grid}; dashed x = 0, solid x = −μh", fontsize=9)
-    fig.tight_layout()
+    handles, labels = axes[full // nc][full % nc].get_legend_handles_labels()
+    knee = "γ = +1 (knee forward)" if spec.gamma == 1 else "γ = −1 (knee backward)"
+    fig.suptitle(f"Bolotnik & Kumakshev {spec.name.replace('fig', 'Fig. ')}: F*(x), {knee}, "
+                 f"M2⁰ = {spec.M2max:g} N·m (theory)")
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 6), frameon=False)
+    readable(fig)
+    rows = math.ceil(len(labels) / min(len(labels), 6))
+    fig.tight_layout(rect=(0, (0.2 + 0.3 * rows) / size[1], 1, 1))
     paths = [out / f"{spec.name}.{ext}" for ext in ("png", "svg")]
     for path in paths:
-        fig.savefig(path, dpi=130 if path.suffix == ".png" else None)
+        save(fig, path)
     plt.close(fig)
     return paths
 
 
 def write_csv(path: Path, curves: list[CurveData], prov: dict) -> Path:
-    """Long-format CSV of the plotted curves with bound (3.12) per point; line 1 is provenance."""
-    with path.open("w", newline="") as fh:
+    """Long-format CSV of the plotted curves with bound (3.12) per point; line 1 is provenance.
+    Every :data:`CSV_EVERY`-th point of each curve and its last (exact doubles); a path ending in
+    ``.gz`` is written gzip-compressed."""
+    opener = gzip.open if path.suffix == ".gz" else open
+    with opener(path, "wt", newline="") as fh:
         fh.write("# provenance: " + json.dumps(to_jsonable(prov), sort_keys=True) + "\n")
         w = csv.writer(fh)
         w.writerow(["figure", "gamma", "M2max_Nm", "h_m", "mu", "l2_m", "label", "x_m", "F_N",
                     "bound_N"])
         for cd in curves:
-            b = friction_bound(cd.params, cd.x)
-            for xi, Fi, bi in zip(cd.x, cd.F, b, strict=True):
+            keep = np.unique(np.r_[np.arange(0, len(cd.x), CSV_EVERY), len(cd.x) - 1]) if len(cd.x) else []
+            x, F = cd.x[keep], cd.F[keep]
+            b = friction_bound(cd.params, x)
+            for xi, Fi, bi in zip(x, F, b, strict=True):
                 w.writerow([cd.figure, cd.gamma, f"{cd.params.M2max:g}", f"{cd.h:g}", f"{cd.mu:g}",
                             f"{cd.l2:g}", cd.label, repr(float(xi)), repr(float(Fi)),
                             repr(float(bi)) if np.isfinite(bi) else "inf"])
@@ -203,7 +245,7 @@ def run(out: Path, points: int = DEFAULT_POINTS, figures: tuple[int, ...] = (2, 
         curves = compute_curves(spec, points)
         prov = provenance({**params, "figure": spec})
         files += draw(spec, curves, out)
-        files.append(write_csv(out / f"{spec.name}_curves.csv", curves, prov))
+        files.append(write_csv(out / f"{spec.name}_curves.csv.gz", curves, prov))
         summary += [_touch_summary(cd) for cd in curves]
     payload = {"files": [f.name for f in files], "curves": summary,
                "provenance": provenance({**params, "figures": specs})}

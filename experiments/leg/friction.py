@@ -62,6 +62,10 @@ def _rods(l2: float, h: float, mu: float, M2max: float, m1: float = 0.0, m2: flo
 
 #: (h, μ) panels used for Figs. 3–6 (the paper does not print its grid): μh < x* and μh ≥ x*
 FIG36_PANELS: tuple[tuple[float, float], ...] = ((0.2, 0.2), (0.24, 0.5), (0.28, 1.0))
+#: the agreement targets: |F/F* − 1| and |N/N* − 1| under the optimal torques, and how far the
+#: sim's stick/slip threshold λ (F/(μN) of the rigid statics at which the foot starts to slip) may
+#: lie from 1 (the bisection resolves it to 1e-4)
+TARGETS = {"rel_err_F": 1e-4, "rel_err_N": 1e-4, "threshold_lambda": (0.998, 1.002)}
 #: heavy rods (kg) on inclined planes (rad)
 HEAVY = {"m1": 2.0, "m2": 1.5, "deltas": (-0.3, 0.3)}
 
@@ -259,7 +263,7 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
     summary = _summarize(rows, thresholds, names)
     return {"summary": summary, "agreement": rows, "thresholds": thresholds,
             "curves": [{"label": c.label, "gamma": c.gamma, "params": c.params} for c in cs],
-            "contact_settings": {n: resolve_settings(n) for n in names},
+            "contact_settings": {n: resolve_settings(n) for n in names}, "targets": TARGETS,
             "wall_time_s": time.perf_counter() - t0}
 
 
@@ -295,40 +299,117 @@ def _finite(values: Any) -> list[float]:
     return [v for v in map(float, values) if math.isfinite(v)]
 
 
+def _paper_panels(result: dict[str, Any], out: Path, points: int = 400) -> list[Path]:
+    """The panels of Figs. 2–6 that the sweep covers, drawn as ``legval figures static`` draws them
+    (:func:`legval.experiments.leg.figures.draw_panel`), with the simulated F (chosen settings) on
+    the curves; each panel states its worst |F/F* − 1|. Writes ``figs_sim.png`` and ``.svg``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from legval.experiments.common.figstyle import readable, save
+    from legval.experiments.leg.figures import compute_curves, draw_panel, figure_specs, panel_title
+
+    rows = [r for r in result["agreement"] if r.settings == "chosen" and r.status is Status.OK]
+    by_label = {c["label"]: c for c in result["curves"]}
+    panels = []  # (spec, h, mu, {l2: (x, F)}, worst error)
+    for spec in figure_specs():
+        tag = spec.name.replace("fig", "Fig")
+        for h in spec.hs:
+            for mu in spec.mus:
+                sel = [r for r in rows if r.curve.startswith(tag + " ")
+                       and by_label[r.curve]["gamma"] == spec.gamma
+                       and math.isclose(r.params.h, h) and math.isclose(r.params.mu, mu)
+                       and math.isclose(r.params.M2max, spec.M2max)]
+                if not sel:
+                    continue
+                sim: dict[float, tuple[np.ndarray, np.ndarray]] = {}
+                for r in sel:
+                    xs, Fs = sim.get(r.params.l2, ((), ()))
+                    sim[r.params.l2] = ((*xs, r.x), (*Fs, r.F_sim))
+                panels.append((spec, h, mu, {k: (np.array(a), np.array(b)) for k, (a, b) in sim.items()},
+                               max(abs(r.rel_err_F) for r in sel)))
+    if not panels:
+        return []
+    figs = list(dict.fromkeys(p[0].name for p in panels))
+    ncol = max(sum(p[0].name == f for p in panels) for f in figs)
+    fig, axes = plt.subplots(len(figs), ncol, figsize=(4.2 * ncol + 0.4, 3.0 * len(figs) + 0.8),
+                             squeeze=False)
+    curves_of = {}
+    for ax_row, name in zip(axes, figs, strict=True):
+        mine = [p for p in panels if p[0].name == name]
+        spec = mine[0][0]
+        curves_of[name] = compute_curves(spec, points)
+        for ax, (spec, h, mu, sim, err) in zip(ax_row, mine, strict=False):
+            draw_panel(ax, spec, h, mu, curves_of[name], sim, err, annotate=False)
+            knee = "γ = +1" if spec.gamma == 1 else "γ = −1"
+            ax.set_title(f"{panel_title(spec, h, mu, with_figure=True)}\n{knee}, M2⁰ = {spec.M2max:g} N·m")
+            ax.set_xlabel("foot position x (m)")
+            ax.set_ylabel("F (N)")
+        for ax in ax_row[len(mine):]:
+            ax.axis("off")
+        if spec.numbered and len(mine) < ncol:  # Fig. 2's curves i = 1…8: their key in the free cell
+            hl = [(hh, ll) for hh, ll in zip(*ax_row[0].get_legend_handles_labels(), strict=True)
+                  if ll.startswith("i = ")]
+            ax_row[len(mine)].legend([h for h, _ in hl], [f"Fig. 2 curve {ll} (l2 = l1 + 0.01(i − 1))"
+                                                          for _, ll in hl], loc="center left", frameon=False)
+    handles, labels = [], []
+    for ax in axes.ravel():
+        for hnd, lab in zip(*ax.get_legend_handles_labels(), strict=True):
+            if lab not in labels and not lab.startswith("i = "):
+                handles.append(hnd)
+                labels.append(lab)
+    worst = max(p[4] for p in panels)
+    fig.suptitle("Panels of Figs. 2–6: theory F*(x) (lines) and MuJoCo's F at M1*, M2* (circles, chosen "
+                 f"settings)\nworst |F/F* − 1| = {worst:.2g}")
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 4), frameon=False)
+    readable(fig)
+    fig.tight_layout(rect=(0, 0.75 / fig.get_figheight(), 1, 1))
+    paths = [out / "figs_sim.png", out / "figs_sim.svg"]
+    for path in paths:
+        save(fig, path)
+    plt.close(fig)
+    return paths
+
+
 def _figure(result: dict[str, Any], out: Path) -> list[Path]:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from legval.experiments.common.figstyle import readable, save
+
     cs = result["curves"]
     ncol = 4
     nrow = math.ceil(len(cs) / ncol)
-    fig, axes = plt.subplots(nrow, ncol, figsize=(4 * ncol, 3 * nrow), squeeze=False)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.4 * ncol, 2.7 * nrow + 0.8), squeeze=False)
     for ax, c in zip(axes.ravel(), cs, strict=False):
         p: LegParams = c["params"]
         xs = np.linspace(-p.x_star, p.x_star, 800)[1:-1]
         opt = max_friction(p, xs, c["gamma"], errors="report")
-        ax.plot(xs, opt.F, "k-", lw=1, label="F* theory")
+        ax.plot(xs, opt.F, "k-", lw=1, label="theory F*(x)")
         for name, mark in (("chosen", "o"), ("default", "x")):
             pts = [r for r in result["agreement"] if r.curve == c["label"] and r.settings == name]
             if pts:
                 ax.plot([r.x for r in pts], [r.F_sim for r in pts], mark, ms=4, mfc="none",
-                        label=f"sim ({name})")
-        ax.set_title(c["label"], fontsize=8)
-        ax.set_xlabel("x (m)", fontsize=8)
-        ax.set_ylabel("F (N)", fontsize=8)
-        ax.tick_params(labelsize=7)
+                        label=f"MuJoCo, {name} settings" + (" (baseline)" if name == "default" else ""))
+        ax.set_title(c["label"])
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("F (N)")
         top = np.nanmax(np.where(np.isfinite(opt.F), opt.F, np.nan))
         ax.set_ylim(0, min(top * 1.1, 3 * np.nanmedian(opt.F)) if np.isfinite(top) else None)
     for ax in axes.ravel()[len(cs):]:
         ax.axis("off")
-    axes[0, 0].legend(fontsize=7)
-    fig.suptitle("two-link leg in MuJoCo: simulated F at M1*, M2* on the theoretical F*(x)", fontsize=10)
-    fig.tight_layout()
+    fig.legend(*axes[0, 0].get_legend_handles_labels(), loc="lower center", ncol=3, frameon=False)
+    fig.suptitle("Two-link leg in MuJoCo: simulated F at M1*, M2* on the theory F*(x), every curve of the "
+                 "sweep")
+    readable(fig)
+    fig.tight_layout(rect=(0, 0.5 / (2.7 * nrow + 0.8), 1, 1))
     paths = [out / "friction.png", out / "friction.svg"]
     for path in paths:
-        fig.savefig(path, dpi=110)
+        save(fig, path)
     plt.close(fig)
     return paths
 
@@ -353,7 +434,7 @@ def run_cli(args: argparse.Namespace) -> int:
     th_fields = (["curve", "settings"] + [f.name for f in dataclasses.fields(LegParams)]
                  + [f.name for f in dataclasses.fields(Threshold)] + list(_SETTINGS_FIELDS))
     write_csv(out / "thresholds.csv", th_rows, th_fields, prov, "friction.json")
-    figs = _figure(result, out)
+    figs = _paper_panels(result, out) + _figure(result, out)
     summary = result["summary"]
     if args.json:
         import json

@@ -8,7 +8,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from legval.experiments.common.video import VideoInfo, finish
+from legval.experiments.common.video import VideoInfo, finish, speed_text
 from legval.experiments.leg.cases import fig2_leg
 from legval.sim.render import Arrow, FrictionCone, Overlay, VideoRecorder, frame_camera
 from legval.theory.errors import InvalidParameterError
@@ -77,12 +77,13 @@ def leg_video(path: str | Path, params: LegParams | None = None, x: float = 0.05
         preload(model, data, p, pose, torques, N_rig)
         if rec is None:
             rec = _leg_recorder(model, data, p, scale, width, height, fps, speed)
-        rec.new_segment(model, speed=speed if k == 0 else slip_speed)
+        spd = speed if k == 0 else slip_speed
+        rec.new_segment(model, speed=spd)
         _, _, p0 = contact_force_paper(model, data)
         t0 = data.time
         header = (f"Bolotnik & Kumakshev leg: x = {x:g} m, gamma = {gamma:+d}, mu = {p.mu:g}, h = {p.h:g} m",
                   f"theory: F* = {F_star:.4g} N, N* = {N_star:.4g} N, regime {opt.regime[()].name}",
-                  f"{label}: M1 = {M1:.4g} N m, M2 = {M2:.4g} N m")
+                  f"{label}: M1 = {M1:.4g} N m, M2 = {M2:.4g} N m", speed_text(spd))
 
         def overlay(d: mujoco.MjData, model=model, p0=p0, t0=t0, header=header) -> Overlay:
             return _leg_overlay(model, d, p, scale, p0, d.time - t0, header)

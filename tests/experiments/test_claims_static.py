@@ -3,6 +3,7 @@ independent oracles — scipy's linprog of Problem 2.1 (not theory.static_force'
 the closed-form bound (3.12)."""
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -43,6 +44,17 @@ def test_every_claim_runs_and_is_serializable(results):
         assert r.statement and r.summary, f"{ref} must quote the paper and summarize its numbers"
         assert r.verdict is Verdict.CONFIRMED or r.evidence, f"{ref}: a non-confirmation needs evidence"
     json.dumps(results_to_json(cs.LEDGER.paper, list(results.values())))  # strict JSON, no NaN
+
+
+def test_every_russian_quote_has_its_english_statement():
+    """The report shows each claim in English beside the paper's Russian words: every statement that
+    quotes Cyrillic text has a translation, and the translation itself is in Latin script."""
+    cyrillic = re.compile("[а-яА-ЯёЁ]{3,}")  # a word of 3+ letters (the portrait letters а–д are single)
+    for ref, statement, _ in cs.LEDGER.claims:
+        if cyrillic.search(statement):
+            en = cs.LEDGER.english.get(ref, "")
+            assert en and not cyrillic.search(en), f"{ref}: no English statement beside the quote"
+    assert set(cs.LEDGER.english) <= {ref for ref, _, _ in cs.LEDGER.claims}, "translations of unknown claims"
 
 
 def test_4_degrees_against_closed_form_bound(results):

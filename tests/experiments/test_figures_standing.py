@@ -2,6 +2,7 @@
 the paper's, every example lies where its label says, provenance kept."""
 
 import csv
+import gzip
 import json
 import math
 
@@ -51,7 +52,7 @@ def _paper_type(j, delta, h):
 
 
 def test_plotted_regime_map_is_the_classification(out):
-    with (out / "fig2_regimes.csv").open() as fh:
+    with gzip.open(out / "fig2_regimes.csv.gz", "rt", newline="") as fh:
         prov = json.loads(fh.readline()[len("# provenance: "):])
         rows = list(csv.DictReader(fh))
     assert prov["git_revision"] and prov["versions"]["numpy"], "provenance names the revision"

@@ -1,6 +1,7 @@
 """``legval figures static`` (paper 000, Figs. 2–6): files written, curves right, provenance kept."""
 
 import csv
+import gzip
 import json
 
 import numpy as np
@@ -23,8 +24,8 @@ def out(tmp_path_factory):
 
 
 def read_curves(path):
-    """(provenance dict, rows) of a curves CSV."""
-    with path.open() as fh:
+    """(provenance dict, rows) of a gzip-compressed curves CSV."""
+    with gzip.open(path, "rt", newline="") as fh:
         first = fh.readline()
         assert first.startswith("# provenance: ")
         rows = list(csv.DictReader(fh))
@@ -40,7 +41,7 @@ def test_image_files_are_written(out, name):
 
 
 def test_fig2_curves_are_F_star_and_under_the_bound(out):
-    prov, rows = read_curves(out / "fig2_curves.csv")
+    prov, rows = read_curves(out / "fig2_curves.csv.gz")
     assert prov["versions"]["mujoco"] and prov["git_revision"], "provenance must name versions"
     assert prov["parameters"]["figure"]["M2max"] == 8.6
     labels = sorted({r["label"] for r in rows}, key=int)
@@ -64,7 +65,7 @@ def test_fig2_curves_are_F_star_and_under_the_bound(out):
 
 
 def test_fig5_drops_l2_violating_4_5(out):
-    _, rows = read_curves(out / "fig5_curves.csv")
+    _, rows = read_curves(out / "fig5_curves.csv.gz")
     assert {r["gamma"] for r in rows} == {"-1"} and {r["M2max_Nm"] for r in rows} == {"10"}
     for h in ("0.2", "0.24", "0.28"):
         l2s = {r["l2_m"] for r in rows if r["h_m"] == h and r["mu"] == "0.5"}
@@ -75,8 +76,8 @@ def test_fig5_drops_l2_violating_4_5(out):
 
 def test_summary_json_lists_files_and_touch_intervals(out):
     payload = json.loads((out / "figures_static.json").read_text())
-    assert set(payload["files"]) == {"fig2.png", "fig2.svg", "fig2_curves.csv", "fig5.png",
-                                     "fig5.svg", "fig5_curves.csv"}
+    assert set(payload["files"]) == {"fig2.png", "fig2.svg", "fig2_curves.csv.gz", "fig5.png",
+                                     "fig5.svg", "fig5_curves.csv.gz"}
     assert all((out / f).stat().st_size > 0 for f in payload["files"])
     fig2 = [c for c in payload["curves"] if c["figure"] == "fig2"]
     # Fig. 2 (case 4.1, kappa < 1): each curve touches (3.12) on one interval inside (0, x*)

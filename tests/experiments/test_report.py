@@ -1,5 +1,11 @@
-"""``legval report`` opened in headless Chromium: every image and video resolves, the page is
-not blank, results.json carries the page's sections; a screenshot is kept in test-artifacts/.
+"""``legval report`` opened in headless Chromium at 1400×900, as a reader sees it.
+
+The quick report (every section on its quick defaults, ~4 min on 2 cores; marked slow) is checked
+for: the headline numbers equal what results.json holds; no sideways scroll at 1400 px; every image
+captioned in words; no table wider than 12 columns; no literal Markdown; no absolute path; the
+page weight (folder ≤ 10 MB, images ≤ 1.5 MB on first load). Screenshots of the top of the page and
+of one figure are kept in test-artifacts/. ``LEGVAL_REPORT_DIR`` points the tests at an existing
+quick report folder instead of writing one.
 
 The browser is driven through chromedriver's W3C WebDriver HTTP API with the standard library
 (no selenium). The tests skip, saying why, only when chromium or chromedriver is not installed
@@ -10,6 +16,9 @@ from __future__ import annotations
 
 import base64
 import json
+import math
+import os
+import re
 import shutil
 import socket
 import subprocess
@@ -23,31 +32,60 @@ import numpy as np
 import pytest
 
 from legval.experiments import commands as cli
-from legval.experiments.report import SectionResult, render_html
+from legval.experiments.common.equations import errata_counts
+from legval.experiments.page.headline import lookup
+from legval.experiments.report import SECTIONS, SectionResult, render_html
 
 ARTIFACTS = Path(__file__).resolve().parents[2] / "test-artifacts"
+WIDTH, HEIGHT = 1400, 900
 CHROME_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                "--disable-background-networking", "--disable-component-update", "--disable-sync",
-               "--window-size=1280,1600"]
-#: the cheap sections of the quick report (theory only, ~10 s on 2 cores)
-QUICK = ["static-figures"]
+               "--hide-scrollbars", f"--window-size={WIDTH},{HEIGHT}"]
+#: the weight targets: the quick report folder, and the images a reader's browser loads at once
+FOLDER_MB, FIRST_LOAD_MB = 10.0, 1.5
 
-#: waits for every <img> and <video> to load or fail, then reports what each resolved to
+#: makes every <img> load (they are lazy), waits for every <img> and <video> to load or fail,
+#: then reports what each resolved to
 _MEDIA_JS = """
 const done = arguments[0];
 const imgs = [...document.images], vids = [...document.querySelectorAll('video')];
+imgs.forEach(i => { i.loading = 'eager'; });
 const wait = (el, ok, ev) => new Promise(r => { if (ok(el)) r(); else {
     el.addEventListener(ev, r, {once: true}); el.addEventListener('error', r, {once: true}); } });
-Promise.all([...imgs.map(i => wait(i, x => x.complete, 'load')),
-             ...vids.map(v => wait(v, x => x.readyState >= 2 || x.error, 'loadeddata'))]).then(() =>
+Promise.all([...imgs.map(i => wait(i, x => x.complete && (x.naturalWidth > 0 || x.error), 'load')),
+             ...vids.map(v => wait(v, x => x.readyState >= 1 || x.error, 'loadedmetadata'))]).then(() =>
   done({imgs: imgs.map(i => ({src: i.getAttribute('src'), w: i.naturalWidth, h: i.naturalHeight})),
         vids: vids.map(v => ({src: v.getAttribute('src'), w: v.videoWidth, h: v.videoHeight,
-                              error: v.error && v.error.code, duration: v.duration})),
+                              error: v.error && v.error.code, duration: v.duration,
+                              preload: v.getAttribute('preload')})),
         links: [...document.querySelectorAll('a[href]')].map(a => a.getAttribute('href')),
-        cells: [...document.querySelectorAll('table')].slice(1).flatMap(t =>
-                 [...t.querySelectorAll('td')].map(td => td.innerText)),
         text: document.body.innerText.length,
         height: document.documentElement.scrollHeight}));
+"""
+
+#: what the page shows, read before anything is scrolled or forced to load
+_PAGE_JS = """
+const q = s => [...document.querySelectorAll(s)];
+return {
+  width: document.documentElement.scrollWidth, inner: window.innerWidth,
+  loaded: q('img').filter(i => i.complete && i.naturalWidth > 0).map(i => i.getAttribute('src')),
+  lazy: q('img').map(i => i.getAttribute('loading')),
+  figures: q('td.num[data-source]').map(e => ({text: e.innerText, sources: e.dataset.source,
+                                               scale: e.dataset.scale, int: e.dataset.int || null,
+                                               bottom: e.getBoundingClientRect().bottom})),
+  counts: q('[data-count]').map(e => ({text: e.innerText, verdict: e.dataset.count,
+                                       source: e.dataset.source})),
+  errata: q('[data-errata]').map(e => ({text: e.innerText, key: e.dataset.errata})),
+  equations: q('[data-equations]').map(e => ({text: e.innerText, key: e.dataset.equations})),
+  headline_bottom: document.getElementById('headline').getBoundingClientRect().bottom,
+  tables: q('table').map(t => ({cols: Math.max(0, ...[...t.rows].map(r => [...r.cells].reduce(
+            (n, c) => n + c.colSpan, 0))), right: t.getBoundingClientRect().right})),
+  images: q('img').map(i => { const f = i.closest('figure'); const c = f && f.querySelector('figcaption');
+            return {src: i.getAttribute('src'), caption: c ? c.innerText : ''}; }),
+  text: document.body.innerText,
+  nav: q('nav a').map(a => a.getAttribute('href')),
+  navPosition: getComputedStyle(document.querySelector('nav')).position,
+};
 """
 
 
@@ -88,10 +126,24 @@ class Browser:
         self._call("POST", f"/session/{self.sid}/timeouts", {"script": 60_000})
         return self._call("POST", f"/session/{self.sid}/execute/async", {"script": _MEDIA_JS, "args": []})
 
-    def screenshot(self, height: int) -> bytes:
-        """PNG of the page, the window stretched to ``height`` px (capped at 8000)."""
-        self._call("POST", f"/session/{self.sid}/window/rect", {"width": 1280, "height": min(height, 8000)})
+    def load(self, path: Path) -> None:
+        """Load a local page (nothing forced to load)."""
+        self._call("POST", f"/session/{self.sid}/url", {"url": path.resolve().as_uri()})
+
+    def run(self, script: str) -> dict:
+        return self._call("POST", f"/session/{self.sid}/execute/sync", {"script": script, "args": []})
+
+    def screenshot(self) -> bytes:
+        """PNG of what the window shows."""
         return base64.b64decode(self._call("GET", f"/session/{self.sid}/screenshot"))
+
+    def screenshot_of(self, css: str) -> bytes:
+        """PNG of the first element matching ``css``, scrolled into view."""
+        el = self._call("POST", f"/session/{self.sid}/element", {"using": "css selector", "value": css})
+        eid = next(iter(el.values()))
+        self.run(f"document.querySelector({json.dumps(css)}).scrollIntoView()")
+        time.sleep(0.5)
+        return base64.b64decode(self._call("GET", f"/session/{self.sid}/element/{eid}/screenshot"))
 
     def close(self) -> None:
         try:
@@ -116,10 +168,26 @@ def browser() -> Iterator[Browser]:
 
 @pytest.fixture(scope="module")
 def quick_report(tmp_path_factory) -> Path:
+    """The quick report: ``legval report`` on its defaults (or the folder LEGVAL_REPORT_DIR names)."""
+    given = os.environ.get("LEGVAL_REPORT_DIR")
+    if given:
+        return Path(given)
     out = tmp_path_factory.mktemp("report")
-    code = cli.main(["report", "--only", *QUICK, "--out", str(out), "--quiet"])
-    assert code == 0, f"legval report --only {' '.join(QUICK)} exited {code}"
+    code = cli.main(["report", "--out", str(out), "--quiet"])
+    assert code == 0, f"legval report exited {code}"
     return out
+
+
+@pytest.fixture(scope="module")
+def page(browser, quick_report) -> dict:
+    """What the top of the quick report shows at 1400×900 before any scrolling; screenshots."""
+    browser.load(quick_report / "index.html")
+    time.sleep(1.0)  # the images in view load
+    seen = browser.run(_PAGE_JS)
+    ARTIFACTS.mkdir(exist_ok=True)
+    (ARTIFACTS / "report-top.png").write_bytes(browser.screenshot())
+    (ARTIFACTS / "report-figure.png").write_bytes(browser.screenshot_of("#friction figure.fig"))
+    return seen
 
 
 def _png_stats(png: bytes) -> tuple[float, float]:
@@ -148,54 +216,140 @@ def _check_page(page: Path, seen: dict, out: Path) -> None:
     assert written <= shown, f"written but not on the page: {sorted(written - shown)}"
 
 
-def test_quick_report_opens_in_chromium(browser, quick_report):
-    page = quick_report / "index.html"
-    seen = browser.open(page)
-    _check_page(page, seen, quick_report)
-    # Figs. 2-6 of the static paper: five PNGs (the figures command's contract)
-    assert len(seen["imgs"]) >= 5, f"only {len(seen['imgs'])} images on the page"
-    # not blank: the ledgers, tables and provenance are thousands of characters of text ...
-    assert seen["text"] > 2000, f"the page shows only {seen['text']} characters"
-    png = browser.screenshot(seen["height"])
-    ARTIFACTS.mkdir(exist_ok=True)
-    (ARTIFACTS / "report.png").write_bytes(png)
-    std, inked = _png_stats(png)
-    # ... and the rendered screenshot is not a white page: text and figures ink > 2 % of pixels
-    # (a blank page has std 0 and 0 % ink)
-    assert std > 5 and inked > 0.02, f"screenshot looks blank: std {std:.1f}, ink {inked:.3%}"
+def _numbers(text: str) -> list[float]:
+    """The numbers a cell shows ('1.43e−13', '−0.72 … 0.217 ms', '240/240')."""
+    t = text.replace("−", "-")
+    return [float(v) for v in re.findall(r"-?\d+(?:\.\d+)?(?:e-?\d+)?", t)]
 
 
-def _strings(obj) -> Iterator[str]:
-    if isinstance(obj, dict):
-        for k, v in obj.items():
-            yield str(k)
-            yield from _strings(v)
-    elif isinstance(obj, list):
-        for v in obj:
-            yield from _strings(v)
-    else:
-        yield str(obj)
-
-
-def test_every_table_cell_on_the_page_is_in_results_json(browser, quick_report):
-    """results.json carries every number of the page's tables (all tables but the contents)."""
-    seen = browser.open(quick_report / "index.html")
+@pytest.mark.slow
+def test_headline_numbers_equal_results_json(page, quick_report):
+    """Every number of the headline panel is the one results.json holds (to the 3 significant
+    figures shown), and the panel is on the first screen at 1400×900."""
     res = json.loads((quick_report / "results.json").read_text())
-    # the docs are Markdown: the page shows them without the markup (`code`, **bold**, \| escapes)
-    text = " ".join(" ".join(s.split()) for s in _strings(res))
-    text = text.replace("**", "").replace("`", "").replace("\\|", "|")
-    cells = [" ".join(c.split()) for c in seen["cells"]]
-    assert len(cells) > 100, f"only {len(cells)} table cells on the page"
-    missing = [c for c in cells if c not in text]
-    assert not missing, f"{len(missing)} of {len(cells)} cells not in results.json, e.g. {missing[:5]}"
+    data = {f: v for s in res["sections"] for f, v in s["data"].items()}
+    assert len(page["figures"]) >= 10, f"only {len(page['figures'])} key figures in the headline"
+    for f in page["figures"]:
+        shown = _numbers(f["text"])
+        values = [lookup(data, src) for src in f["sources"].split()]
+        if f["int"]:
+            assert shown[0] == float(values[0]), (f, values)
+            continue
+        for got, want in zip(shown, values, strict=False):
+            want = float(want) * float(f["scale"])
+            # shown to 3 significant figures: within half a unit of the third digit
+            assert math.isclose(got, want, rel_tol=5e-3, abs_tol=1e-300), (f, want)
+    for c in page["counts"]:
+        file = c["source"].split("#")[0]
+        want = sum(x["verdict"] == c["verdict"] for x in data[file]["claims"])
+        assert int(c["text"]) == want, (c, want)
+    assert {c["verdict"] for c in page["counts"]} >= {"confirmed", "contradicted", "qualified"}
+    errata = errata_counts(res["docs"]["errata.md"])
+    assert len(page["errata"]) >= 4
+    for e in page["errata"]:
+        key, kind = e["key"].split(":")
+        assert int(e["text"]) == errata[key][kind], (e, errata[key])
+    assert len(page["equations"]) == 8
+    for e in page["equations"]:
+        key, status = e["key"].split(":")
+        assert int(e["text"]) == res["equations"][key][status], e
+    # the whole panel within the first screen (the window is 900 px high)
+    assert page["headline_bottom"] <= HEIGHT, f"the headline ends at {page['headline_bottom']:.0f} px"
 
 
+@pytest.mark.slow
+def test_no_sideways_scroll_and_no_table_wider_than_12_columns(page):
+    assert page["width"] <= page["inner"] == WIDTH, f"the page is {page['width']} px wide at {WIDTH} px"
+    wide = [t for t in page["tables"] if t["cols"] > 12 or t["right"] > WIDTH]
+    assert not wide, f"tables wider than 12 columns or the window: {wide[:3]}"
+
+
+@pytest.mark.slow
+def test_every_image_has_a_caption_in_words(page):
+    assert len(page["images"]) >= 15, f"only {len(page['images'])} images"
+    for img in page["images"]:
+        cap = img["caption"]
+        name = img["src"].rsplit("/", 1)[-1]
+        assert len(cap.split()) >= 12, f"{img['src']}: caption {cap!r} is not a description"
+        assert name not in cap and not re.fullmatch(r"\S+\.(png|svg)", cap), f"{img['src']}: {cap!r}"
+
+
+@pytest.mark.slow
+def test_no_literal_markdown_and_no_absolute_path(page, quick_report):
+    text = page["text"]
+    for mark in ("**", "`", "\\|", "](", "\n- ", "\n* ", "\n#"):
+        at = text.find(mark)
+        assert at < 0, f"literal Markdown {mark!r} on the page: …{text[max(at - 60, 0):at + 60]}…"
+    emph = re.findall(r"(?<![\w)])\*[A-Za-z][A-Za-z ]*\*(?![\w(])", text)
+    assert not emph, f"literal *emphasis* on the page: {emph[:3]}"
+    source = (quick_report / "index.html").read_text()
+    absolute = re.findall(r"(?<![\w.:/])/(?:tmp|home|work|root|usr|opt|var)/[^\s'\"<]*", source)
+    assert str(quick_report.resolve()) not in source and not absolute, f"absolute paths: {absolute[:3]}"
+    assert "file:" not in source
+
+
+@pytest.mark.slow
+def test_sticky_contents_names_every_part(page):
+    assert page["navPosition"] in ("fixed", "sticky")
+    want = {"#headline", "#errata", "#equations", "#contact-model", "#provenance", "results.json"}
+    want |= {f"#{sid}" for sid, _, _ in SECTIONS}
+    assert want <= set(page["nav"]), sorted(want - set(page["nav"]))
+
+
+@pytest.mark.slow
+def test_page_weight(page, quick_report):
+    folder = sum(p.stat().st_size for p in quick_report.rglob("*") if p.is_file()) / 1e6
+    assert folder <= FOLDER_MB, f"the quick report folder is {folder:.1f} MB"
+    first = sum((quick_report / src).stat().st_size for src in page["loaded"]) / 1e6
+    assert first <= FIRST_LOAD_MB, f"{first:.2f} MB of images load at once: {page['loaded']}"
+    assert all(v == "lazy" for v in page["lazy"]), "every image is lazy-loaded"
+
+
+@pytest.mark.slow
+def test_quick_report_media_resolve_in_chromium(browser, page, quick_report):
+    """Every image and video resolves (videos fetch only their metadata up front); the screenshots
+    are not blank."""
+    index = quick_report / "index.html"
+    seen = browser.open(index)
+    _check_page(index, seen, quick_report)
+    assert seen["vids"] and all(v["preload"] == "metadata" for v in seen["vids"]), seen["vids"]
+    for name in ("report-top.png", "report-figure.png"):
+        std, inked = _png_stats((ARTIFACTS / name).read_bytes())
+        # a rendered page has text and lines: std > 5 and ink on > 2 % of the pixels (blank: 0, 0)
+        assert std > 5 and inked > 0.02, f"{name} looks blank: std {std:.1f}, ink {inked:.3%}"
+
+
+@pytest.mark.slow
 def test_results_json_lists_every_section_run(quick_report):
     res = json.loads((quick_report / "results.json").read_text())
-    assert [s["id"] for s in res["sections"]] == QUICK
-    assert all(s["status"] == "ok" for s in res["sections"]), res["sections"]
+    assert [s["id"] for s in res["sections"]] == [sid for sid, _, _ in SECTIONS]
+    status = [(s["id"], s["status"]) for s in res["sections"]]
+    assert all(st == "ok" for _, st in status), status
     prov = res["provenance"]
-    assert "mujoco" in json.dumps(prov).lower() and prov.get("wall_time_s", 0) > 0, prov
+    assert prov["versions"]["mujoco"] and prov.get("wall_time_s", 0) > 0 and prov.get("date"), prov
+
+
+def test_page_is_rewritten_after_each_section(tmp_path, monkeypatch):
+    """While the report runs, index.html shows the finished sections and marks the others."""
+    from legval.experiments import report
+
+    seen: list[str] = []
+    real = report._run_section
+
+    def spy(sid, *args):
+        seen.append((tmp_path / "index.html").read_text())
+        return real(sid, *args)
+
+    monkeypatch.setattr(report, "_run_section", spy)
+    code = cli.main(["report", "--only", "static-figures", "standing-figures", "--out", str(tmp_path),
+                     "--quiet"])
+    assert code == 0
+    first, second = seen
+    assert "id='static-figures'" in first and "Running: this page is rewritten" in first
+    assert "Waiting to run" in first and "in progress: 0 of 2 sections done" in first
+    assert "static-figures/fig2.png" in second and "in progress: 1 of 2 sections done" in second
+    final = (tmp_path / "index.html").read_text()
+    assert "in progress" not in final and "standing-figures/fig3.png" in final
 
 
 def test_assembled_video_and_figure_play_in_chromium(browser, tmp_path):
@@ -219,7 +373,9 @@ def test_assembled_video_and_figure_play_in_chromium(browser, tmp_path):
     files = ["demo/fig.png", "demo/table.csv", "demo/video.mp4"]
     r = SectionResult("demo", "Demo", "legval demo", "ok", 0.1, files=files)
     page = tmp_path / "index.html"
-    page.write_text(render_html([r], {"errata.md": "# E\n| a | b |\n|---|---|\n| 1 | 2 |"}, {}, tmp_path))
+    errata = ("# E\n## Bolotnik & Kumakshev\n| eq. | printed | corrected | evidence |\n|---|---|---|---|\n"
+              "| (1.1) | a | b | `tests/test_x.py::test_y` |\n")
+    page.write_text(render_html([r], {"errata.md": errata}, {}, tmp_path))
     seen = browser.open(page)
     _check_page(page, seen, tmp_path)
     assert [v["src"] for v in seen["vids"]] == ["demo/video.mp4"]
@@ -249,7 +405,7 @@ def test_equation_ledger_counts_are_on_the_page(tmp_path) -> None:
     counts = equation_ledger_counts()
     assert counts == equation_counts(Path(__file__).resolve().parents[2] / "docs" / "equations.md")
     assert set(counts) == {"bolotnik-kumakshev", "beletsky-golubitskaya"}
-    page = render_html([], {}, {}, tmp_path, counts)
+    page = render_html([], {"equations.md": "# Equation ledger\n"}, {}, tmp_path, counts)
     for c in counts.values():
         row = "".join(f"<td>{c[s]}</td>" for s in STATUSES) + f"<td>{sum(c.values())}</td>"
         assert row in page, row

@@ -1,0 +1,184 @@
+"""The headline of the report page: per paper the verdicts and errata, per experiment the key
+agreement figures beside their targets.
+
+Every number is read from what the run wrote (the sections' JSON files, as carried in
+``results.json``) or from the docs ledgers; each :class:`Figure` names its source as
+``<file>#<key>.<key>…`` so that a reader (and the browser test) can trace it.
+Standard library only.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+from legval.experiments.common.equations import PAPERS, errata_counts
+
+#: section id -> (paper key, claims file) of the claims ledgers
+CLAIMS = {"static-claims": "bolotnik-kumakshev", "standing-claims": "beletsky-golubitskaya"}
+VERDICTS = ("confirmed", "contradicted", "qualified", "error")
+
+
+@dataclass(frozen=True)
+class Figure:
+    """One key figure: what it is, its value(s), the target and whether it is met.
+
+    Attributes:
+        section: the section id it links to. label: what it is (plain text).
+        values: the number(s) as read (a range has two). sources: where each was read,
+            ``<file>#<dotted keys>``. scale, unit: shown value = value × scale, in unit.
+        target: the target as text (from the run's own ``targets``). passed: True/False, or None
+            for a baseline shown for comparison (MuJoCo's default settings).
+        count: for "n of m" figures, the total (values then holds n).
+    """
+
+    section: str
+    label: str
+    values: tuple[float, ...]
+    sources: tuple[str, ...]
+    target: str
+    passed: bool | None
+    scale: float = 1.0
+    unit: str = ""
+    count: int | None = None
+
+
+@dataclass(frozen=True)
+class PaperHeadline:
+    """One paper: claim verdict counts, errata counts by kind, equation-ledger counts."""
+
+    key: str
+    title: str
+    claims: dict[str, int]
+    claims_source: str
+    errata: dict[str, int]
+    equations: dict[str, int]
+
+
+def lookup(data: dict[str, Any], source: str) -> Any:
+    """The value at ``<file>#<k1>.<k2>…`` in a section's data (file -> parsed JSON)."""
+    file, _, keys = source.partition("#")
+    value: Any = data[file]
+    for k in keys.split(".") if keys else ():
+        value = value[int(k)] if isinstance(value, list) else value[k]
+    return value
+
+
+def _num(v: Any) -> float:
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def papers(sections: dict[str, dict[str, Any]], errata_text: str,
+           equations: dict[str, dict[str, int]]) -> list[PaperHeadline]:
+    """Per paper: verdict counts (0 where its claims section has not run), errata kinds, equation
+    statuses."""
+    errata = errata_counts(errata_text) if errata_text else {}
+    out = []
+    for sid, key in CLAIMS.items():
+        file = f"{sid}/claims.json"
+        claims = sections.get(sid, {}).get(file, {}).get("claims", [])
+        counts = {v: sum(c.get("verdict") == v for c in claims) for v in VERDICTS}
+        out.append(PaperHeadline(key, PAPERS[key], counts, f"{file}#claims", errata.get(key, {}),
+                                 equations.get(key, {})))
+    return out
+
+
+def _fig(data: dict[str, Any], section: str, label: str, keys: tuple[str, ...], target: str,
+         passed: bool | None, **kw: Any) -> Figure:
+    values = tuple(_num(lookup(data, k)) for k in keys)
+    return Figure(section, label, values, keys, target, passed, **kw)
+
+
+def _friction(data: dict[str, Any]) -> list[Figure]:
+    f = "friction/friction.json"
+    s, t = data[f]["summary"], data[f].get("targets", {})
+    out = []
+    for name, base in (("chosen", False), ("default", True)):
+        if name not in s:
+            continue
+        e, pre = s[name], f"{f}#summary.{name}"
+        who = "MuJoCo defaults: " if base else ""
+        held = e["stuck_at_optimum"] == e["cases"]
+        out.append(_fig(data, "friction", f"{who}feet held at the optimum F*", (f"{pre}.stuck_at_optimum",),
+                        "all", None if base else held, count=int(e["cases"])))
+        err_target = _num(t.get("rel_err_F"))
+        err = _num(e["max_abs_rel_err_F"])
+        out.append(_fig(data, "friction", f"{who}worst |F/F* − 1|", (f"{pre}.max_abs_rel_err_F",),
+                        f"≤ {err_target:g}", None if base else err <= err_target))
+        if not base:
+            lo, hi = (_num(v) for v in t.get("threshold_lambda", (math.nan, math.nan)))
+            lam = (_num(e["min_lam_stick"]), _num(e["max_lam_slip"]))
+            out.append(_fig(data, "friction", "stick/slip threshold λ (rigid: 1)",
+                            (f"{pre}.min_lam_stick", f"{pre}.max_lam_slip"), f"within [{lo:g}, {hi:g}]",
+                            lo <= lam[0] <= 1.0 <= lam[1] <= hi))
+        else:
+            out.append(_fig(data, "friction", f"{who}runs diverged", (f"{pre}.diverged",), "none", None,
+                            count=int(e["cases"])))
+    return out
+
+
+def _standing(data: dict[str, Any]) -> list[Figure]:
+    f = "standing/standing.json"
+    s = data[f]["summary"]
+    t, c, pre = s.get("targets", {}), s.get("chosen", {}), f"{f}#summary.chosen"
+    out = []
+    if "theta_err_over_amplitude_max" in c:
+        tt, tp, tr = (_num(t.get(k)) for k in ("theta_err_over_amplitude", "period_rel_err", "Rz_err"))
+        out += [
+            _fig(data, "standing", "θ vs ODE (1.2), worst error / amplitude",
+                 (f"{pre}.theta_err_over_amplitude_max",), f"≤ {100 * tt:g} %",
+                 c["theta_err_over_amplitude_max"] <= tt, scale=100.0, unit="%"),
+            _fig(data, "standing", "period vs quadrature (1.4), worst |T/T_th − 1|",
+                 (f"{pre}.period_rel_err_max",), f"≤ {100 * tp:g} %", c["period_rel_err_max"] <= tp,
+                 scale=100.0, unit="%"),
+            _fig(data, "standing", "R_z vs corrected (1.8), worst |ΔR_z|", (f"{pre}.Rz_err_max",),
+                 f"≤ {tr:g} Mg", c["Rz_err_max"] <= tr, unit="Mg"),
+        ]
+    if c.get("liftoff_err_s") and None not in c["liftoff_err_s"]:
+        out.append(_fig(data, "standing", "lift-off time vs first zero of R_z",
+                        (f"{pre}.liftoff_err_s.0", f"{pre}.liftoff_err_s.1"), str(t.get("liftoff", "")),
+                        bool(c["liftoff_within_tolerance"]), scale=1e3, unit="ms"))
+    d = s.get("mujoco-default")
+    if d is not None:
+        out.append(_fig(data, "standing", "MuJoCo defaults: oscillation runs that lost contact",
+                        ("standing/standing.json#summary.mujoco-default.oscillation_runs_lost_contact",),
+                        "none", None))
+    return out
+
+
+def _walking(data: dict[str, Any]) -> list[Figure]:
+    f = "walking/walking.json"
+    s = data[f]["summary"]
+    t, pre = s.get("targets", {}), f"{f}#summary"
+    tp = _num(t.get("period_rel_err"))
+    out = [_fig(data, "walking", "walks without a fall", (f"{pre}.walked_without_fall",), "all",
+                s["walked_without_fall"] == s["walks"], count=int(s["walks"])),
+           _fig(data, "walking", "period vs quadrature, worst |T/T_th − "
+                                 "1|", (f"{pre}.max_abs_period_rel_err",),
+                f"≤ {100 * tp:g} %", bool(s["period_within_0.5pct"]), scale=100.0, unit="%")]
+    if s.get("outside"):
+        out.append(_fig(data, "walking", "starts outside the region: lifted "
+                                         "off", (f"{pre}.outside_lifted_off",),
+                        f"all, in {t.get('liftoff', 'tolerance')}",
+                        bool(s["outside_liftoff_within_tolerance"]),
+                        count=int(s["outside"])))
+    return out
+
+
+_EXPERIMENTS = {"friction": ("friction/friction.json", _friction),
+                "standing": ("standing/standing.json", _standing),
+                "walking": ("walking/walking.json", _walking)}
+
+
+def figures(sections: dict[str, dict[str, Any]]) -> list[Figure]:
+    """The key figures of every experiment section that ran and wrote its JSON."""
+    out: list[Figure] = []
+    for sid, (file, make) in _EXPERIMENTS.items():
+        data = sections.get(sid, {})
+        if file in data:
+            out += make(data)
+    return out

@@ -1,0 +1,224 @@
+"""Summary tables of the report page: a few columns of each result CSV, numbers to 3–4
+significant figures, units in the headers, failed runs and baselines marked.
+
+A table is a :class:`TableSpec` over the rows of one CSV (read whole, header first). Where a CSV
+holds one row per foot position (``friction/agreement.csv``, ``thresholds.csv``), the table groups
+the rows of one curve and contact setting into one line (worst values, counts). The full CSV is
+linked beside the table. Standard library only.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+Row = dict[str, str]
+
+#: portrait values of the CSVs (theory.standing.Portrait) -> the papers' letters а–д
+CYRILLIC = {"a": "а", "b": "б", "v": "в", "g": "г", "d": "д"}
+#: contact settings that are baselines (MuJoCo's defaults, or one default restored), not the chosen ones
+BASELINES = ("default", "mujoco-default", "default-softness", "pyramidal", "dt0.5ms", "impedance0.999")
+MAX_COLUMNS = 10
+
+
+def num(v: float | str | None, digits: int = 4) -> str:
+    """A number to ``digits`` significant figures (scientific below 1e-3 or from 1e5; 3 then);
+    '—' for missing or NaN."""
+    if v is None or v == "":
+        return "—"
+    try:
+        x = float(v)
+    except (TypeError, ValueError):
+        return str(v)
+    if math.isnan(x):
+        return "—"
+    if math.isinf(x):
+        return "∞" if x > 0 else "−∞"
+    if x == 0:
+        return "0"
+    if abs(x) < 1e-3 or abs(x) >= 1e5:
+        return f"{x:.{digits - 1}e}".replace("e-0", "e-").replace("e+0", "e").replace("e+", "e") \
+            .replace("-", "−")
+    return f"{x:.{digits}g}".replace("-", "−")
+
+
+def _f(v: str) -> float:
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+@dataclass(frozen=True)
+class Column:
+    """One column: header (with unit), and how a (grouped) row gives its cell."""
+
+    header: str
+    cell: Callable[[Row], str]
+
+
+@dataclass(frozen=True)
+class TableSpec:
+    """A summary table of one CSV: its caption, columns, optional grouping, and how a row is marked
+    (``"fail"``, ``"baseline"`` or ``""``)."""
+
+    caption: str
+    columns: tuple[Column, ...]
+    mark: Callable[[Row], str]
+    group: Callable[[list[Row]], list[Row]] | None = None
+
+
+def col(header: str, key: str, scale: float = 1.0, digits: int = 4) -> Column:
+    """A numeric column ``key`` shown × ``scale``."""
+    return Column(header, lambda r: num(_f(r.get(key, "")) * scale if r.get(key, "") not in ("", None)
+                                        else None, digits))
+
+
+def text(header: str, key: str, fn: Callable[[str], str] = str) -> Column:
+    return Column(header, lambda r: fn(r.get(key, "")))
+
+
+def yes(v: str) -> str:
+    return {"True": "✓ yes", "False": "✗ no"}.get(v, v or "—")
+
+
+def _contact_mark(r: Row, ok: Callable[[Row], bool]) -> str:
+    if not ok(r):
+        return "fail"
+    return "baseline" if r.get("contact", r.get("settings")) in BASELINES else ""
+
+
+def _group(rows: list[Row], keys: tuple[str, str], agg: Callable[[list[Row]], Row]) -> list[Row]:
+    groups: dict[tuple[str, str], list[Row]] = {}
+    for r in rows:
+        groups.setdefault((r[keys[0]], r[keys[1]]), []).append(r)
+    return [agg(g) for g in groups.values()]
+
+
+def _worst(rows: list[Row], key: str) -> float:
+    vals = [abs(_f(r[key])) for r in rows if math.isfinite(_f(r.get(key, "")))]
+    return max(vals) if vals else math.nan
+
+
+def _agreement_group(g: list[Row]) -> Row:
+    ok = [r for r in g if r["status"] == "ok"]
+    return {"curve": g[0]["curve"], "settings": g[0]["settings"], "feet": str(len(g)),
+            "held": str(sum(r["sticks"] == "True" for r in ok)),
+            "diverged": str(sum(r["status"].startswith("diverged") for r in g)),
+            "err_F": str(_worst(ok, "rel_err_F")), "err_N": str(_worst(ok, "rel_err_N")),
+            "slip": str(_worst(ok, "slip_speed")), "pen": str(_worst(ok, "penetration")),
+            "F_star_max": str(max(_f(r["F_star"]) for r in g))}
+
+
+def _threshold_group(g: list[Row]) -> Row:
+    fin = [r for r in g if math.isfinite(_f(r["lam_stick"])) and math.isfinite(_f(r["lam_slip"]))]
+    return {"curve": g[0]["curve"], "settings": g[0]["settings"], "cases": str(len(g)),
+            "undetermined": str(len(g) - len(fin)),
+            "lam_stick": str(min((_f(r["lam_stick"]) for r in fin), default=math.nan)),
+            "lam_slip": str(max((_f(r["lam_slip"]) for r in fin), default=math.nan)),
+            "ratio": str(_worst([{"d": str(_f(r["ratio"]) - 1)} for r in g], "d")),
+            "vertex": str(sum(r["regime"] == "BOX_VERTEX" for r in g))}
+
+
+def _agreement_ok(r: Row) -> bool:
+    return r["diverged"] == "0" and r["held"] == r["feet"] and _f(r["err_F"]) <= 1e-4
+
+
+SPECS: dict[str, TableSpec] = {
+    "friction/agreement.csv": TableSpec(
+        "Simulated F, N under the optimal torques M1*, M2* against F*, N* (2.19)–(2.21), one line per "
+        "curve and contact setting (worst over its foot positions)",
+        (text("curve", "curve"), text("contact", "settings"), col("feet", "feet"),
+         col("held", "held"), col("diverged", "diverged"), col("max F* (N)", "F_star_max"),
+         col("worst |F/F*−1|", "err_F", digits=3), col("worst |N/N*−1|", "err_N", digits=3),
+         col("max slip speed (m/s)", "slip", digits=3), col("max penetration (m)", "pen", digits=3)),
+        lambda r: "baseline" if r["settings"] in BASELINES else ("" if _agreement_ok(r) else "fail"),
+        lambda rows: _group(rows, ("curve", "settings"), _agreement_group)),
+    "friction/thresholds.csv": TableSpec(
+        "The sim's stick/slip threshold, bisected along the active constraint: the rigid ratio λ = F/(μN) "
+        "at which the foot still sticks (λ_stick) and already slips (λ_slip); rigid statics: 1",
+        (text("curve", "curve"), text("contact", "settings"), col("cases", "cases"),
+         col("undetermined", "undetermined"), col("box-vertex cases", "vertex"),
+         col("min λ_stick", "lam_stick", digits=7), col("max λ_slip", "lam_slip", digits=7),
+         col("worst |F_sus/F_thr − 1|", "ratio", digits=3)),
+        lambda r: "baseline" if r["settings"] in BASELINES
+        else ("" if r["undetermined"] == "0" and _f(r["lam_stick"]) >= 0.998 and _f(r["lam_slip"]) <= 1.002
+              else "fail"),
+        lambda rows: _group(rows, ("curve", "settings"), _threshold_group)),
+    "standing/oscillation.csv": TableSpec(
+        "Oscillations about the lower equilibrium: θ against the ODE (1.2), the period against the "
+        "quadrature of (1.4), R_z against the corrected (1.8)",
+        (text("set", "set"), text("portrait", "portrait", lambda v: CYRILLIC.get(v, v)),
+         col("amplitude (rad)", "amplitude_rad"), text("contact", "contact"),
+         col("Δt (ms)", "timestep_s", 1e3),
+         col("θ error / amplitude (%)", "theta_err_over_amplitude", 100, 3),
+         col("period sim (s)", "period_sim_s"), col("period (1.4) (s)", "period_quadrature_s"),
+         col("|ΔT|/T", "period_rel_err", digits=3), col("|ΔR_z| max (Mg)", "Rz_err_max", digits=3)),
+        lambda r: _contact_mark(r, lambda r: r["status"] == "ok" and _f(r["theta_err_over_amplitude"]) <= 0.01
+                                and not r.get("liftoff_time_s"))),
+    "standing/liftoff.csv": TableSpec(
+        "Lift-off: the sim's first R_z = 0 against the theory's (1.8) along (1.2)",
+        (text("set", "set"), col("θ₀ (rad)", "theta0_rad"), col("θ'₀ (rad/s)", "omega0_rad_s"),
+         col("μ", "mu"), text("contact", "contact"), col("theory (ms)", "liftoff_theory_s", 1e3),
+         col("sim (ms)", "liftoff_time_s", 1e3), col("error (ms)", "liftoff_err_s", 1e3, 3),
+         col("tolerance (ms)", "liftoff_tolerance_s", 1e3, 3), col("slip onset (ms)", "slip_time_s", 1e3)),
+        lambda r: _contact_mark(r, lambda r: r["status"] == "ok" and r.get("liftoff_err_s", "") != ""
+                                and abs(_f(r["liftoff_err_s"])) <= _f(r["liftoff_tolerance_s"]))),
+    "standing/slip.csv": TableSpec(
+        "Slip onset: the sim's first slip against the theory's |R_y| = μR_z along (1.2)",
+        (text("set", "set"), col("θ₀ (rad)", "theta0_rad"), col("θ'₀ (rad/s)", "omega0_rad_s"),
+         col("μ", "mu"), text("contact", "contact"), col("theory (ms)", "slip_theory_s", 1e3),
+         col("sim (ms)", "slip_time_s", 1e3), col("error (ms)", "slip_err_s", 1e3, 3),
+         col("lift-off (ms)", "liftoff_time_s", 1e3)),
+        lambda r: _contact_mark(r, lambda r: r["status"] == "ok")),
+    "standing/legmass.csv": TableSpec(
+        "Leg mass: how far a leg of mass m (fraction of M, the theory's legs are massless) moves θ, "
+        "the period and R_z",
+        (text("set", "set"), col("leg mass / M", "leg_mass_ratio", digits=3),
+         text("leg weight", "leg_weight", yes),
+         col("Δt (ms)", "timestep_s", 1e3), col("θ error / amplitude "
+                                                "(%)", "theta_err_over_amplitude", 100, 3),
+         col("ΔT/T", "period_rel_err", digits=3), col("|ΔR_z| max (Mg)", "Rz_err_max", digits=3),
+         col("|ΔR_y| max (Mg)", "Ry_err_max", digits=3), text("status", "status")),
+        lambda r: "" if r["status"] == "ok" else "fail"),
+    "walking/walks.csv": TableSpec(
+        "Walking in place: support switched at θ = 0; the sim's period and amplitude against the "
+        "quadrature of the glued portrait",
+        (text("type", "type", lambda v: f"{v}°"), col("j", "j"), col("δ", "delta"), col("h", "h"),
+         text("status", "status"), col("switches", "n_switches"), col("period sim (s)", "period_sim_s"),
+         col("period theory (s)", "period_quadrature_s"), col("ΔT/T", "period_rel_err", digits=3),
+         col("amplitude sim (rad)", "amplitude_sim_rad")),
+        lambda r: "" if r["status"] == "walked" and abs(_f(r["period_rel_err"])) <= 5e-3 else "fail"),
+    "walking/outside.csv": TableSpec(
+        "Starts outside the region of controllability: the foot must lift off where R_z = 0",
+        (text("type", "type", lambda v: f"{v}°"), col("j", "j"), col("δ", "delta"), col("h", "h"),
+         col("μ", "mu"), text("status", "status"), col("lift-off theory (ms)", "liftoff_theory_s", 1e3),
+         col("lift-off sim (ms)", "liftoff_time_s", 1e3), col("error (ms)", "liftoff_err_s", 1e3, 3),
+         text("in tolerance", "liftoff_within_tolerance", yes)),
+        lambda r: "" if r.get("liftoff_within_tolerance") == "True" else "fail"),
+}
+
+
+@dataclass(frozen=True)
+class Table:
+    """A rendered summary: caption, headers, cell rows and their marks, rows in the CSV."""
+
+    caption: str
+    headers: tuple[str, ...]
+    rows: tuple[tuple[str, ...], ...]
+    marks: tuple[str, ...]
+    csv_rows: int
+
+
+def summarize(name: str, rows: list[list[str]]) -> Table | None:
+    """The summary table of the CSV ``name`` (``<section>/<file>``) from its rows (header first);
+    None when the page has no summary for it."""
+    spec = SPECS.get(name)
+    if spec is None or not rows:
+        return None
+    dicts = [dict(zip(rows[0], r, strict=False)) for r in rows[1:]]
+    shown = spec.group(dicts) if spec.group else dicts
+    return Table(spec.caption, tuple(c.header for c in spec.columns),
+                 tuple(tuple(c.cell(r) for c in spec.columns) for r in shown),
+                 tuple(spec.mark(r) for r in shown), len(dicts))
