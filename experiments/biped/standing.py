@@ -501,12 +501,14 @@ def _theta_rz_figure(osc: list[OscillationRow], out: Any, plt: Any) -> str:
             bot.set_ylabel(f"Δ{name} ({unit})")
             bot.ticklabel_format(axis="y", style="sci", scilimits=(-2, 2))
             if col == 0:
-                top.set_title(f"{r.set} (portrait {_portrait(r.portrait)}), amplitude "
-                              f"{r.amplitude_rad:g} "
-                              f"rad: max |Δθ| / amplitude = {100 * r.theta_err_over_amplitude:.2g} %",
+                top.set_title(f"{r.set} (portrait {_portrait(r.portrait)}), "
+                              f"amplitude {r.amplitude_rad:g} rad",
                               loc="left")
+                worst = f"max |Δθ| / amplitude = {100 * r.theta_err_over_amplitude:.2g} %"
             else:
-                top.set_title(f"max |ΔR_z| = {r.Rz_err_max:.2g} Mg", loc="left")
+                worst = f"max |ΔR_z| = {r.Rz_err_max:.2g} Mg"
+            bot.text(0.01, 0.95, worst, transform=bot.transAxes, va="top",
+                     bbox={"fc": "white", "ec": "none", "alpha": 0.8, "pad": 1})
             if k == len(osc) - 1:
                 bot.set_xlabel("t (s)")
     handles_all, labels_all = [], []
@@ -588,7 +590,7 @@ def _figures(rows: list[StandingRow], out: Any) -> list[str]:
         style = [Line2D([], [], color="0.3", lw=2.2, alpha=0.55, label="theory (corrected (1.8))"),
                  Line2D([], [], color="0.3", ls="--", lw=1, label="MuJoCo"),
                  Line2D([], [], color="0.3", lw=0.6, label="predicted lift-off")]
-        first = ax.legend(handles=style, loc="upper right")
+        first = ax.legend(handles=style, loc="lower left", bbox_to_anchor=(1.01, 0.0), frameon=False)
         ax.add_artist(first)
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, title="starts (colour)")
         readable(fig)

@@ -247,6 +247,7 @@ def _figures(rows: list[WalkingRow], out: Any) -> list[str]:
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
+    from matplotlib.ticker import MaxNLocator
 
     from legval.experiments.common.figstyle import readable, save
 
@@ -271,6 +272,7 @@ def _figures(rows: list[WalkingRow], out: Any) -> list[str]:
         ax.set_xlabel("θ (rad)")
         ax.set_ylabel("θ' = dθ/dτ")
         ax.set_ylim(-1.6 * math.sqrt(j), 1.6 * math.sqrt(j))
+        ax.xaxis.set_major_locator(MaxNLocator(5))
     key = [Patch(fc="0.9", ec="k", lw=2, label="theory: region of controllability"),
            Line2D([], [], color="r", ls="--", lw=1, label="theory: κ (R_z = 0)"),
            Line2D([], [], color="tab:blue", lw=0.8, label="MuJoCo: walks (one colour per walk)"),

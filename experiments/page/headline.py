@@ -30,7 +30,8 @@ class Figure:
             ``<file>#<dotted keys>``. scale, unit: shown value = value × scale, in unit.
         target: the target as text (from the run's own ``targets``). passed: True/False, or None
             for a baseline shown for comparison (MuJoCo's default settings).
-        count: for "n of m" figures, the total (values then holds n).
+        count: for "n of m" figures, the total (values then holds n). digits: significant
+            figures shown.
     """
 
     section: str
@@ -42,6 +43,7 @@ class Figure:
     scale: float = 1.0
     unit: str = ""
     count: int | None = None
+    digits: int = 3  # significant figures shown
 
 
 @dataclass(frozen=True)
@@ -114,7 +116,7 @@ def _friction(data: dict[str, Any]) -> list[Figure]:
             lam = (_num(e["min_lam_stick"]), _num(e["max_lam_slip"]))
             out.append(_fig(data, "friction", "stick/slip threshold λ (rigid: 1)",
                             (f"{pre}.min_lam_stick", f"{pre}.max_lam_slip"), f"within [{lo:g}, {hi:g}]",
-                            lo <= lam[0] <= 1.0 <= lam[1] <= hi))
+                            lo <= lam[0] <= 1.0 <= lam[1] <= hi, digits=7))
         else:
             out.append(_fig(data, "friction", f"{who}runs diverged", (f"{pre}.diverged",), "none", None,
                             count=int(e["cases"])))

@@ -57,7 +57,7 @@ def csv_rows(path: Path) -> list[list[str]]:
 # --------------------------------------------------------------------------------------------
 
 def _shown(f: headline.Figure) -> str:
-    vals = [tables.num(v * f.scale, 3) if f.count is None else str(int(v)) for v in f.values]
+    vals = [tables.num(v * f.scale, f.digits) if f.count is None else str(int(v)) for v in f.values]
     text = " … ".join(vals) if len(vals) > 1 else vals[0]
     if f.count is not None:
         text += f"/{f.count}"

@@ -36,8 +36,13 @@ def out(tmp_path_factory):
 def test_image_files_are_written(out, name):
     png, svg = out / f"{name}.png", out / f"{name}.svg"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", f"{png} is not a PNG"
-    # a figure of several filled panels is well over 30 kB; a blank 120-dpi canvas is ~10 kB
-    assert png.stat().st_size > 30_000, f"{png} looks blank"
+    # not blank: ink on > 2 % of the pixels (the line art of Fig. 4: 4.9 %) in > 16 colours (a blank
+    # canvas: 0 %, 1 colour)
+    from PIL import Image
+
+    a = np.asarray(Image.open(png).convert("RGB"))
+    ink, colours = (a.min(axis=-1) < 240).mean(), len(np.unique(a.reshape(-1, 3), axis=0))
+    assert ink > 0.02 and colours > 16, f"{png} looks blank: ink {ink:.1%}, {colours} colours"
     assert b"<svg" in svg.read_bytes()[:2000], f"{svg} is not an SVG"
 
 

@@ -373,6 +373,7 @@ def test_assembled_video_and_figure_play_in_chromium(browser, tmp_path):
     files = ["demo/fig.png", "demo/table.csv", "demo/video.mp4"]
     r = SectionResult("demo", "Demo", "legval demo", "ok", 0.1, files=files)
     page = tmp_path / "index.html"
+    (tmp_path / "results.json").write_text("{}")  # the page links it (legval report writes it)
     errata = ("# E\n## Bolotnik & Kumakshev\n| eq. | printed | corrected | evidence |\n|---|---|---|---|\n"
               "| (1.1) | a | b | `tests/test_x.py::test_y` |\n")
     page.write_text(render_html([r], {"errata.md": errata}, {}, tmp_path))
@@ -390,6 +391,7 @@ def test_a_missing_image_is_caught(browser, tmp_path):
     """Negative control: the page check fails on an <img> whose file does not exist."""
     r = SectionResult("demo", "Demo", "legval demo", "ok", files=["demo/gone.png"])
     page = tmp_path / "index.html"
+    (tmp_path / "results.json").write_text("{}")
     page.write_text(render_html([r], {}, {}, tmp_path))
     seen = browser.open(page)
     assert [i["w"] for i in seen["imgs"]] == [0]
