@@ -138,7 +138,7 @@ def draw_panel(ax, spec: FigureSpec, h: float, mu: float, curves: list[CurveData
     ax.axvline(-mu * h, ls=MU_H_STYLE, color="gray", lw=0.8, label="x = −μh")
     for cd in (cd for cd in curves if cd.h == h and cd.mu == mu):
         k = spec.l2s.index(cd.l2)
-        label = f"i = {cd.label}" if spec.numbered else f"l2 = {cd.l2:.2f} m"
+        label = f"i = {cd.label} (l2 = {cd.l2:.2f} m)" if spec.numbered else f"l2 = {cd.l2:.2f} m"
         ax.plot(cd.x, cd.F, "-", color=colors[k], lw=1.3, label=label)
         if spec.numbered and annotate:
             ax.annotate(cd.label, (cd.x[-1], cd.F[-1]), textcoords="offset points",

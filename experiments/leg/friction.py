@@ -352,8 +352,8 @@ def _paper_panels(result: dict[str, Any], out: Path, points: int = 400) -> list[
         if spec.numbered and len(mine) < ncol:  # Fig. 2's curves i = 1…8: their key in the free cell
             hl = [(hh, ll) for hh, ll in zip(*ax_row[0].get_legend_handles_labels(), strict=True)
                   if ll.startswith("i = ")]
-            ax_row[len(mine)].legend([h for h, _ in hl], [f"Fig. 2 curve {ll} (l2 = l1 + 0.01(i − 1))"
-                                                          for _, ll in hl], loc="center left", frameon=False)
+            ax_row[len(mine)].legend([h for h, _ in hl], [f"Fig. 2 curve {ll}" for _, ll in hl],
+                                     loc="center left", frameon=False)
     handles, labels = [], []
     for ax in axes.ravel():
         for hnd, lab in zip(*ax.get_legend_handles_labels(), strict=True):

@@ -23,8 +23,8 @@ def _get(data: Data, file: str, *keys: str | int) -> Any:
 
 def _static_fig(n: int) -> Callable[[Data], str]:
     def cap(data: Data) -> str:
-        curves = [c for c in _get(data, "static-figures/figures_static.json", "curves") or []
-                  if c.get("figure") == f"fig{n}"]
+        listed = _get(data, "static-figures/figures_static.json", "curves")
+        curves = [c for c in listed if c.get("figure") == f"fig{n}"] if isinstance(listed, list) else []
         if n == 2:
             what = ("F*(x), the largest friction force of Problem 2.1, against the foot position x for "
                     "l2 = l1 + 0.01(i − 1), i = 1…8 (curve labels), γ = +1, h = 0.24 m, μ = 0.2")
@@ -34,8 +34,8 @@ def _static_fig(n: int) -> Callable[[Data], str]:
             what = (f"F*(x) for {knee}, M2⁰ = {m2} N·m, one panel per (h, μ) and one coloured line per l2 "
                     "(legend under the panels)")
         return (f"Fig. {n} of Bolotnik & Kumakshev, from theory only: {what}; black: the bound (3.12), "
-                f"grey: x = 0 (dashed) and x = −μh (solid). {len(curves)} curves. The simulated points on "
-                "these panels are in the friction section.")
+                "grey: x = 0 (dotted) and x = −μh (solid)." + (f" {len(curves)} curves." if curves else "")
+                + " The simulated points on these panels are in the friction section.")
     return cap
 
 

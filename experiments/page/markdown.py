@@ -18,10 +18,34 @@ def _md():
     return MarkdownIt("commonmark", {"html": False, "typographer": False}).enable("table")
 
 
+#: a word emphasized with single asterisks: *holds*
+_EMPHASIS = re.compile(r"(?<![^\s(])\*[A-Za-z][^*\n]*?[A-Za-z]\*(?![\w*])")
+#: bold text ending in a starred symbol: **x*** (bold x*)
+_BOLD_STAR = re.compile(r"\*\*([^*\s][^*]*?)\*\*\*")
+#: a lone asterisk after a symbol: x*, θ*₁, c*₂, x_*
+_MATH_STAR = re.compile(r"(?<=[^\s*\\])\*(?!\*)")
+
+
+def _escape_stars(part: str) -> str:
+    """:func:`math_stars` on text outside code spans."""
+    part = _BOLD_STAR.sub(lambda m: f"**{m.group(1)}\\***", part)
+    kept = _EMPHASIS.findall(part)
+    pieces = _EMPHASIS.split(part)
+    pieces = [_MATH_STAR.sub(r"\\*", piece) for piece in pieces]
+    return "".join(x for pair in zip(pieces, [*kept, ""], strict=True) for x in pair)
+
+
+def math_stars(text: str) -> str:
+    """Escape the asterisks of the papers' notation (x*, θ*₁, x_*, F*) so that Markdown does not
+    read them as emphasis; ``**bold**``, ``*word*`` emphasis and code spans are kept."""
+    parts = re.split(r"(`[^`\n]*`)", text)
+    return "".join(part if k % 2 else _escape_stars(part) for k, part in enumerate(parts))
+
+
 def to_html(text: str, shift: int = 1) -> str:
     """Markdown -> HTML; headings are moved down ``shift`` levels (a doc's ``#`` becomes ``<h2>``
     when shift is 1) and the first heading is dropped (the page gives its own)."""
-    out = _md().render(text)
+    out = _md().render(math_stars(text))
     out = re.sub(r"<h1>.*?</h1>\n?", "", out, count=1)
 
     def down(m: re.Match) -> str:
@@ -33,7 +57,7 @@ def to_html(text: str, shift: int = 1) -> str:
 
 def inline(text: str) -> str:
     """One cell of Markdown -> inline HTML (no paragraph)."""
-    return _md().renderInline(text)
+    return _md().renderInline(math_stars(text))
 
 
 def title(text: str, default: str) -> str:

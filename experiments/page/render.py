@@ -242,7 +242,7 @@ def docs_html(docs: dict[str, str], prov: dict[str, Any]) -> list[str]:
             now = prov.get("versions", {}).get("mujoco", "?")
             banner = ("<p class='static'>Static documentation, not produced by this run: its numbers were "
                       f"measured with mujoco {esc(measured or '(not stated)')}; this run used mujoco "
-                      f"{esc(now)}. {esc(markdown.measured_versions(text))}</p>")
+                      f"{esc(now)}. {markdown.inline(markdown.measured_versions(text))}</p>")
         out.append(f"<section id='{anchor}'><h2>{esc(head)}</h2>{banner}{body}</section>")
     return out
 

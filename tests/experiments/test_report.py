@@ -141,8 +141,14 @@ class Browser:
         """PNG of the first element matching ``css``, scrolled into view."""
         el = self._call("POST", f"/session/{self.sid}/element", {"using": "css selector", "value": css})
         eid = next(iter(el.values()))
-        self.run(f"document.querySelector({json.dumps(css)}).scrollIntoView()")
-        time.sleep(0.5)
+        sel = json.dumps(css)
+        self.run(f"const f = document.querySelector({sel}); f.scrollIntoView(); "
+                 "f.querySelectorAll('img').forEach(i => { i.loading = 'eager'; });")
+        deadline = time.monotonic() + 30
+        while not self.run(f"return [...document.querySelector({sel}).querySelectorAll('img')]"
+                           ".every(i => i.complete && i.naturalWidth > 0)") and time.monotonic() < deadline:
+            time.sleep(0.2)
+        time.sleep(0.3)
         return base64.b64decode(self._call("GET", f"/session/{self.sid}/element/{eid}/screenshot"))
 
     def close(self) -> None:
