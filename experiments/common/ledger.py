@@ -55,9 +55,9 @@ class Ledger:
     """An ordered collection of claims of one paper."""
 
     paper: str
+    claims: list[tuple[str, str, Callable[[], ClaimResult]]] = field(default_factory=list)
     #: ref -> the statement in English, for the claims whose statement quotes the paper in Russian
     english: dict[str, str] = field(default_factory=dict)
-    claims: list[tuple[str, str, Callable[[], ClaimResult]]] = field(default_factory=list)
 
     def claim(self, ref: str, statement: str) -> Callable[[Callable[[], ClaimResult]],
                                                           Callable[[], ClaimResult]]:

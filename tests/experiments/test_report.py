@@ -52,7 +52,7 @@ const imgs = [...document.images], vids = [...document.querySelectorAll('video')
 imgs.forEach(i => { i.loading = 'eager'; });
 const wait = (el, ok, ev) => new Promise(r => { if (ok(el)) r(); else {
     el.addEventListener(ev, r, {once: true}); el.addEventListener('error', r, {once: true}); } });
-Promise.all([...imgs.map(i => wait(i, x => x.complete && (x.naturalWidth > 0 || x.error), 'load')),
+Promise.all([...imgs.map(i => wait(i, x => x.complete, 'load')),
              ...vids.map(v => wait(v, x => x.readyState >= 1 || x.error, 'loadedmetadata'))]).then(() =>
   done({imgs: imgs.map(i => ({src: i.getAttribute('src'), w: i.naturalWidth, h: i.naturalHeight})),
         vids: vids.map(v => ({src: v.getAttribute('src'), w: v.videoWidth, h: v.videoHeight,
