@@ -225,7 +225,7 @@ def test_foot_positions_are_feasible_and_span_the_reach() -> None:
 
 
 @pytest.mark.slow
-def test_sweep_meets_the_issue_targets(slow_scale: str) -> None:
+def test_sweep_meets_the_agreement_targets(slow_scale: str) -> None:
     """The agreement targets: |F/F*-1|, |N/N*-1| <= 1e-4 at the optimum, threshold within 0.2 %."""
     kwargs = ({"full": True} if slow_scale == "full"
               else {"select": "heavy|Fig4", "threshold_points": 1, "with_default": False})
