@@ -35,6 +35,13 @@ def _small_walking(mp):
     mp.setattr(exp, "cases", lambda full: one)
 
 
+def _small_spatial(mp):
+    from legval.experiments.biped import spatial as exp
+
+    one = [dataclasses.replace(c, n_steps=2) for c in exp.cases(False)[:1]]  # one walk in place, 2 switches
+    mp.setattr(exp, "cases", lambda full: one)
+
+
 CASES = {
     "report": (["--only", "static-figures"], None),
     "figures static": (["--quick", "--figures", "2"], None),
@@ -45,12 +52,13 @@ CASES = {
                   "--no-default"], None),
     "standing": (["--workers", "1"], _small_standing),
     "walking": (["--workers", "1"], _small_walking),
+    "spatial": (["--workers", "1"], _small_spatial),
     "bench": (["--only", "static-lp", "--points", "2000", "--baseline-points", "20", "--repeat", "1"], None),
     "atlas static": (["--points", "5", "--sim", "0", "--threads"], None),
     "atlas standing": (["--threads", "--max-chunks", "1"], None),
     "design leg": (["--n-l2", "3", "--n-M2", "2", "--step", "0.08", "--sim-points", "0"], None),
 }
-SLOW = {"report", "figures standing", "claims static", "claims standing", "walking"}
+SLOW = {"report", "figures standing", "claims static", "claims standing", "walking", "spatial"}
 
 
 def test_every_command_is_covered():

@@ -216,8 +216,10 @@ def validate_x(p: LegParams, x: ArrayLike, errors: str = "raise"
         if errors == "raise":
             raise InvalidParameterError(f"foot position x must be finite; got {xa[bad]}")
         xa = np.where(bad, 0.0, xa)
-    a2 = radical_A(p, xa)
     unreachable = ~reachable(p, xa) | bad
+    # A² only where (1.24) holds: far outside the reach x⁴ overflows (x = 1e308), and those entries
+    # are flagged unreachable anyway
+    a2 = radical_A(p, np.where(unreachable, 0.0, xa))
     # sin q2 = 0 (straight or folded knee, x = ±x*, ±x_*): relative tolerance on A²
     scale = 4 * (p.l1 * p.l2) ** 2
     singular = ~unreachable & (a2 <= 1e-14 * scale)
@@ -337,9 +339,12 @@ def _coefficients(p: LegParams, c: Configuration) -> ForceCoefficients:
         n2 = -p.h / d
         f0 = (p.l2 * G1 * c.s12 - G2 * c.x) / d
         n0 = (-p.l2 * G1 * c.c12 + G2 * p.h) / d
-    mu = p.mu
+        # on a singular or unreachable entry (flagged by the callers, NaN in their results) the
+        # coefficients are ±inf/NaN, and so are these differences
+        mu = p.mu
+        v0, v1, v2 = mu * n0 - f0, mu * n1 - f1, mu * n2 - f2
     return ForceCoefficients(config=c, G1=G1, G2=G2, f0=f0, f1=f1, f2=f2, n0=n0, n1=n1, n2=n2,
-                             v0=mu * n0 - f0, v1=mu * n1 - f1, v2=mu * n2 - f2)
+                             v0=v0, v1=v1, v2=v2)
 
 
 def contact_force(p: LegParams, x: ArrayLike, gamma: int, M1: ArrayLike,

@@ -126,6 +126,23 @@ def _walking(name: str) -> Callable[[Data], str]:
     return cap
 
 
+def _spatial(name: str) -> Callable[[Data], str]:
+    def cap(data: Data) -> str:
+        s = _get(data, "spatial/spatial.json", "summary") or {}
+        if name == "spatial_theta.png":
+            return ("The spatial walk (point-mass body, j = 1) walking along NX: θ(t) of the lateral sway at "
+                    "several forward speeds (MuJoCo, coloured) over the walk in place (black), with the "
+                    "planar glued period (theory). Worst |T/T_th − 1| = "
+                    f"{num(s.get('max_abs_period_rel_err'), 3)}; spread of the periods between speeds "
+                    f"{num(s.get('max_period_spread_rel'), 3)}.")
+        if name == "spatial_speed.png":
+            return ("Mean forward speed of the hip against the asked speed (MuJoCo dots, the identity line "
+                    "the target) and its swing within a step; worst |v/v_asked − 1| = "
+                    f"{num(s.get('max_abs_speed_rel_err'), 3)}.")
+        return name
+    return cap
+
+
 #: (section, file) -> caption maker
 FIGURES: dict[tuple[str, str], Callable[[Data], str]] = {
     **{("static-figures", f"fig{n}.png"): _static_fig(n) for n in range(2, 7)},
@@ -135,6 +152,7 @@ FIGURES: dict[tuple[str, str], Callable[[Data], str]] = {
     **{("standing", k): _standing(k) for k in ("theta_Rz.png", "period_amplitude.png", "phase_plane.png",
                                                "liftoff.png")},
     **{("walking", k): _walking(k) for k in ("fig8_regions.png", "fig9_types.png", "period_amplitude.png")},
+    **{("spatial", k): _spatial(k) for k in ("spatial_theta.png", "spatial_speed.png")},
 }
 
 VIDEOS = {
@@ -148,6 +166,9 @@ VIDEOS = {
     "walking": "Walking in place, type 1°: the support leg (highlighted) switches at θ = 0; watch the "
                "measured "
                "half period beside the quadrature's step time and the ground-force arrows.",
+    "spatial": "The spatial biped (a point mass on a massless rod, j = 1) walking forward along NX, the camera "
+               "following: watch the support leg (highlighted) switch at θ = 0 while the body sways sideways "
+               "exactly as in the walk in place.",
 }
 
 

@@ -129,10 +129,12 @@ def test_j_1_admits_only_types_1_and_4(delta: float, h: float) -> None:
         assert walking.control_type(1.0, delta, h) is kind
 
 
-def test_walking_delta_p_cannot_bracket_at_j_1_h_below_1() -> None:
-    # δ_p(1, h) = √(1 − h²) is the lower end of its own bracket: theory.walking raises (reported)
-    with pytest.raises(ValueError):
-        walking.delta_p(1.0, 0.7)
+@pytest.mark.parametrize("delta, h", [(0.5, 0.7), (1.2, 0.7), (0.5, 1.0), (1.2, 1.5)],
+                         ids=["1-h0.7", "4-h0.7", "1-h1", "4-h1.5"])
+def test_closed_form_type_at_j_1_is_the_planar_type(delta: float, h: float) -> None:
+    """At j = 1 the closed form (1° for δ ≤ 1, 4° for δ > 1) agrees with theory.walking.control_type,
+    whose δ_p(1, h) = √(1 − h²) lies on the end of its own bracket for h < 1."""
+    assert sw.control_type(delta, h) is walking.control_type(1.0, delta, h)
 
 
 def test_typed_errors() -> None:
