@@ -166,8 +166,8 @@ VIDEOS = {
     "walking": "Walking in place, type 1°: the support leg (highlighted) switches at θ = 0; watch the "
                "measured "
                "half period beside the quadrature's step time and the ground-force arrows.",
-    "spatial": "The spatial biped (a point mass on a massless rod, j = 1) walking forward along NX, the camera "
-               "following: watch the support leg (highlighted) switch at θ = 0 while the body sways sideways "
+    "spatial": "The spatial biped (a point mass on a massless rod, j = 1) walking forward along NX, the "
+               "camera following: watch the support leg (highlighted) switch at θ = 0 while the body sways sideways "
                "exactly as in the walk in place.",
 }
 
