@@ -167,8 +167,8 @@ VIDEOS = {
                "measured "
                "half period beside the quadrature's step time and the ground-force arrows.",
     "spatial": "The spatial biped (a point mass on a massless rod, j = 1) walking forward along NX, the "
-               "camera following: watch the support leg (highlighted) switch at θ = 0 while the body sways sideways "
-               "exactly as in the walk in place.",
+               "camera following: watch the support leg (highlighted) switch at θ = 0 while the body "
+               "sways sideways exactly as in the walk in place.",
 }
 
 
