@@ -335,15 +335,10 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 def run_cli(args: argparse.Namespace) -> int:
     """``legval spatial``: spatial.csv, spatial.json and the figures (and ``--video``)."""
-    import json
+    from legval.experiments.common.provenance import print_summary
 
-    from legval.experiments.common.provenance import to_jsonable
-
-    payload = run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet)
-    summary = to_jsonable(payload["summary"])
-    lines = [f"{key}: {value}" for key, value in summary.items()]
-    print(json.dumps(summary, indent=2) if args.json
-          else "\n".join([*lines, f"wrote {', '.join(payload['files'])} to {args.out}"]))
+    print_summary(run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet),
+                  args.out, args.json)
     from legval.experiments.biped.video import spatial_video
     from legval.experiments.common.video import write_from_args
 

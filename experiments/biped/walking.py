@@ -382,15 +382,10 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 def run_cli(args: argparse.Namespace) -> int:
     """``legval walking``: walks.csv, outside.csv, walking.json, Fig. 8/9 and period-amplitude figures."""
-    import json
+    from legval.experiments.common.provenance import print_summary
 
-    from legval.experiments.common.provenance import to_jsonable
-
-    payload = run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet)
-    summary = to_jsonable(payload["summary"])
-    lines = [f"{key}: {value}" for key, value in summary.items()]
-    print(json.dumps(summary, indent=2) if args.json
-          else "\n".join([*lines, f"wrote {', '.join(payload['files'])} to {args.out}"]))
+    print_summary(run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet),
+                  args.out, args.json)
     from legval.experiments.biped.video import (
         walking_video,  # --video PATH: walking in place, support highlighted
     )

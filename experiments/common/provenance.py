@@ -14,8 +14,8 @@ from typing import Any
 
 from legval.sim.provenance import git_revision, provenance, to_jsonable, versions
 
-__all__ = ["git_revision", "provenance", "to_jsonable", "versions", "write_csv", "write_json",
-           "write_results"]
+__all__ = ["git_revision", "print_summary", "provenance", "to_jsonable", "versions", "write_csv",
+           "write_json", "write_results"]
 
 
 def write_json(path: str | Path, payload: Any) -> Path:
@@ -66,3 +66,12 @@ def write_results(out: Path, stem: str, tables: dict[str, tuple[Any, Any]], figu
                "files": files + [details], "provenance": prov}
     write_json(out / details, payload)
     return payload
+
+
+def print_summary(payload: dict[str, Any], out: str | Path, as_json: bool) -> None:
+    """Print a :func:`write_results` payload's summary on stdout: JSON alone with ``as_json``, else
+    one ``key: value`` line per entry and the files written to ``out``."""
+    summary = to_jsonable(payload["summary"])
+    lines = [f"{key}: {value}" for key, value in summary.items()]
+    print(json.dumps(summary, indent=2) if as_json
+          else "\n".join([*lines, f"wrote {', '.join(payload['files'])} to {out}"]))
