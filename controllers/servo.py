@@ -32,6 +32,8 @@ from legval.models.biped import qpos_index
 from legval.theory import standing
 from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 
+_STAGE_VEL = mujoco.mjtStage.mjSTAGE_VEL
+
 
 def hip_ctrl_from_body_torque(q_body: float, params: standing.BipedParams) -> float:
     """The hip actuator's ctrl (N·m, +u on the leg) for a nondimensional torque q on the body."""
@@ -149,41 +151,52 @@ class StandingServo:
         (kp_h, kd_h), (kp_s, kd_s) = self.swing_gains
         i_h, i_s = self._swing_q
         d_h, d_s = self._swing_dof
+        qvel = data.qvel
         phi = theta + data.qpos[i_h]
-        phi_dot = data.qvel[self._q["theta"]] + data.qvel[d_h]
+        phi_dot = qvel[self._q["theta"]] + qvel[d_h]
         # bias = Coriolis + gravity; gravity compensation (gravcomp) already cancels the weight
-        bias = data.qfrc_bias - data.qfrc_gravcomp
-        u_h = bias[d_h] - kp_h * (phi - self.swing_phi) - kd_h * phi_dot
-        u_s = bias[d_s] - kp_s * (data.qpos[i_s] - self.swing_s) - kd_s * data.qvel[d_s]
+        bias, gcomp = data.qfrc_bias, data.qfrc_gravcomp
+        u_h = (bias[d_h] - gcomp[d_h]) - kp_h * (phi - self.swing_phi) - kd_h * phi_dot
+        u_s = (bias[d_s] - gcomp[d_s]) - kp_s * (data.qpos[i_s] - self.swing_s) - kd_s * qvel[d_s]
         return float(u_h), float(u_s)
 
     def control(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """Set ``data.ctrl`` for this step (after ``mj_step1``)."""
-        ff = self.feedforward(model, data)
-        data.ctrl[:] = 0.0
-        data.ctrl[list(self.swing_actuators)] = self._swing(data)
-        data.ctrl[list(self.support_actuators)] = ff
+        """Set ``data.ctrl`` for this step (after ``mj_step1``).
+
+        Scalar arithmetic on MjData views, in the order of the vector form (feedforward and swing
+        ctrl, Ö under them, its response to +1 on each support actuator, one 2×2 solve): the
+        controls are those of that form to the last bit, at a fraction of its per-step overhead.
+        """
+        ff_h, ff_k = self.feedforward(model, data)
+        ctrl, qacc = data.ctrl, data.qacc
+        (sw_h, sw_k), (sp_h, sp_k) = self.swing_actuators, self.support_actuators
+        ctrl[:] = 0.0
+        ctrl[sw_h], ctrl[sw_k] = self._swing(data)
+        ctrl[sp_h], ctrl[sp_k] = ff_h, ff_k
         iy, iz = self._q["body_y"], self._q["body_z"]
-        mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
-        a0 = data.qacc[[iy, iz]].copy()
+        forward = mujoco.mj_forwardSkip
+        forward(model, data, _STAGE_VEL, 1)
+        a0y, a0z = float(qacc[iy]), float(qacc[iz])
         response = np.empty((2, 2))
-        for col, act in enumerate(self.support_actuators):
-            data.ctrl[act] += 1.0
-            mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
-            response[:, col] = data.qacc[[iy, iz]] - a0
-            data.ctrl[act] -= 1.0
-        offset = data.qpos[[iy, iz]] - self.hip_ref
-        target = -self.gains.kp * offset - self.gains.kd * data.qvel[[iy, iz]]
+        for col, act in enumerate((sp_h, sp_k)):
+            ctrl[act] += 1.0
+            forward(model, data, _STAGE_VEL, 1)
+            response[0, col], response[1, col] = qacc[iy] - a0y, qacc[iz] - a0z
+            ctrl[act] -= 1.0
+        qpos, qvel = data.qpos, data.qvel
+        kp, kd = self.gains.kp, self.gains.kd
+        ty = -kp * (qpos[iy] - self.hip_ref[0]) - kd * qvel[iy]
+        tz = -kp * (qpos[iz] - self.hip_ref[1]) - kd * qvel[iz]
         try:
-            du = np.linalg.solve(response, target - a0)
+            du = np.linalg.solve(response, np.array([ty - a0y, tz - a0z]))
         except np.linalg.LinAlgError as exc:
             raise SimulationDivergedError(
                 f"servo: the hip point's response to the support actuators is singular at t={data.time:.6f} s"
                 " (the support foot has no contact?)") from exc
-        total = np.asarray(ff) + du
-        data.ctrl[list(self.support_actuators)] = total
-        self.u_ff.append(ff[0])
-        self.u_total.append(float(total[0]))
+        total_h, total_k = ff_h + float(du[0]), ff_k + float(du[1])
+        ctrl[sp_h], ctrl[sp_k] = total_h, total_k
+        self.u_ff.append(ff_h)
+        self.u_total.append(total_h)
 
     def clear_history(self) -> None:
         """Forget the recorded torques (after a trial control, e.g. the pre-load search)."""

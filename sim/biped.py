@@ -52,14 +52,19 @@ def support_force(model: mujoco.MjModel, data: mujoco.MjData, foot_geom: int) ->
     the geoms apart. Hence the force on geom2 is +frame^T·f and on geom1 −frame^T·f.
     """
     total = np.zeros(3)
+    ncon = data.ncon
+    if ncon == 0:
+        return 0.0, 0.0
     buf = np.zeros(6)
-    for i in range(data.ncon):
-        con = data.contact[i]
-        if foot_geom not in (con.geom1, con.geom2) or con.exclude != 0 or con.efc_address < 0:
+    contact = data.contact  # one struct-of-arrays view for all contacts
+    geom1, geom2 = contact.geom1, contact.geom2
+    exclude, efc_address, frame = contact.exclude, contact.efc_address, contact.frame
+    for i in range(ncon):
+        if foot_geom not in (geom1[i], geom2[i]) or exclude[i] != 0 or efc_address[i] < 0:
             continue
         mujoco.mj_contactForce(model, data, i, buf)
-        world = con.frame.reshape(3, 3).T @ buf[:3]
-        total += world if con.geom2 == foot_geom else -world
+        world = frame[i].reshape(3, 3).T @ buf[:3]
+        total += world if geom2[i] == foot_geom else -world
     return float(total[1]), float(total[2])
 
 
@@ -229,6 +234,10 @@ def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.B
 
 
 def check_finite(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+    """Raise SimulationDivergedError on NaN/Inf in qpos/qvel or any MuJoCo warning counted so far."""
+    if not (data.warning.number.any() or not np.isfinite(data.qpos).all()
+            or not np.isfinite(data.qvel).all()):
+        return
     bad = [name for name, w in mujoco.mjtWarning.__members__.items()
            if name != "mjNWARNING" and data.warning[w].number > 0]
     if bad or not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))):
@@ -257,14 +266,15 @@ def run(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo, durati
     liftoff_k = None
     k_end = n
     vel = np.zeros(6)
+    qpos, qvel, site_xpos = data.qpos, data.qvel, data.site_xpos  # views, made once
+    step1, step2, object_velocity = mujoco.mj_step1, mujoco.mj_step2, mujoco.mj_objectVelocity
+    site_type = mujoco.mjtObj.mjOBJ_SITE
     for k in range(n + 1):
-        mujoco.mj_step1(model, data)
-        t = data.time
-        state = (t, data.qpos[ith], data.qvel[ith], data.qpos[iy], data.qpos[iz],
-                 data.site_xpos[site][2] - radius)
-        mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_SITE, site, vel, 0)
+        step1(model, data)
+        state = (data.time, qpos[ith], qvel[ith], qpos[iy], qpos[iz], site_xpos[site, 2] - radius)
+        object_velocity(model, data, site_type, site, vel, 0)
         servo.control(model, data)
-        mujoco.mj_step2(model, data)
+        step2(model, data)
         check_finite(model, data)
         f_y, f_z = support_force(model, data, foot)
         out[k] = (*state, vel[4], f_y, f_z)

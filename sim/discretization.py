@@ -19,6 +19,7 @@ Pure numpy (no MuJoCo); SI units (s, rad, rad/s) at the interface.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -35,6 +36,10 @@ MIN_STEP_RATIO = 1e-3
 SHRINK_MARGIN = 0.95
 #: the most steps :func:`euler_trajectory` takes (two float arrays of 160 MB, about 20 s)
 MAX_STEPS = 20_000_000
+#: results of :func:`euler_trajectory` and :func:`step_error` kept per process (each is a pure
+#: function of its arguments: choosing a step and then reporting its error asks for the same
+#: trajectories again, e.g. ``legval standing``'s oscillation rows)
+MEMO_SIZE = 16
 
 
 def _finite(value: object) -> bool:
@@ -113,6 +118,14 @@ def euler_trajectory(params: standing.BipedParams, theta0: float, omega0: float,
     _check_positive(dt=dt)
     if isinstance(n, bool) or not (isinstance(n, (int, np.integer)) and 0 <= n <= MAX_STEPS):
         raise InvalidParameterError(f"n (number of steps) must be an integer in [0, {MAX_STEPS}]; got {n!r}")
+    theta, omega = _euler(params, float(theta0), float(omega0), float(dt), int(n))
+    return theta.copy(), omega.copy()
+
+
+@functools.lru_cache(maxsize=MEMO_SIZE)
+def _euler(params: standing.BipedParams, theta0: float, omega0: float, dt: float, n: int
+           ) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`euler_trajectory` on checked arguments (memoized; callers get copies)."""
     law = standing.SupportLaw(*params.nondimensional())
     ts = params.time_scale
     step = dt / ts                        # the step in units of τ
@@ -148,11 +161,18 @@ def step_error(params: standing.BipedParams, theta0: float, omega0: float, durat
         The largest θ deviation (rad) of :func:`euler_trajectory` from :func:`ode_trajectory`
         at the step times.
     """
+    _check_start(theta0, omega0)
     _check_positive(duration=duration, dt=dt)
     n = int(round(duration / dt))
     if n > MAX_STEPS:
         raise InvalidParameterError(
             f"duration/dt = {duration!r}/{dt!r} asks for {n} steps, more than MAX_STEPS = {MAX_STEPS}")
+    return _step_error(params, float(theta0), float(omega0), float(dt), n)
+
+
+@functools.lru_cache(maxsize=MEMO_SIZE)
+def _step_error(params: standing.BipedParams, theta0: float, omega0: float, dt: float, n: int) -> float:
+    """:func:`step_error` of ``n`` steps (it depends on the duration only through n; memoized)."""
     theta, _ = euler_trajectory(params, theta0, omega0, dt, n)
     exact, _ = ode_trajectory(params, theta0, omega0, np.arange(n + 1) * dt)
     return float(np.max(np.abs(theta - exact)))

@@ -85,6 +85,12 @@ def _jdh(params: standing.BipedParams) -> tuple[float, float, float]:
     return params.nondimensional()
 
 
+@functools.lru_cache(maxsize=256)
+def _liftoff(j: float, delta: float, h: float, theta0: float, w0: float) -> standing.LiftoffResult:
+    """standing.liftoff, memoized: the lift-off cases ask again for the events their starts were chosen by."""
+    return standing.liftoff(j, delta, h, theta0, w0)
+
+
 def oscillation_cases(full: bool) -> list[Case]:
     """Oscillations about θ₁° over 5 periods: every set, amplitude and contact setting (full) or,
     quick, four sets (portraits а and г) at their middle amplitude, every amplitude of a-small and
@@ -112,7 +118,7 @@ def liftoff_starts(params: standing.BipedParams) -> list[tuple[float, float]]:
         for w0 in LIFTOFF_GRID[1]:
             if not standing.vertical_reaction(theta0, w0, j, delta, h) > 0.05:
                 continue
-            event = standing.liftoff(j, delta, h, float(theta0), float(w0))
+            event = _liftoff(j, delta, h, float(theta0), float(w0))
             if (event.reason is standing.LiftoffReason.RZ_ZERO
                     and event.to_si(params).t < 1.0):
                 starts.append((float(theta0), float(w0)))
@@ -126,7 +132,7 @@ def liftoff_cases(full: bool) -> list[Case]:
     cases = []
     starts = liftoff_starts(params)[slice(None) if full else slice(0, None, 4)]
     for i, (theta0, w0) in enumerate(starts):
-        event = standing.liftoff(*_jdh(params), theta0, w0).to_si(params)
+        event = _liftoff(*_jdh(params), theta0, w0).to_si(params)
         omega0 = float(standing.to_si(params, omega=w0).omega)
         for contact in (CONTACTS if (full or i < 2) else ("chosen", "dt0.5ms")):
             cases.append(Case("liftoff", "a-small", params, theta0, omega0, event.t + 0.01,
@@ -158,7 +164,7 @@ def slip_cases(full: bool) -> list[Case]:
     for mu in (SLIP_MUS if full else SLIP_MUS[:2]):
         params = base.replace(mu=mu)
         omega0 = float(standing.to_si(params, omega=w0).omega)
-        lift = standing.liftoff(*_jdh(params), theta0, w0).to_si(params).t
+        lift = _liftoff(*_jdh(params), theta0, w0).to_si(params).t
         t_slip = theory_slip_time(params, theta0, omega0, lift)
         cases.append(Case("slip", "a-small", params, theta0, omega0, lift + 0.01, t_theory=t_slip))
     return cases
