@@ -6,6 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
+from legval.experiments.bench import report as _report_benchmarks  # noqa: F401  (registers its benchmarks)
 from legval.experiments.bench import sim as _sim_benchmarks  # noqa: F401  (registers its benchmarks)
 from legval.experiments.bench import theory as _theory_benchmarks  # noqa: F401  (registers its benchmarks)
 from legval.experiments.bench.core import BENCHMARKS, BenchConfig, BenchResult
@@ -39,7 +40,7 @@ def format_result(r: BenchResult) -> str:
         f"  max relative difference on the {r.baseline_points} compared points: {r.max_rel_diff:.3g}",
     ] + [f"  {k.replace('_', ' ')}: {v}" for k, v in r.details.items()
          if k in ("candidate_per_point_s", "baseline_per_point_s", "feasibility_agrees",
-                  "reasons_agree")])
+                  "reasons_agree", "ratio", "reused", "compared")])
 
 
 def configure(parser: argparse.ArgumentParser) -> None:

@@ -10,17 +10,13 @@
   model replaying the batched run's controls open-loop (same states, no controller), in robot-steps
   per second (target ≥ 50 %); for reference also the per-robot Python servo
   (:func:`sim.biped.run` with :class:`controllers.servo.StandingServo`) on one robot.
-- ``report-quick``: wall time of ``legval report`` (quick mode) in a temporary folder; its
-  baseline is the sum of the sections' own wall times measured by that same report run.
+
+The report's benchmarks are in :mod:`legval.experiments.bench.report`.
 """
 
 from __future__ import annotations
 
-import subprocess
-import sys
-import tempfile
 import time
-from pathlib import Path
 
 import mujoco
 import mujoco.rollout
@@ -136,31 +132,3 @@ def bench_servo_batch(config: BenchConfig) -> BenchResult:
                  "fraction_of_bare": best_b / best_c, "target_fraction": SERVO_BATCH_TARGET,
                  "per_robot_python_servo_steps_per_s": single_rate, "repeat": config.repeat,
                  "compared": "max |hip point offset| (m) over the batched run (servo constraint)"})
-
-
-@register("report-quick", "wall time of `legval report` (quick) vs the sum of its sections' own times")
-def bench_report_quick(config: BenchConfig) -> BenchResult:
-    """``legval report`` quick mode in a temporary folder, once, as a separate process.
-
-    Baseline: the sum of the sections' wall times as the report itself measured them in the same
-    run (``results.json``), so the difference is the report's own overhead (process start, imports,
-    page assembly). A failed section is reported in ``details``, not raised.
-    """
-    import json
-
-    with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
-        proc = subprocess.run([sys.executable, "-m", "legval", "report", "--out", f"{tmp}/report",
-                               "--quiet"], capture_output=True, text=True)
-        cand_s = time.perf_counter() - t0
-        results = json.loads((Path(tmp) / "report" / "results.json").read_text())
-    sections = results["sections"]
-    base_s = float(sum(float(r["wall_s"]) for r in sections))
-    return BenchResult(
-        name="report-quick", description=BENCHMARKS["report-quick"].description,
-        candidate="legval report (quick, all sections), end to end in a subprocess",
-        baseline="sum of the sections' wall times measured by that report run",
-        points=len(sections), baseline_points=len(sections), candidate_s=cand_s, baseline_s=base_s,
-        baseline_extrapolated=False, speedup=base_s / cand_s, max_rel_diff=0.0,
-        details={"repeat": 1, "exit_code": proc.returncode,
-                 "sections": {r["id"]: {"status": r["status"], "wall_s": r["wall_s"]} for r in sections}})

@@ -20,4 +20,5 @@ def test_servo_batch_bench_holds_the_servo_constraint():
 
 
 def test_report_bench_is_registered_and_skippable():
-    assert {"static-lp", "static-rollout", "servo-batch", "report-quick"} <= set(BENCHMARKS)
+    names = {"static-lp", "static-rollout", "servo-batch", "report-concurrent", "report-cache"}
+    assert names <= set(BENCHMARKS)
