@@ -216,7 +216,7 @@ def _expected_s(out: Path, sid: str) -> float:
     """The section's wall time in this folder's last results.json, else :data:`EXPECTED_S`."""
     try:
         last = json.loads((out / "results.json").read_text())
-        return float(next(r["wall_s"] for r in last["sections"] if r["id"] == sid and not r.get("reused")))
+        return float(next(r["wall_s"] for r in last["sections"] if r["id"] == sid))
     except (OSError, ValueError, KeyError, TypeError, StopIteration):
         return EXPECTED_S.get(sid, 10.0)
 
