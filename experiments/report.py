@@ -7,6 +7,13 @@ figures (PNG/SVG), videos (MP4), tables (CSV), ledgers and results (JSON) — in
 ``report/index.html`` and ``report/results.json`` (every number on the page: each section's
 JSON files and CSV rows, the docs ledgers and the provenance). It computes nothing itself. A section
 whose command fails is shown as failed with its error, never silently dropped.
+
+The sections are independent: they run concurrently, ``--jobs`` at a time (default: the cores
+this process may use), each in its own worker process, the longest first. A section whose inputs
+are unchanged since it last succeeded in this folder is reused, not rerun: its cache key
+(:mod:`legval.experiments.common.cache`) holds the command's options, the legval version, the
+sources it can import, the MuJoCo/NumPy/SciPy/Matplotlib versions and the contact settings, and
+the page says "reused, computed at <date>". ``--no-cache`` recomputes every section.
 """
 
 from __future__ import annotations
@@ -15,10 +22,13 @@ import argparse
 import contextlib
 import dataclasses
 import importlib
+import io
 import json
+import os
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -48,6 +58,11 @@ _DOCS = ("equations.md", "errata.md", "contact-model.md")
 #: file name of the video a section's command is asked for (``--video``), when it takes one
 VIDEO = "video.mp4"
 
+#: expected wall time (s) of each section of the quick report, measured on 2 cores: the order in
+#: which the sections start (longest first) when no earlier run of this folder says better
+EXPECTED_S = {"standing": 70.0, "spatial": 60.0, "walking": 40.0, "friction": 25.0, "static-claims": 20.0,
+              "standing-claims": 12.0, "static-figures": 10.0, "standing-figures": 6.0}
+
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval report``."""
@@ -56,47 +71,63 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="run every experiment at full size (the complete atlas; slow)")
     parser.add_argument("--only", nargs="+", metavar="SECTION", choices=[s[0] for s in SECTIONS],
                         help="run only these sections")
+    parser.add_argument("--jobs", type=int, default=None, metavar="N",
+                        help="sections run at once, each in its own process (default: the cores this "
+                             "process may use); 1 runs them one after another in this process")
+    parser.add_argument("--no-cache", action="store_true",
+                        help="recompute every section (default: reuse a section whose inputs are unchanged "
+                             "since it last succeeded in this folder)")
 
 
 def run_cli(args: argparse.Namespace) -> int:
     """Run the sections, write ``index.html`` and ``results.json``; exit 1 if a section failed."""
+    from legval.theory.errors import InvalidParameterError
+
     out = Path(args.out)
+    jobs = default_jobs() if args.jobs is None else args.jobs
+    if jobs < 1:
+        raise InvalidParameterError(f"--jobs must be >= 1; got {jobs}")
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     started = datetime.now(UTC).strftime("%Y-%m-%d %H:%M:%S UTC")
     selected = [s for s in SECTIONS if not args.only or s[0] in args.only]
     results: list[SectionResult] = []
-    write_page(out, results, selected, args, started, t0)
+    page = {"args": args, "started": started, "t0": t0, "jobs": jobs}
+    write_page(out, results, selected, page, running=())
     # with --json, stdout carries the summary alone: the sections' own lines go to stderr
     with contextlib.redirect_stdout(sys.stderr) if args.json else contextlib.nullcontext():
-        for sid, words, title in selected:
-            results.append(_run_section(sid, words, title, out, args))
-            write_page(out, results, selected, args, started, t0)
+        for res, running in run_sections(selected, out, args, jobs,
+                                         use_cache=not getattr(args, "no_cache", False)):
+            if res is not None:
+                results.append(res)
+            write_page(out, results, selected, page, running)
     wall = time.perf_counter() - t0
     failed = [r.id for r in results if r.status == "failed"]
     summary = {"report": str(out / "index.html"), "wall_time_s": round(wall, 1),
-               "sections": {r.id: r.status for r in results}}
+               "sections": {r.id: r.status for r in results},
+               "reused": [r.id for r in results if r.reused]}
     print(json.dumps(summary, indent=2) if args.json else
           f"wrote {out / 'index.html'} in {wall:.1f} s; "
-          + ", ".join(f"{r.id}: {r.status}" for r in results))
+          + ", ".join(f"{r.id}: {r.status}" + (" (reused)" if r.reused else "") for r in results))
     return 1 if failed else 0
 
 
 def write_page(out: Path, results: list[SectionResult], selected: Sequence[tuple[str, tuple[str, ...], str]],
-               args: argparse.Namespace, started: str, t0: float) -> None:
+               page: dict[str, Any], running: Sequence[str]) -> None:
     """Write ``index.html`` and ``results.json`` for the sections finished so far; a section not
-    finished is shown as "running" (the first) or "pending", so the page can be read during the run."""
+    finished is shown as "running" (those in ``running``) or "pending", so the page can be read
+    during the run. ``page`` holds the run's options, start date, start time and jobs."""
     done = {r.id for r in results}
-    waiting = [(sid, words, title) for sid, words, title in selected if sid not in done]
     shown = list(results) + [SectionResult(sid, title, "legval " + " ".join(words),
-                                           "running" if k == 0 else "pending")
-                             for k, (sid, words, title) in enumerate(waiting)]
+                                           "running" if sid in running else "pending")
+                             for sid, words, title in selected if sid not in done]
     order = [s[0] for s in selected]
     shown.sort(key=lambda r: order.index(r.id))
     docs = {name: _read_doc(name) for name in _DOCS}
     equations = equation_ledger_counts()
-    prov = provenance({"full": bool(args.full), "sections": [r.id for r in shown]},
-                      wall_time_s=time.perf_counter() - t0, date=started)
+    prov = provenance({"full": bool(page["args"].full), "sections": [r.id for r in shown]},
+                      wall_time_s=time.perf_counter() - page["t0"], date=page["started"], jobs=page["jobs"],
+                      reused=[r.id for r in results if r.reused])
     write_json(out / "results.json", {"provenance": prov, "sections": [_slim(r) for r in shown],
                                       "docs": docs, "equations": equations})
     tmp = out / "index.html.tmp"
@@ -121,35 +152,152 @@ def _slim(r: SectionResult) -> SectionResult:
                                         for f, v in r.data.items()})
 
 
-def _run_section(sid: str, words: tuple[str, ...], title: str, out: Path,
-                 args: argparse.Namespace) -> SectionResult:
+def default_jobs() -> int:
+    """The number of cores this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+@dataclass(frozen=True)
+class SectionPlan:
+    """One section, parsed: what to run and its cache key."""
+
+    sid: str
+    title: str
+    argv: list[str]
+    module: str | None  # None: the command is not implemented
+    note: str  # e.g. options the command does not take
+    key: dict[str, Any]
+    why: str = ""  # why it runs (not reused): experiments.common.cache.lookup's reason
+
+
+def plan_section(sid: str, words: tuple[str, ...], title: str, out: Path,
+                 args: argparse.Namespace) -> SectionPlan:
+    """Parse the section's command line (adding ``--video`` where the command takes it) and key it."""
     from legval.experiments import commands as cli
+    from legval.experiments.common import cache
 
     folder = out / sid
     argv = [*words, "--out", str(folder)] + (["--quiet"] if args.quiet else [])
     if args.full:
         argv.append("--full")
-    res = SectionResult(sid, title, "legval " + " ".join(argv), "ok")
+    sub, unknown = cli.build_parser(argv).parse_known_args(argv + ["--video", str(folder / VIDEO)])
+    if "--video" in unknown:  # the command writes no video: run it without the option
+        sub, unknown = cli.build_parser(argv).parse_known_args(argv)
+    else:
+        argv += ["--video", str(folder / VIDEO)]
+    if getattr(sub, "_missing", False):
+        return SectionPlan(sid, title, argv, None, "", {})
+    note = f"the command does not take {unknown}; ran without them" if unknown else ""
+    key = cache.section_key(argv, [cli.__name__, sub._module])
+    return SectionPlan(sid, title, [a for a in argv if a not in unknown], sub._module, note, key)
+
+
+def run_sections(sections: Sequence[tuple[str, tuple[str, ...], str]], out: Path, args: argparse.Namespace,
+                 jobs: int, use_cache: bool = True) -> Iterator[tuple[SectionResult | None, tuple[str, ...]]]:
+    """Run (or reuse) the sections; yield each result as it is ready, with the ids still running
+    (and ``(None, first ids)`` once, when the runs start).
+
+    Sections whose cache record matches their key are reused (``use_cache``); the others run
+    ``jobs`` at a time in worker processes, the longest expected first (``jobs == 1``: one after
+    another in this process, in page order). Each one's terminal output is printed when it ends,
+    in one piece.
+    """
+    from legval.experiments.common import cache
+
+    todo: list[SectionPlan] = []
+    for sid, words, title in sections:
+        try:
+            plan = plan_section(sid, words, title, out, args)
+        except SystemExit as exc:  # argparse rejected an option (e.g. --full unsupported)
+            yield SectionResult(sid, title, "legval " + " ".join(words), "failed",
+                                error=f"argument error (exit {exc.code})"), ()
+            continue
+        if plan.module is None:
+            yield SectionResult(sid, title, "legval " + " ".join(plan.argv), "not implemented"), ()
+            continue
+        rec, why = cache.lookup(out, sid, plan.key) if use_cache else (None, "--no-cache")
+        if rec is not None:
+            yield collect(SectionResult(
+                sid, title, rec.result["command"], rec.result["status"], float(rec.result["wall_s"]),
+                rec.result.get("error", ""), reused=True, computed_at=rec.computed_at), out), ()
+            continue
+        cache.drop(out, sid)
+        todo.append(dataclasses.replace(plan, why=why))
+    if jobs > 1:
+        todo.sort(key=lambda p: -expected_s(out, p.sid))
+    if todo:
+        yield None, tuple(p.sid for p in todo[:jobs])
+    for plan, res, text, running in execute_all(todo, jobs):
+        res = collect(res, out)
+        res.cache = plan.why
+        if text and not args.quiet:
+            print(text, end="" if text.endswith("\n") else "\n", flush=True)
+        if res.status == "ok":
+            rec = cache.store(out, plan.sid, plan.key, {"command": res.command, "status": res.status,
+                                                        "wall_s": res.wall_s, "error": res.error},
+                              res.files)
+            res.computed_at = rec.computed_at
+        yield res, running
+
+
+def expected_s(out: Path, sid: str) -> float:
+    """The section's wall time in this folder's last results.json, else :data:`EXPECTED_S`."""
+    try:
+        last = json.loads((out / "results.json").read_text())
+        return float(next(r["wall_s"] for r in last["sections"] if r["id"] == sid and r["wall_s"] > 0))
+    except (OSError, ValueError, KeyError, TypeError, StopIteration):
+        return EXPECTED_S.get(sid, 10.0)
+
+
+def execute_all(plans: list[SectionPlan], jobs: int) -> Iterator[tuple[SectionPlan, SectionResult, str,
+                                                                      tuple[str, ...]]]:
+    """Yield (plan, result, terminal output, ids still running) for each plan as it ends."""
+    if jobs <= 1 or len(plans) <= 1:
+        for k, plan in enumerate(plans):
+            nxt = (plans[k + 1].sid,) if k + 1 < len(plans) else ()
+            yield (plan, *execute(plan), nxt)
+        return
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    with ProcessPoolExecutor(max_workers=min(jobs, len(plans)),
+                             mp_context=multiprocessing.get_context("fork")) as pool:
+        futures = {pool.submit(execute, plan): plan for plan in plans}
+        ended: set[str] = set()
+        for fut in as_completed(futures):
+            plan = futures[fut]
+            ended.add(plan.sid)
+            waiting = [p.sid for p in plans if p.sid not in ended]
+            yield (plan, *fut.result(), tuple(waiting[:jobs]))
+
+
+def execute(plan: SectionPlan) -> tuple[SectionResult, str]:
+    """Run one section's command; (its result without files/data, what it printed)."""
+    from legval.experiments import commands as cli
+
+    res = SectionResult(plan.sid, plan.title, "legval " + " ".join(plan.argv), "ok", error=plan.note)
+    buf = io.StringIO()
     t0 = time.perf_counter()
     try:
-        sub, unknown = cli.build_parser(argv).parse_known_args(argv + ["--video", str(folder / VIDEO)])
-        if "--video" in unknown:  # the command writes no video: run it without the option
-            sub, unknown = cli.build_parser(argv).parse_known_args(argv)
-        else:
-            res.command += f" --video {folder / VIDEO}"
-        if getattr(sub, "_missing", False):
-            res.status = "not implemented"
-            return res
-        if unknown:
-            res.error = f"the command does not take {unknown}; ran without them"
-        code = importlib.import_module(sub._module).run_cli(sub)
+        with contextlib.redirect_stdout(buf):
+            sub = cli.build_parser(plan.argv).parse_args(plan.argv)
+            code = importlib.import_module(sub._module).run_cli(sub)
         if code:
             res.status, res.error = "failed", f"exit code {code}. {res.error}"
-    except SystemExit as exc:  # argparse rejected an option (e.g. --full unsupported)
+    except SystemExit as exc:  # argparse rejected an option
         res.status, res.error = "failed", f"argument error (exit {exc.code})"
     except Exception as exc:  # noqa: BLE001 - shown on the page, never hidden
         res.status, res.error = "failed", f"{type(exc).__name__}: {exc}"
     res.wall_s = time.perf_counter() - t0
+    return res, buf.getvalue()
+
+
+def collect(res: SectionResult, out: Path) -> SectionResult:
+    """Fill in the files the section's folder holds and the data the page shows."""
+    folder = out / res.id
     res.files = sorted(str(p.relative_to(out)) for p in folder.rglob("*") if p.is_file()) \
         if folder.exists() else []
     res.data = {f: json.loads((out / f).read_text()) for f in res.files if f.endswith(".json")}

@@ -37,6 +37,9 @@ class SectionResult:
     error: str = ""
     files: list[str] = field(default_factory=list)
     data: dict[str, Any] = field(default_factory=dict)
+    reused: bool = False  # taken from the report folder's cache, not rerun
+    computed_at: str = ""  # ISO 8601 UTC time the results were computed
+    cache: str = ""  # why the section was (re)computed, e.g. "changed: sources:legval.sim.biped"
 
 
 def esc(s: Any) -> str:
@@ -181,7 +184,8 @@ def section_html(r: SectionResult, out: Path) -> str:
     parts = [f"<section id='{esc(r.id)}'><h2>{esc(r.title)}</h2>",
              f"<p class='cmd'><code>{esc(_command(r, out))}</code> — <span "
              f"class='{cls}'>{esc(r.status)}</span>"
-             + (f" in {r.wall_s:.1f} s" if r.status not in ("running", "pending") else "") + "</p>"]
+             + (f" in {r.wall_s:.1f} s" if r.status not in ("running", "pending") else "")
+             + (f" — reused, computed at {esc(r.computed_at)}" if r.reused else "") + "</p>"]
     if r.status in ("running", "pending"):
         parts.append(f"<p class='running'>{'Running' if r.status == 'running' else 'Waiting to run'}: this "
                      "page is rewritten when the section has finished.</p></section>")
@@ -324,7 +328,7 @@ def _toc(results: Sequence[SectionResult], docs: dict[str, str]) -> str:
     links = ["<a href='#headline'>Headline</a>", "<b>Sections</b>"]
     for r in results:
         links.append(f"<a href='#{esc(r.id)}'>{esc(r.title)} <span class='st {r.status.split()[0]}'>"
-                     f"{esc(r.status)}</span></a>")
+                     f"{esc(r.status)}{' (reused)' if r.reused else ''}</span></a>")
     links.append("<b>Ledgers and model</b>")
     titles = {"errata.md": "Errata", "equations.md": "Equation ledger", "contact-model.md": "Contact model"}
     links += [f"<a href='#{DOCS[n][0]}'>{titles[n]}</a>" for n in DOCS if n in docs]

@@ -340,15 +340,15 @@ def test_page_is_rewritten_after_each_section(tmp_path, monkeypatch):
     from legval.experiments import report
 
     seen: list[str] = []
-    real = report._run_section
+    real = report.execute
 
-    def spy(sid, *args):
+    def spy(plan):
         seen.append((tmp_path / "index.html").read_text())
-        return real(sid, *args)
+        return real(plan)
 
-    monkeypatch.setattr(report, "_run_section", spy)
+    monkeypatch.setattr(report, "execute", spy)
     code = cli.main(["report", "--only", "static-figures", "standing-figures", "--out", str(tmp_path),
-                     "--quiet"])
+                     "--quiet", "--jobs", "1", "--no-cache"])
     assert code == 0
     first, second = seen
     assert "id='static-figures'" in first and "Running: this page is rewritten" in first
