@@ -25,6 +25,8 @@ def test_the_wheel_holds_only_legval(tmp_path) -> None:
         assert f"legval/{sub}/__init__.py" in names, sub
     assert {"legval/models/two_link_leg.xml", "legval/models/biped.xml"} <= set(names)
     assert "legval/theory/standing/law.py" in names and "legval/experiments/leg/friction.py" in names
+    for system in ("leg", "biped"):  # the claims ledgers are subpackages, listed in pyproject one by one
+        assert f"legval/experiments/{system}/claims/oracles.py" in names, system
 
 
 def test_python_m_legval_is_the_cli() -> None:
