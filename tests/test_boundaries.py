@@ -254,6 +254,13 @@ def test_cli_unreachable_dask_scheduler(tmp_path, capsys):
     assert "no Dask scheduler answered" in err and dt < DASK_CONNECT_TIMEOUT + 10, (err, dt)
 
 
+def test_cli_report_jobs_checked_before_any_section(tmp_path, capsys):
+    # checked before the first section runs: no section folder, no page is written
+    err, dt = _cli_error(["report", "--jobs", "0", "--out", str(tmp_path / "r")], capsys)
+    assert "--jobs must be >= 1" in err and "got 0" in err and dt < 5, (err, dt)
+    assert not (tmp_path / "r").exists()
+
+
 def test_cli_usage_errors_are_one_line(capsys):
     err, _ = _cli_error(["friction", "--points", "abc"], capsys)
     assert "invalid int value" in err
