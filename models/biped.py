@@ -74,7 +74,9 @@ def _check(params: Any, foot_radius: float) -> None:
         raise ModelError(f"hip height H={params.H} m must exceed the foot diameter {2 * foot_radius} m")
 
 
-def _set_point_mass(body: Any, mass: float, pos: tuple[float, float, float]) -> None:
+def set_point_mass(body: Any, mass: float, pos: tuple[float, float, float]) -> None:
+    """Give the spec body ``mass`` (kg) at ``pos`` (m, body frame) with the inertia of a small solid
+    sphere (radius 0.01 m, kg·m²): a point mass MuJoCo accepts."""
     inertia = 0.4 * mass * _MASS_SPHERE_RADIUS ** 2  # solid sphere, kg*m^2
     body.mass = mass
     body.ipos = pos
@@ -106,8 +108,8 @@ def build_spec(params: Any, contact: ContactSettings | None = None,
     length = nominal_leg_length(params, foot_radius)
     half = 0.5 * params.leg_mass_kg
     for k in (1, 2):
-        _set_point_mass(spec.body(f"leg{k}"), half, (0.0, 0.0, 0.0))
-        _set_point_mass(spec.body(f"shin{k}"), half, (0.0, 0.0, -length))
+        set_point_mass(spec.body(f"leg{k}"), half, (0.0, 0.0, 0.0))
+        set_point_mass(spec.body(f"shin{k}"), half, (0.0, 0.0, -length))
         for body in (f"leg{k}", f"shin{k}"):
             # gravcomp 1: the legs' weight is cancelled (the theory's weightless legs), inertia stays
             spec.body(body).gravcomp = 0.0 if leg_weight else 1.0

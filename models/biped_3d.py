@@ -25,6 +25,7 @@ import mujoco
 import numpy as np
 
 from legval.models import model_path
+from legval.models.biped import set_point_mass
 from legval.models.contact import ContactSettings
 from legval.theory.errors import InvalidParameterError, ModelError
 
@@ -55,8 +56,6 @@ SPATIAL_DMAX = 0.999
 #: :data:`SPATIAL_DMAX`
 SPATIAL_CONTACT = ContactSettings(name="spatial", foot_radius=SPATIAL_FOOT_RADIUS,
                                   solimp=(SPATIAL_DMAX, SPATIAL_DMAX, 5e-4, 0.5, 2.0))
-#: radius (m) of the small spheres that carry each half of a leg's mass (for their inertia)
-_MASS_SPHERE_RADIUS = 0.01
 
 #: joint names in qpos order after the freejoint "root" (7 qpos, 6 dof)
 LEG_JOINTS = ("hip1_x", "hip1_y", "knee1", "hip2_x", "hip2_y", "knee2")
@@ -101,13 +100,6 @@ def _check(params: Any, foot_radius: float) -> None:
         raise ModelError(f"hip height H={params.H} m must exceed the foot diameter {2 * foot_radius} m")
 
 
-def _set_point_mass(body: Any, mass: float, pos: tuple[float, float, float]) -> None:
-    inertia = 0.4 * mass * _MASS_SPHERE_RADIUS ** 2  # solid sphere, kg*m^2
-    body.mass = mass
-    body.ipos = pos
-    body.inertia = (inertia, inertia, inertia)
-
-
 def build_spec(params: Any, contact: ContactSettings | None = None, *,
                orientation_inertia: float | None = None, foot_share: float | None = None) -> mujoco.MjSpec:
     """The edited :class:`mujoco.MjSpec` of the spatial biped for ``params`` (see :func:`build`)."""
@@ -135,8 +127,8 @@ def build_spec(params: Any, contact: ContactSettings | None = None, *,
     if not (isinstance(share, int | float) and not isinstance(share, bool) and 0 < share < 1):
         raise InvalidParameterError(f"foot_share must be a number in (0, 1); got foot_share={share!r}")
     for k in (1, 2):
-        _set_point_mass(spec.body(f"leg{k}"), (1.0 - share) * params.leg_mass_kg, (0.0, 0.0, 0.0))
-        _set_point_mass(spec.body(f"shin{k}"), share * params.leg_mass_kg, (0.0, 0.0, -length))
+        set_point_mass(spec.body(f"leg{k}"), (1.0 - share) * params.leg_mass_kg, (0.0, 0.0, 0.0))
+        set_point_mass(spec.body(f"shin{k}"), share * params.leg_mass_kg, (0.0, 0.0, -length))
         for body in (f"leg{k}", f"shin{k}"):
             spec.body(body).gravcomp = 1.0   # weightless legs: only their small inertia remains
         spec.joint(f"knee{k}").range = (lo - length, hi - length)
