@@ -71,6 +71,11 @@ def _mark(passed: bool | None) -> str:
             else "<span class='mark fail' title='target missed'>✗ fail</span>")
 
 
+def _plural(n: int, word: str) -> str:
+    """``word`` for one, ``word + "s"`` otherwise."""
+    return word if n == 1 else word + "s"
+
+
 def headline_html(results: Sequence[SectionResult], errata_text: str,
                   equations: dict[str, dict[str, int]]) -> str:
     """The panel at the top: per paper the verdicts, errata and equations; per experiment its key
@@ -89,8 +94,9 @@ def headline_html(results: Sequence[SectionResult], errata_text: str,
             verdicts = f"<span class='running'>{esc(status.get(sid, 'not run'))}</span>"
         errata = (f"<b data-errata='{p.key}:correction'>{e.get('correction', 0)}</b> misprints/false "
                   f"statements · "
-                  f"<b data-errata='{p.key}:note'>{e.get('note', 0)}</b> notes"
-                  + (f" · <b data-errata='{p.key}:evidence'>{e['evidence']}</b> simulation-evidence rows"
+                  f"<b data-errata='{p.key}:note'>{e.get('note', 0)}</b> {_plural(e.get('note', 0), 'note')}"
+                  + (f" · <b data-errata='{p.key}:evidence'>{e['evidence']}</b> simulation-evidence "
+                     f"{_plural(e['evidence'], 'row')}"
                      if e.get("evidence") else "")) if e else "—"
         eqs = (" · ".join(f"<b data-equations='{p.key}:{s}'>{q[s]}</b> {s}" for s in STATUSES)
                + f" (of {sum(q.values())})") if q else "—"
