@@ -27,11 +27,19 @@ hip with α = (P22 ξ'_x − ξ'*)/P21 (theory.spatial_walking.placement_for_spe
 placement (S2) when the exit speed ξ'_x already equals the gait's entry speed ξ'*, otherwise the
 one-stance correction towards it. The forward motion is shaped by foot placement alone.
 
-Swing leg: its foot centre follows a world-fixed minimum-jerk path from where it lifted to the
-placement point, raised by ``clearance`` in between and lowered to just touching ``lead`` seconds
-before the predicted crossing; tracking is critically damped at ``gains.swing_omega`` in world
-coordinates, u = J_Fᵀ m_f (P̈* + ω²(P* − F) + 2ω(Ṗ* − Ḟ)) (the leg's mass sits at O and at the foot;
-the legs are weightless by gravity compensation).
+Swing leg: its foot centre follows a world-fixed path from where it lifted to the placement point:
+a rest-to-rest blend that cruises at a constant rate between two SWING_RAMP-long speed-ups
+(:func:`_ramped`), raised by ``clearance`` in between, ending at rest just touching the floor
+``lead`` seconds before the predicted crossing, or later where the leg could not reach that far:
+the touchdown is at t_next − min(lead, (a_reach − a)/v − SWING_RAMP/2), a the planned offset of the
+foot ahead of the hip's predicted exit, a_reach that of a leg of length ``reach``, v the hip's speed
+at the exit (its largest over the stance). A minimum-jerk path over the whole swing with the full
+lead needed 0.85 m of leg at 2.5 m/s (type 1°) against the 0.67 m slide limit: the foot hung on the
+limit, was 5.5 mm above the floor at the switch and was driven down by the support servo at 13 m/s
+(docs/contact-model.md, "Spatial biped"). Tracking is critically damped at ``gains.swing_omega`` in
+world coordinates, u = J_Fᵀ m_f (P̈* + ω²(P* − F) + 2ω(Ṗ* − Ḟ)), less the foot's velocity-product
+acceleration J̇q̇ once it is set down (the leg's mass sits at O and at the foot; the legs are
+weightless by gravity compensation).
 """
 
 from __future__ import annotations
@@ -45,6 +53,13 @@ from legval.controllers.servo import ServoGains
 from legval.models.biped_3d import dof_index
 from legval.theory import spatial_walking, standing, walking
 from legval.theory.errors import InvalidParameterError, SimulationDivergedError
+
+#: length (s) of the swing foot's speed-up and slow-down at the ends of its path (:func:`_ramped`).
+#: The foot lifts and lands at rest while the hip moves at v; over a ramp the hip gains on it by
+#: ≈ 0.34·v·SWING_RAMP (the foot cruises at ≥ 2v: it covers two step lengths in one step). A
+#: minimum-jerk path over the whole swing, slow at both ends, pulled the leg 51 mm (2.5 m/s) and
+#: 29 mm (2 m/s) past its slide limit (docs/contact-model.md, "Spatial biped")
+SWING_RAMP = 0.01
 
 
 def mirror_sign(support: int) -> float:
@@ -79,6 +94,25 @@ def _min_jerk(s: float) -> tuple[float, float, float]:
     return (s**3 * (10 - 15 * s + 6 * s * s), 30 * s * s * (1 - s) ** 2, 60 * s * (1 - s) * (1 - 2 * s))
 
 
+def _ramped(s: float, e: float) -> tuple[float, float, float]:
+    """(P, dP/ds, d²P/ds²) of a rest-to-rest blend on [0, 1] with a constant rate between two ramps
+    of length e ≤ 1/2: dP/ds = σ(s/e)/(1 − e) on the first, 1/(1 − e) between, mirrored on the
+    last (σ the minimum-jerk blend, so the acceleration is continuous). P(s/e) on the first ramp is
+    e·Σ(s/e)/(1 − e) with Σ(x) = ∫₀ˣ σ = 2.5x⁴ − 3x⁵ + x⁶."""
+    if s <= 0.0:
+        return 0.0, 0.0, 0.0
+    if s >= 1.0:
+        return 1.0, 0.0, 0.0
+    if s > 1.0 - e:
+        p, dp, ddp = _ramped(1.0 - s, e)
+        return 1.0 - p, dp, -ddp
+    if s >= e:
+        return (s - 0.5 * e) / (1.0 - e), 1.0 / (1.0 - e), 0.0
+    x = s / e
+    sig, dsig, _ = _min_jerk(x)
+    return e * x**4 * (2.5 - 3 * x + x * x) / (1.0 - e), sig / (1.0 - e), dsig / (e * (1.0 - e))
+
+
 class SpatialWalkingController:
     """Switching at θ = 0, servo-constrained support leg, foot-placing swing leg.
 
@@ -92,7 +126,7 @@ class SpatialWalkingController:
     def __init__(self, model: mujoco.MjModel, params: standing.BipedParams, support: int,
                  entry_speed: float, gains: ServoGains | None = None, lead: float = 0.1,
                  clearance: float = 0.03, c_target: float | None = None, max_offset: float = 1e-3,
-                 foot_radius: float | None = None) -> None:
+                 foot_radius: float | None = None, reach: float | None = None) -> None:
         """Args:
             model: a model from :func:`models.biped_3d.build` for ``params``.
             params: the biped (SI), j = 1.
@@ -105,6 +139,8 @@ class SpatialWalkingController:
             c_target: the first integral (1.4) to hold by switching-angle offsets; None: none.
             max_offset: the regulator's largest offset (rad).
             foot_radius: foot-sphere radius (m); default: read from the model.
+            reach: the longest hip-to-foot-centre length (m) the swing leg may have at touchdown;
+                default: the model's slide limit.
         """
         self.params = params
         self.model = model
@@ -128,12 +164,18 @@ class SpatialWalkingController:
         self._acts = {k: [int(model.actuator(f"{n}{k}{x}").id) for n, x in (("hip", "_x"), ("hip", "_y"),
                                                                            ("knee", ""))] for k in (1, 2)}
         self._m_foot = float(model.body_mass[self._shin[1]])
+        if reach is None:
+            knee = model.joint("knee1").id
+            reach = float(np.linalg.norm(model.site_pos[self._foot_site[1]]) + model.jnt_range[knee][1])
+        self.reach = reach
         self._jac = np.zeros((3, model.nv))
+        self._jdot = np.zeros((3, model.nv))
         self.switch_times: list[float] = []
         self.switch_omega: list[float] = []
         self.switch_c: list[float] = []
         self.offsets: list[float] = []
         self.placements: list[float] = []
+        self.touchdown_leads: list[float] = []
         self.entries: list[tuple[float, float]] = []
         self.offset = 0.0
         self.t_next = math.inf
@@ -183,7 +225,19 @@ class SpatialWalkingController:
         swing = 2 if self.support == 1 else 1
         start = data.site_xpos[self._foot_site[swing]].copy()
         target = np.array([s_pt[0] + (xi_x + alpha) * rho, mirror_sign(swing) * self.params.d, self.radius])
-        self._path = (start, target, data.time, max(self.t_next - self.lead, data.time + 1e-3))
+        lead = self.touchdown_lead(alpha * rho, max(v_x, self.entry_nd) * rho / T)
+        self.touchdown_leads.append(lead)
+        self._path = (start, target, data.time, max(self.t_next - lead, data.time + 1e-3))
+
+    def touchdown_lead(self, ahead: float, speed: float) -> float:
+        """How long before the predicted crossing the swing foot lands (s): ``lead``, or less where
+        the hip, ``ahead`` (m) behind the placement at the crossing and moving at ``speed`` (m/s), is
+        then too far behind for a leg of length ``reach``; 0 if even the crossing is out of reach."""
+        p = self.params
+        a_reach = math.sqrt(max(self.reach**2 - p.d**2 - (p.H - self.radius) ** 2, 0.0))
+        if speed <= 0.0:
+            return self.lead
+        return max(0.0, min(self.lead, (a_reach - ahead) / speed - 0.5 * SWING_RAMP))
 
     def _regulate(self, theta_f: float, omega_f: float) -> float:
         """The first integral (1.4) of the old support's orbit at the switch; sets the next offset
@@ -200,8 +254,8 @@ class SpatialWalkingController:
     def _swing_target(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         start, target, t0, t1 = self._path
         s = (t - t0) / (t1 - t0)
-        sig, dsig, ddsig = _min_jerk(s)
         span = t1 - t0
+        sig, dsig, ddsig = _ramped(s, min(0.5, SWING_RAMP / span))
         pos = start + (target - start) * sig
         vel = (target - start) * dsig / span
         acc = (target - start) * ddsig / span**2
@@ -220,6 +274,12 @@ class SpatialWalkingController:
             pos, vel, acc = foot.copy(), np.zeros(3), np.zeros(3)
         else:
             pos, vel, acc = self._swing_target(data.time)
+            if data.time >= self._path[3]:
+                # set down: the foot's acceleration is J q̈ + J̇ q̇, and J̇ q̇, its centripetal
+                # acceleration about the moving hip (12 m/s² up at 2.5 m/s), is taken off the target;
+                # left in, it lifted the resting foot 70 µm in 7 ms (towards J̇q̇/ω² = 3.4 mm)
+                mujoco.mj_jacDot(model, data, self._jdot, None, foot, self._shin[leg])
+                acc = acc - self._jdot @ data.qvel
         w = self.gains.swing_omega
         force = self._m_foot * (acc + w * w * (pos - foot) + 2 * w * (vel - foot_v))
         return self._jac[:, self._dofs[leg]].T @ force

@@ -38,7 +38,7 @@ from legval.models.biped_3d import (
 from legval.models.contact import ContactSettings
 from legval.sim.biped import check_finite
 from legval.sim.provenance import provenance
-from legval.sim.walking import HIP_DRIFT_FALL, SWITCH_GRACE
+from legval.sim.walking import HIP_DRIFT_FALL, lifted_off
 from legval.theory import spatial_walking, standing, walking
 from legval.theory.errors import (
     InvalidParameterError,
@@ -49,6 +49,9 @@ from legval.theory.errors import (
 
 #: the torso's x axis (the lateral hinge) turned farther than this (rad) from NX counts as a fall
 YAW_FALL = 0.2
+#: the support leg at the switches, and the swing leg at touchdown, stay this much (m) shorter than
+#: the model's slide limit
+REACH_MARGIN = 0.01
 #: largest n_steps accepted (a run of ~10⁶ MuJoCo steps per 20 switches at ρ = 0.4 m)
 MAX_STEPS = 1000
 
@@ -304,14 +307,15 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     T = law_params.time_scale
     w0 = float(omega0) * T
     lo, hi = leg_length_limits(params, foot_radius)
-    g = spatial_walking.gait(law_params, float(omega0), float(speed), leg_length_max=hi - 0.01)
+    g = spatial_walking.gait(law_params, float(omega0), float(speed), leg_length_max=hi - REACH_MARGIN)
     if g.leg_length_max - 0.03 < lo:
         raise UnreachableFootError(f"the swing leg cannot retract 3 cm within its length limit {lo:.4g} m")
     model = build(params, contact, orientation_inertia=orientation_inertia, foot_share=foot_share)
     data = mujoco.MjData(model)
     ctrl = SpatialWalkingController(model, law_params, support=2 if omega0 > 0 else 1,
                                     entry_speed=g.entry_speed, gains=gains, lead=lead, clearance=clearance,
-                                    c_target=((1.0 + h) * w0) ** 2 if regulate else None)
+                                    c_target=((1.0 + h) * w0) ** 2 if regulate else None,
+                                    reach=hi - REACH_MARGIN)
     initial_state(model, data, params, float(omega0), g, ctrl)
     ctrl.switch_times.clear()
     ctrl.placements.clear()
@@ -356,8 +360,7 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
         other = 1 if ctrl.support == 1 else 0
         single[k] = force[k, other, 2] == 0.0
         drift = max(drift, math.hypot(hip[1], hip[2] - params.H))
-        last = ctrl.switch_times[-1] if ctrl.switch_times else -math.inf
-        if force[k, ctrl.support - 1, 2] <= 0.0 and t - last > SWITCH_GRACE:
+        if lifted_off(force[k, ctrl.support - 1, 2], t, ctrl.switch_times):
             fell, fall_time, reason = True, t, "the support foot lifted off (R_z = 0)"
             break
         if drift > HIP_DRIFT_FALL:

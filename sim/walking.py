@@ -34,6 +34,13 @@ SWITCH_GRACE = 5e-3
 HIP_DRIFT_FALL = 0.02
 
 
+def lifted_off(normal_force: float, t: float, switch_times: list[float]) -> bool:
+    """Whether a support foot's normal force ``normal_force`` (any unit) at time ``t`` (s) is a
+    lift-off: zero or less, later than :data:`SWITCH_GRACE` after the last of ``switch_times``."""
+    last = switch_times[-1] if switch_times else -math.inf
+    return normal_force <= 0.0 and t - last > SWITCH_GRACE
+
+
 @dataclasses.dataclass(frozen=True)
 class WalkingResult:
     """One simulated walk in place (SI).
@@ -209,9 +216,8 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
             force[k, i] = np.asarray(support_force(model, data, g)) / mg
         sup_hist[k] = ctrl.support
         drift = max(drift, math.hypot(data.qpos[iy], data.qpos[iz]))
-        last = ctrl.switch_times[-1] if ctrl.switch_times else -math.inf
         fz = force[k, ctrl.support - 1, 1]
-        if fz <= 0.0 and t - last > SWITCH_GRACE:
+        if lifted_off(fz, t, ctrl.switch_times):
             fz0 = force[k - 1, ctrl.support - 1, 1] if k > 0 else fz
             frac = fz0 / (fz0 - fz) if fz0 > fz else 1.0           # interpolate the zero of F_Z
             fall_time = out[k - 1, 0] + frac * (t - out[k - 1, 0]) if k > 0 else t

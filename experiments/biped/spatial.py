@@ -47,10 +47,11 @@ def speed_limit(label: str) -> float:
     """The fastest mean speed (m/s) the legs reach: the support leg at its longest (the model's
     slide limit less the 1 cm margin simulate_spatial_walking keeps) at the switches, 4 a_max/T."""
     from legval.models.biped_3d import leg_length_limits
+    from legval.sim.spatial_walking import REACH_MARGIN
 
     params, omega0 = spatial_body(label)
     law = params.replace(J_C=0.0)
-    longest = leg_length_limits(params)[1] - 0.01
+    longest = leg_length_limits(params)[1] - REACH_MARGIN
     a_max = math.sqrt(longest**2 - params.d**2 - params.H**2)
     return 4.0 * a_max / spatial_walking.gait(law, omega0, 0.0).period
 

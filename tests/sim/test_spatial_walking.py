@@ -26,9 +26,9 @@ def test_short_walk_at_speed_follows_theory() -> None:
     r = simulate_spatial_walking(SMALL, W0, speed, 3, **CI_KW)   # 3: one full cycle after the start
     assert not r.fell and r.n_switches == 3
     # the targets of legval spatial: period within 0.5 % of theory.walking.period (j = 1), mean
-    # forward speed within 1 % of the asked one; measured there (ρ = 0.4 m, 22 switches) −0.1 % and
-    # −0.6 … −0.8 %: MuJoCo's first-order step (both about halve at half the step) and the rolling
-    # foot (docs/contact-model.md, "Spatial biped")
+    # forward speed within 1 % of the asked one; measured there (ρ = 0.4 m, 22 switches, type 1°)
+    # −0.02 … −0.14 % and −0.64 … +0.02 %: MuJoCo's first-order step (both about halve at half the
+    # step) and the rolling foot (docs/contact-model.md, "Spatial biped")
     assert r.period == pytest.approx(r.period_theory, rel=5e-3)
     assert r.forward_speed == pytest.approx(speed, rel=1e-2)
     # servo: O held on Y = 0, Z = H to far below the foot size (1 µm)
@@ -36,8 +36,23 @@ def test_short_walk_at_speed_follows_theory() -> None:
     # the unilateral contact holds with margin: theory's min R_z = 1 − θ'² ≈ 0.96 Mg at the switches
     assert r.min_normal > 0.9 * SMALL.M * SMALL.g
     # friction used vs the geometric law |R_XY|/R_Z = |C − S|_XY/Z_C: 3 % (soft-contact hand-over
-    # transients, measured +1 … +2 % at ρ = 0.4 m up to 2 m/s)
+    # transients, measured +0.3 … +1.8 % at ρ = 0.4 m up to 2.5 m/s)
     assert r.friction_used == pytest.approx(r.gait.friction_at_speed, rel=3e-2)
+
+
+def test_hand_over_near_the_legs_reach_keeps_the_support_loaded() -> None:
+    """At 0.94 of the legs' reach (1.14 of this body's 1.21 m/s, as 2.5 of the ρ = 0.4 m body's
+    2.65 m/s) the swing foot must be set down at rest before the switch within the leg's length
+    limit (docs/contact-model.md, "The hand-over near the legs' reach"). Measured here with the
+    earlier minimum-jerk swing path and the full 0.1 s lead: min R_Z = 0 in single support (16
+    samples of zero support force), period +0.24 %; with the ramped, reach-timed path: min R_Z
+    0.952 Mg, period −0.25 %."""
+    r = simulate_spatial_walking(SMALL, W0, 1.14, 3, **CI_KW)
+    assert not r.fell and r.n_switches == 3
+    # the theory's min R_Z = 1 − θ'² = 0.96 Mg at the switches; the hand-over takes 1 % off it
+    # (0.950–0.951 Mg at every speed of legval spatial --full, 0.952 Mg here): 0.9 Mg leaves 5 %
+    assert r.min_normal > 0.9 * SMALL.M * SMALL.g
+    assert r.period == pytest.approx(r.period_theory, rel=5e-3)
 
 
 def test_two_runs_are_bit_identical() -> None:
