@@ -171,9 +171,31 @@ def _walking(data: dict[str, Any]) -> list[Figure]:
     return out
 
 
+def _spatial(data: dict[str, Any]) -> list[Figure]:
+    f = "spatial/spatial.json"
+    s = data[f]["summary"]
+    t, pre = s.get("targets", {}), f"{f}#summary"
+    tp, ts, tv = (_num(t.get(k)) for k in ("period_rel", "spread_rel", "speed_rel"))
+    return [
+        _fig(data, "spatial", "j = 1 walks along NX without a fall", (f"{pre}.walked_without_fall",), "all",
+             s["walked_without_fall"] == s["walks"], count=int(s["walks"])),
+        _fig(data, "spatial", "lateral period vs the planar glued period, worst |T/T_th − 1|",
+             (f"{pre}.max_abs_period_rel_err",), f"≤ {100 * tp:g} %", _num(s["max_abs_period_rel_err"]) <= tp,
+             scale=100.0, unit="%"),
+        _fig(data, "spatial", "spread of the periods over the speeds", (f"{pre}.max_period_spread_rel",),
+             f"≤ {100 * ts:g} %", _num(s["max_period_spread_rel"]) <= ts, scale=100.0, unit="%"),
+        _fig(data, "spatial", "mean forward speed vs asked, worst |v/v_asked − 1|",
+             (f"{pre}.max_abs_speed_rel_err",), f"≤ {100 * tv:g} %", _num(s["max_abs_speed_rel_err"]) <= tv,
+             scale=100.0, unit="%"),
+        _fig(data, "spatial", "smallest R_Z in single support", (f"{pre}.min_Rz_sim",), "> 0",
+             _num(s["min_Rz_sim"]) > 0, unit="Mg"),
+    ]
+
+
 _EXPERIMENTS = {"friction": ("friction/friction.json", _friction),
                 "standing": ("standing/standing.json", _standing),
-                "walking": ("walking/walking.json", _walking)}
+                "walking": ("walking/walking.json", _walking),
+                "spatial": ("spatial/spatial.json", _spatial)}
 
 
 def figures(sections: dict[str, dict[str, Any]]) -> list[Figure]:

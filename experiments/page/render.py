@@ -349,10 +349,9 @@ def render_html(results: Sequence[SectionResult], docs: dict[str, str], prov: di
              "update</span>")
     body = [_toc(results, docs), "<main>", "<h1>legval report: two classic walking-robot papers checked in "
             "MuJoCo</h1>",
-            f"<p class='lead'>Bolotnik &amp; Kumakshev (1997), static force of a two-link leg; Beletsky "
-            f"&amp; "
-            f"Golubitskaya, standing and walking in place of a biped. Run {esc(prov.get('date', ''))}, "
-            f"mujoco "
+            "<p class='lead'>Bolotnik &amp; Kumakshev (1997), static force of a two-link leg; Beletsky "
+            "&amp; Golubitskaya, standing, walking in place and walking along NX of a biped. "
+            f"Run {esc(prov.get('date', ''))}, mujoco "
             f"{esc(prov.get('versions', {}).get('mujoco', '?'))}, git "
             f"{esc(str(prov.get('git_revision', ''))[:10])}"
             f"{state}.</p>",
