@@ -74,6 +74,11 @@ def _mark(passed: bool | None) -> str:
             else "<span class='mark fail' title='target missed'>✗ fail</span>")
 
 
+def _plural(n: int, word: str) -> str:
+    """``word`` for one, ``word + "s"`` otherwise."""
+    return word if n == 1 else word + "s"
+
+
 def headline_html(results: Sequence[SectionResult], errata_text: str,
                   equations: dict[str, dict[str, int]]) -> str:
     """The panel at the top: per paper the verdicts, errata and equations; per experiment its key
@@ -92,8 +97,9 @@ def headline_html(results: Sequence[SectionResult], errata_text: str,
             verdicts = f"<span class='running'>{esc(status.get(sid, 'not run'))}</span>"
         errata = (f"<b data-errata='{p.key}:correction'>{e.get('correction', 0)}</b> misprints/false "
                   f"statements · "
-                  f"<b data-errata='{p.key}:note'>{e.get('note', 0)}</b> notes"
-                  + (f" · <b data-errata='{p.key}:evidence'>{e['evidence']}</b> simulation-evidence rows"
+                  f"<b data-errata='{p.key}:note'>{e.get('note', 0)}</b> {_plural(e.get('note', 0), 'note')}"
+                  + (f" · <b data-errata='{p.key}:evidence'>{e['evidence']}</b> simulation-evidence "
+                     f"{_plural(e['evidence'], 'row')}"
                      if e.get("evidence") else "")) if e else "—"
         eqs = (" · ".join(f"<b data-equations='{p.key}:{s}'>{q[s]}</b> {s}" for s in STATUSES)
                + f" (of {sum(q.values())})") if q else "—"
@@ -347,10 +353,9 @@ def render_html(results: Sequence[SectionResult], docs: dict[str, str], prov: di
              "update</span>")
     body = [_toc(results, docs), "<main>", "<h1>legval report: two classic walking-robot papers checked in "
             "MuJoCo</h1>",
-            f"<p class='lead'>Bolotnik &amp; Kumakshev (1997), static force of a two-link leg; Beletsky "
-            f"&amp; "
-            f"Golubitskaya, standing and walking in place of a biped. Run {esc(prov.get('date', ''))}, "
-            f"mujoco "
+            "<p class='lead'>Bolotnik &amp; Kumakshev (1997), static force of a two-link leg; Beletsky "
+            "&amp; Golubitskaya, standing, walking in place and walking along NX of a biped. "
+            f"Run {esc(prov.get('date', ''))}, mujoco "
             f"{esc(prov.get('versions', {}).get('mujoco', '?'))}, git "
             f"{esc(str(prov.get('git_revision', ''))[:10])}"
             f"{state}.</p>",
