@@ -102,6 +102,8 @@ def run_cli(args: argparse.Namespace) -> int:
                 results.append(res)
             write_page(out, results, selected, page, running)
     wall = time.perf_counter() - t0
+    order = [s[0] for s in selected]
+    results.sort(key=lambda r: order.index(r.id))  # page order, not the order they ended in
     failed = [r.id for r in results if r.status == "failed"]
     summary = {"report": str(out / "index.html"), "wall_time_s": round(wall, 1),
                "sections": {r.id: r.status for r in results},
