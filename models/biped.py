@@ -83,6 +83,32 @@ def set_point_mass(body: Any, mass: float, pos: tuple[float, float, float]) -> N
     body.inertia = (inertia, inertia, inertia)
 
 
+def set_legs(spec: mujoco.MjSpec, params: Any, length: float, contact: ContactSettings, *,
+             foot_share: float = 0.5, gravcomp: float = 1.0) -> None:
+    """Edit both legs of ``spec`` in place (planar and spatial biped, same names): the leg mass
+    ``params.leg_mass_kg`` (kg) split as point masses, ``1 − foot_share`` at the hip and
+    ``foot_share`` at the foot, a nominal ``length`` (m, hip to foot centre), MuJoCo's gravity
+    compensation ``gravcomp`` on the leg bodies (1: weightless legs, inertia stays), and the friction
+    μ and contact settings of the floor and both feet."""
+    foot_radius = contact.foot_radius
+    for k in (1, 2):
+        set_point_mass(spec.body(f"leg{k}"), (1.0 - foot_share) * params.leg_mass_kg, (0.0, 0.0, 0.0))
+        set_point_mass(spec.body(f"shin{k}"), foot_share * params.leg_mass_kg, (0.0, 0.0, -length))
+        for body in (f"leg{k}", f"shin{k}"):
+            spec.body(body).gravcomp = gravcomp
+        spec.geom(f"thigh{k}").fromto = (0.0, 0.0, 0.0, 0.0, 0.0, -0.5 * length)
+        spec.geom(f"shank{k}").fromto = (0.0, 0.0, -0.4 * length, 0.0, 0.0, -length)
+        spec.site(f"foot{k}").pos = (0.0, 0.0, -length)
+        foot = spec.geom(f"foot{k}")
+        foot.pos = (0.0, 0.0, -length)
+        foot.size = (foot_radius, 0.0, 0.0)
+    for name in ("floor", "foot1", "foot2"):
+        geom = spec.geom(name)
+        geom.friction = (params.mu, 0.0, 0.0)
+        geom.solref = contact.solref
+        geom.solimp = contact.solimp
+
+
 def build_spec(params: Any, contact: ContactSettings | None = None,
                leg_weight: bool = False) -> mujoco.MjSpec:
     """The edited :class:`mujoco.MjSpec` of the biped for ``params`` (see :func:`build`)."""
@@ -106,24 +132,8 @@ def build_spec(params: Any, contact: ContactSettings | None = None,
     spec.site("S_nominal").pos = (0.0, params.d, 0.0)
 
     length = nominal_leg_length(params, foot_radius)
-    half = 0.5 * params.leg_mass_kg
-    for k in (1, 2):
-        set_point_mass(spec.body(f"leg{k}"), half, (0.0, 0.0, 0.0))
-        set_point_mass(spec.body(f"shin{k}"), half, (0.0, 0.0, -length))
-        for body in (f"leg{k}", f"shin{k}"):
-            # gravcomp 1: the legs' weight is cancelled (the theory's weightless legs), inertia stays
-            spec.body(body).gravcomp = 0.0 if leg_weight else 1.0
-        spec.geom(f"thigh{k}").fromto = (0.0, 0.0, 0.0, 0.0, 0.0, -0.5 * length)
-        spec.geom(f"shank{k}").fromto = (0.0, 0.0, -0.4 * length, 0.0, 0.0, -length)
-        spec.site(f"foot{k}").pos = (0.0, 0.0, -length)
-        foot = spec.geom(f"foot{k}")
-        foot.pos = (0.0, 0.0, -length)
-        foot.size = (foot_radius, 0.0, 0.0)
-    for name in ("floor", "foot1", "foot2"):
-        geom = spec.geom(name)
-        geom.friction = (params.mu, 0.0, 0.0)
-        geom.solref = contact.solref
-        geom.solimp = contact.solimp
+    # gravcomp 1: the legs' weight is cancelled (the theory's weightless legs), inertia stays
+    set_legs(spec, params, length, contact, gravcomp=0.0 if leg_weight else 1.0)
     phi = math.atan2(params.d, params.H - foot_radius)
     theta = -3.0
     spec.key("stand").qpos = [0.0, 0.0, theta, phi - theta, 0.0, -phi - theta, -0.03]

@@ -25,7 +25,7 @@ import mujoco
 import numpy as np
 
 from legval.models import model_path
-from legval.models.biped import set_point_mass
+from legval.models.biped import set_legs
 from legval.models.contact import ContactSettings
 from legval.theory.errors import InvalidParameterError, ModelError
 
@@ -126,23 +126,9 @@ def build_spec(params: Any, contact: ContactSettings | None = None, *,
     share = FOOT_MASS_SHARE if foot_share is None else foot_share
     if not (isinstance(share, int | float) and not isinstance(share, bool) and 0 < share < 1):
         raise InvalidParameterError(f"foot_share must be a number in (0, 1); got foot_share={share!r}")
+    set_legs(spec, params, length, contact, foot_share=share)  # weightless legs, small inertia stays
     for k in (1, 2):
-        set_point_mass(spec.body(f"leg{k}"), (1.0 - share) * params.leg_mass_kg, (0.0, 0.0, 0.0))
-        set_point_mass(spec.body(f"shin{k}"), share * params.leg_mass_kg, (0.0, 0.0, -length))
-        for body in (f"leg{k}", f"shin{k}"):
-            spec.body(body).gravcomp = 1.0   # weightless legs: only their small inertia remains
         spec.joint(f"knee{k}").range = (lo - length, hi - length)
-        spec.geom(f"thigh{k}").fromto = (0.0, 0.0, 0.0, 0.0, 0.0, -0.5 * length)
-        spec.geom(f"shank{k}").fromto = (0.0, 0.0, -0.4 * length, 0.0, 0.0, -length)
-        spec.site(f"foot{k}").pos = (0.0, 0.0, -length)
-        foot = spec.geom(f"foot{k}")
-        foot.pos = (0.0, 0.0, -length)
-        foot.size = (foot_radius, 0.0, 0.0)
-    for name in ("floor", "foot1", "foot2"):
-        geom = spec.geom(name)
-        geom.friction = (params.mu, 0.0, 0.0)
-        geom.solref = contact.solref
-        geom.solimp = contact.solimp
     a = math.atan2(params.d, params.H - foot_radius)
     spec.key("stand").qpos = [0.0, 0.0, params.H, 1.0, 0.0, 0.0, 0.0, a, 0.0, 0.0, -a, 0.0, -0.03]
     return spec
