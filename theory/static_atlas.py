@@ -37,7 +37,9 @@ ON_BOUND_RTOL = 1e-9
 END_GAP = 1e-10
 #: bisection steps refining an interval end (halves a grid step of < 1 mm 45 times: < 1e-16 m,
 #: below the ~1e-9 m that ON_BOUND_RTOL resolves)
-_BISECT_STEPS = 45
+BISECT_STEPS = 45
+#: halvings evaluated per call of on_bound in the bisection (2**depth − 1 midpoints per call)
+_TREE_DEPTH = 5
 #: an interval end within this of x = 0 (m) counts as x = 0: the bisection converges onto the
 #: jump of (3.12) at the edge of the jamming interval from below
 _ZERO_TOL = 1e-12
@@ -96,13 +98,36 @@ class Interval:
 
 
 def _bisect(p: LegParams, gamma: int, a: np.ndarray, b: np.ndarray, rtol: float) -> np.ndarray:
-    """Refine transitions of :func:`on_bound` between a and b (on(a) ≠ on(b)), vectorized."""
+    """Refine transitions of :func:`on_bound` between a and b (on(a) ≠ on(b)), vectorized.
+
+    The result is the plain bisection's (``BISECT_STEPS`` halvings, m = (a + b)/2, keep the
+    half whose ends differ) bit for bit, but :func:`on_bound` is called once per
+    ``_TREE_DEPTH`` halvings: every midpoint the next ``_TREE_DEPTH`` halvings could visit is
+    computed with the same floating-point operations and evaluated in one call, then the
+    bracket walks down that tree.
+    """
     state_a = on_bound(p, a, gamma, rtol)
-    for _ in range(_BISECT_STEPS):
-        m = 0.5 * (a + b)
-        sm = on_bound(p, m, gamma, rtol)
-        same = sm == state_a
-        a, b = np.where(same, m, a), np.where(same, b, m)
+    cols = np.arange(a.size)
+    left = BISECT_STEPS
+    while left:
+        depth = min(_TREE_DEPTH, left)
+        left -= depth
+        # the midpoints of each level, left to right; together they are the tree in heap order
+        # (node i spans [lo, hi], its children 2i and 2i + 1 span (lo, mid) and (mid, hi))
+        lo, hi, levels = a[None], b[None], []
+        for _ in range(depth):
+            mid = 0.5 * (lo + hi)
+            levels.append(mid)
+            lo = np.stack([lo, mid], axis=1).reshape(-1, a.size)
+            hi = np.stack([mid, hi], axis=1).reshape(-1, a.size)
+        mids = np.concatenate(levels)
+        state = on_bound(p, mids.ravel(), gamma, rtol).reshape(mids.shape)
+        node = np.ones(a.size, dtype=np.intp)
+        for _ in range(depth):
+            m = mids[node - 1, cols]
+            same = state[node - 1, cols] == state_a
+            a, b = np.where(same, m, a), np.where(same, b, m)
+            node = 2 * node + same
     return 0.5 * (a + b)
 
 

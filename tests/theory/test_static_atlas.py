@@ -67,6 +67,33 @@ def test_touch_points_match_knee_torque_oracle(case):
                     err_msg=f"interior ends of the touch intervals of F* with (3.12), {case}")
 
 
+def plain_bisection(p: LegParams, gamma: int, a: float, b: float) -> float:
+    """The reference: BISECT_STEPS halvings of [a, b], one on_bound call per halving (m)."""
+    on_a = bool(sa.on_bound(p, np.array([a]), gamma)[0])
+    for _ in range(sa.BISECT_STEPS):
+        m = 0.5 * (a + b)
+        if bool(sa.on_bound(p, np.array([m]), gamma)[0]) == on_a:
+            a = m
+        else:
+            b = m
+    return 0.5 * (a + b)
+
+
+@pytest.mark.parametrize("case", list(CASES), ids=list(CASES))
+def test_touch_points_equal_plain_bisection_bit_for_bit(case):
+    """bound_intervals evaluates a tree of midpoints per call; the ends must be the plain loop's."""
+    p, gamma = CASES[case]
+    x = np.union1d(sa.reach_grid(p), [0.0])
+    on = sa.on_bound(p, x, gamma)
+    brackets = np.flatnonzero(np.diff(on.astype(np.int8)) != 0)
+    want = sorted(plain_bisection(p, gamma, x[i], x[i + 1]) for i in brackets)
+    got = sorted(e for iv in sa.bound_intervals(p, gamma) for e in (iv.lo, iv.hi)
+                 if abs(e) != p.x_star)
+    assert brackets.size > 0, f"{case}: the curve must cross (3.12) somewhere for this check"
+    # exact: both make the same midpoints with the same floating-point operations
+    assert got == want, f"{case}: tree bisection {got} != plain bisection {want}"
+
+
 @pytest.mark.parametrize("case", list(CASES), ids=list(CASES))
 def test_on_bound_inside_and_below_outside(case):
     p, gamma = CASES[case]
