@@ -1,5 +1,5 @@
 """Benchmarks of the analytic laws: the closed-form optimum vs linprog, batched lift-off vs one ODE
-per start."""
+per start, the touch points of F* with (3.12) by tree bisection vs one halving per call."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ from scipy.optimize import linprog
 
 from legval.experiments.bench.core import BENCHMARKS, BenchConfig, BenchResult, best_time, register
 from legval.experiments.common.progress import track
-from legval.experiments.leg.cases import L1, M1MAX
-from legval.theory import standing
+from legval.experiments.leg.cases import H_GRID, L1, L2_ATLAS, M1MAX, MU_GRID, admissible_l2, leg
+from legval.theory import standing, static_atlas
 from legval.theory.static_force import LegParams, force_coefficients, max_friction
 
 # --------------------------------------------------------------------------------------------
@@ -129,3 +129,62 @@ def bench_standing_liftoff(config: BenchConfig) -> BenchResult:
                                            np.bincount(batch.reason_code, minlength=4).tolist(),
                                            strict=True)),
                  "repeat": config.repeat, "j_delta_h": STANDING_LIFTOFF_JDH})
+
+
+# --------------------------------------------------------------------------------------------
+# static-touch-points: the ends of F* on (3.12), tree bisection vs one halving per call
+# --------------------------------------------------------------------------------------------
+
+def atlas_legs() -> list[tuple[LegParams, int]]:
+    """The legs of the Figs. 3–6 panels (h, μ, l2, M2⁰ = 10 and 30 N·m) with both knee bends."""
+    return [(leg(l2, h, mu, M2), gamma) for h in H_GRID for mu in MU_GRID for l2 in L2_ATLAS
+            if admissible_l2(l2, h) for M2 in (10.0, 30.0) for gamma in (1, -1)]
+
+
+def plain_touch_ends(p: LegParams, gamma: int) -> list[float]:
+    """The baseline: the interior ends of the touch intervals of F* with (3.12) on the grid of
+    :func:`legval.theory.static_atlas.bound_intervals`, each bracket halved BISECT_STEPS times with
+    one :func:`~legval.theory.static_atlas.on_bound` call per halving (m), sorted."""
+    x = static_atlas.reach_grid(p)
+    if abs(p.l1 - p.l2) <= p.h:
+        x = np.union1d(x, [0.0])
+    on = static_atlas.on_bound(p, x, gamma)
+    i = np.flatnonzero(np.diff(on.astype(np.int8)) != 0)
+    a, b = x[i], x[i + 1]
+    state_a = static_atlas.on_bound(p, a, gamma)
+    for _ in range(static_atlas.BISECT_STEPS):
+        m = 0.5 * (a + b)
+        same = static_atlas.on_bound(p, m, gamma) == state_a
+        a, b = np.where(same, m, a), np.where(same, b, m)
+    return sorted((0.5 * (a + b)).tolist())
+
+
+def tree_touch_ends(p: LegParams, gamma: int) -> list[float]:
+    """The candidate: the same ends from :func:`legval.theory.static_atlas.bound_intervals` (m)."""
+    return sorted(e for iv in static_atlas.bound_intervals(p, gamma) for e in (iv.lo, iv.hi)
+                  if abs(e) != p.x_star)
+
+
+@register("static-touch-points", "touch points of F* with (3.12): tree bisection vs one halving per call")
+def bench_static_touch_points(config: BenchConfig) -> BenchResult:
+    """The touch points of every Figs. 3–6 curve (``legval claims static`` spends most of its time
+    finding such points): bound_intervals, five halvings per ``on_bound`` call, against the plain
+    bisection with one call per halving, on all legs (quick: the first 16)."""
+    legs = atlas_legs()
+    if config.points <= 10_000:
+        legs = legs[:16]
+    cand_s, cand = best_time(lambda: [tree_touch_ends(p, g) for p, g in legs], config.repeat)
+    base_s, base = best_time(lambda: [plain_touch_ends(p, g) for p, g in legs], config.repeat)
+    ends = sum(len(e) for e in base)
+    diff = max((abs(c - b) / max(abs(b), 1e-300) for cl, bl in zip(cand, base, strict=True)
+                for c, b in zip(cl, bl, strict=True)), default=0.0)
+    same_count = all(len(c) == len(b) for c, b in zip(cand, base, strict=True))
+    return BenchResult(
+        name="static-touch-points", description=BENCHMARKS["static-touch-points"].description,
+        candidate=f"static_atlas.bound_intervals on {len(legs)} curves (grid + tree bisection)",
+        baseline="the same grid, then one on_bound call per halving",
+        points=len(legs), baseline_points=len(legs), candidate_s=cand_s, baseline_s=base_s,
+        baseline_extrapolated=False, speedup=base_s / cand_s,
+        max_rel_diff=diff if same_count else float("inf"),
+        details={"interior_ends": ends, "halvings": static_atlas.BISECT_STEPS, "repeat": config.repeat,
+                 "compared": "every interior end (m), relative; 0 = bit for bit"})

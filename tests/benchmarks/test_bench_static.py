@@ -56,3 +56,13 @@ def test_bench_rejects_bad_sizes_and_names():
         bench.BenchConfig(points=10, baseline_points=20)
     with pytest.raises(InvalidParameterError, match="unknown benchmark"):
         bench_cli.run(bench.BenchConfig(points=10, baseline_points=5), ["no-such"])
+
+
+def test_touch_points_bench_finds_the_same_ends_bit_for_bit():
+    """The static-touch-points entry on its quick size (16 curves): both sides find the same
+    number of interior ends, equal bit for bit (the tree evaluates the plain bisection's own
+    midpoints), and the curves do have ends to find."""
+    (r,) = bench_cli.run(bench.BenchConfig(points=100, baseline_points=10, repeat=1, progress=False),
+                         ["static-touch-points"])
+    assert r.points == 16 and r.details["interior_ends"] > 10, r.details
+    assert r.max_rel_diff == 0.0, f"tree vs plain bisection differ by {r.max_rel_diff}"
