@@ -72,6 +72,30 @@ def _support(law: standing.SupportLaw, time_scale: float, theta: float, omega: f
     return s * q, s * r_y, r_z
 
 
+def solve_2x2(a00: float, a01: float, a10: float, a11: float, b0: float, b1: float
+              ) -> tuple[float, float]:
+    """x of [[a00, a01], [a10, a11]]·x = (b0, b1) by LU with partial pivoting, in scalars.
+
+    The operations of LAPACK's dgesv for n = 2 (pivot on the larger |a_i0|, scale by the
+    pivot's reciprocal, substitute forward then backward): it gives numpy.linalg.solve's result
+    (tests/controllers/test_servo.py) at a tenth of its per-call overhead, which dominates a 2×2
+    solve in a servo step.
+
+    Raises:
+        numpy.linalg.LinAlgError: a zero pivot (the matrix is singular), as numpy.linalg.solve.
+    """
+    if abs(a10) > abs(a00):
+        a00, a01, a10, a11, b0, b1 = a10, a11, a00, a01, b1, b0
+    if a00 == 0.0:
+        raise np.linalg.LinAlgError("Singular matrix")
+    l10 = a10 * (1.0 / a00)
+    u11 = a11 - l10 * a01
+    if u11 == 0.0:
+        raise np.linalg.LinAlgError("Singular matrix")
+    x1 = (b1 - l10 * b0) / u11
+    return (b0 - a01 * x1) / a00, x1
+
+
 @dataclasses.dataclass(frozen=True)
 class ServoGains:
     """Feedback gains.
@@ -164,8 +188,9 @@ class StandingServo:
         """Set ``data.ctrl`` for this step (after ``mj_step1``).
 
         Scalar arithmetic on MjData views, in the order of the vector form (feedforward and swing
-        ctrl, Ö under them, its response to +1 on each support actuator, one 2×2 solve): the
-        controls are those of that form to the last bit, at a fraction of its per-step overhead.
+        ctrl, Ö under them, its response to +1 on each support actuator, one 2×2 solve by
+        :func:`solve_2x2`): the controls are those of that form to the last bit, at a fraction of
+        its per-step overhead.
         """
         ff_h, ff_k = self.feedforward(model, data)
         ctrl, qacc = data.ctrl, data.qacc
@@ -177,23 +202,24 @@ class StandingServo:
         forward = mujoco.mj_forwardSkip
         forward(model, data, _STAGE_VEL, 1)
         a0y, a0z = float(qacc[iy]), float(qacc[iz])
-        response = np.empty((2, 2))
-        for col, act in enumerate((sp_h, sp_k)):
+        response = []  # column by column: the response of (Öy, Öz) to +1 on hip, then knee
+        for act in (sp_h, sp_k):
             ctrl[act] += 1.0
             forward(model, data, _STAGE_VEL, 1)
-            response[0, col], response[1, col] = qacc[iy] - a0y, qacc[iz] - a0z
+            response += [qacc[iy] - a0y, qacc[iz] - a0z]
             ctrl[act] -= 1.0
         qpos, qvel = data.qpos, data.qvel
         kp, kd = self.gains.kp, self.gains.kd
         ty = -kp * (qpos[iy] - self.hip_ref[0]) - kd * qvel[iy]
         tz = -kp * (qpos[iz] - self.hip_ref[1]) - kd * qvel[iz]
+        (r00, r10), (r01, r11) = response[0:2], response[2:4]
         try:
-            du = np.linalg.solve(response, np.array([ty - a0y, tz - a0z]))
+            du_h, du_k = solve_2x2(r00, r01, r10, r11, ty - a0y, tz - a0z)
         except np.linalg.LinAlgError as exc:
             raise SimulationDivergedError(
                 f"servo: the hip point's response to the support actuators is singular at t={data.time:.6f} s"
                 " (the support foot has no contact?)") from exc
-        total_h, total_k = ff_h + float(du[0]), ff_k + float(du[1])
+        total_h, total_k = ff_h + float(du_h), ff_k + float(du_k)
         ctrl[sp_h], ctrl[sp_k] = total_h, total_k
         self.u_ff.append(ff_h)
         self.u_total.append(total_h)

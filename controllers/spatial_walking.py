@@ -69,6 +69,16 @@ def mirror_sign(support: int) -> float:
     return 1.0 if support == 1 else -1.0
 
 
+def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a × b of two 3-vectors, shape (3,): numpy.cross's products and differences, in scalars.
+
+    numpy.cross spends ~20 µs per call on axis handling, a fifth of a spatial servo step.
+    """
+    a0, a1, a2 = float(a[0]), float(a[1]), float(a[2])
+    b0, b1, b2 = float(b[0]), float(b[1]), float(b[2])
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def body_angle(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float]:
     """(θ, dθ/dt) of the torso from its z axis (along OC) projected on the plane Y-Z (rad, rad/s):
     θ = atan2(−z_Y, z_Z), the paper's angle."""
@@ -76,7 +86,7 @@ def body_angle(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float
     rot = data.xmat[tid].reshape(3, 3)
     z = rot[:, 2]
     omega = rot @ data.qvel[3:6]                   # freejoint: angular velocity in the body frame
-    zdot = np.cross(omega, z)
+    zdot = cross3(omega, z)
     den = z[1] ** 2 + z[2] ** 2
     return math.atan2(-z[1], z[2]), float((-zdot[1] * z[2] + z[1] * zdot[2]) / den)
 
@@ -291,10 +301,10 @@ class SpatialWalkingController:
         wb = data.qvel[3:6]
         ez = np.array([0.0, 0.0, 1.0])
         p = rho * rot[0, 2]
-        pdot = rho * (rot @ np.cross(wb, ez))[0]
-        bias = rho * (rot @ np.cross(wb, np.cross(wb, ez)))[0]
+        pdot = rho * (rot @ cross3(wb, ez))[0]
+        bias = rho * (rot @ cross3(wb, cross3(wb, ez)))[0]
         # p̈ = ρ [R (α × e_z)]_X + bias, linear in α: row = ρ R[0] · (α × e_z) = ρ (e_z × R[0]) · α
-        row = rho * np.cross(ez, rot[0])
+        row = rho * cross3(ez, rot[0])
         return p, pdot, np.concatenate([[bias], row])
 
     def _targets(self, data: mujoco.MjData, pitch_row: np.ndarray) -> np.ndarray:

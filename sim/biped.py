@@ -42,29 +42,42 @@ from legval.theory.errors import (
 SLIP_MARGIN = 1e-4
 
 
-def support_force(model: mujoco.MjModel, data: mujoco.MjData, foot_geom: int) -> tuple[float, float]:
-    """Ground force on the foot geom in the paper's frame N(Y, Z) (N); (0, 0) without contact.
+def foot_forces(model: mujoco.MjModel, data: mujoco.MjData, geoms: tuple[int, ...]) -> np.ndarray:
+    """Ground force on each of ``geoms`` in world coordinates (N), shape (len(geoms), 3); zero
+    without contact. One pass over the contacts; the one place contact forces are converted.
 
     MuJoCo's contact frame rows are (normal, tangent1, tangent2) in world coordinates, the
     normal pointing from geom1 to geom2, and mj_contactForce returns the force of geom1 on
     geom2 in that frame, as the reaction: its normal component is positive when pushing
     the geoms apart. Hence the force on geom2 is +frame^T·f and on geom1 −frame^T·f.
     """
-    total = np.zeros(3)
+    out = np.zeros((len(geoms), 3))
     ncon = data.ncon
     if ncon == 0:
-        return 0.0, 0.0
+        return out
     buf = np.zeros(6)
     contact = data.contact  # one struct-of-arrays view for all contacts
     geom1, geom2 = contact.geom1, contact.geom2
     exclude, efc_address, frame = contact.exclude, contact.efc_address, contact.frame
     for i in range(ncon):
-        if foot_geom not in (geom1[i], geom2[i]) or exclude[i] != 0 or efc_address[i] < 0:
+        g1, g2 = geom1[i], geom2[i]
+        if exclude[i] != 0 or efc_address[i] < 0 or (g1 not in geoms and g2 not in geoms):
             continue
         mujoco.mj_contactForce(model, data, i, buf)
         world = frame[i].reshape(3, 3).T @ buf[:3]
-        total += world if geom2[i] == foot_geom else -world
-    return float(total[1]), float(total[2])
+        for k, g in enumerate(geoms):
+            if g2 == g:
+                out[k] += world
+            elif g1 == g:
+                out[k] -= world
+    return out
+
+
+def support_force(model: mujoco.MjModel, data: mujoco.MjData, foot_geom: int) -> tuple[float, float]:
+    """Ground force on the foot geom in the paper's frame N(Y, Z) (N); (0, 0) without contact
+    (:func:`foot_forces`)."""
+    f = foot_forces(model, data, (foot_geom,))[0]
+    return float(f[1]), float(f[2])
 
 
 @dataclasses.dataclass(frozen=True)
@@ -241,15 +254,31 @@ def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.B
 
 def check_finite(model: mujoco.MjModel, data: mujoco.MjData) -> None:
     """Raise SimulationDivergedError on NaN/Inf in qpos/qvel or any MuJoCo warning counted so far."""
-    if not (data.warning.number.any() or not np.isfinite(data.qpos).all()
-            or not np.isfinite(data.qvel).all()):
-        return
-    bad = [name for name, w in mujoco.mjtWarning.__members__.items()
-           if name != "mjNWARNING" and data.warning[w].number > 0]
-    if bad or not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))):
+    DivergenceCheck(model, data)()
+
+
+class DivergenceCheck:
+    """:func:`check_finite` for one MjData, with its views made once (a run calls it every step).
+
+    The common case (no warning counted, qpos and qvel finite) costs three reductions on views;
+    anything else is examined warning by warning before it raises.
+    """
+
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        self.model, self.data = model, data
+        self._warnings, self._qpos, self._qvel = data.warning.number, data.qpos, data.qvel
+
+    def __call__(self) -> None:
+        """Raise SimulationDivergedError on NaN/Inf in qpos/qvel or any MuJoCo warning so far."""
+        qpos, qvel = self._qpos, self._qvel
+        if not self._warnings.any() and np.isfinite(qpos).all() and np.isfinite(qvel).all():
+            return
+        data = self.data
+        bad = [name for name, w in mujoco.mjtWarning.__members__.items()
+               if name != "mjNWARNING" and data.warning[w].number > 0]
         raise SimulationDivergedError(
             f"MuJoCo diverged at t={data.time:.6f} s (warnings {bad}, "
-            f"qpos finite={bool(np.all(np.isfinite(data.qpos)))}): check the timestep and contact settings")
+            f"qpos finite={bool(np.all(np.isfinite(qpos)))}): check the timestep and contact settings")
 
 
 def run(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo, duration: float,
@@ -275,13 +304,14 @@ def run(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo, durati
     qpos, qvel, site_xpos = data.qpos, data.qvel, data.site_xpos  # views, made once
     step1, step2, object_velocity = mujoco.mj_step1, mujoco.mj_step2, mujoco.mj_objectVelocity
     site_type = mujoco.mjtObj.mjOBJ_SITE
+    diverged = DivergenceCheck(model, data)
     for k in range(n + 1):
         step1(model, data)
         state = (data.time, qpos[ith], qvel[ith], qpos[iy], qpos[iz], site_xpos[site, 2] - radius)
         object_velocity(model, data, site_type, site, vel, 0)
         servo.control(model, data)
         step2(model, data)
-        check_finite(model, data)
+        diverged()
         f_y, f_z = support_force(model, data, foot)
         out[k] = (*state, vel[4], f_y, f_z)
         if liftoff_k is None and f_z <= 0.0:

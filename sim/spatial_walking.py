@@ -11,7 +11,7 @@ The walk starts at a switch: θ = 0, dθ/dt = ω0, the hip O = (0, 0, H) moving 
 speed along +X, the support foot pre-loaded a ahead of the hip (theory.spatial_walking.gait), the
 swing foot just lifted a behind. The fall rules (lift-off after :data:`legval.sim.walking.SWITCH_GRACE`,
 the hip drifting more than :data:`legval.sim.walking.HIP_DRIFT_FALL`) and the divergence check
-(:func:`legval.sim.biped.check_finite`) are the planar walk's.
+(:class:`legval.sim.biped.DivergenceCheck`) are the planar walk's.
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ from legval.models.biped_3d import (
     qpos_index,
 )
 from legval.models.contact import ContactSettings
-from legval.sim.biped import check_finite
+from legval.sim.biped import DivergenceCheck, foot_forces
 from legval.sim.provenance import provenance
 from legval.sim.walking import HIP_DRIFT_FALL, lifted_off
 from legval.theory import spatial_walking, standing, walking
@@ -122,26 +122,6 @@ class SpatialWalkResult:
     def n_switches(self) -> int:
         """Number of support changes completed."""
         return int(self.switch_times.size)
-
-
-def foot_forces(model: mujoco.MjModel, data: mujoco.MjData, geoms: tuple[int, ...]) -> np.ndarray:
-    """Ground force on each of ``geoms`` in world coordinates (N), shape (len(geoms), 3).
-
-    MuJoCo's contact frame rows are (normal, tangent1, tangent2), the normal from geom1 to geom2;
-    mj_contactForce gives the force of geom1 on geom2 in that frame (as sim/biped.py): the force on
-    geom2 is +frameᵀf, on geom1 −frameᵀf. The one place this conversion is made for the 3-D model."""
-    out = np.zeros((len(geoms), 3))
-    buf = np.zeros(6)
-    for i in range(data.ncon):
-        con = data.contact[i]
-        if con.exclude != 0 or con.efc_address < 0:
-            continue
-        for k, g in enumerate(geoms):
-            if g in (con.geom1, con.geom2):
-                mujoco.mj_contactForce(model, data, i, buf)
-                world = con.frame.reshape(3, 3).T @ buf[:3]
-                out[k] += world if con.geom2 == g else -world
-    return out
 
 
 def check_inputs(params: Any, omega0: Any, speed: Any, n_steps: Any) -> None:
@@ -339,6 +319,7 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     drift = 0.0
     fell, fall_time, reason = False, None, ""
     k = 0
+    diverged = DivergenceCheck(model, data)
     for k in range(n + 1):
         mujoco.mj_step1(model, data)
         t = data.time
@@ -353,7 +334,7 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
             break
         u_hist[k] = (ctrl.u_total[-1], ctrl.u_ff[-1])
         mujoco.mj_step2(model, data)
-        check_finite(model, data)
+        diverged()
         out[k] = (t, th, thd, *hip, yaw)
         force[k] = foot_forces(model, data, geoms)
         sup_hist[k] = ctrl.support

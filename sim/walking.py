@@ -22,7 +22,7 @@ from legval.controllers.servo import ServoGains
 from legval.controllers.walking import WalkingController
 from legval.models.biped import build, qpos_index
 from legval.models.contact import ContactSettings
-from legval.sim.biped import check_finite, preload_pose, support_force
+from legval.sim.biped import DivergenceCheck, foot_forces, preload_pose
 from legval.sim.provenance import provenance
 from legval.theory import standing, validate, walking
 from legval.theory.errors import InvalidParameterError, LiftOffAtStartError, SimulationDivergedError
@@ -198,6 +198,7 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
     switch_rz: list[float] = []
     fell, fall_time, fall_theta, reason = False, None, None, ""
     k = 0
+    diverged = DivergenceCheck(model, data)
     for k in range(n + 1):
         mujoco.mj_step1(model, data)
         before = ctrl.support
@@ -210,10 +211,9 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
         if ctrl.support != before and k > 0:
             switch_rz.append(float(force[k - 1, before - 1, 1]))
         mujoco.mj_step2(model, data)
-        check_finite(model, data)
+        diverged()
         out[k] = (t, th, om)
-        for i, g in enumerate(feet):
-            force[k, i] = np.asarray(support_force(model, data, g)) / mg
+        force[k] = foot_forces(model, data, feet)[:, 1:] / mg
         sup_hist[k] = ctrl.support
         drift = max(drift, math.hypot(data.qpos[iy], data.qpos[iz]))
         fz = force[k, ctrl.support - 1, 1]

@@ -9,7 +9,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from legval.controllers.spatial_walking import SpatialWalkingController, body_angle
+from legval.controllers.spatial_walking import SpatialWalkingController, body_angle, cross3
 from legval.models.biped_3d import build
 from legval.sim.spatial_walking import initial_state
 from legval.theory import spatial_walking, standing
@@ -71,3 +71,13 @@ def test_placement_is_symmetric_at_the_periodic_gait() -> None:
     target = ctrl._path[1]
     assert target[0] == pytest.approx(g.foot_offset + 2 * g.foot_offset, rel=1e-6)
     assert target[1] == pytest.approx(P.d, rel=1e-12)        # leg 1 lands on its own side, +d
+
+
+def test_cross3_is_numpy_cross_bit_for_bit() -> None:
+    """The controller's scalar cross product makes numpy.cross's products and differences in
+    the same order, so the result must be identical, not merely close (vectors of any scale)."""
+    rng = np.random.default_rng(3)
+    for _ in range(2000):
+        a, b = (rng.normal(size=3) * 10.0 ** rng.uniform(-6, 6, size=3) for _ in range(2))
+        got, want = cross3(a, b), np.cross(a, b)
+        assert np.array_equal(got, want), f"cross3({a.tolist()}, {b.tolist()}) = {got} != {want}"

@@ -11,7 +11,7 @@ from numpy.testing import assert_allclose
 
 from legval.controllers.servo import StandingServo
 from legval.models.biped import build
-from legval.sim.biped import check_finite, check_start, initial_state, predicted_forces, run
+from legval.sim.biped import DivergenceCheck, check_finite, check_start, initial_state, predicted_forces, run
 from legval.sim.discretization import ode_trajectory
 from legval.theory import standing
 from legval.theory.errors import LiftOffAtStartError, SimulationDivergedError
@@ -98,3 +98,21 @@ def test_divergence_is_an_error_not_an_auto_reset() -> None:
     assert not np.all(np.isfinite(data.qpos)), "autoreset is disabled: the NaN stays visible"
     with pytest.raises(SimulationDivergedError, match="diverged"):
         check_finite(model, data)
+
+
+@pytest.mark.parametrize("spoil", ["nan-qpos", "inf-qvel", "warning"])
+def test_divergence_check_made_once_sees_later_changes(spoil: str) -> None:
+    """A run makes its DivergenceCheck before the first step: its views must follow MjData."""
+    model = build(PARAMS)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    check = DivergenceCheck(model, data)
+    check()  # a clean state passes
+    if spoil == "nan-qpos":
+        data.qpos[1] = np.nan
+    elif spoil == "inf-qvel":
+        data.qvel[0] = np.inf
+    else:
+        data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number += 1
+    with pytest.raises(SimulationDivergedError, match="diverged"):
+        check()
