@@ -202,17 +202,17 @@ class StandingServo:
         forward = mujoco.mj_forwardSkip
         forward(model, data, _STAGE_VEL, 1)
         a0y, a0z = float(qacc[iy]), float(qacc[iz])
-        response = []  # column by column: the response of (Öy, Öz) to +1 on hip, then knee
+        columns = []  # the response of (Öy, Öz) to +1 on the hip, then on the knee
         for act in (sp_h, sp_k):
             ctrl[act] += 1.0
             forward(model, data, _STAGE_VEL, 1)
-            response += [qacc[iy] - a0y, qacc[iz] - a0z]
+            columns.append((qacc[iy] - a0y, qacc[iz] - a0z))
             ctrl[act] -= 1.0
         qpos, qvel = data.qpos, data.qvel
         kp, kd = self.gains.kp, self.gains.kd
         ty = -kp * (qpos[iy] - self.hip_ref[0]) - kd * qvel[iy]
         tz = -kp * (qpos[iz] - self.hip_ref[1]) - kd * qvel[iz]
-        (r00, r10), (r01, r11) = response[0:2], response[2:4]
+        (r00, r10), (r01, r11) = columns
         try:
             du_h, du_k = solve_2x2(r00, r01, r10, r11, ty - a0y, tz - a0z)
         except np.linalg.LinAlgError as exc:

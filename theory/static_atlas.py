@@ -64,6 +64,13 @@ def reach_grid(p: LegParams, n: int = DEFAULT_N, end_gap: float = END_GAP) -> np
     return np.linspace(-xs, xs, n)
 
 
+def bound_grid(p: LegParams, n: int = DEFAULT_N) -> np.ndarray:
+    """The grid :func:`bound_intervals` starts from: :func:`reach_grid` plus x = 0 where it is
+    reachable (F* may touch (3.12) there only, §4.1) (m)."""
+    x = reach_grid(p, n)
+    return np.union1d(x, [0.0]) if abs(p.l1 - p.l2) <= p.h else x
+
+
 def curve(p: LegParams, x: np.ndarray, gamma: int) -> np.ndarray:
     """F*(x) of (2.22) with NaN where Problem 2.1 has no solution (unreachable, singular) (N)."""
     return max_friction(p, x, gamma, errors="report").F
@@ -145,9 +152,7 @@ def bound_intervals(p: LegParams, gamma: int, n: int = DEFAULT_N,
         p: leg parameters (massless leg: (3.12) bounds F* only if G1 = G2 = 0).
         gamma: knee bend ±1. n: grid points on [−x*, x*]. rtol: see :data:`ON_BOUND_RTOL`.
     """
-    x = reach_grid(p, n)
-    if abs(p.l1 - p.l2) <= p.h:  # x = 0 is reachable: F* may touch (3.12) there only (§4.1)
-        x = np.union1d(x, [0.0])
+    x = bound_grid(p, n)
     on = on_bound(p, x, gamma, rtol)
     if not on.any():
         return ()

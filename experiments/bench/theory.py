@@ -143,11 +143,10 @@ def atlas_legs() -> list[tuple[LegParams, int]]:
 
 def plain_touch_ends(p: LegParams, gamma: int) -> list[float]:
     """The baseline: the interior ends of the touch intervals of F* with (3.12) on the grid of
-    :func:`legval.theory.static_atlas.bound_intervals`, each bracket halved BISECT_STEPS times with
-    one :func:`~legval.theory.static_atlas.on_bound` call per halving (m), sorted."""
-    x = static_atlas.reach_grid(p)
-    if abs(p.l1 - p.l2) <= p.h:
-        x = np.union1d(x, [0.0])
+    :func:`legval.theory.static_atlas.bound_intervals` (:func:`~legval.theory.static_atlas.bound_grid`),
+    each bracket halved BISECT_STEPS times with one :func:`~legval.theory.static_atlas.on_bound`
+    call per halving (m), sorted."""
+    x = static_atlas.bound_grid(p)
     on = static_atlas.on_bound(p, x, gamma)
     i = np.flatnonzero(np.diff(on.astype(np.int8)) != 0)
     a, b = x[i], x[i + 1]
@@ -176,15 +175,15 @@ def bench_static_touch_points(config: BenchConfig) -> BenchResult:
     cand_s, cand = best_time(lambda: [tree_touch_ends(p, g) for p, g in legs], config.repeat)
     base_s, base = best_time(lambda: [plain_touch_ends(p, g) for p, g in legs], config.repeat)
     ends = sum(len(e) for e in base)
-    diff = max((abs(c - b) / max(abs(b), 1e-300) for cl, bl in zip(cand, base, strict=True)
-                for c, b in zip(cl, bl, strict=True)), default=0.0)
     same_count = all(len(c) == len(b) for c, b in zip(cand, base, strict=True))
+    diff = max((abs(c - b) / max(abs(b), 1e-300) for cl, bl in zip(cand, base, strict=True)
+                for c, b in zip(cl, bl, strict=True)), default=0.0) if same_count else float("inf")
     return BenchResult(
         name="static-touch-points", description=BENCHMARKS["static-touch-points"].description,
         candidate=f"static_atlas.bound_intervals on {len(legs)} curves (grid + tree bisection)",
         baseline="the same grid, then one on_bound call per halving",
         points=len(legs), baseline_points=len(legs), candidate_s=cand_s, baseline_s=base_s,
         baseline_extrapolated=False, speedup=base_s / cand_s,
-        max_rel_diff=diff if same_count else float("inf"),
+        max_rel_diff=diff,
         details={"interior_ends": ends, "halvings": static_atlas.BISECT_STEPS, "repeat": config.repeat,
                  "compared": "every interior end (m), relative; 0 = bit for bit"})

@@ -83,7 +83,7 @@ def plain_bisection(p: LegParams, gamma: int, a: float, b: float) -> float:
 def test_touch_points_equal_plain_bisection_bit_for_bit(case):
     """bound_intervals evaluates a tree of midpoints per call; the ends must be the plain loop's."""
     p, gamma = CASES[case]
-    x = np.union1d(sa.reach_grid(p), [0.0])
+    x = sa.bound_grid(p)
     on = sa.on_bound(p, x, gamma)
     brackets = np.flatnonzero(np.diff(on.astype(np.int8)) != 0)
     want = sorted(plain_bisection(p, gamma, x[i], x[i + 1]) for i in brackets)
