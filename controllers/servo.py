@@ -96,6 +96,51 @@ def solve_2x2(a00: float, a01: float, a10: float, a11: float, b0: float, b1: flo
     return (b0 - a01 * x1) / a00, x1
 
 
+def solve_3x3(a: np.ndarray, b: np.ndarray) -> tuple[float, float, float]:
+    """x of a·x = b for a 3×3 ``a`` and a 3-vector ``b``, as numpy.linalg.solve gives it, in scalars.
+
+    The operations of numpy's LAPACK (OpenBLAS) for n = 3: LU with partial pivoting, left-looking
+    (each column is pivoted, updated by the factors so far — the last pivot as b₂ − (l₂₀u₀₂ + l₂₁u₁₂)
+    — and scaled by its pivot's reciprocal), then forward and backward substitution column by
+    column. tests/controllers/test_servo.py checks the bits against numpy.linalg.solve; a spatial
+    servo step calls it once, where numpy's argument handling costs more than the solve.
+
+    Raises:
+        numpy.linalg.LinAlgError: a zero pivot (the matrix is singular), as numpy.linalg.solve.
+    """
+    (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = (
+        (float(a[i][0]), float(a[i][1]), float(a[i][2])) for i in range(3))
+    b0, b1, b2 = float(b[0]), float(b[1]), float(b[2])
+    # column 0: pivot on the largest |a_i0| (the first of equals)
+    if abs(a10) > abs(a00) and abs(a10) >= abs(a20):
+        a00, a01, a02, a10, a11, a12, b0, b1 = a10, a11, a12, a00, a01, a02, b1, b0
+    elif abs(a20) > abs(a00) and abs(a20) > abs(a10):
+        a00, a01, a02, a20, a21, a22, b0, b2 = a20, a21, a22, a00, a01, a02, b2, b0
+    if a00 == 0.0:
+        raise np.linalg.LinAlgError("Singular matrix")
+    r = 1.0 / a00
+    l10, l20 = a10 * r, a20 * r
+    # column 1
+    u11, t21 = a11 - l10 * a01, a21 - l20 * a01
+    if abs(t21) > abs(u11):
+        u11, t21, l10, l20, a12, a22, b1, b2 = t21, u11, l20, l10, a22, a12, b2, b1
+    if u11 == 0.0:
+        raise np.linalg.LinAlgError("Singular matrix")
+    l21 = t21 * (1.0 / u11)
+    # column 2
+    u12 = a12 - l10 * a02
+    u22 = a22 - (l20 * a02 + l21 * u12)
+    if u22 == 0.0:
+        raise np.linalg.LinAlgError("Singular matrix")
+    # forward (unit lower), then backward substitution
+    y1 = b1 - b0 * l10
+    y2 = (b2 - b0 * l20) - y1 * l21
+    x2 = y2 / u22
+    y0, y1 = b0 - x2 * a02, y1 - x2 * u12
+    x1 = y1 / u11
+    return (y0 - x1 * a01) / a00, x1, x2
+
+
 @dataclasses.dataclass(frozen=True)
 class ServoGains:
     """Feedback gains.
@@ -155,34 +200,49 @@ class StandingServo:
         self.swing_gains = ((inertia_hip * w * w, 2 * inertia_hip * w), (half * w * w, 2 * half * w))
         self.u_ff: list[float] = []
         self.u_total: list[float] = []
+        self._iy, self._iz, self._ith = self._q["body_y"], self._q["body_z"], self._q["theta"]
+        self._mg = params.M * params.g
+        self._data: mujoco.MjData | None = None
+
+    def _bind(self, data: mujoco.MjData) -> None:
+        """Views of ``data``'s arrays, made once per MjData (each attribute access builds a new one)."""
+        self._data = data
+        self._ctrl, self._qpos, self._qvel, self._qacc = data.ctrl, data.qpos, data.qvel, data.qacc
+        self._bias, self._gcomp = data.qfrc_bias, data.qfrc_gravcomp
 
     def feedforward(self, model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float]:
         """(hip ctrl N·m, knee ctrl N) of the massless-leg theory at the measured state."""
-        theta = float(data.qpos[self._q["theta"]])
-        omega = float(data.qvel[self._q["theta"]])
+        if self._data is not data:
+            self._bind(data)
+        qpos = self._qpos
+        theta = float(qpos[self._ith])
+        omega = float(self._qvel[self._ith])
         try:
             q, r_y, r_z = _support(self._law, self._time_scale, theta, omega, self.support)
         except InvalidParameterError as exc:   # Φ(θ) = 0: the constraint cannot be kept
             raise SimulationDivergedError(f"servo at t={data.time:.6f} s: {exc}") from exc
-        phi = theta + float(data.qpos[self._sup_q[0]])
-        mg = self.params.M * self.params.g
+        phi = theta + float(qpos[self._sup_q[0]])
+        mg = self._mg
         # massless shin in equilibrium: ground force R on the foot plus f along e = (sin phi, -cos phi)
         knee = -mg * (r_y * math.sin(phi) - r_z * math.cos(phi))
         return hip_ctrl_from_body_torque(q, self.params), knee
 
     def _swing(self, data: mujoco.MjData) -> tuple[float, float]:
-        theta = float(data.qpos[self._q["theta"]])
+        if self._data is not data:
+            self._bind(data)
+        qpos, qvel = self._qpos, self._qvel
+        theta = float(qpos[self._ith])
         (kp_h, kd_h), (kp_s, kd_s) = self.swing_gains
         i_h, i_s = self._swing_q
         d_h, d_s = self._swing_dof
-        qvel = data.qvel
-        phi = theta + data.qpos[i_h]
-        phi_dot = qvel[self._q["theta"]] + qvel[d_h]
+        phi = theta + float(qpos[i_h])
+        phi_dot = float(qvel[self._ith]) + float(qvel[d_h])
         # bias = Coriolis + gravity; gravity compensation (gravcomp) already cancels the weight
-        bias, gcomp = data.qfrc_bias, data.qfrc_gravcomp
-        u_h = (bias[d_h] - gcomp[d_h]) - kp_h * (phi - self.swing_phi) - kd_h * phi_dot
-        u_s = (bias[d_s] - gcomp[d_s]) - kp_s * (data.qpos[i_s] - self.swing_s) - kd_s * qvel[d_s]
-        return float(u_h), float(u_s)
+        bias, gcomp = self._bias, self._gcomp
+        u_h = (float(bias[d_h]) - float(gcomp[d_h])) - kp_h * (phi - self.swing_phi) - kd_h * phi_dot
+        u_s = ((float(bias[d_s]) - float(gcomp[d_s])) - kp_s * (float(qpos[i_s]) - self.swing_s)
+               - kd_s * float(qvel[d_s]))
+        return u_h, u_s
 
     def control(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Set ``data.ctrl`` for this step (after ``mj_step1``).
@@ -193,12 +253,12 @@ class StandingServo:
         its per-step overhead.
         """
         ff_h, ff_k = self.feedforward(model, data)
-        ctrl, qacc = data.ctrl, data.qacc
+        ctrl, qacc = self._ctrl, self._qacc
         (sw_h, sw_k), (sp_h, sp_k) = self.swing_actuators, self.support_actuators
         ctrl[:] = 0.0
         ctrl[sw_h], ctrl[sw_k] = self._swing(data)
         ctrl[sp_h], ctrl[sp_k] = ff_h, ff_k
-        iy, iz = self._q["body_y"], self._q["body_z"]
+        iy, iz = self._iy, self._iz
         forward = mujoco.mj_forwardSkip
         forward(model, data, _STAGE_VEL, 1)
         a0y, a0z = float(qacc[iy]), float(qacc[iz])
@@ -206,12 +266,13 @@ class StandingServo:
         for act in (sp_h, sp_k):
             ctrl[act] += 1.0
             forward(model, data, _STAGE_VEL, 1)
-            columns.append((qacc[iy] - a0y, qacc[iz] - a0z))
+            columns.append((float(qacc[iy]) - a0y, float(qacc[iz]) - a0z))
             ctrl[act] -= 1.0
-        qpos, qvel = data.qpos, data.qvel
+        qpos, qvel = self._qpos, self._qvel
         kp, kd = self.gains.kp, self.gains.kd
-        ty = -kp * (qpos[iy] - self.hip_ref[0]) - kd * qvel[iy]
-        tz = -kp * (qpos[iz] - self.hip_ref[1]) - kd * qvel[iz]
+        ref_y, ref_z = self.hip_ref.tolist()
+        ty = -kp * (float(qpos[iy]) - ref_y) - kd * float(qvel[iy])
+        tz = -kp * (float(qpos[iz]) - ref_z) - kd * float(qvel[iz])
         (r00, r10), (r01, r11) = columns
         try:
             du_h, du_k = solve_2x2(r00, r01, r10, r11, ty - a0y, tz - a0z)

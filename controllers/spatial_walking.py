@@ -49,7 +49,7 @@ import math
 import mujoco
 import numpy as np
 
-from legval.controllers.servo import ServoGains
+from legval.controllers.servo import ServoGains, solve_3x3
 from legval.models.biped_3d import dof_index
 from legval.theory import spatial_walking, standing, walking
 from legval.theory.errors import InvalidParameterError, SimulationDivergedError
@@ -82,13 +82,21 @@ def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def body_angle(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float]:
     """(θ, dθ/dt) of the torso from its z axis (along OC) projected on the plane Y-Z (rad, rad/s):
     θ = atan2(−z_Y, z_Z), the paper's angle."""
-    tid = _torso_id(model)
-    rot = data.xmat[tid].reshape(3, 3)
+    return angle_from(data.xmat[_torso_id(model)].reshape(3, 3), data.qvel[3:6])
+
+
+def angle_from(rot: np.ndarray, wb: np.ndarray) -> tuple[float, float]:
+    """:func:`body_angle` from the torso's rotation matrix ``rot`` (3, 3) and its body-frame
+    angular velocity ``wb`` (3,) (rad/s)."""
     z = rot[:, 2]
-    omega = rot @ data.qvel[3:6]                   # freejoint: angular velocity in the body frame
+    omega = rot @ wb                               # freejoint: angular velocity in the body frame
     zdot = cross3(omega, z)
     den = z[1] ** 2 + z[2] ** 2
     return math.atan2(-z[1], z[2]), float((-zdot[1] * z[2] + z[1] * zdot[2]) / den)
+
+
+#: the body frame's z axis (along OC)
+_EZ = np.array([0.0, 0.0, 1.0])
 
 
 def _torso_id(model: mujoco.MjModel) -> int:
@@ -173,7 +181,13 @@ class SpatialWalkingController:
                                                                        ("knee", ""))] for k in (1, 2)}
         self._acts = {k: [int(model.actuator(f"{n}{k}{x}").id) for n, x in (("hip", "_x"), ("hip", "_y"),
                                                                            ("knee", ""))] for k in (1, 2)}
+        self._dof_idx = {k: np.array(v) for k, v in self._dofs.items()}
+        self._act_idx = {k: np.array(v) for k, v in self._acts.items()}
         self._m_foot = float(model.body_mass[self._shin[1]])
+        spatial_walking.control_type(self.delta, self.h)   # checks δ, h once for stiffness_at
+        self._mg_rho = params.M * params.g / params.rho     # N/m per unit of the stiffness k
+        self._data: mujoco.MjData | None = None
+        self.theta = self.theta_dot = math.nan
         if reach is None:
             knee = model.joint("knee1").id
             reach = float(np.linalg.norm(model.site_pos[self._foot_site[1]]) + model.jnt_range[knee][1])
@@ -192,6 +206,16 @@ class SpatialWalkingController:
         self.u_ff: list[np.ndarray] = []
         self.u_total: list[np.ndarray] = []
         self._path: tuple[np.ndarray, np.ndarray, float, float] | None = None
+        self._path_xyz: tuple[tuple[float, ...], tuple[float, ...]] = ((), ())  # start, target − start
+
+    def _bind(self, data: mujoco.MjData) -> None:
+        """Views of ``data``'s arrays, made once per MjData (each attribute access builds a new one)."""
+        self._data = data
+        self._ctrl, self._qpos, self._qvel, self._qacc = data.ctrl, data.qpos, data.qvel, data.qacc
+        self._wb, self._acc_ang = data.qvel[3:6], data.qacc[3:6]
+        self._rot = data.xmat[self._torso].reshape(3, 3)
+        self._foot_xpos = {k: data.site_xpos[s] for k, s in self._foot_site.items()}
+        self._c_xpos = data.site_xpos[self._c_site]
 
     # ------------------------------------------------------------------ measurements
     def support_point(self, data: mujoco.MjData, leg: int | None = None) -> np.ndarray:
@@ -238,6 +262,7 @@ class SpatialWalkingController:
         lead = self.touchdown_lead(alpha * rho, max(v_x, self.entry_nd) * rho / T)
         self.touchdown_leads.append(lead)
         self._path = (start, target, data.time, max(self.t_next - lead, data.time + 1e-3))
+        self._path_xyz = (tuple(float(x) for x in start), tuple(float(x) for x in target - start))
 
     def touchdown_lead(self, ahead: float, speed: float) -> float:
         """How long before the predicted crossing the swing foot lands (s): ``lead``, or less where
@@ -261,27 +286,34 @@ class SpatialWalkingController:
         return c
 
     # ------------------------------------------------------------------ the legs
-    def _swing_target(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        start, target, t0, t1 = self._path
+    def _swing_target(self, t: float) -> tuple[list[float], list[float], list[float]]:
+        """The swing foot's path point, velocity and acceleration at ``t`` (m, m/s, m/s², world),
+        each as three floats (the per-component arithmetic of the vector form)."""
+        _, _, t0, t1 = self._path
+        start, diff = self._path_xyz
         s = (t - t0) / (t1 - t0)
         span = t1 - t0
         sig, dsig, ddsig = _ramped(s, min(0.5, SWING_RAMP / span))
-        pos = start + (target - start) * sig
-        vel = (target - start) * dsig / span
-        acc = (target - start) * ddsig / span**2
+        span2 = span**2
+        pos = [a + d * sig for a, d in zip(start, diff, strict=True)]
+        vel = [d * dsig / span for d in diff]
+        acc = [d * ddsig / span2 for d in diff]
         if 0.0 < s < 1.0:                                   # the lift: clearance·sin²(πs)
             pos[2] += self.clearance * math.sin(math.pi * s) ** 2
             vel[2] += self.clearance * math.pi * math.sin(2 * math.pi * s) / span
-            acc[2] += self.clearance * 2 * math.pi**2 * math.cos(2 * math.pi * s) / span**2
+            acc[2] += self.clearance * 2 * math.pi**2 * math.cos(2 * math.pi * s) / span2
         return pos, vel, acc
 
     def _swing_ctrl(self, model: mujoco.MjModel, data: mujoco.MjData, leg: int) -> np.ndarray:
-        site = self._foot_site[leg]
-        mujoco.mj_jacSite(model, data, self._jac, None, site)
-        foot = data.site_xpos[site]
-        foot_v = self._jac @ data.qvel
+        if self._data is not data:
+            self._bind(data)
+        mujoco.mj_jacSite(model, data, self._jac, None, self._foot_site[leg])
+        foot = self._foot_xpos[leg]
+        qvel = self._qvel
+        foot_v = (self._jac @ qvel).tolist()
+        x = foot.tolist()
         if self._path is None:
-            pos, vel, acc = foot.copy(), np.zeros(3), np.zeros(3)
+            pos, vel, acc = x, [0.0] * 3, [0.0] * 3
         else:
             pos, vel, acc = self._swing_target(data.time)
             if data.time >= self._path[3]:
@@ -289,17 +321,19 @@ class SpatialWalkingController:
                 # acceleration about the moving hip (12 m/s² up at 2.5 m/s), is taken off the target;
                 # left in, it lifted the resting foot 70 µm in 7 ms (towards J̇q̇/ω² = 3.4 mm)
                 mujoco.mj_jacDot(model, data, self._jdot, None, foot, self._shin[leg])
-                acc = acc - self._jdot @ data.qvel
+                acc = [a - b for a, b in zip(acc, (self._jdot @ qvel).tolist(), strict=True)]
         w = self.gains.swing_omega
-        force = self._m_foot * (acc + w * w * (pos - foot) + 2 * w * (vel - foot_v))
-        return self._jac[:, self._dofs[leg]].T @ force
+        ww, w2, m = w * w, 2 * w, self._m_foot
+        force = np.array([m * (acc[i] + ww * (pos[i] - x[i]) + w2 * (vel[i] - foot_v[i])) for i in range(3)])
+        return self._jac[:, self._dof_idx[leg]].T @ force
 
     def _pitch_terms(self, data: mujoco.MjData) -> tuple[float, float, np.ndarray]:
         """p = (C − O)_X, ṗ, and (p̈ offset, ∂p̈/∂α_body) for the body-frame angular acceleration α."""
+        if self._data is not data:
+            self._bind(data)
         rho = self.params.rho
-        rot = data.xmat[self._torso].reshape(3, 3)
-        wb = data.qvel[3:6]
-        ez = np.array([0.0, 0.0, 1.0])
+        rot, wb = self._rot, self._wb
+        ez = _EZ
         p = rho * rot[0, 2]
         pdot = rho * (rot @ cross3(wb, ez))[0]
         bias = rho * (rot @ cross3(wb, cross3(wb, ez)))[0]
@@ -307,14 +341,22 @@ class SpatialWalkingController:
         row = rho * cross3(ez, rot[0])
         return p, pdot, np.concatenate([[bias], row])
 
-    def _targets(self, data: mujoco.MjData, pitch_row: np.ndarray) -> np.ndarray:
-        """(Ö_Y, Ö_Z, p̈) from data.qacc."""
-        acc = data.qacc
-        return np.array([acc[1], acc[2], pitch_row[0] + pitch_row[1:] @ acc[3:6]])
+    def _targets(self, bias: float, row: np.ndarray) -> tuple[float, float, float]:
+        """(Ö_Y, Ö_Z, p̈) from qacc, p̈ = bias + row·α (:meth:`_pitch_terms`)."""
+        acc = self._qacc
+        return float(acc[1]), float(acc[2]), float(bias + row @ self._acc_ang)
 
     def control(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """Hand over at the θ = 0 crossing, time the swing leg, apply the support servo."""
-        theta, theta_dot = body_angle(model, data)
+        """Hand over at the θ = 0 crossing, time the swing leg, apply the support servo.
+
+        Sets ``theta``, ``theta_dot`` (the measured body angle, rad, rad/s) and ``data.ctrl``. The
+        small vectors are handled as floats and the 3×3 solve is :func:`solve_3x3`, with the
+        operations of the vector form: the controls are its own to the last bit.
+        """
+        if self._data is not data:
+            self._bind(data)
+        theta, theta_dot = angle_from(self._rot, self._wb)
+        self.theta, self.theta_dot = theta, theta_dot
         s = mirror_sign(self.support)
         if s * theta_dot > 0 and s * (theta + 0.5 * theta_dot * model.opt.timestep) > self.offset:
             t_sw = data.time - theta / theta_dot if theta_dot != 0 else data.time
@@ -324,36 +366,46 @@ class SpatialWalkingController:
             self.switch_times.append(t_sw)
             self.switch_omega.append(theta_dot)
             self._plan(data, t_sw, theta_dot)
+            s = mirror_sign(self.support)
         sup = self.support
         swing = 2 if sup == 1 else 1
-        data.ctrl[:] = 0.0
-        data.ctrl[self._acts[swing]] = self._swing_ctrl(model, data, swing)
-        r_force = self.ground_force(data, theta, theta_dot)
-        mujoco.mj_jac(model, data, self._jac, None, self.support_point(data), self._shin[sup])
-        u_ff = -self._jac[:, self._dofs[sup]].T @ r_force
+        ctrl, qpos, qvel = self._ctrl, self._qpos, self._qvel
+        ctrl[:] = 0.0
+        ctrl[self._act_idx[swing]] = self._swing_ctrl(model, data, swing)
+        # the massless theory's ground force R = λ(C − S) (as ground_force, on floats)
+        k = spatial_walking.stiffness_at(s * theta, s * theta_dot * self.T, self.delta, self.h)
+        lam = self._mg_rho * k
+        c, f = self._c_xpos.tolist(), self._foot_xpos[sup].tolist()
+        s_pt = (f[0] - 0.0, f[1] - 0.0, f[2] - self.radius)
+        r_force = np.array([lam * (c[i] - s_pt[i]) for i in range(3)])
+        mujoco.mj_jac(model, data, self._jac, None, np.array(s_pt), self._shin[sup])
+        u_ff = -self._jac[:, self._dof_idx[sup]].T @ r_force
         acts = self._acts[sup]
-        data.ctrl[acts] = u_ff
+        ctrl[self._act_idx[sup]] = u_ff
         p, pdot, pitch_row = self._pitch_terms(data)
-        mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
-        a0 = self._targets(data, pitch_row)
-        response = np.empty((3, 3))
+        bias, row = pitch_row[0], pitch_row[1:]
+        forward, stage = mujoco.mj_forwardSkip, mujoco.mjtStage.mjSTAGE_VEL
+        forward(model, data, stage, 1)
+        a0 = self._targets(bias, row)
+        response = [[0.0] * 3 for _ in range(3)]
         for col, act in enumerate(acts):
-            data.ctrl[act] += 1.0
-            mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
-            response[:, col] = self._targets(data, pitch_row) - a0
-            data.ctrl[act] -= 1.0
+            ctrl[act] += 1.0
+            forward(model, data, stage, 1)
+            for i, a in enumerate(self._targets(bias, row)):
+                response[i][col] = a - a0[i]
+            ctrl[act] -= 1.0
         g = self.gains
-        err = np.array([data.qpos[1], data.qpos[2] - self.params.H, p])
-        rate = np.array([data.qvel[1], data.qvel[2], pdot])
-        target = -g.kp * err - g.kd * rate
+        err = (float(qpos[1]), float(qpos[2]) - self.params.H, float(p))
+        rate = (float(qvel[1]), float(qvel[2]), float(pdot))
+        rhs = [-g.kp * err[i] - g.kd * rate[i] - a0[i] for i in range(3)]
         try:
-            du = np.linalg.solve(response, target - a0)
+            du = solve_3x3(response, rhs)
         except np.linalg.LinAlgError as exc:
             raise SimulationDivergedError(
                 f"spatial servo: the support actuators' response is singular at t={data.time:.6f} s "
                 "(the support foot has no contact?)") from exc
-        total = u_ff + du
-        data.ctrl[acts] = total
+        total = u_ff + np.array(du)
+        ctrl[self._act_idx[sup]] = total
         self.u_ff.append(u_ff)
         self.u_total.append(total)
 

@@ -19,6 +19,7 @@ The pose and pre-load path (:func:`set_pose`, :func:`preload_pose`) serves stand
 from __future__ import annotations
 
 import dataclasses
+import math
 from typing import Any
 
 import mujoco
@@ -51,33 +52,41 @@ def foot_forces(model: mujoco.MjModel, data: mujoco.MjData, geoms: tuple[int, ..
     geom2 in that frame, as the reaction: its normal component is positive when pushing
     the geoms apart. Hence the force on geom2 is +frame^T·f and on geom1 −frame^T·f.
     """
-    out = np.zeros((len(geoms), 3))
+    return np.array(foot_force_lists(model, data, geoms)).reshape(len(geoms), 3)
+
+
+def foot_force_lists(model: mujoco.MjModel, data: mujoco.MjData, geoms: tuple[int, ...]
+                     ) -> list[list[float]]:
+    """:func:`foot_forces` as one list of three floats (N) per geom (for per-step loops)."""
+    out = [[0.0, 0.0, 0.0] for _ in geoms]
     ncon = data.ncon
-    if ncon == 0:
-        return out
-    buf = np.zeros(6)
-    contact = data.contact  # one struct-of-arrays view for all contacts
-    geom1, geom2 = contact.geom1, contact.geom2
-    exclude, efc_address, frame = contact.exclude, contact.efc_address, contact.frame
-    for i in range(ncon):
-        g1, g2 = geom1[i], geom2[i]
-        if exclude[i] != 0 or efc_address[i] < 0 or (g1 not in geoms and g2 not in geoms):
-            continue
-        mujoco.mj_contactForce(model, data, i, buf)
-        world = frame[i].reshape(3, 3).T @ buf[:3]
-        for k, g in enumerate(geoms):
-            if g2 == g:
-                out[k] += world
-            elif g1 == g:
-                out[k] -= world
+    if ncon:
+        buf = np.zeros(6)
+        contact = data.contact  # one struct-of-arrays view for all contacts
+        frame = contact.frame
+        for i, (g1, g2, excluded, address) in enumerate(zip(
+                contact.geom1.tolist(), contact.geom2.tolist(), contact.exclude.tolist(),
+                contact.efc_address.tolist(), strict=True)):
+            if excluded != 0 or address < 0 or (g1 not in geoms and g2 not in geoms):
+                continue
+            mujoco.mj_contactForce(model, data, i, buf)
+            f0, f1, f2 = buf.tolist()[:3]
+            r = frame[i].tolist()
+            # frame^T·f, column by column (the order of numpy's frame.reshape(3, 3).T @ f)
+            world = [(r[j] * f0 + r[3 + j] * f1) + r[6 + j] * f2 for j in range(3)]
+            for k, g in enumerate(geoms):
+                if g2 == g:
+                    out[k] = [a + b for a, b in zip(out[k], world, strict=True)]
+                elif g1 == g:
+                    out[k] = [a - b for a, b in zip(out[k], world, strict=True)]
     return out
 
 
 def support_force(model: mujoco.MjModel, data: mujoco.MjData, foot_geom: int) -> tuple[float, float]:
     """Ground force on the foot geom in the paper's frame N(Y, Z) (N); (0, 0) without contact
     (:func:`foot_forces`)."""
-    f = foot_forces(model, data, (foot_geom,))[0]
-    return float(f[1]), float(f[2])
+    _, f_y, f_z = foot_force_lists(model, data, (foot_geom,))[0]
+    return f_y, f_z
 
 
 @dataclasses.dataclass(frozen=True)
@@ -260,8 +269,10 @@ def check_finite(model: mujoco.MjModel, data: mujoco.MjData) -> None:
 class DivergenceCheck:
     """:func:`check_finite` for one MjData, with its views made once (a run calls it every step).
 
-    The common case (no warning counted, qpos and qvel finite) costs three reductions on views;
-    anything else is examined warning by warning before it raises.
+    The common case (no warning counted, the sum of qpos and qvel finite, which every NaN or Inf
+    makes non-finite) costs two float sums; anything else is examined entry by entry and warning
+    by warning, and raises only on a NaN, an Inf or a warning (huge finite values whose sum
+    overflows pass).
     """
 
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
@@ -271,6 +282,8 @@ class DivergenceCheck:
     def __call__(self) -> None:
         """Raise SimulationDivergedError on NaN/Inf in qpos/qvel or any MuJoCo warning so far."""
         qpos, qvel = self._qpos, self._qvel
+        if not any(self._warnings.tolist()) and math.isfinite(sum(qpos.tolist()) + sum(qvel.tolist())):
+            return
         if not self._warnings.any() and np.isfinite(qpos).all() and np.isfinite(qvel).all():
             return
         data = self.data

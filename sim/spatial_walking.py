@@ -25,7 +25,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from legval.controllers.servo import ServoGains
-from legval.controllers.spatial_walking import SpatialWalkingController, body_angle, mirror_sign
+from legval.controllers.spatial_walking import SpatialWalkingController, mirror_sign
 from legval.models.biped_3d import (
     SPATIAL_CONTACT,
     build,
@@ -36,7 +36,7 @@ from legval.models.biped_3d import (
     qpos_index,
 )
 from legval.models.contact import ContactSettings
-from legval.sim.biped import DivergenceCheck, foot_forces
+from legval.sim.biped import DivergenceCheck, foot_force_lists
 from legval.sim.provenance import provenance
 from legval.sim.walking import HIP_DRIFT_FALL, lifted_off
 from legval.theory import spatial_walking, standing, walking
@@ -320,23 +320,24 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     fell, fall_time, reason = False, None, ""
     k = 0
     diverged = DivergenceCheck(model, data)
+    qpos, torso_xmat = data.qpos, data.xmat[tid]           # views, made once
+    step1, step2 = mujoco.mj_step1, mujoco.mj_step2
     for k in range(n + 1):
-        mujoco.mj_step1(model, data)
+        step1(model, data)
         t = data.time
-        th, thd = body_angle(model, data)
-        yaw = math.atan2(data.xmat[tid][3], data.xmat[tid][0])   # torso x axis in the X-Y plane
-        hip = data.qpos[0:3].copy()
-        q_hist[k] = data.qpos
+        yaw = math.atan2(torso_xmat[3], torso_xmat[0])   # torso x axis in the X-Y plane
+        hip = qpos[0:3].copy()
+        q_hist[k] = qpos
         try:
-            ctrl.control(model, data)
+            ctrl.control(model, data)       # measures (θ, dθ/dt) as body_angle does
         except SimulationDivergedError as exc:
             fell, fall_time, reason = True, t, f"servo lost its support: {exc}"
             break
         u_hist[k] = (ctrl.u_total[-1], ctrl.u_ff[-1])
-        mujoco.mj_step2(model, data)
+        step2(model, data)
         diverged()
-        out[k] = (t, th, thd, *hip, yaw)
-        force[k] = foot_forces(model, data, geoms)
+        out[k] = (t, ctrl.theta, ctrl.theta_dot, *hip, yaw)
+        force[k] = foot_force_lists(model, data, geoms)
         sup_hist[k] = ctrl.support
         other = 1 if ctrl.support == 1 else 0
         single[k] = force[k, other, 2] == 0.0

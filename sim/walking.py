@@ -22,7 +22,7 @@ from legval.controllers.servo import ServoGains
 from legval.controllers.walking import WalkingController
 from legval.models.biped import build, qpos_index
 from legval.models.contact import ContactSettings
-from legval.sim.biped import DivergenceCheck, foot_forces, preload_pose
+from legval.sim.biped import DivergenceCheck, foot_force_lists, preload_pose
 from legval.sim.provenance import provenance
 from legval.theory import standing, validate, walking
 from legval.theory.errors import InvalidParameterError, LiftOffAtStartError, SimulationDivergedError
@@ -199,10 +199,12 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
     fell, fall_time, fall_theta, reason = False, None, None, ""
     k = 0
     diverged = DivergenceCheck(model, data)
+    qpos, qvel = data.qpos, data.qvel                     # views, made once
+    step1, step2 = mujoco.mj_step1, mujoco.mj_step2
     for k in range(n + 1):
-        mujoco.mj_step1(model, data)
+        step1(model, data)
         before = ctrl.support
-        t, th, om = data.time, float(data.qpos[ith]), float(data.qvel[ith])
+        t, th, om = data.time, float(qpos[ith]), float(qvel[ith])
         try:
             ctrl.control(model, data)
         except SimulationDivergedError as exc:
@@ -210,12 +212,12 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
             break
         if ctrl.support != before and k > 0:
             switch_rz.append(float(force[k - 1, before - 1, 1]))
-        mujoco.mj_step2(model, data)
+        step2(model, data)
         diverged()
         out[k] = (t, th, om)
-        force[k] = foot_forces(model, data, feet)[:, 1:] / mg
+        force[k] = [[f_y / mg, f_z / mg] for _, f_y, f_z in foot_force_lists(model, data, feet)]
         sup_hist[k] = ctrl.support
-        drift = max(drift, math.hypot(data.qpos[iy], data.qpos[iz]))
+        drift = max(drift, math.hypot(qpos[iy], qpos[iz]))
         fz = force[k, ctrl.support - 1, 1]
         if lifted_off(fz, t, ctrl.switch_times):
             fz0 = force[k - 1, ctrl.support - 1, 1] if k > 0 else fz

@@ -102,6 +102,22 @@ def stiffness(theta: ArrayLike, omega: ArrayLike, delta: float, h: float) -> Arr
         return _out((np.cos(th) - om**2) / phi)
 
 
+def stiffness_at(theta: float, omega: float, delta: float, h: float) -> float:
+    """:func:`stiffness` at one state, for a per-step control loop: the same floating-point
+    operations on Python floats (θ rad, θ' per unit τ), without the checks and broadcasting that
+    cost a simulated step more than the rest of its arithmetic. The caller checks δ and h once
+    (:func:`control_type`). Φ = 0 gives ±inf or nan, as :func:`stiffness`.
+    """
+    th = float(theta)
+    cos, sin = float(np.cos(th)), float(np.sin(th))
+    phi = 1.0 + h * cos + delta * sin
+    num = cos - omega * omega
+    if phi == 0.0:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return float(np.float64(num) / np.float64(phi))
+    return num / phi
+
+
 def ground_force(theta: ArrayLike, omega: ArrayLike, xi: ArrayLike, delta: float, h: float
                  ) -> tuple[ArrayLike, ArrayLike, ArrayLike]:
     """(R_X, R_Y, R_Z) on the foot +δ (units Mg): R = λ(C − S) with ξ = (X_C − X_S)/ρ.

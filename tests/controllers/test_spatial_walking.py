@@ -44,6 +44,17 @@ def test_body_angle_is_the_papers_theta() -> None:
     np.testing.assert_allclose(c, (0, -P.rho * math.sin(th), P.H + P.rho * math.cos(th)), atol=1e-12)
 
 
+def test_control_measures_the_body_angle_as_body_angle() -> None:
+    """The simulation loop records the angle the controller measured instead of measuring it a
+    second time: both are the same function of the same state (equal bits)."""
+    m, d, g, ctrl = _started(0.5)
+    for _ in range(3):
+        mujoco.mj_step1(m, d)
+        ctrl.control(m, d)
+        assert (ctrl.theta, ctrl.theta_dot) == body_angle(m, d)
+        mujoco.mj_step2(m, d)
+
+
 def test_lateral_feedforward_is_1_7_with_j_1() -> None:
     m, d, g, ctrl = _started(0.5)
     mujoco.mj_step1(m, d)

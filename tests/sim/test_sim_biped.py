@@ -11,7 +11,16 @@ from numpy.testing import assert_allclose
 
 from legval.controllers.servo import StandingServo
 from legval.models.biped import build
-from legval.sim.biped import DivergenceCheck, check_finite, check_start, initial_state, predicted_forces, run
+from legval.sim.biped import (
+    DivergenceCheck,
+    check_finite,
+    check_start,
+    foot_force_lists,
+    foot_forces,
+    initial_state,
+    predicted_forces,
+    run,
+)
 from legval.sim.discretization import ode_trajectory
 from legval.theory import standing
 from legval.theory.errors import LiftOffAtStartError, SimulationDivergedError
@@ -116,3 +125,36 @@ def test_divergence_check_made_once_sees_later_changes(spoil: str) -> None:
         data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number += 1
     with pytest.raises(SimulationDivergedError, match="diverged"):
         check()
+
+
+def test_divergence_check_passes_huge_finite_states() -> None:
+    """The fast test (the sum of qpos and qvel finite) overflows for entries near 1e308; such a
+    state is finite and carries no warning, so it must pass, as it did before the fast test."""
+    model = build(PARAMS)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    data.qpos[0], data.qpos[1], data.qvel[0] = 1.7e308, 1.7e308, -1e300
+    DivergenceCheck(model, data)()
+    check_finite(model, data)
+
+
+def test_foot_forces_are_the_contact_frame_transposed_times_the_force() -> None:
+    """The scalar conversion against the matrix form frame^T·f of every contact on the foot.
+
+    The scalar sums are numpy's order (the bits agreed on every step of the trajectories compared
+    on the project machine); 1e-14 of the force's size allows another BLAS's rounding."""
+    model = build(PARAMS)
+    data = mujoco.MjData(model)
+    initial_state(model, data, PARAMS, -2.0, 0.6, StandingServo(model, PARAMS))  # ends in mj_forward
+    foot = model.geom("foot1").id
+    assert data.ncon == 1 and foot in (data.contact[0].geom1, data.contact[0].geom2)
+    f = np.zeros(6)
+    mujoco.mj_contactForce(model, data, 0, f)
+    sign = 1.0 if data.contact[0].geom2 == foot else -1.0
+    expected = sign * (data.contact[0].frame.reshape(3, 3).T @ f[:3])
+    got = foot_forces(model, data, (foot, model.geom("foot2").id))
+    assert_allclose(got[0], expected, rtol=0, atol=1e-14 * np.linalg.norm(expected),
+                    err_msg="ground force on foot 1 (N, world)")
+    assert_allclose(got[1], 0.0, atol=0, err_msg="foot 2 has no contact: zero force")
+    assert foot_force_lists(model, data, (foot,)) == [got[0].tolist()]
+    assert expected[2] > 0, "the floor pushes the foot up"

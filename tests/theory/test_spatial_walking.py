@@ -48,6 +48,21 @@ def _is_zero(expr: sp.Expr, q: sp.Symbol) -> bool:
     return sp.expand(sp.rem(sp.expand(num), s**2 + c**2 - 1, s)) == 0
 
 
+@pytest.mark.parametrize("h", [0.5, 1.0, 1.5], ids=["h=0.5", "h=1", "h=1.5"])
+def test_stiffness_at_one_state_is_stiffness(h: float) -> None:
+    """The per-step form does the same operations as the vectorized one: equal bits, also where
+    Φ is exactly 0 in floating point (δ = 1, θ = −π/2: 1 + h·cos θ rounds to 1), both giving −inf."""
+    rng = np.random.default_rng(5)
+    delta = 1.2
+    theta = np.concatenate([rng.uniform(-math.pi, math.pi, 500), [0.0, -math.pi / 2]])
+    omega = rng.normal(0.0, 1.5, theta.size)
+    expected = sw.stiffness(theta, omega, delta, h)
+    got = np.array([sw.stiffness_at(t, w, delta, h) for t, w in zip(theta, omega, strict=True)])
+    np.testing.assert_array_equal(got, expected, err_msg="stiffness_at vs stiffness")
+    assert sw.stiffness(-math.pi / 2, 0.3, 1.0, h) == -math.inf, "Φ = 0 exactly: k = −inf"
+    assert sw.stiffness_at(-math.pi / 2, 0.3, 1.0, h) == -math.inf
+
+
 def test_lateral_reactions_and_hip_torque_are_the_planar_laws_with_j_1() -> None:
     # numeric: R_Y, R_Z of R = λ(C − S) equal theory.standing's reactions at j = 1, and the hip
     # torque about X on the body, ((C − O) × R)_X/(Mgρ), equals standing.hip_torque (q = θ'' − sin θ)
