@@ -88,11 +88,13 @@ def body_angle(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float
 def angle_from(rot: np.ndarray, wb: np.ndarray) -> tuple[float, float]:
     """:func:`body_angle` from the torso's rotation matrix ``rot`` (3, 3) and its body-frame
     angular velocity ``wb`` (3,) (rad/s)."""
-    z = rot[:, 2]
-    omega = rot @ wb                               # freejoint: angular velocity in the body frame
-    zdot = cross3(omega, z)
-    den = z[1] ** 2 + z[2] ** 2
-    return math.atan2(-z[1], z[2]), float((-zdot[1] * z[2] + z[1] * zdot[2]) / den)
+    z0, z1, z2 = rot[:, 2].tolist()
+    o0, o1, o2 = (rot @ wb).tolist()               # freejoint: angular velocity in the body frame
+    zdot1, zdot2 = o2 * z0 - o0 * z2, o0 * z1 - o1 * z0     # (ω × z)_Y, (ω × z)_Z as cross3
+    den = z1**2 + z2**2
+    num = -zdot1 * z2 + z1 * zdot2
+    rate = num / den if den != 0.0 else float(np.float64(num) / np.float64(den))
+    return math.atan2(-z1, z2), rate
 
 
 #: the body frame's z axis (along OC)
@@ -327,24 +329,26 @@ class SpatialWalkingController:
         force = np.array([m * (acc[i] + ww * (pos[i] - x[i]) + w2 * (vel[i] - foot_v[i])) for i in range(3)])
         return self._jac[:, self._dof_idx[leg]].T @ force
 
-    def _pitch_terms(self, data: mujoco.MjData) -> tuple[float, float, np.ndarray]:
-        """p = (C − O)_X, ṗ, and (p̈ offset, ∂p̈/∂α_body) for the body-frame angular acceleration α."""
+    def _pitch_terms(self, data: mujoco.MjData) -> tuple[float, float, float, np.ndarray]:
+        """p = (C − O)_X, ṗ, the p̈ offset and ∂p̈/∂α_body (3,) for the body-frame angular
+        acceleration α."""
         if self._data is not data:
             self._bind(data)
         rho = self.params.rho
         rot, wb = self._rot, self._wb
         ez = _EZ
-        p = rho * rot[0, 2]
-        pdot = rho * (rot @ cross3(wb, ez))[0]
-        bias = rho * (rot @ cross3(wb, cross3(wb, ez)))[0]
+        w_ez = cross3(wb, ez)
+        p = float(rho * rot[0, 2])
+        pdot = float(rho * (rot @ w_ez)[0])
+        bias = float(rho * (rot @ cross3(wb, w_ez))[0])
         # p̈ = ρ [R (α × e_z)]_X + bias, linear in α: row = ρ R[0] · (α × e_z) = ρ (e_z × R[0]) · α
         row = rho * cross3(ez, rot[0])
-        return p, pdot, np.concatenate([[bias], row])
+        return p, pdot, bias, row
 
     def _targets(self, bias: float, row: np.ndarray) -> tuple[float, float, float]:
         """(Ö_Y, Ö_Z, p̈) from qacc, p̈ = bias + row·α (:meth:`_pitch_terms`)."""
         acc = self._qacc
-        return float(acc[1]), float(acc[2]), float(bias + row @ self._acc_ang)
+        return float(acc[1]), float(acc[2]), bias + float(row @ self._acc_ang)
 
     def control(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Hand over at the θ = 0 crossing, time the swing leg, apply the support servo.
@@ -382,8 +386,7 @@ class SpatialWalkingController:
         u_ff = -self._jac[:, self._dof_idx[sup]].T @ r_force
         acts = self._acts[sup]
         ctrl[self._act_idx[sup]] = u_ff
-        p, pdot, pitch_row = self._pitch_terms(data)
-        bias, row = pitch_row[0], pitch_row[1:]
+        p, pdot, bias, row = self._pitch_terms(data)
         forward, stage = mujoco.mj_forwardSkip, mujoco.mjtStage.mjSTAGE_VEL
         forward(model, data, stage, 1)
         a0 = self._targets(bias, row)

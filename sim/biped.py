@@ -59,26 +59,29 @@ def foot_force_lists(model: mujoco.MjModel, data: mujoco.MjData, geoms: tuple[in
                      ) -> list[list[float]]:
     """:func:`foot_forces` as one list of three floats (N) per geom (for per-step loops)."""
     out = [[0.0, 0.0, 0.0] for _ in geoms]
-    ncon = data.ncon
-    if ncon:
-        buf = np.zeros(6)
-        contact = data.contact  # one struct-of-arrays view for all contacts
-        frame = contact.frame
-        for i, (g1, g2, excluded, address) in enumerate(zip(
-                contact.geom1.tolist(), contact.geom2.tolist(), contact.exclude.tolist(),
-                contact.efc_address.tolist(), strict=True)):
-            if excluded != 0 or address < 0 or (g1 not in geoms and g2 not in geoms):
-                continue
-            mujoco.mj_contactForce(model, data, i, buf)
-            f0, f1, f2 = buf.tolist()[:3]
-            r = frame[i].tolist()
-            # frame^T·f, column by column (the order of numpy's frame.reshape(3, 3).T @ f)
-            world = [(r[j] * f0 + r[3 + j] * f1) + r[6 + j] * f2 for j in range(3)]
-            for k, g in enumerate(geoms):
-                if g2 == g:
-                    out[k] = [a + b for a, b in zip(out[k], world, strict=True)]
-                elif g1 == g:
-                    out[k] = [a - b for a, b in zip(out[k], world, strict=True)]
+    if not data.ncon:
+        return out
+    buf = np.zeros(6)
+    contact = data.contact  # one struct-of-arrays view for all contacts
+    frames = contact.frame
+    for i, ((g1, g2), excluded, address) in enumerate(zip(
+            contact.geom.tolist(), contact.exclude.tolist(), contact.efc_address.tolist(), strict=True)):
+        if excluded != 0 or address < 0 or (g1 not in geoms and g2 not in geoms):
+            continue
+        mujoco.mj_contactForce(model, data, i, buf)
+        f0, f1, f2, _, _, _ = buf.tolist()
+        r0, r1, r2, r3, r4, r5, r6, r7, r8 = frames[i].tolist()
+        # frame^T·f, column by column (the order of numpy's frame.reshape(3, 3).T @ f)
+        w0 = (r0 * f0 + r3 * f1) + r6 * f2
+        w1 = (r1 * f0 + r4 * f1) + r7 * f2
+        w2 = (r2 * f0 + r5 * f1) + r8 * f2
+        for k, g in enumerate(geoms):
+            if g2 == g:
+                o = out[k]
+                out[k] = [o[0] + w0, o[1] + w1, o[2] + w2]
+            elif g1 == g:
+                o = out[k]
+                out[k] = [o[0] - w0, o[1] - w1, o[2] - w2]
     return out
 
 
