@@ -10,6 +10,9 @@
   model replaying the batched run's controls open-loop (same states, no controller), in robot-steps
   per second (target ≥ 50 %); for reference also the per-robot Python servo
   (:func:`legval.sim.biped.run` with :class:`legval.controllers.servo.StandingServo`) on one robot.
+- ``servo-solve``: the servos' per-step linear solves in scalars
+  (:func:`legval.controllers.servo.solve_2x2`, :func:`~legval.controllers.servo.solve_3x3`)
+  against ``numpy.linalg.solve`` on the same systems, one system per call as in a servo step.
 
 The report's benchmarks are in :mod:`legval.experiments.bench.report`.
 """
@@ -132,3 +135,42 @@ def bench_servo_batch(config: BenchConfig) -> BenchResult:
                  "fraction_of_bare": best_b / best_c, "target_fraction": SERVO_BATCH_TARGET,
                  "per_robot_python_servo_steps_per_s": single_rate, "repeat": config.repeat,
                  "compared": "max |hip point offset| (m) over the batched run (servo constraint)"})
+
+
+@register("servo-solve", "the servos' scalar 2x2 and 3x3 solves vs numpy.linalg.solve, one system per call")
+def bench_servo_solve(config: BenchConfig) -> BenchResult:
+    """min(points, 20 000) random systems of each size, made well conditioned by a dominant
+    diagonal (a standing or walking servo step solves one 2×2 system, a spatial one a 3×3):
+    the scalar solves on nested lists (as the servos pass them) against ``numpy.linalg.solve``
+    on arrays. ``max_rel_diff`` is over every component, relative to the solution's largest."""
+    from legval.controllers.servo import solve_2x2, solve_3x3
+
+    n = min(config.points, 20_000)
+    rng = np.random.default_rng(0)
+    a2, a3 = rng.normal(size=(n, 2, 2)) + 3 * np.eye(2), rng.normal(size=(n, 3, 3)) + 3 * np.eye(3)
+    b2, b3 = rng.normal(size=(n, 2)), rng.normal(size=(n, 3))
+    args2 = [(*a.ravel().tolist(), *b.tolist()) for a, b in zip(a2, b2, strict=True)]
+    args3 = [(a.tolist(), b.tolist()) for a, b in zip(a3, b3, strict=True)]
+
+    def scalar() -> list[tuple[float, ...]]:
+        return [solve_2x2(*x) for x in args2] + [solve_3x3(a, b) for a, b in args3]
+
+    def numpy_solve() -> list[np.ndarray]:
+        return [np.linalg.solve(a, b) for a, b in zip(a2, b2, strict=True)] + \
+               [np.linalg.solve(a, b) for a, b in zip(a3, b3, strict=True)]
+
+    cand_s, cand = best_time(scalar, config.repeat)
+    base_s, base = best_time(numpy_solve, config.repeat)
+    rel = [float(np.max(np.abs(np.asarray(c) - b)) / np.max(np.abs(b)))
+           for c, b in zip(cand, base, strict=True)]
+    equal = sum(r == 0.0 for r in rel)
+    return BenchResult(
+        name="servo-solve", description=BENCHMARKS["servo-solve"].description,
+        candidate=f"solve_2x2 and solve_3x3 on {n} systems each (scalars)",
+        baseline="numpy.linalg.solve on the same systems, one call each",
+        points=2 * n, baseline_points=2 * n, candidate_s=cand_s, baseline_s=base_s,
+        baseline_extrapolated=False, speedup=base_s / cand_s, max_rel_diff=max(rel),
+        details={"systems_per_size": n, "bit_equal": f"{equal}/{2 * n}",
+                 "candidate_us_per_solve": 1e6 * cand_s / (2 * n),
+                 "baseline_us_per_solve": 1e6 * base_s / (2 * n), "repeat": config.repeat,
+                 "compared": "every solution component, relative to the solution's largest; 0 = bit for bit"})

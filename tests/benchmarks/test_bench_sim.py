@@ -19,6 +19,15 @@ def test_servo_batch_bench_holds_the_servo_constraint():
     assert r.points == 8 and r.details["candidate_steps_per_s"] > 0  # K = 8 at points = 10
 
 
+def test_servo_solve_bench_solves_the_same_systems():
+    (r,) = run(BenchConfig(points=300, baseline_points=1, repeat=1, progress=False), ["servo-solve"])
+    # both are LU with partial pivoting on well-conditioned systems (cond < 10 by the dominant
+    # diagonal): 1e-12 relative allows any backward-stable solve's rounding (bit for bit measured)
+    assert r.max_rel_diff <= 1e-12, f"scalar vs numpy solve: {r.max_rel_diff}"
+    assert r.points == 600 and r.details["bit_equal"].endswith("/600")
+    assert r.candidate_s > 0 and r.baseline_s > 0
+
+
 def test_report_bench_is_registered_and_skippable():
     names = {"static-lp", "static-rollout", "servo-batch", "report-concurrent", "report-cache"}
     assert names <= set(BENCHMARKS)
