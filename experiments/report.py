@@ -192,9 +192,18 @@ def plan_section(sid: str, words: tuple[str, ...], title: str, out: Path,
         argv += ["--video", str(folder / VIDEO)]
     if getattr(sub, "_missing", False):
         return SectionPlan(sid, title, argv, None, "", {})
-    note = f"the command does not take {unknown}; ran without them" if unknown else ""
+    note = unknown_options_note(unknown)
     key = cache.section_key(argv, [cli.__name__, sub._module])
     return SectionPlan(sid, title, [a for a in argv if a not in unknown], sub._module, note, key)
+
+
+def unknown_options_note(unknown: list[str]) -> str:
+    """What the page says of report options a section's command does not take ("" for none)."""
+    if not unknown:
+        return ""
+    if unknown == ["--full"]:
+        return "This section has one size: its command takes no --full, so it ran as in the quick report."
+    return f"Its command does not take {' '.join(unknown)}, so it ran without them."
 
 
 def run_sections(sections: Sequence[tuple[str, tuple[str, ...], str]], out: Path, args: argparse.Namespace,
@@ -224,7 +233,8 @@ def run_sections(sections: Sequence[tuple[str, tuple[str, ...], str]], out: Path
         if rec is not None:
             yield collect(SectionResult(
                 sid, title, rec.result["command"], rec.result["status"], float(rec.result["wall_s"]),
-                rec.result.get("error", ""), reused=True, computed_at=rec.computed_at), out), ()
+                rec.result.get("error", ""), rec.result.get("note", ""), reused=True,
+                computed_at=rec.computed_at), out), ()
             continue
         cache.drop(out, sid)
         todo.append(dataclasses.replace(plan, why=why))
@@ -239,7 +249,8 @@ def run_sections(sections: Sequence[tuple[str, tuple[str, ...], str]], out: Path
             print(text, end="" if text.endswith("\n") else "\n", flush=True)
         if res.status == "ok":
             rec = cache.store(out, plan.sid, plan.key, {"command": res.command, "status": res.status,
-                                                        "wall_s": res.wall_s, "error": res.error},
+                                                        "wall_s": res.wall_s, "error": res.error,
+                                                        "note": res.note},
                               res.files)
             res.computed_at = rec.computed_at
         yield res, running
@@ -280,7 +291,7 @@ def execute(plan: SectionPlan) -> tuple[SectionResult, str]:
     """Run one section's command; (its result without files/data, what it printed)."""
     from legval.experiments import commands as cli
 
-    res = SectionResult(plan.sid, plan.title, "legval " + " ".join(plan.argv), "ok", error=plan.note)
+    res = SectionResult(plan.sid, plan.title, "legval " + " ".join(plan.argv), "ok", note=plan.note)
     buf = io.StringIO()
     t0 = time.perf_counter()
     try:
@@ -288,7 +299,7 @@ def execute(plan: SectionPlan) -> tuple[SectionResult, str]:
             sub = cli.build_parser(plan.argv).parse_args(plan.argv)
             code = importlib.import_module(sub._module).run_cli(sub)
         if code:
-            res.status, res.error = "failed", f"exit code {code}. {res.error}"
+            res.status, res.error = "failed", f"exit code {code}"
     except SystemExit as exc:  # argparse rejected an option
         res.status, res.error = "failed", f"argument error (exit {exc.code})"
     except Exception as exc:  # noqa: BLE001 - shown on the page, never hidden

@@ -35,6 +35,7 @@ class SectionResult:
     status: str
     wall_s: float = 0.0
     error: str = ""
+    note: str = ""  # how it ran, not an error: e.g. the options its command does not take
     files: list[str] = field(default_factory=list)
     data: dict[str, Any] = field(default_factory=dict)
     reused: bool = False  # taken from the report folder's cache, not rerun
@@ -198,6 +199,8 @@ def section_html(r: SectionResult, out: Path) -> str:
         return "\n".join(parts)
     if r.error:
         parts.append(f"<pre class='error'>{esc(_command(SectionResult('', '', r.error, ''), out))}</pre>")
+    if r.note:
+        parts.append(f"<p class='note'>{esc(r.note)}</p>")
     for f in r.files:
         if f.endswith(".mp4"):
             cap = captions.VIDEOS.get(r.id, "A representative run of this section.")
@@ -305,7 +308,7 @@ table.headline{width:100%;
  white-space:nowrap;font-weight:600}
 .mark{font-weight:600;
  white-space:nowrap} .pass{color:#176b17} .fail,.failed{color:#b00} .base{color:#666}
-.ok{color:#176b17} .running{color:#8a6400;font-style:italic}
+.ok{color:#176b17} .running{color:#8a6400;font-style:italic} p.note{color:#444;font-style:italic}
 tr.fail td{background:#fbe3e3} tr.baseline td{background:#f1f1f1;color:#555} td.tag{font-size:11px;
  color:#777}
 tr.confirmed td.verdict{background:#e6f6e6} tr.contradicted td.verdict{background:#fbe3e3}

@@ -72,6 +72,25 @@ def _report(out: Path, *extra: str, jobs: int = 1) -> dict:
     return {s["id"]: s for s in json.loads((out / "results.json").read_text())["sections"]}
 
 
+def test_an_option_a_section_does_not_take_is_a_note_not_an_error(fake_sections: Path,
+                                                                  tmp_path: Path) -> None:
+    """``report --full`` with a section whose command has no --full: it runs at its one size, and
+    the page and results.json say so as a note, kept when the section is reused."""
+    one = _SECTION.replace('parser.add_argument("--full", action="store_true")', "pass")
+    (fake_sections / "one.py").write_text(one.replace('"full": args.full', '"full": None'))
+    out = tmp_path / "report"
+    for rerun in (False, True):
+        res = _report(out, "--full")
+        assert res["one"]["status"] == "ok" and res["one"]["reused"] is rerun
+        assert res["one"]["error"] == "" and "takes no --full" in res["one"]["note"], res["one"]
+        assert res["two"]["note"] == "" and res["two"]["error"] == "", "two takes --full"
+        page = (out / "index.html").read_text()
+        assert "<p class='note'>This section has one size: its command takes no --full" in page
+        assert "class='error'" not in page
+    assert report.unknown_options_note(["--video", "x"]) == \
+        "Its command does not take --video x, so it ran without them."
+
+
 @pytest.mark.parametrize("jobs", [1, 2])
 def test_unchanged_rerun_reuses_and_a_change_recomputes_only_the_affected_section(
         fake_sections: Path, tmp_path: Path, jobs: int) -> None:
