@@ -228,8 +228,8 @@ class StandingServo:
         return hip_ctrl_from_body_torque(q, self.params), knee
 
     def _swing(self, data: mujoco.MjData) -> tuple[float, float]:
-        if self._data is not data:
-            self._bind(data)
+        """The swing leg's (hip, knee) ctrl (called by :meth:`control` after :meth:`feedforward`
+        has bound ``data``)."""
         qpos, qvel = self._qpos, self._qvel
         theta = float(qpos[self._ith])
         (kp_h, kd_h), (kp_s, kd_s) = self.swing_gains

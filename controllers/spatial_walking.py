@@ -207,8 +207,8 @@ class SpatialWalkingController:
         self.t_next = math.inf
         self.u_ff: list[np.ndarray] = []
         self.u_total: list[np.ndarray] = []
-        self._path: tuple[np.ndarray, np.ndarray, float, float] | None = None
-        self._path_xyz: tuple[tuple[float, ...], tuple[float, ...]] = ((), ())  # start, target − start
+        # the swing foot's path: (start, target) (m, world, as floats), lift and touchdown times (s)
+        self._path: tuple[tuple[float, ...], tuple[float, ...], float, float] | None = None
 
     def _bind(self, data: mujoco.MjData) -> None:
         """Views of ``data``'s arrays, made once per MjData (each attribute access builds a new one)."""
@@ -227,10 +227,19 @@ class SpatialWalkingController:
 
     def ground_force(self, data: mujoco.MjData, theta: float, theta_dot: float) -> np.ndarray:
         """R = λ(C − S) (N) of the massless theory at the measured state on the current support."""
+        if self._data is not data:
+            self._bind(data)
+        return self._ground_force(theta, theta_dot)[0]
+
+    def _ground_force(self, theta: float, theta_dot: float) -> tuple[np.ndarray, tuple[float, float, float]]:
+        """(R (3,) N, the support point S (m)) of :meth:`ground_force`, on floats (the operations of
+        λ·(C − S) componentwise; λ = (Mg/ρ)·k, k by theory.spatial_walking.stiffness_at)."""
         s = mirror_sign(self.support)
-        k = float(spatial_walking.stiffness(s * theta, s * theta_dot * self.T, self.delta, self.h))
-        lam = self.params.M * self.params.g / self.params.rho * k       # N/m
-        return lam * (data.site_xpos[self._c_site] - self.support_point(data))
+        k = spatial_walking.stiffness_at(s * theta, s * theta_dot * self.T, self.delta, self.h)
+        lam = self._mg_rho * k
+        c, f = self._c_xpos.tolist(), self._foot_xpos[self.support].tolist()
+        s_pt = (f[0], f[1], f[2] - self.radius)          # support_point's sphere bottom
+        return np.array([lam * (c[i] - s_pt[i]) for i in range(3)]), s_pt
 
     # ------------------------------------------------------------------ switching and placement
     def start(self, data: mujoco.MjData, omega: float) -> None:
@@ -263,8 +272,8 @@ class SpatialWalkingController:
         target = np.array([s_pt[0] + (xi_x + alpha) * rho, mirror_sign(swing) * self.params.d, self.radius])
         lead = self.touchdown_lead(alpha * rho, max(v_x, self.entry_nd) * rho / T)
         self.touchdown_leads.append(lead)
-        self._path = (start, target, data.time, max(self.t_next - lead, data.time + 1e-3))
-        self._path_xyz = (tuple(float(x) for x in start), tuple(float(x) for x in target - start))
+        self._path = (tuple(start.tolist()), tuple(target.tolist()), data.time,
+                      max(self.t_next - lead, data.time + 1e-3))
 
     def touchdown_lead(self, ahead: float, speed: float) -> float:
         """How long before the predicted crossing the swing foot lands (s): ``lead``, or less where
@@ -291,8 +300,8 @@ class SpatialWalkingController:
     def _swing_target(self, t: float) -> tuple[list[float], list[float], list[float]]:
         """The swing foot's path point, velocity and acceleration at ``t`` (m, m/s, m/s², world),
         each as three floats (the per-component arithmetic of the vector form)."""
-        _, _, t0, t1 = self._path
-        start, diff = self._path_xyz
+        start, target, t0, t1 = self._path
+        diff = [b - a for a, b in zip(start, target, strict=True)]
         s = (t - t0) / (t1 - t0)
         span = t1 - t0
         sig, dsig, ddsig = _ramped(s, min(0.5, SWING_RAMP / span))
@@ -307,8 +316,7 @@ class SpatialWalkingController:
         return pos, vel, acc
 
     def _swing_ctrl(self, model: mujoco.MjModel, data: mujoco.MjData, leg: int) -> np.ndarray:
-        if self._data is not data:
-            self._bind(data)
+        """The swing leg's three ctrl (called by :meth:`control`, which has bound ``data``)."""
         mujoco.mj_jacSite(model, data, self._jac, None, self._foot_site[leg])
         foot = self._foot_xpos[leg]
         qvel = self._qvel
@@ -331,9 +339,7 @@ class SpatialWalkingController:
 
     def _pitch_terms(self, data: mujoco.MjData) -> tuple[float, float, float, np.ndarray]:
         """p = (C − O)_X, ṗ, the p̈ offset and ∂p̈/∂α_body (3,) for the body-frame angular
-        acceleration α."""
-        if self._data is not data:
-            self._bind(data)
+        acceleration α (called by :meth:`control`, which has bound ``data``)."""
         rho = self.params.rho
         rot, wb = self._rot, self._wb
         ez = _EZ
@@ -370,18 +376,12 @@ class SpatialWalkingController:
             self.switch_times.append(t_sw)
             self.switch_omega.append(theta_dot)
             self._plan(data, t_sw, theta_dot)
-            s = mirror_sign(self.support)
         sup = self.support
         swing = 2 if sup == 1 else 1
         ctrl, qpos, qvel = self._ctrl, self._qpos, self._qvel
         ctrl[:] = 0.0
         ctrl[self._act_idx[swing]] = self._swing_ctrl(model, data, swing)
-        # the massless theory's ground force R = λ(C − S) (as ground_force, on floats)
-        k = spatial_walking.stiffness_at(s * theta, s * theta_dot * self.T, self.delta, self.h)
-        lam = self._mg_rho * k
-        c, f = self._c_xpos.tolist(), self._foot_xpos[sup].tolist()
-        s_pt = (f[0] - 0.0, f[1] - 0.0, f[2] - self.radius)
-        r_force = np.array([lam * (c[i] - s_pt[i]) for i in range(3)])
+        r_force, s_pt = self._ground_force(theta, theta_dot)
         mujoco.mj_jac(model, data, self._jac, None, np.array(s_pt), self._shin[sup])
         u_ff = -self._jac[:, self._dof_idx[sup]].T @ r_force
         acts = self._acts[sup]
