@@ -36,6 +36,18 @@
 <mujoco model="biped">
   <compiler angle="radian" autolimits="true"/>
 
+  <!-- drawing only (no physics): the directional light's shadow map covers +-(extent x shadowclip)
+       with shadowsize - 2 texels. 2046/4094 of MuJoCo's default width (+-0.87 m about the start
+       of the hip, where the shadows of a biped standing or walking in place fall) on a 2048 map
+       instead of the default 4096 keeps the default's texel, 0.85 mm, and fills a quarter of the
+       texels per frame: the report's frames of the biped are drawn in about half the time, with
+       about 2 pixels in 640x480 different from the default's, at shadow edges
+       (tests/models/test_drawing.py, docs/performance.md) -->
+  <visual>
+    <quality shadowsize="2048"/>
+    <map shadowclip="0.49975574"/>
+  </visual>
+
   <!-- timestep in s; impratio: friction-to-normal impedance ratio (dimensionless) -->
   <option timestep="0.0001" integrator="implicitfast" cone="elliptic" impratio="100"
           tolerance="1e-12" iterations="100" gravity="0 0 -9.81">
@@ -60,8 +72,11 @@
   <worldbody>
     <light name="sun" pos="0 0 3" dir="0 0 -1" directional="true"/>
     <camera name="side" pos="3 0 0.6" xyaxes="0 1 0 0 0 1" mode="fixed"/>
-    <!-- the floor Z = 0, normal +z -->
-    <geom name="floor" class="contact" type="plane" pos="0 0 0" size="3 3 0.01" rgba="0.6 0.6 0.55 1"/>
+    <!-- the floor Z = 0, normal +z. size: half-extents 3 m x 3 m as drawn (the plane itself is
+         infinite), then the spacing of the grid it is drawn with (m), which only drawing uses:
+         0.03 m draws a quarter of the quads of MuJoCo's finest grid (what 0.01 gives: 3/198 m)
+         and a frame in about 0.73 of the time (tests/models/test_drawing.py) -->
+    <geom name="floor" class="contact" type="plane" pos="0 0 0" size="3 3 0.03" rgba="0.6 0.6 0.55 1"/>
     <site name="S_nominal" pos="0 0.1 0" size="0.008" rgba="1 0 0 1"/>
 
     <!-- the body; its frame origin is the hip point O = (0, H) = (0, 0.8) m -->

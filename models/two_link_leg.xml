@@ -25,6 +25,16 @@
 <mujoco model="two_link_leg">
   <compiler angle="radian" autolimits="true"/>
 
+  <!-- drawing only (no physics): the directional light's shadow map covers +-extent (0.33 m, the
+       whole leg and its shadows) with shadowsize - 2 texels. 2048 instead of MuJoCo's 4096 makes
+       a texel 0.32 mm, a third of a pixel of the friction video (about 1.1 mm), and fills a
+       quarter of the texels per frame: a frame is drawn in about half the time, with about 10
+       pixels in 640x480 different from the default's, at shadow edges
+       (tests/models/test_drawing.py, docs/performance.md) -->
+  <visual>
+    <quality shadowsize="2048"/>
+  </visual>
+
   <!-- timestep in s; impratio: friction-to-normal impedance ratio (dimensionless) -->
   <option timestep="0.0005" integrator="implicitfast" cone="elliptic" impratio="100"
           noslip_iterations="20" noslip_tolerance="1e-12" tolerance="1e-12" iterations="200"
@@ -44,7 +54,10 @@
     <!-- O1xy: origin at the hip O1, rotated about the hinge axis x by delta (rad) -->
     <body name="plane_frame" pos="0 0 0" quat="1 0 0 0">
       <!-- the plane Pi: its surface is the plane z = -h (h = 0.24 m); normal +z (towards O1) -->
-      <geom name="plane" type="plane" pos="0 0 -0.24" size="0.5 0.5 0.01" rgba="0.6 0.6 0.55 1"/>
+      <!-- size: half-extents as drawn (m; the plane is infinite), then the spacing of the grid
+           it is drawn with (m), which only drawing uses: 0.02 draws a quarter of the quads of
+           0.01 (tests/models/test_drawing.py) -->
+      <geom name="plane" type="plane" pos="0 0 -0.24" size="0.5 0.5 0.02" rgba="0.6 0.6 0.55 1"/>
       <site name="O1" pos="0 0 0" size="0.006" rgba="1 0 0 1"/>
 
       <!-- link 1, O1O2 (l1 = 0.15 m): hip hinge at O1 -->

@@ -1,0 +1,101 @@
+"""The drawing settings of models/biped.xml and models/two_link_leg.xml against MuJoCo's defaults:
+the same physics to the bit, shadow texels finer than a pixel, and frames that differ only in a
+few shadow-edge pixels.
+
+The settings: the floor's render grid (a plane's third size: the spacing of the quads it is
+drawn with; collisions treat a plane as infinite) at 0.03 m (biped) and 0.02 m (leg) instead of
+0.01 m, and the directional light's shadow map at 2048² texels instead of 4096² (the biped's over
+2046/4094 of the default width, which keeps the default texel). docs/performance.md has the
+times per frame.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose, assert_array_equal
+
+from legval.models import model_path
+from legval.sim.render import frame_camera, render_states
+
+#: (MJCF file, plane geom, joints set per state and the half-range of their values (rad or m))
+MODELS = {
+    "biped": ("biped.xml", "floor", {"body_y": 0.05, "body_z": 0.02, "theta": 0.4, "hip1": 0.5,
+                                     "hip2": 0.5, "knee1": 0.03, "knee2": 0.03}),
+    "leg": ("two_link_leg.xml", "plane", {"hip": 1.2, "knee": 1.5}),
+}
+
+
+def _models(name: str) -> tuple[mujoco.MjModel, mujoco.MjModel, dict[str, float]]:
+    """(the MJCF's model, the same with MuJoCo's default drawing settings, the joints to vary)."""
+    file, plane, joints = MODELS[name]
+    model = mujoco.MjModel.from_xml_path(model_path(file))
+    default = mujoco.MjModel.from_xml_path(model_path(file))
+    default.geom_size[default.geom(plane).id][2] = 0.01  # m: what both MJCFs had before
+    default.vis.quality.shadowsize, default.vis.map.shadowclip = 4096, 1.0  # MuJoCo's defaults
+    assert model.geom_size[model.geom(plane).id][2] > 0.01 and model.vis.quality.shadowsize < 4096, \
+        "the MJCF draws with the default settings: nothing is tested"
+    return model, default, joints
+
+
+def _states(model: mujoco.MjModel, joints: dict[str, float], n: int) -> np.ndarray:
+    rng = np.random.default_rng(7)
+    q = np.tile(model.qpos0, (n, 1))
+    for name, span in joints.items():
+        q[:, model.jnt_qposadr[model.joint(name).id]] += rng.uniform(-span, span, n)
+    return q
+
+
+def _texel(m: mujoco.MjModel) -> float:
+    """The shadow map's texel (m): MuJoCo's glOrtho spans ±extent·shadowclip onto a viewport of
+    shadowsize − 2 texels."""
+    return 2 * m.stat.extent * m.vis.map.shadowclip / (m.vis.quality.shadowsize - 2)
+
+
+def test_the_bipeds_shadow_texel_is_the_default_one() -> None:
+    """Half the width on half the map: the same texel (shadowclip is stored as float32: 1e-7)."""
+    model, default, _ = _models("biped")
+    assert_allclose(_texel(model), _texel(default), rtol=1e-7, err_msg="the biped's shadow texel (m)")
+
+
+@pytest.mark.parametrize("name", MODELS, ids=MODELS)
+def test_a_shadow_texel_is_at_most_half_a_pixel(name: str) -> None:
+    """At the automatic camera of a 640x480 video of the model at rest (the videos frame the motion,
+    which only widens the view), at least two texels fall on a pixel's width, so a shadow edge
+    keeps the pixel's sharpness."""
+    model, _, _ = _models(name)
+    cam = frame_camera(model, None, aspect=640 / 480)
+    pixel = 2 * cam.distance * np.tan(np.deg2rad(model.vis.global_.fovy) / 2) / 480  # m at the look-at point
+    assert _texel(model) <= pixel / 2, f"{name}: shadow texel {_texel(model):.3g} m, pixel {pixel:.3g} m"
+
+
+@pytest.mark.parametrize("name", MODELS, ids=MODELS)
+def test_frames_differ_from_the_default_drawing_only_at_a_few_pixels(name: str) -> None:
+    """Six random poses at the videos' 640x480. Measured here (Mesa llvmpipe): the report's video
+    frames of these models differ from the defaults' in about 2 (biped) and 10 (leg) pixels a frame,
+    at shadow edges, where a texel on the other side of a rounding flips a pixel; these random
+    poses in 2 to 8. The bound, 0.02 % (61 pixels a frame), leaves room for other drivers'
+    rounding; a clipped shadow (the leg's map over half the default width) changed 159 in one of
+    these frames."""
+    model, default, joints = _models(name)
+    q = _states(model, joints, 6)
+    frames = render_states(model, q, width=640, height=480)
+    assert frames.reshape(len(q), -1).std(axis=1).min() > 10, "a frame is blank: nothing compared"
+    changed = np.any(frames != render_states(default, q, width=640, height=480), axis=-1)
+    share = changed.reshape(len(q), -1).mean(axis=1)
+    assert share.max() <= 2e-4, f"the {name}'s drawing settings changed {share.max():.3%} of a frame's pixels"
+
+
+@pytest.mark.parametrize("name", MODELS, ids=MODELS)
+def test_the_drawing_settings_do_not_touch_the_physics(name: str) -> None:
+    """500 steps under the same constant ctrl from the same state give the same bits."""
+    model, default, joints = _models(name)
+    runs = []
+    for m in (model, default):
+        d = mujoco.MjData(m)
+        d.qpos[:] = _states(m, joints, 1)[0]
+        d.ctrl[:] = np.linspace(-0.5, 0.5, m.nu)
+        mujoco.mj_step(m, d, nstep=500)
+        runs.append(np.concatenate([d.qpos, d.qvel, d.qacc, [d.ncon]]))
+    assert_array_equal(runs[0], runs[1], err_msg=f"the {name}'s drawing settings changed the physics")
