@@ -19,7 +19,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from legval.models import model_path
+from legval.models import load_spec
 from legval.models.contact import ContactSettings
 from legval.theory.errors import InvalidParameterError, ModelError
 
@@ -115,7 +115,7 @@ def build_spec(params: Any, contact: ContactSettings | None = None,
     contact = ContactSettings() if contact is None else contact
     foot_radius = contact.foot_radius
     _check(params, foot_radius)
-    spec = mujoco.MjSpec.from_file(model_path("biped.xml"))
+    spec = load_spec("biped.xml")
     contact.apply(spec)
     spec.option.gravity = (0.0, 0.0, -params.g)
 

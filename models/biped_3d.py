@@ -24,7 +24,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from legval.models import model_path
+from legval.models import load_spec
 from legval.models.biped import set_legs
 from legval.models.contact import ContactSettings
 from legval.theory.errors import InvalidParameterError, ModelError
@@ -106,7 +106,7 @@ def build_spec(params: Any, contact: ContactSettings | None = None, *,
     contact = SPATIAL_CONTACT if contact is None else contact
     foot_radius = contact.foot_radius
     _check(params, foot_radius)
-    spec = mujoco.MjSpec.from_file(model_path("biped_3d.xml"))
+    spec = load_spec("biped_3d.xml")
     contact.apply(spec)
     spec.option.gravity = (0.0, 0.0, -params.g)
 

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from legval.models import model_path
+from legval.models import load_spec
 from legval.models.contact import ContactSettings, settings_from_spec
 from legval.theory.errors import InvalidParameterError, ModelError
 from legval.theory.static_force import LegParams, inverse_kinematics, knee_position
@@ -41,7 +41,7 @@ DYNAMIC_MASS = 0.5
 FOOT_MASS = 0.05
 
 def _chosen() -> ContactSettings:
-    spec = mujoco.MjSpec.from_file(model_path("two_link_leg.xml"))
+    spec = load_spec("two_link_leg.xml")
     return settings_from_spec(spec, "chosen", "foot", True, float(spec.geom("foot").size[0]))
 
 
@@ -163,7 +163,7 @@ def build(params: LegParams, x: float, gamma: int,
     pose = static_pose(params, x, gamma)
     if s.foot_radius >= 0.5 * params.l2:
         raise ModelError(f"foot radius {s.foot_radius} m must be < l2/2 = {params.l2 / 2} m")
-    spec = mujoco.MjSpec.from_file(model_path("two_link_leg.xml"))
+    spec = load_spec("two_link_leg.xml")
     _apply_settings(spec, s)
     d = params.delta
     spec.body("plane_frame").quat = [math.cos(d / 2), math.sin(d / 2), 0.0, 0.0]

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import contextlib
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -450,28 +450,52 @@ class Threshold:
     runs: int
 
 
+#: the simulation :func:`find_threshold` runs: (params, x, gamma, M1, M2, settings) -> StaticResult,
+#: raising SimulationDivergedError or ModelError for a run that diverges or cannot start
+StaticSimulator = Callable[[LegParams, float, int, float, float, ContactSettings], StaticResult]
+
+
+def _simulate_unrecorded(params: LegParams, x: float, gamma: int, M1: float, M2: float,
+                         settings: ContactSettings) -> StaticResult:
+    return simulate_static(params, x, gamma, M1, M2, settings=settings, with_provenance=False)
+
+
 def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSettings | str = "chosen",
-                   *, rel_tol: float = 1e-4, span: float = 0.01, lam_min: float = 0.25) -> Threshold:
+                   *, rel_tol: float = 1e-4, span: float = 0.01, lam_min: float = 0.25,
+                   simulate: StaticSimulator | None = None) -> Threshold:
     """Bisect the sim's stick/slip threshold λ on :func:`torques_on_path` to ``rel_tol`` in λ.
 
     The bracket starts at 1 ± ``span``; a lower end that slips is moved down geometrically (not
     below ``lam_min``: the threshold is then undetermined, NaN), an upper end that sticks up (to
-    2 at most). A diverged run, or torques whose rigid N ≤ 0, count as not holding.
+    2 at most). A diverged run, or torques whose rigid N ≤ 0, count as not holding. Each torque
+    pair is simulated once: a λ whose torques equal those of an earlier run (the optimum's, at
+    λ = 1 on a friction edge) reuses that run, which a simulation with the same inputs would
+    repeat to the bit.
+
+    Args:
+        simulate: the simulation of one torque pair (default: :func:`simulate_static` without
+            provenance). A caller that has already run some of the same cases (e.g. the optimum)
+            may pass a function that returns those results instead of running them again; it
+            must return what :func:`simulate_static` would.
     """
     opt = max_friction(params, x, gamma)
+    s = resolve_settings(settings)
+    run_one = _simulate_unrecorded if simulate is None else simulate
     nan = math.nan
-    cache: dict[float, StaticResult | None] = {}
+    runs: dict[tuple[float, float], StaticResult | None] = {}  # by torque pair (N·m, N·m)
+    tried: set[float] = set()  # the λ evaluated
 
     def sim(M1: float, M2: float) -> StaticResult | None:
-        try:
-            return simulate_static(params, x, gamma, M1, M2, settings=settings, with_provenance=False)
-        except (SimulationDivergedError, ModelError):  # diverged, or torques that lift the foot (N ≤ 0)
-            return None
+        if (M1, M2) not in runs:
+            try:
+                runs[(M1, M2)] = run_one(params, x, gamma, M1, M2, s)
+            except (SimulationDivergedError, ModelError):  # diverged, or torques that lift the foot (N ≤ 0)
+                runs[(M1, M2)] = None
+        return runs[(M1, M2)]
 
     def holds(lam: float) -> bool:
-        if lam not in cache:
-            cache[lam] = sim(*torques_on_path(params, x, gamma, lam))
-        r = cache[lam]
+        tried.add(lam)
+        r = sim(*torques_on_path(params, x, gamma, lam))
         return r is not None and r.sticks
 
     r_opt = sim(float(opt.M1), float(opt.M2))
@@ -490,9 +514,10 @@ def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSet
         while hi - lo > rel_tol:
             mid = 0.5 * (lo + hi)
             lo, hi = (mid, hi) if holds(mid) else (lo, mid)
-    stick = [r for r in cache.values() if r is not None and r.sticks]
+    path_torques = {torques_on_path(params, x, gamma, lam) for lam in tried}
+    stick = [r for m, r in runs.items() if m in path_torques and r is not None and r.sticks]
     F_sus = max((r.F for r in stick), default=nan)
     F_thr = float(contact_force(params, x, gamma, *torques_on_path(params, x, gamma, 1.0))[0])
     return Threshold(**base, lam_stick=lo if found else nan, lam_slip=hi if found else nan,
                      F_sustained=F_sus if found else nan, F_threshold_rigid=F_thr,
-                     ratio=F_sus / F_thr if found else nan, runs=len(cache) + 1)
+                     ratio=F_sus / F_thr if found else nan, runs=len(tried) + 1)

@@ -62,6 +62,8 @@ def record_budget() -> int:
 
 def is_real(value: object) -> bool:
     """True for a real number that is not a bool (Python or numpy; finite or not)."""
+    if type(value) is float or type(value) is int:  # the common case without the ABC checks; a bool is not
+        return True
     return isinstance(value, numbers.Real) and not isinstance(value, bool | np.bool_)
 
 

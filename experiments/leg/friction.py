@@ -29,8 +29,10 @@ import numpy as np
 from legval.experiments.common.progress import parallel_map
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
 from legval.experiments.common.rows import Status, row_dict
+from legval.models.contact import ContactSettings
 from legval.models.leg import resolve_settings
 from legval.sim.static import (
+    StaticResult,
     Threshold,
     find_threshold,
     quiet_mujoco_warnings,
@@ -189,16 +191,44 @@ class ThresholdRow:
         return {"curve": self.curve, "settings": self.settings, **to_jsonable(self.threshold)}
 
 
-def _agreement_row(curve: Curve, x: float, settings: str) -> AgreementRow:
+class StaticRuns:
+    """The section's static runs, each made once: the optimum of a threshold case is also an
+    agreement row (the threshold positions are agreement positions), and a run with the same
+    inputs repeats to the bit, so its result (or its failure) is kept and reused.
+
+    Safe for the section's worker threads: two threads that start the same run at once both run
+    it and store equal results.
+    """
+
+    def __init__(self) -> None:
+        self._done: dict[tuple[Any, ...], StaticResult | Exception] = {}
+
+    def __call__(self, params: LegParams, x: float, gamma: int, M1: float, M2: float,
+                 settings: ContactSettings) -> StaticResult:
+        """:func:`simulate_static` without provenance (see :data:`legval.sim.static.StaticSimulator`)."""
+        key = (params, float(x), int(gamma), float(M1), float(M2), settings)
+        if key not in self._done:
+            try:
+                self._done[key] = simulate_static(params, x, gamma, M1, M2, settings=settings,
+                                                  with_provenance=False)
+            except (SimulationDivergedError, ModelError) as exc:  # diverged, or no pre-load reaches N*
+                self._done[key] = exc.with_traceback(None)  # keeps no frames (models, data) alive
+        r = self._done[key]
+        if isinstance(r, Exception):
+            raise r
+        return r
+
+
+def _agreement_row(curve: Curve, x: float, settings: str, runs: StaticRuns | None = None) -> AgreementRow:
     p = curve.params
+    runs = StaticRuns() if runs is None else runs
     opt = max_friction(p, x, curve.gamma)
     F_star, N_star = float(opt.F), float(opt.N)
     case = {"curve": curve.label, "settings": settings, "x": float(x), "gamma": curve.gamma,
             "regime": opt.regime[()].name, "params": p, "M1": float(opt.M1), "M2": float(opt.M2),
             "F_star": F_star, "N_star": N_star}
     try:
-        r = simulate_static(p, x, curve.gamma, float(opt.M1), float(opt.M2), settings=settings,
-                            with_provenance=False)
+        r = runs(p, x, curve.gamma, float(opt.M1), float(opt.M2), resolve_settings(settings))
     except (SimulationDivergedError, ModelError) as exc:  # diverged, or no pre-load reaches N*
         nan = math.nan
         status = Status.DIVERGED if isinstance(exc, SimulationDivergedError) else Status.NO_STATIC_START
@@ -254,16 +284,18 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
         raise InvalidParameterError(f"--curves {select!r} matches none of the curves")
     cases = [(c, float(x)) for c in cs for x in foot_positions(c.params, c.gamma, points)]
     names = ["chosen", "default"] if with_default else ["chosen"]
+    runs = StaticRuns()
     rows: list[AgreementRow] = []
     for name in names:
-        rows += _pmap(lambda cx, name=name: _agreement_row(cx[0], cx[1], name), cases,
+        rows += _pmap(lambda cx, name=name: _agreement_row(cx[0], cx[1], name, runs), cases,
                       f"agreement ({name} settings)", quiet, threads)
     n_thr = threshold_points or (5 if full else 3)
     thr_cases = [(c, float(x)) for c in cs for x in _threshold_positions(c, points, n_thr)]
     thresholds: list[ThresholdRow] = []
     for name in names:
-        res = _pmap(lambda cx, name=name: find_threshold(cx[0].params, cx[1], cx[0].gamma, name), thr_cases,
-                    f"threshold ({name} settings)", quiet, threads)
+        res = _pmap(lambda cx, name=name: find_threshold(cx[0].params, cx[1], cx[0].gamma, name,
+                                                         simulate=runs),
+                    thr_cases, f"threshold ({name} settings)", quiet, threads)
         thresholds += [ThresholdRow(c.label, name, r) for (c, _), r in zip(thr_cases, res, strict=True)]
     summary = _summarize(rows, thresholds, names)
     return {"summary": summary, "agreement": rows, "thresholds": thresholds,

@@ -189,7 +189,7 @@ def test_failed_case_row_splits_status_and_message(exc, status, text, monkeypatc
         raise exc
 
     monkeypatch.setattr(friction, "simulate_static", fail)
-    row = friction._agreement_row(Curve("heavy", HEAVY, 1), -0.042, "default")
+    row = friction._agreement_row(Curve("heavy", HEAVY, 1), -0.042, "default", friction.StaticRuns())
     assert row.status is status and row.message == str(exc)
     assert row.status_text == text and row.to_dict()["status"] == text, "the CSV/JSON text as before"
     assert not row.sticks and math.isnan(row.F_sim) and math.isnan(row.rel_err_N)
@@ -201,6 +201,57 @@ def test_failed_case_row_splits_status_and_message(exc, status, text, monkeypatc
         3, 2 * (status is Status.DIVERGED), 2 * (status is Status.NO_STATIC_START), 1), "counted by enum"
     assert s["max_abs_rel_err_F"] == 0.5 and s["max_abs_rel_err_N"] == 0.25, "over the ok rows only"
     assert s["threshold_cases"] == s["threshold_undetermined"] == 1 and math.isnan(s["min_lam_stick"])
+
+
+#: (id, x, gamma) on FIG2's friction edges: at x = 0.05 the path's λ = 1 torques equal the optimum's
+#: to the bit, at x = -0.085 they differ from it in the last bits (both measured)
+REUSE_CASES = [("lambda1-is-optimum", 0.05, 1), ("lambda1-off-by-ulps", -0.085, 1)]
+
+
+@pytest.mark.parametrize(("name", "x", "gamma"), REUSE_CASES, ids=[c[0] for c in REUSE_CASES])
+def test_threshold_runs_each_torque_pair_once_and_equals_the_plain_search(name, x, gamma) -> None:
+    # the bisection's first midpoint is λ = 1; where its torques are the optimum's to the bit, the
+    # optimum's run is reused, not repeated. The result must equal the search with the default
+    # simulation exactly (a repeated MuJoCo run with the same inputs gives the same bits), the
+    # count of evaluated λ (runs) included
+    calls: list[tuple[float, float]] = []
+
+    def counting(p, x_, g, M1, M2, settings):
+        calls.append((M1, M2))
+        return simulate_static(p, x_, g, M1, M2, settings=settings, with_provenance=False)
+
+    th = find_threshold(FIG2, x, gamma, simulate=counting)
+    opt = max_friction(FIG2, x, gamma)
+    same = (float(opt.M1), float(opt.M2)) == torques_on_path(FIG2, x, gamma, 1.0)
+    assert same is (name == "lambda1-is-optimum"), "the case is what its id says"
+    assert len(calls) == len(set(calls)), f"{name}: a torque pair was simulated twice"
+    assert len(calls) == th.runs - same, f"{name}: a run per λ tried and the optimum, less one reused"
+    assert calls[0] == (float(opt.M1), float(opt.M2)), "the optimum is the first run"
+    assert th == find_threshold(FIG2, x, gamma), "same threshold with the default simulation"
+
+
+def test_section_runs_are_made_once_and_failures_replayed(monkeypatch: pytest.MonkeyPatch) -> None:
+    made: list[float] = []
+    real = friction.simulate_static
+
+    def counted(p, x, gamma, M1, M2, **kw):
+        made.append(x)
+        if x > 0:
+            raise ModelError("no pre-load reaches N*")
+        return real(p, x, gamma, M1, M2, **kw)
+
+    monkeypatch.setattr(friction, "simulate_static", counted)
+    runs = friction.StaticRuns()
+    curve = Curve("heavy", HEAVY, 1)
+    first = friction._agreement_row(curve, -0.042, "chosen", runs)
+    again = friction._agreement_row(curve, -0.042, "chosen", runs)
+    assert first == again and first.status is Status.OK and made == [-0.042], "an equal run is reused"
+    for _ in range(2):
+        failed = friction._agreement_row(curve, 0.042, "chosen", runs)
+        assert failed.status is Status.NO_STATIC_START and failed.message == "no pre-load reaches N*"
+    assert made == [-0.042, 0.042], "a failed run is not retried"
+    other = friction._agreement_row(curve, -0.042, "default", runs)
+    assert made == [-0.042, 0.042, -0.042] and other.settings == "default", "other settings are another run"
 
 
 def _nan_threshold() -> static_sim.Threshold:
