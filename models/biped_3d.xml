@@ -37,6 +37,19 @@
 <mujoco model="biped_3d">
   <compiler angle="radian" autolimits="true"/>
 
+  <!-- drawing only (no physics): the directional light "sun" follows the centre of mass
+       (mode="trackcom"), so its shadow map, which covers +-(extent x shadowclip) about the light
+       with shadowsize - 2 texels, need cover only the walker: 1022/4094 of MuJoCo's default width
+       (+-2.5 m about the body, whose shadows fall straight down within its legs' reach) on a
+       1024 map instead of the default 4096 keeps the default's texel, 4.9 mm, fills a sixteenth
+       of the texels per frame and leaves the far floor out of the map, which drew specks of
+       shadow acne there. The report's frames of the spatial walk are drawn in half the time
+       (tests/models/test_drawing.py, docs/performance.md) -->
+  <visual>
+    <quality shadowsize="1024"/>
+    <map shadowclip="0.24963361"/>
+  </visual>
+
   <!-- timestep in s; impratio (dimensionless) -->
   <option timestep="0.0001" integrator="implicitfast" cone="elliptic" impratio="100"
           tolerance="1e-12" iterations="100" gravity="0 0 -9.81">
@@ -57,7 +70,7 @@
   </default>
 
   <worldbody>
-    <light name="sun" pos="0 0 3" dir="0 0 -1" directional="true"/>
+    <light name="sun" pos="0 0 3" dir="0 0 -1" directional="true" mode="trackcom"/>
     <camera name="oblique" pos="2.5 -2.5 1.2" xyaxes="0.707 0.707 0 -0.2 0.2 0.96" mode="trackcom"/>
     <!-- the floor Z = 0, normal +z; half-sizes (m) -->
     <geom name="floor" class="contact" type="plane" pos="0 0 0" size="50 5 0.01" rgba="0.6 0.6 0.55 1"/>

@@ -1,12 +1,14 @@
-"""The drawing settings of models/biped.xml and models/two_link_leg.xml against MuJoCo's defaults:
-the same physics to the bit, shadow texels finer than a pixel, and frames that differ only in a
-few shadow-edge pixels.
+"""The drawing settings of models/biped.xml, models/two_link_leg.xml and models/biped_3d.xml
+against MuJoCo's defaults: the same physics to the bit, shadow texels finer than a pixel (or the
+default's), and frames that differ only in a few shadow-edge pixels (and, for the spatial walker,
+in the default's specks of shadow acne on the far floor).
 
 The settings: the floor's render grid (a plane's third size: the spacing of the quads it is
 drawn with; collisions treat a plane as infinite) at 0.03 m (biped) and 0.02 m (leg) instead of
 0.01 m, and the directional light's shadow map at 2048² texels instead of 4096² (the biped's over
-2046/4094 of the default width, which keeps the default texel). docs/performance.md has the
-times per frame.
+2046/4094 of the default width, which keeps the default texel); the spatial walker's light
+follows its centre of mass with a 1024² map over 1022/4094 of the default width (the default
+texel again). docs/performance.md has the times per frame.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import mujoco
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose, assert_array_equal
+from scipy import ndimage
 
 from legval.models import model_path
 from legval.sim.render import frame_camera, render_states
@@ -24,7 +27,11 @@ MODELS = {
     "biped": ("biped.xml", "floor", {"body_y": 0.05, "body_z": 0.02, "theta": 0.4, "hip1": 0.5,
                                      "hip2": 0.5, "knee1": 0.03, "knee2": 0.03}),
     "leg": ("two_link_leg.xml", "plane", {"hip": 1.2, "knee": 1.5}),
+    "spatial": ("biped_3d.xml", "floor", {"hip1_x": 0.3, "hip1_y": 0.3, "hip2_x": 0.3, "hip2_y": 0.3,
+                                          "knee1": 0.05, "knee2": 0.05}),
 }
+#: the models whose floor grid and shadow map were both changed
+PLANAR = ["biped", "leg"]
 
 
 def _models(name: str) -> tuple[mujoco.MjModel, mujoco.MjModel, dict[str, float]]:
@@ -32,10 +39,10 @@ def _models(name: str) -> tuple[mujoco.MjModel, mujoco.MjModel, dict[str, float]
     file, plane, joints = MODELS[name]
     model = mujoco.MjModel.from_xml_path(model_path(file))
     default = mujoco.MjModel.from_xml_path(model_path(file))
-    default.geom_size[default.geom(plane).id][2] = 0.01  # m: what both MJCFs had before
+    default.geom_size[default.geom(plane).id][2] = 0.01  # m: what the MJCFs had before
     default.vis.quality.shadowsize, default.vis.map.shadowclip = 4096, 1.0  # MuJoCo's defaults
-    assert model.geom_size[model.geom(plane).id][2] > 0.01 and model.vis.quality.shadowsize < 4096, \
-        "the MJCF draws with the default settings: nothing is tested"
+    default.light_mode[:] = mujoco.mjtCamLight.mjCAMLIGHT_FIXED
+    assert model.vis.quality.shadowsize < 4096, "the MJCF draws with the default settings: nothing is tested"
     return model, default, joints
 
 
@@ -53,13 +60,15 @@ def _texel(m: mujoco.MjModel) -> float:
     return 2 * m.stat.extent * m.vis.map.shadowclip / (m.vis.quality.shadowsize - 2)
 
 
-def test_the_bipeds_shadow_texel_is_the_default_one() -> None:
-    """Half the width on half the map: the same texel (shadowclip is stored as float32: 1e-7)."""
-    model, default, _ = _models("biped")
-    assert_allclose(_texel(model), _texel(default), rtol=1e-7, err_msg="the biped's shadow texel (m)")
+@pytest.mark.parametrize("name", ["biped", "spatial"])
+def test_the_shadow_texel_is_the_default_one(name: str) -> None:
+    """Half (a quarter of) the width on half (a quarter of) the map: the same texel (shadowclip is
+    stored as float32: 1e-7)."""
+    model, default, _ = _models(name)
+    assert_allclose(_texel(model), _texel(default), rtol=1e-7, err_msg=f"the {name}'s shadow texel (m)")
 
 
-@pytest.mark.parametrize("name", MODELS, ids=MODELS)
+@pytest.mark.parametrize("name", PLANAR, ids=PLANAR)
 def test_a_shadow_texel_is_at_most_half_a_pixel(name: str) -> None:
     """At the automatic camera of a 640x480 video of the model at rest (the videos frame the motion,
     which only widens the view), at least two texels fall on a pixel's width, so a shadow edge
@@ -70,7 +79,7 @@ def test_a_shadow_texel_is_at_most_half_a_pixel(name: str) -> None:
     assert _texel(model) <= pixel / 2, f"{name}: shadow texel {_texel(model):.3g} m, pixel {pixel:.3g} m"
 
 
-@pytest.mark.parametrize("name", MODELS, ids=MODELS)
+@pytest.mark.parametrize("name", PLANAR, ids=PLANAR)
 def test_frames_differ_from_the_default_drawing_only_at_a_few_pixels(name: str) -> None:
     """Six random poses at the videos' 640x480. Measured here (Mesa llvmpipe): the report's video
     frames of these models differ from the defaults' in about 2 (biped) and 10 (leg) pixels a frame,
@@ -99,3 +108,48 @@ def test_the_drawing_settings_do_not_touch_the_physics(name: str) -> None:
         mujoco.mj_step(m, d, nstep=500)
         runs.append(np.concatenate([d.qpos, d.qvel, d.qacc, [d.ncon]]))
     assert_array_equal(runs[0], runs[1], err_msg=f"the {name}'s drawing settings changed the physics")
+
+
+def _spatial_camera(model: mujoco.MjModel) -> mujoco.MjvCamera:
+    """The spatial walk's video camera (experiments.biped.video.spatial_video)."""
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+    cam.trackbodyid = model.body("torso").id
+    cam.distance, cam.azimuth, cam.elevation = 2.2, -120.0, -15.0
+    return cam
+
+
+def test_the_spatial_walkers_frames_keep_its_shadows_and_lose_only_specks() -> None:
+    """Six random poses of the walker up to 6 m along its walk from the origin (beyond the tracked
+    map's ±2.5 m: a light that did not follow would lose the shadows there), drawn by the video's
+    camera at 640x480. Shadowed pixels are those darker than in the same frame drawn without
+    shadows. (a) The walker's own shadow (the largest connected shadowed patch; 276-428 pixels in
+    the default drawing of these poses) keeps at least 90 % of its default size (measured 97-107 %).
+    (b) The pixels the new drawing shadows and the default's does not: on the report's 88 frames
+    36 a frame on average, 62 at most, in these poses 12-41, at shadow edges (the map's texels move
+    with the body instead of sitting at fixed points of the floor); bound 0.04 % (123), twice the
+    largest. (c) What the default shadows and the new drawing does not is the default's shadow acne
+    on the far floor: specks of at most 64 connected pixels on the report's frames, 32 here; bound
+    100, a third of the walker's shadow."""
+    model, default, joints = _models("spatial")
+    q = _states(model, joints, 6)
+    q[:, 0] += np.linspace(-6.0, 6.0, len(q))  # m: the free joint's x, along the walk
+    frames, old = (render_states(m, q, width=640, height=480, camera=_spatial_camera(m)).astype(int)
+                   for m in (model, default))
+    plain = mujoco.MjModel.from_xml_path(model_path("biped_3d.xml"))
+    plain.light_castshadow[:] = 0
+    lit = render_states(plain, q, width=640, height=480, camera=_spatial_camera(plain)).astype(int)
+    new_shadow, old_shadow = (f.sum(-1) < lit.sum(-1) for f in (frames, old))
+
+    def largest(mask: np.ndarray) -> int:
+        labels, n = ndimage.label(mask)
+        return int(np.bincount(labels.ravel())[1:].max()) if n else 0
+
+    for k in range(len(q)):
+        own, own_default = largest(new_shadow[k]), largest(old_shadow[k])
+        assert own_default > 200, f"pose {k}: the default drawing shows no shadow of the walker"
+        assert own >= 0.9 * own_default, f"pose {k}: the walker's shadow {own} px against {own_default}"
+        added = int((new_shadow[k] & ~old_shadow[k]).sum())
+        assert added <= 123, f"pose {k}: the new drawing shadows {added} pixels the default leaves lit"
+        lost = largest(old_shadow[k] & ~new_shadow[k])
+        assert lost <= 100, f"pose {k}: a shadow of {lost} connected pixels is gone, not a speck"
