@@ -95,7 +95,8 @@ def test_solve_2x2_is_numpy_solve() -> None:
 
     Both are LU with partial pivoting; on the pinned numpy they agree bit for bit (measured on
     23,000 systems). The assertion allows what any backward-stable solve may differ by,
-    a few ulp times the condition number: rtol 1e-12 for condition numbers below 1e3.
+    a few ulp times the condition number, normwise: |x − y| ≤ 1e-12 |y| for condition numbers
+    below 1e3 (OpenBLAS picks its kernels by CPU, so another host may round differently).
     """
     rng = np.random.default_rng(7)
     checked = 0
@@ -104,9 +105,9 @@ def test_solve_2x2_is_numpy_solve() -> None:
         b = rng.normal(size=2)
         if np.linalg.cond(a) > 1e3:
             continue
-        x = solve_2x2(a[0, 0], a[0, 1], a[1, 0], a[1, 1], b[0], b[1])
-        assert_allclose(x, np.linalg.solve(a, b), rtol=1e-12, atol=0,
-                        err_msg=f"scalar solve vs numpy.linalg.solve for A={a.tolist()}, b={b.tolist()}")
+        x, y = np.array(solve_2x2(a[0, 0], a[0, 1], a[1, 0], a[1, 1], b[0], b[1])), np.linalg.solve(a, b)
+        assert np.linalg.norm(x - y) <= 1e-12 * np.linalg.norm(y), (
+            f"scalar {x.tolist()} vs numpy.linalg.solve {y.tolist()} for A={a.tolist()}, b={b.tolist()}")
         checked += 1
     assert checked > 1000, "the random systems must mostly be well conditioned for this check"
 
@@ -123,11 +124,14 @@ def test_solve_2x2_refuses_a_singular_matrix_as_numpy_does(a: tuple[tuple[float,
 def test_solve_3x3_is_numpy_solve() -> None:
     """The spatial servo's scalar 3×3 solve against numpy.linalg.solve (LAPACK dgesv).
 
-    On the pinned numpy they agree bit for bit (measured on 100,000 systems, among them
-    near-singular ones and ones with equal pivot candidates, and on every step of two spatial
-    walks). The assertion allows what any backward-stable solve may differ by: rtol 1e-12 for
-    condition numbers below 1e3. Rounded entries make equal pivot candidates, so the first-of-equals
-    pivot choice is exercised too.
+    On the pinned numpy they agreed bit for bit on the host first measured (100,000 systems, among
+    them near-singular ones and ones with equal pivot candidates, and every step of two spatial
+    walks). OpenBLAS picks its kernels by CPU: on an AVX-512 host 11,285 of 16,946 of these
+    solutions differed from numpy's in the last bits, by at most 2.4e-14 of the solution's norm,
+    and one small component by 4.5e-12 of itself. The assertion is what backward stability bounds
+    for condition numbers below 1e3, normwise: |x − y| ≤ 1e-12 |y| (cond · n · eps ≈ 7e-13).
+    Rounded entries make equal pivot candidates, so the first-of-equals pivot choice is exercised
+    too.
     """
     rng = np.random.default_rng(11)
     checked = 0
@@ -138,8 +142,9 @@ def test_solve_3x3_is_numpy_solve() -> None:
         b = rng.normal(size=3)
         if np.linalg.cond(a) > 1e3:
             continue
-        assert_allclose(solve_3x3(a, b), np.linalg.solve(a, b), rtol=1e-12, atol=0,
-                        err_msg=f"scalar solve vs numpy.linalg.solve for A={a.tolist()}, b={b.tolist()}")
+        x, y = np.array(solve_3x3(a, b)), np.linalg.solve(a, b)
+        assert np.linalg.norm(x - y) <= 1e-12 * np.linalg.norm(y), (
+            f"scalar {x.tolist()} vs numpy.linalg.solve {y.tolist()} for A={a.tolist()}, b={b.tolist()}")
         checked += 1
     assert checked > 1500, "the random systems must mostly be well conditioned for this check"
 

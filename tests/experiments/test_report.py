@@ -24,6 +24,7 @@ import socket
 import subprocess
 import tempfile
 import time
+import urllib.error
 import urllib.request
 from collections.abc import Iterator
 from pathlib import Path
@@ -89,6 +90,10 @@ return {
 """
 
 
+class ChromedriverError(RuntimeError):
+    """An error answer of chromedriver, with the message it sent."""
+
+
 class Browser:
     """A headless Chromium session behind chromedriver (W3C WebDriver over HTTP)."""
 
@@ -112,13 +117,17 @@ class Browser:
         caps = {"browserName": "chrome", "goog:chromeOptions": {
             "binary": shutil.which("chromium"), "args": [*CHROME_ARGS, f"--user-data-dir={self.profile}"]}}
         self.sid = self._call("POST", "/session", {"capabilities": {"alwaysMatch": caps}})["sessionId"]
+        self.page: Path | None = None  # the page last loaded
 
     def _call(self, method: str, path: str, body: dict | None = None):
         req = urllib.request.Request(f"http://127.0.0.1:{self.port}{path}", method=method,
                                      data=None if body is None else json.dumps(body).encode(),
                                      headers={"Content-Type": "application/json"})
-        with urllib.request.urlopen(req, timeout=60) as r:
-            return json.loads(r.read())["value"]
+        try:
+            with urllib.request.urlopen(req, timeout=60) as r:
+                return json.loads(r.read())["value"]
+        except urllib.error.HTTPError as exc:  # chromedriver's own words, not only "500"
+            raise ChromedriverError(f"{method} {path}: HTTP {exc.code}: {exc.read()[:600]!r}") from exc
 
     def open(self, path: Path) -> dict:
         """Load a local page, wait for its media; return what every <img>/<video>/<a> resolved to."""
@@ -129,6 +138,7 @@ class Browser:
     def load(self, path: Path) -> None:
         """Load a local page (nothing forced to load)."""
         self._call("POST", f"/session/{self.sid}/url", {"url": path.resolve().as_uri()})
+        self.page = path
 
     def run(self, script: str) -> dict:
         return self._call("POST", f"/session/{self.sid}/execute/sync", {"script": script, "args": []})
@@ -138,7 +148,23 @@ class Browser:
         return base64.b64decode(self._call("GET", f"/session/{self.sid}/screenshot"))
 
     def screenshot_of(self, css: str) -> bytes:
-        """PNG of the first element matching ``css``, scrolled into view."""
+        """PNG of the first element matching ``css``, scrolled into view.
+
+        Chromium 156 on the 2-core machine sometimes stops answering an element screenshot
+        ("Timed out receiving message from renderer: 10.000"), and stays so for the page: then the
+        page is loaded again and the screenshot retaken, up to three times in all.
+        """
+        for attempt in range(3):
+            try:
+                return self._element_png(css)
+            except ChromedriverError as exc:
+                if attempt == 2 or "timeout" not in str(exc) or self.page is None:
+                    raise
+                self.load(self.page)
+                time.sleep(1.0)
+        raise AssertionError("unreachable")
+
+    def _element_png(self, css: str) -> bytes:
         el = self._call("POST", f"/session/{self.sid}/element", {"using": "css selector", "value": css})
         eid = next(iter(el.values()))
         sel = json.dumps(css)
