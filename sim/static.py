@@ -483,7 +483,7 @@ def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSet
     run_one = _simulate_unrecorded if simulate is None else simulate
     nan = math.nan
     runs: dict[tuple[float, float], StaticResult | None] = {}  # by torque pair (N·m, N·m)
-    tried: set[float] = set()  # the λ evaluated
+    tried: dict[float, tuple[float, float]] = {}  # the λ evaluated and their torques
 
     def sim(M1: float, M2: float) -> StaticResult | None:
         if (M1, M2) not in runs:
@@ -494,8 +494,9 @@ def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSet
         return runs[(M1, M2)]
 
     def holds(lam: float) -> bool:
-        tried.add(lam)
-        r = sim(*torques_on_path(params, x, gamma, lam))
+        if lam not in tried:
+            tried[lam] = torques_on_path(params, x, gamma, lam)
+        r = sim(*tried[lam])
         return r is not None and r.sticks
 
     r_opt = sim(float(opt.M1), float(opt.M2))
@@ -514,7 +515,7 @@ def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSet
         while hi - lo > rel_tol:
             mid = 0.5 * (lo + hi)
             lo, hi = (mid, hi) if holds(mid) else (lo, mid)
-    path_torques = {torques_on_path(params, x, gamma, lam) for lam in tried}
+    path_torques = set(tried.values())
     stick = [r for m, r in runs.items() if m in path_torques and r is not None and r.sticks]
     F_sus = max((r.F for r in stick), default=nan)
     F_thr = float(contact_force(params, x, gamma, *torques_on_path(params, x, gamma, 1.0))[0])
