@@ -37,15 +37,16 @@
   <compiler angle="radian" autolimits="true"/>
 
   <!-- drawing only (no physics): the directional light's shadow map covers +-(extent x shadowclip)
-       with shadowsize - 2 texels. 2046/4094 of MuJoCo's default width (+-0.87 m about the start
-       of the hip, where the shadows of a biped standing or walking in place fall) on a 2048 map
-       instead of the default 4096 keeps the default's texel, 0.85 mm, and fills a quarter of the
-       texels per frame: the report's frames of the biped are drawn in about half the time, with
-       about 2 pixels in 640x480 different from the default's, at shadow edges
-       (tests/models/test_drawing.py, docs/performance.md) -->
+       with shadowsize - 2 texels. 1534/4094 of MuJoCo's default width (+-0.65 m about the start
+       of the hip, where the shadows of a biped standing, walking in place or lying level at a
+       lift-off fall; +-0.43 m cut off the level body's) on a 1536 map instead of the default 4096
+       keeps the default's texel, 0.85 mm, and fills a seventh of the texels per frame: the
+       report's frames of the biped are drawn in about half the time, with a few pixels in 640x480
+       different from the default's, at shadow edges (tests/models/test_drawing.py,
+       docs/performance.md) -->
   <visual>
-    <quality shadowsize="2048"/>
-    <map shadowclip="0.49975574"/>
+    <quality shadowsize="1536"/>
+    <map shadowclip="0.37469468"/>
   </visual>
 
   <!-- timestep in s; impratio: friction-to-normal impedance ratio (dimensionless) -->

@@ -30,6 +30,7 @@ Every function takes the nondimensional (j, δ, h) of (1.1) (validated as in
 from __future__ import annotations
 
 import enum
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -157,10 +158,20 @@ def delta_p(j: float, h: float) -> float:
         δ_p (-): +inf for h ≤ (j − 4)/3 (θ_p = 0, p ≤ 0: no type 4°); for h ≥ j (θ_p = −π or no root,
         p ≥ 0 on (θ_v, 0) for every δ > 1) the lower end √(j² − h²)→0, returned as 0.0.
 
+    Memoized per process on (float(j), float(h)) (a pure function of them): the region plots of
+    ``legval walking`` ask :func:`control_type` on grids whose rows share h, and each call needs
+    this root.
+
     Raises:
         InvalidParameterError: bad j or h.
     """
     standing.Phi(0.0, j, 0.0, h)
+    return _delta_p(float(j), float(h))
+
+
+@functools.lru_cache(maxsize=4096)
+def _delta_p(j: float, h: float) -> float:
+    """:func:`delta_p` for j, h already checked."""
     if j > 4 and h <= (j - 4) / 3:
         return math.inf
     if h >= j:

@@ -24,6 +24,7 @@ The key (:func:`section_key`) holds:
 from __future__ import annotations
 
 import ast
+import functools
 import hashlib
 import importlib.util
 import json
@@ -61,6 +62,13 @@ def _imported_names(tree: ast.AST, packages: tuple[str, ...], here: str) -> set[
             names.add(base)
             names.update(f"{base}.{a.name}" for a in node.names)
     return {n for n in names if n.split(".")[0] in packages}
+
+
+@functools.lru_cache(maxsize=1024)
+def _source_imports(text: str, filename: str, packages: tuple[str, ...], here: str) -> frozenset[str]:
+    """:func:`_imported_names` of a module's source text, parsed once per process for each text (the
+    sections' closures share most modules; an edited file is parsed afresh)."""
+    return frozenset(_imported_names(ast.parse(text, filename), packages, here))
 
 
 def _origin(name: str, is_package: dict[str, bool]) -> Path | None:
@@ -110,8 +118,7 @@ def import_closure(module: str, packages: tuple[str, ...] = ("legval",)) -> dict
         seen[name] = path
         # a relative import counts from the module's package: a package's own name, a module's parent
         here = f"{name}.__init__" if path.name == "__init__.py" else name
-        tree = ast.parse(path.read_text(), str(path))
-        todo.extend(_imported_names(tree, packages, here))
+        todo.extend(_source_imports(path.read_text(), str(path), packages, here))
     return {name: path for name, path in sorted(seen.items()) if path != Path()}
 
 

@@ -49,7 +49,8 @@ def save(fig: Any, path: str | Path, dpi: float = DPI) -> Path:
     from PIL import Image
 
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
+    # an uncompressed intermediate PNG: the same pixels, without deflating them only to inflate them
+    fig.savefig(buf, format="png", dpi=dpi, pil_kwargs={"compress_level": 0})
     img = Image.open(io.BytesIO(buf.getvalue())).convert("RGB")
     img = img.quantize(colors=256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
     img.save(path, optimize=True)

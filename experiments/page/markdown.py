@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import html
 import re
-from functools import cache
+from functools import cache, lru_cache
 
 from legval.experiments.common.equations import PAPERS, parse_errata
 
@@ -42,9 +42,12 @@ def math_stars(text: str) -> str:
     return "".join(part if k % 2 else _escape_stars(part) for k, part in enumerate(parts))
 
 
+@lru_cache(maxsize=64)
 def to_html(text: str, shift: int = 1) -> str:
     """Markdown -> HTML; headings are moved down ``shift`` levels (a doc's ``#`` becomes ``<h2>``
-    when shift is 1) and the first heading is dropped (the page gives its own)."""
+    when shift is 1) and the first heading is dropped (the page gives its own). Memoized per
+    process (a pure function of its arguments): the report redraws its page, docs included, as
+    each section ends."""
     out = _md().render(math_stars(text))
     out = re.sub(r"<h1>.*?</h1>\n?", "", out, count=1)
 

@@ -167,6 +167,21 @@ def test_the_key_holds_what_can_change_the_results(fake_sections: Path) -> None:
     assert "legval.models/biped.xml" in cache.source_digests(["legval.models.biped"])
 
 
+def test_an_edited_import_changes_the_closure_in_the_same_process(fake_sections: Path) -> None:
+    """The closure parses each source text once per process: an edit that adds an import (the
+    report process keys its sections once per run, a test process many times) must still reach
+    the closure."""
+    for name in [m for m in sys.modules if m.split(".")[0] == "fakesections"]:
+        del sys.modules[name]  # an earlier test's package of that name lies in another folder
+    packages = ("legval", "fakesections")
+    before = cache.import_closure("fakesections.one", packages)
+    assert "fakesections.helper" in before and "fakesections.only_two" not in before
+    (fake_sections / "one.py").write_text(_SECTION + "\nfrom fakesections import only_two  # noqa\n")
+    assert "fakesections.only_two" in cache.import_closure("fakesections.one", packages)
+    (fake_sections / "one.py").write_text(_SECTION)
+    assert cache.import_closure("fakesections.one", packages) == before
+
+
 def test_cache_changed_parts_names_the_modules() -> None:
     old = {"argv": ["a"], "sources": {"m.x": "1", "m.y": "2"}, "versions": {"mujoco": "1"}}
     new = {"argv": ["a"], "sources": {"m.x": "1", "m.y": "3", "m.z": "4"}, "versions": {"mujoco": "2"}}

@@ -5,8 +5,9 @@ in the default's specks of shadow acne on the far floor).
 
 The settings: the floor's render grid (a plane's third size: the spacing of the quads it is
 drawn with; collisions treat a plane as infinite) at 0.03 m (biped) and 0.02 m (leg) instead of
-0.01 m, and the directional light's shadow map at 2048² texels instead of 4096² (the biped's over
-2046/4094 of the default width, which keeps the default texel); the spatial walker's light
+0.01 m, and the directional light's shadow map smaller than the default 4096² texels (the leg's
+2048² over the default width; the biped's 1536² over 1534/4094 of it, which keeps the default
+texel and still holds the shadow of the body laid flat at a lift-off); the spatial walker's light
 follows its centre of mass with a 1024² map over 1022/4094 of the default width (the default
 texel again). docs/performance.md has the times per frame.
 """
@@ -94,6 +95,26 @@ def test_frames_differ_from_the_default_drawing_only_at_a_few_pixels(name: str) 
     changed = np.any(frames != render_states(default, q, width=640, height=480), axis=-1)
     share = changed.reshape(len(q), -1).mean(axis=1)
     assert share.max() <= 2e-4, f"the {name}'s drawing settings changed {share.max():.3%} of a frame's pixels"
+
+
+def test_the_bipeds_map_holds_the_shadow_of_its_body_laid_flat() -> None:
+    """The standing video's lift-off starts at θ = −π/2: the body lies level, reaching farthest from
+    the hip, with the legs as in the stand. Six such poses (θ in [−1.9, −1.2] rad) at 640x480 differ
+    from the default drawing in 1 to 10 pixels (measured here); a 1024² map over half this width,
+    the same texel, cut off the body's shadow there and changed 552 to 627. The bound is the other
+    frames' 0.02 % (61 pixels)."""
+    model, default, _ = _models("biped")
+    key = model.key_qpos[model.key("stand").id]
+    i = {n: model.jnt_qposadr[model.joint(n).id] for n in ("theta", "hip1", "hip2")}
+    rng = np.random.default_rng(3)
+    q = np.tile(key, (6, 1))
+    q[:, i["theta"]] = rng.uniform(-1.9, -1.2, len(q))
+    for hip in ("hip1", "hip2"):  # each leg at its absolute angle in the stand, ±0.1 rad
+        q[:, i[hip]] = key[i["theta"]] + key[i[hip]] - q[:, i["theta"]] + rng.uniform(-0.1, 0.1, len(q))
+    frames = render_states(model, q, width=640, height=480)
+    changed = np.any(frames != render_states(default, q, width=640, height=480), axis=-1)
+    worst = int(changed.reshape(len(q), -1).sum(axis=1).max())
+    assert worst <= 61, f"the biped's map changed {worst} pixels of a lift-off frame: its shadow is cut off"
 
 
 @pytest.mark.parametrize("name", MODELS, ids=MODELS)

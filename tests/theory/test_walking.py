@@ -294,6 +294,18 @@ def test_delta_p_solves_5_5(j, h):
     assert standing.critical_points(j, dp * (1 + 1e-6), h)[-1] > walking.theta_p(j, h)
 
 
+def test_delta_p_is_one_value_for_equal_arguments_and_checks_each_call():
+    """δ_p is memoized on float(j), float(h): an int, a float and a numpy float of one value give
+    the same bits (the root itself is checked above), and a bad argument raises even after a valid
+    call with the other one."""
+    values = {walking.delta_p(j, h) for j, h in [(6, 2), (6.0, 2.0), (np.float64(6), np.float64(2)),
+                                                 (6.0, 2)]}
+    assert len(values) == 1, values
+    for j, h in [(0.5, 2.0), (6.0, -1.0), (6.0, math.nan), (math.inf, 2.0)]:
+        with pytest.raises(InvalidParameterError):
+            walking.delta_p(j, h)
+
+
 def numeric_type(j, delta, h):
     """Type from the definitions: δ ≤ 1 → 1; else the sign of the sympy Lie derivative Δ on κ
     (θ' > 0 branch) over (θ_v, 0) ∩ (−π, 0), where κ exists: all negative → 2, a sign change → 3,
