@@ -75,9 +75,11 @@
     <camera name="side" pos="3 0 0.6" xyaxes="0 1 0 0 0 1" mode="fixed"/>
     <!-- the floor Z = 0, normal +z. size: half-extents 3 m x 3 m as drawn (the plane itself is
          infinite), then the spacing of the grid it is drawn with (m), which only drawing uses:
-         0.03 m draws a quarter of the quads of MuJoCo's finest grid (what 0.01 gives: 3/198 m)
-         and a frame in about 0.73 of the time (tests/models/test_drawing.py) -->
-    <geom name="floor" class="contact" type="plane" pos="0 0 0" size="3 3 0.03" rgba="0.6 0.6 0.55 1"/>
+         0.25 m draws 24 x 24 quads where MuJoCo's finest grid (what 0.01 gives) draws 396 x 396;
+         the floor's light is the same on every quad, and the report's 305 frames of the biped
+         came out identical to those at 0.03 m, pixel for pixel, in about 0.7 of the time
+         (tests/models/test_drawing.py, docs/performance.md) -->
+    <geom name="floor" class="contact" type="plane" pos="0 0 0" size="3 3 0.25" rgba="0.6 0.6 0.55 1"/>
     <site name="S_nominal" pos="0 0.1 0" size="0.008" rgba="1 0 0 1"/>
 
     <!-- the body; its frame origin is the hip point O = (0, H) = (0, 0.8) m -->

@@ -4,10 +4,11 @@ default's), and frames that differ only in a few shadow-edge pixels (and, for th
 in the default's specks of shadow acne on the far floor).
 
 The settings: the floor's render grid (a plane's third size: the spacing of the quads it is
-drawn with; collisions treat a plane as infinite) at 0.03 m (biped) and 0.02 m (leg) instead of
-0.01 m, and the directional light's shadow map smaller than the default 4096² texels (the leg's
-2048² over the default width; the biped's 1536² over 1534/4094 of it, which keeps the default
-texel and still holds the shadow of the body laid flat at a lift-off); the spatial walker's light
+drawn with; collisions treat a plane as infinite) at 0.25 m (biped) and 0.1 m (leg) instead of
+0.01 m (a flat floor under a directional light is lit alike on every quad), and the directional
+light's shadow map smaller than the default 4096² texels (the leg's 2048² over the default width;
+the biped's 1536² over 1534/4094 of it, which keeps the default texel and still holds the shadow
+of the body laid flat at a lift-off); the spatial walker's light
 follows its centre of mass with a 1024² map over 1022/4094 of the default width (the default
 texel again). docs/performance.md has the times per frame.
 """
@@ -83,11 +84,11 @@ def test_a_shadow_texel_is_at_most_half_a_pixel(name: str) -> None:
 @pytest.mark.parametrize("name", PLANAR, ids=PLANAR)
 def test_frames_differ_from_the_default_drawing_only_at_a_few_pixels(name: str) -> None:
     """Six random poses at the videos' 640x480. Measured here (Mesa llvmpipe): the report's video
-    frames of these models differ from the defaults' in about 2 (biped) and 10 (leg) pixels a frame,
-    at shadow edges, where a texel on the other side of a rounding flips a pixel; these random
-    poses in 2 to 8. The bound, 0.02 % (61 pixels a frame), leaves room for other drivers'
-    rounding; a clipped shadow (the leg's map over half the default width) changed 159 in one of
-    these frames."""
+    frames of these models differ from the defaults' in about 4 (biped: 305 frames, at most 9) and
+    10 (leg: 103 frames, at most 24) pixels a frame, at shadow edges, where a texel on the other
+    side of a rounding flips a pixel; these random poses in 2 to 8. The bound, 0.02 % (61 pixels a
+    frame), leaves room for other drivers' rounding; a clipped shadow (the leg's map over half the
+    default width) changed 159 in one of these frames."""
     model, default, joints = _models(name)
     q = _states(model, joints, 6)
     frames = render_states(model, q, width=640, height=480)
