@@ -98,6 +98,11 @@ class Browser:
     """A headless Chromium session behind chromedriver (W3C WebDriver over HTTP)."""
 
     def __init__(self) -> None:
+        self._start()
+
+    def _start(self) -> None:
+        """Start chromedriver and a Chromium session on a fresh profile."""
+        self.sid = None
         with socket.socket() as s:
             s.bind(("127.0.0.1", 0))
             self.port = s.getsockname()[1]
@@ -151,16 +156,26 @@ class Browser:
         """PNG of the first element matching ``css``, scrolled into view.
 
         Chromium 156 on the 2-core machine sometimes stops answering an element screenshot
-        ("Timed out receiving message from renderer: 10.000"), and stays so for the page: then the
-        page is loaded again and the screenshot retaken, up to three times in all.
+        ("Timed out receiving message from renderer: 10.000"), and may stay so for the page or for
+        the whole browser (in a CI run the reloaded page timed out twice more): then the page is
+        loaded again, next in a new browser (a fresh chromedriver, Chromium and profile), and the
+        screenshot retaken, up to four times in all. What the screenshot must show is checked by
+        the tests, not here.
         """
-        for attempt in range(3):
+        for attempt in range(4):
             try:
                 return self._element_png(css)
             except ChromedriverError as exc:
-                if attempt == 2 or "timeout" not in str(exc) or self.page is None:
+                page = self.page
+                if attempt == 3 or "timeout" not in str(exc) or page is None:
                     raise
-                self.load(self.page)
+                if attempt >= 1:
+                    try:
+                        self.close()
+                    except (ChromedriverError, OSError):  # the stuck session may not close cleanly
+                        pass
+                    self._start()
+                self.load(page)
                 time.sleep(1.0)
         raise AssertionError("unreachable")
 
