@@ -81,6 +81,14 @@ def test_a_shadow_texel_is_at_most_half_a_pixel(name: str) -> None:
     assert _texel(model) <= pixel / 2, f"{name}: shadow texel {_texel(model):.3g} m, pixel {pixel:.3g} m"
 
 
+def _changed_pixels(model: mujoco.MjModel, default: mujoco.MjModel, q: np.ndarray) -> np.ndarray:
+    """Per state, the pixels of a 640x480 frame that the default drawing colours otherwise."""
+    frames = render_states(model, q, width=640, height=480)
+    assert frames.reshape(len(q), -1).std(axis=1).min() > 10, "a frame is blank: nothing compared"
+    changed = np.any(frames != render_states(default, q, width=640, height=480), axis=-1)
+    return changed.reshape(len(q), -1).sum(axis=1)
+
+
 @pytest.mark.parametrize("name", PLANAR, ids=PLANAR)
 def test_frames_differ_from_the_default_drawing_only_at_a_few_pixels(name: str) -> None:
     """Six random poses at the videos' 640x480. Measured here (Mesa llvmpipe): the report's video
@@ -90,11 +98,7 @@ def test_frames_differ_from_the_default_drawing_only_at_a_few_pixels(name: str) 
     frame), leaves room for other drivers' rounding; a clipped shadow (the leg's map over half the
     default width) changed 159 in one of these frames."""
     model, default, joints = _models(name)
-    q = _states(model, joints, 6)
-    frames = render_states(model, q, width=640, height=480)
-    assert frames.reshape(len(q), -1).std(axis=1).min() > 10, "a frame is blank: nothing compared"
-    changed = np.any(frames != render_states(default, q, width=640, height=480), axis=-1)
-    share = changed.reshape(len(q), -1).mean(axis=1)
+    share = _changed_pixels(model, default, _states(model, joints, 6)) / (640 * 480)
     assert share.max() <= 2e-4, f"the {name}'s drawing settings changed {share.max():.3%} of a frame's pixels"
 
 
@@ -112,9 +116,7 @@ def test_the_bipeds_map_holds_the_shadow_of_its_body_laid_flat() -> None:
     q[:, i["theta"]] = rng.uniform(-1.9, -1.2, len(q))
     for hip in ("hip1", "hip2"):  # each leg at its absolute angle in the stand, ±0.1 rad
         q[:, i[hip]] = key[i["theta"]] + key[i[hip]] - q[:, i["theta"]] + rng.uniform(-0.1, 0.1, len(q))
-    frames = render_states(model, q, width=640, height=480)
-    changed = np.any(frames != render_states(default, q, width=640, height=480), axis=-1)
-    worst = int(changed.reshape(len(q), -1).sum(axis=1).max())
+    worst = int(_changed_pixels(model, default, q).max())
     assert worst <= 61, f"the biped's map changed {worst} pixels of a lift-off frame: its shadow is cut off"
 
 
