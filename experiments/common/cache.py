@@ -47,11 +47,14 @@ NEUTRAL_OPTIONS = ("--quiet",)
 PATH_OPTIONS = ("--out", "--video")
 
 
-def _imported_names(tree: ast.AST, packages: tuple[str, ...], here: str) -> set[str]:
-    """Absolute module names imported anywhere in ``tree`` that lie in one of ``packages``; for
-    ``from a.b import c`` both ``a.b`` and ``a.b.c`` (the latter kept only if it is a module)."""
+@functools.lru_cache(maxsize=1024)
+def _imported_names(text: str, filename: str, packages: tuple[str, ...], here: str) -> frozenset[str]:
+    """Absolute module names imported anywhere in the module source ``text`` that lie in one of
+    ``packages``; for ``from a.b import c`` both ``a.b`` and ``a.b.c`` (the latter kept only if it
+    is a module). Memoized per process on the text: the sections' closures share most modules, and
+    an edited file is parsed afresh."""
     names: set[str] = set()
-    for node in ast.walk(tree):
+    for node in ast.walk(ast.parse(text, filename)):
         if isinstance(node, ast.Import):
             names.update(a.name for a in node.names)
         elif isinstance(node, ast.ImportFrom):
@@ -61,14 +64,7 @@ def _imported_names(tree: ast.AST, packages: tuple[str, ...], here: str) -> set[
                 base = ".".join([*parts, base] if base else parts)
             names.add(base)
             names.update(f"{base}.{a.name}" for a in node.names)
-    return {n for n in names if n.split(".")[0] in packages}
-
-
-@functools.lru_cache(maxsize=1024)
-def _source_imports(text: str, filename: str, packages: tuple[str, ...], here: str) -> frozenset[str]:
-    """:func:`_imported_names` of a module's source text, parsed once per process for each text (the
-    sections' closures share most modules; an edited file is parsed afresh)."""
-    return frozenset(_imported_names(ast.parse(text, filename), packages, here))
+    return frozenset(n for n in names if n.split(".")[0] in packages)
 
 
 def _origin(name: str, is_package: dict[str, bool]) -> Path | None:
@@ -118,7 +114,7 @@ def import_closure(module: str, packages: tuple[str, ...] = ("legval",)) -> dict
         seen[name] = path
         # a relative import counts from the module's package: a package's own name, a module's parent
         here = f"{name}.__init__" if path.name == "__init__.py" else name
-        todo.extend(_source_imports(path.read_text(), str(path), packages, here))
+        todo.extend(_imported_names(path.read_text(), str(path), packages, here))
     return {name: path for name, path in sorted(seen.items()) if path != Path()}
 
 
