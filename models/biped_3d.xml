@@ -72,8 +72,15 @@
   <worldbody>
     <light name="sun" pos="0 0 3" dir="0 0 -1" directional="true" mode="trackcom"/>
     <camera name="oblique" pos="2.5 -2.5 1.2" xyaxes="0.707 0.707 0 -0.2 0.2 0.96" mode="trackcom"/>
-    <!-- the floor Z = 0, normal +z; half-sizes (m) -->
-    <geom name="floor" class="contact" type="plane" pos="0 0 0" size="50 5 0.01" rgba="0.6 0.6 0.55 1"/>
+    <!-- the floor Z = 0, normal +z; half-sizes (m), then the spacing of the grid of quads it is
+         drawn with (m), which only drawing uses: 0.25 m draws fewer quads across the floor than
+         0.01 m, which asks for MuJoCo's finest grid (along it the grid stays at MuJoCo's limit of
+         lines either way). The floor's light is the same on every quad; of the report's 88 frames
+         of the spatial walk 3 differ from those at 0.01 m, in one pixel each. Before the renderer
+         left planes out of the shadow map (sim.render.planes_out_of_shadow_map), a coarser grid
+         drew a streak of shadow acne near the horizon (tests/models/test_drawing.py,
+         docs/performance.md) -->
+    <geom name="floor" class="contact" type="plane" pos="0 0 0" size="50 5 0.25" rgba="0.6 0.6 0.55 1"/>
     <site name="S_nominal" pos="0 0.2 0" size="0.008" rgba="1 0 0 1"/>
 
     <!-- the body; its frame origin is the hip point O = (0, 0, H) = (0, 0, 0.4) m -->

@@ -37,7 +37,8 @@ from legval.theory.errors import InvalidParameterError
 
 __all__ = [
     "Arrow", "FrictionCone", "Overlay", "VideoRecorder", "add_video_argument", "ensure_egl",
-    "frame_camera", "frame_indices", "read_video", "render_states", "video_options", "write_video",
+    "frame_camera", "frame_indices", "planes_out_of_shadow_map", "read_video", "render_states",
+    "video_options", "write_video",
 ]
 
 _ORANGE = (1.0, 0.55, 0.0, 1.0)
@@ -165,6 +166,30 @@ def _decorate(model: mujoco.MjModel, scene: mujoco.MjvScene, ov: Overlay) -> Non
         g = scene.geoms[i]
         if g.objtype == mujoco.mjtObj.mjOBJ_GEOM and g.objid in ids:
             g.rgba[:] = ov.highlight_rgba
+
+
+def planes_out_of_shadow_map(scene: mujoco.MjvScene) -> int:
+    """Leave the scene's planes out of the shadow maps of the next ``mjr_render``; return how many.
+
+    MuJoCo collides a plane as a half-space: whatever touches it stays on its front side, so a
+    plane has nothing behind it to shadow. Drawn into a shadow map it can only shadow itself,
+    which the depth offset of ``mjr_render`` is meant to prevent and does not always (specks and
+    streaks of "shadow acne" on a floor seen at a grazing angle, and along the edges of a body
+    in front of them), while filling every texel of the map. ``mjr_render`` draws no geom of the
+    decor category into a shadow map and treats it as any other geom otherwise (it still receives
+    shadows), so the planes are marked as decor after ``mjv_updateScene``, which sets the
+    categories anew each frame. On the report's videos (Mesa llvmpipe, 640x480): the leg's, the
+    standing and the walking biped's frames are the same pixel for pixel, the spatial walk's
+    lose specks of acne (docs/performance.md).
+    """
+    plane, decor = mujoco.mjtGeom.mjGEOM_PLANE, mujoco.mjtCatBit.mjCAT_DECOR
+    n = 0
+    for i in range(scene.ngeom):
+        g = scene.geoms[i]
+        if g.type == plane:
+            g.category = decor
+            n += 1
+    return n
 
 
 def _geom_id(model: mujoco.MjModel, g: int | str) -> int:
@@ -308,6 +333,7 @@ class _Frames:
         self.renderer.update_scene(data, camera=self.camera)
         if overlay is not None:
             _decorate(self.model, self.renderer.scene, overlay)
+        planes_out_of_shadow_map(self.renderer.scene)
         frame = self.renderer.render()
         return draw_text(frame, overlay.text) if overlay is not None else frame
 

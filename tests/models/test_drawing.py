@@ -4,13 +4,17 @@ default's), and frames that differ only in a few shadow-edge pixels (and, for th
 in the default's specks of shadow acne on the far floor).
 
 The settings: the floor's render grid (a plane's third size: the spacing of the quads it is
-drawn with; collisions treat a plane as infinite) at 0.25 m (biped) and 0.1 m (leg) instead of
-0.01 m (a flat floor under a directional light is lit alike on every quad), and the directional
+drawn with; collisions treat a plane as infinite) at 0.25 m (biped, spatial walker) and 0.1 m
+(leg) instead of 0.01 m (a flat floor under a directional light is lit alike on every quad), and
+the directional
 light's shadow map smaller than the default 4096² texels (the leg's 2048² over the default width;
 the biped's 1536² over 1534/4094 of it, which keeps the default texel and still holds the shadow
 of the body laid flat at a lift-off); the spatial walker's light
 follows its centre of mass with a 1024² map over 1022/4094 of the default width (the default
 texel again). docs/performance.md has the times per frame.
+
+The renderer (sim.render) also leaves planes out of the shadow maps: the last tests check that
+this only ever takes shadow away, in specks.
 """
 
 from __future__ import annotations
@@ -22,7 +26,7 @@ from numpy.testing import assert_allclose, assert_array_equal
 from scipy import ndimage
 
 from legval.models import model_path
-from legval.sim.render import frame_camera, render_states
+from legval.sim.render import frame_camera, planes_out_of_shadow_map, render_states
 
 #: (MJCF file, plane geom, joints set per state and the half-range of their values (rad or m))
 MODELS = {
@@ -32,7 +36,7 @@ MODELS = {
     "spatial": ("biped_3d.xml", "floor", {"hip1_x": 0.3, "hip1_y": 0.3, "hip2_x": 0.3, "hip2_y": 0.3,
                                           "knee1": 0.05, "knee2": 0.05}),
 }
-#: the models whose floor grid and shadow map were both changed
+#: the planar models (the spatial walker's frames have their own test)
 PLANAR = ["biped", "leg"]
 
 
@@ -153,8 +157,11 @@ def test_the_spatial_walkers_frames_keep_its_shadows_and_lose_only_specks() -> N
     36 a frame on average, 62 at most, in these poses 12-41, at shadow edges (the map's texels move
     with the body instead of sitting at fixed points of the floor); bound 0.04 % (123), twice the
     largest. (c) What the default shadows and the new drawing does not is the default's shadow acne
-    on the far floor: specks of at most 64 connected pixels on the report's frames, 32 here; bound
-    100, a third of the walker's shadow."""
+    on the far floor: specks of at most 64 connected pixels on the report's frames. Since the
+    renderer leaves the floor out of both maps there is no acne left to lose, and what is lost
+    is shadow-edge pixels, at most 5 connected here (the walker's own shadow 282-457 pixels, the
+    default's 276-428, added 12-40); bound 100, a third of the walker's shadow. The report-frame
+    figures were measured before the floor was left out of the maps."""
     model, default, joints = _models("spatial")
     q = _states(model, joints, 6)
     q[:, 0] += np.linspace(-6.0, 6.0, len(q))  # m: the free joint's x, along the walk
@@ -177,3 +184,61 @@ def test_the_spatial_walkers_frames_keep_its_shadows_and_lose_only_specks() -> N
         assert added <= 123, f"pose {k}: the new drawing shadows {added} pixels the default leaves lit"
         lost = largest(old_shadow[k] & ~new_shadow[k])
         assert lost <= 100, f"pose {k}: a shadow of {lost} connected pixels is gone, not a speck"
+
+
+def _frames_with_planes(model: mujoco.MjModel, q: np.ndarray, camera: mujoco.MjvCamera,
+                        in_map: bool) -> np.ndarray:
+    """640x480 frames of the states ``q`` with the planes drawn into the shadow map (MuJoCo's own
+    drawing) or left out of it (:func:`planes_out_of_shadow_map`, as sim.render draws)."""
+    renderer = mujoco.Renderer(model, 480, 640)
+    data = mujoco.MjData(model)
+    frames = []
+    try:
+        for row in q:
+            data.qpos[:] = row
+            mujoco.mj_forward(model, data)
+            renderer.update_scene(data, camera=camera)
+            if not in_map:
+                assert planes_out_of_shadow_map(renderer.scene) == 1, "the model's one plane was not found"
+            frames.append(renderer.render())
+    finally:
+        renderer.close()
+    return np.stack(frames).astype(int)
+
+
+@pytest.mark.parametrize("drawing", ["mjcf", "default"])
+@pytest.mark.parametrize("name", MODELS, ids=MODELS)
+def test_leaving_the_planes_out_of_the_shadow_map_only_takes_away_specks_of_shadow(
+        name: str, drawing: str) -> None:
+    """Six random poses per model, with the MJCF's drawing settings and MuJoCo's defaults, drawn
+    with the planes in the shadow map and out of it. A plane has nothing behind it to shadow, so
+    (a) no pixel gets darker without it (summed over the channels), and (b) what gets lighter is
+    the plane's self-shadowing ("acne"), in specks: measured here, none on the biped, one pixel
+    in one leg pose, 1-2 on the spatial walker, and on the spatial walker's default drawing (its
+    far floor in a 4096² map over ±10 m) 223-550 pixels a frame, in specks of at most 32
+    connected pixels. The bound on a speck, 64, is a fifth of the smallest shadow of a body in
+    these frames (the spatial walker's, 276 pixels); (c) with the MJCF's settings at most 61
+    pixels a frame (0.02 %, the other drawing tests' bound) change; (d) the spatial walker's
+    default drawing loses at least 100 pixels of acne a frame: the plane really is out of the
+    map."""
+    model, default, joints = _models(name)
+    m = model if drawing == "mjcf" else default
+    q = _states(m, joints, 6)
+    if name == "spatial":
+        q[:, 0] += np.linspace(-6.0, 6.0, len(q))  # m: along the walk, as the test above
+        camera = _spatial_camera(m)
+    else:
+        camera = frame_camera(m, q, aspect=640 / 480)
+    with_planes, without = (_frames_with_planes(m, q, camera, in_map) for in_map in (True, False))
+    assert with_planes.reshape(len(q), -1).std(axis=1).min() > 10, "a frame is blank: nothing compared"
+    darker = (without.sum(-1) < with_planes.sum(-1)).sum()
+    assert darker == 0, f"{name} ({drawing}): {darker} pixels darker without the planes in the shadow map"
+    changed = np.any(with_planes != without, axis=-1)
+    for k in range(len(q)):
+        labels, n = ndimage.label(changed[k])
+        speck = int(np.bincount(labels.ravel())[1:].max()) if n else 0
+        assert speck <= 64, f"{name} ({drawing}), pose {k}: {speck} connected pixels lost their shadow"
+        if drawing == "mjcf":
+            assert changed[k].sum() <= 61, f"{name}, pose {k}: {changed[k].sum()} pixels changed"
+        elif name == "spatial":
+            assert changed[k].sum() >= 100, f"pose {k}: the far floor's acne stayed ({changed[k].sum()} px)"
