@@ -42,6 +42,13 @@ from legval.theory.errors import (
 #: saturates at mu·N to ~1e-6 relative, so 1e-4 separates "at the cone" from "inside" robustly.
 SLIP_MARGIN = 1e-4
 
+#: what the experiments' tables write in their ``runner`` column for a run stepped one robot at a
+#: time with the servo solved at each step's own state: :func:`run` here, and the walking loop of
+#: :mod:`legval.sim.walking`. The batched runner :func:`legval.sim.biped_batch.run_batch` (K
+#: robots, the servo one step behind) makes no table row: docs/performance.md, "Why the batched
+#: servo runner does not make table rows".
+LOOP_RUNNER = "loop"
+
 
 def foot_forces(model: mujoco.MjModel, data: mujoco.MjData, geoms: tuple[int, ...]) -> np.ndarray:
     """Ground force on each of ``geoms`` in world coordinates (N), shape (len(geoms), 3); zero

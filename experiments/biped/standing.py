@@ -20,7 +20,13 @@ from legval.experiments.biped.cases import PARAMETER_SETS
 from legval.experiments.common.rows import Status, row_dict
 from legval.models.biped import FOOT_RADIUS
 from legval.models.contact import ContactSettings
-from legval.sim.biped import StandingResult, lower_equilibrium, predicted_forces, simulate_standing
+from legval.sim.biped import (
+    LOOP_RUNNER,
+    StandingResult,
+    lower_equilibrium,
+    predicted_forces,
+    simulate_standing,
+)
 from legval.sim.discretization import euler_trajectory, ode_trajectory, resolved_timestep, step_error
 from legval.theory import standing
 
@@ -216,6 +222,7 @@ class StandingRow:
     """
 
     kind: str                    # Case.kind
+    runner: str                  # what stepped the run: sim.biped.LOOP_RUNNER
     set: str                     # parameter-set name
     theta0_rad: float
     omega0_rad_s: float
@@ -347,8 +354,8 @@ def evaluate(case: Case) -> StandingRow:
     from legval.theory.errors import LegvalError
 
     j, delta, h = _jdh(case.params)
-    head: dict[str, Any] = {"kind": case.kind, "set": case.name, "theta0_rad": case.theta0,
-                            "omega0_rad_s": case.omega0, "mu": case.params.mu,
+    head: dict[str, Any] = {"kind": case.kind, "runner": LOOP_RUNNER, "set": case.name,
+                            "theta0_rad": case.theta0, "omega0_rad_s": case.omega0, "mu": case.params.mu,
                             "leg_mass_ratio": case.params.leg_mass_kg / case.params.M,
                             "leg_weight": case.leg_weight, "amplitude_rad": case.amplitude,
                             "j": j, "delta": delta, "h": h,
@@ -402,16 +409,17 @@ _CSV_FIELDS = {
                     "theta_err_over_amplitude", "theta_step_err_over_amplitude",
                     "theta_err_vs_euler_over_amplitude", "theta_step_err_at_named_dt", "Rz_err_max",
                     "Ry_err_max", "feedback_share", "hip_drift_m",
-                    "max_penetration_m", "foot_slide_m", "liftoff_time_s", "mujoco_warnings", "error"),
+                    "max_penetration_m", "foot_slide_m", "liftoff_time_s", "mujoco_warnings", "runner",
+                    "error"),
     "liftoff": ("set", "theta0_rad", "omega0_rad_s", "mu", "contact", "timestep_s", "solref_timeconst_s",
                 "status", "preloaded", "liftoff_theory_s", "liftoff_time_s", "liftoff_err_s",
                 "liftoff_tolerance_s", "separated", "slip_time_s", "Rz_err_max", "feedback_share",
-                "mujoco_warnings", "error"),
+                "mujoco_warnings", "runner", "error"),
     "slip": ("set", "theta0_rad", "omega0_rad_s", "mu", "contact", "status", "slip_theory_s", "slip_time_s",
-             "slip_err_s", "liftoff_time_s", "mujoco_warnings", "error"),
+             "slip_err_s", "liftoff_time_s", "mujoco_warnings", "runner", "error"),
     "legmass": ("set", "leg_mass_ratio", "leg_weight", "timestep_s", "status", "theta_err_over_amplitude",
                 "theta_err_vs_euler_over_amplitude", "period_rel_err", "Rz_err_max", "Ry_err_max",
-                "feedback_share", "max_penetration_m", "foot_slide_m", "mujoco_warnings", "error"),
+                "feedback_share", "max_penetration_m", "foot_slide_m", "mujoco_warnings", "runner", "error"),
 }
 
 

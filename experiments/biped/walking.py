@@ -19,6 +19,7 @@ from legval.controllers.servo import ServoGains
 from legval.experiments.biped.cases import TYPE_SETS, si_params
 from legval.experiments.common.rows import Status, row_dict
 from legval.models.contact import ContactSettings
+from legval.sim.biped import LOOP_RUNNER
 from legval.sim.walking import simulate_walking
 from legval.theory import standing, walking
 
@@ -84,6 +85,7 @@ class WalkingRow:
     """A row of both tables: the case and its status; alone, a run refused or aborted with an error."""
 
     kind: str                    # Case.kind: "walk" or "outside"
+    runner: str                  # what stepped the run: sim.biped.LOOP_RUNNER
     type: str                    # controllability type "1".."4" (TYPE_SETS)
     j: float
     delta: float
@@ -147,7 +149,8 @@ def evaluate(case: Case) -> WalkingRow:
     params, omega0 = _case_params(case)
     j, delta, h = params.nondimensional()
     w0 = omega0 * params.time_scale
-    head: dict[str, Any] = {"kind": case.kind, "type": case.type_, "j": j, "delta": delta, "h": h,
+    head: dict[str, Any] = {"kind": case.kind, "runner": LOOP_RUNNER, "type": case.type_,
+                            "j": j, "delta": delta, "h": h,
                             "rho_m": params.rho, "mu": params.mu, "omega0_rad_s": omega0, "omega0_tau": w0,
                             "fraction": case.fraction, "regulated": case.regulate}
     try:
@@ -195,11 +198,11 @@ _FIELDS = {
               "status", "n_switches", "period_sim_s", "period_quadrature_s", "period_rel_err",
               "amplitude_sim_rad", "amplitude_quadrature_rad", "amplitude_rel_err", "switch_omega_drift",
               "switch_Rz_sim", "switch_Rz_theory", "c_drift", "max_offset_rad", "feedback_share",
-              "hip_drift_m", "fall_reason", "error"),
+              "hip_drift_m", "fall_reason", "runner", "error"),
     "outside": ("type", "j", "delta", "h", "rho_m", "mu", "fraction", "omega0_rad_s", "omega0_tau", "status",
                 "liftoff_theory_s", "liftoff_time_s", "liftoff_err_s", "liftoff_tolerance_s",
                 "liftoff_within_tolerance", "liftoff_theta_theory_rad", "fall_theta_rad", "fall_reason",
-                "error"),
+                "runner", "error"),
 }
 
 

@@ -125,6 +125,13 @@ def _agreement_ok(r: Row) -> bool:
     return r["diverged"] == "0" and r["held"] == r["feet"] and _f(r["err_F"]) <= 1e-4
 
 
+#: which runner stepped the row's MuJoCo run ("loop": one robot, the servo solved at each step's
+#: own state; sim.biped.LOOP_RUNNER)
+RUNNER = text("runner", "runner")
+#: what a caption adds for a table with the :data:`RUNNER` column
+RUNNER_NOTE = ("; runner: what stepped the row's MuJoCo run (loop: one robot at a time, the servo solved at "
+               "each step's own state)")
+
 SPECS: dict[str, TableSpec] = {
     "friction/agreement.csv": TableSpec(
         "Simulated F, N under the optimal torques M1*, M2* against F*, N* (2.19)–(2.21), one line per "
@@ -154,7 +161,8 @@ SPECS: dict[str, TableSpec] = {
          col("Δt (ms)", "timestep_s", 1e3),
          col("θ error / amplitude (%)", "theta_err_over_amplitude", 100, 3),
          col("period sim (s)", "period_sim_s"), col("period (1.4) (s)", "period_quadrature_s"),
-         col("|ΔT|/T", "period_rel_err", digits=3), col("|ΔR_z| max (Mg)", "Rz_err_max", digits=3)),
+         col("|ΔT|/T", "period_rel_err", digits=3), col("|ΔR_z| max (Mg)", "Rz_err_max", digits=3),
+         RUNNER),
         lambda r: _contact_mark(r, lambda r: r["status"] == "ok" and _f(r["theta_err_over_amplitude"]) <= 0.01
                                 and not r.get("liftoff_time_s"))),
     "standing/liftoff.csv": TableSpec(
@@ -162,7 +170,8 @@ SPECS: dict[str, TableSpec] = {
         (text("set", "set"), col("θ₀ (rad)", "theta0_rad"), col("θ'₀ (rad/s)", "omega0_rad_s"),
          col("μ", "mu"), text("contact", "contact"), col("theory (ms)", "liftoff_theory_s", 1e3),
          col("sim (ms)", "liftoff_time_s", 1e3), col("error (ms)", "liftoff_err_s", 1e3, 3),
-         col("tolerance (ms)", "liftoff_tolerance_s", 1e3, 3), col("slip onset (ms)", "slip_time_s", 1e3)),
+         col("tolerance (ms)", "liftoff_tolerance_s", 1e3, 3), col("slip onset (ms)", "slip_time_s", 1e3),
+         RUNNER),
         lambda r: _contact_mark(r, lambda r: r["status"] == "ok" and r.get("liftoff_err_s", "") != ""
                                 and abs(_f(r["liftoff_err_s"])) <= _f(r["liftoff_tolerance_s"]))),
     "standing/slip.csv": TableSpec(
@@ -170,7 +179,7 @@ SPECS: dict[str, TableSpec] = {
         (text("set", "set"), col("θ₀ (rad)", "theta0_rad"), col("θ'₀ (rad/s)", "omega0_rad_s"),
          col("μ", "mu"), text("contact", "contact"), col("theory (ms)", "slip_theory_s", 1e3),
          col("sim (ms)", "slip_time_s", 1e3), col("error (ms)", "slip_err_s", 1e3, 3),
-         col("lift-off (ms)", "liftoff_time_s", 1e3)),
+         col("lift-off (ms)", "liftoff_time_s", 1e3), RUNNER),
         lambda r: _contact_mark(r, lambda r: r["status"] == "ok")),
     "standing/legmass.csv": TableSpec(
         "Leg mass: how far a leg of mass m (fraction of M, the theory's legs are massless) moves θ, "
@@ -180,7 +189,7 @@ SPECS: dict[str, TableSpec] = {
          col("Δt (ms)", "timestep_s", 1e3), col("θ error / amplitude "
                                                 "(%)", "theta_err_over_amplitude", 100, 3),
          col("ΔT/T", "period_rel_err", digits=3), col("|ΔR_z| max (Mg)", "Rz_err_max", digits=3),
-         col("|ΔR_y| max (Mg)", "Ry_err_max", digits=3), text("status", "status")),
+         col("|ΔR_y| max (Mg)", "Ry_err_max", digits=3), text("status", "status"), RUNNER),
         lambda r: "" if r["status"] == "ok" else "fail"),
     "walking/walks.csv": TableSpec(
         "Walking in place: support switched at θ = 0; the sim's period and amplitude against the "
@@ -188,14 +197,14 @@ SPECS: dict[str, TableSpec] = {
         (text("type", "type", lambda v: f"{v}°"), col("j", "j"), col("δ", "delta"), col("h", "h"),
          text("status", "status"), col("switches", "n_switches"), col("period sim (s)", "period_sim_s"),
          col("period theory (s)", "period_quadrature_s"), col("ΔT/T", "period_rel_err", digits=3),
-         col("amplitude sim (rad)", "amplitude_sim_rad")),
+         col("amplitude sim (rad)", "amplitude_sim_rad"), RUNNER),
         lambda r: "" if r["status"] == "walked" and abs(_f(r["period_rel_err"])) <= 5e-3 else "fail"),
     "walking/outside.csv": TableSpec(
         "Starts outside the region of controllability: the foot must lift off where R_z = 0",
         (text("type", "type", lambda v: f"{v}°"), col("j", "j"), col("δ", "delta"), col("h", "h"),
          col("μ", "mu"), text("status", "status"), col("lift-off theory (ms)", "liftoff_theory_s", 1e3),
          col("lift-off sim (ms)", "liftoff_time_s", 1e3), col("error (ms)", "liftoff_err_s", 1e3, 3),
-         text("in tolerance", "liftoff_within_tolerance", yes)),
+         text("in tolerance", "liftoff_within_tolerance", yes), RUNNER),
         lambda r: "" if r.get("liftoff_within_tolerance") == "True" else "fail"),
 }
 
@@ -219,6 +228,7 @@ def summarize(name: str, rows: list[list[str]]) -> Table | None:
         return None
     dicts = [dict(zip(rows[0], r, strict=False)) for r in rows[1:]]
     shown = spec.group(dicts) if spec.group else dicts
-    return Table(spec.caption, tuple(c.header for c in spec.columns),
+    caption = spec.caption + (RUNNER_NOTE if any(c is RUNNER for c in spec.columns) else "")
+    return Table(caption, tuple(c.header for c in spec.columns),
                  tuple(tuple(c.cell(r) for c in spec.columns) for r in shown),
                  tuple(spec.mark(r) for r in shown), len(dicts))

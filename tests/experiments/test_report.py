@@ -367,6 +367,61 @@ def test_quick_report_media_resolve_in_chromium(browser, page, quick_report):
 
 
 @pytest.mark.slow
+def test_the_servo_tables_say_which_runner_made_each_row(quick_report):
+    """The standing and walking sections' six tables each end in a runner column, one cell per
+    line, equal to the runner of the CSV row it shows (these tables show every CSV row), and the
+    caption says what the value means."""
+    import csv
+    from html.parser import HTMLParser
+
+    class Tables(HTMLParser):
+        def __init__(self) -> None:
+            super().__init__()
+            self.found: dict[str, dict] = {}
+            self.link = self.cell = None
+            self.caption = ""
+
+        def handle_starttag(self, tag, attrs):
+            a = dict(attrs)
+            if tag == "a" and self.cell == "caption" and a.get("href", "").endswith(".csv"):
+                self.link = a["href"]  # a table's caption links its CSV
+                self.found[self.link] = {"caption": self.caption, "rows": []}
+            elif tag == "figcaption":
+                self.caption, self.link = "", None
+                self.cell = "caption"
+            elif tag == "figure":
+                self.link = None
+            elif tag == "tr" and self.link:
+                self.found[self.link]["rows"].append([])
+            elif tag in ("td", "th") and self.link:
+                self.cell = "td"
+
+        def handle_endtag(self, tag):
+            if tag in ("figcaption", "td", "th"):
+                self.cell = None
+
+        def handle_data(self, data):
+            if self.cell == "caption":
+                self.caption += data
+            elif self.cell == "td" and self.link and self.found[self.link]["rows"]:
+                self.found[self.link]["rows"][-1].append(data)
+
+    parser = Tables()
+    parser.feed((quick_report / "index.html").read_text())
+    names = ("standing/oscillation.csv", "standing/liftoff.csv", "standing/slip.csv",
+             "standing/legmass.csv", "walking/walks.csv", "walking/outside.csv")
+    for name in names:
+        table = parser.found[name]
+        header, *lines = table["rows"]
+        assert "runner" in header, f"{name}: no runner column in {header}"
+        with open(quick_report / name, newline="") as fh:
+            runners = [r["runner"] for r in csv.DictReader(line for line in fh if not line.startswith("#"))]
+        assert [line[header.index("runner")] for line in lines] == runners, name
+        assert runners and set(runners) == {"loop"}, f"{name}: runners {set(runners)}"
+        assert "runner: what stepped the row" in table["caption"], f"{name}: {table['caption']!r}"
+
+
+@pytest.mark.slow
 def test_results_json_lists_every_section_run(quick_report):
     res = json.loads((quick_report / "results.json").read_text())
     assert [s["id"] for s in res["sections"]] == [sid for sid, _, _ in SECTIONS]

@@ -178,8 +178,9 @@ def test_rows_are_frozen_and_write_only_the_fields_they_hold() -> None:
     from legval.experiments.biped import standing as exp
 
     case = exp.liftoff_cases(False)[0]
-    head = {"kind": case.kind, "set": case.name, "theta0_rad": case.theta0, "omega0_rad_s": case.omega0,
-            "mu": case.params.mu, "leg_mass_ratio": 1e-3, "leg_weight": False, "amplitude_rad": math.nan,
+    head = {"kind": case.kind, "runner": "loop", "set": case.name, "theta0_rad": case.theta0,
+            "omega0_rad_s": case.omega0, "mu": case.params.mu, "leg_mass_ratio": 1e-3, "leg_weight": False,
+            "amplitude_rad": math.nan,
             "j": 1.0, "delta": 0.1, "h": 0.5, "portrait": "a", "contact": "chosen", "timestep_s": 1e-4,
             "integrator": "implicitfast", "cone": "elliptic", "impratio": 1.0, "solref_timeconst_s": 5e-4}
     failed = exp.StandingRow(**head, status=Status.FAILED, error="no step meets the budget")
@@ -242,6 +243,19 @@ def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:
     assert payload["provenance"]["contacts"]["chosen"]["timestep"] == 1e-4
     for name in ("oscillation.csv", "liftoff.csv", "theta_Rz.png", "phase_plane.png", "liftoff.png"):
         assert (tmp_path / name).stat().st_size > 0, name
+    # every row names its runner, and it is the loop: the lift-off row's time is that of
+    # simulate_standing (sim.biped.run) on the same case, to the bit
+    import csv
+
+    for name in ("oscillation.csv", "liftoff.csv"):
+        with open(tmp_path / name, newline="") as fh:
+            rows = csv.DictReader(line for line in fh if not line.startswith("#"))  # past the provenance
+            assert [r["runner"] for r in rows] == ["loop"], name
+    case = lift[0]
+    direct = exp.simulate_standing(case.params, case.theta0, case.omega0, case.duration,
+                                   contact=exp.case_contact(case), leg_weight=case.leg_weight)
+    (row,) = [r for r in payload["rows"] if r["kind"] == "liftoff"]
+    assert row["liftoff_time_s"] == direct.liftoff_time, "the lift-off row was not made by the loop"
     chosen = payload["summary"]["chosen"]
     # the agreement targets (these cases over 5 periods in the quick run: theta 0.07 %, R_z 2.7e-7 Mg;
     # lift-off -0.03 ms)

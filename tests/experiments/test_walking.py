@@ -185,7 +185,7 @@ def test_a_run_that_raised_is_a_bare_row_the_summary_counts():
     with pytest.raises(dataclasses.FrozenInstanceError):
         row.error = ""  # type: ignore[misc]
     assert set(row_dict(row)) == {f.name for f in dataclasses.fields(exp.WalkingRow)}
-    assert row_dict(row)["status"] == "error"
+    assert row_dict(row)["status"] == "error" and row.runner == "loop", "an error row still names its runner"
     summary = exp.summarize([row])
     assert summary["walks"] == 1 and summary["walked_without_fall"] == 0 and summary["min_switches"] == 0
     assert math.isnan(summary["max_abs_period_rel_err"]) and summary["period_within_0.5pct"] is False
