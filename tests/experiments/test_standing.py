@@ -180,9 +180,9 @@ def test_rows_are_frozen_and_write_only_the_fields_they_hold() -> None:
     case = exp.liftoff_cases(False)[0]
     head = {"kind": case.kind, "runner": "loop", "set": case.name, "theta0_rad": case.theta0,
             "omega0_rad_s": case.omega0, "mu": case.params.mu, "leg_mass_ratio": 1e-3, "leg_weight": False,
-            "amplitude_rad": math.nan,
-            "j": 1.0, "delta": 0.1, "h": 0.5, "portrait": "a", "contact": "chosen", "timestep_s": 1e-4,
-            "integrator": "implicitfast", "cone": "elliptic", "impratio": 1.0, "solref_timeconst_s": 5e-4}
+            "amplitude_rad": math.nan, "j": 1.0, "delta": 0.1, "h": 0.5, "portrait": "a", "contact": "chosen",
+            "timestep_s": 1e-4, "integrator": "implicitfast", "cone": "elliptic", "impratio": 1.0,
+            "solref_timeconst_s": 5e-4}
     failed = exp.StandingRow(**head, status=Status.FAILED, error="no step meets the budget")
     with pytest.raises(dataclasses.FrozenInstanceError):
         failed.status = Status.OK  # type: ignore[misc]

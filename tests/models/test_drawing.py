@@ -6,12 +6,11 @@ in the default's specks of shadow acne on the far floor).
 The settings: the floor's render grid (a plane's third size: the spacing of the quads it is
 drawn with; collisions treat a plane as infinite) at 0.25 m (biped, spatial walker) and 0.1 m
 (leg) instead of 0.01 m (a flat floor under a directional light is lit alike on every quad), and
-the directional
-light's shadow map smaller than the default 4096² texels (the leg's 2048² over the default width;
-the biped's 1536² over 1534/4094 of it, which keeps the default texel and still holds the shadow
-of the body laid flat at a lift-off); the spatial walker's light
-follows its centre of mass with a 1024² map over 1022/4094 of the default width (the default
-texel again). docs/performance.md has the times per frame.
+the directional light's shadow map smaller than the default 4096² texels (the leg's 2048² over the
+default width; the biped's 1536² over 1534/4094 of it, which keeps the default texel and still
+holds the shadow of the body laid flat at a lift-off); the spatial walker's light follows its
+centre of mass with a 1024² map over 1022/4094 of the default width (the default texel again).
+docs/performance.md has the times per frame.
 
 The renderer (sim.render) also leaves planes out of the shadow maps: the last tests check that
 this only ever takes shadow away, in specks.
@@ -138,6 +137,12 @@ def test_the_drawing_settings_do_not_touch_the_physics(name: str) -> None:
     assert_array_equal(runs[0], runs[1], err_msg=f"the {name}'s drawing settings changed the physics")
 
 
+def _largest_patch(mask: np.ndarray) -> int:
+    """Pixels in the largest connected patch of a frame's boolean ``mask`` (0 if none is set)."""
+    labels, n = ndimage.label(mask)
+    return int(np.bincount(labels.ravel())[1:].max()) if n else 0
+
+
 def _spatial_camera(model: mujoco.MjModel) -> mujoco.MjvCamera:
     """The spatial walk's video camera (experiments.biped.video.spatial_video)."""
     cam = mujoco.MjvCamera()
@@ -172,17 +177,13 @@ def test_the_spatial_walkers_frames_keep_its_shadows_and_lose_only_specks() -> N
     lit = render_states(plain, q, width=640, height=480, camera=_spatial_camera(plain)).astype(int)
     new_shadow, old_shadow = (f.sum(-1) < lit.sum(-1) for f in (frames, old))
 
-    def largest(mask: np.ndarray) -> int:
-        labels, n = ndimage.label(mask)
-        return int(np.bincount(labels.ravel())[1:].max()) if n else 0
-
     for k in range(len(q)):
-        own, own_default = largest(new_shadow[k]), largest(old_shadow[k])
+        own, own_default = _largest_patch(new_shadow[k]), _largest_patch(old_shadow[k])
         assert own_default > 200, f"pose {k}: the default drawing shows no shadow of the walker"
         assert own >= 0.9 * own_default, f"pose {k}: the walker's shadow {own} px against {own_default}"
         added = int((new_shadow[k] & ~old_shadow[k]).sum())
         assert added <= 123, f"pose {k}: the new drawing shadows {added} pixels the default leaves lit"
-        lost = largest(old_shadow[k] & ~new_shadow[k])
+        lost = _largest_patch(old_shadow[k] & ~new_shadow[k])
         assert lost <= 100, f"pose {k}: a shadow of {lost} connected pixels is gone, not a speck"
 
 
@@ -235,8 +236,7 @@ def test_leaving_the_planes_out_of_the_shadow_map_only_takes_away_specks_of_shad
     assert darker == 0, f"{name} ({drawing}): {darker} pixels darker without the planes in the shadow map"
     changed = np.any(with_planes != without, axis=-1)
     for k in range(len(q)):
-        labels, n = ndimage.label(changed[k])
-        speck = int(np.bincount(labels.ravel())[1:].max()) if n else 0
+        speck = _largest_patch(changed[k])
         assert speck <= 64, f"{name} ({drawing}), pose {k}: {speck} connected pixels lost their shadow"
         if drawing == "mjcf":
             assert changed[k].sum() <= 61, f"{name}, pose {k}: {changed[k].sum()} pixels changed"
