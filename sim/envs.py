@@ -72,8 +72,8 @@ from dm_control.rl import control
 from dm_env import specs
 
 from legval.theory import validate
-from legval.theory.errors import InvalidParameterError, SimulationDivergedError
-from legval.theory.static_force import LegParams, contact_force, max_friction
+from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
+from legval.theory.static_force import LegParams, contact_force
 
 Policy = Callable[[dm_env.TimeStep], np.ndarray]
 
@@ -131,7 +131,30 @@ def check_action(action: Any, spec: specs.BoundedArray) -> np.ndarray:
     return a
 
 
+#: the dm-control release made for each MuJoCo minor release: dm-control's generated bindings follow
+#: MuJoCo's structs, so an older dm-control fails inside them on a newer MuJoCo (1.0.52 on 4.2.0:
+#: ``'MjModel' object has no attribute 'efm0_L'``); dm-control states its own MuJoCo floor, not this
+DM_CONTROL_FOR_MUJOCO = {"4.0": "1.0.52", "4.1": "1.0.53", "4.2": "1.0.54"}
+
+
+def _release(version: str) -> tuple[int, ...]:
+    return tuple(int(p) for p in version.split(".")[:3] if p.isdigit())
+
+
+def check_dm_control(mujoco_version: str, dm_control_version: str) -> None:
+    """Raise :class:`~legval.theory.errors.ModelError` when ``dm_control_version`` predates the
+    dm-control made for ``mujoco_version`` (:data:`DM_CONTROL_FOR_MUJOCO`; a MuJoCo release it does not
+    list is not checked)."""
+    need = DM_CONTROL_FOR_MUJOCO.get(".".join(mujoco_version.split(".")[:2]))
+    if need is not None and _release(dm_control_version) < _release(need):
+        raise ModelError(f"dm-control {dm_control_version} does not match mujoco {mujoco_version}: its "
+                         f"bindings need dm-control >= {need} (pip install 'dm-control>={need}')")
+
+
 def _physics(model: mujoco.MjModel) -> Physics:
+    from importlib.metadata import version
+
+    check_dm_control(mujoco.__version__, version("dm_control"))
     return Physics.from_model(wrapper.MjModel(model))
 
 
@@ -179,7 +202,9 @@ class StaticLegTask(control.Task):
 
     Each episode starts from the exact static start of ``legval.sim.static.simulate_static``:
     the IK pose with the contact pre-loaded to the rigid normal force (1.20) of the
-    ``preload_torques`` (default the optimum M1*, M2* of Problem 2.1).
+    ``preload_torques`` (default the optimal torques of Problem 2.1 as every static run takes them,
+    :func:`legval.sim.static.held_optimum`: M1*, M2*, moved 1e-10 inside the friction cone on a friction
+    edge).
     """
 
     def __init__(self, params: LegParams, x: float, gamma: int,
@@ -190,8 +215,10 @@ class StaticLegTask(control.Task):
         self.pose = static_pose(params, x, gamma)  # validates the pose (typed errors)
         self.settings = resolve_settings(settings)
         if preload_torques is None:
-            opt = max_friction(params, x, gamma)
-            preload_torques = (float(opt.M1), float(opt.M2))
+            from legval.sim.static import held_optimum
+
+            held = held_optimum(params, x, gamma)
+            preload_torques = (float(held.M1), float(held.M2))
         self.preload_torques = tuple(validate.real(f"preload_torques[{i}]", v, unit="N·m")
                                      for i, v in enumerate(preload_torques))
         self._force = np.zeros(2)
@@ -277,10 +304,14 @@ def static_leg(params: LegParams, x: float, gamma: int, *, time_limit: float = 1
 
 
 def leg_baseline(env: control.Environment) -> Policy:
-    """The analytic baseline: the constant optimal torques M1*, M2* of Problem 2.1."""
+    """The analytic baseline: the constant optimal torques of Problem 2.1 as every static run takes them
+    (:func:`legval.sim.static.held_optimum`: M1*, M2*, on a friction edge moved 1e-10 inside the cone, where
+    F = μN exactly is a limiting equilibrium that round-off decides)."""
+    from legval.sim.static import held_optimum
+
     task: StaticLegTask = env.task
-    opt = max_friction(task.params, task.x, task.gamma)
-    action = np.array([float(opt.M1), float(opt.M2)])
+    held = held_optimum(task.params, task.x, task.gamma)
+    action = np.array([float(held.M1), float(held.M2)])
     return lambda ts: action
 
 

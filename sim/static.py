@@ -19,6 +19,7 @@ from typing import Any
 
 import mujoco
 import numpy as np
+from numpy.typing import ArrayLike
 
 from legval.controllers.constant import ConstantTorques
 from legval.models.contact import ContactSettings
@@ -28,6 +29,7 @@ from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
 from legval.theory.static_force import (
     LegParams,
+    Optimum,
     Regime,
     check_gamma,
     contact_force,
@@ -49,6 +51,17 @@ MAX_STATIC_STEPS = 10**8
 #: hold window (s); gross slip can start 0.25-0.6 s after loading (measured with the chosen contact
 #: settings), hence >= 1 s
 HOLD_TIME = 1.0
+
+
+#: how far inside the friction cone, in λ = F/(μN) of the rigid statics (1.20), a friction-edge optimum
+#: (2.19)–(2.20) is simulated: λ = 1 − EDGE_MARGIN. At λ = 1 exactly the foot is in limiting equilibrium,
+#: and for these legs an unstable one against slip (theory/static_stability.py): whether an engine holds
+#: it is decided by its round-off (MuJoCo 4.0/4.1's noslip returned friction up to 9e-12 outside the
+#: cone and held it; 4.2.0's stays on the cone and lets it slip, docs/contact-model.md). Every λ < 1
+#: is a physically defined hold: measured holding on every supported release at margins down to 1e-14
+#: (scripts/version_matrix.py); 1e-10 is four decades above the pre-load's 1e-13 relative residual and
+#: moves F by under 2e-10 F*, six decades below the agreement target 1e-4.
+EDGE_MARGIN = 1e-10
 
 
 @dataclass(frozen=True)
@@ -417,6 +430,60 @@ def torques_on_path(params: LegParams, x: float, gamma: int, lam: float) -> tupl
 
 
 @dataclass(frozen=True)
+class HeldOptimum:
+    """The optimum of Problem 2.1 as it is simulated (arrays shaped like x).
+
+    Attributes:
+        M1, M2: torques (N·m): the optimum's at a box vertex (2.21), where it lies inside the friction
+            cone already; on a friction edge (2.19)–(2.20) the saturated torque stays at its limit and
+            the free one moves along the box edge to λ = 1 − margin.
+        lam: the rigid F/(μN) of (1.20) under M1, M2 (F*/(μN*) < 1 at a box vertex).
+        F, N: the rigid force (1.20) under M1, M2 (N); F*, N* to O(margin).
+        margin: the margin used (-). optimum: the optimum itself.
+    """
+
+    M1: np.ndarray
+    M2: np.ndarray
+    lam: np.ndarray
+    F: np.ndarray
+    N: np.ndarray
+    margin: float
+    optimum: Optimum
+
+
+def held_optimum(params: LegParams, x: ArrayLike, gamma: int, margin: float = EDGE_MARGIN) -> HeldOptimum:
+    """The torques a simulation of the optimum runs: the optimum moved ``margin`` inside the friction
+    cone where it lies on the cone's edge (see :data:`EDGE_MARGIN`), on the line of
+    :func:`threshold_path`; vectorized over x.
+
+    Args:
+        params: the leg. x: foot position(s) (m), each with a solution of Problem 2.1. gamma: ±1.
+        margin: 1 − λ on a friction edge, 0 ≤ margin < 1 (0: the optimum itself).
+
+    Raises:
+        InvalidParameterError: a bad margin. UnreachableFootError, SingularConfigurationError,
+        InfeasibleTorqueLimitsError: from :func:`max_friction`.
+    """
+    validate.real("margin", margin, lo=0.0, hi=1.0, hi_open=True)
+    opt = max_friction(params, x, gamma)
+    k = opt.coefficients
+    lam = 1.0 - float(margin)
+    mu = params.mu
+    regime = opt.regime
+    e2 = np.vectorize(lambda r: r is Regime.FRICTION_EDGE_M2, otypes=[bool])(regime)
+    e1 = np.vectorize(lambda r: r is Regime.FRICTION_EDGE_M1, otypes=[bool])(regime)
+    with np.errstate(divide="ignore", invalid="ignore"):  # a free torque's coefficient is nonzero on its edge
+        # F = λμN on the box edge: f_free M_free + f_s M_s + f0 = λμ (n_free M_free + n_s M_s + n0)
+        M1_edge = (lam * mu * (k.n2 * opt.M2 + k.n0) - k.f2 * opt.M2 - k.f0) / (k.f1 - lam * mu * k.n1)
+        M2_edge = (lam * mu * (k.n1 * opt.M1 + k.n0) - k.f1 * opt.M1 - k.f0) / (k.f2 - lam * mu * k.n2)
+    M1 = np.where(e2, M1_edge, opt.M1)
+    M2 = np.where(e1, M2_edge, opt.M2)
+    F = k.f1 * M1 + k.f2 * M2 + k.f0
+    N = k.n1 * M1 + k.n2 * M2 + k.n0
+    return HeldOptimum(M1=M1, M2=M2, lam=F / (mu * N), F=F, N=N, margin=float(margin), optimum=opt)
+
+
+@dataclass(frozen=True)
 class Threshold:
     """The sim's stick/slip threshold on the path of :func:`torques_on_path` (rigid threshold λ = 1).
 
@@ -428,7 +495,11 @@ class Threshold:
         F_sustained: the largest simulated F among the sticking runs (N).
         F_threshold_rigid: the rigid F at λ = 1 on the path (N); = F* on a friction edge.
         ratio: F_sustained / F_threshold_rigid (1 when the sim's threshold is Coulomb's).
-        optimum_sticks: the foot held under M1*, M2*.
+        held_sticks: the foot held under :func:`held_optimum`'s torques (the optimum itself at a box
+            vertex, λ = 1 − :data:`EDGE_MARGIN` on a friction edge): the verdict on the optimum.
+        optimum_sticks: the foot held under M1*, M2* exactly. On a friction edge that is λ = 1, a
+            limiting equilibrium that the engine's round-off decides (see :data:`EDGE_MARGIN`):
+            reported, not judged.
         optimum_F_over_muN: the simulated F/(μN) under M1*, M2*.
         runs: simulations used.
     """
@@ -445,6 +516,7 @@ class Threshold:
     F_sustained: float
     F_threshold_rigid: float
     ratio: float
+    held_sticks: bool
     optimum_sticks: bool
     optimum_F_over_muN: float
     runs: int
@@ -501,9 +573,12 @@ def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSet
 
     r_opt = sim(float(opt.M1), float(opt.M2))
     ratio_opt = r_opt.F / (params.mu * r_opt.N) if r_opt is not None and r_opt.N > 0 else nan
+    held = held_optimum(params, x, gamma)
+    r_held = sim(float(held.M1), float(held.M2))
     base = dict(x=float(x), gamma=gamma, regime=opt.regime[()].name, path=threshold_path(params, x, gamma)[2],
                 F_star=float(opt.F),
                 N_star=float(opt.N), lam_optimum=float(opt.F / (params.mu * opt.N)),
+                held_sticks=bool(r_held is not None and r_held.sticks),
                 optimum_sticks=bool(r_opt is not None and r_opt.sticks), optimum_F_over_muN=ratio_opt)
     lo, hi = 1 - span, 1 + span
     while not holds(lo) and lo > lam_min:
@@ -521,4 +596,94 @@ def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSet
     F_thr = float(contact_force(params, x, gamma, *torques_on_path(params, x, gamma, 1.0))[0])
     return Threshold(**base, lam_stick=lo if found else nan, lam_slip=hi if found else nan,
                      F_sustained=F_sus if found else nan, F_threshold_rigid=F_thr,
-                     ratio=F_sus / F_thr if found else nan, runs=len(tried) + 1)
+                     ratio=F_sus / F_thr if found else nan, runs=len(runs))
+
+
+# --------------------------------------------------------------------------------------------
+# The optimum's stability: the slip just outside the friction cone
+# --------------------------------------------------------------------------------------------
+
+#: the slip window (m) in which :func:`slip_growth` fits the growth rate: above the pre-load's round-off
+#: (the foot starts still to < 1e-15 m) and far below the leg's size (the linearized statics hold: a slip
+#: of 1e-5 m moves the rigid F/(μN) by < 1e-3 on the legs of the sweep)
+GROWTH_WINDOW = (1e-10, 1e-5)
+#: the default λ of :func:`slip_growth`: 1e-9 outside the cone, three decades above MuJoCo 4.0/4.1's
+#: noslip cone slack (9e-12) and seven below the threshold bisection's resolution
+GROWTH_LAMBDA = 1 + 1e-9
+
+
+@dataclass(frozen=True)
+class SlipGrowth:
+    """The foot's slip under constant torques on the threshold path at λ ≥ 1 (SI units).
+
+    Attributes:
+        x, gamma, lam: the case; the torques are :func:`torques_on_path` at ``lam``.
+        t, slip: time (s) and the foot's x-displacement from the start (m), every step until the foot
+            leaves the plane or ``duration`` ends.
+        rate: the growth rate σ (1/s) fitted to log|slip| in :data:`GROWTH_WINDOW` (NaN when the slip
+            never crosses it: the foot held). window: the times (s) the fit used.
+        direction: sign of the slip at the end (+1 along the paper's +x).
+        settings: the contact settings.
+    """
+
+    x: float
+    gamma: int
+    lam: float
+    t: np.ndarray
+    slip: np.ndarray
+    rate: float
+    window: tuple[float, float]
+    direction: int
+    settings: ContactSettings
+
+
+def slip_growth(params: LegParams, x: float, gamma: int, lam: float = GROWTH_LAMBDA, *, duration: float = 1.0,
+                settings: ContactSettings | str = "chosen") -> SlipGrowth:
+    """Run the leg from its pre-loaded static start under the torques of :func:`torques_on_path` at
+    ``lam`` and fit the exponential growth of the foot's slip.
+
+    Just outside the cone the friction is saturated at μN and the demand exceeds it by (λ − 1)μN; where
+    the demand F/(μN) rises with the slip (theory/static_stability.py) the slip grows as
+    (cosh σt − 1), so log|slip| is linear in t with slope σ once σt ≳ 3. λ = 1 exactly fits the same σ
+    from round-off where the engine lets the foot go.
+
+    Raises:
+        InvalidParameterError: λ < 1, a bad duration (> 100 s or < one step). The errors of
+        :func:`simulate_static`.
+    """
+    validate.real("lam", lam, lo=1.0, hi=2.0)
+    validate.positive("duration", duration, "s")
+    s = resolve_settings(settings)
+    check_durations(0.0, duration, s.timestep)
+    if not duration <= 100.0:
+        raise InvalidParameterError(f"duration must be <= 100 s; got {duration!r} s")
+    M1, M2 = torques_on_path(params, x, gamma, lam)
+    torques = ConstantTorques(M1, M2)
+    N = float(contact_force(params, x, gamma, M1, M2)[1])
+    pose = static_pose(params, x, gamma)
+    model = build(params, x, gamma, s)
+    data = mujoco.MjData(model)
+    preload(model, data, params, pose, torques, N)
+    x0 = foot_x(model, data)
+    n = round(duration / s.timestep)
+    t, slip = np.empty(n), np.empty(n)
+    k = 0
+    for k in range(n):
+        torques.apply(model, data)
+        mujoco.mj_step(model, data)
+        if foot_contact(model, data) is None or not math.isfinite(data.qpos[0]):
+            break
+        t[k], slip[k] = data.time, foot_x(model, data) - x0
+    else:
+        k = n
+    t, slip = t[:k].copy(), slip[:k].copy()
+    lo, hi = GROWTH_WINDOW
+    w = (np.abs(slip) > lo) & (np.abs(slip) < hi)
+    if w.sum() >= 3:
+        rate = float(np.polyfit(t[w], np.log(np.abs(slip[w])), 1)[0])
+        window = (float(t[w][0]), float(t[w][-1]))
+    else:
+        rate, window = math.nan, (math.nan, math.nan)
+    direction = int(np.sign(slip[-1])) if len(slip) else 0
+    return SlipGrowth(x=float(x), gamma=int(gamma), lam=float(lam), t=t, slip=slip, rate=rate, window=window,
+                      direction=direction, settings=s)

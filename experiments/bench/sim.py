@@ -29,19 +29,19 @@ from legval.experiments.bench.core import BENCHMARKS, BenchConfig, BenchResult, 
 from legval.experiments.bench.theory import STATIC_LP_LEG
 from legval.models.leg import resolve_settings
 from legval.sim.batch import StaticCase, prepare, simulate_static_batch
-from legval.sim.static import HOLD_TIME, SETTLE_TIME, quiet_mujoco_warnings
-from legval.theory.static_force import max_friction
+from legval.sim.static import HOLD_TIME, SETTLE_TIME, held_optimum, quiet_mujoco_warnings
 
 #: the target: batched sweep ≥ 80 % of the bare rollout's steps/s
 STATIC_ROLLOUT_TARGET = 0.8
 
 
 def static_cases(n: int) -> list[StaticCase]:
-    """n cases of the bench leg under its optimal torques at foot positions across the reach (γ = +1)."""
+    """n cases of the bench leg under its optimal torques (:func:`legval.sim.static.held_optimum`) at foot
+    positions across the reach (γ = +1)."""
     p = STATIC_LP_LEG
     x = p.x_star * np.linspace(-0.8, 0.8, n)
-    opt = max_friction(p, x, 1)
-    return [StaticCase(p, float(x[i]), 1, float(opt.M1[i]), float(opt.M2[i])) for i in range(n)]
+    held = held_optimum(p, x, 1)
+    return [StaticCase(p, float(x[i]), 1, float(held.M1[i]), float(held.M2[i])) for i in range(n)]
 
 
 @register("static-rollout", "batched static sweep (sim.batch) vs a bare mujoco.rollout, steps/s")
@@ -68,7 +68,7 @@ def bench_static_rollout(config: BenchConfig) -> BenchResult:
 
         base_s, _ = best_time(bare, config.repeat)
     steps = n * nstep
-    F_star = np.array([float(max_friction(c.params, c.x, 1).F) for c in cases])
+    F_star = np.array([float(held_optimum(c.params, c.x, 1).optimum.F) for c in cases])
     rel = np.abs(np.array([r.F for r in runs]) / F_star - 1)
     return BenchResult(
         name="static-rollout", description=BENCHMARKS["static-rollout"].description,

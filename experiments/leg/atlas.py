@@ -116,16 +116,21 @@ def theory_chunk(tasks: list[Row]) -> list[Row]:
 
 
 def sim_chunk(tasks: list[Row]) -> list[Row]:
-    """MuJoCo runs of the chunk's (leg, x) cases under their optimal torques M1*, M2*, batched in one
-    rollout (:func:`legval.sim.batch.simulate_static_batch`; the same F, N, verdicts as ``simulate_static``).
+    """MuJoCo runs of the chunk's (leg, x) cases under their optimal torques, batched in one rollout
+    (:func:`legval.sim.batch.simulate_static_batch`; the same F, N, verdicts as ``simulate_static``): M1*,
+    M2* at a box vertex, moved 1e-10 inside the friction cone on a friction edge
+    (:func:`legval.sim.static.held_optimum`: at F = μN exactly round-off decides).
 
     Returns one row per task: ``row`` (index into the theory table), F_sim, N_sim (N), sticks,
     in_contact, rel_err_F = F_sim/F* − 1, and sim_status.
     """
     from legval.sim.batch import StaticCase, simulate_static_batch
-    from legval.sim.static import quiet_mujoco_warnings
+    from legval.sim.static import held_optimum, quiet_mujoco_warnings
 
-    cases = [StaticCase(leg_params(t), t["x"], t["gamma"], t["M1"], t["M2"]) for t in tasks]
+    cases = []
+    for t in tasks:
+        held = held_optimum(leg_params(t), t["x"], t["gamma"])
+        cases.append(StaticCase(leg_params(t), t["x"], t["gamma"], float(held.M1), float(held.M2)))
     with quiet_mujoco_warnings():
         runs = simulate_static_batch(cases, nthread=1, errors="report")
     out: list[Row] = []

@@ -244,19 +244,28 @@ def design_leg(spec: DesignSpec) -> DesignResult:
 
 
 def confirm(spec: DesignSpec, d: Design, points: int = 3) -> list[dict[str, Any]]:
-    """Simulate the design at ``points`` stance positions: under M1*, M2* and at λ = SLIP_LAMBDA.
+    """Simulate the design at ``points`` stance positions: under the optimal torques (those of
+    :func:`legval.sim.static.held_optimum`: M1*, M2*, moved 1e-10 inside the friction cone on a friction
+    edge) and at λ = SLIP_LAMBDA.
 
     Returns one row per position: x, regime, F_star, F_sim (N), sticks_at_optimum, the path's
     λ of the optimum, sticks_above (the run 2 % past the rigid threshold), F_above_rigid (N).
     """
-    from legval.sim.static import quiet_mujoco_warnings, simulate_static, threshold_path, torques_on_path
+    from legval.sim.static import (
+        held_optimum,
+        quiet_mujoco_warnings,
+        simulate_static,
+        threshold_path,
+        torques_on_path,
+    )
 
     p = spec.leg(d.l2, d.M2max)
     rows = []
     with quiet_mujoco_warnings():
         for x in np.linspace(d.x0, d.x0 + d.step, points):
-            opt = max_friction(p, float(x), d.gamma)
-            at = simulate_static(p, float(x), d.gamma, float(opt.M1), float(opt.M2), with_provenance=False)
+            held = held_optimum(p, float(x), d.gamma)
+            opt = held.optimum
+            at = simulate_static(p, float(x), d.gamma, float(held.M1), float(held.M2), with_provenance=False)
             M1, M2 = torques_on_path(p, float(x), d.gamma, SLIP_LAMBDA)
             above = simulate_static(p, float(x), d.gamma, M1, M2, with_provenance=False)
             rows.append({"x": float(x), "regime": opt.regime[()].name, "F_star": float(opt.F),

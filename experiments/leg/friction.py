@@ -3,7 +3,10 @@
 ``legval friction`` checks, for the parameter sets of Figs. 2–6 and for heavy rods on inclined
 planes, at ≥ 15 foot positions per curve across (−x*, x*) and both knee bends γ:
 
-- agreement: the simulated F, N under the optimal torques M1*, M2* against F*, N* (2.19)–(2.21);
+- agreement: the simulated F, N under the optimal torques against F*, N* (2.19)–(2.21): M1*, M2* at
+  a box vertex, and on a friction edge the optimum moved :data:`~legval.sim.static.EDGE_MARGIN`
+  inside the cone (λ = 1 − 1e-10): F = μN exactly is a limiting equilibrium, unstable against slip,
+  which an engine holds or not by its round-off (:func:`legval.sim.static.held_optimum`);
 - maximality: the torques pushed past the optimum along the active constraint, the sim's
   stick/slip threshold bisected and the largest F it sustains compared with F*;
 
@@ -32,9 +35,11 @@ from legval.experiments.common.rows import Status, row_dict
 from legval.models.contact import ContactSettings
 from legval.models.leg import resolve_settings
 from legval.sim.static import (
+    EDGE_MARGIN,
     StaticResult,
     Threshold,
     find_threshold,
+    held_optimum,
     quiet_mujoco_warnings,
     simulate_static,
 )
@@ -69,7 +74,10 @@ FIG36_PANELS: tuple[tuple[float, float], ...] = ((0.2, 0.2), (0.24, 0.5), (0.28,
 #: the agreement targets: |F/F* − 1| and |N/N* − 1| under the optimal torques, and how far the
 #: sim's stick/slip threshold λ (F/(μN) of the rigid statics at which the foot starts to slip) may
 #: lie from 1 (the bisection resolves it to 1e-4)
-TARGETS = {"rel_err_F": 1e-4, "rel_err_N": 1e-4, "threshold_lambda": (0.998, 1.002)}
+TARGETS = {"rel_err_F": 1e-4, "rel_err_N": 1e-4, "threshold_lambda": (0.998, 1.002),
+           # the statics alone: F_sim against (1.20) under the simulated torques (measured <= 3e-13;
+           # 1e-9 leaves the solver tolerance 1e-12 three decades)
+           "rel_err_F_rigid": 1e-9}
 #: heavy rods (kg) on inclined planes (rad)
 HEAVY = {"m1": 2.0, "m2": 1.5, "deltas": (-0.3, 0.3)}
 
@@ -113,8 +121,9 @@ def _threshold_positions(curve: Curve, points: int, n: int) -> list[float]:
 
 
 _CSV_FIELDS = ("curve", "settings", "x", "gamma", "regime", "l1", "l2", "a1", "b1", "a2", "b2", "m1", "m2",
-               "g", "delta", "mu", "h", "M1max", "M2max", "M1", "M2", "F_star", "N_star", "F_sim", "N_sim",
-               "rel_err_F", "rel_err_N", "sticks", "slip_speed", "penetration", "status")
+               "g", "delta", "mu", "h", "M1max", "M2max", "M1", "M2", "lam", "F_rigid", "N_rigid", "F_star",
+               "N_star", "F_sim", "N_sim", "rel_err_F", "rel_err_N", "rel_err_F_rigid", "sticks",
+               "slip_speed", "penetration", "status")
 #: contact-settings columns of every CSV row
 _SETTINGS_FIELDS = ("cone", "impratio", "solref", "solimp", "noslip_iterations", "timestep", "integrator",
                     "lateral_slide", "foot_radius")
@@ -128,14 +137,18 @@ def _settings_columns(name: str) -> dict[str, Any]:
 
 @dataclass(frozen=True)
 class AgreementRow:
-    """One agreement case: the simulated F, N under the optimal torques M1*, M2* against F*, N*.
+    """One agreement case: the simulated F, N under the optimal torques against F*, N*.
 
     Attributes:
         curve, settings, x, gamma, regime: the case (``regime``: a :class:`Regime` name).
         params: the leg (written as its own columns l1 … M2max).
-        M1, M2, F_star, N_star: the optimum of Problem 2.1 (N·m, N).
-        F_sim, N_sim, rel_err_F, rel_err_N, sticks, slip_speed, penetration: the simulation under
-            M1*, M2* (NaN and ``sticks`` False when it did not run to the end).
+        M1, M2: the torques simulated (N·m): :func:`~legval.sim.static.held_optimum`'s, i.e. M1*, M2*
+            at a box vertex and the optimum moved EDGE_MARGIN inside the cone on a friction edge.
+        lam, F_rigid, N_rigid: the rigid F/(μN) and force (1.20) under M1, M2 (-, N, N).
+        F_star, N_star: the optimum of Problem 2.1 (N).
+        F_sim, N_sim, rel_err_F, rel_err_N (against F*, N*), rel_err_F_rigid (F_sim/F_rigid − 1), sticks,
+            slip_speed, penetration: the simulation (NaN and ``sticks`` False when it did not run to
+            the end).
         status: how the simulation ended. message: the error's text when it did not end ``ok``
             (None when it did).
     """
@@ -148,12 +161,16 @@ class AgreementRow:
     params: LegParams
     M1: float
     M2: float
+    lam: float
+    F_rigid: float
+    N_rigid: float
     F_star: float
     N_star: float
     F_sim: float
     N_sim: float
     rel_err_F: float
     rel_err_N: float
+    rel_err_F_rigid: float
     sticks: bool
     slip_speed: float
     penetration: float
@@ -222,21 +239,23 @@ class StaticRuns:
 def _agreement_row(curve: Curve, x: float, settings: str, runs: StaticRuns | None = None) -> AgreementRow:
     p = curve.params
     runs = StaticRuns() if runs is None else runs
-    opt = max_friction(p, x, curve.gamma)
+    held = held_optimum(p, x, curve.gamma)
+    opt = held.optimum
     F_star, N_star = float(opt.F), float(opt.N)
+    M1, M2 = float(held.M1), float(held.M2)
     case = {"curve": curve.label, "settings": settings, "x": float(x), "gamma": curve.gamma,
-            "regime": opt.regime[()].name, "params": p, "M1": float(opt.M1), "M2": float(opt.M2),
-            "F_star": F_star, "N_star": N_star}
+            "regime": opt.regime[()].name, "params": p, "M1": M1, "M2": M2, "lam": float(held.lam),
+            "F_rigid": float(held.F), "N_rigid": float(held.N), "F_star": F_star, "N_star": N_star}
     try:
-        r = runs(p, x, curve.gamma, float(opt.M1), float(opt.M2), resolve_settings(settings))
+        r = runs(p, x, curve.gamma, M1, M2, resolve_settings(settings))
     except (SimulationDivergedError, ModelError) as exc:  # diverged, or no pre-load reaches N*
         nan = math.nan
         status = Status.DIVERGED if isinstance(exc, SimulationDivergedError) else Status.NO_STATIC_START
-        return AgreementRow(**case, F_sim=nan, N_sim=nan, rel_err_F=nan, rel_err_N=nan, sticks=False,
-                            slip_speed=nan, penetration=nan, status=status, message=str(exc))
+        return AgreementRow(**case, F_sim=nan, N_sim=nan, rel_err_F=nan, rel_err_N=nan, rel_err_F_rigid=nan,
+                            sticks=False, slip_speed=nan, penetration=nan, status=status, message=str(exc))
     return AgreementRow(**case, F_sim=r.F, N_sim=r.N, rel_err_F=r.F / F_star - 1, rel_err_N=r.N / N_star - 1,
-                        sticks=r.sticks, slip_speed=r.slip_speed, penetration=r.run.penetration,
-                        status=Status.OK)
+                        rel_err_F_rigid=r.F / r.F_rigid - 1, sticks=r.sticks, slip_speed=r.slip_speed,
+                        penetration=r.run.penetration, status=Status.OK)
 
 
 def _pmap(fn: Callable[[Any], Any], items: Sequence[Any], label: str, quiet: bool, threads: int) -> list[Any]:
@@ -318,6 +337,12 @@ def _summarize(rows: list[AgreementRow], thresholds: list[ThresholdRow], names: 
             "stuck_at_optimum": sum(r.sticks for r in ok),
             "max_abs_rel_err_F": max((abs(r.rel_err_F) for r in ok), default=math.nan),
             "max_abs_rel_err_N": max((abs(r.rel_err_N) for r in ok), default=math.nan),
+            # the statics alone: F_sim against the rigid (1.20) under the same torques
+            "max_abs_rel_err_F_rigid": max((abs(r.rel_err_F_rigid) for r in ok), default=math.nan),
+            "edge_margin": EDGE_MARGIN,
+            # λ = 1 exactly (the threshold cases' M1*, M2* on a friction edge): reported, not judged
+            "held_at_lambda_1": sum(t.optimum_sticks for t in th if t.regime != "BOX_VERTEX"),
+            "edge_threshold_cases": sum(t.regime != "BOX_VERTEX" for t in th),
             "threshold_cases": len(th),
             "threshold_undetermined": sum(1 for t in th if not np.isfinite(float(t.ratio))),
             "max_abs_threshold_err_edge": max((abs(float(t.ratio) - 1) for t in edge), default=math.nan),

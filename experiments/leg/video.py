@@ -12,7 +12,7 @@ from legval.experiments.common.video import VideoInfo, finish, speed_text
 from legval.experiments.leg.cases import fig2_leg
 from legval.sim.render import Arrow, FrictionCone, Overlay, VideoRecorder, frame_camera
 from legval.theory.errors import InvalidParameterError
-from legval.theory.static_force import LegParams, max_friction
+from legval.theory.static_force import LegParams
 
 #: arrow length of the largest force drawn (m)
 ARROW_LENGTH = 0.12
@@ -49,15 +49,15 @@ def leg_video(path: str | Path, params: LegParams | None = None, x: float = 0.05
     """
     from legval.controllers.constant import ConstantTorques
     from legval.models.leg import build, static_pose
-    from legval.sim.static import contact_force_paper, preload, torques_on_path
+    from legval.sim.static import contact_force_paper, held_optimum, preload, torques_on_path
     from legval.theory.static_force import contact_force
 
     p = fig2_leg() if params is None else params
     if not overshoot > 1:
         raise InvalidParameterError(f"leg_video: overshoot F/(mu N) must be > 1; got {overshoot}")
-    opt = max_friction(p, x, gamma)
-    F_star, N_star = float(opt.F), float(opt.N)
-    phases = [("optimum M1*, M2*", float(opt.M1), float(opt.M2))]
+    held = held_optimum(p, x, gamma)
+    F_star, N_star = float(held.optimum.F), float(held.optimum.N)
+    phases = [("optimum M1*, M2*", float(held.M1), float(held.M2))]
     try:
         phases.append((f"past the optimum: rigid F/(mu N) = {overshoot:g}",
                        *torques_on_path(p, x, gamma, overshoot)))
@@ -82,7 +82,7 @@ def leg_video(path: str | Path, params: LegParams | None = None, x: float = 0.05
         _, _, p0 = contact_force_paper(model, data)
         t0 = data.time
         header = (f"Bolotnik & Kumakshev leg: x = {x:g} m, gamma = {gamma:+d}, mu = {p.mu:g}, h = {p.h:g} m",
-                  f"theory: F* = {F_star:.4g} N, N* = {N_star:.4g} N, regime {opt.regime[()].name}",
+                  f"theory: F* = {F_star:.4g} N, N* = {N_star:.4g} N, regime {held.optimum.regime[()].name}",
                   f"{label}: M1 = {M1:.4g} N m, M2 = {M2:.4g} N m", speed_text(spd))
 
         def overlay(d: mujoco.MjData, model=model, p0=p0, t0=t0, header=header) -> Overlay:

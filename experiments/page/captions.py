@@ -41,9 +41,13 @@ def _static_fig(n: int) -> Callable[[Data], str]:
 
 def _friction_panels(data: Data) -> str:
     worst = _get(data, "friction/friction.json", "summary", "chosen", "max_abs_rel_err_F")
+    margin = _get(data, "friction/friction.json", "summary", "chosen", "edge_margin")
     return ("The panels of Figs. 2–6 that the MuJoCo sweep covers, drawn as in the paper: lines are the "
             "theory F*(x) (one colour per l2), circles the simulated F at the optimal torques M1*, M2* "
-            f"(chosen contact settings). Worst |F/F* − 1| = {num(worst, 3)}, written on each panel.")
+            f"(chosen contact settings; on a friction edge F = μN, moved {num(margin, 1)} inside the cone: "
+            "exactly on it the foot is in limiting equilibrium, unstable against slip, and round-off "
+            "decides). "
+            f"Worst |F/F* − 1| = {num(worst, 3)}, written on each panel.")
 
 
 def _friction_all(data: Data) -> str:

@@ -105,12 +105,23 @@ def _friction(data: dict[str, Any]) -> list[Figure]:
         e, pre = s[name], f"{f}#summary.{name}"
         who = "MuJoCo defaults: " if base else ""
         held = e["stuck_at_optimum"] == e["cases"]
-        out.append(_fig(data, "friction", f"{who}feet held at the optimum F*", (f"{pre}.stuck_at_optimum",),
-                        "all", None if base else held, count=int(e["cases"])))
+        margin = _num(e.get("edge_margin"))
+        at = f" (friction edges at λ = 1 − {margin:.0e})" if math.isfinite(margin) else ""
+        out.append(_fig(data, "friction", f"{who}feet held at the optimum F*{at}",
+                        (f"{pre}.stuck_at_optimum",), "all", None if base else held, count=int(e["cases"])))
         err_target = _num(t.get("rel_err_F"))
         err = _num(e["max_abs_rel_err_F"])
         out.append(_fig(data, "friction", f"{who}worst |F/F* − 1|", (f"{pre}.max_abs_rel_err_F",),
                         f"≤ {err_target:g}", None if base else err <= err_target))
+        if not base and "max_abs_rel_err_F_rigid" in e:
+            rig_target = _num(t.get("rel_err_F_rigid"))
+            out.append(_fig(data, "friction", "worst |F/F_rigid − 1|: the statics (1.20), same torques",
+                            (f"{pre}.max_abs_rel_err_F_rigid",), f"≤ {rig_target:g}",
+                            _num(e["max_abs_rel_err_F_rigid"]) <= rig_target))
+        if not base and "held_at_lambda_1" in e:
+            out.append(_fig(data, "friction", "held at λ = 1 exactly (limiting equilibrium, unstable "
+                            "against slip: round-off decides; not judged)", (f"{pre}.held_at_lambda_1",), "—",
+                            None, count=int(e["edge_threshold_cases"])))
         if not base:
             lo, hi = (_num(v) for v in t.get("threshold_lambda", (math.nan, math.nan)))
             lam = (_num(e["min_lam_stick"]), _num(e["max_lam_slip"]))

@@ -10,9 +10,9 @@ import pytest
 from numpy.testing import assert_allclose
 
 from legval.sim import envs
-from legval.sim.static import simulate_static, torques_on_path
-from legval.theory.errors import InvalidParameterError, UnreachableFootError
-from legval.theory.static_force import LegParams, max_friction
+from legval.sim.static import held_optimum, simulate_static, torques_on_path
+from legval.theory.errors import InvalidParameterError, ModelError, UnreachableFootError
+from legval.theory.static_force import LegParams
 
 #: observed bit-identical (the env makes the same MuJoCo calls in the same order as
 #: sim.static); 1e-12 relative leaves room only for a reordering of the same operations
@@ -31,8 +31,8 @@ def test_leg_episode_matches_simulate_static(case):
     p, x, gamma = LEGS[case]
     env = envs.static_leg(p, x, gamma)  # time limit = sim.static's settle + hold (1.5 s)
     ep = envs.run_episode(env, envs.leg_baseline(env))
-    opt = max_friction(p, x, gamma)
-    r = simulate_static(p, x, gamma, float(opt.M1), float(opt.M2))
+    held = held_optimum(p, x, gamma)  # the baseline's torques: the optimum as every static run takes it
+    r = simulate_static(p, x, gamma, float(held.M1), float(held.M2))
     dt = env.physics.model.ptr.opt.timestep
     n = round((r.run.settle_time + r.run.hold_time) / dt)
     assert len(ep.actions) == n, f"{len(ep.actions)} steps, simulate_static ran {n}"
@@ -249,3 +249,12 @@ def _conformance_class(name, make):
 
 for _name, _make in _conformance_envs().items():
     globals()[f"TestConformance_{_name}"] = _conformance_class(_name, _make)
+
+
+def test_a_dm_control_older_than_the_one_made_for_mujoco_is_named() -> None:
+    # dm-control 1.0.52's bindings fail inside on mujoco 4.2.0 ('efm0_L'): refused before any physics
+    with pytest.raises(ModelError, match=r"dm-control 1\.0\.52 does not match mujoco 4\.2\.0.*>= 1\.0\.54"):
+        envs.check_dm_control("4.2.0", "1.0.52")
+    envs.check_dm_control("4.2.0", "1.0.54")  # the pair made together
+    envs.check_dm_control("4.1.0", "1.0.54")  # a newer dm-control states its own MuJoCo floor
+    envs.check_dm_control("9.9.0", "1.0.1")  # a release the table does not know is not judged

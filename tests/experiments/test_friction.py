@@ -89,10 +89,11 @@ def test_path_has_rigid_ratio_lambda_and_passes_the_optimum(name, params, x, gam
 @pytest.mark.parametrize(("name", "params", "x", "gamma"), PATH_CASES, ids=[c[0] for c in PATH_CASES])
 def test_sim_threshold_is_coulombs(name, params, x, gamma) -> None:
     th = find_threshold(params, x, gamma)
-    # target 0.2 %; measured bracket [1, 1 + 7.8e-5] — the bisection resolution 1e-4
+    # target 0.2 %; measured brackets [1, 1 + 7.8e-5] (MuJoCo 4.0/4.1, which hold λ = 1 exactly) and
+    # [1 − 7.8e-5, 1] (4.2.0, which lets some λ = 1 cases slip) — the bisection resolution 1e-4
     assert 0.998 <= th.lam_stick <= 1.0 <= th.lam_slip <= 1.002, (th.lam_stick, th.lam_slip)
     assert abs(th.ratio - 1) <= 2e-3, f"{name}: F sustained / rigid threshold = {th.ratio}"
-    assert th.optimum_sticks
+    assert th.held_sticks, f"{name}: the optimum slipped (λ = 1 − EDGE_MARGIN on a friction edge)"
     if th.regime == "BOX_VERTEX":
         # the foot holds at the corner with F/N < μ (measured F/(μN) equals the rigid ratio to 1e-13)
         assert_allclose(th.optimum_F_over_muN, th.lam_optimum, rtol=1e-9, err_msg="F/(mu N) at the vertex")
@@ -225,7 +226,7 @@ def test_threshold_runs_each_torque_pair_once_and_equals_the_plain_search(name, 
     same = (float(opt.M1), float(opt.M2)) == torques_on_path(FIG2, x, gamma, 1.0)
     assert same is (name == "lambda1-is-optimum"), "the case is what its id says"
     assert len(calls) == len(set(calls)), f"{name}: a torque pair was simulated twice"
-    assert len(calls) == th.runs - same, f"{name}: a run per λ tried and the optimum, less one reused"
+    assert len(calls) == th.runs, f"{name}: runs counts the torque pairs simulated, each once"
     assert calls[0] == (float(opt.M1), float(opt.M2)), "the optimum is the first run"
     assert th == find_threshold(FIG2, x, gamma), "same threshold with the default simulation"
 
@@ -259,7 +260,7 @@ def _nan_threshold() -> static_sim.Threshold:
     nan = math.nan
     return static_sim.Threshold(x=-0.042, gamma=1, regime="FRICTION_EDGE_M2", path="M1", F_star=1.0,
                                 N_star=2.0, lam_optimum=1.0, lam_stick=nan, lam_slip=nan, F_sustained=nan,
-                                F_threshold_rigid=1.0, ratio=nan, optimum_sticks=False,
+                                F_threshold_rigid=1.0, ratio=nan, held_sticks=False, optimum_sticks=False,
                                 optimum_F_over_muN=nan, runs=3)
 
 

@@ -1,8 +1,9 @@
 """Static runs of the leg in MuJoCo (sim/static.py) against the optimum of Problem 2.1.
 
-Tolerances were measured with the chosen contact settings (docs/contact-model.md): at the
-optimal torques |F/F* − 1| and |N/N* − 1| ≤ 2e-15 and the foot did not move at all (displacement
-0.0 m) on every case below; stick at λ = 0.99, slip at λ = 1.01 of the rigid threshold.
+Tolerances were measured with the chosen contact settings (docs/contact-model.md) on MuJoCo 4.0.1,
+4.1.0 and 4.2.0: under the optimal torques as simulated (held_optimum: on a friction edge λ = 1 − 1e-10)
+|F/F_rigid − 1| and |N/N_rigid − 1| ≤ 2e-15 and the foot did not move at all (displacement 0.0 m) on
+every case below; stick at λ = 0.99, slip at λ = 1.01 of the rigid threshold.
 """
 
 from __future__ import annotations
@@ -15,14 +16,16 @@ from numpy.testing import assert_allclose
 from legval.controllers.constant import ConstantTorques
 from legval.models.leg import build, static_pose
 from legval.sim.static import (
+    EDGE_MARGIN,
     STICK_SPEED,
     contact_force_paper,
+    held_optimum,
     preload,
     quiet_mujoco_warnings,
     run_static,
     torques_on_path,
 )
-from legval.theory.errors import ModelError, SimulationDivergedError
+from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
 from legval.theory.static_force import LegParams, Regime, contact_force, force_coefficients, max_friction
 
 FIG2 = LegParams.uniform_rods(0.15, 0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
@@ -63,12 +66,22 @@ def _run(params: LegParams, x: float, gamma: int, M1: float, M2: float):
 
 @pytest.mark.parametrize(("name", "params", "x", "gamma", "regime"), CASES, ids=IDS)
 def test_optimal_torques_give_F_star_N_star(name, params, x, gamma, regime) -> None:
-    opt = max_friction(params, x, gamma)
+    held = held_optimum(params, x, gamma)
+    opt = held.optimum
     assert opt.regime[()] is regime, "the case covers the regime it is named after"
-    r = _run(params, x, gamma, float(opt.M1), float(opt.M2))
+    if regime is V:  # inside the cone already: the optimum itself is run
+        assert (float(held.M1), float(held.M2)) == (float(opt.M1), float(opt.M2))
+    else:  # on the friction edge: the free torque moved to λ = 1 − EDGE_MARGIN (linear algebra, 1e-12)
+        assert_allclose(float(held.lam), 1 - EDGE_MARGIN, rtol=1e-12, err_msg=f"{name}: λ held")
+        fixed = (held.M2, opt.M2) if regime is E2 else (held.M1, opt.M1)
+        assert float(fixed[0]) == float(fixed[1]), "the saturated torque stays on its limit"
+    # the rigid force moves by O(margin) from F*: measured ≤ 1.3 EDGE_MARGIN on these cases
+    assert_allclose(float(held.F), float(opt.F), rtol=10 * EDGE_MARGIN, err_msg=f"{name}: F of λ vs F*")
+    r = _run(params, x, gamma, float(held.M1), float(held.M2))
     # measured ≤ 2e-15; 1e-9 allows solver-tolerance (1e-12) effects, 5 decades below the 1e-4 target
-    assert_allclose(r.F, float(opt.F), rtol=1e-9, err_msg=f"{name}: simulated F vs F*")
-    assert_allclose(r.N, float(opt.N), rtol=1e-9, err_msg=f"{name}: simulated N vs N*")
+    assert_allclose(r.F, float(held.F), rtol=1e-9, err_msg=f"{name}: simulated F vs the rigid (1.20)")
+    assert_allclose(r.N, float(held.N), rtol=1e-9, err_msg=f"{name}: simulated N vs the rigid (1.20)")
+    assert_allclose(r.F, float(opt.F), rtol=1e-4, err_msg=f"{name}: simulated F vs F* (the target)")
     assert r.sticks and r.slip_speed <= STICK_SPEED
     # measured 0.0 m: noslip holds the tangential velocity at zero to its 1e-12 tolerance
     assert abs(r.displacement) <= 1e-9, f"{name}: foot displacement {r.displacement} m"
@@ -157,3 +170,39 @@ def test_divergence_is_reported_as_typed_error() -> None:
         run_static(model, params, static_pose(params, x, gamma),
                    ConstantTorques(float(opt.M1), float(opt.M2)), float(opt.N))
     assert messages, "MuJoCo's own warning was captured, not printed"
+
+
+def test_held_optimum_is_the_threshold_path_at_one_minus_the_margin() -> None:
+    xs = np.array([-0.085, 0.0, 0.127])
+    held = held_optimum(FIG2, xs, 1)  # vectorized over x
+    for i, x in enumerate(xs):
+        # the same line as the threshold search, solved in closed form: linear algebra, 1e-12
+        assert_allclose([held.M1[i], held.M2[i]], torques_on_path(FIG2, float(x), 1, 1 - EDGE_MARGIN),
+                        rtol=1e-12, err_msg=f"x = {x}: held torques vs the path at λ = 1 − margin")
+    exact = held_optimum(FIG2, xs, 1, margin=0.0)
+    opt = max_friction(FIG2, xs, 1)
+    assert_allclose(exact.M1, opt.M1, rtol=1e-13, err_msg="margin 0: the optimum itself")
+    assert_allclose(exact.F, opt.F, rtol=1e-13)
+    with pytest.raises(InvalidParameterError, match="margin"):
+        held_optimum(FIG2, 0.0, 1, margin=1.0)
+    with pytest.raises(InvalidParameterError, match="margin"):
+        held_optimum(FIG2, 0.0, 1, margin=float("nan"))
+
+
+#: the Fig. 2 friction-edge optima whose λ = 1 run slips on MuJoCo 4.2.0 (and holds on 4.0.1/4.1.0)
+EDGE_CASES = [("fig2-g+1-x+0.127", 0.127, 1), ("fig2-g+1-x0", 0.0, 1), ("fig2-g-1-x-0.1", -0.1, -1)]
+
+
+@pytest.mark.parametrize(("name", "x", "gamma"), EDGE_CASES, ids=[c[0] for c in EDGE_CASES])
+def test_feet_hold_at_every_margin_inside_the_cone(name, x, gamma) -> None:
+    """Inside the cone the hold is physically defined: measured holding with the same F to the last
+    digit on mujoco 4.0.1, 4.1.0 and 4.2.0 down to λ = 1 − 1e-14."""
+    for k in (4, 8, 12):
+        lam = 1 - 10.0**-k
+        M1, M2 = torques_on_path(FIG2, x, gamma, lam)
+        r = _run(FIG2, x, gamma, M1, M2)
+        F = float(contact_force(FIG2, x, gamma, M1, M2)[0])
+        assert r.sticks, f"{name}: slipped at λ = 1 − 1e-{k}"
+        # noslip holds the tangential velocity at zero: measured 0.0 m on all three releases
+        assert abs(r.displacement) <= 1e-12, f"{name}: moved {r.displacement} m at λ = 1 − 1e-{k}"
+        assert_allclose(r.F, F, rtol=1e-9, err_msg=f"{name}: F vs (1.20) at λ = 1 − 1e-{k}")
