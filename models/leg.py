@@ -34,6 +34,7 @@ from legval.models import load_spec
 from legval.models.contact import ContactSettings, settings_from_spec
 from legval.theory.errors import InvalidParameterError, ModelError
 from legval.theory.static_force import LegParams, inverse_kinematics, knee_position
+from legval.theory.static_stability import LegInertia
 
 #: mass (kg) given to a massless link so that MuJoCo can integrate it (gravity off or gravcomp)
 DYNAMIC_MASS = 0.5
@@ -190,6 +191,35 @@ def build(params: LegParams, x: float, gamma: int,
     model = spec.compile()
     set_penetration(model, params, pose, 0.0, s.foot_radius)
     return model
+
+
+def leg_inertia(model: mujoco.MjModel) -> LegInertia:
+    """The mass distribution of a compiled leg (from :func:`build`) as the theory's
+    :class:`~legval.theory.static_stability.LegInertia`: the links' masses, centres of mass (a, b) in
+    the paper's link frames and moments of inertia about the hinge axis, and the foot body's mass and
+    inertia at the sphere's centre — read from ``model`` itself, so that a prediction from it uses
+    the dynamics MuJoCo integrates."""
+    if not isinstance(model, mujoco.MjModel):
+        raise ModelError(f"model must be a compiled mujoco.MjModel of the leg; got {type(model).__name__}")
+    ids = {}
+    for name in ("link1", "link2", "foot"):
+        ids[name] = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name)
+        if ids[name] < 0:
+            raise ModelError(f"model has no body {name!r}: it is not the two-link leg of build()")
+    mass, ipos, inertia = model.body_mass, model.body_ipos, model.body_inertia
+
+    def com(name: str) -> tuple[float, float]:  # inverse of _paper_to_body: [0, b, −a]
+        return (-float(ipos[ids[name]][2]), float(ipos[ids[name]][1]))
+
+    def about_hinge(name: str) -> float:  # the hinge axis is the body x; inertia is in the principal frame
+        rot = np.empty(9)
+        mujoco.mju_quat2Mat(rot, model.body_iquat[ids[name]])
+        axis = rot.reshape(3, 3).T @ np.array([1.0, 0.0, 0.0])
+        return float(inertia[ids[name]] @ axis**2)
+
+    return LegInertia(m1=float(mass[ids["link1"]]), com1=com("link1"), I1=about_hinge("link1"),
+                      m2=float(mass[ids["link2"]]), com2=com("link2"), I2=about_hinge("link2"),
+                      foot_mass=float(mass[ids["foot"]]), foot_inertia=about_hinge("foot"))
 
 
 def _mass_gravcomp(params: LegParams, m: float, length: float,

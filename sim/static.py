@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike
 
 from legval.controllers.constant import ConstantTorques
 from legval.models.contact import ContactSettings
-from legval.models.leg import StaticPose, build, resolve_settings, set_penetration, static_pose
+from legval.models.leg import StaticPose, build, leg_inertia, resolve_settings, set_penetration, static_pose
 from legval.sim.provenance import provenance
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
@@ -36,6 +36,7 @@ from legval.theory.static_force import (
     force_coefficients,
     max_friction,
 )
+from legval.theory.static_stability import slip_dynamics
 
 #: slip-speed threshold (m/s) of the stick verdict: 1 µm/s. With the chosen contact settings a
 #: holding foot creeps < 1e-9 m/s and a slipping one > 1e-3 m/s within the hold window
@@ -607,9 +608,47 @@ def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSet
 #: (the foot starts still to < 1e-15 m) and far below the leg's size (the linearized statics hold: a slip
 #: of 1e-5 m moves the rigid F/(μN) by < 1e-3 on the legs of the sweep)
 GROWTH_WINDOW = (1e-10, 1e-5)
-#: the default λ of :func:`slip_growth`: 1e-9 outside the cone, three decades above MuJoCo 4.0/4.1's
-#: noslip cone slack (9e-12) and seven below the threshold bisection's resolution
-GROWTH_LAMBDA = 1 + 1e-9
+#: the default λ of :func:`slip_growth`: 1e-8 outside the cone. MuJoCo 4.0/4.1's noslip holds some
+#: friction-edge feet 1e-9 outside it (the cone slack its elliptic solver leaves: measured on the Fig. 2
+#: leg at x = −0.085 m, γ = +1 and x = +0.085 m, γ = −1), none at 1e-8; the fitted rate moves by
+#: < 0.1 % from 1e-9 to 1e-8 (linear regime) and 1e-8 is four decades below the threshold's resolution
+GROWTH_LAMBDA = 1 + 1e-8
+
+
+def fit_growth_rate(t: ArrayLike, u: ArrayLike, bounds: tuple[float, float] = (1e-2, 1e4)) -> float:
+    """The growth rate σ (1/s) of u(t) = c + a e^(σt) + b e^(−σt), the general solution of the
+    linearized slip m ü = k u + f (k > 0, constant forcing f), fitted by variable projection: for each
+    σ the coefficients (c, a, b) are linear least squares in relative error (each sample weighted by
+    1/|u|, since u spans decades), and σ minimizes the residual on ``bounds``. A straight line through
+    log|u| would be biased by the constant and the decaying terms (by +10 % where σt ≈ 3).
+
+    Raises:
+        InvalidParameterError: t, u not 1-D of equal length ≥ 4, not finite, t not increasing, u = 0.
+    """
+    from scipy.optimize import minimize_scalar
+
+    t = np.asarray(t, dtype=float)
+    u = np.asarray(u, dtype=float)
+    if t.ndim != 1 or u.shape != t.shape or t.size < 4:
+        raise InvalidParameterError(f"t and u must be 1-D of equal length >= 4; got shapes {t.shape}, "
+                                    f"{u.shape}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(u)) and np.all(np.diff(t) > 0) and np.all(u != 0)):
+        raise InvalidParameterError("t must be finite and increasing, u finite and nonzero")
+    lo, hi = bounds
+    w = 1 / np.abs(u)
+    tau0, tau1 = t - t[0], t - t[-1]  # each exponential is 1 at its own end of the window: no overflow
+
+    def residual(sig: float) -> float:
+        A = np.stack([np.ones_like(t), np.exp(sig * tau1), np.exp(-sig * tau0)], axis=1) * w[:, None]
+        coef = np.linalg.lstsq(A, u * w, rcond=None)[0]
+        return float(np.sum((A @ coef - u * w) ** 2))
+
+    # the residual is not unimodal over decades of σ: bracket the minimum on a log grid first
+    grid = np.geomspace(lo, hi, 64)
+    i = int(np.argmin([residual(g) for g in grid]))
+    a, b = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
+    return float(minimize_scalar(residual, bounds=(a, b), method="bounded",
+                                 options={"xatol": 1e-9 * b}).x)
 
 
 @dataclass(frozen=True)
@@ -620,9 +659,15 @@ class SlipGrowth:
         x, gamma, lam: the case; the torques are :func:`torques_on_path` at ``lam``.
         t, slip: time (s) and the foot's x-displacement from the start (m), every step until the foot
             leaves the plane or ``duration`` ends.
-        rate: the growth rate σ (1/s) fitted to log|slip| in :data:`GROWTH_WINDOW` (NaN when the slip
-            never crosses it: the foot held). window: the times (s) the fit used.
+        rate: the growth rate σ (1/s) fitted by :func:`fit_growth_rate` to the slip inside
+            :data:`GROWTH_WINDOW` (NaN when the slip never crosses it: the foot held). window: the
+            times (s) the fit used.
         direction: sign of the slip at the end (+1 along the paper's +x).
+        predicted: the linearized theory's rate √(k/m_eff) (1/s) for the optimum at (x, γ)
+            (:func:`~legval.theory.static_stability.slip_dynamics`, with the masses and inertias of the
+            compiled model, :func:`~legval.models.leg.leg_inertia`, and its round foot); 0 where the
+            theory says the optimum is not unstable.
+        predicted_direction: −σ_F, the way friction lets the foot go (σ_F = sign F*).
         settings: the contact settings.
     """
 
@@ -634,22 +679,29 @@ class SlipGrowth:
     rate: float
     window: tuple[float, float]
     direction: int
+    predicted: float
+    predicted_direction: int
     settings: ContactSettings
+
+    @property
+    def rel_err(self) -> float:
+        """rate / predicted − 1 (NaN where either is missing)."""
+        return self.rate / self.predicted - 1 if self.predicted > 0 else math.nan
 
 
 def slip_growth(params: LegParams, x: float, gamma: int, lam: float = GROWTH_LAMBDA, *, duration: float = 1.0,
                 settings: ContactSettings | str = "chosen") -> SlipGrowth:
     """Run the leg from its pre-loaded static start under the torques of :func:`torques_on_path` at
-    ``lam`` and fit the exponential growth of the foot's slip.
+    ``lam`` and fit the exponential growth of the foot's slip; beside it, the theory's prediction.
 
     Just outside the cone the friction is saturated at μN and the demand exceeds it by (λ − 1)μN; where
     the demand F/(μN) rises with the slip (theory/static_stability.py) the slip grows as
-    (cosh σt − 1), so log|slip| is linear in t with slope σ once σt ≳ 3. λ = 1 exactly fits the same σ
-    from round-off where the engine lets the foot go.
+    c + a e^(σt) + b e^(−σt) (:func:`fit_growth_rate`). λ = 1 exactly fits the same σ from round-off
+    where the engine lets the foot go.
 
     Raises:
         InvalidParameterError: λ < 1, a bad duration (> 100 s or < one step). The errors of
-        :func:`simulate_static`.
+        :func:`simulate_static` and of :func:`~legval.theory.static_stability.slip_dynamics`.
     """
     validate.real("lam", lam, lo=1.0, hi=2.0)
     validate.positive("duration", duration, "s")
@@ -662,6 +714,7 @@ def slip_growth(params: LegParams, x: float, gamma: int, lam: float = GROWTH_LAM
     N = float(contact_force(params, x, gamma, M1, M2)[1])
     pose = static_pose(params, x, gamma)
     model = build(params, x, gamma, s)
+    theory = slip_dynamics(params, leg_inertia(model), x, gamma, foot_radius=s.foot_radius)
     data = mujoco.MjData(model)
     preload(model, data, params, pose, torques, N)
     x0 = foot_x(model, data)
@@ -679,11 +732,15 @@ def slip_growth(params: LegParams, x: float, gamma: int, lam: float = GROWTH_LAM
     t, slip = t[:k].copy(), slip[:k].copy()
     lo, hi = GROWTH_WINDOW
     w = (np.abs(slip) > lo) & (np.abs(slip) < hi)
-    if w.sum() >= 3:
-        rate = float(np.polyfit(t[w], np.log(np.abs(slip[w])), 1)[0])
-        window = (float(t[w][0]), float(t[w][-1]))
+    # the first crossing of the window onwards, while it stays inside (a later exit ends the fit)
+    if w.sum() >= 4:
+        i0 = int(np.argmax(w))
+        i1 = i0 + (int(np.argmin(w[i0:])) if not w[i0:].all() else w.size - i0)
+        rate = fit_growth_rate(t[i0:i1], slip[i0:i1]) if i1 - i0 >= 4 else math.nan
+        window = (float(t[i0]), float(t[i1 - 1]))
     else:
         rate, window = math.nan, (math.nan, math.nan)
     direction = int(np.sign(slip[-1])) if len(slip) else 0
     return SlipGrowth(x=float(x), gamma=int(gamma), lam=float(lam), t=t, slip=slip, rate=rate, window=window,
-                      direction=direction, settings=s)
+                      direction=direction, predicted=float(theory.growth_rate),
+                      predicted_direction=-int(theory.stability.friction_sign), settings=s)

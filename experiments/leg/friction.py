@@ -36,12 +36,15 @@ from legval.models.contact import ContactSettings
 from legval.models.leg import resolve_settings
 from legval.sim.static import (
     EDGE_MARGIN,
+    GROWTH_LAMBDA,
+    SlipGrowth,
     StaticResult,
     Threshold,
     find_threshold,
     held_optimum,
     quiet_mujoco_warnings,
     simulate_static,
+    slip_growth,
 )
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
@@ -208,6 +211,42 @@ class ThresholdRow:
         return {"curve": self.curve, "settings": self.settings, **to_jsonable(self.threshold)}
 
 
+@dataclass(frozen=True)
+class GrowthRow:
+    """One friction-edge threshold case run just outside the cone (λ =
+    :data:`~legval.sim.static.GROWTH_LAMBDA`, chosen settings):
+    the slip's fitted growth rate beside the linearized theory's
+    (:func:`~legval.theory.static_stability.slip_dynamics`).
+
+    ``slipped_as_predicted`` is the verdict: where the theory says the optimum is unstable the foot
+    must slip, along −sign F*; the rate error is reported, not judged — MuJoCo's soft contact slows
+    the slip, by a share that shrinks as the contact stiffens (docs/contact-model.md).
+    """
+
+    curve: str
+    x: float
+    gamma: int
+    regime: str
+    mu: float
+    rate: float
+    predicted: float
+    rel_err: float
+    direction: int
+    predicted_direction: int
+    slipped_as_predicted: bool
+
+    @classmethod
+    def of(cls, curve: Curve, regime: str, g: SlipGrowth) -> GrowthRow:
+        unstable = g.predicted > 0
+        if unstable:
+            ok = g.direction == g.predicted_direction and math.isfinite(g.rate)
+        else:
+            ok = g.direction == 0
+        return cls(curve=curve.label, x=g.x, gamma=g.gamma, regime=regime, mu=curve.params.mu, rate=g.rate,
+                   predicted=g.predicted, rel_err=g.rel_err, direction=g.direction,
+                   predicted_direction=g.predicted_direction, slipped_as_predicted=bool(ok))
+
+
 class StaticRuns:
     """The section's static runs, each made once: the optimum of a threshold case is also an
     agreement row (the threshold positions are agreement positions), and a run with the same
@@ -316,8 +355,14 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
                                                          simulate=runs),
                     thr_cases, f"threshold ({name} settings)", quiet, threads)
         thresholds += [ThresholdRow(c.label, name, r) for (c, _), r in zip(thr_cases, res, strict=True)]
+    chosen = thresholds[:len(thr_cases)]
+    edge_cases = [(c, x, t.threshold.regime) for (c, x), t in zip(thr_cases, chosen, strict=True)
+                  if t.threshold.regime != "BOX_VERTEX"]
+    growth = _pmap(lambda cxr: GrowthRow.of(cxr[0], cxr[2], slip_growth(cxr[0].params, cxr[1], cxr[0].gamma)),
+                   edge_cases, "slip growth (chosen settings)", quiet, threads)
     summary = _summarize(rows, thresholds, names)
-    return {"summary": summary, "agreement": rows, "thresholds": thresholds,
+    summary["chosen"] |= _summarize_growth(growth)
+    return {"summary": summary, "agreement": rows, "thresholds": thresholds, "slip_growth": growth,
             "curves": [{"label": c.label, "gamma": c.gamma, "params": c.params} for c in cs],
             "contact_settings": {n: resolve_settings(n) for n in names}, "targets": TARGETS,
             "wall_time_s": time.perf_counter() - t0}
@@ -354,6 +399,15 @@ def _summarize(rows: list[AgreementRow], thresholds: list[ThresholdRow], names: 
             "box_vertex_all_stick": all(t.optimum_sticks for t in vert),
         }
     return out
+
+
+def _summarize_growth(growth: list[GrowthRow]) -> dict[str, Any]:
+    errs = [abs(g.rel_err) for g in growth if math.isfinite(g.rel_err)]
+    return {"slip_growth_cases": len(growth), "growth_lambda": GROWTH_LAMBDA,
+            "slip_unstable_theory": sum(g.predicted > 0 for g in growth),
+            "slipped_as_predicted": sum(g.slipped_as_predicted for g in growth),
+            "max_abs_rel_err_growth": max(errs, default=math.nan),
+            "max_predicted_growth_rate": max((g.predicted for g in growth), default=math.nan)}
 
 
 def _finite(values: Any) -> list[float]:
@@ -488,6 +542,7 @@ def run_cli(args: argparse.Namespace) -> int:
     agreement = [r.to_dict() for r in result["agreement"]]  # the writers take dicts
     thresholds = [t.to_dict() for t in result["thresholds"]]
     write_json(out / "friction.json", {**result, "agreement": agreement, "thresholds": thresholds,
+                                       "slip_growth": [dataclasses.asdict(g) for g in result["slip_growth"]],
                                        "provenance": prov})
     with_settings = [r | _settings_columns(r["settings"]) for r in agreement]
     write_csv(out / "agreement.csv", with_settings, _CSV_FIELDS + _SETTINGS_FIELDS, prov, "friction.json")
@@ -496,6 +551,9 @@ def run_cli(args: argparse.Namespace) -> int:
     th_fields = (["curve", "settings"] + [f.name for f in dataclasses.fields(LegParams)]
                  + [f.name for f in dataclasses.fields(Threshold)] + list(_SETTINGS_FIELDS))
     write_csv(out / "thresholds.csv", th_rows, th_fields, prov, "friction.json")
+    growth = [dataclasses.asdict(g) for g in result["slip_growth"]]
+    write_csv(out / "slip_growth.csv", growth, [f.name for f in dataclasses.fields(GrowthRow)], prov,
+              "friction.json")
     figs = _paper_panels(result, out) + _figure(result, out)
     summary = result["summary"]
     if args.json:
@@ -512,7 +570,13 @@ def run_cli(args: argparse.Namespace) -> int:
                   f"[{s['min_lam_stick']:.6f}, {s['max_lam_slip']:.6f}] over "
                   f"{s['threshold_cases']} cases ({s['threshold_undetermined']} undetermined); box vertex "
                   f"max F/(mu N) = {s['box_vertex_max_F_over_muN']:.4g}")
-        print(f"wrote {out}/friction.json, agreement.csv, thresholds.csv, friction.png/svg "
+        c = summary["chosen"]
+        print(f"[chosen] slip just outside the cone: {c['slipped_as_predicted']}/{c['slip_growth_cases']} "
+              f"friction-edge cases as predicted ({c['slip_unstable_theory']} unstable in theory); "
+              f"growth rate "
+              f"vs theory max |err| = {c['max_abs_rel_err_growth']:.3g} (rates up to "
+              f"{c['max_predicted_growth_rate']:.4g} 1/s)")
+        print(f"wrote {out}/friction.json, agreement.csv, thresholds.csv, slip_growth.csv, friction.png/svg "
               f"({result['wall_time_s']:.1f} s)")
     from legval.experiments.common.video import write_from_args
     from legval.experiments.leg.video import leg_video  # --video PATH: the leg at and past the optimum

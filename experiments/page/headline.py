@@ -122,6 +122,17 @@ def _friction(data: dict[str, Any]) -> list[Figure]:
             out.append(_fig(data, "friction", "held at λ = 1 exactly (limiting equilibrium, unstable "
                             "against slip: round-off decides; not judged)", (f"{pre}.held_at_lambda_1",), "—",
                             None, count=int(e["edge_threshold_cases"])))
+        if not base and "slip_growth_cases" in e:
+            n = int(e["slip_growth_cases"])
+            lam = _num(e.get("growth_lambda"))
+            out.append(_fig(data, "friction", f"slipped at λ = 1 + {lam - 1:.0e} the way the stability "
+                            "theory says (unstable optimum: along −sign F*)",
+                            (f"{pre}.slipped_as_predicted",), "all", int(e["slipped_as_predicted"]) == n,
+                            count=n))
+            out.append(_fig(data, "friction", "slip growth rate vs √(k/m_eff), worst |σ/σ_th − 1| (MuJoCo's "
+                            "soft contact slows the fastest slips; shrinks as the contact stiffens; "
+                            "not judged)",
+                            (f"{pre}.max_abs_rel_err_growth",), "—", None, scale=100.0, unit="%"))
         if not base:
             lo, hi = (_num(v) for v in t.get("threshold_lambda", (math.nan, math.nan)))
             lam = (_num(e["min_lam_stick"]), _num(e["max_lam_slip"]))

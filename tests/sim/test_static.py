@@ -8,21 +8,25 @@ every case below; stick at λ = 0.99, slip at λ = 1.01 of the rigid threshold.
 
 from __future__ import annotations
 
+import dataclasses
+
 import mujoco
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
 from legval.controllers.constant import ConstantTorques
-from legval.models.leg import build, static_pose
+from legval.models.leg import CHOSEN, build, leg_inertia, static_pose
 from legval.sim.static import (
     EDGE_MARGIN,
     STICK_SPEED,
     contact_force_paper,
+    fit_growth_rate,
     held_optimum,
     preload,
     quiet_mujoco_warnings,
     run_static,
+    slip_growth,
     torques_on_path,
 )
 from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
@@ -206,3 +210,62 @@ def test_feet_hold_at_every_margin_inside_the_cone(name, x, gamma) -> None:
         # noslip holds the tangential velocity at zero: measured 0.0 m on all three releases
         assert abs(r.displacement) <= 1e-12, f"{name}: moved {r.displacement} m at λ = 1 − 1e-{k}"
         assert_allclose(r.F, F, rtol=1e-9, err_msg=f"{name}: F vs (1.20) at λ = 1 − 1e-{k}")
+
+
+def test_leg_inertia_reads_the_compiled_model() -> None:
+    """The masses MuJoCo integrates, in the theory's terms: uniform rods m l²/12 at (a_i, b_i), the foot
+    body at the sphere's centre (model-building arithmetic: 1e-12)."""
+    inertia = leg_inertia(build(HEAVY_DOWN, 0.0, -1))
+    assert_allclose([inertia.m1, inertia.m2], [2.0, 1.5], rtol=1e-12)
+    assert_allclose(inertia.com1, (0.06, 0.01), atol=1e-12)
+    assert_allclose(inertia.com2, (0.11, -0.02), atol=1e-12)
+    assert_allclose([inertia.I1, inertia.I2], [2.0 * 0.15**2 / 12, 1.5 * 0.19**2 / 12], rtol=1e-9)
+    assert inertia.foot_mass > 0
+    with pytest.raises(ModelError, match="MjModel"):
+        leg_inertia("leg.xml")
+
+
+def test_growth_rate_fit_recovers_a_known_exponential() -> None:
+    """c + a e^(σt) + b e^(−σt) sampled as the slip is (0.5 ms, 1e-10…1e-5 m): σ back to 1e-6."""
+    t = np.arange(0.0, 0.3, 5e-4)
+    for sigma in (20.0, 85.0, 190.0):
+        u = -1e-11 * (np.cosh(sigma * t) - 1) - 3e-12 * np.sinh(sigma * t)
+        w = (np.abs(u) > 1e-10) & (np.abs(u) < 1e-5)
+        assert fit_growth_rate(t[w], u[w]) == pytest.approx(sigma, rel=1e-6)
+    with pytest.raises(InvalidParameterError, match="increasing"):
+        fit_growth_rate([0.0, 1.0, 0.5, 2.0], [1.0, 2.0, 3.0, 4.0])
+
+
+#: the friction-edge optima of CASES on legs with μ ≤ 0.5 (the Fig. 4 μ = 1 case is below)
+EDGE_ROWS = [c for c in CASES if c[4].friction_edge and c[1].mu <= 0.5]
+#: |σ_sim/σ_th − 1| allowed with the chosen contact: measured ≤ 2.4 % on these 10 cases (mujoco 4.0.1,
+#: 4.1.0, 4.2.0); the share is the 2 ms soft contact's (below 0.8 % with a 0.4 ms one, next test)
+GROWTH_RTOL_CHOSEN = 0.03
+#: the same with solref 0.4 ms, dt 0.1 ms: measured ≤ 0.75 %
+GROWTH_RTOL_STIFF = 0.01
+STIFF = dataclasses.replace(CHOSEN, timestep=1e-4, solref=(4e-4, 1.0))
+
+
+@pytest.mark.parametrize(("name", "params", "x", "gamma", "regime"), EDGE_ROWS, ids=[c[0] for c in EDGE_ROWS])
+def test_slip_grows_at_the_predicted_rate_just_outside_the_cone(name, params, x, gamma, regime) -> None:
+    """At every friction-edge optimum here the theory says unstable against slip: 1e-9 outside the
+    cone the foot must slip along −sign F*, growing as e^(σt), σ = √(k/m_eff) of the rigid leg."""
+    for settings, rtol in ((CHOSEN, GROWTH_RTOL_CHOSEN), (STIFF, GROWTH_RTOL_STIFF)):
+        g = slip_growth(params, x, gamma, duration=1.5, settings=settings)
+        assert g.predicted > 0, f"{name}: the theory should call this optimum unstable"
+        assert g.direction == g.predicted_direction, f"{name}: slipped along {g.direction:+d}"
+        assert g.rate == pytest.approx(g.predicted, rel=rtol), (
+            f"{name} ({settings.solref[0] * 1e3:g} ms contact): σ = {g.rate:.4f} vs {g.predicted:.4f} 1/s")
+
+
+def test_soft_contact_share_of_the_growth_rate_shrinks_as_the_contact_stiffens() -> None:
+    """Fig. 4 leg, μ = 1: the chosen 2 ms contact slows the slip by 19 %; the theory is the rigid limit,
+    so the error must fall at each halving of the time constant (measured 18.8, 15.4, 10.5, 7.1, 4.4 %
+    at 2, 1, 0.4, 0.2, 0.1 ms, dt = τ/4) and stay of one sign."""
+    errs = []
+    for tc in (2e-3, 1e-3, 4e-4, 2e-4, 1e-4):
+        s = dataclasses.replace(CHOSEN, timestep=tc / 4, solref=(tc, 1.0))
+        errs.append(slip_growth(FIG4, 0.077, 1, duration=0.5, settings=s).rel_err)
+    assert all(-0.25 < e < 0 for e in errs), errs
+    assert all(b > a for a, b in zip(errs, errs[1:], strict=False)), f"not converging: {errs}"
+    assert abs(errs[-1]) < 0.06, errs
