@@ -37,6 +37,7 @@ from legval.models.leg import resolve_settings
 from legval.sim.static import (
     EDGE_MARGIN,
     GROWTH_LAMBDA,
+    GROWTH_WINDOW,
     SlipGrowth,
     StaticResult,
     Threshold,
@@ -240,8 +241,8 @@ class GrowthRow:
         unstable = g.predicted > 0
         if unstable:
             ok = g.direction == g.predicted_direction and math.isfinite(g.rate)
-        else:
-            ok = g.direction == 0
+        else:  # the foot sticks again after a slip far below the fit window's upper end
+            ok = bool(len(g.slip)) and float(np.max(np.abs(g.slip))) < GROWTH_WINDOW[1]
         return cls(curve=curve.label, x=g.x, gamma=g.gamma, regime=regime, mu=curve.params.mu, rate=g.rate,
                    predicted=g.predicted, rel_err=g.rel_err, direction=g.direction,
                    predicted_direction=g.predicted_direction, slipped_as_predicted=bool(ok))

@@ -161,5 +161,32 @@ def test_cli_writes_claims_json(tmp_path, monkeypatch):
 
     assert main(["claims", "static", "--out", str(tmp_path), "--quiet"]) == 0
     payload = json.loads((tmp_path / "claims.json").read_text())
-    assert [c["ref"] for c in payload["claims"]] == ["§3 1°", "§3 2°"]
+    assert [c["ref"] for c in payload["claims"]] == [ref for ref, _, _ in small.claims]
     assert payload["provenance"]["versions"]["mujoco"], "provenance names the MuJoCo version"
+
+
+def test_unstable_optimum_example_slides_by_finite_differences(results):
+    """The §1 ledger's unstable example, checked without theory.static_stability: move the foot by
+    ±1e-6 m along the plane at the optimum's torques and recompute (1.20); the demand σF/(μN) must rise
+    for a slip along −σ (the way friction lets the foot go). Central differences of a smooth function:
+    the slope agrees with the ledger's to 1e-5 relative (truncation ~(1e-6/0.1)², round-off ~1e-10/1e-6)."""
+    from legval.theory.static_force import contact_force, max_friction
+
+    r = results["§1 equilibrium (1.15)–(1.19)"]
+    assert r.verdict is Verdict.QUALIFIED
+    ex = r.evidence["example"]
+    p, x, g = leg_of(ex["leg"]), ex["x"], ex["gamma"]
+    assert abs(x) < 0.9 * p.x_star, "the example lies away from the reach ends"
+    opt = max_friction(p, x, g)
+    ds = 1e-6
+
+    def demand(s: float) -> float:
+        F, N = contact_force(p, x + s, g, float(opt.M1), float(opt.M2))
+        return float(F) / (p.mu * float(N))
+
+    slope = (demand(ds) - demand(-ds)) / (2 * ds)
+    assert slope == pytest.approx(ex["slope"], rel=1e-5)
+    sigma = 1.0 if float(opt.F) >= 0 else -1.0
+    assert sigma * demand(-sigma * ds) > sigma * demand(0.0), "a slip along −σ raises the demand"
+    counts = r.evidence["counts"]
+    assert counts["UNSTABLE"] > counts["STABLE"] > 0, counts

@@ -269,3 +269,21 @@ def test_soft_contact_share_of_the_growth_rate_shrinks_as_the_contact_stiffens()
     assert all(-0.25 < e < 0 for e in errs), errs
     assert all(b > a for a, b in zip(errs, errs[1:], strict=False)), f"not converging: {errs}"
     assert abs(errs[-1]) < 0.06, errs
+
+
+def test_a_stable_optimum_sticks_again_after_a_slip() -> None:
+    """A friction-edge optimum the theory calls stable (h = 0.24 m, μ = 1, l2 = 0.17 m, M2⁰ = 10 N·m,
+    γ = +1, x = −0.195 m: d(F/(μN))/ds = +1.27 /m): 1e-8 outside the cone the foot slides until the
+    demand falls back below μN, ~(λ − 1)/slope = 8e-9 m (twice that with the overshoot of a slide under
+    kinetic friction), then holds. Measured: 3.3e-8 m, at rest for the last half second; 1e-6 m is
+    thirty times that and far below the unstable cases' 1e-3 m."""
+    from legval.experiments.leg.cases import leg
+    from legval.theory.static_stability import SlipStability, slip_stability
+
+    p = leg(0.17, 0.24, 1.0, 10.0)
+    assert slip_stability(p, -0.195, 1).verdict.item() is SlipStability.STABLE
+    g = slip_growth(p, -0.195, 1, duration=1.0)
+    assert g.predicted == 0.0 and g.t[-1] == pytest.approx(1.0, abs=1e-3), "ran to the end in contact"
+    assert np.max(np.abs(g.slip)) < 1e-6
+    half = g.t > 0.5
+    assert np.ptp(g.slip[half]) < 1e-9, "at rest in the second half"

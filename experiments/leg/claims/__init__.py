@@ -15,9 +15,9 @@ O(√1e-10) = 1e-5 relative of its limit, so limit comparisons use 1e-4. A monot
 statement is checked between grid points with differences below 1e-9·F* counted as equal.
 
 The claims live in one module per section of the paper, registered in the paper's order by
-:data:`SECTIONS`: :mod:`.section3`, :mod:`.section41`, :mod:`.section42`, :mod:`.section43_44`,
-:mod:`.section5`; the legs and helpers they share are in :mod:`.oracles`, the English statements
-beside the Russian quotes in :mod:`.english`.
+:data:`SECTIONS`: :mod:`.section1`, :mod:`.section3`, :mod:`.section41`, :mod:`.section42`,
+:mod:`.section43_44`, :mod:`.section5`; the legs and helpers they share are in :mod:`.oracles`,
+the English statements beside the Russian quotes in :mod:`.english`.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ import argparse
 
 from legval.experiments.common.ledger import Ledger, ledger_cli
 from legval.experiments.leg.cases import L1, M1MAX, leg
-from legval.experiments.leg.claims import section3, section5, section41, section42, section43_44
+from legval.experiments.leg.claims import section1, section3, section5, section41, section42, section43_44
 from legval.experiments.leg.claims.english import ENGLISH
 from legval.experiments.leg.claims.oracles import (
     LIMIT_RTOL,
@@ -56,7 +56,7 @@ from legval.experiments.leg.claims.oracles import (
 from legval.experiments.leg.claims.section41 import FIG2_L2
 
 #: the sections in the paper's order: the ledger lists their claims in this order
-SECTIONS = (section3, section41, section42, section43_44, section5)
+SECTIONS = (section1, section3, section41, section42, section43_44, section5)
 
 LEDGER = Ledger(PAPER, [c for s in SECTIONS for c in s.CLAIMS.claims], english=ENGLISH)
 

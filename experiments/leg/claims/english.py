@@ -5,6 +5,10 @@ claim's paper reference). Square brackets mark what the translation adds to the 
 from __future__ import annotations
 
 ENGLISH: dict[str, str] = {
+    "§1 equilibrium (1.15)–(1.19)": "The system of equations (1.15), (1.16) (or (1.17)) with the "
+                                    "inequalities (1.18) and (1.19) is the complete set of conditions of "
+                                    "equilibrium of the two-link leg [checked: is the equilibrium at the "
+                                    "optimum of Problem 2.1 stable against a slip of the foot?].",
     "§3 1°": "For every 0 < x ≤ x* the force F* is finite, whatever the friction coefficient and "
              "the distance h.",
     "§3 2°": "If μh < x*, F* is finite also for every −x* ≤ x < 0.",
