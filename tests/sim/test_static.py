@@ -236,12 +236,13 @@ def test_growth_rate_fit_recovers_a_known_exponential() -> None:
         fit_growth_rate([0.0, 1.0, 0.5, 2.0], [1.0, 2.0, 3.0, 4.0])
 
 
-#: the friction-edge optima of CASES on legs with μ ≤ 0.5 (the Fig. 4 μ = 1 case is below)
-EDGE_ROWS = [c for c in CASES if c[4].friction_edge and c[1].mu <= 0.5]
-#: |σ_sim/σ_th − 1| allowed with the chosen contact: measured ≤ 2.4 % on these 10 cases (mujoco 4.0.1,
-#: 4.1.0, 4.2.0); the share is the 2 ms soft contact's (below 0.8 % with a 0.4 ms one, next test)
+#: the friction-edge optima of CASES but the Fig. 4 μ = 1 one, whose soft-contact share is large enough
+#: to be measured on its own (test_soft_contact_share_of_the_growth_rate_shrinks_as_the_contact_stiffens)
+EDGE_ROWS = [c for c in CASES if c[4].friction_edge and c[1] is not FIG4]
+#: |σ_sim/σ_th − 1| allowed with the chosen contact: measured ≤ 2.4 % on these 8 cases (the same digits
+#: on mujoco 4.0.1 and 4.2.0); the share is the 2 ms soft contact's (≤ 0.84 % with a 0.4 ms one)
 GROWTH_RTOL_CHOSEN = 0.03
-#: the same with solref 0.4 ms, dt 0.1 ms: measured ≤ 0.75 %
+#: the same with solref 0.4 ms, dt 0.1 ms: measured ≤ 0.84 %
 GROWTH_RTOL_STIFF = 0.01
 STIFF = dataclasses.replace(CHOSEN, timestep=1e-4, solref=(4e-4, 1.0))
 
@@ -259,9 +260,9 @@ def test_slip_grows_at_the_predicted_rate_just_outside_the_cone(name, params, x,
 
 
 def test_soft_contact_share_of_the_growth_rate_shrinks_as_the_contact_stiffens() -> None:
-    """Fig. 4 leg, μ = 1: the chosen 2 ms contact slows the slip by 19 %; the theory is the rigid limit,
-    so the error must fall at each halving of the time constant (measured 18.8, 15.4, 10.5, 7.1, 4.4 %
-    at 2, 1, 0.4, 0.2, 0.1 ms, dt = τ/4) and stay of one sign."""
+    """Fig. 4 leg, μ = 1: the chosen 2 ms contact slows the slip by 20 %; the theory is the rigid limit,
+    so the error must fall as the time constant τ does (measured 19.9, 16.8, 11.8, 8.1, 5.0 % at 2, 1,
+    0.4, 0.2, 0.1 ms, dt = τ/4; ~τ^0.45) and stay of one sign; 6 % at 0.1 ms leaves 1 % for the fit."""
     errs = []
     for tc in (2e-3, 1e-3, 4e-4, 2e-4, 1e-4):
         s = dataclasses.replace(CHOSEN, timestep=tc / 4, solref=(tc, 1.0))
