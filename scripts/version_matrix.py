@@ -90,6 +90,9 @@ def figures(out: Path) -> dict[str, float]:
             "lam_stick": _get(fr, "chosen", "min_lam_stick"), "lam_slip": _get(fr, "chosen", "max_lam_slip"),
             "held_at_1": _get(fr, "chosen", "held_at_lambda_1"),
             "edge_cases": _get(fr, "chosen", "edge_threshold_cases"),
+            "slipped": _get(fr, "chosen", "slipped_as_predicted"),
+            "growth_cases": _get(fr, "chosen", "slip_growth_cases"),
+            "growth_err": _get(fr, "chosen", "max_abs_rel_err_growth"),
             "theta_err": _get(st, "chosen", "theta_err_over_amplitude_max"),
             "Rz_err": _get(st, "chosen", "Rz_err_max"),
             "liftoff_err": max((abs(float(e)) for e in (st.get("chosen", {}).get("liftoff_err_s") or [])
@@ -122,6 +125,9 @@ def table(rows: dict[str, dict[str, float]]) -> str:
     line("worst \\|F/F* − 1\\|, defaults", lambda r: _n(r["default_err_F"]))
     line("threshold λ bracket (rigid: 1)", lambda r: f"[{_n(r['lam_stick'], 7)}, {_n(r['lam_slip'], 7)}]")
     line("held at λ = 1 exactly (not judged)", lambda r: f"{_n(r['held_at_1'])}/{_n(r['edge_cases'])}")
+    line("slipped 1e-8 outside the cone as the stability theory predicts",
+         lambda r: f"{_n(r['slipped'])}/{_n(r['growth_cases'])}")
+    line("slip growth rate: worst \\|σ/σ_th − 1\\| (soft contact, not judged)", lambda r: _n(r["growth_err"]))
     line("standing: worst θ error / amplitude", lambda r: _n(r["theta_err"]))
     line("standing: worst \\|ΔR_z\\| (Mg)", lambda r: _n(r["Rz_err"]))
     line("standing: worst lift-off error (s)", lambda r: _n(r["liftoff_err"]))

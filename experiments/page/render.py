@@ -19,6 +19,8 @@ from typing import Any
 from legval.experiments.common.equations import PAPERS, STATUSES
 from legval.experiments.page import captions, headline, markdown, tables
 
+#: the marker before the MuJoCo version matrix in docs/contact-model.md (scripts/version_matrix.py writes it)
+VERSION_MATRIX = "<!-- version-matrix: begin -->"
 #: docs shown on the page: file -> (anchor, whether it is static documentation measured once)
 DOCS = {"errata.md": ("errata", False), "equations.md": ("equations", False),
         "contact-model.md": ("contact-model", True)}
@@ -248,6 +250,10 @@ def docs_html(docs: dict[str, str], prov: dict[str, Any]) -> list[str]:
                     "simulation, one line each; the evidence (a test or a command anyone can rerun) is in "
                     "the numbered notes.</p>" + markdown.errata_digest(text))
         else:
+            if VERSION_MATRIX in text:  # the page's own release, beside the table of releases
+                now = prov.get("versions", {}).get("mujoco", "?")
+                text = text.replace(VERSION_MATRIX, f"**This page was made with mujoco {now}**; the table "
+                                    "was measured by `scripts/version_matrix.py`:\n\n" + VERSION_MATRIX)
             body = markdown.to_html(text)
         banner = ""
         if static:

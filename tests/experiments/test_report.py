@@ -513,3 +513,14 @@ def test_equation_ledger_counts_are_on_the_page(tmp_path) -> None:
     for c in counts.values():
         row = "".join(f"<td>{c[s]}</td>" for s in STATUSES) + f"<td>{sum(c.values())}</td>"
         assert row in page, row
+
+
+def test_the_page_names_its_mujoco_release_beside_the_version_matrix():
+    """The contact-model doc's table of releases is static; the page says which release made it."""
+    from legval.experiments.page.render import VERSION_MATRIX, docs_html
+
+    doc = ("# Contact model\n\nMeasured on mujoco 4.0.1.\n\n" + VERSION_MATRIX
+           + "\n| | MuJoCo 4.0.1 |\n|---|---|\n| x | 1 |\n<!-- version-matrix: end -->\n")
+    html = "".join(docs_html({"contact-model.md": doc}, {"versions": {"mujoco": "9.9.9"}}))
+    i = html.index("This page was made with mujoco 9.9.9")
+    assert i < html.index("<table"), "the release is named before the table"
