@@ -278,10 +278,9 @@ def test_a_stable_optimum_sticks_again_after_a_slip() -> None:
     demand falls back below μN, ~(λ − 1)/slope = 8e-9 m (twice that with the overshoot of a slide under
     kinetic friction), then holds. Measured: 3.3e-8 m, at rest for the last half second; 1e-6 m is
     thirty times that and far below the unstable cases' 1e-3 m."""
-    from legval.experiments.leg.cases import leg
     from legval.theory.static_stability import SlipStability, slip_stability
 
-    p = leg(0.17, 0.24, 1.0, 10.0)
+    p = LegParams.uniform_rods(0.15, 0.17, mu=1.0, h=0.24, M1max=43.0, M2max=10.0)  # massless §4 leg
     assert slip_stability(p, -0.195, 1).verdict.item() is SlipStability.STABLE
     g = slip_growth(p, -0.195, 1, duration=1.0)
     assert g.predicted == 0.0 and g.t[-1] == pytest.approx(1.0, abs=1e-3), "ran to the end in contact"
