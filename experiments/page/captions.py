@@ -42,12 +42,21 @@ def _static_fig(n: int) -> Callable[[Data], str]:
 def _friction_panels(data: Data) -> str:
     worst = _get(data, "friction/friction.json", "summary", "chosen", "max_abs_rel_err_F")
     margin = _get(data, "friction/friction.json", "summary", "chosen", "edge_margin")
+    lam, slipped, cases, rate = (_get(data, "friction/friction.json", "summary", "chosen", k) for k in
+                                 ("growth_lambda", "slipped_as_predicted", "slip_growth_cases",
+                                  "max_abs_rel_err_growth"))
     return ("The panels of Figs. 2–6 that the MuJoCo sweep covers, drawn as in the paper: lines are the "
             "theory F*(x) (one colour per l2), circles the simulated F at the optimal torques M1*, M2* "
             f"(chosen contact settings; on a friction edge F = μN, moved {num(margin, 1)} inside the cone: "
             "exactly on it the foot is in limiting equilibrium, unstable against slip, and round-off "
             "decides). "
-            f"Worst |F/F* − 1| = {num(worst, 3)}, written on each panel.")
+            f"Worst |F/F* − 1| = {num(worst, 3)}, written on each panel. Just outside the cone "
+            f"(λ = 1 + {num(lam - 1 if lam is not None else None, 1)}) {num(slipped)} of {num(cases)} "
+            "friction-edge threshold cases slipped along −sign F*, as the stability of the optimum predicts, "
+            f"the slip growing as exp(σt), σ = √(k/m_eff) of the rigid leg, to within "
+            f"{'—' if rate is None else num(100 * rate, 2)} % "
+            "(MuJoCo's soft contact slows the fastest slips; the contact model doc has the theory and the "
+            "convergence as the contact stiffens).")
 
 
 def _friction_all(data: Data) -> str:

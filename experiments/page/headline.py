@@ -119,20 +119,16 @@ def _friction(data: dict[str, Any]) -> list[Figure]:
                             (f"{pre}.max_abs_rel_err_F_rigid",), f"≤ {rig_target:g}",
                             _num(e["max_abs_rel_err_F_rigid"]) <= rig_target))
         if not base and "held_at_lambda_1" in e:
-            out.append(_fig(data, "friction", "held at λ = 1 exactly (limiting equilibrium, unstable "
-                            "against slip: round-off decides; not judged)", (f"{pre}.held_at_lambda_1",), "—",
+            out.append(_fig(data, "friction", "held at λ = 1 exactly (round-off decides; not "
+                            "judged)", (f"{pre}.held_at_lambda_1",), "—",
                             None, count=int(e["edge_threshold_cases"])))
         if not base and "slip_growth_cases" in e:
-            n = int(e["slip_growth_cases"])
-            lam = _num(e.get("growth_lambda"))
-            out.append(_fig(data, "friction", f"slipped at λ = 1 + {lam - 1:.0e} the way the stability "
-                            "theory says (unstable optimum: along −sign F*)",
+            n, lam = int(e["slip_growth_cases"]), _num(e.get("growth_lambda"))
+            rate = _num(e.get("max_abs_rel_err_growth"))
+            label = f"slips at λ = 1 + {lam - 1:.0e} as predicted (rate off by ≤ {100 * rate:.2g} %)"
+            out.append(_fig(data, "friction", label,
                             (f"{pre}.slipped_as_predicted",), "all", int(e["slipped_as_predicted"]) == n,
                             count=n))
-            out.append(_fig(data, "friction", "slip growth rate vs √(k/m_eff), worst |σ/σ_th − 1| (MuJoCo's "
-                            "soft contact slows the fastest slips; shrinks as the contact stiffens; "
-                            "not judged)",
-                            (f"{pre}.max_abs_rel_err_growth",), "—", None, scale=100.0, unit="%"))
         if not base:
             lo, hi = (_num(v) for v in t.get("threshold_lambda", (math.nan, math.nan)))
             lam = (_num(e["min_lam_stick"]), _num(e["max_lam_slip"]))
