@@ -288,8 +288,10 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     w0 = float(omega0) * T
     lo, hi = leg_length_limits(params, foot_radius)
     g = spatial_walking.gait(law_params, float(omega0), float(speed), leg_length_max=hi - REACH_MARGIN)
-    if g.leg_length_max - 0.03 < lo:
-        raise UnreachableFootError(f"the swing leg cannot retract 3 cm within its length limit {lo:.4g} m")
+    if g.leg_length_max - clearance < lo:
+        raise UnreachableFootError(f"clearance={clearance!r} m: the swing leg cannot lift its foot that far, "
+                                   f"its length {g.leg_length_max:.4g} m less the clearance is below its "
+                                   f"limit {lo:.4g} m")
     model = build(params, contact, orientation_inertia=orientation_inertia, foot_share=foot_share)
     data = mujoco.MjData(model)
     ctrl = SpatialWalkingController(model, law_params, support=2 if omega0 > 0 else 1,

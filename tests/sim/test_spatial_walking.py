@@ -102,3 +102,10 @@ def test_the_facade_exports_it():
 
     assert legval.simulate_spatial_walking is simulate_spatial_walking
     assert "simulate_spatial_walking" in legval.__all__
+
+
+def test_clearance_beyond_the_legs_retraction_is_refused_before_the_walk():
+    """At 0.25 m/s the SMALL body's legs reach 0.1141 m and retract to 0.0557 m: a swing foot lifted
+    6 cm cannot be (0.0584 m of retraction); the check must use the clearance asked, not a fixed 3 cm."""
+    with pytest.raises(UnreachableFootError, match="clearance=0.06"):
+        simulate_spatial_walking(SMALL, W0, 0.25, 2, clearance=0.06)
