@@ -35,7 +35,7 @@ Rewards: the static leg pays F (N) while the foot holds (slip speed ≤ ``legval
 and 0 once it slides, so maximizing it is Problem 2.1 itself; the standing biped pays 1 per
 step while its support foot is loaded (R_z > 0) and the episode ends at lift-off; the walking
 biped pays 1 per step while a foot carries load and ends when none has for
-``legval.experiments.biped.walking.SWITCH_GRACE`` or the hip point O has drifted ``HIP_DRIFT_FALL`` (a fall).
+:data:`legval.sim.walking.SWITCH_GRACE` or the hip point O has drifted ``HIP_DRIFT_FALL`` (a fall).
 
 Plugging in another policy: any callable ``policy(time_step) -> action`` (an array matching
 ``env.action_spec()``) works with :func:`run_episode`; or drive the loop yourself::

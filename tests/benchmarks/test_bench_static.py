@@ -26,7 +26,7 @@ def test_bench_max_friction_vectorized(benchmark):
     sub = np.linspace(0, x.size - 1, 40).astype(int)
     F_lp = bench_theory.linprog_max_friction(P, x[sub], 1)
     assert np.array_equal(np.isnan(opt.F[sub]), np.isnan(F_lp)), "feasibility differs from linprog"
-    # both are the same LP vertex computed in floating point: 1e-9 relative (issue §6: identical)
+    # both are the same LP vertex computed in floating point: 1e-9 relative (the two must agree)
     assert_allclose(opt.F[sub], F_lp, rtol=1e-9, err_msg="F* vectorized vs linprog per point")
 
 

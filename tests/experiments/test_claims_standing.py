@@ -1,4 +1,4 @@
-"""``legval claims standing`` (paper 001 §2–§4): every claim runs, the verdicts agree with
+"""``legval claims standing`` (Beletsky & Golubitskaya §2–§4): every claim runs, the verdicts agree with
 independent analytic oracles (sympy), and the ledger can fail."""
 
 import json

@@ -1,4 +1,4 @@
-"""``legval claims static``: the ledger of paper 000 runs, and its verdicts hold up against
+"""``legval claims static``: the ledger of Bolotnik & Kumakshev (1997) runs, and its verdicts hold up against
 independent oracles — scipy's linprog of Problem 2.1 (not theory.static_force's closed form) and
 the closed-form bound (3.12)."""
 

@@ -1,5 +1,5 @@
-"""``legval figures standing`` (paper 001, Figs. 2–7): files written, the plotted classification is
-the paper's, every example lies where its label says, provenance kept."""
+"""``legval figures standing`` (Beletsky & Golubitskaya, Figs. 2–7): files written, the plotted
+classification is the paper's, every example lies where its label says, provenance kept."""
 
 import csv
 import gzip

@@ -1,4 +1,5 @@
-"""``legval figures static`` (paper 000, Figs. 2–6): files written, curves right, provenance kept."""
+"""``legval figures static`` (Bolotnik & Kumakshev 1997, Figs. 2–6): files written, curves right,
+provenance kept."""
 
 import csv
 import gzip

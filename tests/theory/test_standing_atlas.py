@@ -1,4 +1,5 @@
-"""theory.standing_atlas: phase curves of (1.4) and the friction the foot needs (beyond paper 001)."""
+"""theory.standing_atlas: phase curves of (1.4) and the friction the foot needs (beyond Beletsky &
+Golubitskaya)."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""Tests of theory/static_atlas.py: characteristic points of the F*(x) curves (paper 000, §4).
+"""Tests of theory/static_atlas.py: characteristic points of the F*(x) curves (Bolotnik & Kumakshev 1997, §4).
 
 Oracle for the touch points: for the massless leg, F* equals the bound (3.12) exactly when the
 unique maximizer of Problem 3.1 — M1 = −M1⁰ sign(x + μh), F = μN, N = M1⁰/|x + μh| — is
