@@ -49,10 +49,10 @@ import math
 import mujoco
 import numpy as np
 
-from legval.controllers.servo import ServoGains, solve_3x3
+from legval.controllers.servo import ServoGains, mirror_sign, solve_3x3
 from legval.models.biped_3d import dof_index
 from legval.theory import spatial_walking, standing, walking
-from legval.theory.errors import InvalidParameterError, SimulationDivergedError
+from legval.theory.errors import SimulationDivergedError
 
 #: length (s) of the swing foot's speed-up and slow-down at the ends of its path (:func:`_ramped`).
 #: The foot lifts and lands at rest while the hip moves at v; over a ramp the hip gains on it by
@@ -60,13 +60,6 @@ from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 #: minimum-jerk path over the whole swing, slow at both ends, pulled the leg 51 mm (2.5 m/s) and
 #: 29 mm (2 m/s) past its slide limit (docs/contact-model.md, "Spatial biped")
 SWING_RAMP = 0.01
-
-
-def mirror_sign(support: int) -> float:
-    """+1 for leg 1 (foot at +d), −1 for leg 2 (foot at −d)."""
-    if support not in (1, 2):
-        raise InvalidParameterError(f"support leg must be 1 or 2; got {support!r}")
-    return 1.0 if support == 1 else -1.0
 
 
 def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
