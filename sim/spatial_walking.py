@@ -24,8 +24,7 @@ import mujoco
 import numpy as np
 from scipy.optimize import brentq
 
-from legval.controllers.servo import ServoGains
-from legval.controllers.servo import mirror_sign
+from legval.controllers.servo import ServoGains, mirror_sign
 from legval.controllers.spatial_walking import SpatialWalkingController
 from legval.models.biped_3d import (
     SPATIAL_CONTACT,
