@@ -50,6 +50,7 @@ import mujoco
 import numpy as np
 
 from legval.controllers.servo import ServoGains, mirror_sign, solve_3x3
+from legval.controllers.walking import regulate_switch
 from legval.models.biped_3d import dof_index
 from legval.theory import spatial_walking, standing, walking
 from legval.theory.errors import SimulationDivergedError
@@ -281,12 +282,9 @@ class SpatialWalkingController:
     def _regulate(self, theta_f: float, omega_f: float) -> float:
         """The first integral (1.4) of the old support's orbit at the switch; sets the next offset
         (deadbeat on c, as controllers.walking)."""
-        w = omega_f * self.T
-        c = float(standing.first_integral(theta_f, w, 1.0, self.delta, self.h))
-        if self.c_target is not None and w != 0:
-            sens = 4 * self.delta * (1.0 - w * w) / ((1.0 + self.h) * w * w)
-            eps = -(c / self.c_target - 1.0) / sens if sens > 0 else 0.0
-            self.offset = max(-self.max_offset, min(self.max_offset, eps))
+        c, self.offset = regulate_switch(theta_f, omega_f * self.T, 1.0, self.delta, self.h,
+                                         c_target=self.c_target, max_offset=self.max_offset,
+                                         offset=self.offset)
         return c
 
     # ------------------------------------------------------------------ the legs

@@ -41,6 +41,19 @@ from legval.models.biped import qpos_index
 from legval.theory import standing, walking
 
 
+def regulate_switch(theta_f: float, w: float, j: float, delta: float, h: float, *, c_target: float | None,
+                    max_offset: float, offset: float) -> tuple[float, float]:
+    """The first integral c of (1.4) of the old support's orbit at a switch (θ_f, w = θ' in
+    nondimensional time) and the switching-angle offset for the next step: deadbeat on c,
+    ε = −(c/c_target − 1)/(Δc/c per rad), clamped to ±``max_offset`` (``offset`` is kept where there is
+    no target, w = 0 or the sensitivity is not positive). Returns (c, offset)."""
+    c = float(standing.first_integral(theta_f, w, j, delta, h))
+    if c_target is not None and w != 0:
+        sens = 4 * delta * (j - w * w) / ((j + h) * w * w)      # Δc/c per rad of switching angle
+        eps = -(c / c_target - 1.0) / sens if sens > 0 else 0.0
+        offset = max(-max_offset, min(max_offset, eps))
+    return c, offset
+
 class WalkingController:
     """Support switching at θ = 0 with a servo-constrained support leg and a timed swing leg.
 
@@ -96,13 +109,9 @@ class WalkingController:
 
     def _regulate(self, theta_f: float, omega_f: float) -> float:
         """The first integral of the old support's orbit at the switch, and the next offset."""
-        j, delta, h = self._jdh
-        w = omega_f * self.params.time_scale
-        c = float(standing.first_integral(theta_f, w, j, delta, h))
-        if self.c_target is not None and w != 0:
-            sens = 4 * delta * (j - w * w) / ((j + h) * w * w)      # Δc/c per rad of switching angle
-            eps = -(c / self.c_target - 1.0) / sens if sens > 0 else 0.0
-            self.offset = max(-self.max_offset, min(self.max_offset, eps))
+        c, self.offset = regulate_switch(theta_f, omega_f * self.params.time_scale, *self._jdh,
+                                         c_target=self.c_target, max_offset=self.max_offset,
+                                         offset=self.offset)
         return c
 
     def control(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
