@@ -24,7 +24,9 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from legval.models import biped as planar
 from legval.models import load_spec
+from legval.models.biped import qpos_index as qpos_index  # the same joints API for both bipeds
 from legval.models.biped import set_legs
 from legval.models.contact import ContactSettings
 from legval.theory.errors import InvalidParameterError, ModelError
@@ -64,8 +66,9 @@ ACTUATORS = ("hip1_x", "hip1_y", "knee1", "hip2_x", "hip2_y", "knee2")
 
 
 def nominal_leg_length(params: Any, foot_radius: float = SPATIAL_FOOT_RADIUS) -> float:
-    """L0 = |O − (0, d, r)|: hip to foot-sphere centre with the foot just touching (0, d, 0) (m)."""
-    return math.hypot(params.d, params.H - foot_radius)
+    """L0 = |O − (0, d, r)|: hip to foot-sphere centre with the foot just touching (0, d, 0) (m); the
+    planar biped's formula (:func:`legval.models.biped.nominal_leg_length`) with the spatial foot."""
+    return planar.nominal_leg_length(params, foot_radius)
 
 
 def leg_length_limits(params: Any, foot_radius: float = SPATIAL_FOOT_RADIUS) -> tuple[float, float]:
@@ -177,11 +180,6 @@ def leg_joints(v_torso: np.ndarray, leg_length0: float) -> tuple[float, float, f
     b = math.asin(max(-1.0, min(1.0, -v[0] / length)))
     a = math.atan2(v[1], -v[2])
     return a, b, length - leg_length0
-
-
-def qpos_index(model: mujoco.MjModel, joint: str) -> int:
-    """qpos address of a named joint."""
-    return int(model.jnt_qposadr[model.joint(joint).id])
 
 
 def dof_index(model: mujoco.MjModel, joint: str) -> int:
