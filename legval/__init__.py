@@ -7,6 +7,7 @@ across internal moves::
     from legval import BipedParams                                    # Beletsky & Golubitskaya
     from legval import simulate_static, simulate_standing, simulate_walking, envs
     from legval import simulate_spatial_walking                       # the spatial walk (§5, end)
+    from legval import RobotLeg                                       # a robot's own MJCF leg
 
 The analytic names come from :mod:`legval.theory` (numpy/scipy only); the simulation names
 (``simulate_*``, ``envs``) import MuJoCo and are loaded on first use, so ``import legval`` and
@@ -63,6 +64,7 @@ _LAZY: dict[str, tuple[str, str | None]] = {
     "simulate_walking": ("legval.sim.walking", "simulate_walking"),
     "simulate_spatial_walking": ("legval.sim.spatial_walking", "simulate_spatial_walking"),
     "envs": ("legval.sim.envs", None),
+    "RobotLeg": ("legval.sim.robot_leg", "RobotLeg"),
 }
 
 __all__ = [
@@ -73,6 +75,7 @@ __all__ = [
     "LegvalError",
     "LiftOffAtStartError",
     "ModelError",
+    "RobotLeg",
     "SimulationDivergedError",
     "SingularConfigurationError",
     "UnreachableFootError",

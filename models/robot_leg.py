@@ -1,0 +1,420 @@
+"""A binding to one leg of a robot's own MJCF: the leg's joints found from its foot, its geometry and
+limits read from the compiled model once.
+
+:func:`bind_leg` walks the kinematic tree from the foot up: the knee is the first hinge above the
+foot, the hip pitch the next hinge above it whose axis is parallel to the knee's, the trunk the
+first body above with a free joint. At the reference pose, with the trunk taken level (its free
+joint's orientation set to identity), it reads in the trunk's frame:
+
+* the sagittal plane, normal to the hip-pitch axis, which must be the trunk's y axis (the plane of
+  contact is normal to the trunk's z, and forward is its +x);
+* l1 = hip axis → knee axis and l2 = knee axis → foot centre (the sphere's centre, a capsule's far
+  end, or the site), in that plane; the mass and mass centre of link 1 (the bodies moved by the hip
+  pitch but not the knee) and link 2 (the knee's subtree), in the paper's link frames;
+* the joint ranges and torque limits in the MJCF joint's own sign: whichever binds of the
+  actuators' forcerange × gear, a motor's ctrlrange × gain × gear, and the joint's actuatorfrcrange.
+
+Signs. The paper's angles and torques are counter-clockwise in the (x, z) plane of the trunk, i.e.
+about the trunk's −y. A joint whose axis is +y therefore has paper angle −q (sign −1), one whose
+axis is −y, +q; :class:`LegBinding` keeps both signs.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from legval.theory.errors import InvalidParameterError, ModelError
+from legval.theory.robot_leg import SagittalLeg
+
+#: largest angle (rad) between the two pitch axes, or between the hip axis and the trunk's y, that is
+#: taken as parallel: 1e-6 rad tilts the sagittal plane by less than a micrometre over a metre leg
+AXIS_TOL = 1e-6
+#: |sin q2| below which the knee counts as straight at the reference pose (no bend direction)
+STRAIGHT_KNEE = 1e-6
+
+# MuJoCo's enums as ints: the model's arrays hold ints
+_HINGE = int(mujoco.mjtJoint.mjJNT_HINGE)
+_SLIDE = int(mujoco.mjtJoint.mjJNT_SLIDE)
+_FREE = int(mujoco.mjtJoint.mjJNT_FREE)
+_JOINT_KIND = {_FREE: "free", int(mujoco.mjtJoint.mjJNT_BALL): "ball", _SLIDE: "slide", _HINGE: "hinge"}
+_SPHERE = int(mujoco.mjtGeom.mjGEOM_SPHERE)
+_CAPSULE = int(mujoco.mjtGeom.mjGEOM_CAPSULE)
+
+
+@dataclass(frozen=True)
+class LegBinding:
+    """One leg of a robot's MJCF, looked up once (ids, signs, geometry, limits).
+
+    Attributes:
+        path: the MJCF file. foot: the name given; foot_kind: "geom" or "site"; foot_id: its id;
+            foot_body: the body carrying it; foot_geom: the contact geom's id (None for a site).
+        hip_joint, knee_joint: joint names; hip_id, knee_id: joint ids; hip_dof, knee_dof: their dof
+            addresses; hip_qadr, knee_qadr: their qpos addresses.
+        trunk: the trunk body's name; trunk_id; trunk_qadr: qpos address of its free joint.
+        hip_actuators, knee_actuators: ids of the actuators acting on each joint.
+        hip_sign, knee_sign: paper angle = sign × (MJCF angle − reference) + paper reference.
+        qpos_ref: the reference pose, trunk level. q1_ref, q2_ref: its paper angles (rad).
+        leg: the sagittal leg (paper frame). gamma: the knee bend of the reference pose (1.22).
+        hip_range, knee_range: (lo, hi) rad, ±inf where unlimited.
+        hip_torque, knee_torque: (lo, hi) N·m in the MJCF sign, ±inf where nothing limits it.
+        hip_height: hip axis → the plane tangent to the foot at the reference pose (m).
+        mass: the whole robot (kg). gravity: |g| of the file (m/s²).
+    """
+
+    path: str
+    foot: str
+    foot_kind: str
+    foot_id: int
+    foot_body: int
+    foot_geom: int | None
+    hip_joint: str
+    knee_joint: str
+    hip_id: int
+    knee_id: int
+    hip_dof: int
+    knee_dof: int
+    hip_qadr: int
+    knee_qadr: int
+    trunk: str
+    trunk_id: int
+    trunk_qadr: int
+    hip_actuators: tuple[int, ...]
+    knee_actuators: tuple[int, ...]
+    hip_sign: int
+    knee_sign: int
+    qpos_ref: np.ndarray
+    q1_ref: float
+    q2_ref: float
+    leg: SagittalLeg
+    gamma: int
+    hip_range: tuple[float, float]
+    knee_range: tuple[float, float]
+    hip_torque: tuple[float, float]
+    knee_torque: tuple[float, float]
+    hip_height: float
+    mass: float
+    gravity: float
+
+    def joint_angles(self, q1: np.ndarray, q2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """MJCF (hip, knee) angles of the paper's (q1, q2) (rad), on the reference pose's branch."""
+        d2 = np.angle(np.exp(1j * (np.asarray(q2) - self.q2_ref)))  # wrapped to (−π, π]
+        q_hip = self.qpos_ref[self.hip_qadr] + self.hip_sign * (np.asarray(q1) - self.q1_ref)
+        q_knee = self.qpos_ref[self.knee_qadr] + self.knee_sign * d2
+        return q_hip, q_knee
+
+
+def _name(model: mujoco.MjModel, obj: mujoco.mjtObj, i: int) -> str:
+    return mujoco.mj_id2name(model, obj, i) or f"#{i}"
+
+
+def _joint(model: mujoco.MjModel, j: int) -> str:
+    return _name(model, mujoco.mjtObj.mjOBJ_JOINT, j)
+
+
+def _body(model: mujoco.MjModel, b: int) -> str:
+    return _name(model, mujoco.mjtObj.mjOBJ_BODY, b)
+
+
+def load_model(path: str | Path) -> mujoco.MjModel:
+    """Compile an MJCF file; a missing file or a compile error is a typed error."""
+    p = Path(path)
+    if not p.is_file():
+        raise InvalidParameterError(f"path (the robot's MJCF) must be an existing file; got {str(path)!r}")
+    try:
+        return mujoco.MjModel.from_xml_path(str(p))
+    except ValueError as exc:
+        raise ModelError(f"MuJoCo cannot compile {str(path)!r}: {exc}") from exc
+
+
+def _reference_qpos(model: mujoco.MjModel, pose: str | Mapping[str, float] | None) -> np.ndarray:
+    """The reference pose: the first keyframe (else qpos0), a keyframe by name, or a dict of joint
+    angles applied on top of the default."""
+    if isinstance(pose, str):
+        k = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, pose)
+        if k < 0:
+            keys = [_name(model, mujoco.mjtObj.mjOBJ_KEY, i) for i in range(model.nkey)]
+            raise InvalidParameterError(f"pose {pose!r} is not a keyframe of the model; its keyframes: "
+                                        f"{keys}")
+        return model.key_qpos[k].copy()
+    q = model.key_qpos[0].copy() if model.nkey > 0 else model.qpos0.copy()
+    if pose is None:
+        return q
+    if not isinstance(pose, Mapping):
+        raise InvalidParameterError(f"pose must be None, a keyframe name or a dict {{joint: angle}}; "
+                                    f"got {pose!r}")
+    for name, value in pose.items():
+        j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, str(name))
+        if j < 0:
+            raise InvalidParameterError(f"pose names joint {name!r}, which the model does not have")
+        if int(model.jnt_type[j]) not in (_HINGE, _SLIDE):
+            kind = _JOINT_KIND[int(model.jnt_type[j])]
+            raise InvalidParameterError(f"pose sets joint {name!r}, a {kind} joint: "
+                                        f"only hinge and slide joints take one angle")
+        if not (isinstance(value, int | float | np.floating | np.integer) and not isinstance(value, bool)
+                and math.isfinite(value)):
+            raise InvalidParameterError(f"pose[{name!r}] must be a finite number (rad or m); got {value!r}")
+        if model.jnt_limited[j]:
+            lo, hi = model.jnt_range[j]
+            if not lo <= value <= hi:
+                raise InvalidParameterError(f"pose[{name!r}] = {value!r} is outside the joint's range "
+                                            f"[{lo:g}, {hi:g}]")
+        q[model.jnt_qposadr[j]] = float(value)
+    return q
+
+
+def _find_foot(model: mujoco.MjModel, foot: str) -> tuple[str, int, int]:
+    """(kind, id, body) of the foot: a geom, a site, or a body (its geom resolved later: kind "body")."""
+    if not isinstance(foot, str):
+        raise InvalidParameterError(f"foot must be a geom, site or body name; got {foot!r}")
+    g = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, foot)
+    if g >= 0:
+        return "geom", g, int(model.geom_bodyid[g])
+    s = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, foot)
+    if s >= 0:
+        return "site", s, int(model.site_bodyid[s])
+    b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, foot)
+    if b > 0:
+        return "body", b, b
+    spheres = [_name(model, mujoco.mjtObj.mjOBJ_GEOM, i) for i in range(model.ngeom)
+               if model.geom_type[i] == _SPHERE]
+    raise InvalidParameterError(f"foot {foot!r} is no geom, site or body of the model (its sphere geoms: "
+                                f"{spheres[:12]})")
+
+
+def _joints_above(model: mujoco.MjModel, body: int) -> list[int]:
+    """The joints from ``body`` up to the world, the innermost first."""
+    out: list[int] = []
+    b = body
+    while b > 0:
+        adr, num = model.body_jntadr[b], model.body_jntnum[b]
+        out += list(range(adr + num - 1, adr - 1, -1)) if num > 0 else []
+        b = int(model.body_parentid[b])
+    return out
+
+
+def _override(model: mujoco.MjModel, name: str, what: str, chain: list[int], below: str) -> int:
+    """The id of the hinge ``name`` passed as ``what=``, checked to be in ``chain`` (above ``below``)."""
+    if not isinstance(name, str):
+        raise InvalidParameterError(f"{what} must be a joint name; got {name!r}")
+    j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+    if j < 0:
+        raise InvalidParameterError(f"{what}={name!r} is not a joint of the model")
+    if j not in chain:
+        raise ModelError(f"{what}={name!r} is not above {below} in the kinematic tree")
+    if int(model.jnt_type[j]) != _HINGE:
+        kind = _JOINT_KIND[int(model.jnt_type[j])]
+        raise ModelError(f"{what}={name!r} is a {kind} joint; it must be a hinge")
+    return j
+
+
+def _angle(a: np.ndarray, b: np.ndarray) -> float:
+    """The angle between two lines (rad, in [0, π/2])."""
+    c = abs(float(np.dot(a, b))) / (np.linalg.norm(a) * np.linalg.norm(b))
+    return math.acos(min(1.0, c))
+
+
+def _pick_joints(model: mujoco.MjModel, data: mujoco.MjData, foot_body: int, hip: str | None,
+                 knee: str | None) -> tuple[int, int, int]:
+    """(knee, hip, trunk body) from the tree above the foot."""
+    chain = _joints_above(model, foot_body)
+    kinds = [int(t) for t in model.jnt_type]
+    if knee is None:
+        movable = [j for j in chain if kinds[j] != _FREE]
+        if not movable:
+            raise ModelError(f"no joint above the foot's body {_body(model, foot_body)!r}")
+        k = movable[0]
+        if kinds[k] != _HINGE:
+            raise ModelError(f"the first joint above the foot, {_joint(model, k)!r}, is a "
+                             f"{_JOINT_KIND[kinds[k]]} joint; the knee must be a hinge (or pass knee=)")
+    else:
+        k = _override(model, knee, "knee", chain, "the foot")
+    above = chain[chain.index(k) + 1:]
+    axis_k = data.xaxis[k]
+    knee_name = _joint(model, k)
+    if hip is None:
+        hinges = [j for j in above if kinds[j] == _HINGE]
+        parallel = [j for j in hinges if _angle(data.xaxis[j], axis_k) <= AXIS_TOL]
+        if not parallel:
+            if not hinges:
+                raise ModelError(f"no hinge above the knee {knee_name!r}: no hip pitch")
+            j = hinges[0]
+            raise ModelError(
+                f"the hinge above the knee {knee_name!r}, {_joint(model, j)!r}, is at "
+                f"{math.degrees(_angle(data.xaxis[j], axis_k)):.6g} deg to it, and no hinge above has an "
+                f"axis parallel to the knee's (within {AXIS_TOL:g} rad): no hip pitch (pass hip=)")
+        h = parallel[0]
+    else:
+        h = _override(model, hip, "hip", above, f"the knee {knee_name!r}")
+        ang = _angle(data.xaxis[h], axis_k)
+        if ang > AXIS_TOL:
+            raise ModelError(f"the axes of hip {hip!r} and knee {knee_name!r} are at "
+                             f"{math.degrees(ang):.6g} deg; they must be parallel (within {AXIS_TOL:g} rad)")
+    trunk_joints = [j for j in above[above.index(h) + 1:] if kinds[j] == _FREE]
+    if not trunk_joints:
+        raise ModelError(f"no trunk: no body above the hip {_joint(model, h)!r} has a "
+                         f"free joint (the leg must hang from a free-floating trunk)")
+    return k, h, int(model.jnt_bodyid[trunk_joints[0]])
+
+
+def _torque_limits(model: mujoco.MjModel, j: int) -> tuple[tuple[float, float], tuple[int, ...]]:
+    """(lo, hi) joint torque in the MJCF sign and the actuators acting on joint ``j``."""
+    acts = tuple(a for a in range(model.nu)
+                 if model.actuator_trntype[a] == int(mujoco.mjtTrn.mjTRN_JOINT)
+                 and model.actuator_trnid[a, 0] == j)
+    lo = hi = 0.0
+    for a in acts:
+        gear = float(model.actuator_gear[a, 0])
+        bounds = [(-math.inf, math.inf)]
+        if model.actuator_forcelimited[a]:
+            bounds.append(tuple(model.actuator_forcerange[a]))
+        motor = (model.actuator_gaintype[a] == int(mujoco.mjtGain.mjGAIN_FIXED)
+                 and model.actuator_biastype[a] == int(mujoco.mjtBias.mjBIAS_NONE)
+                 and model.actuator_dyntype[a] == int(mujoco.mjtDyn.mjDYN_NONE))
+        if motor and model.actuator_ctrllimited[a]:
+            gain = float(model.actuator_gainprm[a, 0])
+            bounds.append(tuple(sorted(gain * c for c in model.actuator_ctrlrange[a])))
+        flo = max(b[0] for b in bounds)
+        fhi = min(b[1] for b in bounds)
+        tlo, thi = sorted((gear * flo, gear * fhi)) if gear != 0 else (0.0, 0.0)
+        lo, hi = lo + tlo, hi + thi
+    if not acts:
+        lo, hi = -math.inf, math.inf
+    if model.jnt_actfrclimited[j]:
+        flo, fhi = model.jnt_actfrcrange[j]
+        lo, hi = max(lo, float(flo)), min(hi, float(fhi))
+    return (float(lo), float(hi)), acts
+
+
+def _foot_centre(model: mujoco.MjModel, data: mujoco.MjData, kind: str, fid: int, body: int,
+                 knee_anchor: np.ndarray,
+                 knee_axis: np.ndarray) -> tuple[str, int, np.ndarray, float, int | None]:
+    """(kind, id, centre in the world, radius, contact geom) of the foot."""
+
+    def ends(g: int) -> list[np.ndarray]:
+        if model.geom_type[g] == _CAPSULE:
+            half = float(model.geom_size[g, 1])
+            ax = data.geom_xmat[g].reshape(3, 3)[:, 2]
+            return [data.geom_xpos[g] + half * ax, data.geom_xpos[g] - half * ax]
+        return [data.geom_xpos[g].copy()]
+
+    def dist(p: np.ndarray) -> float:  # from the knee axis
+        d = p - knee_anchor
+        return float(np.linalg.norm(d - np.dot(d, knee_axis) * knee_axis))
+
+    if kind == "site":
+        return "site", fid, data.site_xpos[fid].copy(), 0.0, None
+    round_types = (_SPHERE, _CAPSULE)
+    if kind == "body":
+        geoms = [g for g in range(model.ngeom)
+                 if model.geom_bodyid[g] == body and int(model.geom_type[g]) in round_types]
+        if not geoms:
+            raise ModelError(f"foot body {_body(model, body)!r} has no sphere or capsule "
+                             f"geom (name the foot's geom or site instead)")
+        fid = max(geoms, key=lambda g: max(dist(p) for p in ends(g)))
+    elif int(model.geom_type[fid]) not in round_types:
+        raise ModelError(f"foot geom {_name(model, mujoco.mjtObj.mjOBJ_GEOM, fid)!r} is not a sphere or "
+                         f"capsule "
+                         f"(a round foot is needed; name a site for a point foot)")
+    centre = max(ends(fid), key=dist)
+    return "geom", fid, centre, float(model.geom_size[fid, 0]), fid
+
+
+def bind_leg(path: str | Path, foot: str, pose: str | Mapping[str, float] | None = None, *,
+             hip: str | None = None, knee: str | None = None) -> tuple[mujoco.MjModel, LegBinding]:
+    """Compile the MJCF and bind the leg of ``foot`` (see the module docstring).
+
+    Args:
+        path: the robot's MJCF file. foot: a geom, site or body name.
+        pose: None (the first keyframe, else qpos0), a keyframe name, or {joint: angle} on top of
+            that default. hip, knee: joint names overriding the search.
+
+    Raises:
+        InvalidParameterError: no such file, foot, keyframe or joint; a pose outside a joint's range.
+        ModelError: a slide (or ball) knee, axes not parallel, no trunk, a straight knee at the
+            reference pose, a hip axis not along the trunk's y, a compile error.
+    """
+    model = load_model(path)
+    data = mujoco.MjData(model)
+    kind, fid, fbody = _find_foot(model, foot)
+    qref = _reference_qpos(model, pose)
+    data.qpos[:] = qref
+    mujoco.mj_kinematics(model, data)
+    k, h, trunk = _pick_joints(model, data, fbody, hip, knee)
+    tq = int(model.jnt_qposadr[model.body_jntadr[trunk]])
+    qref[tq + 3:tq + 7] = [1.0, 0.0, 0.0, 0.0]  # the trunk level
+    for j, what in ((h, "hip"), (k, "knee")):
+        lo, hi = model.jnt_range[j]
+        q = qref[model.jnt_qposadr[j]]
+        if model.jnt_limited[j] and not lo <= q <= hi:
+            raise InvalidParameterError(
+                f"the reference pose puts the {what} {_joint(model, j)!r} at {q:.6g} rad, "
+                f"outside its range [{lo:g}, {hi:g}] (pass pose=)")
+    data.qpos[:] = qref
+    mujoco.mj_forward(model, data)
+    rot = data.xmat[trunk].reshape(3, 3)  # trunk -> world
+    origin = data.xanchor[h].copy()
+    y_trunk = rot[:, 1]
+    hip_name, knee_name = (_joint(model, j) for j in (h, k))
+    tilt = _angle(data.xaxis[h], y_trunk)
+    if tilt > AXIS_TOL:
+        raise ModelError(f"the hip pitch axis of {hip_name!r} is at {math.degrees(tilt):.6g} deg to the "
+                         f"trunk's y at the reference pose; the sagittal plane must hold the trunk's x and z "
+                         f"(pass pose=)")
+    kind, fid, centre, radius, fgeom = _foot_centre(model, data, kind, fid, fbody, data.xanchor[k],
+                                                    data.xaxis[k])
+
+    def plane(p: np.ndarray) -> np.ndarray:  # the paper's (x, y) = trunk (x, z) from the hip axis
+        v = rot.T @ (p - origin)
+        return np.array([v[0], v[2]])
+
+    K = plane(data.xanchor[k])
+    S = plane(centre) - K
+    l1, l2 = float(np.hypot(*K)), float(np.hypot(*S))
+    if l1 < 1e-9 or l2 < 1e-9:
+        raise ModelError(f"link lengths l1 = {l1:.3g} m, l2 = {l2:.3g} m in the sagittal plane of "
+                         f"{hip_name!r}: "
+                         f"the hip, knee and foot must be apart")
+    q1 = math.atan2(K[0], -K[1])
+    q12 = math.atan2(S[0], -S[1])
+    q2 = math.atan2(math.sin(q12 - q1), math.cos(q12 - q1))
+    if abs(math.sin(q2)) < STRAIGHT_KNEE:
+        raise ModelError(f"the knee {knee_name!r} is straight (or folded) at the reference pose "
+                         f"(q2 = {q2:.3g} rad): "
+                         f"its bend direction is undefined; pass pose= with the knee bent")
+    hb, kb = int(model.jnt_bodyid[h]), int(model.jnt_bodyid[k])
+    m_all, m2 = float(model.body_subtreemass[hb]), float(model.body_subtreemass[kb])
+    m1 = m_all - m2
+    c2 = plane(data.subtree_com[kb])
+    c1 = plane((data.subtree_com[hb] * m_all - data.subtree_com[kb] * m2) / m1) if m1 > 1e-12 else K / 2
+
+    def in_link(c: np.ndarray, start: np.ndarray, q: float) -> tuple[float, float]:
+        ex, ey = np.array([math.sin(q), -math.cos(q)]), np.array([math.cos(q), math.sin(q)])
+        d = c - start
+        return float(d @ ex), float(d @ ey)
+
+    a1, b1 = in_link(c1, np.zeros(2), q1)
+    a2, b2 = in_link(c2, K, q12)
+    g = float(np.linalg.norm(model.opt.gravity))
+    leg = SagittalLeg(l1=l1, l2=l2, a1=a1, b1=b1, a2=a2, b2=b2, m1=max(m1, 0.0), m2=m2, foot_radius=radius,
+                      g=g)
+    sign = {j: (-1 if float(np.dot(data.xaxis[j], y_trunk)) > 0 else 1) for j in (h, k)}
+    rng = {j: (tuple(float(v) for v in model.jnt_range[j]) if model.jnt_limited[j] else (-math.inf, math.inf))
+           for j in (h, k)}
+    (hip_t, hip_acts), (knee_t, knee_acts) = _torque_limits(model, h), _torque_limits(model, k)
+    binding = LegBinding(
+        path=str(path), foot=foot, foot_kind=kind, foot_id=fid, foot_body=fbody, foot_geom=fgeom,
+        hip_joint=hip_name, knee_joint=knee_name, hip_id=h, knee_id=k,
+        hip_dof=int(model.jnt_dofadr[h]), knee_dof=int(model.jnt_dofadr[k]),
+        hip_qadr=int(model.jnt_qposadr[h]), knee_qadr=int(model.jnt_qposadr[k]),
+        trunk=_body(model, trunk), trunk_id=trunk, trunk_qadr=tq,
+        hip_actuators=hip_acts, knee_actuators=knee_acts, hip_sign=sign[h], knee_sign=sign[k],
+        qpos_ref=qref, q1_ref=q1, q2_ref=q2, leg=leg, gamma=-1 if math.sin(q2) > 0 else 1,
+        hip_range=rng[h], knee_range=rng[k], hip_torque=hip_t, knee_torque=knee_t,
+        hip_height=float(-(K[1] + S[1]) + radius), mass=float(model.body_subtreemass[0]), gravity=g)
+    return model, binding
