@@ -29,6 +29,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from legval.models.contact import ContactSettings
 from legval.theory.errors import InvalidParameterError, ModelError
 from legval.theory.robot_leg import SagittalLeg
 
@@ -418,3 +419,179 @@ def bind_leg(path: str | Path, foot: str, pose: str | Mapping[str, float] | None
         hip_range=rng[h], knee_range=rng[k], hip_torque=hip_t, knee_torque=knee_t,
         hip_height=float(-(K[1] + S[1]) + radius), mass=float(model.body_subtreemass[0]), gravity=g)
     return model, binding
+
+
+# --------------------------------------------------------------------------------------------
+# The static hold: the robot's own MJCF, trunk welded level, the leg on a plane
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class HoldBinding:
+    """Ids and geometry of a model built by :func:`build_hold`.
+
+    Attributes:
+        foot_geom, plane_geom: the contact pair's geoms. foot_body: the body carrying the foot.
+        ground: the mocap body carrying the plane.
+        hip_actuator, knee_actuator: the two motors (gear 1) that apply the joint torques.
+        hip_dof, knee_dof, hip_qadr, knee_qadr: the two joints in the built model.
+        qpos: the start pose. foot_pos: the foot geom's position in its body as built (m).
+        down_in_foot_body: the plane's −normal (world −z) in the foot body's frame at the start.
+        plane_z: the height of the plane's surface at zero penetration (world z, m).
+    """
+
+    foot_geom: int
+    plane_geom: int
+    foot_body: int
+    ground: int
+    hip_actuator: int
+    knee_actuator: int
+    hip_dof: int
+    knee_dof: int
+    hip_qadr: int
+    knee_qadr: int
+    qpos: np.ndarray
+    foot_pos: np.ndarray
+    down_in_foot_body: np.ndarray
+    plane_z: float
+
+
+def build_hold(b: LegBinding, q_hip: float, q_knee: float, h: float, delta: float, mu: float,
+               settings: ContactSettings | None) -> tuple[mujoco.MjModel, HoldBinding]:
+    """The robot's MJCF edited with MjSpec for a static hold of one leg.
+
+    The trunk's free joint is removed and the trunk welded at its reference position, level;
+    gravity is (−g sin δ, 0, −g cos δ) in that frame, so a plane normal to the trunk's z is the plane
+    inclined at δ. Every joint but the leg's hip pitch and knee is held at the reference pose by a
+    joint equality; the robot's actuators, sensors and contact pairs are removed and two motors of
+    gear 1 act on the hip and knee (the joints' actuatorfrcrange is lifted). Only the foot and the
+    new plane (friction μ, at distance h below the hip axis) collide.
+
+    ``settings``: legval's contact settings (applied to the options and both geoms, the two joints
+    made ideal: no friction loss, no damping), or None for the file's own (options, the foot's
+    solref/solimp, given to the plane as well so that MuJoCo's mix is the foot's; joint friction
+    loss and damping kept).
+
+    Raises:
+        ModelError: a site foot (no geom to touch the plane).
+    """
+    if b.foot_geom is None:
+        raise ModelError(f"foot {b.foot!r} is a site: a simulation needs a sphere or capsule geom to touch "
+                         f"the plane")
+    spec = mujoco.MjSpec.from_file(b.path)
+    model0 = mujoco.MjModel.from_xml_path(b.path)
+    ref = {_joint(model0, j): float(b.qpos_ref[model0.jnt_qposadr[j]]) for j in range(model0.njnt)
+           if int(model0.jnt_type[j]) in (_HINGE, _SLIDE)}
+    ref[b.hip_joint], ref[b.knee_joint] = float(q_hip), float(q_knee)
+    foot_name = _name(model0, mujoco.mjtObj.mjOBJ_GEOM, b.foot_geom)
+    if mujoco.mj_id2name(model0, mujoco.mjtObj.mjOBJ_GEOM, b.foot_geom) is None:
+        raise ModelError("the foot geom has no name: name it in the MJCF to simulate it")
+    for group in (spec.actuators, spec.sensors, spec.pairs, spec.keys):
+        for item in list(group):
+            spec.delete(item)
+    trunk = spec.body(b.trunk)
+    free = [j for j in spec.joints if j.parent.name == b.trunk and j.type == mujoco.mjtJoint.mjJNT_FREE]
+    for j in free:
+        spec.delete(j)
+    trunk.pos = list(b.qpos_ref[b.trunk_qadr:b.trunk_qadr + 3])
+    trunk.quat = [1.0, 0.0, 0.0, 0.0]
+    g = b.gravity
+    spec.option.gravity = [-g * math.sin(delta), 0.0, -g * math.cos(delta)]
+    if settings is not None:
+        settings.apply(spec)
+    spec.option.disableflags = spec.option.disableflags | mujoco.mjtDisableBit.mjDSBL_AUTORESET
+    for geom in spec.geoms:
+        geom.contype, geom.conaffinity = 0, 0
+    foot = spec.geom(foot_name)
+    if settings is not None and settings.lateral_slide:
+        foot_name = _lateral_foot(spec, model0, b, foot)
+        foot = spec.geom(foot_name)
+    foot.contype, foot.conaffinity = 1, 0
+    # on a mocap body: the pre-load moves the plane, and MuJoCo computes the positions of static
+    # geoms once (a changed geom_pos of a joint-less body was not seen by mj_forward, mujoco 4.0.1);
+    # a mocap body's position is read from data.mocap_pos (reset from body_pos) at every step
+    ground = spec.worldbody.add_body(name="legval_ground", mocap=True)
+    plane = ground.add_geom(name="legval_plane", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 1],
+                            contype=0, conaffinity=1, condim=3)
+    for geom in (foot, plane):
+        geom.friction = [mu, 0.0, 0.0]
+        geom.priority = 0
+        geom.solmix = 1.0
+        geom.margin = geom.gap = 0.0
+    if settings is not None:
+        for geom in (foot, plane):
+            geom.solref, geom.solimp = list(settings.solref), list(settings.solimp)
+    else:
+        plane.solref, plane.solimp = list(foot.solref), list(foot.solimp)
+    for name in (b.hip_joint, b.knee_joint):
+        j = spec.joint(name)
+        j.actfrclimited = mujoco.mjtLimited.mjLIMITED_FALSE
+        if settings is not None:
+            j.frictionloss = 0.0
+            j.damping = np.zeros_like(np.asarray(j.damping, dtype=float))  # a scalar or a polynomial
+        spec.add_actuator(name=f"legval_{name}", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT,
+                          gear=[1, 0, 0, 0, 0, 0], ctrllimited=mujoco.mjtLimited.mjLIMITED_FALSE,
+                          forcelimited=mujoco.mjtLimited.mjLIMITED_FALSE)
+    held = [n for n in ref if n not in (b.hip_joint, b.knee_joint)]
+    for name in held:
+        eq = spec.add_equality(type=mujoco.mjtEq.mjEQ_JOINT, name1=name, objtype=mujoco.mjtObj.mjOBJ_JOINT)
+        eq.data = [ref[name], 0, 0, 0, 0] + [0.0] * (len(eq.data) - 5)
+        if settings is not None:
+            eq.solref, eq.solimp = list(settings.solref), list(settings.solimp)
+    try:
+        model = spec.compile()
+    except ValueError as exc:
+        raise ModelError(f"the edited MJCF of {b.path!r} does not compile: {exc}") from exc
+    data = mujoco.MjData(model)
+    for name, q in ref.items():
+        data.qpos[model.jnt_qposadr[model.joint(name).id]] = q
+    mujoco.mj_kinematics(model, data)
+    hip, knee = model.joint(b.hip_joint).id, model.joint(b.knee_joint).id
+    fg = model.geom(foot_name).id
+    fb = int(model.geom_bodyid[fg])
+    hold = HoldBinding(
+        foot_geom=fg, plane_geom=model.geom("legval_plane").id, foot_body=fb,
+        ground=model.body("legval_ground").id,
+        hip_actuator=model.actuator(f"legval_{b.hip_joint}").id,
+        knee_actuator=model.actuator(f"legval_{b.knee_joint}").id,
+        hip_dof=int(model.jnt_dofadr[hip]), knee_dof=int(model.jnt_dofadr[knee]),
+        hip_qadr=int(model.jnt_qposadr[hip]), knee_qadr=int(model.jnt_qposadr[knee]),
+        qpos=data.qpos.copy(), foot_pos=model.geom_pos[fg].copy(),
+        down_in_foot_body=data.xmat[fb].reshape(3, 3).T @ np.array([0.0, 0.0, -1.0]),
+        plane_z=float(data.xanchor[hip][2] - h))
+    set_penetration(model, hold, 0.0)
+    return model, hold
+
+
+#: mass (kg) of the body carrying the lateral slide (gravity-compensated: it adds no load)
+SLIDE_MASS = 0.01
+
+
+def _lateral_foot(spec: mujoco.MjSpec, model0: mujoco.MjModel, b: LegBinding, foot: mujoco.MjsGeom) -> str:
+    """Give the foot a slide along the knee axis, as legval's two-link leg has: a copy of the foot
+    geom on a new gravity-compensated body that slides along the hinge axis, the original geom kept
+    (its mass stays) but out of contact. In a planar problem no force acts along the slide; it is
+    the extra degree of freedom with which noslip enforces stiction (docs/contact-model.md)."""
+    g = b.foot_geom
+    data0 = mujoco.MjData(model0)
+    data0.qpos[:] = b.qpos_ref
+    mujoco.mj_kinematics(model0, data0)
+    rot_geom = data0.geom_xmat[g].reshape(3, 3)
+    axis = rot_geom.T @ data0.xaxis[b.knee_id]  # the knee axis in the geom's frame (a fixed offset)
+    parent = spec.body(_body(model0, b.foot_body))
+    carrier = parent.add_body(name="legval_foot", pos=list(model0.geom_pos[g]), quat=list(model0.geom_quat[g]),
+                              gravcomp=1.0, mass=SLIDE_MASS, explicitinertial=True,
+                              inertia=[0.4 * SLIDE_MASS * float(model0.geom_size[g, 0]) ** 2] * 3)
+    carrier.add_joint(name="legval_foot_lateral", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=list(axis))
+    carrier.add_geom(name="legval_foot_geom", type=mujoco.mjtGeom(int(model0.geom_type[g])),
+                     size=list(model0.geom_size[g]), mass=0.0)
+    foot.contype, foot.conaffinity = 0, 0
+    return "legval_foot_geom"
+
+
+def set_penetration(model: mujoco.MjModel, hold: HoldBinding, eps: float) -> None:
+    """Pre-load the contact by a penetration ε (m), its contact point kept where it was at ε = 0:
+    the plane raised by ε/2 (from the next mj_resetData on) and the foot geom moved by ε/2 along the plane's −normal (in its body),
+    so that the middle of the overlap is the contact point of the pose."""
+    model.body_pos[hold.ground] = [0.0, 0.0, hold.plane_z + eps / 2]  # mocap: read at mj_resetData
+    model.geom_pos[hold.foot_geom] = hold.foot_pos + (eps / 2) * hold.down_in_foot_body

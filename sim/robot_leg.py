@@ -5,6 +5,7 @@ Public API (a contract)::
     from legval import RobotLeg
     leg = RobotLeg.from_mjcf(path, foot="FR", pose=None)
     opt = leg.max_friction(x, mu=0.6, delta=0.0, h=None, direction=+1, n_max=None)
+    run = leg.simulate(x, mu=0.6, delta=0.0, h=None, contact="legval", scale=1.0)
 
 The leg in its sagittal plane is the two-link leg of Bolotnik & Kumakshev (1997) with the hip held
 (the trunk fixed and level), a round foot and an asymmetric torque box;
@@ -24,11 +25,14 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
+import mujoco
 import numpy as np
 
-from legval.models.robot_leg import LegBinding, bind_leg
+from legval.models.leg import CHOSEN
+from legval.models.robot_leg import HoldBinding, LegBinding, bind_leg, build_hold, set_penetration
+from legval.sim.static import HOLD_TIME, SETTLE_TIME, STICK_DISPLACEMENT, STICK_SPEED, require_pressing
 from legval.theory import validate
-from legval.theory.errors import InvalidParameterError, ModelError
+from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
 from legval.theory.robot_leg import (
     TorqueBox,
     TractionRegime,
@@ -74,6 +78,102 @@ class RobotLegOptimum:
     delta: float
     direction: int
     n_max: float
+
+
+@dataclass(frozen=True)
+class RobotLegRun:
+    """One static hold of the robot's leg in MuJoCo (SI units).
+
+    Attributes:
+        sticks: the foot held (slip speed ≤ STICK_SPEED over the hold window, |slip_m| ≤
+            STICK_DISPLACEMENT, in contact at the end).
+        F, N: the ground's force on the foot at the end (N), F along the trunk's +x, N normal.
+        slip_m: the foot's displacement along x from the start to the end (m).
+        slip_speed: over the hold window (m/s).
+        F_rigid, N_rigid: the rigid prediction for the applied torques (N).
+        hip_torque, knee_torque: the torques applied (N·m, MJCF sign).
+        penetration: the pre-load ε (m). contact: "legval" or "shipped". timestep: s.
+        optimum: the optimum the run started from.
+    """
+
+    sticks: bool
+    F: float
+    N: float
+    slip_m: float
+    slip_speed: float
+    F_rigid: float
+    N_rigid: float
+    hip_torque: float
+    knee_torque: float
+    penetration: float
+    contact: str
+    timestep: float
+    optimum: RobotLegOptimum
+
+
+def _contact_force(model: mujoco.MjModel, data: mujoco.MjData, hold: HoldBinding) -> tuple[float, float, bool]:
+    """(F, N, touching): the plane's force on the foot in the trunk's (= world) frame, summed over the
+    foot–plane contacts."""
+    total = np.zeros(3)
+    found = False
+    f6 = np.zeros(6)
+    for i in range(data.ncon):
+        c = data.contact[i]
+        pair = {int(c.geom1), int(c.geom2)}
+        if pair != {hold.foot_geom, hold.plane_geom}:
+            continue
+        found = True
+        mujoco.mj_contactForce(model, data, i, f6)
+        f = np.asarray(c.frame).reshape(3, 3).T @ f6[:3]  # force of geom1 on geom2, world
+        total += -f if int(c.geom1) == hold.foot_geom else f
+    return float(total[0]), float(total[2]), found
+
+
+def _foot_x(data: mujoco.MjData, hold: HoldBinding) -> float:
+    return float(data.geom_xpos[hold.foot_geom][0])
+
+
+def _reset(model: mujoco.MjModel, data: mujoco.MjData, hold: HoldBinding, tau: np.ndarray) -> None:
+    mujoco.mj_resetData(model, data)
+    data.qpos[:] = hold.qpos
+    data.ctrl[hold.hip_actuator], data.ctrl[hold.knee_actuator] = tau
+    mujoco.mj_forward(model, data)
+
+
+def _preload(model: mujoco.MjModel, data: mujoco.MjData, hold: HoldBinding, tau: np.ndarray,
+             N_target: float) -> float:
+    """The penetration ε (m) whose first contact force has normal component ``N_target`` (Brent's
+    method to 1e-13 relative, as :func:`legval.sim.static.preload`); 0 if touching already presses
+    harder. Leaves the model and data at the pre-loaded start."""
+    from scipy.optimize import brentq
+
+    def residual(eps: float) -> float:
+        set_penetration(model, hold, eps)
+        _reset(model, data, hold, tau)
+        return _contact_force(model, data, hold)[1] - N_target
+
+    if residual(0.0) >= 0:
+        return 0.0
+    lo, hi = 0.0, 1e-7
+    while residual(hi) < 0:
+        lo, hi = hi, 2 * hi
+        if hi > 0.05:
+            raise ModelError(f"no penetration below 5 cm gives N = {N_target:.6g} N: the contact is too soft")
+    eps = brentq(residual, lo, hi, xtol=1e-16, rtol=1e-13, maxiter=200)
+    residual(eps)
+    return float(eps)
+
+
+def _step(model: mujoco.MjModel, data: mujoco.MjData, n: int, chunk: int = 250) -> None:
+    done = 0
+    while done < n:
+        k = min(chunk, n - done)
+        mujoco.mj_step(model, data, nstep=k)
+        done += k
+        bad = [mujoco.mjtWarning(i).name for i in range(len(data.warning)) if data.warning[i].number > 0]
+        if bad or not np.all(np.isfinite(data.qpos)):
+            raise SimulationDivergedError(f"the robot leg's hold diverged at t = {data.time:.4g} s: MuJoCo "
+                                          f"warnings {bad}, finite qpos: {bool(np.all(np.isfinite(data.qpos)))}")
 
 
 class RobotLeg:
@@ -216,10 +316,80 @@ class RobotLeg:
             regime=opt.regime, in_range=in_range, feasible=feasible, mu=mu, delta=delta, direction=direction,
             n_max=cap)
 
+    def simulate(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
+                 contact: str = "legval", scale: float = 1.0, *, settle_time: float = SETTLE_TIME,
+                 hold_time: float = HOLD_TIME) -> RobotLegRun:
+        """Hold the optimum in MuJoCo on the robot's own MJCF and judge whether the foot sticks.
+
+        The file is edited with MjSpec (:func:`legval.models.robot_leg.build_hold`): trunk welded
+        level at height h over the plane inclined at δ, the other joints held at the reference
+        pose, the leg in the optimum's pose, the optimum's torques × ``scale`` at the two joints
+        (the robot's actuators set aside), only this foot touching the plane, friction μ. The
+        contact starts in static equilibrium: its penetration is solved so that the first contact
+        force's normal component equals the rigid N for the applied torques; the torques act from
+        t = 0, the leg settles for ``settle_time`` and the verdict is taken over ``hold_time``
+        with the thresholds of :mod:`legval.sim.static`.
+
+        Args:
+            x, mu, delta, h: as :meth:`max_friction` (direction +1).
+            contact: ``"legval"`` (legval's chosen contact settings, ideal hip and knee) or
+                ``"shipped"`` (the file's own options, the foot's solref/solimp, joint friction
+                loss and damping).
+            scale: the torques applied are the optimum's × scale.
+
+        Raises:
+            InvalidParameterError: bad arguments, or the pose at x outside the joint ranges.
+            ModelError: a site foot; the rigid N ≤ 0 for the scaled torques. Errors of
+            :meth:`max_friction`. SimulationDivergedError.
+        """
+        if contact not in ("legval", "shipped"):
+            raise InvalidParameterError(f"contact must be 'legval' or 'shipped'; got {contact!r}")
+        scale = validate.real("scale (of the optimum's torques)", scale, unit="")
+        validate.real("x", x, unit="m")
+        validate.real("settle_time", settle_time, lo=0.0, unit="s")
+        validate.positive("hold_time", hold_time, "s")
+        opt = self.max_friction(float(x), mu=mu, delta=delta, h=h)
+        if not bool(opt.in_range):
+            raise InvalidParameterError(
+                f"the pose at x={x} m (hip {float(opt.q_hip):.6g} rad, knee {float(opt.q_knee):.6g} rad) is outside "
+                f"the joint ranges hip {self.hip_range}, knee {self.knee_range}")
+        b = self.binding
+        tau = np.array([float(opt.hip_torque), float(opt.knee_torque)]) * scale
+        F_rig, N_rig = self._rigid_force(opt, tau)
+        require_pressing(N_rig)
+        settings = CHOSEN if contact == "legval" else None
+        model, hold = build_hold(b, float(opt.q_hip), float(opt.q_knee), opt.h, opt.delta, opt.mu, settings)
+        data = mujoco.MjData(model)
+        eps = _preload(model, data, hold, tau, N_rig)
+        x0 = _foot_x(data, hold)
+        dt = model.opt.timestep
+        _step(model, data, round(settle_time / dt))
+        x_hold = _foot_x(data, hold)
+        n_hold = max(1, round(hold_time / dt))
+        _step(model, data, n_hold)
+        x_end = _foot_x(data, hold)
+        F, N, touching = _contact_force(model, data, hold)
+        slip_speed = abs(x_end - x_hold) / (n_hold * dt)
+        slip = x_end - x0
+        sticks = touching and slip_speed <= STICK_SPEED and abs(slip) <= STICK_DISPLACEMENT
+        return RobotLegRun(sticks=bool(sticks), F=F, N=N, slip_m=float(slip), slip_speed=float(slip_speed),
+                           F_rigid=F_rig, N_rigid=N_rig, hip_torque=float(tau[0]), knee_torque=float(tau[1]),
+                           penetration=eps, contact=contact, timestep=float(dt), optimum=opt)
+
+    def _rigid_force(self, opt: RobotLegOptimum, tau: np.ndarray) -> tuple[float, float]:
+        """(F, N) that the torques ``tau`` (MJCF sign) hold at the optimum's pose, from (1.20)."""
+        b = self.binding
+        from legval.theory.robot_leg import leg_statics, sagittal_pose
+
+        pose = sagittal_pose(b.leg, float(opt.x), opt.h, b.gamma)
+        k = leg_statics(b.leg, pose, opt.delta)
+        M1, M2 = b.hip_sign * tau[0], b.knee_sign * tau[1]
+        return (float(k.f1 * M1 + k.f2 * M2 + k.f0), float(k.n1 * M1 + k.n2 * M2 + k.n0))
+
     def __repr__(self) -> str:
         b = self.binding
         return (f"RobotLeg({b.path!r}, foot={b.foot!r}: hip {b.hip_joint!r}, knee {b.knee_joint!r}, "
                 f"l1={self.l1:.4g} m, l2={self.l2:.4g} m, r={self.foot_radius:.4g} m)")
 
 
-__all__ = ["RobotLeg", "RobotLegOptimum", "TractionRegime"]
+__all__ = ["RobotLeg", "RobotLegOptimum", "RobotLegRun", "TractionRegime"]
