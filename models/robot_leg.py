@@ -532,7 +532,8 @@ def build_hold(b: LegBinding, q_hip: float, q_knee: float, h: float, delta: floa
         spec.add_actuator(name=f"legval_{name}", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT,
                           gear=[1, 0, 0, 0, 0, 0], ctrllimited=mujoco.mjtLimited.mjLIMITED_FALSE,
                           forcelimited=mujoco.mjtLimited.mjLIMITED_FALSE)
-    held = [n for n in ref if n not in (b.hip_joint, b.knee_joint)]
+    frozen = _freeze_held(spec, model0, b)
+    held = [n for n in ref if n not in (b.hip_joint, b.knee_joint) and n not in frozen]
     for name in held:
         eq = spec.add_equality(type=mujoco.mjtEq.mjEQ_JOINT, name1=name, objtype=mujoco.mjtObj.mjOBJ_JOINT)
         eq.data = [ref[name], 0, 0, 0, 0] + [0.0] * (len(eq.data) - 5)
@@ -544,7 +545,8 @@ def build_hold(b: LegBinding, q_hip: float, q_knee: float, h: float, delta: floa
         raise ModelError(f"the edited MJCF of {b.path!r} does not compile: {exc}") from exc
     data = mujoco.MjData(model)
     for name, q in ref.items():
-        data.qpos[model.jnt_qposadr[model.joint(name).id]] = q
+        if name not in frozen:
+            data.qpos[model.jnt_qposadr[model.joint(name).id]] = q
     mujoco.mj_kinematics(model, data)
     hip, knee = model.joint(b.hip_joint).id, model.joint(b.knee_joint).id
     fg = model.geom(foot_name).id
@@ -559,8 +561,47 @@ def build_hold(b: LegBinding, q_hip: float, q_knee: float, h: float, delta: floa
         qpos=data.qpos.copy(), foot_pos=model.geom_pos[fg].copy(),
         down_in_foot_body=data.xmat[fb].reshape(3, 3).T @ np.array([0.0, 0.0, -1.0]),
         plane_z=float(data.xanchor[hip][2] - h))
+    # the pre-load moves the foot geom in its body: MuJoCo copies the body's pose to a geom flagged as
+    # in the body's frame (geom_sameframe) and would not see geom_pos change
+    model.geom_sameframe[fg] = int(mujoco.mjtSameFrame.mjSAMEFRAME_NONE)
     set_penetration(model, hold, 0.0)
     return model, hold
+
+
+def _freeze_held(spec: mujoco.MjSpec, model0: mujoco.MjModel, b: LegBinding) -> set[str]:
+    """Make rigid, at the reference pose, every body whose joints are all held (neither the hip
+    pitch nor the knee, not the trunk): its joints are deleted and its pose in its parent set to
+    the one they give at the reference pose. A joint equality would hold them softly (its solref):
+    under the contact's load the held joints would yield and move the leg off the theory's rigid
+    trunk. A body carrying the hip or the knee as well, or placed in a ``frame``, keeps its held
+    joints (held by joint equalities). Returns the names of the joints deleted."""
+    data0 = mujoco.MjData(model0)
+    data0.qpos[:] = b.qpos_ref
+    mujoco.mj_kinematics(model0, data0)
+    frozen: set[str] = set()
+    leg_joints = {b.hip_joint, b.knee_joint}
+    for body in range(1, model0.nbody):
+        joints = [j for j in range(model0.njnt) if int(model0.jnt_bodyid[j]) == body]
+        names = {_joint(model0, j) for j in joints}
+        if not joints or body == b.trunk_id or names & leg_joints:
+            continue
+        sb = spec.body(_body(model0, body))
+        if sb is None or sb.frame is not None or any(mujoco.mj_id2name(model0, mujoco.mjtObj.mjOBJ_JOINT, j)
+                                                    is None for j in joints):
+            continue
+        parent = int(model0.body_parentid[body])
+        rot_p = data0.xmat[parent].reshape(3, 3)
+        pos = rot_p.T @ (data0.xpos[body] - data0.xpos[parent])
+        quat = np.zeros(4)
+        conj = np.zeros(4)
+        mujoco.mju_negQuat(conj, data0.xquat[parent])
+        mujoco.mju_mulQuat(quat, conj, data0.xquat[body])
+        for j in [j for j in spec.joints if j.name in names]:
+            spec.delete(j)
+        sb.pos, sb.quat = list(pos), list(quat)
+        sb.alt.type = mujoco.mjtOrientation.mjORIENTATION_QUAT
+        frozen |= names
+    return frozen
 
 
 #: mass (kg) of the body carrying the lateral slide (gravity-compensated: it adds no load)
@@ -579,10 +620,13 @@ def _lateral_foot(spec: mujoco.MjSpec, model0: mujoco.MjModel, b: LegBinding, fo
     rot_geom = data0.geom_xmat[g].reshape(3, 3)
     axis = rot_geom.T @ data0.xaxis[b.knee_id]  # the knee axis in the geom's frame (a fixed offset)
     parent = spec.body(_body(model0, b.foot_body))
-    carrier = parent.add_body(name="legval_foot", pos=list(model0.geom_pos[g]), quat=list(model0.geom_quat[g]),
-                              gravcomp=1.0, mass=SLIDE_MASS, explicitinertial=True,
+    carrier = parent.add_body(name="legval_foot", pos=list(model0.geom_pos[g]),
+                              quat=list(model0.geom_quat[g]), gravcomp=1.0, mass=SLIDE_MASS,
+                              explicitinertial=True,
                               inertia=[0.4 * SLIDE_MASS * float(model0.geom_size[g, 0]) ** 2] * 3)
-    carrier.add_joint(name="legval_foot_lateral", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=list(axis))
+    # an ideal slide, whatever the file's joint defaults (friction loss there would hold the slide)
+    carrier.add_joint(name="legval_foot_lateral", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=list(axis),
+                      frictionloss=0.0, damping=0.0, stiffness=0.0, armature=0.0)
     carrier.add_geom(name="legval_foot_geom", type=mujoco.mjtGeom(int(model0.geom_type[g])),
                      size=list(model0.geom_size[g]), mass=0.0)
     foot.contype, foot.conaffinity = 0, 0
@@ -591,7 +635,7 @@ def _lateral_foot(spec: mujoco.MjSpec, model0: mujoco.MjModel, b: LegBinding, fo
 
 def set_penetration(model: mujoco.MjModel, hold: HoldBinding, eps: float) -> None:
     """Pre-load the contact by a penetration ε (m), its contact point kept where it was at ε = 0:
-    the plane raised by ε/2 (from the next mj_resetData on) and the foot geom moved by ε/2 along the plane's −normal (in its body),
-    so that the middle of the overlap is the contact point of the pose."""
+    the plane raised by ε/2 (from the next mj_resetData on) and the foot geom moved by ε/2 along
+    the plane's −normal (in its body), so that the middle of the overlap is the contact point of the pose."""
     model.body_pos[hold.ground] = [0.0, 0.0, hold.plane_z + eps / 2]  # mocap: read at mj_resetData
     model.geom_pos[hold.foot_geom] = hold.foot_pos + (eps / 2) * hold.down_in_foot_body

@@ -30,15 +30,29 @@ import numpy as np
 
 from legval.models.leg import CHOSEN
 from legval.models.robot_leg import HoldBinding, LegBinding, bind_leg, build_hold, set_penetration
-from legval.sim.static import HOLD_TIME, SETTLE_TIME, STICK_DISPLACEMENT, STICK_SPEED, require_pressing
+from legval.sim.static import (
+    EDGE_MARGIN,
+    HOLD_TIME,
+    SETTLE_TIME,
+    STICK_DISPLACEMENT,
+    STICK_SPEED,
+    check_durations,
+    require_pressing,
+)
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
 from legval.theory.robot_leg import (
+    LegStatics,
     TorqueBox,
+    TractionPath,
     TractionRegime,
     check_direction,
     check_n_max,
     leg_max_friction,
+    leg_statics,
+    sagittal_pose,
+    torques_on_path,
+    traction_path,
 )
 from legval.theory.static_force import foot_positions
 
@@ -90,7 +104,8 @@ class RobotLegRun:
         F, N: the ground's force on the foot at the end (N), F along the trunk's +x, N normal.
         slip_m: the foot's displacement along x from the start to the end (m).
         slip_speed: over the hold window (m/s).
-        F_rigid, N_rigid: the rigid prediction for the applied torques (N).
+        F_rigid, N_rigid: the rigid prediction (1.20) for the applied torques (N).
+        lam: the rigid s·F/(μN) of the applied torques (1 on the friction cone).
         hip_torque, knee_torque: the torques applied (N·m, MJCF sign).
         penetration: the pre-load ε (m). contact: "legval" or "shipped". timestep: s.
         optimum: the optimum the run started from.
@@ -103,6 +118,7 @@ class RobotLegRun:
     slip_speed: float
     F_rigid: float
     N_rigid: float
+    lam: float
     hip_torque: float
     knee_torque: float
     penetration: float
@@ -111,7 +127,8 @@ class RobotLegRun:
     optimum: RobotLegOptimum
 
 
-def _contact_force(model: mujoco.MjModel, data: mujoco.MjData, hold: HoldBinding) -> tuple[float, float, bool]:
+def _contact_force(model: mujoco.MjModel, data: mujoco.MjData,
+                   hold: HoldBinding) -> tuple[float, float, bool]:
     """(F, N, touching): the plane's force on the foot in the trunk's (= world) frame, summed over the
     foot–plane contacts."""
     total = np.zeros(3)
@@ -172,8 +189,19 @@ def _step(model: mujoco.MjModel, data: mujoco.MjData, n: int, chunk: int = 250) 
         done += k
         bad = [mujoco.mjtWarning(i).name for i in range(len(data.warning)) if data.warning[i].number > 0]
         if bad or not np.all(np.isfinite(data.qpos)):
+            finite = bool(np.all(np.isfinite(data.qpos)))
             raise SimulationDivergedError(f"the robot leg's hold diverged at t = {data.time:.4g} s: MuJoCo "
-                                          f"warnings {bad}, finite qpos: {bool(np.all(np.isfinite(data.qpos)))}")
+                                          f"warnings {bad}, finite qpos: {finite}")
+
+
+CONTACTS = ("legval", "shipped")
+
+
+def check_contact(contact: str) -> str:
+    """``contact`` must be one of :data:`CONTACTS`."""
+    if contact not in CONTACTS:
+        raise InvalidParameterError(f"contact must be one of {CONTACTS}; got {contact!r}")
+    return contact
 
 
 class RobotLeg:
@@ -316,46 +344,104 @@ class RobotLeg:
             regime=opt.regime, in_range=in_range, feasible=feasible, mu=mu, delta=delta, direction=direction,
             n_max=cap)
 
+    def _pose_statics(self, opt: RobotLegOptimum) -> LegStatics:
+        """The map (M1, M2) → (F, N) of (1.20) at the optimum's pose (paper sign)."""
+        pose = sagittal_pose(self.binding.leg, float(opt.x), opt.h, self.binding.gamma)
+        return leg_statics(self.binding.leg, pose, opt.delta)
+
+    def threshold_path(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
+                       direction: int = 1) -> tuple[RobotLegOptimum, TractionPath]:
+        """The optimum at x (no cap on N) and the line of torques past it on which the rigid ratio
+        λ = s·F/(μN) grows through 1 (:func:`legval.theory.robot_leg.traction_path`, paper sign)."""
+        validate.real("x", x, unit="m")
+        opt = self.max_friction(float(x), mu=mu, delta=delta, h=h, direction=direction)
+        b = self.binding
+        M1, M2 = b.hip_sign * float(opt.hip_torque), b.knee_sign * float(opt.knee_torque)
+        return opt, traction_path(self._pose_statics(opt), M1, M2, opt.regime[()], opt.mu, opt.direction)
+
+    def torques_at(self, x: float, lam: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
+                   direction: int = 1) -> tuple[float, float]:
+        """(hip, knee) torques (N·m, MJCF sign) on :meth:`threshold_path` where the rigid s·F/(μN) is λ."""
+        lam = validate.positive("lam (the rigid F/(mu N))", lam, "")
+        opt, path = self.threshold_path(x, mu, delta, h, direction)
+        M = torques_on_path(self._pose_statics(opt), path, lam, opt.mu, opt.direction)
+        b = self.binding
+        return float(b.hip_sign * M[0]), float(b.knee_sign * M[1])
+
+    def held_torques(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
+                     direction: int = 1, margin: float = EDGE_MARGIN) -> tuple[float, float]:
+        """The torques a simulation of the optimum runs (N·m, MJCF sign), as
+        :func:`legval.sim.static.held_optimum`: at a box vertex the optimum's own (inside the
+        cone already); on a friction edge the bound torque kept and the free one moved along the
+        box edge to λ = 1 − ``margin`` (an optimum exactly on the cone is a limiting equilibrium,
+        unstable against slip: :data:`legval.sim.static.EDGE_MARGIN`)."""
+        margin = validate.real("margin", margin, lo=0.0, hi=1.0, hi_open=True, unit="")
+        opt, path = self.threshold_path(x, mu, delta, h, direction)
+        if path.lam_optimum < 1.0:
+            return float(opt.hip_torque), float(opt.knee_torque)
+        return self.torques_at(x, 1.0 - margin, mu, delta, h, direction)
+
     def simulate(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
-                 contact: str = "legval", scale: float = 1.0, *, settle_time: float = SETTLE_TIME,
+                 contact: str = "legval", scale: float = 1.0, *, direction: int = 1,
+                 margin: float = EDGE_MARGIN, settle_time: float = SETTLE_TIME,
                  hold_time: float = HOLD_TIME) -> RobotLegRun:
-        """Hold the optimum in MuJoCo on the robot's own MJCF and judge whether the foot sticks.
-
-        The file is edited with MjSpec (:func:`legval.models.robot_leg.build_hold`): trunk welded
-        level at height h over the plane inclined at δ, the other joints held at the reference
-        pose, the leg in the optimum's pose, the optimum's torques × ``scale`` at the two joints
-        (the robot's actuators set aside), only this foot touching the plane, friction μ. The
-        contact starts in static equilibrium: its penetration is solved so that the first contact
-        force's normal component equals the rigid N for the applied torques; the torques act from
-        t = 0, the leg settles for ``settle_time`` and the verdict is taken over ``hold_time``
-        with the thresholds of :mod:`legval.sim.static`.
-
-        Args:
-            x, mu, delta, h: as :meth:`max_friction` (direction +1).
-            contact: ``"legval"`` (legval's chosen contact settings, ideal hip and knee) or
-                ``"shipped"`` (the file's own options, the foot's solref/solimp, joint friction
-                loss and damping).
-            scale: the torques applied are the optimum's × scale.
+        """Hold the optimum in MuJoCo on the robot's own MJCF and judge whether the foot sticks: the
+        torques of :meth:`held_torques` (the optimum, λ = 1 − ``margin`` on a friction edge) × ``scale``,
+        run by :meth:`simulate_torques`.
 
         Raises:
             InvalidParameterError: bad arguments, or the pose at x outside the joint ranges.
             ModelError: a site foot; the rigid N ≤ 0 for the scaled torques. Errors of
             :meth:`max_friction`. SimulationDivergedError.
         """
-        if contact not in ("legval", "shipped"):
-            raise InvalidParameterError(f"contact must be 'legval' or 'shipped'; got {contact!r}")
         scale = validate.real("scale (of the optimum's torques)", scale, unit="")
+        check_contact(contact)
+        tau = np.array(self.held_torques(x, mu, delta, h, direction, margin)) * scale
+        return self.simulate_torques(x, float(tau[0]), float(tau[1]), mu, delta, h, contact,
+                                     direction=direction, settle_time=settle_time, hold_time=hold_time)
+
+    def simulate_torques(self, x: float, hip_torque: float, knee_torque: float, mu: float = 0.6,
+                         delta: float = 0.0, h: float | None = None, contact: str = "legval", *,
+                         direction: int = 1, settle_time: float = SETTLE_TIME,
+                         hold_time: float = HOLD_TIME) -> RobotLegRun:
+        """Hold the leg in the pose of the optimum at x under the given torques (N·m, MJCF sign) in
+        MuJoCo on the robot's own MJCF and judge whether the foot sticks.
+
+        The file is edited with MjSpec (:func:`legval.models.robot_leg.build_hold`): trunk welded
+        level at height h over the plane inclined at δ, the other joints held at the reference
+        pose, the leg in the optimum's pose, the torques at the two joints (the robot's actuators
+        set aside), only this foot touching the plane, friction μ. The contact starts in static
+        equilibrium: its penetration is solved so that the first contact force's normal component
+        equals the rigid N for the applied torques; the torques act from t = 0, the leg settles for
+        ``settle_time`` and the verdict is taken over ``hold_time`` with the thresholds of
+        :mod:`legval.sim.static`.
+
+        Args:
+            x, mu, delta, h, direction: as :meth:`max_friction` (the pose is the optimum's).
+            contact: ``"legval"`` (legval's chosen contact settings, ideal hip and knee) or
+                ``"shipped"`` (the file's own options, the foot's solref/solimp, joint friction
+                loss and damping).
+
+        Raises:
+            InvalidParameterError: bad arguments, or the pose at x outside the joint ranges.
+            ModelError: a site foot; the rigid N ≤ 0 for the torques. Errors of
+            :meth:`max_friction`. SimulationDivergedError.
+        """
+        check_contact(contact)
+        tau = np.array([validate.real("hip_torque", hip_torque, unit="N·m"),
+                        validate.real("knee_torque", knee_torque, unit="N·m")])
         validate.real("x", x, unit="m")
         validate.real("settle_time", settle_time, lo=0.0, unit="s")
         validate.positive("hold_time", hold_time, "s")
-        opt = self.max_friction(float(x), mu=mu, delta=delta, h=h)
+        opt = self.max_friction(float(x), mu=mu, delta=delta, h=h, direction=direction)
         if not bool(opt.in_range):
             raise InvalidParameterError(
-                f"the pose at x={x} m (hip {float(opt.q_hip):.6g} rad, knee {float(opt.q_knee):.6g} rad) is outside "
-                f"the joint ranges hip {self.hip_range}, knee {self.knee_range}")
+                f"the pose at x={x} m (hip {float(opt.q_hip):.6g} rad, knee {float(opt.q_knee):.6g} rad) is "
+                f"outside the joint ranges hip {self.hip_range}, knee {self.knee_range}")
         b = self.binding
-        tau = np.array([float(opt.hip_torque), float(opt.knee_torque)]) * scale
-        F_rig, N_rig = self._rigid_force(opt, tau)
+        k = self._pose_statics(opt)
+        M1, M2 = b.hip_sign * tau[0], b.knee_sign * tau[1]
+        F_rig, N_rig = float(k.f1 * M1 + k.f2 * M2 + k.f0), float(k.n1 * M1 + k.n2 * M2 + k.n0)
         require_pressing(N_rig)
         settings = CHOSEN if contact == "legval" else None
         model, hold = build_hold(b, float(opt.q_hip), float(opt.q_knee), opt.h, opt.delta, opt.mu, settings)
@@ -363,6 +449,7 @@ class RobotLeg:
         eps = _preload(model, data, hold, tau, N_rig)
         x0 = _foot_x(data, hold)
         dt = model.opt.timestep
+        check_durations(settle_time, hold_time, dt)
         _step(model, data, round(settle_time / dt))
         x_hold = _foot_x(data, hold)
         n_hold = max(1, round(hold_time / dt))
@@ -373,18 +460,9 @@ class RobotLeg:
         slip = x_end - x0
         sticks = touching and slip_speed <= STICK_SPEED and abs(slip) <= STICK_DISPLACEMENT
         return RobotLegRun(sticks=bool(sticks), F=F, N=N, slip_m=float(slip), slip_speed=float(slip_speed),
-                           F_rigid=F_rig, N_rigid=N_rig, hip_torque=float(tau[0]), knee_torque=float(tau[1]),
-                           penetration=eps, contact=contact, timestep=float(dt), optimum=opt)
-
-    def _rigid_force(self, opt: RobotLegOptimum, tau: np.ndarray) -> tuple[float, float]:
-        """(F, N) that the torques ``tau`` (MJCF sign) hold at the optimum's pose, from (1.20)."""
-        b = self.binding
-        from legval.theory.robot_leg import leg_statics, sagittal_pose
-
-        pose = sagittal_pose(b.leg, float(opt.x), opt.h, b.gamma)
-        k = leg_statics(b.leg, pose, opt.delta)
-        M1, M2 = b.hip_sign * tau[0], b.knee_sign * tau[1]
-        return (float(k.f1 * M1 + k.f2 * M2 + k.f0), float(k.n1 * M1 + k.n2 * M2 + k.n0))
+                           F_rigid=F_rig, N_rigid=N_rig, lam=opt.direction * F_rig / (opt.mu * N_rig),
+                           hip_torque=float(tau[0]), knee_torque=float(tau[1]), penetration=eps,
+                           contact=contact, timestep=float(dt), optimum=opt)
 
     def __repr__(self) -> str:
         b = self.binding

@@ -525,3 +525,86 @@ def leg_max_friction(leg: SagittalLeg, x: ArrayLike, h: float, gamma: int, *, de
     if errors == "raise":
         _raise_unsolved(opt, pose.x, "the leg's traction problem with the box " + repr(box))
     return pose, opt
+
+
+# --------------------------------------------------------------------------------------------
+# Past the optimum: the line of torques that a simulation's stick/slip threshold is sought on
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class TractionPath:
+    """The line M(t) = M* + t·d through an optimum (paper sign, N·m) on which the rigid ratio
+    λ = s·F/(μN) of (1.20) grows with t; λ = 1 is the rigid stick/slip threshold on it.
+
+    Attributes:
+        M: the optimum's torques (2,). d: the direction (2,). description: in words.
+        lam_optimum: λ at the optimum (1 on a friction edge, ≤ 1 at a box vertex).
+    """
+
+    M: np.ndarray
+    d: np.ndarray
+    description: str
+    lam_optimum: float
+
+
+def traction_path(k: LegStatics, M1: float, M2: float, regime: TractionRegime, mu: float,
+                  direction: int) -> TractionPath:
+    """The threshold path through one optimum (scalars), the generalization of the two-link leg's
+    (:func:`legval.sim.static.threshold_path`) to a torque box of any bounds and either direction.
+
+    - friction edge: the torque at its bound stays there, d moves the free one along the box edge
+      (sign chosen so that s·F grows);
+    - box vertex: one torque kept at its bound and the other moved out of the box, the one whose
+      move leaves the cone (v_i · (s f_i) < 0 with v = μn − s f, (2.5)), the steeper if both do;
+      if neither does, d = s f̂ − v̂, which raises s·F and leaves the cone whenever f, v are not
+      parallel.
+
+    Raises:
+        InvalidParameterError: a regime with the cap N = n_max active or without an optimum (the
+        path is that of the problem without a cap), or f ∥ v at a box vertex.
+    """
+    s = check_direction(direction)
+    f = np.array([float(k.f1), float(k.f2)])
+    n = np.array([float(k.n1), float(k.n2)])
+    M = np.array([float(M1), float(M2)])
+    F0 = float(f @ M + float(k.f0))
+    N0 = float(n @ M + float(k.n0))
+    lam0 = s * F0 / (mu * N0)
+    if regime in (TractionRegime.FRICTION_EDGE_M1, TractionRegime.FRICTION_EDGE_M2):
+        free = 1 if regime is TractionRegime.FRICTION_EDGE_M1 else 0
+        d = np.zeros(2)
+        d[free] = 1.0 if s * f[free] - mu * n[free] >= 0 else -1.0  # d(sF − μN)/dt > 0: λ grows past 1
+        held = 2 - free
+        return TractionPath(M, d, f"M{held} at its bound, M{free + 1} along the box edge", 1.0)
+    if regime is not TractionRegime.BOX_VERTEX:
+        raise InvalidParameterError(f"the threshold path needs an optimum without the cap N = n_max on a "
+                                    f"friction edge or a box vertex; got the regime {regime.value!r}")
+    v = mu * n - s * f
+    sf = s * f
+    leave = -v * np.sign(sf)
+    if leave.max() > 0:
+        free = int(np.argmax(leave))
+        d = np.zeros(2)
+        d[free] = np.sign(sf[free])
+        return TractionPath(M, d, f"M{2 - free} at its bound, M{free + 1} beyond the box", lam0)
+    d = sf / np.linalg.norm(sf) - v / np.linalg.norm(v)
+    if np.linalg.norm(d) < 1e-12:
+        raise InvalidParameterError("f and v of (2.5) are parallel at this pose: no torque direction raises "
+                                    "the traction and leaves the friction cone (2.3)")
+    return TractionPath(M, d, "both torques beyond the box along s f/|f| - v/|v|", lam0)
+
+
+def torques_on_path(k: LegStatics, path: TractionPath, lam: float, mu: float, direction: int) -> np.ndarray:
+    """The torques (paper sign, N·m) on ``path`` where the rigid s·F/(μN) of (1.20) equals λ:
+    s(f·M + f0) = λμ(n·M + n0) solved for t on M = M* + t d."""
+    s = check_direction(direction)
+    f = np.array([float(k.f1), float(k.f2)])
+    n = np.array([float(k.n1), float(k.n2)])
+    F0 = float(f @ path.M + float(k.f0))
+    N0 = float(n @ path.M + float(k.n0))
+    denom = s * float(f @ path.d) - lam * mu * float(n @ path.d)
+    if denom == 0:
+        raise InvalidParameterError(f"λ = {lam} is not reached on the path {path.description!r}")
+    t = (lam * mu * N0 - s * F0) / denom
+    return path.M + t * path.d
