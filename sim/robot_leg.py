@@ -127,6 +127,34 @@ class RobotLegRun:
     optimum: RobotLegOptimum
 
 
+@dataclass(frozen=True)
+class RobotLegThreshold:
+    """The simulation's stick/slip threshold on :meth:`RobotLeg.threshold_path` (rigid: λ = 1).
+
+    Attributes:
+        x, direction, contact: the case. regime: the optimum's. path: how the torques move past it.
+        F_star, N_star: the optimum (N). lam_optimum: its rigid s·F/(μN) (1 on a friction edge).
+        lam_stick, lam_slip: the bracket the bisection ended with (NaN if undetermined).
+        held_sticks: the foot held under :meth:`RobotLeg.held_torques` (the verdict on the optimum).
+        held: that run (None if it diverged or could not start).
+        runs: simulations used.
+    """
+
+    x: float
+    direction: int
+    contact: str
+    regime: TractionRegime
+    path: str
+    F_star: float
+    N_star: float
+    lam_optimum: float
+    lam_stick: float
+    lam_slip: float
+    held_sticks: bool
+    held: RobotLegRun | None
+    runs: int
+
+
 def _contact_force(model: mujoco.MjModel, data: mujoco.MjData,
                    hold: HoldBinding) -> tuple[float, float, bool]:
     """(F, N, touching): the plane's force on the foot in the trunk's (= world) frame, summed over the
@@ -464,10 +492,67 @@ class RobotLeg:
                            hip_torque=float(tau[0]), knee_torque=float(tau[1]), penetration=eps,
                            contact=contact, timestep=float(dt), optimum=opt)
 
+    def threshold(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
+                  contact: str = "legval", *, direction: int = 1, rel_tol: float = 1e-4, span: float = 0.01,
+                  lam_min: float = 0.25, lam_max: float = 2.0) -> RobotLegThreshold:
+        """Bisect the simulation's stick/slip threshold λ on :meth:`threshold_path` to ``rel_tol``,
+        as :func:`legval.sim.static.find_threshold` does for the two-link leg.
+
+        The bracket starts at 1 ± ``span``; a lower end that slips is moved down geometrically (not
+        below ``lam_min``: the threshold is then undetermined, NaN), an upper end that sticks up (to
+        ``lam_max``). A diverged run, or torques whose rigid N ≤ 0, count as not holding.
+
+        Raises:
+            InvalidParameterError: bad arguments (0 < rel_tol < span, 0 < lam_min < 1 < lam_max),
+            the pose outside the joint ranges. Errors of :meth:`max_friction`.
+        """
+        check_contact(contact)
+        span = validate.real("span", span, lo=0.0, hi=1.0, lo_open=True, hi_open=True, unit="")
+        rel_tol = validate.real("rel_tol", rel_tol, lo=0.0, hi=span, lo_open=True, unit="")
+        lam_min = validate.real("lam_min", lam_min, lo=0.0, hi=1.0 - span, lo_open=True, unit="")
+        lam_max = validate.real("lam_max", lam_max, lo=1.0 + span, unit="")
+        opt, path = self.threshold_path(x, mu, delta, h, direction)
+        if not bool(opt.in_range):
+            raise InvalidParameterError(
+                f"the pose at x={x} m (hip {float(opt.q_hip):.6g} rad, knee {float(opt.q_knee):.6g} rad) is "
+                f"outside the joint ranges hip {self.hip_range}, knee {self.knee_range}")
+        runs: dict[tuple[float, float], RobotLegRun | None] = {}
+
+        def run(tau: tuple[float, float]) -> RobotLegRun | None:
+            if tau not in runs:
+                try:
+                    runs[tau] = self.simulate_torques(x, *tau, mu, delta, h, contact, direction=direction)
+                except (SimulationDivergedError, ModelError):
+                    runs[tau] = None
+            return runs[tau]
+
+        def holds(lam: float) -> bool:
+            r = run(self.torques_at(x, lam, mu, delta, h, direction))
+            return r is not None and r.sticks
+
+        held = run(self.held_torques(x, mu, delta, h, direction))
+        lo, hi = 1.0 - span, 1.0 + span
+        while not holds(lo) and lo > lam_min:
+            lo = max(lam_min, 1.0 - 2.0 * (1.0 - lo))
+        while holds(hi) and hi < lam_max:
+            hi = min(lam_max, 1.0 + 2.0 * (hi - 1.0))
+        found = holds(lo) and not holds(hi)
+        if found:
+            while hi - lo > rel_tol:
+                mid = 0.5 * (lo + hi)
+                lo, hi = (mid, hi) if holds(mid) else (lo, mid)
+        nan = math.nan
+        return RobotLegThreshold(
+            x=float(x), direction=opt.direction, contact=contact, regime=opt.regime[()],
+            path=path.description, F_star=float(opt.F), N_star=float(opt.N), lam_optimum=path.lam_optimum,
+            lam_stick=lo if found else nan, lam_slip=hi if found else nan,
+            held_sticks=bool(held is not None and held.sticks), held=held, runs=len(runs))
+
     def __repr__(self) -> str:
         b = self.binding
         return (f"RobotLeg({b.path!r}, foot={b.foot!r}: hip {b.hip_joint!r}, knee {b.knee_joint!r}, "
                 f"l1={self.l1:.4g} m, l2={self.l2:.4g} m, r={self.foot_radius:.4g} m)")
 
 
-__all__ = ["RobotLeg", "RobotLegOptimum", "RobotLegRun", "TractionRegime"]
+__all__ = ["CONTACTS", "RobotLeg", "RobotLegOptimum", "RobotLegRun", "RobotLegThreshold", "TractionRegime",
+           "check_contact"]
