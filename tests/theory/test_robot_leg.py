@@ -13,6 +13,7 @@ from scipy.optimize import linprog
 
 from legval.theory.errors import InfeasibleTorqueLimitsError, InvalidParameterError, UnreachableFootError
 from legval.theory.robot_leg import (
+    LegStatics,
     SagittalLeg,
     TorqueBox,
     TractionRegime,
@@ -22,6 +23,8 @@ from legval.theory.robot_leg import (
     max_friction_box,
     sagittal_pose,
     solve_traction,
+    torques_on_path,
+    traction_path,
 )
 from legval.theory.static_force import LegParams, Regime, force_coefficients, max_friction
 
@@ -251,3 +254,78 @@ def test_bad_arguments(kwargs: dict, match: str) -> None:
 def test_bad_box(bounds: tuple) -> None:
     with pytest.raises(InvalidParameterError, match="TorqueBox"):
         TorqueBox(*bounds)
+
+
+def _statics(c: dict) -> LegStatics:
+    z = np.zeros(())
+    return LegStatics(**{k: np.asarray(c[k]) for k in ("f1", "f2", "f0", "n1", "n2", "n0")}, G1=z, G2=z)
+
+
+def test_traction_path_leaves_the_cone_at_lambda_one() -> None:
+    """On random problems without a cap: along the path λ = s·F/(μN) takes the value asked to
+    1e-12 (a 2×2 linear solve on forces of O(100 N)), grows with t past the optimum, starts at
+    the optimum's λ; on a friction edge the bound torque stays put and λ(optimum) = 1; at a box
+    vertex the torque moved past λ = 1 leaves the box."""
+    rng = np.random.default_rng(29)
+    seen: set[TractionRegime] = set()
+    for _ in range(400):
+        c, mu, box, _, s = random_case(rng)
+        opt = solve_traction(c["f1"], c["f2"], c["f0"], c["n1"], c["n2"], c["n0"], mu, box, None, s)
+        regime = opt.regime[()]
+        if regime not in (TractionRegime.BOX_VERTEX, TractionRegime.FRICTION_EDGE_M1,
+                          TractionRegime.FRICTION_EDGE_M2) or float(opt.N) <= 1e-6:
+            continue
+        k = _statics(c)
+        path = traction_path(k, float(opt.M1), float(opt.M2), regime, mu, s)
+        f, n = np.array([c["f1"], c["f2"]]), np.array([c["n1"], c["n2"]])
+
+        def lam_of(M: np.ndarray) -> float:
+            return s * (f @ M + c["f0"]) / (mu * (n @ M + c["n0"]))  # noqa: B023
+
+        assert abs(lam_of(path.M) - path.lam_optimum) <= 1e-12
+        scale = 1 + abs(float(opt.F))
+        for lam in (0.99, 1.0, 1.01):
+            if lam < path.lam_optimum:
+                continue
+            M = torques_on_path(k, path, lam, mu, s)
+            N = n @ M + c["n0"]
+            assert abs(s * (f @ M + c["f0"]) - lam * mu * N) <= 1e-12 * scale * 10, (regime, lam)
+            t = (M - path.M) @ path.d
+            assert t >= -1e-12 * scale, "λ grows along d from the optimum"
+        past = torques_on_path(k, path, 1.01, mu, s)
+        if regime is TractionRegime.BOX_VERTEX:
+            assert path.lam_optimum <= 1 + 1e-12
+            inside = box.lo1 <= past[0] <= box.hi1 and box.lo2 <= past[1] <= box.hi2
+            assert not inside or path.lam_optimum > 1.01, "past the threshold the torques leave the box"
+        else:
+            assert path.lam_optimum == 1.0
+            bound = 0 if regime is TractionRegime.FRICTION_EDGE_M1 else 1
+            assert past[bound] == path.M[bound]
+        seen.add(regime)
+    assert len(seen) == 3, seen  # every regime was exercised
+
+
+def test_traction_path_is_the_two_link_legs_on_a_symmetric_box() -> None:
+    """For the paper's leg (symmetric box, direction +1) the path is the one legval.sim.static
+    follows: the same line (legval.sim.static orients a box edge +M_i, here λ grows along d) and the
+    same torques at λ = 1.01 (same algebra: round-off)."""
+    from legval.sim.static import threshold_path
+    from legval.sim.static import torques_on_path as paper_torques
+
+    for params, x, gamma in ((FIG2, -0.085, 1), (FIG2, 0.127, 1), (HEAVY, 0.05, -1), (HEAVY, -0.1, 1)):
+        opt = max_friction(params, x, gamma)
+        kk = force_coefficients(params, x, gamma)
+        k = LegStatics(f1=kk.f1, f2=kk.f2, f0=kk.f0, n1=kk.n1, n2=kk.n2, n0=kk.n0, G1=kk.f0, G2=kk.f0)
+        regime = TractionRegime[opt.regime[()].name]
+        path = traction_path(k, float(opt.M1), float(opt.M2), regime, params.mu, 1)
+        _, d, _ = threshold_path(params, x, gamma)
+        cos = path.d @ d / (np.linalg.norm(path.d) * np.linalg.norm(d))
+        assert abs(abs(cos) - 1) <= 1e-12
+        assert_allclose(torques_on_path(k, path, 1.01, params.mu, 1), paper_torques(params, x, gamma, 1.01),
+                        rtol=1e-12, atol=1e-12)
+
+
+def test_traction_path_refuses_a_capped_optimum() -> None:
+    k = _statics({"f1": 1.0, "f2": 2.0, "f0": 0.0, "n1": -1.0, "n2": 3.0, "n0": 50.0})
+    with pytest.raises(InvalidParameterError, match="cap"):
+        traction_path(k, 1.0, 1.0, TractionRegime.CAP_EDGE_M1, 0.5, 1)
