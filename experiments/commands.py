@@ -44,6 +44,8 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str]] = {
                           "sweep the F*(x) atlas over leg parameters (resumable)"),
     ("atlas", "standing"): ("legval.experiments.biped.atlas",
                             "sweep portraits, lift-off and periods over (j, delta, h) (resumable)"),
+    ("robot-leg",): ("legval.experiments.leg.robot",
+                     "a robot's own MJCF leg: its exact static traction limit, checked in MuJoCo"),
     ("design", "leg"): ("legval.experiments.leg.design", "choose gamma, l2 and the stance maximizing min F*"),
     ("view",): ("legval.experiments.view",
                 "MuJoCo's interactive viewer on a system with its analytic controller"),

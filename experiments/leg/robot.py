@@ -1,0 +1,358 @@
+"""``legval robot-leg``: a robot's own MJCF leg, its exact static traction limit, checked in MuJoCo.
+
+For the leg of one foot of a robot's MJCF (:class:`legval.sim.robot_leg.RobotLeg`):
+
+- the traction limit F*(x) in both directions along the trunk's x, with and without the
+  weight-limited cap N ≤ m g (m: the whole robot; a free robot cannot press harder);
+- simulated points on the robot's own model: the optimum held (λ = 1 − EDGE_MARGIN on a friction
+  edge, :meth:`RobotLeg.held_torques`) under legval's contact settings and under the file's own
+  (``shipped``), with the rigid prediction beside each;
+- the simulation's stick/slip threshold λ on the path past the optimum at one position per
+  direction, under both settings.
+
+Outputs in ``--out``: ``robot_leg.json`` (everything, with provenance: the file's SHA-256, the
+parameters, versions, git revision), ``traction.csv``, ``simulated.csv``, ``thresholds.csv``,
+``robot_leg.png``/``.svg``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
+from legval.experiments.common.rows import Status, row_dict
+from legval.sim.robot_leg import CONTACTS, RobotLeg, RobotLegThreshold
+from legval.sim.static import EDGE_MARGIN
+from legval.theory import validate
+from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
+
+#: the most positions of the F*(x) curve and of the simulated points
+MAX_POINTS = 100_000
+MAX_SIM_POINTS = 200
+
+
+@dataclass(frozen=True)
+class TractionRow:
+    """One point of F*(x): direction ±1, cap "none" or "weight" (N ≤ m g). SI units, MJCF signs."""
+
+    x_m: float
+    direction: int
+    cap: str
+    F_N: float
+    N_N: float
+    N_min_N: float
+    N_max_N: float
+    N_unique: bool
+    hip_torque_Nm: float
+    knee_torque_Nm: float
+    q_hip_rad: float
+    q_knee_rad: float
+    regime: str
+    feasible: bool
+
+
+@dataclass(frozen=True)
+class SimRow:
+    """One hold of the optimum in MuJoCo (see :meth:`RobotLeg.simulate`)."""
+
+    x_m: float
+    direction: int
+    contact: str
+    status: Status
+    sticks: bool
+    F_star_N: float
+    lam: float
+    F_N: float
+    N_N: float
+    F_rigid_N: float
+    N_rigid_N: float
+    F_rel_err: float
+    slip_m: float
+    slip_speed_m_s: float
+    penetration_m: float
+    hip_torque_Nm: float
+    knee_torque_Nm: float
+    error: str
+
+
+_NAN = math.nan
+
+
+def traction_rows(leg: RobotLeg, xs: np.ndarray, mu: float, delta: float, h: float | None,
+                  n_max: float) -> list[TractionRow]:
+    """F*(x) on ``xs`` in both directions, without and with the cap N ≤ ``n_max``."""
+    rows = []
+    for s in (1, -1):
+        for cap, nm in (("none", None), ("weight", n_max)):
+            o = leg.max_friction(xs, mu=mu, delta=delta, h=h, direction=s, n_max=nm, errors="report")
+            for i, x in enumerate(xs):
+                rows.append(TractionRow(
+                    x_m=float(x), direction=s, cap=cap, F_N=float(o.F[i]), N_N=float(o.N[i]),
+                    N_min_N=float(o.N_min[i]), N_max_N=float(o.N_max[i]), N_unique=bool(o.N_unique[i]),
+                    hip_torque_Nm=float(o.hip_torque[i]), knee_torque_Nm=float(o.knee_torque[i]),
+                    q_hip_rad=float(o.q_hip[i]), q_knee_rad=float(o.q_knee[i]), regime=o.regime[i].name,
+                    feasible=bool(o.feasible[i])))
+    return rows
+
+
+def _sim_row(leg: RobotLeg, x: float, s: int, contact: str, mu: float, delta: float,
+             h: float | None) -> SimRow:
+    F_star = float(leg.max_friction(x, mu=mu, delta=delta, h=h, direction=s).F)
+    try:
+        r = leg.simulate(x, mu=mu, delta=delta, h=h, contact=contact, direction=s)
+    except (SimulationDivergedError, ModelError) as exc:
+        status = Status.DIVERGED if isinstance(exc, SimulationDivergedError) else Status.FAILED
+        return SimRow(x_m=x, direction=s, contact=contact, status=status, sticks=False, F_star_N=F_star,
+                      lam=_NAN, F_N=_NAN, N_N=_NAN, F_rigid_N=_NAN, N_rigid_N=_NAN, F_rel_err=_NAN,
+                      slip_m=_NAN, slip_speed_m_s=_NAN, penetration_m=_NAN, hip_torque_Nm=_NAN,
+                      knee_torque_Nm=_NAN, error=str(exc))
+    return SimRow(x_m=x, direction=s, contact=contact, status=Status.OK, sticks=r.sticks, F_star_N=F_star,
+                  lam=r.lam, F_N=r.F, N_N=r.N, F_rigid_N=r.F_rigid, N_rigid_N=r.N_rigid,
+                  F_rel_err=r.F / F_star - 1, slip_m=r.slip_m, slip_speed_m_s=r.slip_speed,
+                  penetration_m=r.penetration, hip_torque_Nm=r.hip_torque, knee_torque_Nm=r.knee_torque,
+                  error="")
+
+
+def feasible_positions(leg: RobotLeg, x_range: tuple[float, float] | None, points: int, mu: float,
+                       delta: float, h: float | None) -> np.ndarray:
+    """``points`` positions over ``x_range`` (default: the span of x where some direction has a
+    feasible optimum, on a 2001-point grid over ±(l1 + l2))."""
+    if x_range is None:
+        reach = leg.l1 + leg.l2
+        grid = np.linspace(-reach, reach, 2001)
+        ok = np.zeros(grid.shape, bool)
+        for s in (1, -1):
+            ok |= leg.max_friction(grid, mu=mu, delta=delta, h=h, direction=s, errors="report").feasible
+        if not ok.any():
+            raise ModelError(f"no contact position within ±(l1 + l2) = ±{reach:.4g} m has a feasible optimum "
+                             f"at h = {leg.hip_height if h is None else h:.4g} m (joint ranges hip "
+                             f"{leg.hip_range}, knee {leg.knee_range}): pass --h or --pose")
+        x_range = (float(grid[ok].min()), float(grid[ok].max()))
+    return np.linspace(x_range[0], x_range[1], points)
+
+
+def _sim_positions(xs: np.ndarray, feasible: np.ndarray, n: int) -> list[float]:
+    """``n`` feasible positions spread over the feasible ones (evenly by index, ends inset)."""
+    cand = xs[feasible]
+    if n == 0 or cand.size == 0:
+        return []
+    idx = np.unique(np.round(np.linspace(0.1, 0.9, n) * (cand.size - 1)).astype(int)) if n > 1 else \
+        np.array([cand.size // 2])
+    return [float(cand[i]) for i in idx]
+
+
+def run(path: str | Path, foot: str, pose: str | dict[str, float] | None = None, *, hip: str | None = None,
+        knee: str | None = None, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
+        x_range: tuple[float, float] | None = None, points: int = 201, sim_points: int = 5,
+        thresholds: bool = True) -> dict[str, Any]:
+    """Bind the leg and compute everything ``legval robot-leg`` writes (see the module docstring).
+
+    Raises:
+        InvalidParameterError, ModelError: from the binding and :meth:`RobotLeg.max_friction`
+        (checked before any simulation).
+    """
+    t0 = time.perf_counter()
+    points = validate.count("--points", points, lo=2, hi=MAX_POINTS)
+    sim_points = validate.count("--sim-points", sim_points, lo=0, hi=MAX_SIM_POINTS)
+    leg = RobotLeg.from_mjcf(path, foot=foot, pose=pose, hip=hip, knee=knee)
+    leg.max_friction(0.0, mu=mu, delta=delta, h=h, errors="report")  # the arguments, checked once
+    if x_range is not None:
+        lo = validate.real("--x-range low end", x_range[0], unit="m")
+        hi = validate.real("--x-range high end", x_range[1], lo=lo, lo_open=True, unit="m")
+        x_range = (lo, hi)
+    n_max = leg.mass * leg.binding.gravity
+    xs = feasible_positions(leg, x_range, points, mu, delta, h)
+    curve = traction_rows(leg, xs, mu, delta, h, n_max)
+    sims: list[SimRow] = []
+    ths: list[RobotLegThreshold] = []
+    for s in (1, -1):
+        feas = np.array([r.feasible for r in curve if r.direction == s and r.cap == "none"])
+        xs_sim = _sim_positions(xs, feas, sim_points)
+        for contact in CONTACTS:
+            sims += [_sim_row(leg, x, s, contact, mu, delta, h) for x in xs_sim]
+        if thresholds and xs_sim and leg.binding.foot_geom is not None:
+            mid = xs_sim[len(xs_sim) // 2]
+            ths += [leg.threshold(mid, mu=mu, delta=delta, h=h, contact=c, direction=s) for c in CONTACTS]
+    return {"leg": leg, "curve": curve, "simulated": sims, "thresholds": ths, "n_max": n_max,
+            "case": {"path": str(Path(path).resolve()), "foot": foot, "pose": pose, "mu": mu, "delta": delta,
+                     "h": leg.hip_height if h is None else h, "x_range": (float(xs[0]), float(xs[-1])),
+                     "points": points, "sim_points": sim_points, "edge_margin": EDGE_MARGIN},
+            "wall_time_s": time.perf_counter() - t0}
+
+
+def leg_summary(leg: RobotLeg) -> dict[str, Any]:
+    """The binding's attributes (the contract's names)."""
+    names = ("hip_joint", "knee_joint", "l1", "l2", "m1", "m2", "com1", "com2", "foot_radius", "hip_range",
+             "knee_range", "hip_torque", "knee_torque", "hip_height", "mass")
+    return {n: getattr(leg, n) for n in names}
+
+
+def summarize(result: dict[str, Any]) -> dict[str, Any]:
+    """Headline numbers: F* at x = 0 and the largest F* per direction (with and without the cap),
+    the simulated holds per contact setting, the thresholds."""
+    out: dict[str, Any] = {}
+    for s, word in ((1, "forward"), (-1, "backward")):
+        for cap in ("none", "weight"):
+            rows = [r for r in result["curve"] if r.direction == s and r.cap == cap and r.feasible]
+            key = f"{word}{'' if cap == 'none' else '_weight_limited'}"
+            if not rows:
+                out[f"{key}_max_F_N"] = _NAN
+                continue
+            best = max(rows, key=lambda r: s * r.F_N)
+            out[f"{key}_max_F_N"] = best.F_N
+            out[f"{key}_max_F_at_x_m"] = best.x_m
+    for contact in CONTACTS:
+        rs = [r for r in result["simulated"] if r.contact == contact]
+        ok = [r for r in rs if r.status is Status.OK]
+        out[f"{contact}_held"] = f"{sum(r.sticks for r in ok)}/{len(rs)}"
+        out[f"{contact}_max_abs_F_rel_err"] = max((abs(r.F_rel_err) for r in ok), default=_NAN)
+        out[f"{contact}_max_slip_speed_m_s"] = max((r.slip_speed_m_s for r in ok), default=_NAN)
+    for t in result["thresholds"]:
+        word = "forward" if t.direction == 1 else "backward"
+        out[f"{t.contact}_{word}_threshold_lambda"] = [t.lam_stick, t.lam_slip]
+    out["weight_limit_N"] = result["n_max"]
+    return out
+
+
+def _figure(result: dict[str, Any], out: Path) -> list[Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from legval.experiments.common.figstyle import readable, save
+
+    leg: RobotLeg = result["leg"]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    for ax, s, word in ((axes[0], 1, "forward (+x)"), (axes[1], -1, "backward (-x)")):
+        for cap, style, label in (("none", "k-", "F*(x), hip held"),
+                                  ("weight", "C0--", "N <= m g (weight-limited)")):
+            rows = [r for r in result["curve"] if r.direction == s and r.cap == cap]
+            ax.plot([r.x_m for r in rows], [s * r.F_N if r.feasible else np.nan for r in rows], style, lw=1.2,
+                    label=label)
+        for contact, mark, color in (("legval", "o", "C2"), ("shipped", "s", "C3")):
+            pts = [r for r in result["simulated"] if r.direction == s and r.contact == contact
+                   and r.status is Status.OK]
+            held = [r for r in pts if r.sticks]
+            slid = [r for r in pts if not r.sticks]
+            if held:
+                ax.plot([r.x_m for r in held], [s * r.F_N for r in held], mark, color=color, ms=6, mfc="none",
+                        label=f"MuJoCo, {contact} contact: held")
+            if slid:  # at the rigid F of the torques applied
+                ax.plot([r.x_m for r in slid], [s * r.F_rigid_N for r in slid], "x", color=color, ms=7,
+                        label=f"MuJoCo, {contact} contact: crept or slipped")
+        ax.set_title(f"traction {word}")
+        ax.set_xlabel("contact point x from the hip axis (m)")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("|F| (N)")
+    handles = {lab: h for ax in axes for h, lab in zip(*ax.get_legend_handles_labels(), strict=True)}
+    axes[1].legend(handles.values(), handles.keys(), fontsize=8, loc="best")
+    case = result["case"]
+    fig.suptitle(f"{Path(case['path']).name}, foot {case['foot']!r}: {leg.hip_joint} + {leg.knee_joint}, "
+                 f"mu = {case['mu']}, delta = {case['delta']} rad, h = {case['h']:.4g} m")
+    readable(fig)
+    fig.tight_layout()
+    paths = [out / "robot_leg.png", out / "robot_leg.svg"]
+    for p in paths:
+        save(fig, p)
+    plt.close(fig)
+    return paths
+
+
+def parse_pose(text: str | None) -> str | dict[str, float] | None:
+    """``--pose``: a keyframe name, or ``JOINT=ANGLE[,JOINT=ANGLE...]`` (rad)."""
+    if text is None or "=" not in text:
+        return text
+    pose: dict[str, float] = {}
+    for item in text.split(","):
+        name, sep, value = item.partition("=")
+        try:
+            pose[name.strip()] = float(value)
+        except ValueError:
+            raise InvalidParameterError(f"--pose must be a keyframe name or JOINT=ANGLE[,JOINT=ANGLE...] "
+                                        f"(rad); got {item!r} in {text!r}") from None
+        if not sep or not name.strip():
+            raise InvalidParameterError(f"--pose: {item!r} names no joint")
+    return pose
+
+
+def parse_range(text: str | None) -> tuple[float, float] | None:
+    """``--x-range LO,HI`` (m)."""
+    if text is None:
+        return None
+    parts = text.split(",")
+    try:
+        lo, hi = (float(p) for p in parts)
+    except ValueError:
+        raise InvalidParameterError(f"--x-range must be LO,HI in metres, e.g. -0.1,0.1; "
+                                    f"got {text!r}") from None
+    return lo, hi
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    """Options of ``legval robot-leg``."""
+    parser.add_argument("path", metavar="PATH", help="the robot's MJCF file")
+    parser.add_argument("--foot", required=True, help="a geom, site or body name of the foot")
+    parser.add_argument("--pose", default=None, metavar="KEY|JOINT=ANGLE,...",
+                        help="reference pose: a keyframe name or joint angles (rad); default: the first "
+                             "keyframe, else qpos0")
+    parser.add_argument("--hip", default=None, help="hip-pitch joint (default: found from the foot up)")
+    parser.add_argument("--knee", default=None, help="knee joint (default: the first hinge above the foot)")
+    parser.add_argument("--mu", type=float, default=0.6, help="friction coefficient (default 0.6)")
+    parser.add_argument("--delta", type=float, default=0.0, help="plane inclination, rad (default 0)")
+    parser.add_argument("--h", type=float, default=None,
+                        help="hip height, m (default: at the reference pose)")
+    parser.add_argument("--x-range", default=None, metavar="LO,HI",
+                        help="contact positions along the trunk's x, m "
+                             "(default: where an optimum is feasible)")
+    parser.add_argument("--points", type=int, default=201, help="positions of the F*(x) curve (default 201)")
+    parser.add_argument("--sim-points", type=int, default=5,
+                        help="simulated positions per direction and contact setting (default 5)")
+    parser.add_argument("--no-threshold", action="store_true", help="skip the stick/slip threshold bisection")
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """``legval robot-leg``: run, write robot_leg.json, the CSVs and the figure."""
+    path = Path(args.path)
+    result = run(path, args.foot, parse_pose(args.pose), hip=args.hip, knee=args.knee, mu=args.mu,
+                 delta=args.delta, h=args.h, x_range=parse_range(args.x_range), points=args.points,
+                 sim_points=args.sim_points, thresholds=not args.no_threshold)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    sha = hashlib.sha256(path.read_bytes()).hexdigest()
+    prov = provenance(result["case"], mjcf_sha256=sha)
+    summary = summarize(result)
+    curve = [row_dict(r) for r in result["curve"]]
+    sims = [row_dict(r) for r in result["simulated"]]
+    ths = [{k: v for k, v in row_dict(t).items() if k != "held"} for t in result["thresholds"]]
+    write_csv(out / "traction.csv", curve, list(curve[0]), prov, "robot_leg.json")
+    sim_fields = list(SimRow.__dataclass_fields__)
+    write_csv(out / "simulated.csv", sims, sim_fields, prov, "robot_leg.json")
+    th_fields = [f for f in RobotLegThreshold.__dataclass_fields__ if f != "held"]
+    write_csv(out / "thresholds.csv", ths, th_fields, prov, "robot_leg.json")
+    figs = _figure(result, out)
+    payload = {"summary": summary, "leg": leg_summary(result["leg"]), "case": result["case"],
+               "simulated": sims, "thresholds": ths, "traction": curve, "provenance": prov,
+               "files": ["traction.csv", "simulated.csv", "thresholds.csv"] + [p.name for p in figs],
+               "wall_time_s": result["wall_time_s"]}
+    write_json(out / "robot_leg.json", payload)
+    if args.json:
+        import json
+
+        print(json.dumps(to_jsonable({"summary": summary, "leg": leg_summary(result["leg"])}), indent=2))
+    else:
+        leg = result["leg"]
+        print(repr(leg))
+        for key, value in to_jsonable(summary).items():
+            print(f"{key}: {value}")
+        print(f"wrote robot_leg.json, traction.csv, simulated.csv, thresholds.csv, robot_leg.png/svg "
+              f"to {out} ({result['wall_time_s']:.1f} s)")
+    return 0
