@@ -311,8 +311,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--h", type=float, default=None,
                         help="hip height, m (default: at the reference pose)")
     parser.add_argument("--x-range", default=None, metavar="LO,HI",
-                        help="contact positions along the trunk's x, m "
-                             "(default: where an optimum is feasible)")
+                        help="contact positions along the trunk's x, m; write --x-range=-0.1,0.1 "
+                             "when LO < 0 (default: where an optimum is feasible)")
     parser.add_argument("--points", type=int, default=201, help="positions of the F*(x) curve (default 201)")
     parser.add_argument("--sim-points", type=int, default=5,
                         help="simulated positions per direction and contact setting (default 5)")

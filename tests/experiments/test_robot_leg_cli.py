@@ -1,0 +1,99 @@
+"""``legval robot-leg`` on the shipped quadruped and on a test MJCF: its files carry the numbers of
+:meth:`RobotLeg.max_friction` and of the simulation, and bad input is one typed line, exit code 2."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from legval import RobotLeg
+from legval.experiments.commands import main
+from legval.models import model_path
+
+ROBOTS = Path(__file__).resolve().parents[1] / "models" / "robots"
+
+
+def _rows(path: Path) -> list[dict[str, str]]:
+    lines = path.read_text().splitlines()
+    assert lines[0].startswith("# provenance: git ")
+    return list(csv.DictReader(lines[1:]))
+
+
+def test_robot_leg_on_the_shipped_quadruped(tmp_path: Path) -> None:
+    xml = model_path("quadruped_leg.xml")
+    code = main(["robot-leg", xml, "--foot", "FR", "--points", "21", "--sim-points", "2", "--out",
+                 str(tmp_path), "--quiet"])
+    assert code == 0
+    payload = json.loads((tmp_path / "robot_leg.json").read_text())
+    for name in ("traction.csv", "simulated.csv", "thresholds.csv", "robot_leg.png", "robot_leg.svg"):
+        assert (tmp_path / name).stat().st_size > 0, name
+    assert payload["provenance"]["versions"]["mujoco"] and len(payload["provenance"]["mjcf_sha256"]) == 64
+    leg = RobotLeg.from_mjcf(xml, foot="FR")
+    assert payload["leg"]["hip_joint"] == leg.hip_joint and payload["leg"]["mass"] == leg.mass
+    # the curve is max_friction's, both directions, with and without the weight cap (same code: exact
+    # up to the decimal text of the CSV, repr round-trips floats)
+    curve = _rows(tmp_path / "traction.csv")
+    assert len(curve) == 21 * 4
+    for r in curve[:: 7]:
+        nm = leg.mass * leg.binding.gravity if r["cap"] == "weight" else None
+        o = leg.max_friction(float(r["x_m"]), direction=int(r["direction"]), n_max=nm, errors="report")
+        F = float(r["F_N"])
+        assert (math.isnan(F) and math.isnan(float(o.F))) or F == float(o.F)
+        if r["cap"] == "weight" and r["feasible"] == "True":
+            assert float(r["N_N"]) <= nm * (1 + 1e-12)
+    sims = _rows(tmp_path / "simulated.csv")
+    assert {(r["direction"], r["contact"]) for r in sims} == {(d, c) for d in ("1", "-1")
+                                                              for c in ("legval", "shipped")}
+    legval = [r for r in sims if r["contact"] == "legval"]
+    assert len(legval) == 4 and all(r["sticks"] == "True" for r in legval)
+    # held at λ = 1 − 1e-10 on a friction edge: F within 1e-9 of F* (see tests/sim/test_robot_leg_hold.py)
+    assert max(abs(float(r["F_rel_err"])) for r in legval) <= 1e-9
+    ths = _rows(tmp_path / "thresholds.csv")
+    lv = [t for t in ths if t["contact"] == "legval"]
+    assert len(lv) == 2 and all(float(t["lam_stick"]) <= 1 <= float(t["lam_slip"]) for t in lv)
+
+
+def test_robot_leg_json_and_a_site_foot(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """A site foot has its curve; it cannot touch a plane, so each simulated point records why."""
+    code = main(["robot-leg", str(ROBOTS / "quadruped_offset.xml"), "--foot", "LF_toe", "--points", "5",
+                 "--sim-points", "1", "--x-range=-0.05,0.05", "--json", "--out", str(tmp_path)])
+    assert code == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["leg"]["foot_radius"] == 0.0
+    sims = _rows(tmp_path / "simulated.csv")
+    assert sims and all(r["status"] == "failed" and "site" in r["error"] for r in sims)
+    xs = np.array([float(r["x_m"]) for r in _rows(tmp_path / "traction.csv")])
+    assert xs.min() == -0.05 and xs.max() == 0.05
+
+
+@pytest.mark.parametrize(("args", "words"), [
+    (["/nonexistent/robot.xml", "--foot", "FR"], "existing file"),
+    ([model_path("quadruped_leg.xml"), "--foot", "nose"], "no geom, site or body"),
+    ([model_path("quadruped_leg.xml"), "--foot", "FR", "--pose", "FR_calf_joint=abc"], "--pose"),
+    ([model_path("quadruped_leg.xml"), "--foot", "FR", "--pose", "crouch"], "crouch"),
+    ([model_path("quadruped_leg.xml"), "--foot", "FR", "--x-range", "0.1"], "--x-range"),
+    ([model_path("quadruped_leg.xml"), "--foot", "FR", "--x-range", "0.1,-0.1"], "--x-range"),
+    ([model_path("quadruped_leg.xml"), "--foot", "FR", "--mu", "-1"], "mu"),
+    ([model_path("quadruped_leg.xml"), "--foot", "FR", "--delta", "2"], "delta"),
+    ([model_path("quadruped_leg.xml"), "--foot", "FR", "--points", "1"], "--points"),
+], ids=["no-file", "no-foot", "pose-angle", "pose-key", "range-one", "range-reversed", "mu", "delta",
+        "points"])
+def test_bad_input_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str], args: list[str],
+                               words: str) -> None:
+    assert main(["robot-leg", *args, "--out", str(tmp_path), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("legval: error:") and "\n" not in err and words in err, err
+    assert not (tmp_path / "robot_leg.json").exists(), "refused before any output"
+
+
+def test_bad_mjcf_is_a_model_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    bad = tmp_path / "bad.xml"
+    bad.write_text("<mujoco><worldbody><body>")
+    assert main(["robot-leg", str(bad), "--foot", "FR", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("legval: error: MuJoCo cannot compile")
