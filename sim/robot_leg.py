@@ -21,7 +21,7 @@ sign. The contact point lies at (x, −h) from the hip-pitch axis, so a sphere f
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -431,7 +431,8 @@ class RobotLeg:
     def simulate_torques(self, x: float, hip_torque: float, knee_torque: float, mu: float = 0.6,
                          delta: float = 0.0, h: float | None = None, contact: str = "legval", *,
                          direction: int = 1, settle_time: float = SETTLE_TIME,
-                         hold_time: float = HOLD_TIME) -> RobotLegRun:
+                         hold_time: float = HOLD_TIME,
+                         edit: Callable[[mujoco.MjModel], None] | None = None) -> RobotLegRun:
         """Hold the leg in the pose of the optimum at x under the given torques (N·m, MJCF sign) in
         MuJoCo on the robot's own MJCF and judge whether the foot sticks.
 
@@ -449,6 +450,8 @@ class RobotLeg:
             contact: ``"legval"`` (legval's chosen contact settings, ideal hip and knee) or
                 ``"shipped"`` (the file's own options, the foot's solref/solimp, joint friction
                 loss and damping).
+            edit: called with the built model before the run (e.g. to vary one of the file's
+                contact settings; scripts/robot_leg_contact.py).
 
         Raises:
             InvalidParameterError: bad arguments, or the pose at x outside the joint ranges.
@@ -473,6 +476,8 @@ class RobotLeg:
         require_pressing(N_rig)
         settings = CHOSEN if contact == "legval" else None
         model, hold = build_hold(b, float(opt.q_hip), float(opt.q_knee), opt.h, opt.delta, opt.mu, settings)
+        if edit is not None:
+            edit(model)
         data = mujoco.MjData(model)
         eps = _preload(model, data, hold, tau, N_rig)
         x0 = _foot_x(data, hold)
