@@ -38,6 +38,11 @@ def _solref(model: mujoco.MjModel) -> None:
     model.geom_solimp[:] = CHOSEN.solimp
 
 
+def _noslip_ideal(model: mujoco.MjModel) -> None:
+    _noslip(model)
+    _ideal_joints(model)
+
+
 def _all(model: mujoco.MjModel) -> None:
     for f in (_noslip, _ideal_joints, _solref):
         f(model)
@@ -48,6 +53,7 @@ VARIANTS: dict[str, Callable[[mujoco.MjModel], None] | None] = {
     "shipped + noslip": _noslip,
     "shipped, ideal joints": _ideal_joints,
     "shipped, legval solref/solimp": _solref,
+    "shipped + noslip, ideal joints": _noslip_ideal,
     "shipped + all three": _all,
 }
 
