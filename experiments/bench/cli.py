@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 from legval.experiments.bench import report as _report_benchmarks  # noqa: F401  (registers its benchmarks)
+from legval.experiments.bench import robot as _robot_benchmarks  # noqa: F401  (registers its benchmarks)
 from legval.experiments.bench import sim as _sim_benchmarks  # noqa: F401  (registers its benchmarks)
 from legval.experiments.bench import theory as _theory_benchmarks  # noqa: F401  (registers its benchmarks)
 from legval.experiments.bench.core import BENCHMARKS, BenchConfig, BenchResult
