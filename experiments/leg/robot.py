@@ -11,7 +11,7 @@ For the leg of one foot of a robot's MJCF (:class:`legval.sim.robot_leg.RobotLeg
   direction, under both settings.
 
 Outputs in ``--out``: ``robot_leg.json`` (everything, with provenance: the file's SHA-256, the
-parameters, versions, git revision), ``traction.csv``, ``simulated.csv``, ``thresholds.csv``,
+parameters, versions, git revision), ``traction_curves.csv``, ``simulated.csv``, ``thresholds.csv``,
 ``robot_leg.png``/``.svg``.
 """
 
@@ -29,11 +29,15 @@ import numpy as np
 
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
 from legval.experiments.common.rows import Status, row_dict
+from legval.models import model_path
 from legval.sim.robot_leg import CONTACTS, RobotLeg, RobotLegThreshold
 from legval.sim.static import EDGE_MARGIN
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
 
+#: the model of ``legval robot-leg`` without PATH (models/) and its foot
+BUILTIN = "quadruped_leg.xml"
+BUILTIN_FOOT = "FR"
 #: the most positions of the F*(x) curve and of the simulated points
 MAX_POINTS = 100_000
 MAX_SIM_POINTS = 200
@@ -299,8 +303,11 @@ def parse_range(text: str | None) -> tuple[float, float] | None:
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval robot-leg``."""
-    parser.add_argument("path", metavar="PATH", help="the robot's MJCF file")
-    parser.add_argument("--foot", required=True, help="a geom, site or body name of the foot")
+    parser.add_argument("path", metavar="PATH", nargs="?", default=None,
+                        help=f"the robot's MJCF file (default: legval's own {BUILTIN})")
+    parser.add_argument("--foot", default=None,
+                        help=f"a geom, site or body name of the foot (required with PATH; default "
+                             f"{BUILTIN_FOOT!r} on {BUILTIN})")
     parser.add_argument("--pose", default=None, metavar="KEY|JOINT=ANGLE,...",
                         help="reference pose: a keyframe name or joint angles (rad); default: the first "
                              "keyframe, else qpos0")
@@ -319,10 +326,20 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-threshold", action="store_true", help="skip the stick/slip threshold bisection")
 
 
+def resolve_model(path: str | None, foot: str | None) -> tuple[Path, str]:
+    """(file, foot) of the command line: PATH and --foot, or legval's quadruped and its FR foot."""
+    if path is None:
+        return Path(model_path(BUILTIN)), BUILTIN_FOOT if foot is None else foot
+    if foot is None:
+        raise InvalidParameterError(f"--foot is required with PATH {path!r}: the name of the foot's geom, "
+                                    f"site or body in that file")
+    return Path(path), foot
+
+
 def run_cli(args: argparse.Namespace) -> int:
     """``legval robot-leg``: run, write robot_leg.json, the CSVs and the figure."""
-    path = Path(args.path)
-    result = run(path, args.foot, parse_pose(args.pose), hip=args.hip, knee=args.knee, mu=args.mu,
+    path, foot = resolve_model(args.path, args.foot)
+    result = run(path, foot, parse_pose(args.pose), hip=args.hip, knee=args.knee, mu=args.mu,
                  delta=args.delta, h=args.h, x_range=parse_range(args.x_range), points=args.points,
                  sim_points=args.sim_points, thresholds=not args.no_threshold)
     out = Path(args.out)
@@ -333,7 +350,7 @@ def run_cli(args: argparse.Namespace) -> int:
     curve = [row_dict(r) for r in result["curve"]]
     sims = [row_dict(r) for r in result["simulated"]]
     ths = [{k: v for k, v in row_dict(t).items() if k != "held"} for t in result["thresholds"]]
-    write_csv(out / "traction.csv", curve, list(curve[0]), prov, "robot_leg.json")
+    write_csv(out / "traction_curves.csv", curve, list(curve[0]), prov, "robot_leg.json")
     sim_fields = list(SimRow.__dataclass_fields__)
     write_csv(out / "simulated.csv", sims, sim_fields, prov, "robot_leg.json")
     th_fields = [f for f in RobotLegThreshold.__dataclass_fields__ if f != "held"]
@@ -341,7 +358,7 @@ def run_cli(args: argparse.Namespace) -> int:
     figs = _figure(result, out)
     payload = {"summary": summary, "leg": leg_summary(result["leg"]), "case": result["case"],
                "simulated": sims, "thresholds": ths, "traction": curve, "provenance": prov,
-               "files": ["traction.csv", "simulated.csv", "thresholds.csv"] + [p.name for p in figs],
+               "files": ["traction_curves.csv", "simulated.csv", "thresholds.csv"] + [p.name for p in figs],
                "wall_time_s": result["wall_time_s"]}
     write_json(out / "robot_leg.json", payload)
     if args.json:
@@ -353,6 +370,6 @@ def run_cli(args: argparse.Namespace) -> int:
         print(repr(leg))
         for key, value in to_jsonable(summary).items():
             print(f"{key}: {value}")
-        print(f"wrote robot_leg.json, traction.csv, simulated.csv, thresholds.csv, robot_leg.png/svg "
+        print(f"wrote robot_leg.json, traction_curves.csv, simulated.csv, thresholds.csv, robot_leg.png/svg "
               f"to {out} ({result['wall_time_s']:.1f} s)")
     return 0

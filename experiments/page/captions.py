@@ -147,6 +147,15 @@ def _spatial(name: str) -> Callable[[Data], str]:
     return cap
 
 
+def _robot_leg(data: Data) -> str:
+    s = _get(data, "robot-leg/robot_leg.json", "summary") or {}
+    return ("The traction limit F*(x) of legval's quadruped leg read from its own MJCF (round foot, off-axis "
+            "mass centres, the knee's asymmetric limit), forward and backward, with the weight-limited "
+            f"line N ≤ m g = {num(s.get('weight_limit_N'), 4)} N; circles: held in MuJoCo on the robot's own "
+            f"model (legval's contact settings {s.get('legval_held', '—')}, the file's own "
+            f"{s.get('shipped_held', '—')}), crosses: crept or slipped.")
+
+
 #: (section, file) -> caption maker
 FIGURES: dict[tuple[str, str], Callable[[Data], str]] = {
     **{("static-figures", f"fig{n}.png"): _static_fig(n) for n in range(2, 7)},
@@ -157,6 +166,7 @@ FIGURES: dict[tuple[str, str], Callable[[Data], str]] = {
                                                "liftoff.png")},
     **{("walking", k): _walking(k) for k in ("fig8_regions.png", "fig9_types.png", "period_amplitude.png")},
     **{("spatial", k): _spatial(k) for k in ("spatial_theta.png", "spatial_speed.png")},
+    ("robot-leg", "robot_leg.png"): _robot_leg,
 }
 
 VIDEOS = {

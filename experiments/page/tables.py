@@ -153,6 +153,27 @@ SPECS: dict[str, TableSpec] = {
         else ("" if r["undetermined"] == "0" and _f(r["lam_stick"]) >= 0.998 and _f(r["lam_slip"]) <= 1.002
               else "fail"),
         lambda rows: _group(rows, ("curve", "settings"), _threshold_group)),
+    "robot-leg/simulated.csv": TableSpec(
+        "legval's quadruped (models/quadruped_leg.xml, foot FR): the traction limit held on the robot's own "
+        "model, under legval's contact settings and the file's own (shipped: a finding about the file, "
+        "marked as a baseline); on a friction edge λ = 1 − 1e-10",
+        (col("x (m)", "x_m"), text("direction", "direction"), text("contact", "contact"),
+         text("held", "sticks", yes), col("F* (N)", "F_star_N"), col("λ = F/(μN)", "lam", digits=11),
+         col("F sim (N)", "F_N"), col("|F/F* − 1|", "F_rel_err", digits=3),
+         col("slip speed (m/s)", "slip_speed_m_s", digits=3), text("status", "status")),
+        lambda r: "baseline" if r["contact"] == "shipped"
+        else ("" if r["status"] == "ok" and r["sticks"] == "True" and abs(_f(r["F_rel_err"])) <= 1e-4
+              else "fail")),
+    "robot-leg/thresholds.csv": TableSpec(
+        "The quadruped's stick/slip threshold, bisected on the line of torques past the optimum: λ_stick "
+        "still held, λ_slip not (rigid statics: 1; undetermined, —, where the foot creeps at every load)",
+        (col("x (m)", "x"), text("direction", "direction"), text("contact", "contact"),
+         text("regime", "regime"), col("F* (N)", "F_star"), col("λ at the optimum", "lam_optimum", digits=6),
+         col("λ_stick", "lam_stick", digits=7), col("λ_slip", "lam_slip", digits=7),
+         text("optimum held", "held_sticks", yes), col("runs", "runs")),
+        lambda r: "baseline" if r["contact"] == "shipped"
+        else ("" if _f(r["lam_stick"]) >= 0.998 and _f(r["lam_slip"]) <= 1.002 and r["held_sticks"] == "True"
+              else "fail")),
     "standing/oscillation.csv": TableSpec(
         "Oscillations about the lower equilibrium: θ against the ODE (1.2), the period against the "
         "quadrature of (1.4), R_z against the corrected (1.8)",

@@ -30,14 +30,14 @@ def test_robot_leg_on_the_shipped_quadruped(tmp_path: Path) -> None:
                  str(tmp_path), "--quiet"])
     assert code == 0
     payload = json.loads((tmp_path / "robot_leg.json").read_text())
-    for name in ("traction.csv", "simulated.csv", "thresholds.csv", "robot_leg.png", "robot_leg.svg"):
+    for name in ("traction_curves.csv", "simulated.csv", "thresholds.csv", "robot_leg.png", "robot_leg.svg"):
         assert (tmp_path / name).stat().st_size > 0, name
     assert payload["provenance"]["versions"]["mujoco"] and len(payload["provenance"]["mjcf_sha256"]) == 64
     leg = RobotLeg.from_mjcf(xml, foot="FR")
     assert payload["leg"]["hip_joint"] == leg.hip_joint and payload["leg"]["mass"] == leg.mass
     # the curve is max_friction's, both directions, with and without the weight cap (same code: exact
     # up to the decimal text of the CSV, repr round-trips floats)
-    curve = _rows(tmp_path / "traction.csv")
+    curve = _rows(tmp_path / "traction_curves.csv")
     assert len(curve) == 21 * 4
     for r in curve[:: 7]:
         nm = leg.mass * leg.binding.gravity if r["cap"] == "weight" else None
@@ -67,7 +67,7 @@ def test_robot_leg_json_and_a_site_foot(tmp_path: Path, capsys: pytest.CaptureFi
     assert summary["leg"]["foot_radius"] == 0.0
     sims = _rows(tmp_path / "simulated.csv")
     assert sims and all(r["status"] == "failed" and "site" in r["error"] for r in sims)
-    xs = np.array([float(r["x_m"]) for r in _rows(tmp_path / "traction.csv")])
+    xs = np.array([float(r["x_m"]) for r in _rows(tmp_path / "traction_curves.csv")])
     assert xs.min() == -0.05 and xs.max() == 0.05
 
 
@@ -97,3 +97,17 @@ def test_bad_mjcf_is_a_model_error(tmp_path: Path, capsys: pytest.CaptureFixture
     assert main(["robot-leg", str(bad), "--foot", "FR", "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert err.startswith("legval: error: MuJoCo cannot compile")
+
+
+def test_without_path_runs_the_builtin_quadruped(tmp_path: Path) -> None:
+    assert main(["robot-leg", "--points", "5", "--sim-points", "0", "--no-threshold", "--quiet",
+                 "--out", str(tmp_path)]) == 0
+    payload = json.loads((tmp_path / "robot_leg.json").read_text())
+    assert payload["case"]["path"] == str(Path(model_path("quadruped_leg.xml")).resolve())
+    assert payload["case"]["foot"] == "FR" and payload["simulated"] == []
+
+
+def test_path_needs_a_foot(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["robot-leg", str(ROBOTS / "quadruped_offset.xml"), "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("legval: error: --foot is required with PATH") and "\n" not in err
