@@ -128,6 +128,21 @@ class RobotLegRun:
 
 
 @dataclass(frozen=True)
+class HoldStart:
+    """A built and pre-loaded static hold (see :meth:`RobotLeg.start_hold`): the model, its data at
+    the static start (torques in ``data.ctrl``), its ids, the optimum whose pose it is, the rigid
+    (F, N) of the torques (N) and the pre-load's penetration (m)."""
+
+    model: mujoco.MjModel
+    data: mujoco.MjData
+    hold: HoldBinding
+    optimum: RobotLegOptimum
+    F_rigid: float
+    N_rigid: float
+    penetration: float
+
+
+@dataclass(frozen=True)
 class RobotLegThreshold:
     """The simulation's stick/slip threshold on :meth:`RobotLeg.threshold_path` (rigid: λ = 1).
 
@@ -155,7 +170,7 @@ class RobotLegThreshold:
     runs: int
 
 
-def _contact_force(model: mujoco.MjModel, data: mujoco.MjData,
+def hold_contact_force(model: mujoco.MjModel, data: mujoco.MjData,
                    hold: HoldBinding) -> tuple[float, float, bool]:
     """(F, N, touching): the plane's force on the foot in the trunk's (= world) frame, summed over the
     foot–plane contacts."""
@@ -174,7 +189,7 @@ def _contact_force(model: mujoco.MjModel, data: mujoco.MjData,
     return float(total[0]), float(total[2]), found
 
 
-def _foot_x(data: mujoco.MjData, hold: HoldBinding) -> float:
+def hold_foot_x(data: mujoco.MjData, hold: HoldBinding) -> float:
     return float(data.geom_xpos[hold.foot_geom][0])
 
 
@@ -195,7 +210,7 @@ def _preload(model: mujoco.MjModel, data: mujoco.MjData, hold: HoldBinding, tau:
     def residual(eps: float) -> float:
         set_penetration(model, hold, eps)
         _reset(model, data, hold, tau)
-        return _contact_force(model, data, hold)[1] - N_target
+        return hold_contact_force(model, data, hold)[1] - N_target
 
     if residual(0.0) >= 0:
         return 0.0
@@ -230,6 +245,11 @@ def check_contact(contact: str) -> str:
     if contact not in CONTACTS:
         raise InvalidParameterError(f"contact must be one of {CONTACTS}; got {contact!r}")
     return contact
+
+
+def _torques(hip_torque: float, knee_torque: float) -> np.ndarray:
+    return np.array([validate.real("hip_torque", hip_torque, unit="N·m"),
+                     validate.real("knee_torque", knee_torque, unit="N·m")])
 
 
 class RobotLeg:
@@ -459,16 +479,51 @@ class RobotLeg:
             :meth:`max_friction`. SimulationDivergedError.
         """
         check_contact(contact)
-        tau = np.array([validate.real("hip_torque", hip_torque, unit="N·m"),
-                        validate.real("knee_torque", knee_torque, unit="N·m")])
-        validate.real("x", x, unit="m")
+        tau = _torques(hip_torque, knee_torque)
         validate.real("settle_time", settle_time, lo=0.0, unit="s")
         validate.positive("hold_time", hold_time, "s")
+        opt = self._posable_optimum(x, mu, delta, h, direction)
+        start = self._start(opt, tau, contact, edit)
+        model, data, hold = start.model, start.data, start.hold
+        F_rig, N_rig, eps = start.F_rigid, start.N_rigid, start.penetration
+        x0 = hold_foot_x(data, hold)
+        dt = model.opt.timestep
+        check_durations(settle_time, hold_time, dt)
+        _step(model, data, round(settle_time / dt))
+        x_hold = hold_foot_x(data, hold)
+        n_hold = max(1, round(hold_time / dt))
+        _step(model, data, n_hold)
+        x_end = hold_foot_x(data, hold)
+        F, N, touching = hold_contact_force(model, data, hold)
+        slip_speed = abs(x_end - x_hold) / (n_hold * dt)
+        slip = x_end - x0
+        sticks = touching and slip_speed <= STICK_SPEED and abs(slip) <= STICK_DISPLACEMENT
+        return RobotLegRun(sticks=bool(sticks), F=F, N=N, slip_m=float(slip), slip_speed=float(slip_speed),
+                           F_rigid=F_rig, N_rigid=N_rig, lam=opt.direction * F_rig / (opt.mu * N_rig),
+                           hip_torque=float(tau[0]), knee_torque=float(tau[1]), penetration=eps,
+                           contact=contact, timestep=float(dt), optimum=opt)
+
+    def start_hold(self, x: float, hip_torque: float, knee_torque: float, mu: float = 0.6, delta: float = 0.0,
+                   h: float | None = None, contact: str = "legval", *, direction: int = 1) -> HoldStart:
+        """The static start :meth:`simulate_torques` runs from (the model built, the contact
+        pre-loaded, the torques in ``data.ctrl``): for a caller that steps it itself (a video)."""
+        check_contact(contact)
+        opt = self._posable_optimum(x, mu, delta, h, direction)
+        return self._start(opt, _torques(hip_torque, knee_torque), contact, None)
+
+    def _posable_optimum(self, x: float, mu: float, delta: float, h: float | None,
+                         direction: int) -> RobotLegOptimum:
+        """The optimum at one x whose pose is inside the joint ranges (else a typed error)."""
+        validate.real("x", x, unit="m")
         opt = self.max_friction(float(x), mu=mu, delta=delta, h=h, direction=direction)
         if not bool(opt.in_range):
             raise InvalidParameterError(
                 f"the pose at x={x} m (hip {float(opt.q_hip):.6g} rad, knee {float(opt.q_knee):.6g} rad) is "
                 f"outside the joint ranges hip {self.hip_range}, knee {self.knee_range}")
+        return opt
+
+    def _start(self, opt: RobotLegOptimum, tau: np.ndarray, contact: str,
+               edit: Callable[[mujoco.MjModel], None] | None) -> HoldStart:
         b = self.binding
         k = self._pose_statics(opt)
         M1, M2 = b.hip_sign * tau[0], b.knee_sign * tau[1]
@@ -480,22 +535,8 @@ class RobotLeg:
             edit(model)
         data = mujoco.MjData(model)
         eps = _preload(model, data, hold, tau, N_rig)
-        x0 = _foot_x(data, hold)
-        dt = model.opt.timestep
-        check_durations(settle_time, hold_time, dt)
-        _step(model, data, round(settle_time / dt))
-        x_hold = _foot_x(data, hold)
-        n_hold = max(1, round(hold_time / dt))
-        _step(model, data, n_hold)
-        x_end = _foot_x(data, hold)
-        F, N, touching = _contact_force(model, data, hold)
-        slip_speed = abs(x_end - x_hold) / (n_hold * dt)
-        slip = x_end - x0
-        sticks = touching and slip_speed <= STICK_SPEED and abs(slip) <= STICK_DISPLACEMENT
-        return RobotLegRun(sticks=bool(sticks), F=F, N=N, slip_m=float(slip), slip_speed=float(slip_speed),
-                           F_rigid=F_rig, N_rigid=N_rig, lam=opt.direction * F_rig / (opt.mu * N_rig),
-                           hip_torque=float(tau[0]), knee_torque=float(tau[1]), penetration=eps,
-                           contact=contact, timestep=float(dt), optimum=opt)
+        return HoldStart(model=model, data=data, hold=hold, optimum=opt, F_rigid=F_rig, N_rigid=N_rig,
+                         penetration=eps)
 
     def threshold(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                   contact: str = "legval", *, direction: int = 1, rel_tol: float = 1e-4, span: float = 0.01,
@@ -516,11 +557,8 @@ class RobotLeg:
         rel_tol = validate.real("rel_tol", rel_tol, lo=0.0, hi=span, lo_open=True, unit="")
         lam_min = validate.real("lam_min", lam_min, lo=0.0, hi=1.0 - span, lo_open=True, unit="")
         lam_max = validate.real("lam_max", lam_max, lo=1.0 + span, unit="")
+        self._posable_optimum(x, mu, delta, h, direction)
         opt, path = self.threshold_path(x, mu, delta, h, direction)
-        if not bool(opt.in_range):
-            raise InvalidParameterError(
-                f"the pose at x={x} m (hip {float(opt.q_hip):.6g} rad, knee {float(opt.q_knee):.6g} rad) is "
-                f"outside the joint ranges hip {self.hip_range}, knee {self.knee_range}")
         runs: dict[tuple[float, float], RobotLegRun | None] = {}
 
         def run(tau: tuple[float, float]) -> RobotLegRun | None:
@@ -559,5 +597,5 @@ class RobotLeg:
                 f"l1={self.l1:.4g} m, l2={self.l2:.4g} m, r={self.foot_radius:.4g} m)")
 
 
-__all__ = ["CONTACTS", "RobotLeg", "RobotLegOptimum", "RobotLegRun", "RobotLegThreshold", "TractionRegime",
-           "check_contact"]
+__all__ = ["CONTACTS", "HoldStart", "RobotLeg", "RobotLegOptimum", "RobotLegRun", "RobotLegThreshold",
+           "TractionRegime", "check_contact", "hold_contact_force", "hold_foot_x"]
