@@ -12,7 +12,7 @@ For the leg of one foot of a robot's MJCF (:class:`legval.sim.robot_leg.RobotLeg
 
 Outputs in ``--out``: ``robot_leg.json`` (everything, with provenance: the file's SHA-256, the
 parameters, versions, git revision), ``traction_curves.csv``, ``simulated.csv``, ``thresholds.csv``,
-``robot_leg.png``/``.svg``.
+``robot_leg.png``/``.svg``; ``--video PATH`` adds an MP4 of the hold and the slip just past it.
 """
 
 from __future__ import annotations
@@ -324,6 +324,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--sim-points", type=int, default=5,
                         help="simulated positions per direction and contact setting (default 5)")
     parser.add_argument("--no-threshold", action="store_true", help="skip the stick/slip threshold bisection")
+    from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.leg.robot_video)
+
+    add_video_argument(parser)
 
 
 def resolve_model(path: str | None, foot: str | None) -> tuple[Path, str]:
@@ -372,4 +375,22 @@ def run_cli(args: argparse.Namespace) -> int:
             print(f"{key}: {value}")
         print(f"wrote robot_leg.json, traction_curves.csv, simulated.csv, thresholds.csv, robot_leg.png/svg "
               f"to {out} ({result['wall_time_s']:.1f} s)")
+    if getattr(args, "video", None):
+        from legval.experiments.common.video import write_from_args
+        from legval.experiments.leg.robot_video import robot_leg_video
+
+        x = video_position(result)
+        write_from_args(lambda path, **kw: robot_leg_video(path, result["leg"], x, mu=args.mu,
+                                                           delta=args.delta, h=args.h, **kw), args)
     return 0
+
+
+def video_position(result: dict[str, Any]) -> float:
+    """The video's contact position: the feasible forward optimum nearest x = 0 (with a sphere foot)."""
+    leg: RobotLeg = result["leg"]
+    if leg.binding.foot_geom is None:
+        raise ModelError(f"--video: foot {leg.binding.foot!r} is a site, which cannot touch a plane")
+    rows = [r for r in result["curve"] if r.direction == 1 and r.cap == "none" and r.feasible]
+    if not rows:
+        raise ModelError("--video: no feasible forward optimum in --x-range")
+    return min(rows, key=lambda r: abs(r.x_m)).x_m

@@ -180,6 +180,10 @@ VIDEOS = {
     "walking": "Walking in place, type 1°: the support leg (highlighted) switches at θ = 0; watch the "
                "measured "
                "half period beside the quadrature's step time and the ground-force arrows.",
+    "robot-leg": "legval's quadruped, its own MJCF with the trunk held level: the front right leg pushes "
+                 "at its traction limit F* (arrow inside the friction cone) and the foot holds; then the "
+                 "torques are pushed 3 % past the limit and the foot slips (slow motion, speed written on "
+                 "each frame).",
     "spatial": "The spatial biped (a point mass on a massless rod, j = 1) walking forward along NX, the "
                "camera following: watch the support leg (highlighted) switch at θ = 0 while the body "
                "sways sideways exactly as in the walk in place.",

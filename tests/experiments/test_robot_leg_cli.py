@@ -111,3 +111,25 @@ def test_path_needs_a_foot(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -
     assert main(["robot-leg", str(ROBOTS / "quadruped_offset.xml"), "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("legval: error: --foot is required with PATH") and "\n" not in err
+
+
+def test_video_shows_the_hold_and_the_slip(tmp_path: Path) -> None:
+    """--video: phase 1 (the held optimum) ends with the foot where it started and F = F* (to 1e-9,
+    as the hold tests); phase 2 (3 % past the rigid threshold) moves the foot by the 30 mm the
+    video shows of a slip (or it loses contact on the way)."""
+    from legval.experiments.leg.robot_video import SLIP_SHOWN, robot_leg_video
+    from legval.sim.render import read_video
+
+    leg = RobotLeg.from_mjcf(model_path("quadruped_leg.xml"), foot="FR")
+    info = robot_leg_video(tmp_path / "v.mp4", leg, 0.0, hold=0.2, width=160, height=120, fps=20)
+    frames, fps = read_video(info.path)
+    assert frames.shape == (info.frames, 120, 160, 3) and fps == 20.0
+    assert frames.reshape(len(frames), -1).std(axis=1).min() > 10, "a frame is blank"
+    held, past = info.numbers
+    assert held["displacement"] == 0.0 or abs(held["displacement"]) <= 1e-9
+    assert abs(held["F"] / held["F_star"] - 1) <= 1e-9
+    assert abs(past["displacement"]) >= SLIP_SHOWN or past["N"] == 0.0
+    out = tmp_path / "o"
+    assert main(["robot-leg", "--points", "5", "--sim-points", "0", "--no-threshold", "--quiet", "--out",
+                 str(out), "--video", str(out / "v.mp4"), "--video-size", "160x120"]) == 0
+    assert (out / "v.mp4").stat().st_size > 0
