@@ -57,6 +57,7 @@ CASES = {
     "atlas static": (["--points", "5", "--sim", "0", "--threads"], None),
     "atlas standing": (["--threads", "--max-chunks", "1"], None),
     "design leg": (["--n-l2", "3", "--n-M2", "2", "--step", "0.08", "--sim-points", "0"], None),
+    "robot-leg": (["--points", "5", "--sim-points", "1"], None),
 }
 SLOW = {"report", "figures standing", "claims static", "claims standing", "walking", "spatial"}
 
