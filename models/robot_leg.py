@@ -513,10 +513,11 @@ def build_hold(b: LegBinding, q_hip: float, q_knee: float, h: float, delta: floa
     ground = spec.worldbody.add_body(name="legval_ground", mocap=True)
     plane = ground.add_geom(name="legval_plane", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 1],
                             contype=0, conaffinity=1, condim=3)
+    # both geoms get the same friction, solref and solimp (below), so the pair's mix of them (solmix
+    # up to mujoco 4.1, gone in 4.2.0) is that value whatever the file's weights
     for geom in (foot, plane):
         geom.friction = [mu, 0.0, 0.0]
         geom.priority = 0
-        geom.solmix = 1.0
         geom.margin = geom.gap = 0.0
     if settings is not None:
         for geom in (foot, plane):
