@@ -4,9 +4,9 @@ The rules are those of :mod:`legval.sim.static` for legval's own leg: the optimu
 :meth:`RobotLeg.held_torques` (a box vertex's own torques; on a friction edge the bound torque kept
 and the free one moved along the box edge to λ = 1 − EDGE_MARGIN, as an optimum exactly on the cone
 is a limiting equilibrium); the foot must hold there and at λ = 0.99 on the path past the optimum,
-and slip at λ = 1.01. Measured with legval's contact settings on MuJoCo 4.0.1: under the held
-torques |F/F_rigid − 1|, |N/N_rigid − 1| ≤ 1e-15 and the foot did not move (0.0 m) on every case
-below; the bisected threshold was [1, 1 + 8e-5].
+and slip at λ = 1.01. Measured with legval's contact settings on MuJoCo 4.0.1 and 4.2.0: under the
+held torques |F/F_rigid − 1|, |N/N_rigid − 1| ≤ 1e-15 and the foot did not move (0.0 m) on every
+case below; the bisected threshold at x = 0.06 m forward was [1, 1 + 8e-5] on both.
 """
 
 from __future__ import annotations
