@@ -62,7 +62,7 @@ VIDEO = "video.mp4"
 #: expected wall time (s) of each section of the quick report, measured on 2 cores: the order in
 #: which the sections start (longest first) when no earlier run of this folder says better
 EXPECTED_S = {"standing": 70.0, "spatial": 60.0, "walking": 40.0, "friction": 25.0, "static-claims": 20.0,
-              "standing-claims": 12.0, "static-figures": 10.0, "standing-figures": 6.0, "robot-leg": 4.0}
+              "standing-claims": 12.0, "static-figures": 10.0, "standing-figures": 6.0, "robot-leg": 15.0}
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
