@@ -156,6 +156,15 @@ def _spatial(name: str) -> Callable[[Data], str]:
     return cap
 
 
+def _robot_leg(data: Data) -> str:
+    s = _get(data, "robot-leg/robot_leg.json", "summary") or {}
+    return ("The traction limit F*(x) of legval's quadruped leg read from its own MJCF (round foot, off-axis "
+            "mass centres, the knee's asymmetric limit), forward and backward, with the weight-limited "
+            f"line N ≤ m g = {num(s.get('weight_limit_N'), 4)} N; circles: held in MuJoCo on the robot's own "
+            f"model (legval's contact settings {s.get('legval_held', '—')}, the file's own "
+            f"{s.get('shipped_held', '—')}), crosses: crept or slipped.")
+
+
 #: (section, file) -> caption maker
 FIGURES: dict[tuple[str, str], Callable[[Data], str]] = {
     **{("static-figures", f"fig{n}.png"): _static_fig(n) for n in range(2, 7)},
@@ -166,6 +175,7 @@ FIGURES: dict[tuple[str, str], Callable[[Data], str]] = {
                                                "liftoff.png")},
     **{("walking", k): _walking(k) for k in ("fig8_regions.png", "fig9_types.png", "period_amplitude.png")},
     **{("spatial", k): _spatial(k) for k in ("spatial_theta.png", "spatial_speed.png")},
+    ("robot-leg", "robot_leg.png"): _robot_leg,
 }
 
 VIDEOS = {
@@ -179,6 +189,10 @@ VIDEOS = {
     "walking": "Walking in place, type 1°: the support leg (highlighted) switches at θ = 0; watch the "
                "measured "
                "half period beside the quadrature's step time and the ground-force arrows.",
+    "robot-leg": "legval's quadruped, its own MJCF with the trunk held level: the front right leg pushes "
+                 "at its traction limit F* (arrow inside the friction cone) and the foot holds; then the "
+                 "torques are pushed 3 % past the limit and the foot slips (slow motion, speed written on "
+                 "each frame).",
     "spatial": "The spatial biped (a point mass on a massless rod, j = 1) walking forward along NX, the "
                "camera following: watch the support leg (highlighted) switch at θ = 0 while the body "
                "sways sideways exactly as in the walk in place.",
