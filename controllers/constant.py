@@ -7,11 +7,11 @@ positive, from t = 0 of an exact static start (see :func:`legval.sim.static.prel
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import mujoco
 
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 from legval.theory.static_force import LegParams, Optimum
 
@@ -28,10 +28,8 @@ class ConstantTorques:
     M2: float
 
     def __post_init__(self) -> None:
-        for name in ("M1", "M2"):
-            v = getattr(self, name)
-            if not (isinstance(v, int | float) and math.isfinite(v)):
-                raise InvalidParameterError(f"torque {name} must be a finite number (N·m); got {v!r}")
+        for name in ("M1", "M2"):  # finite reals of any numpy width, kept as float64
+            validate.store(self, name, validate.real(f"torque {name}", getattr(self, name), unit="N·m"))
 
     @classmethod
     def in_box(cls, params: LegParams, M1: float, M2: float) -> ConstantTorques:

@@ -50,6 +50,7 @@ import mujoco
 import numpy as np
 
 from legval.controllers.servo import ServoGains, solve_3x3
+from legval.controllers.walking import check_swing
 from legval.models.biped_3d import dof_index
 from legval.theory import spatial_walking, standing, walking
 from legval.theory.errors import InvalidParameterError, SimulationDivergedError
@@ -162,6 +163,7 @@ class SpatialWalkingController:
             reach: the longest hip-to-foot-centre length (m) the swing leg may have at touchdown;
                 default: the model's slide limit.
         """
+        lead, clearance = check_swing(lead, clearance, "clearance")
         self.params = params
         self.model = model
         self.gains = ServoGains() if gains is None else gains

@@ -38,7 +38,19 @@ import mujoco
 
 from legval.controllers.servo import ServoGains, StandingServo, mirror_sign
 from legval.models.biped import qpos_index
-from legval.theory import standing, walking
+from legval.theory import standing, validate, walking
+
+#: the longest swing lead (s) and retraction (m): a step of the papers' bodies lasts a few tenths
+#: of a second and their legs are tens of centimetres long
+MAX_LEAD = 10.0
+MAX_RETRACT = 1.0
+
+
+def check_swing(lead: object, retract: object, retract_name: str = "retract") -> tuple[float, float]:
+    """``lead`` (s) and ``retract`` (m; the spatial walk's ``clearance``) as floats: finite, > 0,
+    at most :data:`MAX_LEAD`, :data:`MAX_RETRACT`."""
+    return (validate.real("lead", lead, lo=0.0, lo_open=True, hi=MAX_LEAD, unit="s"),
+            validate.real(retract_name, retract, lo=0.0, lo_open=True, hi=MAX_RETRACT, unit="m"))
 
 
 class WalkingController:
@@ -64,6 +76,7 @@ class WalkingController:
             c_target: the first integral (1.4) to hold by amplitude regulation; None: no regulation.
             max_offset: the largest switching-angle offset of the regulator (rad).
         """
+        lead, retract = check_swing(lead, retract)
         self.params = params
         self.servos = {k: StandingServo(model, params, support=k, gains=gains, swing_retract=retract)
                        for k in (1, 2)}

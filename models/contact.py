@@ -75,22 +75,23 @@ class ContactSettings:
             raise InvalidParameterError(
                 f"ContactSettings.integrator must be one of {sorted(INTEGRATORS)}; got {self.integrator!r}")
         for name in ("impratio", "timestep", "foot_radius", "tolerance", "noslip_tolerance"):
-            validate.positive(f"ContactSettings.{name}", getattr(self, name))
+            validate.store(self, name, validate.positive(f"ContactSettings.{name}", getattr(self, name)))
         if not self.timestep <= MAX_TIMESTEP:
             raise InvalidParameterError(
                 f"ContactSettings.timestep must be <= {MAX_TIMESTEP} s; got {self.timestep!r}")
-        validate.count("ContactSettings.iterations", self.iterations, lo=1, hi=MAX_ITERATIONS)
-        validate.count("ContactSettings.noslip_iterations", self.noslip_iterations, lo=0, hi=MAX_ITERATIONS)
+        validate.store(self, "iterations", validate.count("ContactSettings.iterations", self.iterations,
+                                                          lo=1, hi=MAX_ITERATIONS))
+        validate.store(self, "noslip_iterations", validate.count(
+            "ContactSettings.noslip_iterations", self.noslip_iterations, lo=0, hi=MAX_ITERATIONS))
         for name, size in (("solref", 2), ("solimp", 5)):
             value = getattr(self, name)
             if not (isinstance(value, tuple | list) and len(value) == size):
                 raise InvalidParameterError(
                     f"ContactSettings.{name} must be a sequence of {size} numbers; got {value!r}")
-            for i, v in enumerate(value):
-                validate.real(f"ContactSettings.{name}[{i}]", v)
-        if not isinstance(self.lateral_slide, bool):
-            raise InvalidParameterError(
-                f"ContactSettings.lateral_slide must be True or False; got {self.lateral_slide!r}")
+            validate.store(self, name, tuple(validate.real(f"ContactSettings.{name}[{i}]", v)
+                                             for i, v in enumerate(value)))
+        validate.store(self, "lateral_slide",
+                       validate.flag("ContactSettings.lateral_slide", self.lateral_slide))
 
     def replace(self, **changes: object) -> ContactSettings:
         """A copy with some fields changed (validated again)."""

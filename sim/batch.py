@@ -40,6 +40,7 @@ from legval.sim.static import (
     STICK_DISPLACEMENT,
     STICK_SPEED,
     StaticRun,
+    check_durations,
     contact_force_paper,
     foot_contact,
     foot_x,
@@ -47,10 +48,13 @@ from legval.sim.static import (
     preload,
     require_pressing,
 )
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, LegvalError, SimulationDivergedError
-from legval.theory.static_force import LegParams, contact_force
+from legval.theory.static_force import LegParams, check_gamma, contact_force
 
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+#: the most rollout threads (the machine's cores are far fewer; more only cost memory)
+MAX_THREADS = 256
 
 
 @dataclass(frozen=True)
@@ -62,6 +66,17 @@ class StaticCase:
     gamma: int
     M1: float
     M2: float
+
+    def __post_init__(self) -> None:
+        """The checks of :func:`legval.sim.static.simulate_static` on its case arguments; the numbers
+        are kept as Python floats (float64) and γ as an int."""
+        if not isinstance(self.params, LegParams):
+            raise InvalidParameterError(f"StaticCase.params must be a LegParams; got "
+                                        f"{validate.typed(self.params)}")
+        validate.store(self, "x", validate.real("StaticCase.x", self.x, unit="m"))
+        validate.store(self, "gamma", check_gamma(self.gamma))
+        validate.store(self, "M1", validate.real("StaticCase.M1", self.M1, unit="N·m"))
+        validate.store(self, "M2", validate.real("StaticCase.M2", self.M2, unit="N·m"))
 
 
 @dataclass
@@ -163,6 +178,22 @@ def rollout_cases(prepared: Sequence[_Prepared], nstep: int, nthread: int = 2) -
     return states
 
 
+def _check_rollout_memory(n_cases: int, duration: float, s: ContactSettings) -> None:
+    """The rollout returns every case's full state at every step: all of it must fit in the record
+    budget (one leg model's state size, the same for every leg; checked before any case is built)."""
+    from legval.models import load_spec
+
+    model = load_spec("two_link_leg.xml").compile()
+    per_step = n_cases * 8 * mujoco.mj_stateSize(model, _STATE)
+    steps = round(duration / s.timestep)
+    cap = validate.max_steps(per_step)
+    if steps > cap:
+        raise InvalidParameterError(
+            f"settle_time + hold_time = {duration!r} s is {steps} steps of {n_cases} cases' states "
+            f"({per_step} B per step); they must fit in {validate.record_budget() / 2**30:.3g} GiB, "
+            f"i.e. <= {cap * s.timestep:.6g} s")
+
+
 def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSettings | str = "chosen",
                           settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME, nthread: int = 2,
                           errors: str = "raise") -> list[StaticRun | LegvalError]:
@@ -179,13 +210,20 @@ def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSetti
         UnreachableFootError, SingularConfigurationError, ModelError (pose, N ≤ 0 (1.18)) for the
         first bad case, before any stepping; SimulationDivergedError: a case's state became non-finite.
     """
-    if not cases:
-        raise InvalidParameterError("simulate_static_batch needs at least one case")
-    if not (isinstance(nthread, int) and nthread >= 1):
-        raise InvalidParameterError(f"nthread must be an integer >= 1; got {nthread!r}")
-    if errors not in ("raise", "report"):
-        raise InvalidParameterError(f"errors must be 'raise' or 'report'; got {errors!r}")
+    if not isinstance(cases, Sequence) or isinstance(cases, str) or not cases:
+        raise InvalidParameterError(f"simulate_static_batch needs at least one case (a sequence of "
+                                    f"StaticCase); got {validate.typed(cases)}")
+    for i, c in enumerate(cases):
+        if not isinstance(c, StaticCase):
+            raise InvalidParameterError(f"cases[{i}] must be a StaticCase; got {validate.typed(c)}")
+    nthread = validate.count("nthread", nthread, lo=1, hi=MAX_THREADS)
+    errors = validate.choice("errors", errors, ("raise", "report"))
+    # the same checks as simulate_static: settle >= 0, hold >= one step, at most MAX_STATIC_STEPS
+    settle_time = validate.real("settle_time", settle_time, lo=0.0, unit="s")
+    hold_time = validate.positive("hold_time", hold_time, "s")
     s = resolve_settings(settings)
+    check_durations(settle_time, hold_time, s.timestep)
+    _check_rollout_memory(len(cases), settle_time + hold_time, s)
     cache: dict = {}
     out: list[StaticRun | LegvalError | None] = [None] * len(cases)
     prepared: dict[int, _Prepared] = {}

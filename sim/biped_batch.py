@@ -32,7 +32,7 @@ import numpy as np
 from legval.controllers.servo import StandingServo
 from legval.controllers.servo_batch import BatchServo
 from legval.sim.biped import crossing_time, initial_state
-from legval.theory import standing
+from legval.theory import standing, validate
 from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 
 
@@ -79,6 +79,8 @@ def _response(model: mujoco.MjModel, data: mujoco.MjData, sup: np.ndarray,
 def start_batch(model: mujoco.MjModel, params: standing.BipedParams, theta0: Sequence[float],
                 omega0: Sequence[float], servo: StandingServo) -> list[mujoco.MjData]:
     """K MjData at the pre-loaded starts of :func:`legval.sim.biped.initial_state`."""
+    theta0 = validate.reals("theta0", theta0, ndim=1, min_size=1, unit="rad")
+    omega0 = validate.reals("omega0", omega0, ndim=1, min_size=1, unit="rad/s")
     if len(theta0) != len(omega0) or len(theta0) == 0:
         raise InvalidParameterError(f"theta0 and omega0 must be non-empty and equally long; got "
                                     f"{len(theta0)} and {len(omega0)}")
@@ -103,12 +105,16 @@ def run_batch(model: mujoco.MjModel, datas: Sequence[mujoco.MjData], ctrl: Batch
         InvalidParameterError: duration ≤ 0, response_every < 1.
         SimulationDivergedError: a non-finite state, or a singular response (no support contact).
     """
-    if not duration > 0:
-        raise InvalidParameterError(f"duration must be > 0 s; got {duration!r}")
-    if not (isinstance(response_every, int) and response_every >= 1):
-        raise InvalidParameterError(f"response_every must be an integer >= 1; got {response_every!r}")
-    n = int(round(duration / model.opt.timestep)) + 1
+    if not (isinstance(datas, Sequence) and len(datas) >= 1
+            and all(isinstance(d, mujoco.MjData) for d in datas)):
+        raise InvalidParameterError(f"datas must be a non-empty sequence of MjData; got "
+                                    f"{validate.typed(datas)}")
     K = len(datas)
+    # the same checks as sim.biped.simulate_standing: a finite duration > 0 whose K records (theta,
+    # omega, F, hip, u_ff, u: 10 floats, U: nu floats per robot and step) fit in the record budget
+    n = validate.steps("duration", duration, model.opt.timestep, K * 8 * (10 + model.nu)) + 1
+    response_every = validate.count("response_every", response_every, lo=1)
+    stop_after_liftoff = validate.real("stop_after_liftoff", stop_after_liftoff, lo=0.0, unit="s")
     rows = [ctrl.dof["body_y"], ctrl.dof["body_z"]]
     if rows[1] != rows[0] + 1:
         raise InvalidParameterError("run_batch expects the root slides body_y, body_z as adjacent dofs")

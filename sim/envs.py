@@ -73,7 +73,7 @@ from dm_env import specs
 
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, SimulationDivergedError
-from legval.theory.static_force import LegParams, contact_force, max_friction
+from legval.theory.static_force import LegParams, check_gamma, contact_force, max_friction
 
 Policy = Callable[[dm_env.TimeStep], np.ndarray]
 
@@ -114,11 +114,11 @@ def check_action(action: Any, spec: specs.BoundedArray) -> np.ndarray:
     Raises:
         InvalidParameterError: naming the entry, its value and the bound it violates.
     """
-    try:
-        a = np.asarray(action, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidParameterError(f"envs: the action must be a real array of shape {spec.shape} "
-                                    f"({spec.name}); got {action!r}") from None
+    try:  # real entries only: a complex action is not cast (its imaginary part dropped), nor a bool one
+        a = np.asarray(validate.reals("envs: the action", action, finite=False), dtype=float)
+    except InvalidParameterError as exc:
+        raise InvalidParameterError(f"{exc}; it must be a real array of shape {spec.shape} ({spec.name})"
+                                    ) from None
     if a.shape != spec.shape:
         raise InvalidParameterError(f"envs: the action must have shape {spec.shape} ({spec.name}); "
                                     f"got shape {a.shape}")
@@ -135,8 +135,35 @@ def _physics(model: mujoco.MjModel) -> Physics:
     return Physics.from_model(wrapper.MjModel(model))
 
 
-def _time_limit(time_limit: float) -> float:
-    return validate.positive("envs: time_limit", time_limit, "s")
+#: bytes one time step of an episode's record takes in :func:`run_episode` (observations, action,
+#: reward, discount, time: a few tens of floats), for the cap on ``time_limit``
+EPISODE_BYTES_PER_STEP = 512
+
+
+def _time_limit(time_limit: object, timestep: float) -> float:
+    """A finite episode length > 0 whose steps' records fit in the record budget (checked when
+    the environment is built, before its model)."""
+    validate.steps("envs: time_limit", time_limit, timestep, EPISODE_BYTES_PER_STEP)
+    return float(time_limit)  # type: ignore[arg-type]
+
+
+def _contact(contact: object) -> Any:
+    from legval.models.contact import ContactSettings
+
+    if contact is None:
+        return ContactSettings()
+    if not isinstance(contact, ContactSettings):
+        raise InvalidParameterError(f"envs: contact must be a ContactSettings or None; got "
+                                    f"{validate.typed(contact)}")
+    return contact
+
+
+def _gains(gains: object) -> Any:
+    from legval.controllers.servo import ServoGains
+
+    if gains is not None and not isinstance(gains, ServoGains):
+        raise InvalidParameterError(f"envs: gains must be a ServoGains or None; got {validate.typed(gains)}")
+    return gains
 
 
 @dataclass(frozen=True)
@@ -186,12 +213,18 @@ class StaticLegTask(control.Task):
                  preload_torques: tuple[float, float] | None = None, settings: Any = "chosen"):
         from legval.models.leg import resolve_settings, static_pose
 
-        self.params, self.x, self.gamma = params, float(x), int(gamma)
+        if not isinstance(params, LegParams):
+            raise InvalidParameterError(f"envs: params must be a LegParams; got {validate.typed(params)}")
+        x, gamma = validate.real("x", x, unit="m"), check_gamma(gamma)
+        self.params, self.x, self.gamma = params, x, gamma
         self.pose = static_pose(params, x, gamma)  # validates the pose (typed errors)
         self.settings = resolve_settings(settings)
         if preload_torques is None:
             opt = max_friction(params, x, gamma)
             preload_torques = (float(opt.M1), float(opt.M2))
+        if not (isinstance(preload_torques, tuple | list | np.ndarray) and len(preload_torques) == 2):
+            raise InvalidParameterError(f"envs: preload_torques must be two torques (M1, M2) in N·m; got "
+                                        f"{validate.typed(preload_torques)}")
         self.preload_torques = tuple(validate.real(f"preload_torques[{i}]", v, unit="N·m")
                                      for i, v in enumerate(preload_torques))
         self._force = np.zeros(2)
@@ -272,8 +305,9 @@ def static_leg(params: LegParams, x: float, gamma: int, *, time_limit: float = 1
     from legval.models.leg import build
 
     task = StaticLegTask(params, x, gamma, preload_torques, settings)
+    limit = _time_limit(time_limit, task.settings.timestep)
     physics = _physics(build(params, x, gamma, task.settings))
-    return control.Environment(physics, task, time_limit=_time_limit(time_limit), n_sub_steps=1)
+    return control.Environment(physics, task, time_limit=limit, n_sub_steps=1)
 
 
 def leg_baseline(env: control.Environment) -> Policy:
@@ -302,13 +336,12 @@ class StandingTask(control.Task):
     contact starts in equilibrium with the servo's first control."""
 
     def __init__(self, params: Any, theta0: float, omega0: float, gains: Any = None, contact: Any = None):
-        from legval.models.contact import ContactSettings
         from legval.sim.biped import check_start
 
         check_start(params, theta0, omega0)  # LiftOffAtStartError before MuJoCo
         self.params, self.theta0, self.omega0 = params, float(theta0), float(omega0)
-        self.gains = gains
-        self.contact = ContactSettings() if contact is None else contact
+        self.gains = _gains(gains)
+        self.contact = _contact(contact)
         self.servo = None
         self._forces = np.zeros((2, 2))
 
@@ -381,8 +414,9 @@ def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1
     from legval.models.biped import build
 
     task = StandingTask(params, theta0, omega0, gains, contact)
+    limit = _time_limit(time_limit, task.contact.timestep)
     physics = _physics(build(params, task.contact))
-    return control.Environment(physics, task, time_limit=_time_limit(time_limit), n_sub_steps=1)
+    return control.Environment(physics, task, time_limit=limit, n_sub_steps=1)
 
 
 def standing_baseline(env: control.Environment) -> Policy:
@@ -422,13 +456,13 @@ class WalkingTask(StandingTask):
 
     def __init__(self, params: Any, omega0: float, gains: Any = None, contact: Any = None,
                  lead: float = 0.1, retract: float = 0.03):
-        from legval.models.contact import ContactSettings
+        from legval.controllers.walking import check_swing
         from legval.sim.walking import check_walking_inputs
 
         check_walking_inputs(params, omega0, 1)  # typed errors before MuJoCo
-        self.params, self.omega0, self.gains = params, float(omega0), gains
-        self.lead, self.retract = lead, retract
-        self.contact = ContactSettings() if contact is None else contact
+        self.params, self.omega0, self.gains = params, float(omega0), _gains(gains)
+        self.lead, self.retract = check_swing(lead, retract)
+        self.contact = _contact(contact)
         self.controller = None
         self._forces = np.zeros((2, 2))
         self._unloaded_since: float | None = None
@@ -479,8 +513,9 @@ def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any =
     from legval.models.biped import build
 
     task = WalkingTask(params, omega0, gains=gains, contact=contact, lead=lead, retract=retract)
+    limit = _time_limit(time_limit, task.contact.timestep)
     physics = _physics(build(params, task.contact))
-    return control.Environment(physics, task, time_limit=_time_limit(time_limit), n_sub_steps=1)
+    return control.Environment(physics, task, time_limit=limit, n_sub_steps=1)
 
 
 def walking_baseline(env: control.Environment) -> Policy:

@@ -26,6 +26,7 @@ from scipy.optimize import brentq
 
 from legval.controllers.servo import ServoGains
 from legval.controllers.spatial_walking import SpatialWalkingController, mirror_sign
+from legval.controllers.walking import check_swing
 from legval.models.biped_3d import (
     SPATIAL_CONTACT,
     build,
@@ -39,7 +40,7 @@ from legval.models.contact import ContactSettings
 from legval.sim.biped import DivergenceCheck, foot_force_lists
 from legval.sim.provenance import provenance
 from legval.sim.walking import HIP_DRIFT_FALL, lifted_off
-from legval.theory import spatial_walking, standing, walking
+from legval.theory import spatial_walking, standing, validate, walking
 from legval.theory.errors import (
     InvalidParameterError,
     ModelError,
@@ -137,16 +138,9 @@ def check_inputs(params: Any, omega0: Any, speed: Any, n_steps: Any) -> None:
         raise InvalidParameterError(
             f"params must be a theory.standing.BipedParams; got {type(params).__name__}")
     spatial_walking.check_point_mass(params.nondimensional()[0])
-    for name, value in (("omega0", omega0), ("speed", speed)):
-        if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer) \
-                or not math.isfinite(value):
-            raise InvalidParameterError(f"{name} must be a finite real number; got {name}={value!r}")
-    if speed < 0:
-        raise InvalidParameterError(f"speed (m/s along +NX) must be >= 0; got speed={speed!r}")
-    if isinstance(n_steps, bool) or not isinstance(n_steps, int | np.integer) \
-            or not 1 <= n_steps <= MAX_STEPS:
-        raise InvalidParameterError(
-            f"n_steps (support switches) must be an integer in [1, {MAX_STEPS}]; got n_steps={n_steps!r}")
+    validate.real("omega0", omega0, unit="rad/s")
+    validate.real("speed (m/s along +NX)", speed, lo=0.0)
+    validate.count("n_steps (support switches)", n_steps, lo=1, hi=MAX_STEPS)
 
 
 def _set_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, omega0: float,
@@ -279,6 +273,7 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     else:
         law_params = params
     check_inputs(law_params, omega0, speed, n_steps)
+    lead, clearance = check_swing(lead, clearance, "clearance")  # nan would run on and report a fall
     if omega0 == 0:
         raise InvalidParameterError("omega0 = dtheta/dt at the switch must be nonzero (§5); got omega0=0")
     contact = SPATIAL_CONTACT if contact is None else contact

@@ -11,12 +11,14 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 
 import numpy as np
 import pytest
 
 from legval import BipedParams, LegParams, friction_bound, max_friction
 from legval.experiments import commands as cli
+from legval.theory import static_atlas, validate
 from legval.theory.errors import InvalidParameterError, LegvalError
 
 FIG2 = dict(l1=0.15, l2=0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
@@ -26,12 +28,13 @@ SMALL_A = BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875, mu=10.0)
 FAST = 0.5
 
 
-def _refused(fn, *args, match: str, **kwargs) -> None:
+def _refused(fn, *args, match: str, **kwargs) -> InvalidParameterError:
     t0 = time.perf_counter()
-    with pytest.raises(InvalidParameterError, match=match):
+    with pytest.raises(InvalidParameterError, match=match) as info:
         fn(*args, **kwargs)
     dt = time.perf_counter() - t0
-    assert dt < FAST, f"{fn.__name__} refused only after {dt:.2f} s"
+    assert dt < FAST, f"{getattr(fn, '__name__', fn)} refused only after {dt:.2f} s"
+    return info.value
 
 
 # --------------------------------------------------------------------------------------------
@@ -291,3 +294,217 @@ def test_bad_manifest_is_a_clear_error(tmp_path, capsys):
         err, _ = _cli_error(["atlas", "standing", "--out", str(tmp_path), "--threads", "--max-chunks", "1",
                              "--quiet"], capsys)
         assert "is not a sweep manifest" in err and "--restart" in err, err
+
+
+# ============================================================================================
+# the second round, by class: numpy scalars and big integers (1), the public theory functions (2),
+# sizes (3), the batch runners (4), the environments (5), the spatial walk (6)
+# ============================================================================================
+
+# --------------------------------------------------------------------------------------------
+# class 1: numpy scalars, big integers, bools
+# --------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("dtype", [np.float16, np.float32, np.float64, np.longdouble])
+def test_params_store_float64_whatever_the_input_width(dtype):
+    p = LegParams.uniform_rods(**{k: dtype(v) for k, v in FIG2.items()})
+    # every field a Python float (float64), so every derived number is computed in float64
+    assert all(type(getattr(p, f)) is float for f in ("l1", "l2", "a1", "a2", "mu", "h", "M1max", "M2max"))
+    ref = LegParams.uniform_rods(**{k: float(dtype(v)) for k, v in FIG2.items()})
+    assert p == ref and p.x_star == ref.x_star
+    # before: a float32 leg's x* was a float32 rounded outward, and its own reach grid's end
+    # (x*(1 - 1e-10)) was called unreachable; now the grid's ends solve like any inner point
+    x = static_atlas.reach_grid(p, 5)
+    opt = max_friction(p, x, 1, errors="report")
+    assert opt.valid[0] and opt.valid[-1], opt.regime
+    b = BipedParams(*(dtype(v) for v in (10.0, 0.125, 0.15625, 0.03125, 0.1875)), mu=dtype(10.0))
+    assert all(type(getattr(b, f)) is float for f in ("M", "rho", "J_C", "d", "H", "mu"))
+
+
+@pytest.mark.parametrize("gamma", [np.int8(1), np.int16(1), np.int32(1), np.int64(1), np.uint8(1)])
+def test_numpy_integer_counts_are_accepted_as_int(gamma):
+    opt = max_friction(LEG, 0.05, gamma)
+    assert opt.F == max_friction(LEG, 0.05, 1).F  # bitwise: the same arithmetic on int 1
+    assert static_atlas.reach_grid(LEG, np.int64(7)).shape == (7,)
+
+
+def test_numpy_torques_accepted_by_simulate_static():
+    from legval import simulate_static
+
+    opt = max_friction(LEG, 0.05, 1)
+    kw = dict(settle_time=0.005, hold_time=0.005, with_provenance=False)
+    # before: np.float32 torques raised "torque M1 must be a finite number"
+    a = simulate_static(LEG, np.float32(0.05), np.int64(1), np.float32(opt.M1), np.float32(opt.M2), **kw)
+    b = simulate_static(LEG, float(np.float32(0.05)), 1, float(np.float32(opt.M1)), float(np.float32(opt.M2)),
+                        **kw)
+    assert a.F == b.F and a.N == b.N  # the same run: float32 inputs became the same float64 values
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: max_friction(LEG, 0.05, True), "gamma .* must be \\+1 or -1; got True"),
+    (lambda: max_friction(LEG, 0.05, 1.0), "gamma .* must be \\+1 or -1; got 1.0"),
+    (lambda: static_atlas.reach_grid(LEG, True), "n .* must be an integer; got True"),
+    (lambda: static_atlas.reach_grid(LEG, np.bool_(True)), "must be an integer"),
+    (lambda: LegParams.uniform_rods(**{**FIG2, "mu": np.bool_(True)}), "LegParams.mu must be a real number"),
+])
+def test_bools_refused_where_a_number_is_asked(call, match):
+    _refused(call, match=match)
+
+
+@pytest.mark.parametrize("call", [
+    lambda: LegParams.uniform_rods(**{**FIG2, "l1": 10**400}),
+    lambda: max_friction(LEG, 10**400, 1),
+    lambda: BipedParams(10**400, 0.125, 0.15625, 0.03125, 0.1875),
+    lambda: __import__("legval.theory.standing", fromlist=["Phi"]).Phi(0.0, 10**400, 0.3, 0.8),
+])
+def test_integers_beyond_the_float_range_are_typed_errors(call):
+    # before: OverflowError ("int too large to convert to float"); the message does not echo 400 digits
+    err = _refused(call, match="beyond the float range|must be a finite real")
+    assert len(str(err)) < 300, str(err)
+
+
+# --------------------------------------------------------------------------------------------
+# class 2: every public theory function checks its arguments
+# --------------------------------------------------------------------------------------------
+
+def test_theory_functions_refuse_none_strings_and_bad_tolerances():
+    from legval.theory import standing, walking
+
+    # before: nan, the string taken as 1 rad, AttributeError, and "never" for rtol = -1
+    _refused(standing.Phi, None, 1.5, 0.3, 0.8, match="theta must be a real number or an array")
+    _refused(standing.Phi, ["1"], 1.5, 0.3, 0.8, match=r"theta must be .* \(dtype <U1\)")
+    _refused(max_friction, None, 0.05, 1, match="p must be a LegParams; got None")
+    _refused(static_atlas.on_bound, LEG, np.array([0.05]), 1, rtol=-1.0, match="rtol must be >= 0")
+    _refused(standing.kappa, [1.0, "a"], 1.5, 0.3, 0.8, match="theta must be")
+    _refused(walking.period, 1.5, 0.6, 1.2, 0.3, unilateral="yes", match="unilateral must be True or False")
+    _refused(standing.to_si, None, tau=1.0, match="params must be a BipedParams")
+    _refused(standing.Phi, 0.0, 1.5, 0.3, match=r"Phi\(\): missing argument")
+    _refused(standing.liftoff_many, 1.5, 0.3, 0.8, np.zeros(3), np.zeros(4), match="must broadcast together")
+
+
+def test_declared_kinds_keep_the_results():
+    from legval.theory import standing
+
+    # the wrapper only converts: a float in, the same float out as the undecorated law
+    th = np.linspace(-3.0, 0.0, 7)
+    assert np.array_equal(standing.Phi(th, 1.5, 0.3, 0.8), standing.Phi.__wrapped__(th, 1.5, 0.3, 0.8))
+    assert type(standing.Phi(np.float32(-1.0), 1.5, 0.3, 0.8)) is float
+
+
+# --------------------------------------------------------------------------------------------
+# class 3: sizes checked before the work
+# --------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: static_atlas.reach_grid(LEG, 10**9),
+     r"n \(number of grid points\) must be an integer in \[3, 1000000\]"),
+    (lambda: static_atlas.family(LEG, np.linspace(0.1, 0.2, 100), np.zeros(10**6), 1), "at most 1e\\+07"),
+    (lambda: max_friction(LEG, np.zeros(validate.MAX_POINTS + 1), 1), "at most 1e\\+07 entries"),
+    (lambda: __import__("legval.theory.walking", fromlist=["boundary"]).boundary(1.5, 0.6, 1.2, n=10**9),
+     "must be an integer in"),
+    (lambda: __import__("legval.theory.spatial_walking", fromlist=["x"]).placement_ratio(
+        0.5, 1.2, np.full(10**5, 0.3)), "at most 10000 stances"),
+])
+def test_theory_sizes_are_capped(call, match):
+    # before: MemoryError or minutes of work
+    _refused(call, match=match)
+
+
+# --------------------------------------------------------------------------------------------
+# class 4: the batch runners check as the single runners do
+# --------------------------------------------------------------------------------------------
+
+def test_static_batch_refuses_what_simulate_static_refuses():
+    from legval.sim.batch import StaticCase, simulate_static_batch
+
+    opt = max_friction(LEG, 0.05, 1)
+    case = StaticCase(LEG, 0.05, 1, float(opt.M1), float(opt.M2))
+    # before: settle_time < 0 gave sticks=True, hold_time = 0 a ZeroDivisionError
+    _refused(simulate_static_batch, [case], settle_time=-1.0, match="settle_time must be >= 0")
+    _refused(simulate_static_batch, [case], hold_time=0.0, match="hold_time must be > 0")
+    _refused(simulate_static_batch, [case], hold_time=1e-6, match="hold_time must be >= one time step")
+    _refused(simulate_static_batch, [case], hold_time=math.inf, match="hold_time must be finite")
+    _refused(simulate_static_batch, [case], hold_time=1e5, match="at most 1e\\+08 steps")
+    _refused(simulate_static_batch, [case] * 1000, hold_time=5e3, match="must fit in")
+    _refused(simulate_static_batch, [case], nthread=True, match="nthread must be an integer")
+    _refused(simulate_static_batch, [case, "x"], match=r"cases\[1\] must be a StaticCase")
+    _refused(StaticCase, LEG, 0.05, True, 1.0, 1.0, match="gamma")
+    _refused(StaticCase, LEG, "0.05", 1, 1.0, 1.0, match="StaticCase.x must be a real number")
+    assert type(StaticCase(LEG, np.float32(0.05), np.int64(1), 1, 2).x) is float
+
+
+def test_run_batch_refuses_an_infinite_duration():
+    import mujoco
+
+    from legval.models.biped import build
+    from legval.sim.biped_batch import run_batch
+
+    model = build(SMALL_A)
+    datas = [mujoco.MjData(model)]
+    # before: duration = inf ran on (an allocation of inf steps); checked before the servo is used
+    _refused(run_batch, model, datas, None, math.inf, match="duration must be finite")
+    _refused(run_batch, model, datas, None, -1.0, match="duration must be > 0")
+    _refused(run_batch, model, datas, None, 1e9, match="must fit in")
+    _refused(run_batch, model, datas, None, 0.01, response_every=0, match="response_every must be an integer")
+    _refused(run_batch, model, [], None, 0.01, match="datas must be a non-empty sequence of MjData")
+
+
+# --------------------------------------------------------------------------------------------
+# class 5: environments
+# --------------------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def leg_env():
+    from legval import envs
+
+    env = envs.static_leg(LEG, 0.05, 1, time_limit=1e-3)
+    env.reset()
+    return env
+
+
+@pytest.mark.parametrize("action, match", [
+    (np.array([1.0 + 2.0j, 0.0]), "complex"),
+    (np.array([True, False]), "bool"),
+    ([1.0, "a"], "dtype <U"),
+    (None, "NoneType"),
+])
+def test_env_actions_of_the_wrong_type_are_refused_not_cast(leg_env, action, match):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # before: a ComplexWarning and the imaginary part dropped
+        _refused(leg_env.step, action, match=match)
+
+
+def test_env_options_checked_at_construction():
+    from legval import envs
+    from legval.experiments.biped.cases import TYPE_SETS, si_params
+    from legval.theory import walking
+
+    # before: a preload of the wrong length failed at reset(), lead = nan ran on
+    _refused(envs.static_leg, LEG, 0.05, 1, preload_torques=(1.0, 2.0, 3.0),
+             match="preload_torques must be two")
+    _refused(envs.static_leg, LEG, 0.05, True, match="gamma")
+    _refused(envs.static_leg, LEG, 0.05, 1, time_limit=1e12,
+             match=r"time_limit = 1000000000000.0 s is .* steps .* must fit in")
+    _refused(envs.standing, SMALL_A, -3.0, 0.0, contact="chosen", match="contact must be a ContactSettings")
+    _refused(envs.standing, SMALL_A, -3.0, 0.0, gains=1.0, match="gains must be a ServoGains")
+    j, delta, h = TYPE_SETS["4"]
+    p = si_params(j, delta, h, rho=0.1)
+    w = 0.4 * walking.boundary(j, delta, h).omega_switch / p.time_scale
+    _refused(envs.walking, p, w, lead=math.nan, match="lead must be finite")
+    _refused(envs.walking, p, w, retract=-0.01, match="retract must be > 0")
+
+
+# --------------------------------------------------------------------------------------------
+# class 6: the spatial walk
+# --------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("option, value, match", [("clearance", math.nan, "clearance must be finite"),
+                                                  ("lead", math.nan, "lead must be finite"),
+                                                  ("lead", 0.0, "lead must be > 0"),
+                                                  ("clearance", True, "clearance must be a real number")])
+def test_spatial_walk_refuses_nan_swing_options(option, value, match):
+    from legval import simulate_spatial_walking
+
+    # before: nan ran the walk and reported a fall
+    _refused(simulate_spatial_walking, BipedParams(10.0, 0.1, 0.0, 0.05, 0.1), 1.0, 0.25, 1,
+             **{option: value}, match=match)

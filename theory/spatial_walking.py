@@ -58,8 +58,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from legval.theory import standing, walking
+from legval.theory import standing, validate, walking
 from legval.theory.errors import InvalidParameterError, UnreachableFootError
+from legval.theory.standing.law import BIPED, DELTA, OMEGA, THETA, H
 
 ArrayLike = float | np.ndarray
 
@@ -67,8 +68,11 @@ ArrayLike = float | np.ndarray
 _RTOL = 1e-12
 #: |j − 1| allowed by :func:`check_point_mass` (a BipedParams with J_C = 0 gives j = 1 to rounding)
 J_TOLERANCE = 1e-12
+#: the most stances :func:`placement_ratio` integrates in one call (one quadrature each, ~10 ms)
+MAX_PLACEMENTS = 10**4
 
 
+@validate.declare(j=validate.Checked(1.0))
 def check_point_mass(j: float) -> None:
     """Raise unless j = 1 (j_C = 0): the spatial model of §5's last paragraph.
 
@@ -86,6 +90,7 @@ def _check(delta: float, h: float) -> None:
     control_type(delta, h)                     # validates δ > 0, h > 0, finite
 
 
+@validate.declare('a critical angle (Phi = 0) gives ±inf or NaN', theta=THETA, omega=OMEGA, delta=DELTA, h=H)
 def stiffness(theta: ArrayLike, omega: ArrayLike, delta: float, h: float) -> ArrayLike:
     """k = λT²/M = (cos θ − θ'²)/Φ(θ) of (S1) on the foot +δ (j = 1), = R_z/(h + cos θ).
 
@@ -102,6 +107,8 @@ def stiffness(theta: ArrayLike, omega: ArrayLike, delta: float, h: float) -> Arr
         return _out((np.cos(th) - om**2) / phi)
 
 
+@validate.declare(**dict.fromkeys(("theta", "omega", "delta", "h"), validate.Unchecked(
+    "a per-step control-loop law; control_type checks delta, h once")))
 def stiffness_at(theta: float, omega: float, delta: float, h: float) -> float:
     """:func:`stiffness` at one state, for a per-step control loop: the same floating-point
     operations on Python floats (θ rad, θ' per unit τ), without the checks and broadcasting that
@@ -118,6 +125,7 @@ def stiffness_at(theta: float, omega: float, delta: float, h: float) -> float:
     return num / phi
 
 
+@validate.declare(theta=THETA, omega=OMEGA, xi=validate.Reals(0.0), delta=DELTA, h=H)
 def ground_force(theta: ArrayLike, omega: ArrayLike, xi: ArrayLike, delta: float, h: float
                  ) -> tuple[ArrayLike, ArrayLike, ArrayLike]:
     """(R_X, R_Y, R_Z) on the foot +δ (units Mg): R = λ(C − S) with ξ = (X_C − X_S)/ρ.
@@ -132,6 +140,7 @@ def ground_force(theta: ArrayLike, omega: ArrayLike, xi: ArrayLike, delta: float
     return _out(k * x), _out(-k * (delta + np.sin(th))), _out(k * (h + np.cos(th)))
 
 
+@validate.declare(theta=THETA, xi=validate.Reals(0.0), delta=DELTA, h=H)
 def friction_needed(theta: ArrayLike, xi: ArrayLike, delta: float, h: float) -> ArrayLike:
     """|R_XY|/R_Z = √(ξ² + (sin θ + δ)²)/(h + cos θ) on the foot +δ: the horizontal distance
     from S to C over the height of C (independent of θ')."""
@@ -176,6 +185,7 @@ class Stance:
         return amp * self.xi_odd, amp * self.xi_odd_dot
 
 
+@validate.declare(delta=DELTA, h=H, omega0=validate.Real(0.3), n=validate.Count(801, lo=3, hi=10**6))
 def stance(delta: float, h: float, omega0: float, n: int = 801) -> Stance:
     """Integrate one stance: (1.2) with j = 1 and (S1) with its two fundamental solutions.
 
@@ -194,8 +204,6 @@ def stance(delta: float, h: float, omega0: float, n: int = 801) -> Stance:
             f"stance: type 4 with h < 1 (delta={delta!r} > 1, h={h!r}) is outside what theory.walking's "
             "boundary can evaluate at j = 1 (its delta_p bracket degenerates); use h >= 1 or delta <= 1")
     tk = walking.step_time(1.0, delta, h, omega0)              # validates everything
-    if not (isinstance(n, int) and n >= 3):
-        raise InvalidParameterError(f"n must be an integer >= 3; got {n!r}")
     w = abs(float(omega0))
 
     def rhs(_t, y):
@@ -225,13 +233,19 @@ def stance(delta: float, h: float, omega0: float, n: int = 801) -> Stance:
                   xi_odd_dot=xi_dot / vmid)
 
 
+@validate.declare(delta=DELTA, h=H, omega0=validate.Reals(0.3))
 def placement_ratio(delta: float, h: float, omega0: ArrayLike) -> ArrayLike:
     """r(ω0) of (S2) (τ units), vectorized over ``omega0`` (one quadrature each)."""
     w = np.asarray(omega0, float)
+    if w.size > MAX_PLACEMENTS:
+        raise InvalidParameterError(f"omega0 has {w.size} entries; at most {MAX_PLACEMENTS} stances "
+                                    f"(one quadrature each, ~10 ms) are integrated")
     out = np.array([stance(delta, h, float(v), n=3).ratio for v in w.ravel()]).reshape(w.shape)
     return _out(out)
 
 
+@validate.declare('P21 = 0 gives ±inf or NaN', transfer=validate.Reals(np.eye(2), shape=(2, 2)),
+                  entry_speed=validate.Real(0.1), exit_speed=validate.Real(0.1))
 def placement_for_speed(transfer: np.ndarray, entry_speed: float, exit_speed: float) -> float:
     """α (units ρ) ahead of the hip that turns entry speed ξ'_e into exit speed ξ'_x over a stance
     with transfer matrix P: ξ'_x = −P21 α + P22 ξ'_e ⇒ α = (P22 ξ'_e − ξ'_x)/P21; for ξ'_x = ξ'_e
@@ -239,6 +253,7 @@ def placement_for_speed(transfer: np.ndarray, entry_speed: float, exit_speed: fl
     return float((transfer[1, 1] * entry_speed - exit_speed) / transfer[1, 0])
 
 
+@validate.declare(delta=DELTA, h=H)
 def control_type(delta: float, h: float) -> walking.ControlType:
     """Type of the region of controllability (§5, Fig. 9) at j = 1: 1° for δ ≤ 1, 4° for δ > 1.
 
@@ -289,6 +304,8 @@ class Gait:
     stance: Stance
 
 
+@validate.declare(params=BIPED, omega0=validate.Real(0.3), speed=validate.Real(0.05),
+                  leg_length_max=validate.Limit())
 def gait(params: standing.BipedParams, omega0: float, speed: float, leg_length_max: float = math.inf
          ) -> Gait:
     """The periodic gait of mean forward speed ``speed`` (m/s) with θ'(0) = ``omega0`` (rad/s).

@@ -20,12 +20,15 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from legval.theory import standing
+from legval.theory import standing, validate
 from legval.theory.errors import InvalidParameterError, SimulationDivergedError
+from legval.theory.standing.law import DELTA, OMEGA, THETA, H, J
 
 ArrayLike = float | np.ndarray
 
 
+@validate.declare('a critical angle (Phi = 0) gives ±inf or NaN', theta=THETA, c=validate.Real(1.0), j=J,
+                  delta=DELTA, h=H)
 def phase_speed_sq(theta: ArrayLike, c: float, j: float, delta: float, h: float) -> ArrayLike:
     """θ'² on the phase curve of constant c of the first integral (1.4): (F(θ) + c)/Φ(θ)².
 
@@ -46,6 +49,8 @@ def phase_speed_sq(theta: ArrayLike, c: float, j: float, delta: float, h: float)
     return float(out) if out.ndim == 0 else out
 
 
+@validate.declare('a critical angle (Phi = 0) or R_z = 0 gives ±inf or NaN', theta=THETA, omega=OMEGA, j=J,
+                  delta=DELTA, h=H)
 def friction_demand(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """The friction coefficient the foot needs to stay put, |R_y|/R_z (dimensionless).
 
@@ -98,6 +103,9 @@ class SlipResult:
     mu: float
 
 
+@validate.declare(j=J, delta=DELTA, h=H, theta0=validate.Real(-2.8), omega0=validate.Real(0.0),
+                  mu=validate.Real(2.0), tau_max=validate.Real(5.0), max_step=validate.Real(0.01),
+                  rtol=validate.Tolerance(1e-10))
 def slip_or_liftoff(j: float, delta: float, h: float, theta0: float, omega0: float, mu: float,
                     tau_max: float = 50.0, *, max_step: float = 0.01, rtol: float = 1e-10) -> SlipResult:
     """Integrate (1.2) from (θ0, θ'0) and report whether the foot slips (|R_y| = μR_z) before

@@ -32,10 +32,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from legval.theory import validate
 from legval.theory.static_force import (
+    GAMMA,
+    LEG,
     ArrayLike,
     LegParams,
     Regime,
+    X,
     check_gamma,
     raise_invalid,
     require_massless,
@@ -117,6 +121,7 @@ def _interior(p: LegParams, x: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.nd
     return xa, p.x_star - np.abs(xa), np.where(xa >= 0, 1.0, -1.0)
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def asymptotic_coefficients(p: LegParams, x: ArrayLike, gamma: int) -> AsymptoticCoefficients:
     """(3.20): f1, f2, n1, n2 to O(√(x* − |x|)) as x → ±x*; independent of the masses.
 
@@ -136,6 +141,7 @@ def asymptotic_coefficients(p: LegParams, x: ArrayLike, gamma: int) -> Asymptoti
         n2=gamma * p.h * s)
 
 
+@validate.declare(p=LEG, x=X)
 def asymptotic_case(p: LegParams, x: ArrayLike) -> np.ndarray:
     """Object array of the :class:`AsymptoticCase` that applies at each x (by sign x, μh vs x*)."""
     xa = np.asarray(x, dtype=float)
@@ -152,6 +158,7 @@ def asymptotic_case(p: LegParams, x: ArrayLike) -> np.ndarray:
     return case
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def asymptotic_max_friction(p: LegParams, x: ArrayLike, gamma: int) -> AsymptoticOptimum:
     """Leading term of F* and the limiting torques as x → ±x*, (3.21)–(3.22) corrected.
 

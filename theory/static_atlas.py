@@ -24,8 +24,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize_scalar
 
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
-from legval.theory.static_force import LegParams, friction_bound, max_friction
+from legval.theory.static_force import GAMMA, LEG, X_REPORT, LegParams, friction_bound, max_friction
 
 #: default number of grid points on [−x*, x*]
 DEFAULT_N = 2000
@@ -44,7 +45,16 @@ _TREE_DEPTH = 5
 #: jump of (3.12) at the edge of the jamming interval from below
 _ZERO_TOL = 1e-12
 
+#: the most grid points a curve is computed on: F*(x) at 1e6 points takes ~1 s and ~0.5 GB of
+#: temporaries; a family's curves together (len(l2s)·n) at most :data:`MAX_FAMILY_POINTS`
+MAX_GRID = 10**6
+MAX_FAMILY_POINTS = 10**7
+GRID = validate.Count(200, lo=3, hi=MAX_GRID, what="number of grid points")
+RTOL = validate.Real(ON_BOUND_RTOL, lo=0.0, hi=validate.MAX_RTOL)
+L2S = validate.Reals([0.17, 0.2], ndim=1, min_size=1, unit="m")
 
+
+@validate.declare(p=LEG, n=GRID, end_gap=validate.Real(END_GAP, lo=0.0, hi=1.0, lo_open=True, hi_open=True))
 def reach_grid(p: LegParams, n: int = DEFAULT_N, end_gap: float = END_GAP) -> np.ndarray:
     """n foot positions uniformly spread over the reach interval (4.4), ends pulled in by end_gap.
 
@@ -56,14 +66,11 @@ def reach_grid(p: LegParams, n: int = DEFAULT_N, end_gap: float = END_GAP) -> np
         (n,) array from −x*(1 − end_gap) to x*(1 − end_gap) (m). Feet with |x| < x_* (folded
         leg, 1.24) are included and come out invalid from ``max_friction(errors="report")``.
     """
-    if not (isinstance(n, int | np.integer) and n >= 3):
-        raise InvalidParameterError(f"n (number of grid points) must be an integer >= 3; got {n!r}")
-    if not 0 < end_gap < 1:
-        raise InvalidParameterError(f"end_gap must satisfy 0 < end_gap < 1; got {end_gap!r}")
     xs = p.x_star * (1 - end_gap)
     return np.linspace(-xs, xs, n)
 
 
+@validate.declare(p=LEG, n=GRID)
 def bound_grid(p: LegParams, n: int = DEFAULT_N) -> np.ndarray:
     """The grid :func:`bound_intervals` starts from: :func:`reach_grid` plus x = 0 where it is
     reachable (F* may touch (3.12) there only, §4.1) (m)."""
@@ -71,11 +78,13 @@ def bound_grid(p: LegParams, n: int = DEFAULT_N) -> np.ndarray:
     return np.union1d(x, [0.0]) if abs(p.l1 - p.l2) <= p.h else x
 
 
+@validate.declare(p=LEG, x=X_REPORT, gamma=GAMMA)
 def curve(p: LegParams, x: np.ndarray, gamma: int) -> np.ndarray:
     """F*(x) of (2.22) with NaN where Problem 2.1 has no solution (unreachable, singular) (N)."""
     return max_friction(p, x, gamma, errors="report").F
 
 
+@validate.declare(p=LEG, x=X_REPORT, gamma=GAMMA, rtol=RTOL)
 def on_bound(p: LegParams, x: np.ndarray, gamma: int, rtol: float = ON_BOUND_RTOL) -> np.ndarray:
     """Mask of foot positions where F*(x) equals the bound (3.12) to ``rtol`` (finite bound only).
 
@@ -138,6 +147,7 @@ def _bisect(p: LegParams, gamma: int, a: np.ndarray, b: np.ndarray, rtol: float)
     return 0.5 * (a + b)
 
 
+@validate.declare(p=LEG, gamma=GAMMA, n=GRID, rtol=RTOL)
 def bound_intervals(p: LegParams, gamma: int, n: int = DEFAULT_N,
                     rtol: float = ON_BOUND_RTOL) -> tuple[Interval, ...]:
     """The maximal intervals on which F*(x) lies on the bound (3.12), left to right.
@@ -225,6 +235,7 @@ class CharacteristicPoints:
         return iv is not None and (iv.hi == self.x_star if side > 0 else iv.lo == -self.x_star)
 
 
+@validate.declare(p=LEG, gamma=GAMMA, n=GRID, rtol=RTOL)
 def characteristic_points(p: LegParams, gamma: int, n: int = DEFAULT_N,
                           rtol: float = ON_BOUND_RTOL) -> CharacteristicPoints:
     """Touch intervals of F*(x) with (3.12), sorted into the forward (x ≥ 0) and backward
@@ -246,6 +257,8 @@ class Extrema:
     F_min: np.ndarray
 
 
+@validate.declare(p=LEG, gamma=GAMMA, lo=validate.Optional(validate.Real(unit="m")),
+                  hi=validate.Optional(validate.Real(unit="m")), n=GRID)
 def local_extrema(p: LegParams, gamma: int, lo: float | None = None, hi: float | None = None,
                   n: int = DEFAULT_N) -> Extrema:
     """Strict local maxima and minima of F*(x) in the open interval (lo, hi), refined with
@@ -273,12 +286,21 @@ def local_extrema(p: LegParams, gamma: int, lo: float | None = None, hi: float |
     return Extrema(x_max=mx[:, 0], F_max=mx[:, 1], x_min=mn[:, 0], F_min=mn[:, 1])
 
 
+def _check_family_size(members: int, points: int) -> None:
+    if members * points > MAX_FAMILY_POINTS:
+        raise InvalidParameterError(f"a family of {members} curves at {points} points is "
+                                    f"{members * points:.3g} values; at most {MAX_FAMILY_POINTS:.0e} are "
+                                    "computed")
+
+
+@validate.declare(p=LEG, l2s=L2S, x=X_REPORT, gamma=GAMMA)
 def family(p: LegParams, l2s: Sequence[float], x: np.ndarray, gamma: int) -> np.ndarray:
     """F*(x, l2) for the links l2 in ``l2s`` (other parameters from p; uniform rods if p's are).
 
     Returns:
         (len(l2s), len(x)) array (N), NaN where a leg cannot stand at x.
     """
+    _check_family_size(len(l2s), np.size(x))
     rows = []
     for l2 in l2s:
         q = p.replace(l2=float(l2), a2=float(l2) * p.a2 / p.l2, b2=float(l2) * p.b2 / p.l2)
@@ -286,6 +308,7 @@ def family(p: LegParams, l2s: Sequence[float], x: np.ndarray, gamma: int) -> np.
     return np.array(rows)
 
 
+@validate.declare(F=validate.Reals(np.ones((2, 3)), finite=False, ndim=2, min_size=1), rtol=RTOL)
 def l2_trend(F: np.ndarray, rtol: float = ON_BOUND_RTOL) -> np.ndarray:
     """Monotonicity of a family F*(x, l2) in l2 at each x (rows ordered by increasing l2).
 
@@ -303,6 +326,7 @@ def l2_trend(F: np.ndarray, rtol: float = ON_BOUND_RTOL) -> np.ndarray:
     return np.where(~valid, -2, np.where(up, 1, np.where(down, -1, 0)))
 
 
+@validate.declare(p=LEG, l2s=L2S, gamma=GAMMA, n=GRID)
 def x_tilde(p: LegParams, l2s: Sequence[float], gamma: int, n: int = DEFAULT_N) -> float | None:
     """x̃ of §4.1: the largest x such that F*(·, l2) strictly decreases with l2 at every foot
     position left of x (on the common reach interval of the family, to the grid step).
@@ -311,6 +335,7 @@ def x_tilde(p: LegParams, l2s: Sequence[float], gamma: int, n: int = DEFAULT_N) 
         x̃ (m), or None when the family is not decreasing in l2 even at the leftmost common foot
         position. Equal to the right end of the common grid when it decreases everywhere.
     """
+    _check_family_size(len(l2s), n)
     xs = min(p.replace(l2=float(l2)).x_star for l2 in l2s) * (1 - END_GAP)
     x = np.linspace(-xs, xs, n)
     trend = l2_trend(family(p, l2s, x, gamma))

@@ -81,8 +81,8 @@ class LegParams:
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):  # finite reals: no bools (True is not 1 m), no strings
-            validate.real(f"LegParams.{f.name}", getattr(self, f.name), physical=True,
-                          divisor=f.name in ("l1", "l2", "h"))
+            validate.store(self, f.name, validate.real(f"LegParams.{f.name}", getattr(self, f.name),
+                                                       physical=True, divisor=f.name in ("l1", "l2", "h")))
         positive = {"l1": "link length", "l2": "link length", "h": "hip height above the plane",
                     "mu": "friction coefficient", "M1max": "torque limit M1⁰ of (2.1)",
                     "M2max": "torque limit M2⁰ of (2.1)"}
@@ -102,8 +102,8 @@ class LegParams:
     def uniform_rods(cls, l1: float, l2: float, m1: float = 0.0, m2: float = 0.0,
                      **kwargs: float) -> LegParams:
         """Links that are uniform rods: a_i = l_i/2, b_i = 0 (the case of §4)."""
-        validate.real("LegParams.l1", l1)
-        validate.real("LegParams.l2", l2)
+        l1 = validate.real("LegParams.l1", l1)
+        l2 = validate.real("LegParams.l2", l2)
         return cls(l1=l1, l2=l2, a1=l1 / 2, b1=0.0, a2=l2 / 2, b2=0.0, m1=m1, m2=m2, **kwargs)
 
     def replace(self, **changes: float) -> LegParams:
@@ -143,6 +143,22 @@ class LegParams:
         return -self.x_star, self.x_star
 
 
+def _fig2_leg() -> LegParams:
+    return LegParams.uniform_rods(l1=0.15, l2=0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
+
+
+#: the declared kinds of this module's arguments (legval.theory.validate.declare): a leg (its
+#: example the massless leg of Fig. 2), foot positions and angles (arrays of finite reals; x
+#: non-finite only where ``errors="report"`` flags it), the knee bend γ = ±1
+LEG = validate.Instance(LegParams, _fig2_leg)
+X = validate.Reals(0.05, unit="m")
+X_REPORT = validate.Reals(0.05, finite=False, unit="m")
+ANGLES = validate.Reals(0.3, unit="rad")
+GAMMA = validate.Sign("knee bend, eq. 1.23")
+TORQUES = validate.Reals(1.0, unit="N·m")
+ERRORS = validate.Choice("raise", "report")
+
+
 # --------------------------------------------------------------------------------------------
 # Kinematics (1.13), (1.22)–(1.24)
 # --------------------------------------------------------------------------------------------
@@ -172,24 +188,27 @@ class Configuration:
     c2: np.ndarray
 
 
+@validate.declare(gamma=validate.Checked(1))
 def check_gamma(gamma: int) -> int:
-    if gamma not in (1, -1):
-        raise InvalidParameterError(f"gamma (knee bend, eq. 1.23) must be +1 or -1; got {gamma!r}")
-    return int(gamma)
+    """The knee bend γ as a Python int, +1 or −1 (an integer: not True, not 1.0)."""
+    return validate.sign("gamma", gamma, "knee bend, eq. 1.23")
 
 
+@validate.declare(p=LEG, x=X)
 def radical_A(p: LegParams, x: ArrayLike) -> np.ndarray:
     """A² of (1.23) — may be negative (unreachable foot); shape of x, m⁴."""
     r2 = np.asarray(x, dtype=float) ** 2 + p.h**2
     return 2 * (p.l1**2 + p.l2**2) * r2 - r2**2 - (p.l1**2 - p.l2**2) ** 2
 
 
+@validate.declare(p=LEG, x=X)
 def reachable(p: LegParams, x: ArrayLike) -> np.ndarray:
     """Boolean mask of (1.24): |l1 − l2| ≤ √(x² + h²) ≤ l1 + l2."""
     r = np.hypot(np.asarray(x, dtype=float), p.h)
     return (abs(p.l1 - p.l2) <= r) & (r <= p.l1 + p.l2)
 
 
+@validate.declare(x=validate.Checked(0.05))
 def foot_positions(x: ArrayLike) -> np.ndarray:
     """``x`` as a float array: real numbers only (no bools, strings or complex), any shape (m)."""
     try:
@@ -202,6 +221,7 @@ def foot_positions(x: ArrayLike) -> np.ndarray:
     return xa.astype(float)
 
 
+@validate.declare(p=LEG, x=validate.Checked(0.05), errors=ERRORS)
 def validate_x(p: LegParams, x: ArrayLike, errors: str = "raise"
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(x array, unreachable mask, singular mask).
@@ -226,6 +246,8 @@ def validate_x(p: LegParams, x: ArrayLike, errors: str = "raise"
     return xa, unreachable, singular
 
 
+@validate.declare(p=LEG, xa=validate.Reals(np.array([0.05]), finite=False), unreachable=validate.Bools(),
+                  singular=validate.Bools())
 def raise_invalid(p: LegParams, xa: np.ndarray, unreachable: np.ndarray,
                    singular: np.ndarray) -> None:
     if np.any(unreachable):
@@ -240,6 +262,7 @@ def raise_invalid(p: LegParams, xa: np.ndarray, unreachable: np.ndarray,
             f"got x={bad[:5].tolist()} m with l1={p.l1} m, l2={p.l2} m, h={p.h} m")
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def inverse_kinematics(p: LegParams, x: ArrayLike, gamma: int) -> Configuration:
     """Joint angles placing the foot at (x, −h), eqs. (1.22)–(1.23).
 
@@ -270,6 +293,7 @@ def _ik(p: LegParams, xa: np.ndarray, gamma: int) -> Configuration:
                          s1=s1, c1=c1, s12=s12, c12=c12, s2=s2, c2=c2)
 
 
+@validate.declare(p=LEG, q1=ANGLES, q2=ANGLES)
 def forward_kinematics(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Foot position (x, y) in O1xy from the joint angles, eq. (1.13) (m)."""
     q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
@@ -278,6 +302,7 @@ def forward_kinematics(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> tuple[np.n
     return x, y
 
 
+@validate.declare(p=LEG, q1=ANGLES)
 def knee_position(p: LegParams, q1: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Knee O2 in O1xy: l1·(sin q1, −cos q1) (m)."""
     q1 = np.asarray(q1, dtype=float)
@@ -289,6 +314,7 @@ def knee_position(p: LegParams, q1: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
 # --------------------------------------------------------------------------------------------
 
 
+@validate.declare(p=LEG, q1=ANGLES, q2=ANGLES)
 def gravity_torques(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """G1, G2 of (1.16): ∂U/∂q1, ∂U/∂q2 of the potential energy (1.10) (N·m)."""
     q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
@@ -320,6 +346,7 @@ class ForceCoefficients:
     v2: np.ndarray
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def force_coefficients(p: LegParams, x: ArrayLike, gamma: int) -> ForceCoefficients:
     """The linear map (M1, M2) → (F, N) of (1.20) at foot position(s) x, and v of (2.5).
 
@@ -347,6 +374,7 @@ def _coefficients(p: LegParams, c: Configuration) -> ForceCoefficients:
                              v0=v0, v1=v1, v2=v2)
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA, M1=TORQUES, M2=TORQUES)
 def contact_force(p: LegParams, x: ArrayLike, gamma: int, M1: ArrayLike,
                   M2: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """(F, N) of the plane on the foot for given joint torques, eq. (1.20) (N)."""
@@ -355,6 +383,7 @@ def contact_force(p: LegParams, x: ArrayLike, gamma: int, M1: ArrayLike,
     return k.f1 * M1 + k.f2 * M2 + k.f0, k.n1 * M1 + k.n2 * M2 + k.n0
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA, F=validate.Reals(1.0, unit="N"), N=validate.Reals(1.0, unit="N"))
 def torques_for_force(p: LegParams, x: ArrayLike, gamma: int, F: ArrayLike,
                       N: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Joint torques (M1, M2) that hold the foot in equilibrium under (F, N), eq. (1.17) (N·m)."""
@@ -453,6 +482,7 @@ def _friction_edge(p: LegParams, k: ForceCoefficients) -> tuple[np.ndarray, ...]
             use_a, ok_a | ok_b)
 
 
+@validate.declare(p=LEG, x=X_REPORT, gamma=GAMMA, errors=ERRORS)
 def max_friction(p: LegParams, x: ArrayLike, gamma: int,
                  errors: ErrorMode = "raise") -> Optimum:
     """Solve Problem 2.1: the torques in the box (2.1) maximizing F subject to (2.2), (2.3).
@@ -527,6 +557,7 @@ def _assemble(k: ForceCoefficients, M1: np.ndarray, M2: np.ndarray, F: np.ndarra
                    coefficients=k)
 
 
+@validate.declare(p=LEG, x=X_REPORT, gamma=GAMMA, errors=ERRORS)
 def max_friction_massless(p: LegParams, x: ArrayLike, gamma: int,
                           errors: ErrorMode = "raise") -> Optimum:
     """Closed-form solution (3.15)–(3.17) of Problem 2.1 for the massless leg (G1 = G2 = 0).
@@ -570,6 +601,7 @@ def max_friction_massless(p: LegParams, x: ArrayLike, gamma: int,
     return _assemble(k, M1, M2, F, vertex, m2_saturated, none, unreachable, singular)
 
 
+@validate.declare(p=LEG, what=validate.Text())
 def require_massless(p: LegParams, what: str) -> None:
     """Raise unless G1 = G2 = 0 identically (the case of §3 that ``what`` assumes)."""
     if not p.massless:
@@ -599,6 +631,7 @@ def _raise_infeasible(p: LegParams, k: ForceCoefficients, xa: np.ndarray,
         f"{p.M1max}, |{pick['G2']:.6g}| <= {p.M2max} N·m ({int(infeasible.sum())} entries infeasible)")
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def sufficient_condition(p: LegParams, x: ArrayLike, gamma: int) -> np.ndarray:
     """Boolean mask of the sufficient solvability condition (2.9): |G1| ≤ M1⁰, |G2| ≤ M2⁰."""
     c = inverse_kinematics(p, x, gamma)
@@ -606,6 +639,7 @@ def sufficient_condition(p: LegParams, x: ArrayLike, gamma: int) -> np.ndarray:
     return (np.abs(G1) <= p.M1max) & (np.abs(G2) <= p.M2max)
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def no_solution_conditions(p: LegParams, x: ArrayLike, gamma: int) -> tuple[np.ndarray, np.ndarray]:
     """Masks of the no-solution conditions (2.6) (N < 0 always) and (2.7) (F < 0 always)."""
     k = force_coefficients(p, x, gamma)
@@ -619,6 +653,7 @@ def no_solution_conditions(p: LegParams, x: ArrayLike, gamma: int) -> tuple[np.n
 # --------------------------------------------------------------------------------------------
 
 
+@validate.declare(p=LEG, x=X)
 def friction_bound(p: LegParams, x: ArrayLike) -> np.ndarray:
     """The upper bound (3.12) of F for the massless leg: M1⁰ μ / |x + μh| where x ≥ 0 or
     x < −μh; +inf on the jamming interval −μh ≤ x < 0, where (3.3)–(3.5) give no finite bound.
@@ -639,6 +674,7 @@ def friction_bound(p: LegParams, x: ArrayLike) -> np.ndarray:
         return np.where(jam, np.inf, p.M1max * p.mu / np.abs(np.where(jam, 1.0, xa + p.mu * p.h)))
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def friction_bound_heavy(p: LegParams, x: ArrayLike, gamma: int) -> np.ndarray:
     """(3.12) generalized to G1 ≠ 0 (not in the paper): Problem 3.1 with −M1 + G1 in place of
     −M1 gives (M1⁰ + G1) μ/(x + μh) for x ≥ 0 and (M1⁰ − G1) μ/|x + μh| for x < −μh (N)."""
@@ -652,6 +688,7 @@ def friction_bound_heavy(p: LegParams, x: ArrayLike, gamma: int) -> np.ndarray:
     return np.where(jam, np.inf, bound)
 
 
+@validate.declare(p=LEG, x=X)
 def jamming(p: LegParams, x: ArrayLike) -> np.ndarray:
     """Mask of the jamming interval −μh ≤ x < 0 of §3 ("заклинивание"), where (3.12) is void."""
     xa = np.asarray(x, dtype=float)

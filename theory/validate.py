@@ -19,6 +19,8 @@ Conditions:
 
 from __future__ import annotations
 
+import functools
+import inspect
 import math
 import numbers
 import os
@@ -60,11 +62,42 @@ def record_budget() -> int:
     return min(MAX_RECORD_BYTES, _memory_bytes() // 4)
 
 
+#: the most entries an array argument (foot positions, angles ...) and a grid size may have:
+#: 1e7 float64 values are 80 MB, and a vectorized law keeps a few tens of such temporaries
+MAX_POINTS = 10**7
+
+
+def show(value: object, width: int = 60) -> str:
+    """``repr(value)`` cut to ``width`` characters (an integer of 400 digits is not echoed whole)."""
+    text = repr(value)
+    return text if len(text) <= width else f"{text[:width - 5]}...{text[-2:]}"
+
+
+def typed(value: object) -> str:
+    """``value`` shown with its type, e.g. ``'1' (str)``."""
+    return f"{show(value)} ({type(value).__name__})"
+
+
 def is_real(value: object) -> bool:
-    """True for a real number that is not a bool (Python or numpy; finite or not)."""
+    """True for a real number that is not a bool (Python or numpy of any width, or a 0-d numpy
+    array of such; finite or not)."""
     if type(value) is float or type(value) is int:  # the common case without the ABC checks; a bool is not
         return True
+    if isinstance(value, np.ndarray):
+        return value.ndim == 0 and value.dtype.kind in "iuf"
     return isinstance(value, numbers.Real) and not isinstance(value, bool | np.bool_)
+
+
+def to_float(name: str, value: object) -> float:
+    """A real (:func:`is_real`) as a Python float (float64), with no range check; an integer too
+    large for a float (``10**400``) is an :class:`InvalidParameterError`, not an OverflowError."""
+    if not is_real(value):
+        raise InvalidParameterError(f"{name} must be a real number; got {typed(value)}")
+    try:
+        return float(value)
+    except OverflowError:
+        raise InvalidParameterError(f"{name} must be a finite real number; got {show(value)}, an integer "
+                                    f"beyond the float range (|x| < 1.8e308)") from None
 
 
 def real(name: str, value: object, *, lo: float | None = None, hi: float | None = None,
@@ -79,9 +112,9 @@ def real(name: str, value: object, *, lo: float | None = None, hi: float | None 
     """
     u = f" {unit}" if unit else ""
     if not is_real(value):
-        raise InvalidParameterError(f"{name} must be a real number{u}; got {value!r} "
+        raise InvalidParameterError(f"{name} must be a real number{u}; got {show(value)} "
                                     f"({type(value).__name__})")
-    v = float(value)
+    v = to_float(name, value)
     if not math.isfinite(v):
         raise InvalidParameterError(f"{name} must be finite; got {value!r}")
     if lo is not None and not (v > lo if lo_open else v >= lo):
@@ -102,15 +135,98 @@ def positive(name: str, value: object, unit: str = "") -> float:
     return real(name, value, lo=0.0, lo_open=True, unit=unit)
 
 
+def is_integer(value: object) -> bool:
+    """True for an integer that is not a bool (Python or numpy of any width, or a 0-d numpy array)."""
+    if type(value) is int:
+        return True
+    if isinstance(value, np.ndarray):
+        return value.ndim == 0 and value.dtype.kind in "iu"
+    return isinstance(value, numbers.Integral) and not isinstance(value, bool | np.bool_)
+
+
 def count(name: str, value: object, *, lo: int = 1, hi: int | None = None) -> int:
-    """An integer (not a bool, not a float) in [lo, hi]."""
-    if not isinstance(value, numbers.Integral) or isinstance(value, bool | np.bool_):
-        raise InvalidParameterError(f"{name} must be an integer; got {value!r} ({type(value).__name__})")
+    """An integer (not a bool, not a float) in [lo, hi], as a Python int."""
+    if not is_integer(value):
+        raise InvalidParameterError(f"{name} must be an integer; got {typed(value)}")
     v = int(value)
     if v < lo or (hi is not None and v > hi):
         rng = f">= {lo}" if hi is None else f"in [{lo}, {hi}]"
-        raise InvalidParameterError(f"{name} must be an integer {rng}; got {value!r}")
+        raise InvalidParameterError(f"{name} must be an integer {rng}; got {show(value)}")
     return v
+
+
+def sign(name: str, value: object, what: str = "") -> int:
+    """+1 or −1 as a Python int (an integer, not a bool and not a float)."""
+    if not is_integer(value) or int(value) not in (1, -1):
+        w = f" ({what})" if what else ""
+        raise InvalidParameterError(f"{name}{w} must be +1 or -1; got {typed(value)}")
+    return int(value)
+
+
+def flag(name: str, value: object) -> bool:
+    """True or False (a Python or numpy bool; not 0/1, not a string)."""
+    if not isinstance(value, bool | np.bool_):
+        raise InvalidParameterError(f"{name} must be True or False; got {typed(value)}")
+    return bool(value)
+
+
+def choice(name: str, value: object, options: tuple) -> object:
+    """One of ``options`` (compared by equality and type: ``1`` is not ``True``)."""
+    for o in options:
+        if type(value) is type(o) and value == o:
+            return o
+    raise InvalidParameterError(f"{name} must be one of {list(options)!r}; got {show(value)}")
+
+
+def reals(name: str, value: object, *, finite: bool = True, max_size: int = MAX_POINTS,
+          ndim: int | None = None, min_size: int = 0, unit: str = "",
+          shape: tuple[int, ...] | None = None) -> float | np.ndarray:
+    """A real number or an array of them (any shape): a Python float for a scalar number, a
+    float64 array for an array (a 0-d array stays one) or a sequence. Refused: None, strings,
+    bools and bool arrays, complex, objects, ragged sequences, more than ``max_size`` entries,
+    fewer than ``min_size``, a number of dimensions other than ``ndim`` (when given), a shape
+    other than ``shape`` (when given), and — if ``finite`` — NaN or infinite entries."""
+    u = f" ({unit})" if unit else ""
+    if is_real(value) and not isinstance(value, np.ndarray) and ndim in (None, 0) and shape in (None, ()):
+        v = to_float(name, value)
+        if finite and not math.isfinite(v):
+            raise InvalidParameterError(f"{name} must be finite{u}; got {value!r}")
+        return v
+    if value is None or isinstance(value, str | bytes | dict | set):
+        raise InvalidParameterError(f"{name} must be a real number or an array of reals{u}; got "
+                                    f"{typed(value)}")
+    if isinstance(value, np.ndarray):
+        size = value.size
+    else:
+        try:
+            size = len(value)  # type: ignore[arg-type]
+        except TypeError:
+            raise InvalidParameterError(f"{name} must be a real number or an array of reals{u}; got "
+                                        f"{typed(value)}") from None
+    if size > max_size:  # before converting a huge sequence
+        raise InvalidParameterError(f"{name} must have at most {max_size:.3g} entries; got {size:.3g}")
+    try:
+        a = np.asarray(value)
+    except (TypeError, ValueError, OverflowError):
+        raise InvalidParameterError(f"{name} must be a real number or a rectangular array of reals{u}; "
+                                    f"got {show(value)}") from None
+    if a.dtype.kind not in "iuf":
+        raise InvalidParameterError(f"{name} must be a real number or an array of reals{u}; got "
+                                    f"{show(value)} (dtype {a.dtype})")
+    if a.size > max_size:
+        raise InvalidParameterError(f"{name} must have at most {max_size:.3g} entries; got {a.size:.3g}")
+    if a.size < min_size:
+        raise InvalidParameterError(f"{name} must have at least {min_size} entries; got {a.size}")
+    if ndim is not None and a.ndim != ndim:
+        raise InvalidParameterError(f"{name} must be a {ndim}-dimensional array; got shape {a.shape}")
+    if shape is not None and a.shape != shape:
+        raise InvalidParameterError(f"{name} must have shape {shape}; got {a.shape}")
+    a = a.astype(np.float64)
+    if finite and not np.all(np.isfinite(a)):
+        bad = a[~np.isfinite(a)].ravel()
+        raise InvalidParameterError(f"{name} must be finite{u}; got {bad[:3].tolist()} "
+                                    f"({bad.size} entries)")
+    return a
 
 
 def max_steps(bytes_per_step: int) -> int:
@@ -189,3 +305,268 @@ def writable_file(name: str, path: object) -> Path:
     if p.exists() and not os.access(p, os.W_OK):
         raise InvalidParameterError(f"{name} {str(p)!r} must be writable; it is read-only")
     return p
+
+
+# --------------------------------------------------------------------------------------------
+# Declared parameter kinds: one declaration per public function, checked once at entry
+# --------------------------------------------------------------------------------------------
+
+class Kind:
+    """A parameter kind: :meth:`check` returns the value in canonical form or raises
+    :class:`InvalidParameterError`; :attr:`example` is a valid value (the generated tests start
+    from it)."""
+
+    example: object = None
+
+    def check(self, name: str, value: object) -> object:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+
+class Real(Kind):
+    """A finite real number (:func:`real`), returned as a Python float."""
+
+    def __init__(self, example: float = 1.0, **limits: object) -> None:
+        self.example, self.limits = example, limits
+
+    def check(self, name: str, value: object) -> float:
+        return real(name, value, **self.limits)  # type: ignore[arg-type]
+
+
+class Tolerance(Kind):
+    """A relative tolerance (:func:`tolerance`)."""
+
+    def __init__(self, example: float = 1e-9, lo: float = MIN_RTOL, hi: float = MAX_RTOL) -> None:
+        self.example, self.lo, self.hi = example, lo, hi
+
+    def check(self, name: str, value: object) -> float:
+        return tolerance(name, value, self.lo, self.hi)
+
+
+class Count(Kind):
+    """An integer in [lo, hi] (:func:`count`): grid sizes, steps, iterations; ``hi`` is the cap
+    that keeps the work within memory and time."""
+
+    def __init__(self, example: int = 5, lo: int = 1, hi: int | None = None, what: str = "") -> None:
+        self.example, self.lo, self.hi, self.what = example, lo, hi, what
+
+    def check(self, name: str, value: object) -> int:
+        return count(f"{name} ({self.what})" if self.what else name, value, lo=self.lo, hi=self.hi)
+
+
+class Sign(Kind):
+    """+1 or −1 (:func:`sign`), e.g. the knee bend γ."""
+
+    example = 1
+
+    def __init__(self, what: str = "") -> None:
+        self.what = what
+
+    def check(self, name: str, value: object) -> int:
+        return sign(name, value, self.what)
+
+
+class Flag(Kind):
+    """True or False (:func:`flag`)."""
+
+    def __init__(self, example: bool = True) -> None:
+        self.example = example
+
+    def check(self, name: str, value: object) -> bool:
+        return flag(name, value)
+
+
+class Choice(Kind):
+    """One of a few values (:func:`choice`)."""
+
+    def __init__(self, *options: object) -> None:
+        self.options, self.example = options, options[0]
+
+    def check(self, name: str, value: object) -> object:
+        return choice(name, value, self.options)
+
+
+class Reals(Kind):
+    """A real or an array of reals (:func:`reals`), returned as a float or a float64 array."""
+
+    def __init__(self, example: object = 0.1, **options: object) -> None:
+        self.example, self.options = example, options
+
+    def check(self, name: str, value: object) -> float | np.ndarray:
+        return reals(name, value, **self.options)  # type: ignore[arg-type]
+
+
+class Instance(Kind):
+    """An instance of a class (parameters such as LegParams, already validated when built);
+    ``example`` is a function returning a valid one."""
+
+    def __init__(self, cls: type | tuple[type, ...], example: object = None) -> None:
+        self.cls, self._example = cls, example
+
+    @property
+    def example(self) -> object:  # type: ignore[override]
+        return self._example() if callable(self._example) else self._example
+
+    def check(self, name: str, value: object) -> object:
+        if not isinstance(value, self.cls):
+            classes = self.cls if isinstance(self.cls, tuple) else (self.cls,)
+            names = " or ".join(c.__name__ for c in classes)
+            raise InvalidParameterError(f"{name} must be a {names}; got {typed(value)}")
+        return value
+
+
+class Optional(Kind):
+    """None, or a value of ``kind``."""
+
+    def __init__(self, kind: Kind, example: object = None) -> None:
+        self.kind, self.example = kind, example
+
+    def check(self, name: str, value: object) -> object:
+        return None if value is None else self.kind.check(name, value)
+
+
+def declare(nonfinite: str | None = None, /, **kinds: Kind):
+    """Decorator: check every argument of the function against its declared :class:`Kind` once,
+    at entry, and call it with the canonical values (floats as Python floats, counts as ints,
+    arrays as float64). Every parameter must be declared (checked when the module is imported);
+    the kinds are kept as ``fn.__legval_kinds__``. A call with missing or unknown arguments is an
+    :class:`InvalidParameterError` too. ``nonfinite``, when given, documents where a result may
+    hold ±inf or NaN for valid arguments (kept as ``fn.__legval_nonfinite__``); without it every
+    number returned for valid arguments is finite."""
+
+    def wrap(fn):
+        sig = inspect.signature(fn)
+        names = [n for n, p in sig.parameters.items() if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
+        missing, extra = set(names) - set(kinds), set(kinds) - set(names)
+        if missing or extra:
+            raise TypeError(f"declare({fn.__qualname__}): undeclared {sorted(missing)}, "
+                            f"unknown {sorted(extra)}")
+        qual = fn.__qualname__
+        params_ = sig.parameters
+        # the fast path: positional-or-keyword parameters only (no *args, keyword-only, positional-only)
+        simple = all(p.kind is p.POSITIONAL_OR_KEYWORD for p in params_.values())
+        order = [(n, kinds[n]) for n in names]
+        required = {n for n, p in params_.items() if p.default is p.empty}
+        checks = {n: k for n, k in kinds.items() if not isinstance(k, Checked | Unchecked)}
+
+        if not checks:  # nothing to check (the function checks, or a hot-loop helper): not wrapped
+            fn.__legval_kinds__, fn.__legval_nonfinite__ = kinds, nonfinite
+            return fn
+
+        @functools.wraps(fn)
+        def checked(*args, **kwargs):
+            if simple and len(args) <= len(order) and all(k in kinds for k in kwargs):
+                for i, (name, kind) in enumerate(order[:len(args)]):
+                    if name in kwargs:
+                        raise InvalidParameterError(f"{qual}(): multiple values for argument {name!r}")
+                    if name in checks:
+                        args = (*args[:i], kind.check(name, args[i]), *args[i + 1:])
+                given = set(kwargs) | {n for n, _ in order[:len(args)]}
+                if not required <= given:
+                    raise InvalidParameterError(f"{qual}(): missing argument(s) {sorted(required - given)}")
+                for name, value in kwargs.items():
+                    if name in checks:
+                        kwargs[name] = checks[name].check(name, value)
+                return fn(*args, **kwargs)
+            try:
+                bound = sig.bind(*args, **kwargs)
+            except TypeError as exc:
+                raise InvalidParameterError(f"{qual}(): {exc}") from None
+            arguments = bound.arguments
+            for name, value in arguments.items():
+                kind = checks.get(name)  # *args, **kwargs are not declared: passed on as they are
+                if kind is not None:
+                    arguments[name] = kind.check(name, value)
+            return fn(*bound.args, **bound.kwargs)
+
+        checked.__legval_kinds__ = kinds
+        checked.__legval_nonfinite__ = nonfinite
+        return checked
+
+    return wrap
+
+
+def record(cls):
+    """Class decorator marking a result record: built by legval and returned, not a parameter
+    set a user builds (the generated boundary tests do not fuzz its constructor)."""
+    cls.__legval_record__ = True
+    return cls
+
+
+def params(**kinds: Kind):
+    """Class decorator for a frozen parameter dataclass: ``__legval_kinds__`` declares its fields
+    (the generated boundary tests build it from these kinds' examples, then with bad values)."""
+
+    def wrap(cls):
+        cls.__legval_kinds__ = kinds
+        return cls
+
+    return wrap
+
+
+def store(obj: object, name: str, value: object) -> None:
+    """Set a field of a frozen dataclass to its canonical value (in ``__post_init__``: a float32
+    field is kept as a float64 Python float)."""
+    object.__setattr__(obj, name, value)
+
+
+class Checked(Kind):
+    """Passed on as given: the function is itself a check of this argument (it raises
+    :class:`InvalidParameterError` on a bad value), e.g. ``check_gamma(gamma)``."""
+
+    def __init__(self, example: object = None) -> None:
+        self.example = example
+
+    def check(self, name: str, value: object) -> object:
+        return value
+
+
+class Bools(Kind):
+    """A bool array (a mask), of at most :data:`MAX_POINTS` entries."""
+
+    def __init__(self, example: object = None) -> None:
+        self.example = np.zeros(1, dtype=bool) if example is None else example
+
+    def check(self, name: str, value: object) -> np.ndarray:
+        if isinstance(value, np.bool_):
+            return np.asarray(value)
+        if not (isinstance(value, np.ndarray) and value.dtype == np.bool_):
+            raise InvalidParameterError(f"{name} must be a bool array; got {typed(value)}")
+        if value.size > MAX_POINTS:
+            raise InvalidParameterError(f"{name} must have at most {MAX_POINTS:.3g} entries; "
+                                        f"got {value.size:.3g}")
+        return value
+
+
+class Text(Kind):
+    """A non-empty string (a label used in a message)."""
+
+    def __init__(self, example: str = "it") -> None:
+        self.example = example
+
+    def check(self, name: str, value: object) -> str:
+        if not isinstance(value, str) or not value:
+            raise InvalidParameterError(f"{name} must be a non-empty string; got {show(value)}")
+        return value
+
+
+class Limit(Kind):
+    """A real > ``lo`` (default 0) or +inf (no limit), returned as a Python float."""
+
+    def __init__(self, example: float = math.inf, lo: float = 0.0, unit: str = "") -> None:
+        self.example, self.lo, self.unit = example, lo, unit
+
+    def check(self, name: str, value: object) -> float:
+        if is_real(value) and to_float(name, value) == math.inf:
+            return math.inf
+        return real(name, value, lo=self.lo, lo_open=True, unit=self.unit)
+
+
+class Unchecked(Kind):
+    """Not checked: an internal hot-loop helper whose callers check (``reason`` says which); the
+    generated boundary tests skip a function whose arguments are all unchecked."""
+
+    def __init__(self, reason: str, example: object = None) -> None:
+        self.reason, self.example = reason, example
+
+    def check(self, name: str, value: object) -> object:
+        return value

@@ -40,6 +40,7 @@ from scipy.optimize import brentq
 
 from legval.theory import standing, validate
 from legval.theory.errors import InvalidParameterError, LiftOffAtStartError
+from legval.theory.standing.law import DELTA, OMEGA, THETA, H, J
 
 ArrayLike = float | np.ndarray
 
@@ -73,6 +74,7 @@ def _check(j: float, delta: float, h: float) -> None:
 # --------------------------------------------------------------------------------------------
 # Curves of §5: η (5.2), p and Δ_κ (5.3), θ_p (5.4), δ_p (5.5), θ_v
 # --------------------------------------------------------------------------------------------
+@validate.declare(theta=THETA, j=J, delta=DELTA, h=H)
 def eta(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """Upper branch of η(θ) = ±[j(δ + sin θ)/Φ'(θ)]^{1/2} (5.2), where θ'' = 0 by (1.2):
     the phase curves have horizontal tangents there. NaN where the bracket is negative.
@@ -90,6 +92,7 @@ def eta(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
         return _float(np.where(val >= 0, np.sqrt(np.where(val >= 0, val, 0.0)), np.nan))
 
 
+@validate.declare(theta=THETA, j=J, h=H)
 def p_cos(theta: ArrayLike, j: float, h: float) -> ArrayLike:
     """p(cos θ) = 3j cos²θ + 2h(2 + j) cos θ + 3h² − j(j − 1) of (5.3) (independent of δ)."""
     standing.Phi(0.0, j, 0.0, h)
@@ -97,6 +100,7 @@ def p_cos(theta: ArrayLike, j: float, h: float) -> ArrayLike:
     return _float(3 * j * c**2 + 2 * h * (2 + j) * c + 3 * h**2 - j * (j - 1))
 
 
+@validate.declare(theta=THETA, j=J, delta=DELTA, h=H)
 def delta_kappa(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """Δ_κ = −jθ' p(cos θ) sin θ/(h + j cos θ)² of (5.3) on the upper branch θ' = κ(θ) > 0:
     the derivative of G = f(θ) − θ'² along the field (5.1) on the curve κ (> 0: the orbit enters
@@ -112,6 +116,7 @@ def delta_kappa(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike
         return _float(-j * k * np.asarray(p_cos(th, j, h)) * np.sin(th) / (h + j * np.cos(th)) ** 2)
 
 
+@validate.declare(j=J, h=H)
 def theta_p(j: float, h: float) -> float | None:
     """θ_p of (5.4): the largest root of p(cos θ) on [−π, 0],
 
@@ -134,6 +139,7 @@ def theta_p(j: float, h: float) -> float | None:
     return -math.acos(min(1.0, max(-1.0, x)))
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def theta_v(j: float, delta: float, h: float) -> float:
     """θ_v of §5, the left end of the oscillation region on θ < 0 (foot at +δ):
     θ°₂ = −arcsin δ for δ ≤ 1; −∞ for δ > 1, r < j; θ*₂ (2.1) for δ > 1, r ≥ j (r = √(δ² + h²))."""
@@ -145,6 +151,7 @@ def theta_v(j: float, delta: float, h: float) -> float:
     return float(standing.critical_points(j, delta, h)[-1])
 
 
+@validate.declare(j=J, h=H)
 def delta_p(j: float, h: float) -> float:
     """δ_p(j, h) of (5.5): the support shift at which θ*₂ (2.1) reaches θ_p (5.4).
 
@@ -194,6 +201,7 @@ def _delta_p(j: float, h: float) -> float:
     return brentq(gap, lo_eval, hi, xtol=1e-14, rtol=4 * np.finfo(float).eps)
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def control_type(j: float, delta: float, h: float) -> ControlType:
     """Type 1°–4° of the region of controllability (§5, Fig. 9), as :class:`ControlType`
     (a str enum equal to "1".."4").
@@ -294,6 +302,7 @@ def _orbit_c(j: float, delta: float, h: float, omega0: float, unilateral: bool) 
     return c
 
 
+@validate.declare(j=J, delta=DELTA, h=H, omega0=validate.Real(0.3), unilateral=validate.Flag())
 def amplitude(j: float, delta: float, h: float, omega0: float, *, unilateral: bool = True) -> float:
     """Amplitude |θa| (rad) of the glued oscillation through (0, ω0): F(θa) = −((j + h)ω0)² (1.4).
 
@@ -302,6 +311,7 @@ def amplitude(j: float, delta: float, h: float, omega0: float, *, unilateral: bo
     return -_turning_point(_orbit_c(j, delta, h, omega0, unilateral), j, delta, h)
 
 
+@validate.declare(j=J, delta=DELTA, h=H, amp=validate.Real(0.2))
 def omega0_of_amplitude(j: float, delta: float, h: float, amp: float) -> float:
     """θ'(0) > 0 of the glued orbit with amplitude ``amp`` = |θa| (rad): (j + h)ω0 = √(−F(−amp)).
 
@@ -317,6 +327,7 @@ def omega0_of_amplitude(j: float, delta: float, h: float, amp: float) -> float:
     return math.sqrt(-float(standing.F_potential(-amp, j, delta, h))) / (j + h)
 
 
+@validate.declare(j=J, delta=DELTA, h=H, omega0=validate.Real(0.3), unilateral=validate.Flag())
 def step_time(j: float, delta: float, h: float, omega0: float, *, unilateral: bool = True) -> float:
     """Step time τ_k (τ units): the time on one support between two switches, twice the time
     from θ = 0 to the turning point. Raises: as :func:`period`."""
@@ -324,6 +335,7 @@ def step_time(j: float, delta: float, h: float, omega0: float, *, unilateral: bo
     return 2.0 * _quarter_time(c, j, delta, h)
 
 
+@validate.declare(j=J, delta=DELTA, h=H, omega0=validate.Real(0.3), unilateral=validate.Flag())
 def period(j: float, delta: float, h: float, omega0: float, *, unilateral: bool = True) -> float:
     """Period 2τ_k (τ units) of the glued oscillation through (θ, θ') = (0, ω0) (§5).
 
@@ -349,12 +361,14 @@ def period(j: float, delta: float, h: float, omega0: float, *, unilateral: bool 
     return 2.0 * step_time(j, delta, h, omega0, unilateral=unilateral)
 
 
+@validate.declare(j=J, delta=DELTA, h=H, amp=validate.Real(0.2), unilateral=validate.Flag())
 def period_of_amplitude(j: float, delta: float, h: float, amp: float, *, unilateral: bool = True
                         ) -> float:
     """:func:`period` of the glued orbit with amplitude ``amp`` = |θa| (rad)."""
     return period(j, delta, h, omega0_of_amplitude(j, delta, h, amp), unilateral=unilateral)
 
 
+@validate.declare(j=J, delta=DELTA, h=H, theta=validate.Real(-0.1), omega=validate.Real(0.3))
 def time_to_switch(j: float, delta: float, h: float, theta: float, omega: float) -> float:
     """Time (τ units) from the state (θ, θ') to the next switch θ = 0 along the glued orbit.
 
@@ -425,6 +439,7 @@ def _partial_from_turning(tha: float, th: float, j: float, delta: float, h: floa
     return value
 
 
+@validate.declare(theta=THETA, omega=OMEGA, j=J, delta=DELTA, h=H)
 def glued_theta_ddot(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """θ'' of the glued system: (1.2) on the foot +δ for θ < 0, its mirror image
     −θ''(−θ, −θ') for θ > 0 (foot −δ); at θ = 0 the foot +δ (the value before an upward crossing)."""
@@ -483,6 +498,7 @@ class Boundary:
         return bool(inside) if inside.ndim == 0 else inside
 
 
+@validate.declare(j=J, delta=DELTA, h=H, n=validate.Count(401, lo=3, hi=validate.MAX_POINTS))
 def boundary(j: float, delta: float, h: float, n: int = 401) -> Boundary:
     """The boundary of the region of controllability (§5, Fig. 8) for its type (Fig. 9):
 
@@ -500,8 +516,6 @@ def boundary(j: float, delta: float, h: float, n: int = 401) -> Boundary:
         InvalidParameterError: bad j, δ, h or n.
     """
     kind = control_type(j, delta, h)
-    if not (isinstance(n, int) and n >= 3):
-        raise InvalidParameterError(f"n must be an integer >= 3; got {n!r}")
     c_v = _c_oscillation(j, delta, h)
     touch = None
     if kind in (ControlType.ONE, ControlType.FOUR):

@@ -20,7 +20,16 @@ from legval.theory.errors import InvalidParameterError
 
 ArrayLike = float | np.ndarray
 
+#: declared kinds (legval.theory.validate.declare): θ, θ' arrays of finite reals; j, δ, h finite
+#: reals whose ranges (1.1) :func:`check_jdh` checks
+THETA = validate.Reals(-2.8, unit="rad")
+OMEGA = validate.Reals(0.1, unit="rad per unit tau")
+J = validate.Real(1.5)
+DELTA = validate.Real(0.3)
+H = validate.Real(0.8)
 
+
+@validate.declare(j=validate.Checked(1.5), delta=validate.Checked(0.3), h=validate.Checked(0.8))
 def check_jdh(j: float, delta: float, h: float) -> None:
     """Validate the nondimensional parameters of (1.1): j ≥ 1, δ ≥ 0, h > 0, all finite."""
     for name, value in (("j", j), ("delta", delta), ("h", h)):
@@ -36,6 +45,7 @@ def check_jdh(j: float, delta: float, h: float) -> None:
             f"(1.1) requires the hip height h = H/rho > 0; got h={h!r}")
 
 
+@validate.declare(x=validate.Unchecked("returns its argument as a float or an array"))
 def as_output(x: np.ndarray) -> ArrayLike:
     """Return a Python float for 0-d results, the array otherwise."""
     return float(x) if np.ndim(x) == 0 else x
@@ -44,6 +54,7 @@ def as_output(x: np.ndarray) -> ArrayLike:
 # --------------------------------------------------------------------------------------------
 # Pointwise laws (nondimensional)
 # --------------------------------------------------------------------------------------------
+@validate.declare(theta=THETA, j=J, delta=DELTA, h=H)
 def Phi(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """Φ(θ) = j + h cos θ + δ sin θ of (1.3) — the effective inertia in (1.2).
 
@@ -59,6 +70,7 @@ def Phi(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     return as_output(j + h * np.cos(th) + delta * np.sin(th))
 
 
+@validate.declare(theta=THETA, j=J, delta=DELTA, h=H)
 def dPhi(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """dΦ/dθ = −h sin θ + δ cos θ (from (1.3)); shaped like ``theta``."""
     check_jdh(j, delta, h)
@@ -66,6 +78,7 @@ def dPhi(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     return as_output(-h * np.sin(th) + delta * np.cos(th))
 
 
+@validate.declare(theta=THETA, j=J, delta=DELTA, h=H)
 def d2Phi(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """d²Φ/dθ² = −h cos θ − δ sin θ = j − Φ(θ) (from (1.3)); shaped like ``theta``."""
     check_jdh(j, delta, h)
@@ -73,6 +86,8 @@ def d2Phi(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     return as_output(-h * np.cos(th) - delta * np.sin(th))
 
 
+@validate.declare(**{n: validate.Unchecked("the ODE right-hand side; theta_ddot and the integrators check")
+                     for n in ("th", "om", "j", "delta", "h")})
 def theta_ddot_raw(th: np.ndarray, om: np.ndarray, j: float, delta: float, h: float) -> np.ndarray:
     """θ'' of (1.2) without validation (internal, used inside ODE right-hand sides)."""
     s, c = np.sin(th), np.cos(th)
@@ -82,6 +97,8 @@ def theta_ddot_raw(th: np.ndarray, om: np.ndarray, j: float, delta: float, h: fl
         return (j * (delta + s) - dphi * om**2) / phi
 
 
+@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says", theta=THETA,
+                  omega=OMEGA, j=J, delta=DELTA, h=H)
 def theta_ddot(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """θ'' = [j(δ + sin θ) − Φ'(θ) θ'²]/Φ(θ), the equation of motion (1.2) solved for θ''.
 
@@ -97,6 +114,7 @@ def theta_ddot(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: fl
     return as_output(theta_ddot_raw(th, om, j, delta, h))
 
 
+@validate.declare(theta=THETA, j=J, delta=DELTA, h=H)
 def F_potential(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """F(θ) = 2j ∫₀^θ Φ(u)(δ + sin u) du of (1.4), in closed form.
 
@@ -115,6 +133,8 @@ def F_potential(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike
     return as_output(2.0 * j * integral)
 
 
+@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says", theta=THETA,
+                  omega=OMEGA, j=J, delta=DELTA, h=H)
 def first_integral(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """The constant c = (Φ(θ) θ')² − F(θ) of the first integral (1.4); conserved along (1.2)."""
     check_jdh(j, delta, h)
@@ -124,6 +144,8 @@ def first_integral(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h
     return as_output((phi * om) ** 2 - np.asarray(F_potential(th, j, delta, h)))
 
 
+@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says", theta=THETA,
+                  omega=OMEGA, j=J, delta=DELTA, h=H)
 def hip_torque(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """Servo-constraint hip torque q = Q/(Mgρ) ON THE BODY, counter-clockwise positive.
 
@@ -143,6 +165,8 @@ def hip_torque(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: fl
     return as_output(theta_ddot_raw(th, om, j, delta, h) - np.sin(th))
 
 
+@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says", theta=THETA,
+                  omega=OMEGA, j=J, delta=DELTA, h=H)
 def vertical_reaction(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float
                       ) -> ArrayLike:
     """Vertical ground reaction R_z at S (units of Mg), (1.6) with θ'' eliminated by (1.2):
@@ -164,6 +188,8 @@ def vertical_reaction(theta: ArrayLike, omega: ArrayLike, j: float, delta: float
     return as_output(r_z)
 
 
+@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says", theta=THETA,
+                  omega=OMEGA, j=J, delta=DELTA, h=H)
 def horizontal_reaction(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float
                         ) -> ArrayLike:
     """Horizontal ground reaction R_y at S along +Y (units of Mg); not printed in the paper.
@@ -186,6 +212,7 @@ def horizontal_reaction(theta: ArrayLike, omega: ArrayLike, j: float, delta: flo
     return as_output(r_y)
 
 
+@validate.params(j=J, delta=DELTA, h=H)
 @dataclass(frozen=True)
 class SupportLaw:
     """q, R_y and R_z of the servo constraint at one state, for control loops.
@@ -204,6 +231,8 @@ class SupportLaw:
 
     def __post_init__(self) -> None:
         check_jdh(self.j, self.delta, self.h)
+        for name in ("j", "delta", "h"):  # float64 Python floats (the loop's arithmetic)
+            validate.store(self, name, float(getattr(self, name)))
 
     def _phi(self, theta: float) -> tuple[float, float, float]:
         s, c = math.sin(theta), math.cos(theta)
@@ -243,6 +272,9 @@ class SupportLaw:
 # --------------------------------------------------------------------------------------------
 # Parameters and units
 # --------------------------------------------------------------------------------------------
+@validate.params(M=validate.Real(10.0), rho=validate.Real(0.125), J_C=validate.Real(0.15625),
+                 d=validate.Real(0.03125), H=validate.Real(0.1875), g=validate.Real(9.81),
+                 leg_mass=validate.Optional(validate.Real(0.01)), mu=validate.Real(10.0))
 @dataclass(frozen=True)
 class BipedParams:
     """Physical parameters of the biped standing on one leg (SI). One source of truth for the
@@ -275,8 +307,8 @@ class BipedParams:
             value = getattr(self, f.name)
             if f.name == "leg_mass" and value is None:
                 continue
-            validate.real(f"BipedParams.{f.name}", value, physical=True,  # finite real, SI magnitude
-                          divisor=f.name in ("M", "rho", "H", "g"))
+            validate.store(self, f.name, validate.real(  # finite real, SI magnitude, kept as float64
+                f"BipedParams.{f.name}", value, physical=True, divisor=f.name in ("M", "rho", "H", "g")))
         rules = {"M": ("body mass", "> 0"), "rho": ("hip-to-centre-of-mass distance", "> 0"),
                  "J_C": ("central moment of inertia", ">= 0"), "d": ("support shift", ">= 0"),
                  "H": ("hip height", "> 0"), "g": ("gravity", "> 0"),
@@ -335,10 +367,19 @@ class NondimValues:
     R: ArrayLike | None = None
 
 
+def _example_biped() -> BipedParams:
+    return BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875, mu=10.0)
+
+
+BIPED = validate.Instance(BipedParams, _example_biped)
+_ANY = validate.Optional(validate.Reals(finite=False), 1.0)  # a trajectory's NaN entries convert to NaN
+
+
 def _scaled(x: ArrayLike | None, factor: float) -> ArrayLike | None:
     return None if x is None else as_output(np.asarray(x, dtype=float) * factor)
 
 
+@validate.declare("NaN entries convert to NaN", params=BIPED, tau=_ANY, omega=_ANY, q=_ANY, R=_ANY)
 def to_si(params: BipedParams, tau: ArrayLike | None = None, omega: ArrayLike | None = None,
           q: ArrayLike | None = None, R: ArrayLike | None = None) -> SIValues:
     """Convert nondimensional τ, θ', q, R of (1.1) to SI t (s), dθ/dt (rad/s), Q (N·m), R_S (N).
@@ -351,6 +392,7 @@ def to_si(params: BipedParams, tau: ArrayLike | None = None, omega: ArrayLike | 
                     Q=_scaled(q, params.M * params.g * params.rho), R_S=_scaled(R, params.M * params.g))
 
 
+@validate.declare("NaN entries convert to NaN", params=BIPED, t=_ANY, omega=_ANY, Q=_ANY, R_S=_ANY)
 def to_nondimensional(params: BipedParams, t: ArrayLike | None = None, omega: ArrayLike | None = None,
                       Q: ArrayLike | None = None, R_S: ArrayLike | None = None) -> NondimValues:
     """Inverse of :func:`to_si`: τ = t/T, θ' = T·dθ/dt, q = Q/(Mgρ), R = R_S/(Mg)."""

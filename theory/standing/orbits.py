@@ -18,7 +18,17 @@ from scipy.optimize import brentq
 
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, LiftOffAtStartError, SimulationDivergedError
-from legval.theory.standing.law import ArrayLike, BipedParams, Phi, check_jdh, to_si, vertical_reaction
+from legval.theory.standing.law import (
+    DELTA,
+    ArrayLike,
+    BipedParams,
+    H,
+    J,
+    Phi,
+    check_jdh,
+    to_si,
+    vertical_reaction,
+)
 from legval.theory.standing.portraits import (
     critical_points,
     lower_equilibrium_stable,
@@ -105,6 +115,8 @@ def _check_tau_max(tau_max: object) -> None:
     validate.real("tau_max", tau_max, lo=0.0, lo_open=True, hi=TAU_MAX_LIMIT)
 
 
+@validate.declare(theta0=validate.Checked(-2.8), omega0=validate.Checked(0.0), j=validate.Checked(1.5),
+                  delta=validate.Checked(0.3), h=validate.Checked(0.8))
 def check_start(theta0: float, omega0: float, j: float, delta: float, h: float) -> float:
     """Validate the initial state (§4); return Φ(θ0)."""
     for name, v in (("theta0", theta0), ("omega0", omega0)):
@@ -122,6 +134,8 @@ def check_start(theta0: float, omega0: float, j: float, delta: float, h: float) 
     return phi0
 
 
+@validate.declare(j=J, delta=DELTA, h=H, theta0=validate.Real(-2.8), omega0=validate.Real(0.0),
+                  tau_max=validate.Real(5.0), rtol=validate.Tolerance(1e-10), max_step=validate.Real(0.05))
 def liftoff(j: float, delta: float, h: float, theta0: float, omega0: float, tau_max: float = 100.0,
             *, rtol: float = 1e-10, max_step: float = 0.05) -> LiftoffResult:
     """Integrate (1.2) from (θ0, θ'0) with the support fixed at +δ until R_z = 0 or Φ = 0.
@@ -289,6 +303,7 @@ def _require_stable_lower(j: float, delta: float, h: float) -> float:
     return float(stationary_points(j, delta)[0])
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def period_lower_linear(j: float, delta: float, h: float) -> float:
     """Small-oscillation period about θ°₁ from (2.3): T = 2π√(Φ(θ°₁)/(j√(1 − δ²))) (τ units).
 
@@ -302,6 +317,7 @@ def period_lower_linear(j: float, delta: float, h: float) -> float:
     return 2 * math.pi * math.sqrt(float(Phi(th1, j, delta, h)) / (j * math.sqrt(1 - delta**2)))
 
 
+@validate.declare(j=J, delta=DELTA, h=H, amplitude=validate.Real(0.3))
 def period_lower(j: float, delta: float, h: float, amplitude: float) -> float:
     """Exact period (τ units) of the oscillation about the stable lower equilibrium θ°₁ whose
     turning point on the smaller-θ side is θa = θ°₁ − amplitude.
@@ -427,6 +443,8 @@ def _hermite(y0, f0, y1, f1, u, step):
             + (-2 * u3 + 3 * u2) * y1 + (u3 - u2) * step * f1)
 
 
+@validate.declare(j=J, delta=DELTA, h=H, theta0=validate.Reals(np.array([-2.8, -2.9])),
+                  omega0=validate.Reals(0.0), tau_max=validate.Real(5.0), step=validate.Real(0.01))
 def liftoff_many(j: float, delta: float, h: float, theta0: ArrayLike, omega0: ArrayLike,
                  tau_max: float = 100.0, *, step: float = 0.01) -> LiftoffBatch:
     """:func:`liftoff` for many initial states at once (vectorized numpy; for sweeps).
@@ -454,6 +472,14 @@ def liftoff_many(j: float, delta: float, h: float, theta0: ArrayLike, omega0: Ar
     _check_tau_max(tau_max)
     if not (validate.is_real(step) and 0 < step <= 0.1):
         raise InvalidParameterError(f"step must satisfy 0 < step <= 0.1; got {step!r}")
+    try:
+        size = np.broadcast_shapes(np.shape(theta0), np.shape(omega0))
+    except ValueError:
+        raise InvalidParameterError(f"theta0 and omega0 must broadcast together; got shapes "
+                                    f"{np.shape(theta0)} and {np.shape(omega0)}") from None
+    if math.prod(size) > validate.MAX_POINTS:
+        raise InvalidParameterError(f"theta0 and omega0 broadcast to {math.prod(size):.3g} states; at most "
+                                    f"{validate.MAX_POINTS:.0e} are integrated together")
     th0, om0 = (np.ravel(a).astype(float) for a in np.broadcast_arrays(theta0, omega0))
     if not (np.all(np.isfinite(th0)) and np.all(np.isfinite(om0))):
         raise InvalidParameterError("theta0 and omega0 must be finite")

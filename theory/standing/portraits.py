@@ -16,10 +16,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from legval.theory import validate
 from legval.theory.standing.law import (
+    BIPED,
+    DELTA,
+    OMEGA,
+    THETA,
     ArrayLike,
     BipedParams,
     F_potential,
+    H,
+    J,
     as_output,
     check_jdh,
     vertical_reaction,
@@ -29,6 +36,7 @@ from legval.theory.standing.law import (
 # --------------------------------------------------------------------------------------------
 # Stationary and critical points, stability (§2)
 # --------------------------------------------------------------------------------------------
+@validate.declare(j=J, delta=DELTA)
 def stationary_points(j: float, delta: float) -> np.ndarray:
     """Stationary solutions (2.2) of (1.2): sin θ° = −δ, cos θ°₁,₂ = ∓√(1 − δ²).
 
@@ -50,6 +58,7 @@ def stationary_points(j: float, delta: float) -> np.ndarray:
     return np.array([-math.pi + a, -a])
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def critical_points(j: float, delta: float, h: float) -> np.ndarray:
     """Critical angles (2.1), the roots of Φ(θ*) = 0 where the servo constraint breaks:
 
@@ -73,6 +82,7 @@ def critical_points(j: float, delta: float, h: float) -> np.ndarray:
     return np.array([th1, th2])
 
 
+@validate.declare(j=J, delta=DELTA)
 def stability_bound_h(j: float, delta: float) -> float:
     """h(δ) = (j − δ²)/√(1 − δ²) of (2.6)/(3.7): the lower equilibrium is stable iff h < h(δ).
 
@@ -85,6 +95,7 @@ def stability_bound_h(j: float, delta: float) -> float:
     return (j - delta**2) / math.sqrt(1 - delta**2)
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def lower_equilibrium_stable(j: float, delta: float, h: float) -> bool:
     """Stability (2.4) ⇔ (2.6) of the lower equilibrium θ°₁: Φ(θ°₁) > 0 ⇔ h < (j − δ²)/√(1 − δ²).
 
@@ -95,6 +106,7 @@ def lower_equilibrium_stable(j: float, delta: float, h: float) -> bool:
     return delta < 1 and h < stability_bound_h(j, delta)
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def linear_coefficient(j: float, delta: float, h: float) -> np.ndarray:
     """λ² = j cos θ°/Φ(θ°) of the linearization (2.3) at each stationary point (order of
     :func:`stationary_points`): λ² < 0 is a centre (stable), λ² > 0 a saddle; ±inf if Φ(θ°) = 0."""
@@ -104,6 +116,7 @@ def linear_coefficient(j: float, delta: float, h: float) -> np.ndarray:
         return j * np.cos(th) / phi
 
 
+@validate.declare(j=J, h=H)
 def stability_deltas(j: float, h: float) -> np.ndarray:
     """The roots δ₁ < δ₂ in [0, 1) of h = (j − δ²)/√(1 − δ²) (3.7) for a fixed h (Fig. 5).
 
@@ -122,6 +135,7 @@ def stability_deltas(j: float, h: float) -> np.ndarray:
     return np.unique(np.sqrt(u))
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def continuous_passage(j: float, delta: float, h: float) -> bool:
     """Condition (2.8): δ + sin θ*₂ > 0, i.e. a phase curve θ'(c*₂, θ) crosses θ*₂ with finite speed.
 
@@ -140,6 +154,7 @@ def continuous_passage(j: float, delta: float, h: float) -> bool:
     return h**2 * (1 - delta**2) < (j - delta**2) ** 2
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def omega_at_critical(j: float, delta: float, h: float) -> float | None:
     """θ'(c*₂, θ*₂) of (2.7)/(2.9), the finite speed (≥ 0; the curve has both signs) at θ*₂:
 
@@ -155,6 +170,7 @@ def omega_at_critical(j: float, delta: float, h: float) -> float | None:
     return math.sqrt(j * (delta * (r2 - j) - h * w) / (r2 * w))
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def c_star(j: float, delta: float, h: float) -> float | None:
     """c*₂: the first-integral constant (1.4) of the curve through θ*₂ with finite speed.
 
@@ -165,6 +181,7 @@ def c_star(j: float, delta: float, h: float) -> float | None:
     return -float(F_potential(critical_points(j, delta, h)[-1], j, delta, h))
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def theta_ddot_at_critical(j: float, delta: float, h: float) -> float | None:
     """θ''(c*₂, θ*₂): the finite acceleration on the continuous curve at θ*₂.
 
@@ -205,6 +222,7 @@ class Portrait(enum.Enum):
         return {"a": "а", "b": "б", "v": "в", "g": "г", "d": "д"}[self.value]
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def classify(j: float, delta: float, h: float) -> Portrait:
     """Portrait type of (j, δ, h) by the surfaces δ = 1, h = (j − δ²)/√(1 − δ²), r = j (§2, Fig. 2).
 
@@ -237,6 +255,7 @@ class KappaType(enum.Enum):
     THREE = "3°"
 
 
+@validate.declare(j=J, h=H)
 def kappa_type(j: float, h: float) -> KappaType:
     """Strip of Fig. 5 / κ-curve variant of Fig. 4 for (j, h) (independent of δ, by (3.4))."""
     check_jdh(j, 0.0, h)
@@ -247,6 +266,7 @@ def kappa_type(j: float, h: float) -> KappaType:
     return KappaType.TWO
 
 
+@validate.declare('±inf at the poles θ_h1, θ_h2', theta=THETA, j=J, delta=DELTA, h=H)
 def kappa_f(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """f(θ) of (3.2) ⇔ (3.4): f = j(cos²θ + h cos θ + j − 1)/(h + j cos θ) (independent of δ).
 
@@ -261,6 +281,7 @@ def kappa_f(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
         return as_output(j * (c**2 + h * c + j - 1) / (h + j * c))
 
 
+@validate.declare('NaN where f(θ) < 0 (no curve), ±inf at the poles', theta=THETA, j=J, delta=DELTA, h=H)
 def kappa(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """The upper branch κ(θ) = +√f(θ) of (3.3) (the lower is −κ); NaN where f(θ) < 0, i.e.
     where the curve does not exist (a plotting-friendly gap). κ(0) = √j (3.5)."""
@@ -269,6 +290,7 @@ def kappa(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
         return as_output(np.where(f >= 0, np.sqrt(np.where(f >= 0, f, 0.0)), np.nan))
 
 
+@validate.declare(j=J, h=H)
 def kappa_poles(j: float, h: float) -> np.ndarray:
     """Poles of f (3.4), h + j cos θ = 0: [θ_h1, θ_h2] with θ_h2 = −arccos(−h/j), θ_h1 = −2π − θ_h2;
     empty when h ≥ j, or j = 1 (where the pole cancels: f = cos θ)."""
@@ -279,6 +301,7 @@ def kappa_poles(j: float, h: float) -> np.ndarray:
     return np.array([-2 * math.pi - th2, th2])
 
 
+@validate.declare(j=J, h=H)
 def kappa_roots(j: float, h: float) -> np.ndarray:
     """Roots of f (3.4) on [−2π, 0]: cos θ = x with x² + hx + j − 1 = 0, |x| ≤ 1.
 
@@ -300,6 +323,7 @@ def kappa_roots(j: float, h: float) -> np.ndarray:
     return np.sort(np.concatenate([-2 * math.pi - right, right]))
 
 
+@validate.declare(theta=THETA, omega=OMEGA, j=J, delta=DELTA, h=H)
 def rz_positive(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> np.ndarray:
     """Mask of the region of bound motion R_z > 0 (§3) on (θ, θ') arrays (broadcast), from (1.8)
     corrected; False on the critical lines Φ = 0. Equivalent to (3.6) off the critical strip and
@@ -324,6 +348,7 @@ class Fig5Region:
         return f"{self.strip.value}{self.sector}"
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def fig5_region(j: float, delta: float, h: float) -> Fig5Region:
     """Label (j, δ, h) with its Fig. 5 strip and sub-region (§3).
 
@@ -343,6 +368,7 @@ def fig5_region(j: float, delta: float, h: float) -> Fig5Region:
     return Fig5Region(strip=strip, portrait=portrait, sector=sector)
 
 
+@validate.declare(j=J, delta=DELTA, h=H)
 def single_connected(j: float, delta: float, h: float) -> bool:
     """Condition of §4 for a connected region R_z > 0 (long unbounded spin possible):
     r < j and, when j < 2, h < 2√(j − 1) (strip 1°, portrait а or б).
@@ -355,6 +381,7 @@ def single_connected(j: float, delta: float, h: float) -> bool:
     return delta**2 + h**2 < j**2 and kappa_type(j, h) is KappaType.ONE
 
 
+@validate.declare(params=BIPED)
 def single_connected_si(params: BipedParams) -> bool:
     """:func:`single_connected` of ``params.nondimensional()`` (the dimensional (4.1))."""
     return single_connected(*params.nondimensional())
