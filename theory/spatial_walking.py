@@ -60,7 +60,7 @@ from scipy.integrate import solve_ivp
 
 from legval.theory import standing, validate, walking
 from legval.theory.errors import InvalidParameterError, UnreachableFootError
-from legval.theory.standing.law import BIPED, DELTA, OMEGA, THETA, H
+from legval.theory.standing.law import DELTA, OMEGA, THETA, H
 
 ArrayLike = float | np.ndarray
 
@@ -70,6 +70,14 @@ _RTOL = 1e-12
 J_TOLERANCE = 1e-12
 #: the most stances :func:`placement_ratio` integrates in one call (one quadrature each, ~10 ms)
 MAX_PLACEMENTS = 10**4
+
+
+def _point_mass_biped() -> standing.BipedParams:
+    return standing.BipedParams(10.0, 0.1, 0.0, 0.05, 0.1)
+
+
+#: a point-mass body (J_C = 0, j = 1), this module's example
+POINT_MASS = validate.Instance(standing.BipedParams, _point_mass_biped)
 
 
 @validate.declare(j=validate.Checked(1.0))
@@ -149,6 +157,7 @@ def friction_needed(theta: ArrayLike, xi: ArrayLike, delta: float, h: float) -> 
     return _out(np.hypot(x, np.sin(th) + delta) / (h + np.cos(th)))
 
 
+@validate.record
 @dataclass(frozen=True)
 class Stance:
     """One stance of the spatial walk on the foot +δ from (θ, θ') = (0, −|ω0|) back to θ = 0.
@@ -185,7 +194,7 @@ class Stance:
         return amp * self.xi_odd, amp * self.xi_odd_dot
 
 
-@validate.declare(delta=DELTA, h=H, omega0=validate.Real(0.3), n=validate.Count(801, lo=3, hi=10**6))
+@validate.declare(delta=DELTA, h=H, omega0=validate.Real(0.1), n=validate.Count(801, lo=3, hi=10**6))
 def stance(delta: float, h: float, omega0: float, n: int = 801) -> Stance:
     """Integrate one stance: (1.2) with j = 1 and (S1) with its two fundamental solutions.
 
@@ -233,7 +242,7 @@ def stance(delta: float, h: float, omega0: float, n: int = 801) -> Stance:
                   xi_odd_dot=xi_dot / vmid)
 
 
-@validate.declare(delta=DELTA, h=H, omega0=validate.Reals(0.3))
+@validate.declare(delta=DELTA, h=H, omega0=validate.Reals(0.1))
 def placement_ratio(delta: float, h: float, omega0: ArrayLike) -> ArrayLike:
     """r(ω0) of (S2) (τ units), vectorized over ``omega0`` (one quadrature each)."""
     w = np.asarray(omega0, float)
@@ -244,12 +253,15 @@ def placement_ratio(delta: float, h: float, omega0: ArrayLike) -> ArrayLike:
     return _out(out)
 
 
-@validate.declare('P21 = 0 gives ±inf or NaN', transfer=validate.Reals(np.eye(2), shape=(2, 2)),
+@validate.declare(transfer=validate.Reals(np.array([[1.0, 0.0], [-0.5, 1.0]]), shape=(2, 2)),
                   entry_speed=validate.Real(0.1), exit_speed=validate.Real(0.1))
 def placement_for_speed(transfer: np.ndarray, entry_speed: float, exit_speed: float) -> float:
     """α (units ρ) ahead of the hip that turns entry speed ξ'_e into exit speed ξ'_x over a stance
     with transfer matrix P: ξ'_x = −P21 α + P22 ξ'_e ⇒ α = (P22 ξ'_e − ξ'_x)/P21; for ξ'_x = ξ'_e
     this is the symmetric placement (S2)."""
+    if transfer[1, 0] == 0:
+        raise InvalidParameterError(f"placement_for_speed needs a transfer matrix with P21 != 0 (the "
+                                    f"placement moves the exit speed); got P = {transfer.tolist()}")
     return float((transfer[1, 1] * entry_speed - exit_speed) / transfer[1, 0])
 
 
@@ -273,6 +285,7 @@ def control_type(delta: float, h: float) -> walking.ControlType:
     return walking.ControlType.ONE if delta <= 1 else walking.ControlType.FOUR
 
 
+@validate.record
 @dataclass(frozen=True)
 class Gait:
     """The periodic spatial gait in SI for a BipedParams with j = 1.
@@ -304,7 +317,7 @@ class Gait:
     stance: Stance
 
 
-@validate.declare(params=BIPED, omega0=validate.Real(0.3), speed=validate.Real(0.05),
+@validate.declare(params=POINT_MASS, omega0=validate.Real(2.0), speed=validate.Real(0.05),
                   leg_length_max=validate.Limit())
 def gait(params: standing.BipedParams, omega0: float, speed: float, leg_length_max: float = math.inf
          ) -> Gait:

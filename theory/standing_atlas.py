@@ -82,6 +82,7 @@ class ContactLoss(enum.Enum):
     NONE = "none"              #: neither before tau_max
 
 
+@validate.record
 @dataclass(frozen=True)
 class SlipResult:
     """First loss of contact with a friction coefficient μ.

@@ -74,6 +74,7 @@ class AsymptoticCase(enum.Enum):
         return 0.5 if self.finite else 0.0
 
 
+@validate.record
 @dataclass(frozen=True)
 class AsymptoticCoefficients:
     """Leading terms (3.20) of f1, f2, n1, n2 of (1.20) near x = ±x* (1/m; arrays like x).
@@ -92,6 +93,7 @@ class AsymptoticCoefficients:
     n2: np.ndarray
 
 
+@validate.record
 @dataclass(frozen=True)
 class AsymptoticOptimum:
     """Leading-order solution of Problem 2.1 (massless leg) as x → ±x* (arrays like x).

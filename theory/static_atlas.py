@@ -78,7 +78,7 @@ def bound_grid(p: LegParams, n: int = DEFAULT_N) -> np.ndarray:
     return np.union1d(x, [0.0]) if abs(p.l1 - p.l2) <= p.h else x
 
 
-@validate.declare(p=LEG, x=X_REPORT, gamma=GAMMA)
+@validate.declare("NaN where Problem 2.1 has no solution", p=LEG, x=X_REPORT, gamma=GAMMA)
 def curve(p: LegParams, x: np.ndarray, gamma: int) -> np.ndarray:
     """F*(x) of (2.22) with NaN where Problem 2.1 has no solution (unreachable, singular) (N)."""
     return max_friction(p, x, gamma, errors="report").F
@@ -97,6 +97,7 @@ def on_bound(p: LegParams, x: np.ndarray, gamma: int, rtol: float = ON_BOUND_RTO
     return ok & (np.abs(np.where(ok, F - b, 0.0)) <= rtol * np.where(ok, b, 1.0))
 
 
+@validate.record
 @dataclass(frozen=True)
 class Interval:
     """A closed interval [lo, hi] of foot positions (m)."""
@@ -179,6 +180,7 @@ def bound_intervals(p: LegParams, gamma: int, n: int = DEFAULT_N,
     return tuple(Interval(float(a), float(b)) for a, b in zip(starts, ends, strict=True))
 
 
+@validate.record
 @dataclass(frozen=True)
 class CharacteristicPoints:
     """Where one curve F*(x) lies on (3.12), in the paper's names (§4.1–§4.4).
@@ -247,6 +249,7 @@ def characteristic_points(p: LegParams, gamma: int, n: int = DEFAULT_N,
                                 forward=fwd[-1] if fwd else None, backward=bwd[0] if bwd else None)
 
 
+@validate.record
 @dataclass(frozen=True)
 class Extrema:
     """Interior local extrema of one curve F*(x) (m, N), each sorted by x."""
@@ -293,7 +296,7 @@ def _check_family_size(members: int, points: int) -> None:
                                     "computed")
 
 
-@validate.declare(p=LEG, l2s=L2S, x=X_REPORT, gamma=GAMMA)
+@validate.declare("NaN where a leg cannot stand at x", p=LEG, l2s=L2S, x=X_REPORT, gamma=GAMMA)
 def family(p: LegParams, l2s: Sequence[float], x: np.ndarray, gamma: int) -> np.ndarray:
     """F*(x, l2) for the links l2 in ``l2s`` (other parameters from p; uniform rods if p's are).
 

@@ -47,6 +47,11 @@ ErrorMode = Literal["raise", "report"]
 _BOX_RTOL = 1e-12
 
 
+@validate.params(l1=validate.Real(0.15), l2=validate.Real(0.17), a1=validate.Real(0.075),
+                 b1=validate.Real(0.0), a2=validate.Real(0.085), b2=validate.Real(0.0),
+                 m1=validate.Real(0.0), m2=validate.Real(0.0), g=validate.Real(9.81),
+                 delta=validate.Real(0.0), mu=validate.Real(0.2), h=validate.Real(0.24),
+                 M1max=validate.Real(43.0), M2max=validate.Real(8.6))
 @dataclass(frozen=True, kw_only=True)
 class LegParams:
     """Parameters of the two-link leg (SI units; angles in rad). One source of truth for theory
@@ -164,6 +169,7 @@ ERRORS = validate.Choice("raise", "report")
 # --------------------------------------------------------------------------------------------
 
 
+@validate.record
 @dataclass(frozen=True)
 class Configuration:
     """Leg configuration for foot positions x (arrays shaped like x).
@@ -208,7 +214,7 @@ def reachable(p: LegParams, x: ArrayLike) -> np.ndarray:
     return (abs(p.l1 - p.l2) <= r) & (r <= p.l1 + p.l2)
 
 
-@validate.declare(x=validate.Checked(0.05))
+@validate.declare("NaN and inf pass through (validate_x flags them)", x=validate.Checked(0.05))
 def foot_positions(x: ArrayLike) -> np.ndarray:
     """``x`` as a float array: real numbers only (no bools, strings or complex), any shape (m)."""
     try:
@@ -325,6 +331,7 @@ def gravity_torques(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> tuple[np.ndar
     return G1, G2
 
 
+@validate.record
 @dataclass(frozen=True)
 class ForceCoefficients:
     """F = f1 M1 + f2 M2 + f0, N = n1 M1 + n2 M2 + n0 (1.20); v_i = μ n_i − f_i (2.5).
@@ -416,6 +423,7 @@ class Regime(enum.Enum):
         return self in (Regime.FRICTION_EDGE_M1, Regime.FRICTION_EDGE_M2)
 
 
+@validate.record
 @dataclass(frozen=True)
 class Optimum:
     """The solution of Problem 2.1 at each foot position (arrays shaped like x).
@@ -482,7 +490,7 @@ def _friction_edge(p: LegParams, k: ForceCoefficients) -> tuple[np.ndarray, ...]
             use_a, ok_a | ok_b)
 
 
-@validate.declare(p=LEG, x=X_REPORT, gamma=GAMMA, errors=ERRORS)
+@validate.declare("NaN on the entries errors=\"report\" flags", p=LEG, x=X_REPORT, gamma=GAMMA, errors=ERRORS)
 def max_friction(p: LegParams, x: ArrayLike, gamma: int,
                  errors: ErrorMode = "raise") -> Optimum:
     """Solve Problem 2.1: the torques in the box (2.1) maximizing F subject to (2.2), (2.3).
@@ -557,7 +565,7 @@ def _assemble(k: ForceCoefficients, M1: np.ndarray, M2: np.ndarray, F: np.ndarra
                    coefficients=k)
 
 
-@validate.declare(p=LEG, x=X_REPORT, gamma=GAMMA, errors=ERRORS)
+@validate.declare("NaN on the entries errors=\"report\" flags", p=LEG, x=X_REPORT, gamma=GAMMA, errors=ERRORS)
 def max_friction_massless(p: LegParams, x: ArrayLike, gamma: int,
                           errors: ErrorMode = "raise") -> Optimum:
     """Closed-form solution (3.15)–(3.17) of Problem 2.1 for the massless leg (G1 = G2 = 0).
@@ -653,7 +661,7 @@ def no_solution_conditions(p: LegParams, x: ArrayLike, gamma: int) -> tuple[np.n
 # --------------------------------------------------------------------------------------------
 
 
-@validate.declare(p=LEG, x=X)
+@validate.declare("+inf on the jamming interval -mu h <= x < 0", p=LEG, x=X)
 def friction_bound(p: LegParams, x: ArrayLike) -> np.ndarray:
     """The upper bound (3.12) of F for the massless leg: M1⁰ μ / |x + μh| where x ≥ 0 or
     x < −μh; +inf on the jamming interval −μh ≤ x < 0, where (3.3)–(3.5) give no finite bound.

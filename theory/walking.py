@@ -74,7 +74,7 @@ def _check(j: float, delta: float, h: float) -> None:
 # --------------------------------------------------------------------------------------------
 # Curves of §5: η (5.2), p and Δ_κ (5.3), θ_p (5.4), δ_p (5.5), θ_v
 # --------------------------------------------------------------------------------------------
-@validate.declare(theta=THETA, j=J, delta=DELTA, h=H)
+@validate.declare("NaN where the bracket of (5.2) is negative", theta=THETA, j=J, delta=DELTA, h=H)
 def eta(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """Upper branch of η(θ) = ±[j(δ + sin θ)/Φ'(θ)]^{1/2} (5.2), where θ'' = 0 by (1.2):
     the phase curves have horizontal tangents there. NaN where the bracket is negative.
@@ -100,7 +100,7 @@ def p_cos(theta: ArrayLike, j: float, h: float) -> ArrayLike:
     return _float(3 * j * c**2 + 2 * h * (2 + j) * c + 3 * h**2 - j * (j - 1))
 
 
-@validate.declare(theta=THETA, j=J, delta=DELTA, h=H)
+@validate.declare("NaN where kappa does not exist", theta=THETA, j=J, delta=DELTA, h=H)
 def delta_kappa(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """Δ_κ = −jθ' p(cos θ) sin θ/(h + j cos θ)² of (5.3) on the upper branch θ' = κ(θ) > 0:
     the derivative of G = f(θ) − θ'² along the field (5.1) on the curve κ (> 0: the orbit enters
@@ -302,7 +302,7 @@ def _orbit_c(j: float, delta: float, h: float, omega0: float, unilateral: bool) 
     return c
 
 
-@validate.declare(j=J, delta=DELTA, h=H, omega0=validate.Real(0.3), unilateral=validate.Flag())
+@validate.declare(j=J, delta=DELTA, h=H, omega0=validate.Real(0.1), unilateral=validate.Flag())
 def amplitude(j: float, delta: float, h: float, omega0: float, *, unilateral: bool = True) -> float:
     """Amplitude |θa| (rad) of the glued oscillation through (0, ω0): F(θa) = −((j + h)ω0)² (1.4).
 
@@ -327,7 +327,7 @@ def omega0_of_amplitude(j: float, delta: float, h: float, amp: float) -> float:
     return math.sqrt(-float(standing.F_potential(-amp, j, delta, h))) / (j + h)
 
 
-@validate.declare(j=J, delta=DELTA, h=H, omega0=validate.Real(0.3), unilateral=validate.Flag())
+@validate.declare(j=J, delta=DELTA, h=H, omega0=validate.Real(0.1), unilateral=validate.Flag())
 def step_time(j: float, delta: float, h: float, omega0: float, *, unilateral: bool = True) -> float:
     """Step time τ_k (τ units): the time on one support between two switches, twice the time
     from θ = 0 to the turning point. Raises: as :func:`period`."""
@@ -335,7 +335,7 @@ def step_time(j: float, delta: float, h: float, omega0: float, *, unilateral: bo
     return 2.0 * _quarter_time(c, j, delta, h)
 
 
-@validate.declare(j=J, delta=DELTA, h=H, omega0=validate.Real(0.3), unilateral=validate.Flag())
+@validate.declare(j=J, delta=DELTA, h=H, omega0=validate.Real(0.1), unilateral=validate.Flag())
 def period(j: float, delta: float, h: float, omega0: float, *, unilateral: bool = True) -> float:
     """Period 2τ_k (τ units) of the glued oscillation through (θ, θ') = (0, ω0) (§5).
 
@@ -368,7 +368,7 @@ def period_of_amplitude(j: float, delta: float, h: float, amp: float, *, unilate
     return period(j, delta, h, omega0_of_amplitude(j, delta, h, amp), unilateral=unilateral)
 
 
-@validate.declare(j=J, delta=DELTA, h=H, theta=validate.Real(-0.1), omega=validate.Real(0.3))
+@validate.declare(j=J, delta=DELTA, h=H, theta=validate.Real(-0.05), omega=validate.Real(0.1))
 def time_to_switch(j: float, delta: float, h: float, theta: float, omega: float) -> float:
     """Time (τ units) from the state (θ, θ') to the next switch θ = 0 along the glued orbit.
 
@@ -452,6 +452,7 @@ def glued_theta_ddot(theta: ArrayLike, omega: ArrayLike, j: float, delta: float,
 # --------------------------------------------------------------------------------------------
 # The boundary of the region of controllability (Fig. 8)
 # --------------------------------------------------------------------------------------------
+@validate.record
 @dataclass(frozen=True, eq=False)
 class Boundary:
     """Boundary of the region of controllability in the glued (θ, θ') plane (Fig. 8, bold lines).

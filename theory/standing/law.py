@@ -345,6 +345,7 @@ class BipedParams:
         return dataclasses.replace(self, **changes)
 
 
+@validate.record
 @dataclass(frozen=True)
 class SIValues:
     """Quantities in SI: time t (s), angular rate ω = dθ/dt (rad/s), hip torque Q (N·m), ground
@@ -356,6 +357,7 @@ class SIValues:
     R_S: ArrayLike | None = None
 
 
+@validate.record
 @dataclass(frozen=True)
 class NondimValues:
     """Quantities in the units (1.1): τ, θ' = dθ/dτ, q = Q/(Mgρ), R = R_S/(Mg); None where not

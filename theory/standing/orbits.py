@@ -54,6 +54,7 @@ class LiftoffReason(enum.Enum):
     TAU_MAX = "tau_max"              #: neither before tau_max
 
 
+@validate.record
 @dataclass(frozen=True)
 class LiftoffResultSI:
     """:class:`LiftoffResult` in SI: t (s), theta (rad), omega = dθ/dt (rad/s)."""
@@ -64,6 +65,7 @@ class LiftoffResultSI:
     reason: LiftoffReason
 
 
+@validate.record
 @dataclass(frozen=True)
 class LiftoffResult:
     """First loss of the unilateral contact or of the servo constraint along (1.2).
@@ -401,6 +403,7 @@ _RZ, _PHI, _BOUNDED, _TAU = range(4)
 _SUBSAMPLES = np.linspace(0.0, 1.0, 5)
 
 
+@validate.record
 @dataclass(frozen=True)
 class LiftoffBatch:
     """Lift-off predictions for N initial states (arrays of shape (N,)).
@@ -443,8 +446,9 @@ def _hermite(y0, f0, y1, f1, u, step):
             + (-2 * u3 + 3 * u2) * y1 + (u3 - u2) * step * f1)
 
 
-@validate.declare(j=J, delta=DELTA, h=H, theta0=validate.Reals(np.array([-2.8, -2.9])),
-                  omega0=validate.Reals(0.0), tau_max=validate.Real(5.0), step=validate.Real(0.01))
+@validate.declare("NaN where the scalar liftoff has None (no event, a bounded orbit)", j=J, delta=DELTA, h=H,
+                  theta0=validate.Reals(np.array([-2.8, -2.9])), omega0=validate.Reals(0.0),
+                  tau_max=validate.Real(5.0), step=validate.Real(0.01))
 def liftoff_many(j: float, delta: float, h: float, theta0: ArrayLike, omega0: ArrayLike,
                  tau_max: float = 100.0, *, step: float = 0.01) -> LiftoffBatch:
     """:func:`liftoff` for many initial states at once (vectorized numpy; for sweeps).

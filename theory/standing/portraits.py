@@ -332,6 +332,7 @@ def rz_positive(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: f
     return np.isfinite(rz) & (rz > 0)
 
 
+@validate.record
 @dataclass(frozen=True)
 class Fig5Region:
     """Where (j, δ, h) lies on Fig. 5: the strip (κ type), the phase-portrait type, and the
