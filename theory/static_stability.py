@@ -60,9 +60,13 @@ import numpy as np
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 from legval.theory.static_force import (
+    ANGLES,
+    GAMMA,
+    LEG,
     ArrayLike,
     Configuration,
     LegParams,
+    X,
     contact_force,
     force_coefficients,
     inverse_kinematics,
@@ -74,6 +78,9 @@ from legval.theory.static_force import (
 # --------------------------------------------------------------------------------------------
 
 
+@validate.params(m1=validate.Real(0.5), com1=validate.Checked((0.075, 0.0)), I1=validate.Real(1e-3),
+                 m2=validate.Real(0.5), com2=validate.Checked((0.085, 0.0)), I2=validate.Real(1e-3),
+                 foot_mass=validate.Real(0.05), foot_inertia=validate.Real(1e-7))
 @dataclass(frozen=True, kw_only=True)
 class LegInertia:
     """The mass distribution of the two-link leg (SI units), independent of the statics' LegParams
@@ -98,15 +105,17 @@ class LegInertia:
     foot_inertia: float = 0.0
 
     def __post_init__(self) -> None:
-        for name in ("m1", "I1", "m2", "I2", "foot_mass", "foot_inertia"):
-            validate.real(f"LegInertia.{name}", getattr(self, name), lo=0.0, physical=True)
+        for name in ("m1", "I1", "m2", "I2", "foot_mass", "foot_inertia"):  # stored as float64
+            validate.store(self, name, validate.real(f"LegInertia.{name}", getattr(self, name), lo=0.0,
+                                                     physical=True))
         for name in ("com1", "com2"):
             v = getattr(self, name)
             if not (isinstance(v, tuple) and len(v) == 2):
                 raise InvalidParameterError(f"LegInertia.{name} must be a tuple (a, b) of two lengths (m); "
                                             f"got {v!r}")
-            for i, c in enumerate(v):
-                validate.real(f"LegInertia.{name}[{i}]", c, physical=True, unit="m")
+            ab = tuple(validate.real(f"LegInertia.{name}[{i}]", c, physical=True, unit="m")
+                       for i, c in enumerate(v))
+            validate.store(self, name, ab)
         if self.m2 + self.foot_mass == 0 and self.I2 + self.foot_inertia == 0:
             raise InvalidParameterError("LegInertia: link 2 (with the foot) must have mass or inertia, else "
                                         "the joint-space inertia matrix is singular; got m2 = foot_mass = 0 "
@@ -117,6 +126,12 @@ class LegInertia:
                                         "and I1 = 0")
 
 
+#: the link masses, moments of inertia and a foot mass (kg, kg·m²)
+MASS = validate.Real(0.5, lo=0.0, physical=True, unit="kg")
+INERTIA_MOMENT = validate.Real(1e-7, lo=0.0, physical=True, unit="kg·m²")
+
+
+@validate.declare(p=LEG, m1=MASS, m2=MASS, foot_mass=MASS, foot_inertia=INERTIA_MOMENT)
 def rod_inertia(p: LegParams, m1: float, m2: float, *, foot_mass: float = 0.0,
                 foot_inertia: float = 0.0) -> LegInertia:
     """The inertia of links that carry masses m1, m2 (kg) at the centres of mass (a_i, b_i) of ``p``,
@@ -126,10 +141,6 @@ def rod_inertia(p: LegParams, m1: float, m2: float, *, foot_mass: float = 0.0,
     The masses are explicit, not ``p.m1``, ``p.m2``: a massless leg of §3 is simulated with links of
     some mass and gravity off, and its dynamics need that mass.
     """
-    if not isinstance(p, LegParams):
-        raise InvalidParameterError(f"p must be a LegParams; got {type(p).__name__}")
-    m1 = validate.real("m1", m1, lo=0.0, physical=True, unit="kg")
-    m2 = validate.real("m2", m2, lo=0.0, physical=True, unit="kg")
     return LegInertia(m1=m1, com1=(p.a1, p.b1), I1=m1 * p.l1**2 / 12, m2=m2, com2=(p.a2, p.b2),
                       I2=m2 * p.l2**2 / 12, foot_mass=foot_mass, foot_inertia=foot_inertia)
 
@@ -165,6 +176,18 @@ def _foot_point(p: LegParams, foot: tuple[ArrayLike, ArrayLike] | None) -> tuple
     return a, b
 
 
+def _example_inertia() -> LegInertia:
+    return rod_inertia(LEG.example, 0.5, 0.5, foot_mass=0.05)
+
+
+INERTIA = validate.Instance(LegInertia, _example_inertia)
+#: the foot point (a, b) in link 2's frame (m), None for P; checked by the functions (_foot_point)
+FOOT = validate.Optional(validate.Checked((0.17, 0.0)))
+#: a round foot's radius (m); checked against the leg by the functions (_foot_radius)
+FOOT_RADIUS = validate.Real(0.003, lo=0.0, physical=True, divisor=True, unit="m")
+
+
+@validate.declare(p=LEG, inertia=INERTIA, q1=ANGLES, q2=ANGLES, foot=FOOT)
 def mass_matrix(p: LegParams, inertia: LegInertia, q1: ArrayLike, q2: ArrayLike,
                 foot: tuple[ArrayLike, ArrayLike] | None = None) -> np.ndarray:
     """The joint-space inertia matrix M(q) of the leg (kg·m²), shape ``broadcast(q1, q2).shape + (2, 2)``.
@@ -174,9 +197,6 @@ def mass_matrix(p: LegParams, inertia: LegInertia, q1: ArrayLike, q2: ArrayLike,
     inertia J2 about O2; link 1 has J1 about O1. With c = l1 (S_a cos q2 − S_b sin q2):
     M = [[J1 + m₂ₜ l1² + 2c + J2, c + J2], [c + J2, J2]].
     """
-    if not isinstance(p, LegParams) or not isinstance(inertia, LegInertia):
-        raise InvalidParameterError(f"p must be a LegParams and inertia a LegInertia; got "
-                                    f"{type(p).__name__}, {type(inertia).__name__}")
     q1, q2 = _joint_angles(q1, q2)
     af, bf = _foot_point(p, foot)
     return _mass_matrix(p, inertia, q2, af, bf)
@@ -196,13 +216,12 @@ def _mass_matrix(p: LegParams, m: LegInertia, q2: np.ndarray, af: np.ndarray, bf
     return M
 
 
+@validate.declare(p=LEG, q1=ANGLES, q2=ANGLES, foot=FOOT)
 def point_jacobian(p: LegParams, q1: ArrayLike, q2: ArrayLike,
                    foot: tuple[ArrayLike, ArrayLike] | None = None) -> np.ndarray:
     """∂(x, y)/∂(q1, q2) of the point of link 2 at ``foot`` = (a, b) in O2x''y'' (default P), in O1xy (m),
     shape ``broadcast(q1, q2).shape + (2, 2)``; rows x, y, columns q1, q2. For P its transpose is the
     matrix of (1.14)."""
-    if not isinstance(p, LegParams):
-        raise InvalidParameterError(f"p must be a LegParams; got {type(p).__name__}")
     q1, q2 = _joint_angles(q1, q2)
     af, bf = _foot_point(p, foot)
     return _jacobian(p, np.sin(q1), np.cos(q1), np.sin(q1 + q2), np.cos(q1 + q2), af, bf)
@@ -219,11 +238,10 @@ def _jacobian(p: LegParams, s1, c1, s12, c12, af, bf) -> np.ndarray:
     return J
 
 
+@validate.declare(p=LEG, q1=ANGLES, q2=ANGLES)
 def gravity_stiffness(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> np.ndarray:
     """∂(G1, G2)/∂(q1, q2) of the gravity torques (1.16), the Hessian of U (1.10) (N·m/rad),
     shape ``broadcast(q1, q2).shape + (2, 2)``; symmetric."""
-    if not isinstance(p, LegParams):
-        raise InvalidParameterError(f"p must be a LegParams; got {type(p).__name__}")
     q1, q2 = _joint_angles(q1, q2)
     return _gravity_stiffness(p, q1, q2)
 
@@ -250,6 +268,7 @@ def _foot_radius(p: LegParams, r: object) -> float:
     return r
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA, foot_radius=FOOT_RADIUS)
 def foot_centre(p: LegParams, x: ArrayLike, gamma: int, foot_radius: float = 0.0
                 ) -> tuple[np.ndarray, np.ndarray]:
     """(a, b) in O2x''y'' of the centre of a round foot of radius ``foot_radius`` (m) built to touch the
@@ -324,6 +343,8 @@ def _check_pressed(p: LegParams, path: _Path) -> None:
             f"{np.broadcast_to(path.config.x, path.N.shape)[bad].ravel()[:5].tolist()} m")
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA, M1=validate.Reals(-20.0, unit="N·m"),
+                  M2=validate.Reals(8.6, unit="N·m"), foot_radius=FOOT_RADIUS)
 def slip_slope(p: LegParams, x: ArrayLike, gamma: int, M1: ArrayLike, M2: ArrayLike,
                foot_radius: float = 0.0) -> np.ndarray:
     """d(F/(μN))/ds at fixed torques (M1, M2): the rate (1/m) at which the ratio of the demanded friction
@@ -362,6 +383,7 @@ class SlipStability(enum.Enum):
     MARGIN = "inside the friction cone: no slip starts"
 
 
+@validate.record
 @dataclass(frozen=True)
 class SlipStabilityResult:
     """The stability of the optimum against slip at each foot position (arrays shaped like x).
@@ -415,6 +437,7 @@ def _at_optimum(p: LegParams, x: ArrayLike, gamma: int, foot_radius: float
     return res, path
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA, foot_radius=FOOT_RADIUS)
 def slip_stability(p: LegParams, x: ArrayLike, gamma: int, foot_radius: float = 0.0) -> SlipStabilityResult:
     """The slope d(F/(μN))/ds, the friction direction and the verdict at the optimum of Problem 2.1.
 
@@ -433,6 +456,7 @@ def slip_stability(p: LegParams, x: ArrayLike, gamma: int, foot_radius: float = 
 # --------------------------------------------------------------------------------------------
 
 
+@validate.record
 @dataclass(frozen=True)
 class SlipDynamics:
     """The linearized slip of the foot from the optimum (arrays shaped like x).
@@ -460,6 +484,8 @@ class SlipDynamics:
     e_folding: np.ndarray
 
 
+@validate.declare("+inf e-folding times where the optimum does not slip", p=LEG, inertia=INERTIA, x=X,
+                  gamma=GAMMA, foot_radius=FOOT_RADIUS)
 def slip_dynamics(p: LegParams, inertia: LegInertia, x: ArrayLike, gamma: int,
                   foot_radius: float = 0.0) -> SlipDynamics:
     """The growth rate of a slip perturbation at the optimum of Problem 2.1 (see the module's text).
@@ -474,8 +500,6 @@ def slip_dynamics(p: LegParams, inertia: LegInertia, x: ArrayLike, gamma: int,
             (m_eff ≤ 0 where the verdict is UNSTABLE: a Painlevé-type case this linearization cannot treat).
         and as :func:`slip_stability`.
     """
-    if not isinstance(inertia, LegInertia):
-        raise InvalidParameterError(f"inertia must be a LegInertia; got {type(inertia).__name__}")
     res, path = _at_optimum(p, x, gamma, foot_radius)
     c = path.config
     Mq = _mass_matrix(p, inertia, c.q2, *path.centre)
@@ -496,14 +520,13 @@ def slip_dynamics(p: LegParams, inertia: LegInertia, x: ArrayLike, gamma: int,
                         e_folding=efold)
 
 
+@validate.declare(p=LEG, inertia=INERTIA, x=X, gamma=GAMMA, foot_radius=FOOT_RADIUS)
 def effective_mass(p: LegParams, inertia: LegInertia, x: ArrayLike, gamma: int,
                    foot_radius: float = 0.0) -> np.ndarray:
     """The leg's mass along the plane with the foot kept on it (kg), shaped like x: tᵀ M(q) t for the
     slip path t = dq/ds (J t = e_x), which for a point foot is Λ_xx = 1/(mobility_xx − mobility_xy²/
     mobility_yy) of the foot's operational-space inertia Λ = (J M⁻¹ Jᵀ)⁻¹ — the kinetic energy of the
     constrained 1-DOF leg is ½ m ṡ². For a round foot it is that of the centre's path."""
-    if not isinstance(inertia, LegInertia):
-        raise InvalidParameterError(f"inertia must be a LegInertia; got {type(inertia).__name__}")
     c = inverse_kinematics(p, x, gamma)
     af, bf = _centre(p, c, _foot_radius(p, foot_radius))
     J = _jacobian(p, c.s1, c.c1, c.s12, c.c12, af, bf)
