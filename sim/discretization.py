@@ -25,8 +25,9 @@ import math
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from legval.theory import standing
+from legval.theory import standing, validate
 from legval.theory.errors import InvalidParameterError, SimulationDivergedError
+from legval.theory.standing.law import BIPED
 
 #: how many times :func:`resolved_timestep` shrinks the step before it gives up
 MAX_SHRINKS = 6
@@ -42,23 +43,14 @@ MAX_STEPS = 20_000_000
 MEMO_SIZE = 16
 
 
-def _finite(value: object) -> bool:
-    return (not isinstance(value, bool) and isinstance(value, (int, float, np.floating))
-            and math.isfinite(value))
+#: the declared kinds of this module's arguments (checked once at entry, legval.theory.validate)
+START = validate.Real(0.3, unit="rad")
+RATE = validate.Real(0.0, unit="rad/s")
+POSITIVE = dict(lo=0.0, lo_open=True, unit="s")
 
 
-def _check_positive(**values: float) -> None:
-    for name, value in values.items():
-        if not (_finite(value) and value > 0):
-            raise InvalidParameterError(f"{name} must be a finite number > 0; got {value!r}")
-
-
-def _check_start(theta0: float, omega0: float) -> None:
-    for name, value in (("theta0", theta0), ("omega0", omega0)):
-        if not _finite(value):
-            raise InvalidParameterError(f"{name} must be a finite number; got {value!r}")
-
-
+@validate.declare(params=BIPED, theta0=START, omega0=RATE, t=validate.Reals(np.array([0.0, 0.01]), ndim=1,
+                                                                         min_size=1, unit="s"))
 def ode_trajectory(params: standing.BipedParams, theta0: float, omega0: float, t: np.ndarray
                    ) -> tuple[np.ndarray, np.ndarray]:
     """θ(t) and dθ/dt(t) (rad, rad/s) of the equation of motion (1.2) at the times ``t`` (s).
@@ -75,9 +67,7 @@ def ode_trajectory(params: standing.BipedParams, theta0: float, omega0: float, t
         InvalidParameterError: a non-finite start, or ``t`` empty, not starting at 0 or decreasing.
         SimulationDivergedError: the integration fails (the orbit runs into Φ = 0 (2.1)).
     """
-    _check_start(theta0, omega0)
-    t = np.asarray(t, float)
-    if t.ndim != 1 or t.size == 0 or t[0] != 0.0 or np.any(np.diff(t) < 0):
+    if t[0] != 0.0 or np.any(np.diff(t) < 0):
         raise InvalidParameterError("t must be a non-empty 1-d array of increasing times starting at 0 s")
     j, delta, h = params.nondimensional()
     tau = np.asarray(standing.to_nondimensional(params, t=t).tau)
@@ -100,6 +90,8 @@ def ode_trajectory(params: standing.BipedParams, theta0: float, omega0: float, t
     return sol.y[0], omega
 
 
+@validate.declare(params=BIPED, theta0=START, omega0=RATE, dt=validate.Real(1e-3, **POSITIVE),
+                  n=validate.Count(10, lo=0, hi=MAX_STEPS, what="number of steps"))
 def euler_trajectory(params: standing.BipedParams, theta0: float, omega0: float, dt: float, n: int
                      ) -> tuple[np.ndarray, np.ndarray]:
     """(1.2) stepped as MuJoCo steps the servo-constrained biped (semi-implicit Euler).
@@ -118,11 +110,7 @@ def euler_trajectory(params: standing.BipedParams, theta0: float, omega0: float,
         InvalidParameterError: a bad argument, or the steps cross Φ = 0 ((2.1): the servo
             constraint cannot be kept there; MuJoCo's run would diverge too).
     """
-    _check_start(theta0, omega0)
-    _check_positive(dt=dt)
-    if isinstance(n, bool) or not (isinstance(n, (int, np.integer)) and 0 <= n <= MAX_STEPS):
-        raise InvalidParameterError(f"n (number of steps) must be an integer in [0, {MAX_STEPS}]; got {n!r}")
-    theta, omega = _euler(params, float(theta0), float(omega0), float(dt), int(n))
+    theta, omega = _euler(params, theta0, omega0, dt, n)
     return theta.copy(), omega.copy()
 
 
@@ -151,6 +139,8 @@ def _euler(params: standing.BipedParams, theta0: float, omega0: float, dt: float
         "(a critical angle (2.1)), where the servo constraint cannot be kept")
 
 
+@validate.declare(params=BIPED, theta0=START, omega0=RATE, duration=validate.Real(0.01, **POSITIVE),
+                  dt=validate.Real(1e-3, **POSITIVE))
 def step_error(params: standing.BipedParams, theta0: float, omega0: float, duration: float, dt: float
                ) -> float:
     """max |θ_Euler − θ_(1.2)| over ``duration`` (rad): the θ error MuJoCo's step ``dt`` adds.
@@ -165,13 +155,11 @@ def step_error(params: standing.BipedParams, theta0: float, omega0: float, durat
         The largest θ deviation (rad) of :func:`euler_trajectory` from :func:`ode_trajectory`
         at the step times.
     """
-    _check_start(theta0, omega0)
-    _check_positive(duration=duration, dt=dt)
     n = int(round(duration / dt))
     if n > MAX_STEPS:
         raise InvalidParameterError(
             f"duration/dt = {duration!r}/{dt!r} asks for {n} steps, more than MAX_STEPS = {MAX_STEPS}")
-    return _step_error(params, float(theta0), float(omega0), float(dt), n)
+    return _step_error(params, theta0, omega0, dt, n)
 
 
 @functools.lru_cache(maxsize=MEMO_SIZE)
@@ -182,6 +170,9 @@ def _step_error(params: standing.BipedParams, theta0: float, omega0: float, dt: 
     return float(np.max(np.abs(theta - exact)))
 
 
+@validate.declare(params=BIPED, theta0=START, omega0=RATE, duration=validate.Real(0.01, **POSITIVE),
+                  tolerance=validate.Real(1e-3, lo=0.0, lo_open=True, unit="rad"),
+                  dt_max=validate.Real(1e-4, **POSITIVE))
 def resolved_timestep(params: standing.BipedParams, theta0: float, omega0: float, duration: float,
                       tolerance: float, dt_max: float = 1e-4) -> float:
     """The largest step ≤ ``dt_max`` whose predicted θ error over ``duration`` is ≤ ``tolerance``.
@@ -204,8 +195,7 @@ def resolved_timestep(params: standing.BipedParams, theta0: float, omega0: float
             scalings at most) meets the tolerance (a start that runs into Φ = 0, or a tolerance far
             below what the orbit allows).
     """
-    _check_positive(duration=duration, tolerance=tolerance, dt_max=dt_max)
-    dt = float(dt_max)
+    dt = dt_max
     first = err = step_error(params, theta0, omega0, duration, dt)
     for _ in range(MAX_SHRINKS):
         if err <= tolerance:
