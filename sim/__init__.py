@@ -21,3 +21,9 @@ def use_headless_gl() -> str:
 
 
 use_headless_gl()
+
+
+#: why the step-loop building blocks (functions of a MuJoCo model and data) are not checked at entry
+#: (``legval.theory.validate.internal``): legval builds their arguments, and a check per call would
+#: cost more than the step
+MUJOCO_STATE = "a MuJoCo model/data/scene that legval built (a step-loop building block; its callers check)"

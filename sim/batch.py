@@ -36,6 +36,7 @@ from legval.models.contact import ContactSettings
 from legval.models.leg import StaticPose, build, resolve_settings, set_penetration, static_pose
 from legval.sim.static import (
     HOLD_TIME,
+    MAX_STATIC_STEPS,
     SETTLE_TIME,
     STICK_DISPLACEMENT,
     STICK_SPEED,
@@ -108,6 +109,8 @@ def _model_for(cache: dict, case: StaticCase, s: ContactSettings,
     return model, scratch
 
 
+@validate.declare(case=validate.Instance(StaticCase), settings=validate.Instance(ContactSettings),
+                  cache=validate.Instance(dict))
 def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepared:
     """Validate a case, build (or copy) its model and pre-load its contact
     (:func:`legval.sim.static.preload`)."""
@@ -166,6 +169,9 @@ def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, 
                      hold_time=n_hold * dt)
 
 
+@validate.declare(prepared=validate.Unchecked("the cases of prepare()"),
+                  nstep=validate.Count(10, hi=MAX_STATIC_STEPS, what="steps"),
+                  nthread=validate.Count(2, hi=1024, what="threads"))
 def rollout_cases(prepared: Sequence[_Prepared], nstep: int, nthread: int = 2) -> np.ndarray:
     """One ``Rollout.rollout`` over the prepared cases: states (ncase, nstep, nstate)."""
     models = [p.model for p in prepared]
@@ -194,6 +200,7 @@ def _check_rollout_memory(n_cases: int, duration: float, s: ContactSettings) -> 
             f"i.e. <= {cap * s.timestep:.6g} s")
 
 
+@validate.self_checked
 def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSettings | str = "chosen",
                           settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME, nthread: int = 2,
                           errors: str = "raise") -> list[StaticRun | LegvalError]:

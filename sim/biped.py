@@ -29,6 +29,7 @@ from scipy.optimize import brentq
 from legval.controllers.servo import ServoGains, StandingServo, mirror_sign, predicted_support
 from legval.models.biped import FOOT_RADIUS, build, leg_joint_state, nominal_leg_length, qpos_index
 from legval.models.contact import ContactSettings
+from legval.sim import MUJOCO_STATE
 from legval.sim.provenance import provenance
 from legval.theory import standing, validate
 from legval.theory.errors import (
@@ -37,6 +38,7 @@ from legval.theory.errors import (
     ModelError,
     SimulationDivergedError,
 )
+from legval.theory.standing.law import BIPED
 
 #: relative margin for slip onset: |F_t| >= (1 - SLIP_MARGIN)·mu·N. MuJoCo's elliptic-cone solve
 #: saturates at mu·N to ~1e-6 relative, so 1e-4 separates "at the cone" from "inside" robustly.
@@ -50,6 +52,7 @@ SLIP_MARGIN = 1e-4
 LOOP_RUNNER = "loop"
 
 
+@validate.internal(MUJOCO_STATE)
 def foot_forces(model: mujoco.MjModel, data: mujoco.MjData, geoms: tuple[int, ...]) -> np.ndarray:
     """Ground force on each of ``geoms`` in world coordinates (N), shape (len(geoms), 3); zero
     without contact. One pass over the contacts; the one place contact forces are converted.
@@ -62,6 +65,7 @@ def foot_forces(model: mujoco.MjModel, data: mujoco.MjData, geoms: tuple[int, ..
     return np.array(foot_force_lists(model, data, geoms)).reshape(len(geoms), 3)
 
 
+@validate.internal(MUJOCO_STATE)
 def foot_force_lists(model: mujoco.MjModel, data: mujoco.MjData, geoms: tuple[int, ...]
                      ) -> list[list[float]]:
     """:func:`foot_forces` as one list of three floats (N) per geom (for per-step loops)."""
@@ -92,6 +96,7 @@ def foot_force_lists(model: mujoco.MjModel, data: mujoco.MjData, geoms: tuple[in
     return out
 
 
+@validate.internal(MUJOCO_STATE)
 def support_force(model: mujoco.MjModel, data: mujoco.MjData, foot_geom: int) -> tuple[float, float]:
     """Ground force on the foot geom in the paper's frame N(Y, Z) (N); (0, 0) without contact
     (:func:`foot_forces`)."""
@@ -131,6 +136,8 @@ class Trajectory:
     separated: bool
 
 
+@validate.declare(t=validate.Reals(np.array([0.0, 1.0]), ndim=1, unit="s"),
+                  y=validate.Reals(np.array([1.0, -1.0]), finite=False, ndim=1))
 def crossing_time(t: np.ndarray, y: np.ndarray) -> float | None:
     """First time where y (positive at first) reaches <= 0, linearly interpolated."""
     idx = np.flatnonzero(y <= 0.0)
@@ -147,6 +154,7 @@ def crossing_time(t: np.ndarray, y: np.ndarray) -> float | None:
 BYTES_PER_STEP = 512
 
 
+@validate.self_checked
 def check_start(params: standing.BipedParams, theta0: float, omega0: float) -> float:
     """R_z(0) of the start; raises LiftOffAtStartError when the servo constraint cannot hold.
 
@@ -172,6 +180,7 @@ def check_start(params: standing.BipedParams, theta0: float, omega0: float) -> f
     return float(r_z)
 
 
+@validate.internal(MUJOCO_STATE)
 def set_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, theta0: float,
              omega0: float, support: int, penetration: float, swing_phi: float, swing_s: float) -> None:
     """Put the biped at (θ0, dθ/dt = ω0) with O = (0, H) at rest and the support foot pressed in.
@@ -202,6 +211,7 @@ def set_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedP
     mujoco.mj_forward(model, data)
 
 
+@validate.internal(MUJOCO_STATE)
 def foot_normal_acc(model: mujoco.MjModel, data: mujoco.MjData, controller: Any, support: int) -> float:
     """Vertical acceleration (m/s²) of the support foot's centre under the controller's first control.
 
@@ -225,6 +235,7 @@ def foot_normal_acc(model: mujoco.MjModel, data: mujoco.MjData, controller: Any,
 PRELOAD_SPAN = 0.2
 
 
+@validate.internal(MUJOCO_STATE)
 def preload_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, theta0: float,
                  omega0: float, controller: Any, servo: StandingServo, solve: bool = True) -> float:
     """:func:`set_pose` with the support foot's penetration solved (brentq) so that the foot
@@ -264,6 +275,7 @@ def preload_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.Bi
     return float(pen)
 
 
+@validate.internal(MUJOCO_STATE)
 def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, theta0: float,
                   omega0: float, servo: StandingServo, solve: bool = True) -> float:
     """The standing start: :func:`preload_pose` on the servo's support leg, the swing leg at the
@@ -271,6 +283,7 @@ def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.B
     return preload_pose(model, data, params, theta0, omega0, servo, servo, solve=solve)
 
 
+@validate.internal(MUJOCO_STATE)
 def check_finite(model: mujoco.MjModel, data: mujoco.MjData) -> None:
     """Raise SimulationDivergedError on NaN/Inf in qpos/qvel or any MuJoCo warning counted so far."""
     DivergenceCheck(model, data)()
@@ -304,6 +317,7 @@ class DivergenceCheck:
             f"qpos finite={bool(np.all(np.isfinite(qpos)))}): check the timestep and contact settings")
 
 
+@validate.internal(MUJOCO_STATE)
 def run(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo, duration: float,
         stop_after_liftoff: float = 2e-3) -> Trajectory:
     """Step the servo-controlled biped from its current state for ``duration`` seconds.
@@ -401,6 +415,7 @@ class StandingResult:
     provenance: dict[str, Any]
 
 
+@validate.self_checked
 def simulate_standing(params: standing.BipedParams, theta0: float, omega0: float, duration: float, *,
                       contact: ContactSettings | None = None, gains: ServoGains | None = None,
                       stop_after_liftoff: float = 2e-3, preload: bool = True,
@@ -470,6 +485,8 @@ def simulate_standing(params: standing.BipedParams, theta0: float, omega0: float
 # --------------------------------------------------------------------------------------------
 # Theory references along a run (SI in, SI out; conversions through theory.standing)
 # --------------------------------------------------------------------------------------------
+@validate.declare(params=BIPED, theta=validate.Reals(np.array([0.1]), finite=False, unit="rad"),
+                  omega=validate.Reals(np.array([0.0]), finite=False, unit="rad/s"))
 def predicted_forces(params: standing.BipedParams, theta: np.ndarray, omega: np.ndarray
                      ) -> tuple[np.ndarray, np.ndarray]:
     """(R_z, R_y) of the massless-leg theory (units Mg) at measured θ (rad), dθ/dt (rad/s)."""
@@ -479,6 +496,7 @@ def predicted_forces(params: standing.BipedParams, theta: np.ndarray, omega: np.
             np.asarray(standing.horizontal_reaction(theta, w, j, delta, h)))
 
 
+@validate.declare(params=BIPED)
 def lower_equilibrium(params: standing.BipedParams) -> float:
     """θ₁° of (2.2), the lower stationary point (:func:`legval.theory.standing.stationary_points`), in
     [−π, −π/2] (rad); raises InvalidParameterError when δ ≥ 1 (no isolated lower equilibrium)."""

@@ -76,6 +76,7 @@ def _response(model: mujoco.MjModel, data: mujoco.MjData, sup: np.ndarray,
     return a0, R
 
 
+@validate.self_checked
 def start_batch(model: mujoco.MjModel, params: standing.BipedParams, theta0: Sequence[float],
                 omega0: Sequence[float], servo: StandingServo) -> list[mujoco.MjData]:
     """K MjData at the pre-loaded starts of :func:`legval.sim.biped.initial_state`."""
@@ -94,6 +95,7 @@ def start_batch(model: mujoco.MjModel, params: standing.BipedParams, theta0: Seq
     return datas
 
 
+@validate.self_checked
 def run_batch(model: mujoco.MjModel, datas: Sequence[mujoco.MjData], ctrl: BatchServo, duration: float,
               response_every: int = 100, stop_after_liftoff: float = 2e-3) -> BatchTrajectory:
     """Step K robots for ``duration`` s under the batched servo (see the module docstring).

@@ -76,6 +76,10 @@ from legval.theory.errors import InvalidParameterError, ModelError, SimulationDi
 from legval.theory.static_force import LegParams, check_gamma, contact_force
 
 Policy = Callable[[dm_env.TimeStep], np.ndarray]
+#: an action spec of this module's form (the static leg's torques), the declared example of check_action
+ACTION_SPEC = specs.BoundedArray((2,), float, -np.ones(2), np.ones(2), name="M1,M2 (N m)")
+#: an environment built by this module (or any dm_control environment)
+ENV = validate.Instance(control.Environment)
 
 
 class Physics(dm_mujoco.Physics):
@@ -106,6 +110,8 @@ class Physics(dm_mujoco.Physics):
             raise SimulationDivergedError(f"envs: MuJoCo diverged at t = {d.time:.6g} s: {exc}") from exc
 
 
+@validate.declare(action=validate.Checked(),
+                  spec=validate.Unchecked("the action spec of a legval environment", ACTION_SPEC))
 def check_action(action: Any, spec: specs.BoundedArray) -> np.ndarray:
     """``action`` as a float array, after checking it against ``spec``: its shape, finite real
     entries, each within [minimum, maximum] exactly (no clipping: an action outside the spec is
@@ -141,6 +147,7 @@ def _release(version: str) -> tuple[int, ...]:
     return tuple(int(p) for p in version.split(".")[:3] if p.isdigit())
 
 
+@validate.declare(mujoco_version=validate.Text("3.3.7"), dm_control_version=validate.Text("1.0.34"))
 def check_dm_control(mujoco_version: str, dm_control_version: str) -> None:
     """Raise :class:`~legval.theory.errors.ModelError` when ``dm_control_version`` predates the
     dm-control made for ``mujoco_version`` (:data:`DM_CONTROL_FOR_MUJOCO`; a MuJoCo release it does not
@@ -204,6 +211,7 @@ class Episode:
     time: np.ndarray  # s, of each observation
 
 
+@validate.declare(env=ENV, policy=validate.Instance(Callable))
 def run_episode(env: control.Environment, policy: Policy) -> Episode:
     """Run one episode of ``env`` under ``policy(time_step) -> action``; return its record."""
     ts = env.reset()
@@ -314,6 +322,7 @@ class StaticLegTask(control.Task):
         return float(self._force[0]) if held else 0.0
 
 
+@validate.self_checked
 def static_leg(params: LegParams, x: float, gamma: int, *, time_limit: float = 1.5,
                preload_torques: tuple[float, float] | None = None,
                settings: Any = "chosen") -> control.Environment:
@@ -337,6 +346,7 @@ def static_leg(params: LegParams, x: float, gamma: int, *, time_limit: float = 1
     return control.Environment(physics, task, time_limit=limit, n_sub_steps=1)
 
 
+@validate.declare(env=ENV)
 def leg_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: the constant optimal torques of Problem 2.1 as every static run takes them
     (:func:`legval.sim.static.held_optimum`: M1*, M2*, on a friction edge moved 1e-10 inside the cone, where
@@ -429,6 +439,7 @@ class StandingTask(control.Task):
         return 0.0 if not self._forces[0, 1] > 0 else None  # lift-off ends the episode
 
 
+@validate.self_checked
 def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1.0, gains: Any = None,
              contact: Any = None) -> control.Environment:
     """The biped standing on one leg as a ``dm_control.rl.control.Environment``.
@@ -450,6 +461,7 @@ def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1
     return control.Environment(physics, task, time_limit=limit, n_sub_steps=1)
 
 
+@validate.declare(env=ENV)
 def standing_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: the servo constraint (1.7) feedforward with hip-point
     stabilization (``legval.controllers.servo.StandingServo``), evaluated on the env's MuJoCo state."""
@@ -529,6 +541,7 @@ class WalkingTask(StandingTask):
         return 0.0 if fell else None
 
 
+@validate.self_checked
 def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any = None, contact: Any = None,
             lead: float = 0.1, retract: float = 0.03) -> control.Environment:
     """The biped walking in place as a ``dm_control.rl.control.Environment``.
@@ -549,6 +562,7 @@ def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any =
     return control.Environment(physics, task, time_limit=limit, n_sub_steps=1)
 
 
+@validate.declare(env=ENV)
 def walking_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: ``legval.controllers.walking.WalkingController`` (support switching at
     θ = 0, servo (1.7) on the support leg, timed swing leg), on the env's MuJoCo state."""

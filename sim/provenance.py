@@ -16,6 +16,8 @@ from typing import Any
 
 import numpy as np
 
+from legval.theory import validate
+
 _REPO = Path(__file__).resolve().parent.parent
 
 
@@ -62,6 +64,7 @@ def versions() -> dict[str, str]:
     return out
 
 
+@validate.self_checked
 def provenance(parameters: Any = None, **extra: Any) -> dict[str, Any]:
     """A JSON-ready provenance record.
 
@@ -78,6 +81,7 @@ def provenance(parameters: Any = None, **extra: Any) -> dict[str, Any]:
     return rec
 
 
+@validate.internal("any object: numbers, arrays, enums and dataclasses converted, the rest passed on")
 def to_jsonable(obj: Any) -> Any:
     """Recursively convert dataclasses, enums, numpy scalars/arrays, paths to JSON types.
 

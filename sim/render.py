@@ -33,6 +33,8 @@ from pathlib import Path
 import mujoco  # sim/__init__.py, run before this module, has set MUJOCO_GL
 import numpy as np
 
+from legval.sim import MUJOCO_STATE
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 
 __all__ = [
@@ -168,6 +170,7 @@ def _decorate(model: mujoco.MjModel, scene: mujoco.MjvScene, ov: Overlay) -> Non
             g.rgba[:] = ov.highlight_rgba
 
 
+@validate.internal(MUJOCO_STATE)
 def planes_out_of_shadow_map(scene: mujoco.MjvScene) -> int:
     """Leave the scene's planes out of the shadow maps of the next ``mjr_render``; return how many.
 
@@ -201,6 +204,7 @@ def _geom_id(model: mujoco.MjModel, g: int | str) -> int:
     return int(g)
 
 
+@validate.internal("a frame and caption lines legval draws")
 def draw_text(frame: np.ndarray, lines: Sequence[str], top: int = 4) -> np.ndarray:
     """Write text lines (black on white boxes) at the left of ``frame`` from pixel row ``top``."""
     if not lines:
@@ -232,6 +236,7 @@ def _extent_points(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
     return np.concatenate([c - r, c + r]) if len(c) else data.xpos.copy()
 
 
+@validate.internal(MUJOCO_STATE)
 def frame_camera(model: mujoco.MjModel, qpos: np.ndarray | None = None, *, aspect: float = 4 / 3,
                  azimuth: float | None = None, elevation: float = -5.0, margin: float = 1.25,
                  points: np.ndarray | None = None) -> mujoco.MjvCamera:
@@ -276,6 +281,9 @@ def frame_camera(model: mujoco.MjModel, qpos: np.ndarray | None = None, *, aspec
     return cam
 
 
+@validate.declare(t=validate.Reals(np.array([0.0, 0.1]), ndim=1, unit="s"),
+                  fps=validate.Real(30.0, lo=0.0, lo_open=True),
+                  speed=validate.Real(1.0, lo=0.0, lo_open=True))
 def frame_indices(t: np.ndarray, fps: float, speed: float = 1.0) -> np.ndarray:
     """Indices into the sim times ``t`` (s, increasing) of the samples shown at ``fps``.
 
@@ -341,6 +349,7 @@ class _Frames:
         self.renderer.close()
 
 
+@validate.internal(MUJOCO_STATE)
 def render_states(model: mujoco.MjModel, qpos: np.ndarray,
                   overlays: Sequence[Overlay | None] | Callable[[int, mujoco.MjData], Overlay | None]
                   | None = None, *, width: int = 320, height: int = 240,
@@ -459,22 +468,29 @@ class VideoRecorder:
         return write_video(path, np.stack(self.frames), self.fps)
 
 
+@validate.self_checked
 def write_video(path: str | os.PathLike, frames: np.ndarray, fps: float) -> Path:
     """Write (T, H, W, 3) uint8 frames to ``path`` (MP4, H.264) with imageio-ffmpeg's ffmpeg."""
     import mediapy
 
-    frames = np.asarray(frames)
-    if frames.ndim != 4 or frames.shape[-1] != 3 or len(frames) == 0:
-        raise InvalidParameterError(f"write_video: frames must be (T>0, H, W, 3); got {frames.shape}")
+    path = validate.writable_file("write_video: path", path)
+    try:
+        frames = np.asarray(frames)
+    except (TypeError, ValueError):
+        raise InvalidParameterError(f"write_video: frames must be a (T>0, H, W, 3) array; got "
+                                    f"{validate.typed(frames)}") from None
+    if frames.dtype.kind not in "iuf" or frames.ndim != 4 or frames.shape[-1] != 3 or len(frames) == 0:
+        raise InvalidParameterError(f"write_video: frames must be a (T>0, H, W, 3) array of pixels; got "
+                                    f"shape {frames.shape}, dtype {frames.dtype}")
     _check_timing(fps, 1.0)
     _check_size(frames.shape[2], frames.shape[1])
     _ffmpeg()
-    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     mediapy.write_video(path, frames, fps=fps)
     return path
 
 
+@validate.self_checked
 def read_video(path: str | os.PathLike) -> tuple[np.ndarray, float]:
     """Decode an MP4 into ((T, H, W, 3) uint8 frames, fps).
 
@@ -483,10 +499,15 @@ def read_video(path: str | os.PathLike) -> tuple[np.ndarray, float]:
     """
     import imageio_ffmpeg
 
-    gen = imageio_ffmpeg.read_frames(str(path))
-    meta = next(gen)
-    w, h = meta["size"]
-    frames = [np.frombuffer(b, np.uint8).reshape(h, w, 3) for b in gen]
+    if not isinstance(path, str | os.PathLike) or not Path(path).is_file():
+        raise InvalidParameterError(f"read_video: path must name a video file; got {validate.typed(path)}")
+    try:
+        gen = imageio_ffmpeg.read_frames(str(path))
+        meta = next(gen)
+        w, h = meta["size"]
+        frames = [np.frombuffer(b, np.uint8).reshape(h, w, 3) for b in gen]
+    except (OSError, RuntimeError, StopIteration, KeyError, ValueError) as exc:
+        raise InvalidParameterError(f"read_video: {str(path)!r} is not a readable video: {exc}") from None
     return (np.stack(frames) if frames else np.zeros((0, h, w, 3), np.uint8)), float(meta["fps"])
 
 
@@ -494,6 +515,7 @@ def read_video(path: str | os.PathLike) -> tuple[np.ndarray, float]:
 # The --video option of the experiment commands
 # --------------------------------------------------------------------------------------------
 
+@validate.internal("an argparse parser of the legval CLI")
 def add_video_argument(parser: argparse.ArgumentParser) -> None:
     """Add ``--video PATH``, ``--video-speed`` and ``--video-size`` to an experiment command."""
     g = parser.add_argument_group("video")
@@ -506,6 +528,7 @@ def add_video_argument(parser: argparse.ArgumentParser) -> None:
                    help="frame size in pixels, even numbers (default 640x480)")
 
 
+@validate.self_checked
 def parse_video_size(text: object) -> tuple[int, int]:
     """(width, height) from ``"WxH"`` (e.g. ``"640x480"``), checked as the renderer needs.
 
@@ -520,6 +543,7 @@ def parse_video_size(text: object) -> tuple[int, int]:
     return w, h
 
 
+@validate.internal("the argparse namespace of the legval CLI")
 def video_options(args: argparse.Namespace) -> dict | None:
     """The keyword arguments for a ``video_*`` function from the parsed ``--video`` options,
     or ``None`` when no video was asked for."""

@@ -37,6 +37,7 @@ from legval.models.biped_3d import (
     qpos_index,
 )
 from legval.models.contact import ContactSettings
+from legval.sim import MUJOCO_STATE
 from legval.sim.biped import DivergenceCheck, foot_force_lists
 from legval.sim.provenance import provenance
 from legval.sim.walking import HIP_DRIFT_FALL, lifted_off
@@ -125,6 +126,7 @@ class SpatialWalkResult:
         return int(self.switch_times.size)
 
 
+@validate.self_checked
 def check_inputs(params: Any, omega0: Any, speed: Any, n_steps: Any) -> None:
     """Typed errors before any MuJoCo call.
 
@@ -176,6 +178,7 @@ def _set_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.Bipe
     mujoco.mj_forward(model, data)
 
 
+@validate.internal(MUJOCO_STATE)
 def foot_normal_acceleration(model: mujoco.MjModel, data: mujoco.MjData, ctrl: SpatialWalkingController
                              ) -> tuple[float, float]:
     """(a_n, a_Jdot) of the support foot's contact point under the controller's first control (m/s²).
@@ -203,6 +206,7 @@ def foot_normal_acceleration(model: mujoco.MjModel, data: mujoco.MjData, ctrl: S
     return float("nan"), float("nan")
 
 
+@validate.internal(MUJOCO_STATE)
 def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, omega0: float,
                   g: spatial_walking.Gait, ctrl: SpatialWalkingController, lift: float = 2e-3) -> float:
     """Pre-load the support foot (Brent on the penetration) so that its contact point's true normal
@@ -233,6 +237,7 @@ def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.B
     return float(pen)
 
 
+@validate.self_checked
 def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed: float, n_steps: int, *,
                              contact: ContactSettings | None = None, gains: ServoGains | None = None,
                              lead: float = 0.1, clearance: float = 0.03, regulate: bool = True,

@@ -24,6 +24,7 @@ from numpy.typing import ArrayLike
 from legval.controllers.constant import ConstantTorques
 from legval.models.contact import ContactSettings
 from legval.models.leg import StaticPose, build, resolve_settings, set_penetration, static_pose
+from legval.sim import MUJOCO_STATE
 from legval.sim.provenance import provenance
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
@@ -112,6 +113,7 @@ def quiet_mujoco_warnings() -> Iterator[list[str]]:
         mujoco.set_mju_user_warning(previous)
 
 
+@validate.internal(MUJOCO_STATE)
 def foot_contact(model: mujoco.MjModel, data: mujoco.MjData) -> int | None:
     foot, plane = model.geom("foot").id, model.geom("plane").id
     for i in range(data.ncon):
@@ -121,6 +123,7 @@ def foot_contact(model: mujoco.MjModel, data: mujoco.MjData) -> int | None:
     return None
 
 
+@validate.internal(MUJOCO_STATE)
 def contact_force_paper(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float, np.ndarray]:
     """(F, N, contact point) of the plane on the foot in the paper's frame O1xy.
 
@@ -149,6 +152,7 @@ def contact_force_paper(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[flo
     return float(f_paper[1]), float(f_paper[2]), p_paper[1:3].copy()
 
 
+@validate.internal(MUJOCO_STATE)
 def penetration_depth(model: mujoco.MjModel, data: mujoco.MjData) -> float:
     i = foot_contact(model, data)
     return 0.0 if i is None else float(-data.contact[i].dist)
@@ -160,6 +164,7 @@ def _reset(model: mujoco.MjModel, data: mujoco.MjData, controller: ConstantTorqu
     mujoco.mj_forward(model, data)
 
 
+@validate.declare(N=validate.Real(10.0, unit="N"))
 def require_pressing(N: float) -> None:
     """Raise :class:`ModelError` unless the rigid normal force N (N) is positive, (1.18)."""
     if not N > 0:
@@ -167,6 +172,7 @@ def require_pressing(N: float) -> None:
                          f"violates (1.18) N > 0 (the torques would lift the foot off)")
 
 
+@validate.internal(MUJOCO_STATE)
 def preload(model: mujoco.MjModel, data: mujoco.MjData, params: LegParams, pose: StaticPose,
             controller: ConstantTorques, N_target: float) -> float:
     """Solve the penetration ε so that the first contact normal force equals ``N_target``.
@@ -208,6 +214,7 @@ def _check(model: mujoco.MjModel, data: mujoco.MjData, what: str) -> None:
             f"{bool(np.all(np.isfinite(data.qpos)))}/{bool(np.all(np.isfinite(data.qacc)))}")
 
 
+@validate.internal(MUJOCO_STATE)
 def foot_x(model: mujoco.MjModel, data: mujoco.MjData) -> float:
     """Paper x of the foot sphere's centre (m): it moves with the contact point when the foot slides
     (a rotation of link 2 by Δq at a 3 mm radius adds at most 3e-3·Δq m)."""
@@ -217,6 +224,7 @@ def foot_x(model: mujoco.MjModel, data: mujoco.MjData) -> float:
     return float(centre[1])
 
 
+@validate.internal(MUJOCO_STATE)
 def run_static(model: mujoco.MjModel, params: LegParams, pose: StaticPose, controller: ConstantTorques,
                N_target: float, *, settle_time: float = SETTLE_TIME,
                hold_time: float = HOLD_TIME) -> StaticRun:
@@ -307,6 +315,7 @@ class StaticResult:
         return self.N / self.N_rigid - 1
 
 
+@validate.self_checked
 def check_static_inputs(params: LegParams, x: float, gamma: int, M1: float, M2: float,
                         settle_time: float, hold_time: float) -> None:
     """Typed errors for the arguments of :func:`simulate_static`, before any MuJoCo call."""
@@ -320,6 +329,9 @@ def check_static_inputs(params: LegParams, x: float, gamma: int, M1: float, M2: 
     validate.positive("hold_time", hold_time, "s")
 
 
+@validate.declare(settle_time=validate.Real(0.0, lo=0.0, unit="s"),
+                  hold_time=validate.Real(0.01, lo=0.0, lo_open=True, unit="s"),
+                  dt=validate.Real(1e-3, lo=0.0, lo_open=True, unit="s"))
 def check_durations(settle_time: float, hold_time: float, dt: float) -> None:
     """The hold window spans at least one time step ``dt`` (the slip speed divides by it), and the
     whole run at most :data:`MAX_STATIC_STEPS` steps."""
@@ -333,6 +345,7 @@ def check_durations(settle_time: float, hold_time: float, dt: float) -> None:
             f"at most {MAX_STATIC_STEPS:.0e} steps (<= {MAX_STATIC_STEPS * dt:.6g} s) are run")
 
 
+@validate.self_checked
 def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: float, *,
                     settings: ContactSettings | str = "chosen", box: bool = False,
                     settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME,
@@ -374,6 +387,7 @@ def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: floa
 # --------------------------------------------------------------------------------------------
 
 
+@validate.self_checked
 def threshold_path(params: LegParams, x: float, gamma: int) -> tuple[np.ndarray, np.ndarray, str]:
     """The line M* + t·d through the optimum that the threshold search follows.
 
@@ -408,6 +422,7 @@ def threshold_path(params: LegParams, x: float, gamma: int) -> tuple[np.ndarray,
     return M, d, "both torques beyond the box along f/|f| - v/|v|"
 
 
+@validate.self_checked
 def torques_on_path(params: LegParams, x: float, gamma: int, lam: float) -> tuple[float, float]:
     """Torques on the line of :func:`threshold_path` through the optimum where the rigid ratio F/(μN) of
     (1.20) equals λ.
@@ -451,6 +466,7 @@ class HeldOptimum:
     optimum: Optimum
 
 
+@validate.self_checked
 def held_optimum(params: LegParams, x: ArrayLike, gamma: int, margin: float = EDGE_MARGIN) -> HeldOptimum:
     """The torques a simulation of the optimum runs: the optimum moved ``margin`` inside the friction
     cone where it lies on the cone's edge (see :data:`EDGE_MARGIN`), on the line of
@@ -532,6 +548,7 @@ def _simulate_unrecorded(params: LegParams, x: float, gamma: int, M1: float, M2:
     return simulate_static(params, x, gamma, M1, M2, settings=settings, with_provenance=False)
 
 
+@validate.self_checked
 def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSettings | str = "chosen",
                    *, rel_tol: float = 1e-4, span: float = 0.01, lam_min: float = 0.25,
                    simulate: StaticSimulator | None = None) -> Threshold:
@@ -637,6 +654,7 @@ class SlipGrowth:
     settings: ContactSettings
 
 
+@validate.self_checked
 def slip_growth(params: LegParams, x: float, gamma: int, lam: float = GROWTH_LAMBDA, *, duration: float = 1.0,
                 settings: ContactSettings | str = "chosen") -> SlipGrowth:
     """Run the leg from its pre-loaded static start under the torques of :func:`torques_on_path` at

@@ -22,6 +22,7 @@ from legval.controllers.servo import ServoGains
 from legval.controllers.walking import WalkingController
 from legval.models.biped import build, qpos_index
 from legval.models.contact import ContactSettings
+from legval.sim import MUJOCO_STATE
 from legval.sim.biped import DivergenceCheck, foot_force_lists, preload_pose
 from legval.sim.provenance import provenance
 from legval.theory import standing, validate, walking
@@ -34,6 +35,7 @@ SWITCH_GRACE = 5e-3
 HIP_DRIFT_FALL = 0.02
 
 
+@validate.internal("a per-step test of the walking runs on their own numbers")
 def lifted_off(normal_force: float, t: float, switch_times: list[float]) -> bool:
     """Whether a support foot's normal force ``normal_force`` (any unit) at time ``t`` (s) is a
     lift-off: zero or less, later than :data:`SWITCH_GRACE` after the last of ``switch_times``."""
@@ -100,6 +102,7 @@ class WalkingResult:
         return int(self.switch_times.size)
 
 
+@validate.internal(MUJOCO_STATE)
 def initial_walking_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams,
                           omega0: float, ctrl: WalkingController) -> float:
     """The walking start θ = 0, dθ/dt = ω0 on ``ctrl.support``, the foot pre-loaded
@@ -113,6 +116,7 @@ def initial_walking_state(model: mujoco.MjModel, data: mujoco.MjData, params: st
 BYTES_PER_STEP = 256
 
 
+@validate.self_checked
 def check_walking_inputs(params: standing.BipedParams, omega0: float, n_steps: int) -> None:
     """Typed errors (before any MuJoCo call) for a walk that cannot start: wrong types, n_steps < 1,
     or a start outside the oscillation/controllability region of §5."""
@@ -131,6 +135,7 @@ def check_walking_inputs(params: standing.BipedParams, omega0: float, n_steps: i
             f"|omega0| < sqrt(j)/T = {math.sqrt(j) / params.time_scale:.6g} rad/s; got omega0={omega0!r}")
 
 
+@validate.self_checked
 def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, *,
                      contact: ContactSettings | None = None, gains: ServoGains | None = None,
                      lead: float = 0.1, retract: float = 0.03, regulate: bool = True) -> WalkingResult:

@@ -22,6 +22,16 @@ numbers are finite — unless the declaration documents where a result may hold 
 so that the fuzzing starts from a working call.
 
 Size: :data:`EXAMPLES` per callable (6; 60 with LEGVAL_SLOW_SCALE=full).
+
+Numpy scalars (:func:`test_numpy_scalars_are_the_python_numbers_they_hold`): each declared theory
+callable called with its examples as numpy scalars of several widths gives, bit for bit, the result
+of the call with the Python numbers those scalars hold.
+
+The simulation layer (``legval.sim``, listed the same way): every public function is declared —
+with kinds, as checking its own arguments (``validate.self_checked``), or as a step-loop building
+block of MuJoCo state (``validate.internal``, not checked: legval builds its arguments) — and every
+function that is not internal refuses garbage in its required arguments with a typed error within
+the budget, before any simulation (:func:`test_sim_refuses_garbage`).
 """
 
 from __future__ import annotations
@@ -55,17 +65,17 @@ FUZZ = settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database
 LAYER = {"legval.theory.validate", "legval.theory.errors"}
 
 
-def theory_modules() -> list:
-    mods = [legval.theory]
-    for info in pkgutil.walk_packages(legval.theory.__path__, "legval.theory."):
+def modules_of(package) -> list:
+    mods = [package]
+    for info in pkgutil.walk_packages(package.__path__, package.__name__ + "."):
         if info.name not in LAYER:
             mods.append(importlib.import_module(info.name))
     return mods
 
 
-def public_callables() -> list[tuple[str, object]]:
+def public_callables(package=legval.theory) -> list[tuple[str, object]]:
     out = []
-    for mod in theory_modules():
+    for mod in modules_of(package):
         for name, obj in vars(mod).items():
             if name.startswith("_") or getattr(obj, "__module__", None) != mod.__name__:
                 continue
@@ -192,3 +202,109 @@ def test_fuzz(name, obj, data):
     result, err = call(obj, kwargs)
     if err is None:
         check_result(name, obj, result, kwargs)
+
+
+# --------------------------------------------------------------------------------------------
+# class 1 over the declared surface: numpy scalars of every width are the Python numbers they hold
+# --------------------------------------------------------------------------------------------
+
+REAL_KINDS = (validate.Real, validate.Reals, validate.Limit, validate.Tolerance)
+WIDTHS_F = (np.float16, np.float32, np.float64, np.longdouble)
+WIDTHS_I = (np.int8, np.int16, np.int32, np.int64, np.uint8, np.uint16, np.uint32, np.uint64)
+
+
+def _as_numpy(kind, value, width_f, width_i):
+    """``value`` as a numpy scalar of the given widths where ``kind`` takes a number, and the Python
+    number that scalar holds (what the call must equal); other values as they are."""
+    fits = type(value) is int and 0 <= value <= np.iinfo(width_i).max
+    if isinstance(kind, validate.Count | validate.Sign) and fits:
+        return width_i(value), value
+    if isinstance(kind, REAL_KINDS) and type(value) is float:
+        v = width_f(value)
+        return v, float(v)
+    return value, value
+
+
+def _same(a, b) -> bool:
+    if dataclasses.is_dataclass(a) and not isinstance(a, type):
+        return all(_same(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a))
+    if isinstance(a, tuple | list):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
+    if isinstance(a, np.ndarray) and a.dtype.kind not in "fc":
+        return type(b) is np.ndarray and a.dtype == b.dtype and np.array_equal(a, b)
+    if isinstance(a, np.ndarray | float | np.floating):
+        return np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True) and type(a) is type(b)
+    return a == b
+
+
+@pytest.mark.parametrize("name, obj", FUZZED, ids=[n.removeprefix("legval.theory.") for n, _ in FUZZED])
+@pytest.mark.parametrize("width_f, width_i", [(np.float16, np.uint8), (np.float32, np.int64),
+                                              (np.longdouble, np.uint64)])
+def test_numpy_scalars_are_the_python_numbers_they_hold(name, obj, width_f, width_i):
+    # the rule: every real is converted once to a float64 Python float, every count to an int; so a
+    # call with numpy scalars is the call with the Python numbers they hold, bit for bit and of the
+    # same types (before: float32 kept, or refused)
+    kinds = kinds_of(obj)
+    pairs = {k: _as_numpy(kind, kind.example, width_f, width_i) for k, kind in kinds.items()}
+    if all(a is b for a, b in pairs.values()):
+        pytest.skip("no numeric argument")
+    got, err = call(obj, {k: a for k, (a, _) in pairs.items()})
+    want, err_want = call(obj, {k: b for k, (_, b) in pairs.items()})
+    assert (err is None) == (err_want is None), (err, err_want)
+    if err is None:
+        assert _same(got, want), f"{name}: numpy scalars gave {got!r}, their Python numbers {want!r}"
+    else:
+        assert str(err).split(";")[0] == str(err_want).split(";")[0]
+
+
+# --------------------------------------------------------------------------------------------
+# the simulation layer: declared, and garbage refused at entry
+# --------------------------------------------------------------------------------------------
+
+def _sim_functions() -> list[tuple[str, object]]:
+    import legval.sim
+
+    return [(n, o) for n, o in public_callables(legval.sim) if inspect.isfunction(o)]
+
+
+SIM = _sim_functions()
+#: values no parameter of a sim function accepts (strings and bools are valid for some: a preset
+#: name, a flag)
+GARBAGE = [None, object(), math.nan, -math.inf, 10**400, 1j, [[1.0], [2.0, 3.0]], np.array(["a"])]
+
+
+def _required(obj) -> list[str]:
+    return [n for n, p in inspect.signature(obj).parameters.items()
+            if p.default is p.empty and p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
+
+
+SIM_CHECKED = [(n, o) for n, o in SIM if kinds_of(o) is not None and _required(o)
+               and not all(isinstance(kinds_of(o)[k], validate.Unchecked) for k in _required(o))]
+
+
+def test_the_sim_listing_finds_the_surface():
+    names = {n for n, _ in SIM}
+    for expected in ("legval.sim.static.simulate_static", "legval.sim.static.held_optimum",
+                     "legval.sim.static.slip_growth", "legval.sim.envs.check_dm_control",
+                     "legval.sim.batch.simulate_static_batch",
+                     "legval.sim.spatial_walking.simulate_spatial_walking"):
+        assert expected in names
+    assert len(SIM_CHECKED) >= 40, len(SIM_CHECKED)
+
+
+def test_every_public_sim_function_is_declared():
+    # a function without parameters has nothing to declare
+    undeclared = [n for n, o in SIM if kinds_of(o) is None and inspect.signature(o).parameters]
+    assert not undeclared, f"public sim functions without declared parameter kinds: {undeclared}"
+
+
+@pytest.mark.parametrize("garbage", GARBAGE, ids=[type(g).__name__ for g in GARBAGE])
+@pytest.mark.parametrize("name, obj", SIM_CHECKED,
+                         ids=[n.removeprefix("legval.sim.") for n, _ in SIM_CHECKED])
+def test_sim_refuses_garbage(name, obj, garbage):
+    kinds = kinds_of(obj)
+    args = {k: (kinds[k].example if isinstance(kinds[k], validate.Unchecked) else garbage)
+            for k in _required(obj)}
+    with budget(), pytest.raises(LegvalError) as info:
+        obj(**args)
+    assert str(info.value)

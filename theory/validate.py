@@ -485,6 +485,28 @@ def declare(nonfinite: str | None = None, /, **kinds: Kind):
     return wrap
 
 
+def self_checked(fn):
+    """Decorator: declare every parameter of ``fn`` :class:`Checked` — the function checks its
+    own arguments (a runner that validates them with this module before any work). The generated
+    boundary tests hold it to that: garbage in any required argument is a typed error."""
+    names = [n for n, p in inspect.signature(fn).parameters.items()
+             if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
+    return declare(**{n: Checked() for n in names})(fn)
+
+
+def internal(reason: str):
+    """Decorator: declare every parameter of ``fn`` :class:`Unchecked` for ``reason`` — a building
+    block whose callers build and check its arguments (MuJoCo model and data in a step loop, where a
+    check per call would cost more than the step); not wrapped, no cost."""
+
+    def wrap(fn):
+        names = [n for n, p in inspect.signature(fn).parameters.items()
+                 if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
+        return declare(**{n: Unchecked(reason) for n in names})(fn)
+
+    return wrap
+
+
 def record(cls):
     """Class decorator marking a result record: built by legval and returned, not a parameter
     set a user builds (the generated boundary tests do not fuzz its constructor)."""
