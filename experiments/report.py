@@ -36,6 +36,7 @@ from typing import Any
 from legval.experiments.common.equations import equation_counts
 from legval.experiments.common.provenance import provenance, write_json
 from legval.experiments.page.render import SectionResult, csv_rows, render_html
+from legval.sim import atomic
 
 __all__ = ["SECTIONS", "SectionResult", "configure", "equation_ledger_counts", "render_html", "run_cli"]
 
@@ -132,9 +133,7 @@ def write_page(out: Path, results: list[SectionResult], selected: Sequence[tuple
                       reused=[r.id for r in results if r.reused])
     write_json(out / "results.json", {"provenance": prov, "sections": [_slim(r) for r in shown],
                                       "docs": docs, "equations": equations})
-    tmp = out / "index.html.tmp"
-    tmp.write_text(render_html(shown, docs, prov, out, equations))
-    tmp.replace(out / "index.html")  # a reader never sees a half-written page
+    atomic.write_text(out / "index.html", render_html(shown, docs, prov, out, equations))  # never half a page
 
 
 #: a list longer than this in a section's JSON (its per-run rows) is named, not copied, in results.json

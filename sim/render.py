@@ -33,7 +33,7 @@ from pathlib import Path
 import mujoco  # sim/__init__.py, run before this module, has set MUJOCO_GL
 import numpy as np
 
-from legval.sim import MUJOCO_STATE
+from legval.sim import MUJOCO_STATE, atomic
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 
@@ -485,8 +485,8 @@ def write_video(path: str | os.PathLike, frames: np.ndarray, fps: float) -> Path
     _check_timing(fps, 1.0)
     _check_size(frames.shape[2], frames.shape[1])
     _ffmpeg()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    mediapy.write_video(path, frames, fps=fps)
+    with atomic.temporary(path) as tmp:  # the suffix kept: ffmpeg picks the container from it
+        mediapy.write_video(tmp, frames, fps=fps)
     return path
 
 

@@ -32,6 +32,7 @@ import numpy as np
 from legval.experiments.common.figstyle import readable, save
 from legval.experiments.common.progress import track
 from legval.experiments.common.provenance import provenance, to_jsonable, write_json
+from legval.sim import atomic
 from legval.theory import standing
 from legval.theory.errors import InvalidParameterError
 
@@ -387,7 +388,7 @@ def write_regimes_csv(path: Path, rows: list[tuple], prov: dict) -> Path:
     """The Fig. 2 grid: j, δ, h, portrait value (a b v g d: theory.standing.Portrait); line 1 is
     provenance; a path ending in ``.gz`` is written gzip-compressed."""
     opener = gzip.open if path.suffix == ".gz" else open
-    with opener(path, "wt", newline="") as fh:
+    with atomic.temporary(path) as tmp, opener(tmp, "wt", newline="") as fh:
         fh.write("# provenance: " + json.dumps(to_jsonable(prov), sort_keys=True) + "\n")
         w = csv.writer(fh)
         w.writerow(["j", "delta", "h", "portrait"])

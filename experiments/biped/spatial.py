@@ -27,6 +27,7 @@ import numpy as np
 
 from legval.experiments.biped.cases import SPATIAL_BODIES, SPATIAL_M, SPATIAL_RHO, spatial_body
 from legval.experiments.common.rows import Status, row_dict
+from legval.sim import atomic
 from legval.theory import spatial_walking, standing, walking
 
 #: asked forward speeds (m/s) per size; the type-1° legs reach 2.65 m/s (:func:`speed_limit`)
@@ -268,7 +269,8 @@ def _figures(rows: list[SpatialRow], out: Any) -> list[str]:
             dax.text(0.5, 0.5, "no in-place walk of this body", transform=dax.transAxes, ha="center")
     fig.tight_layout()
     for ext in ("png", "svg"):
-        fig.savefig(out / f"spatial_theta.{ext}", dpi=110)
+        with atomic.temporary(out / f"spatial_theta.{ext}") as tmp:
+            fig.savefig(tmp, dpi=110)
         files.append(f"spatial_theta.{ext}")
     plt.close(fig)
 
@@ -295,7 +297,8 @@ def _figures(rows: list[SpatialRow], out: Any) -> list[str]:
     a2.legend(fontsize=7)
     fig.tight_layout()
     for ext in ("png", "svg"):
-        fig.savefig(out / f"spatial_speed.{ext}", dpi=110)
+        with atomic.temporary(out / f"spatial_speed.{ext}") as tmp:
+            fig.savefig(tmp, dpi=110)
         files.append(f"spatial_speed.{ext}")
     plt.close(fig)
     return files

@@ -35,6 +35,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
+from legval.sim import atomic
 from legval.sim.provenance import to_jsonable, versions
 
 #: the cache folder, under the report's output folder
@@ -248,10 +249,7 @@ def store(out: Path, sid: str, key: dict[str, Any], result: dict[str, Any], file
     rec = CacheRecord(key=key, computed_at=computed_at or now(), result=to_jsonable(result),
                       digests={f: _sha256(Path(out) / f) for f in files})
     path = _path(out, sid)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(to_jsonable(rec), indent=2, sort_keys=True) + "\n")
-    tmp.replace(path)
+    atomic.write_text(path, json.dumps(to_jsonable(rec), indent=2, sort_keys=True) + "\n")
     return rec
 
 

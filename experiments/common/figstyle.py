@@ -12,6 +12,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from legval.sim import atomic
+
 #: widest a figure is shown on the report page (px)
 DISPLAY_PX = 1130
 #: smallest text on the page (px at the displayed size)
@@ -42,7 +44,8 @@ def save(fig: Any, path: str | Path, dpi: float = DPI) -> Path:
     """Save ``fig`` to ``path``: SVG as is, PNG at ``dpi`` quantized to 256 colours."""
     path = Path(path)
     if path.suffix != ".png":
-        fig.savefig(path)
+        with atomic.temporary(path) as tmp:
+            fig.savefig(tmp)
         return path
     import io
 
@@ -53,5 +56,6 @@ def save(fig: Any, path: str | Path, dpi: float = DPI) -> Path:
     fig.savefig(buf, format="png", dpi=dpi, pil_kwargs={"compress_level": 0})
     img = Image.open(io.BytesIO(buf.getvalue())).convert("RGB")
     img = img.quantize(colors=256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
-    img.save(path, optimize=True)
+    with atomic.temporary(path) as tmp:
+        img.save(tmp, optimize=True)
     return path

@@ -12,6 +12,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from legval.sim import atomic
 from legval.sim.provenance import git_revision, provenance, to_jsonable, versions
 
 __all__ = ["git_revision", "print_summary", "provenance", "to_jsonable", "versions", "write_csv",
@@ -20,10 +21,7 @@ __all__ = ["git_revision", "print_summary", "provenance", "to_jsonable", "versio
 
 def write_json(path: str | Path, payload: Any) -> Path:
     """Write ``payload`` (converted with :func:`to_jsonable`) as indented, key-sorted JSON."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(to_jsonable(payload), indent=2, sort_keys=True) + "\n")
-    return path
+    return atomic.write_text(path, json.dumps(to_jsonable(payload), indent=2, sort_keys=True) + "\n")
 
 
 def write_csv(path: str | Path, rows: Any, fields: Any, prov: dict[str, Any], details_in: str) -> Path:
@@ -37,7 +35,7 @@ def write_csv(path: str | Path, rows: Any, fields: Any, prov: dict[str, Any], de
     import csv
 
     path = Path(path)
-    with path.open("w", newline="") as fh:
+    with atomic.open_text(path, newline="") as fh:
         fh.write(f"# provenance: git {prov['git_revision']}, mujoco {prov['versions']['mujoco']}; "
                  f"parameters and contact settings in {details_in}\n")
         w = csv.DictWriter(fh, fieldnames=list(fields), extrasaction="ignore")

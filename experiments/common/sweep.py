@@ -28,7 +28,6 @@ import dataclasses
 import enum
 import hashlib
 import json
-import os
 import shutil
 import sys
 from collections.abc import Callable, Iterator, Sequence
@@ -41,6 +40,7 @@ import numpy as np
 
 from legval.experiments.common.progress import track
 from legval.experiments.common.provenance import to_jsonable
+from legval.sim import atomic
 from legval.theory.errors import InvalidParameterError
 
 Row = dict[str, Any]
@@ -100,17 +100,6 @@ def _encode(payload: Any) -> str:
     return json.dumps(payload, default=_plain, sort_keys=True)
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to a temporary file next to ``path``, flush it to disk, then rename it over
-    ``path``: a reader (or a rerun after a kill) sees the old file or the new one, never half."""
-    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
-    with tmp.open("w") as fh:
-        fh.write(text)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
-
-
 def content_hash(text: str) -> str:
     """SHA-256 of a chunk file's text: what the manifest records for it."""
     return hashlib.sha256(text.encode()).hexdigest()
@@ -159,7 +148,7 @@ def _prepare_folder(folder: Path, key: str, name: str, n_chunks: int, chunk_size
     (folder / "chunks").mkdir(parents=True, exist_ok=True)
     manifest = {"name": name, "key": key, "chunks": n_chunks, "chunk_size": chunk_size, "tasks": n_tasks,
                 "hashes": {}}
-    _write_atomic(folder / MANIFEST, _encode(manifest))
+    atomic.write_text(folder / MANIFEST, _encode(manifest))
     return manifest
 
 
@@ -254,10 +243,10 @@ def run_sweep(name: str, fn: ChunkFn, tasks: Sequence[Row], folder: str | Path, 
             continue
         rows = fut.result()
         text = _encode({"key": key, "chunk": i, "rows": rows})
-        _write_atomic(_chunk_path(folder, i), text)
+        atomic.write_text(_chunk_path(folder, i), text)
         hashes[str(i)] = content_hash(text)
         # the chunk file first, then its hash: a kill in between leaves a chunk the next run recomputes
-        _write_atomic(folder / MANIFEST, _encode({**manifest, "hashes": hashes}))
+        atomic.write_text(folder / MANIFEST, _encode({**manifest, "hashes": hashes}))
         done[i] = json.loads(text)["rows"]  # exactly what a resumed run reads back
     if failed:
         i, exc = min(failed, key=lambda f: f[0])
@@ -348,7 +337,7 @@ def write_table(rows: Sequence[Row], stem: str | Path, prov: dict[str, Any]) -> 
     for r in rows:
         fields.update(dict.fromkeys(r))
     csv_path = stem.with_suffix(".csv")
-    with csv_path.open("w", newline="") as fh:
+    with atomic.open_text(csv_path, newline="") as fh:
         fh.write("# provenance: " + json.dumps(to_jsonable(prov), sort_keys=True) + "\n")
         w = csv.DictWriter(fh, fieldnames=list(fields), restval="")
         w.writeheader()
@@ -361,7 +350,8 @@ def write_table(rows: Sequence[Row], stem: str | Path, prov: dict[str, Any]) -> 
         return paths
     table = pa.Table.from_pylist([{k: r.get(k) for k in fields} for r in rows])
     table = table.replace_schema_metadata({"provenance": json.dumps(to_jsonable(prov), sort_keys=True)})
-    pq.write_table(table, stem.with_suffix(".parquet"))
+    with atomic.temporary(stem.with_suffix(".parquet")) as tmp:
+        pq.write_table(table, tmp)
     return paths + [stem.with_suffix(".parquet")]
 
 
@@ -378,7 +368,8 @@ def save_figure(fig: Any, path: Path) -> Path:
     import matplotlib.pyplot as plt
 
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    with atomic.temporary(path) as tmp:
+        fig.savefig(tmp, dpi=110)
     plt.close(fig)
     return path
 

@@ -41,6 +41,7 @@ import numpy as np
 from legval.experiments.common.progress import track
 from legval.experiments.common.provenance import provenance, to_jsonable, write_json
 from legval.experiments.leg.cases import H_GRID, L1, L2_ATLAS, M1MAX, MU_GRID, admissible_l2, leg
+from legval.sim import atomic
 from legval.theory.errors import InvalidParameterError
 from legval.theory.static_atlas import characteristic_points, reach_grid
 from legval.theory.static_force import LegParams, friction_bound, max_friction
@@ -205,7 +206,7 @@ def write_csv(path: Path, curves: list[CurveData], prov: dict) -> Path:
     Every :data:`CSV_EVERY`-th point of each curve and its last (exact doubles); a path ending in
     ``.gz`` is written gzip-compressed."""
     opener = gzip.open if path.suffix == ".gz" else open
-    with opener(path, "wt", newline="") as fh:
+    with atomic.temporary(path) as tmp, opener(tmp, "wt", newline="") as fh:
         fh.write("# provenance: " + json.dumps(to_jsonable(prov), sort_keys=True) + "\n")
         w = csv.writer(fh)
         w.writerow(["figure", "gamma", "M2max_Nm", "h_m", "mu", "l2_m", "label", "x_m", "F_N",

@@ -211,7 +211,7 @@ class _Killed(BaseException):
 
 
 def test_a_kill_mid_write_leaves_no_half_file(tmp_path, pool, monkeypatch):
-    import legval.experiments.common.sweep as sweep_mod
+    import legval.sim.atomic as sweep_mod  # the one writer of every file: os.replace is its rename
 
     real_replace = sweep_mod.os.replace
     renames: list[str] = []
@@ -233,7 +233,7 @@ def test_a_kill_mid_write_leaves_no_half_file(tmp_path, pool, monkeypatch):
 
 
 def test_a_kill_between_chunk_and_manifest_recomputes_that_chunk(tmp_path, pool, monkeypatch):
-    import legval.experiments.common.sweep as sweep_mod
+    import legval.sim.atomic as sweep_mod  # the one writer of every file: os.replace is its rename
 
     real_replace = sweep_mod.os.replace
     seen = {"chunk": False}
