@@ -104,8 +104,15 @@ def _configure(module: str, sub: argparse.ArgumentParser) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``legval`` console script."""
+    """Entry point of the ``legval`` console script: a stop by SIGINT/SIGTERM or a closed stdout ends
+    it with one line (or none) and exit 130/143/141 (:mod:`legval.experiments.common.stopping`)."""
+    from legval.experiments.common.stopping import run_stoppable
+
     argv = sys.argv[1:] if argv is None else argv
+    return run_stoppable(lambda: _main(argv))
+
+
+def _main(argv: list[str]) -> int:
     args = build_parser(argv).parse_args(argv)
     if getattr(args, "_missing", False):
         print(f"legval: '{args._module}' is not implemented yet", file=sys.stderr)

@@ -35,6 +35,7 @@ from typing import Any
 
 from legval.experiments.common.equations import equation_counts
 from legval.experiments.common.provenance import provenance, write_json
+from legval.experiments.common.stopping import stop_workers, worker_signals
 from legval.experiments.page.render import SectionResult, csv_rows, render_html
 from legval.sim import atomic
 
@@ -75,6 +76,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--jobs", type=int, default=None, metavar="N",
                         help="sections run at once, each in its own process (default: the cores this "
                              "process may use); 1 runs them one after another in this process")
+    parser.add_argument("--wait", action="store_true",
+                        help="when another run holds --out, wait for it to end (default: stop with an error "
+                             "naming it)")
     parser.add_argument("--no-cache", action="store_true",
                         help="recompute every section (default: reuse a section whose inputs are unchanged "
                              "since it last succeeded in this folder)")
@@ -88,7 +92,14 @@ def run_cli(args: argparse.Namespace) -> int:
     jobs = default_jobs() if args.jobs is None else args.jobs
     if jobs < 1:
         raise InvalidParameterError(f"--jobs must be >= 1; got {jobs}")
-    out.mkdir(parents=True, exist_ok=True)
+    with atomic.hold(out, wait=getattr(args, "wait", False)):
+        try:
+            return _run_locked(args, out, jobs)
+        finally:  # stopped or failed: the temporaries of stopped workers go (each write is atomic)
+            atomic.remove_temporaries(out)
+
+
+def _run_locked(args: argparse.Namespace, out: Path, jobs: int) -> int:
     t0 = time.perf_counter()
     started = datetime.now(UTC).strftime("%Y-%m-%d %H:%M:%S UTC")
     selected = [s for s in SECTIONS if not args.only or s[0] in args.only]
@@ -275,15 +286,21 @@ def execute_all(plans: list[SectionPlan], jobs: int) -> Iterator[tuple[SectionPl
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
-    with ProcessPoolExecutor(max_workers=min(jobs, len(plans)),
-                             mp_context=multiprocessing.get_context("fork")) as pool:
+    fork = multiprocessing.get_context("fork")
+    workers = min(jobs, len(plans))
+    with ProcessPoolExecutor(max_workers=workers, mp_context=fork, initializer=worker_signals) as pool:
         futures = {pool.submit(execute, plan): plan for plan in plans}
         ended: set[str] = set()
-        for fut in as_completed(futures):
-            plan = futures[fut]
-            ended.add(plan.sid)
-            waiting = [p.sid for p in plans if p.sid not in ended]
-            yield (plan, *fut.result(), tuple(waiting[:jobs]))
+        try:
+            for fut in as_completed(futures):
+                plan = futures[fut]
+                ended.add(plan.sid)
+                waiting = [p.sid for p in plans if p.sid not in ended]
+                yield (plan, *fut.result(), tuple(waiting[:jobs]))
+        except BaseException:  # SIGINT/SIGTERM, or the caller stopped: no worker runs on
+            pool.shutdown(wait=False, cancel_futures=True)
+            stop_workers()
+            raise
 
 
 def execute(plan: SectionPlan) -> tuple[SectionResult, str]:

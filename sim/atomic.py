@@ -1,5 +1,5 @@
-"""The one writer of every file legval writes: atomic, so a reader or a rerun after a kill sees the
-old file or the new one, never part of one.
+"""The one writer of every file legval writes, and the lock on an output folder. Writes are atomic,
+so a reader or a rerun after a kill sees the old file or the new one, never part of one.
 
 :func:`temporary` yields a temporary path next to the target — a unique name (``mkstemp`` in the
 same folder, so two processes writing the same file never share one) with the target's suffix (so
@@ -12,16 +12,28 @@ writes through a file object (a CSV writer).
 
 The generated test ``tests/test_atomic_io.py`` holds every module of the package to it: no
 file-writing call outside this module.
+
+:func:`hold` locks an output folder for one run (``fcntl.flock`` on ``<folder>/.legval.lock``, which
+records the holder's pid, command and start time): a second run into the same folder gets an
+:class:`~legval.theory.errors.OutputBusyError` naming the holder, or waits for it. The lock is the
+kernel's: it ends with the holder's process, however that ends (a kill leaves no stale lock).
+:func:`remove_temporaries` clears the temporaries of writers that were killed (SIGKILL runs no
+clean-up).
 """
 
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import os
+import sys
 import tempfile
+import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import IO
+
+from legval.theory.errors import OutputBusyError
 
 #: the prefix of the temporary files (hidden; a folder listing during a write shows the target only)
 TEMP_PREFIX = ".legval-tmp-"
@@ -98,3 +110,48 @@ def write_bytes(path: str | os.PathLike, data: bytes) -> Path:
     with temporary(path) as tmp:
         tmp.write_bytes(data)
     return Path(path)
+
+
+#: the lock file of an output folder (:func:`hold`)
+LOCK_NAME = ".legval.lock"
+
+
+@contextlib.contextmanager
+def hold(folder: str | os.PathLike, *, wait: bool = False, what: str = "--out") -> Iterator[Path]:
+    """Hold the lock of ``folder`` (created if missing) for the block.
+
+    Raises:
+        OutputBusyError: another process holds it and ``wait`` is False; the message names the
+            holder (pid, command, start time) read from the lock file.
+    """
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / LOCK_NAME
+    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o666)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            if not wait:
+                holder = os.pread(fd, 4096, 0).decode(errors="replace").strip() or "another legval run"
+                raise OutputBusyError(f"{what} {str(folder)!r} is in use by {holder}; wait for it to end, "
+                                      f"pass --wait, or choose another {what}") from None
+            fcntl.flock(fd, fcntl.LOCK_EX)
+        os.ftruncate(fd, 0)
+        stamp = time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime())
+        holder = f"pid {os.getpid()} ({' '.join(['legval', *sys.argv[1:]])}, since {stamp})"
+        os.pwrite(fd, (holder + "\n").encode(), 0)
+        yield path
+    finally:
+        os.close(fd)  # releases the lock
+
+
+def remove_temporaries(folder: str | os.PathLike) -> int:
+    """Remove the temporaries (:data:`TEMP_PREFIX`) under ``folder`` left by killed writers; return
+    how many. Only for a folder this process holds (:func:`hold`): no other writer is at work."""
+    n = 0
+    for p in Path(folder).rglob(f"{TEMP_PREFIX}*"):
+        with contextlib.suppress(FileNotFoundError):
+            p.unlink()
+            n += 1
+    return n

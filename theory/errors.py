@@ -39,3 +39,7 @@ class SimulationDivergedError(LegvalError):
 class ModelError(LegvalError):
     """A model cannot be built for the requested parameters (a link crosses the plane, a foot
     does not touch the floor, ...)."""
+
+
+class OutputBusyError(LegvalError):
+    """An output folder is held by another legval run (its lock names the holder)."""

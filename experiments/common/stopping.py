@@ -1,0 +1,98 @@
+"""How a ``legval`` command ends when it is stopped: SIGINT (Ctrl-C) and SIGTERM end it with one
+line on stderr and exit 130 and 143 (128 + the signal, as a shell reports it), after the ``with``
+blocks and ``finally`` clauses on the way out have run — so a file being written is removed, not
+left half (``legval.sim.atomic``), and a pool's workers are stopped (:func:`stop_workers`). A closed
+stdout (``legval ... | head``) ends it quietly, exit 141 (128 + SIGPIPE).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import multiprocessing
+import os
+import signal
+import sys
+import threading
+from collections.abc import Callable, Iterator
+
+#: exit status of a run stopped by SIGINT, SIGTERM, or a closed stdout (128 + the signal number)
+EXIT_SIGINT, EXIT_SIGTERM, EXIT_PIPE = 128 + signal.SIGINT, 128 + signal.SIGTERM, 128 + signal.SIGPIPE
+
+
+class Terminated(BaseException):
+    """SIGTERM, raised in the main thread (a BaseException, like KeyboardInterrupt: no
+    ``except Exception`` on the way out catches it)."""
+
+
+def _terminated(signum: int, frame: object) -> None:
+    raise Terminated
+
+
+@contextlib.contextmanager
+def signals_raise() -> Iterator[None]:
+    """SIGTERM raises :class:`Terminated` in the block (SIGINT raises KeyboardInterrupt already);
+    the previous handler is restored after. Outside the main thread nothing changes (Python lets
+    only the main thread set handlers)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGTERM, _terminated)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
+
+
+def worker_signals() -> None:
+    """A pool worker's initializer: SIGINT ignored (Ctrl-C reaches the whole process group; the parent
+    decides), SIGTERM back to its default action (the parent stops its workers with it)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+def stop_workers(timeout: float = 5.0) -> int:
+    """SIGTERM each child process of this one (a pool's workers), then SIGKILL those still alive after
+    ``timeout`` seconds; return how many were stopped."""
+    children = multiprocessing.active_children()
+    for p in children:
+        p.terminate()
+    for p in children:
+        p.join(timeout)
+        if p.is_alive():  # pragma: no cover - a worker that ignores SIGTERM
+            p.kill()
+            p.join()
+    return len(children)
+
+
+def run_stoppable(fn: Callable[[], int]) -> int:
+    """``fn()`` with SIGTERM raising; a stop by signal or a closed stdout printed as one line (or
+    nothing) and turned into its exit status."""
+    try:
+        with signals_raise():
+            try:
+                return fn()
+            finally:  # inside the handlers: a closed stdout found by the last flush is quiet too
+                sys.stdout.flush()
+    except KeyboardInterrupt:
+        _say("legval: interrupted (SIGINT)")
+        return EXIT_SIGINT
+    except Terminated:
+        _say("legval: terminated (SIGTERM)")
+        return EXIT_SIGTERM
+    except BrokenPipeError:
+        _quiet_stdout()
+        return EXIT_PIPE
+
+
+def _say(line: str) -> None:
+    with contextlib.suppress(OSError, ValueError):
+        print(line, file=sys.stderr, flush=True)
+
+
+def _quiet_stdout() -> None:
+    """Point stdout at /dev/null so the interpreter's flush at exit does not fail on the closed pipe
+    (Python would print "Exception ignored ... BrokenPipeError")."""
+    with contextlib.suppress(OSError, ValueError):
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)

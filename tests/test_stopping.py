@@ -1,0 +1,147 @@
+"""A stopped run ends cleanly: SIGTERM and SIGINT (Ctrl-C, sent to the whole process group) stop
+``legval report``'s pool workers, leave no partial or temporary file, and print one line (exit 143,
+130); a second report into a held ``--out`` is refused with one line naming the holder; a closed
+stdout (``| head``) exits quietly (141). Real subprocesses, real signals.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from legval.experiments.common.stopping import EXIT_PIPE, EXIT_SIGINT, EXIT_SIGTERM
+from legval.sim import atomic
+from legval.theory.errors import OutputBusyError
+
+LEGVAL = [sys.executable, "-m", "legval"]
+#: two sections that run for several seconds each (measured 6-10 s on 2 cores): the signal arrives
+#: while both workers compute
+REPORT = ["report", "--jobs", "2", "--only", "static-figures", "standing-figures", "--no-cache", "--quiet"]
+#: seconds for the run to start its workers (imports: ~2 s measured) before the signal
+STARTED_S = 60.0
+
+
+def _start_report(out: Path) -> subprocess.Popen:
+    proc = subprocess.Popen([*LEGVAL, *REPORT, "--out", str(out)], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+    # running: the page is written once before the sections start, then each section's folder
+    t0 = time.monotonic()
+    while not ((out / "index.html").exists() and (out / "static-figures").exists()
+               and (out / "standing-figures").exists()):
+        assert proc.poll() is None, proc.stderr.read()
+        assert time.monotonic() - t0 < STARTED_S, "the report did not start its sections"
+        time.sleep(0.05)
+    time.sleep(1.0)  # the workers are inside their sections
+    return proc
+
+
+def _group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+@pytest.mark.parametrize("sig, code, line", [(signal.SIGTERM, EXIT_SIGTERM, "legval: terminated (SIGTERM)"),
+                                             (signal.SIGINT, EXIT_SIGINT, "legval: interrupted (SIGINT)")])
+def test_a_stopped_report_stops_its_workers_and_leaves_whole_files(tmp_path, sig, code, line):
+    out = tmp_path / "report"
+    proc = _start_report(out)
+    # SIGINT as Ctrl-C sends it (to the whole foreground group); SIGTERM as kill sends it (to the process)
+    os.killpg(proc.pid, sig) if sig == signal.SIGINT else proc.send_signal(sig)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == code, err
+    assert err.strip().splitlines()[-1] == line and "Traceback" not in err, err
+    # no worker left running (before: orphaned workers kept writing, then blocked forever)
+    t0 = time.monotonic()
+    while _group_alive(proc.pid) and time.monotonic() - t0 < 10:
+        time.sleep(0.1)
+    assert not _group_alive(proc.pid), "a worker of the stopped report is still running"
+    written = [p for p in out.rglob("*") if p.is_file()]
+    assert not [p for p in written if p.name.startswith(atomic.TEMP_PREFIX)], written
+    for p in written:
+        if p.suffix == ".json":
+            json.loads(p.read_text())  # whole: a half-written JSON file does not parse
+
+
+def test_a_second_report_into_a_held_out_is_refused_naming_the_holder(tmp_path):
+    out = tmp_path / "report"
+    with atomic.hold(out):
+        r = subprocess.run([*LEGVAL, *REPORT, "--out", str(out)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert f"is in use by pid {os.getpid()}" in lines[0] and "--wait" in lines[0], r.stderr
+    assert not (out / "index.html").exists()  # refused before any work
+
+
+def _holder(out: Path, seconds: float) -> subprocess.Popen:
+    """A process holding ``out``'s lock for ``seconds``, started holding it."""
+    code = ("import sys, time\nfrom legval.sim import atomic\nwith atomic.hold(sys.argv[1]):\n"
+            "    print('held', flush=True)\n    time.sleep(float(sys.argv[2]))")
+    proc = subprocess.Popen([sys.executable, "-c", code, str(out), str(seconds)], stdout=subprocess.PIPE,
+                            text=True)
+    assert proc.stdout.readline().strip() == "held"
+    return proc
+
+
+def test_hold_waits_for_the_holder_when_asked(tmp_path):
+    out = tmp_path / "report"
+    holder = _holder(out, 2.0)
+    with pytest.raises(OutputBusyError, match=r"is in use by pid \d+"):
+        with atomic.hold(out):
+            pass
+    t0 = time.monotonic()
+    with atomic.hold(out, wait=True):
+        waited = time.monotonic() - t0
+    holder.wait()
+    assert waited > 0.5, waited  # it waited for the holder (which held it ~2 s from its start)
+
+
+def test_a_killed_holder_leaves_no_stale_lock(tmp_path):
+    out = tmp_path / "report"
+    holder = _holder(out, 60.0)
+    holder.kill()
+    holder.wait()
+    with atomic.hold(out):  # the kernel released it with the process
+        pass
+
+
+#: a command that prints its JSON summary within seconds (a 3 x 3 design grid, no simulation)
+PRINTS = ["design", "leg", "--json", "--quiet", "--n-l2", "3", "--n-M2", "3", "--sim-points", "0"]
+
+
+@pytest.mark.parametrize("words, code", [(PRINTS, EXIT_PIPE), (["--help"], 0)])
+def test_a_closed_stdout_exits_quietly(tmp_path, words, code):
+    # before: a BrokenPipeError traceback. argparse's help ignores a failed write itself (exit 0)
+    proc = subprocess.Popen([*LEGVAL, *words, *(["--out", str(tmp_path)] if words is PRINTS else [])],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc.stdout.close()  # the reader is gone before the first line (as `legval ... | head -0`)
+    err = proc.stderr.read()
+    proc.wait(timeout=120)
+    assert proc.returncode == code and err == "", err
+
+
+def test_threads_other_than_main_leave_the_handlers_alone():
+    from legval.experiments.common.stopping import signals_raise
+
+    before = signal.getsignal(signal.SIGTERM)
+    seen = []
+
+    def body():
+        with signals_raise():
+            seen.append(signal.getsignal(signal.SIGTERM))
+
+    t = threading.Thread(target=body)
+    t.start()
+    t.join()
+    assert seen == [before] and signal.getsignal(signal.SIGTERM) is before
