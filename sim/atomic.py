@@ -26,6 +26,7 @@ from __future__ import annotations
 import contextlib
 import fcntl
 import os
+import stat
 import sys
 import tempfile
 import time
@@ -33,7 +34,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import IO
 
-from legval.theory.errors import OutputBusyError
+from legval.theory.errors import InvalidParameterError, OutputBusyError
 
 #: the prefix of the temporary files (hidden; a folder listing during a write shows the target only)
 TEMP_PREFIX = ".legval-tmp-"
@@ -110,6 +111,32 @@ def write_bytes(path: str | os.PathLike, data: bytes) -> Path:
     with temporary(path) as tmp:
         tmp.write_bytes(data)
     return Path(path)
+
+
+#: the most bytes :func:`read_text` reads: a manifest, a sweep chunk or a cache record is kilobytes to
+#: a few megabytes; a larger file there is not one legval wrote
+MAX_READ_BYTES = 64 * 2**20
+
+
+def read_text(path: str | os.PathLike, limit: int = MAX_READ_BYTES) -> str:
+    """The text of a file legval wrote and reads back (a manifest, a chunk, a cache record), checked
+    first: a regular file (a FIFO or a device would block or never end) of at most ``limit`` bytes.
+
+    Raises:
+        FileNotFoundError: it does not exist. InvalidParameterError: not a regular file, or too large.
+        UnicodeDecodeError, OSError: unreadable.
+    """
+    with open(path, "rb", opener=lambda p, flags: os.open(p, flags | os.O_NONBLOCK)) as fh:
+        st = os.fstat(fh.fileno())
+        if not stat.S_ISREG(st.st_mode):
+            raise InvalidParameterError(f"{os.fspath(path)!r} is not a regular file")
+        if st.st_size > limit:
+            raise InvalidParameterError(f"{os.fspath(path)!r} is {st.st_size} bytes; at most {limit} are "
+                                        "read")
+        data = fh.read(limit + 1)
+    if len(data) > limit:  # it grew while read
+        raise InvalidParameterError(f"{os.fspath(path)!r} is over {limit} bytes; at most {limit} are read")
+    return data.decode()
 
 
 #: the lock file of an output folder (:func:`hold`)

@@ -26,10 +26,9 @@ import pytest
 import legval
 from legval.sim import atomic
 
-ROOT = Path(legval.__file__).resolve().parent.parent
-#: the layers' folders (the package's own search path, less the tests and scripts)
-LAYERS = ("theory", "models", "controllers", "sim", "experiments", "legval")
-WRITER = ROOT / "sim" / "atomic.py"
+#: the layers, whose folders are read (a source checkout's folders, or an install's)
+LAYERS = ("legval.theory", "legval.models", "legval.controllers", "legval.sim", "legval.experiments")
+WRITER = Path(atomic.__file__).resolve()
 #: attribute calls that write a file given a path (the first argument, or the object a Path method is on)
 WRITE_METHODS = {"write_text", "write_bytes", "savefig", "write_table", "write_video", "replace", "rename",
                  "to_csv", "tofile"}
@@ -38,10 +37,12 @@ SAVE = "save"
 
 
 def _sources() -> list[Path]:
-    out = []
+    import importlib
+
+    out = {p.resolve() for p in Path(legval.__file__).parent.glob("*.py")}  # the face and the CLI
     for layer in LAYERS:
-        out += sorted((ROOT / layer).rglob("*.py"))
-    return [p for p in out if p != WRITER]
+        out |= {p.resolve() for p in Path(importlib.import_module(layer).__file__).parent.rglob("*.py")}
+    return sorted(p for p in out if p != WRITER)
 
 
 def _is_buffer(node: ast.AST) -> bool:
@@ -105,7 +106,7 @@ def test_every_file_write_goes_through_the_atomic_writer():
     offenders = []
     for path in sources:
         for line, call in _writes(ast.parse(path.read_text())):
-            offenders.append(f"{path.relative_to(ROOT)}:{line}: {call}")
+            offenders.append(f"{path}:{line}: {call}")
     assert not offenders, "files written outside legval.sim.atomic:\n" + "\n".join(offenders)
 
 

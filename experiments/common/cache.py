@@ -227,7 +227,7 @@ def lookup(out: Path, sid: str, key: dict[str, Any]) -> tuple[CacheRecord | None
     why not otherwise: (record, "") or (None, reason)."""
     path = _path(out, sid)
     try:
-        raw = json.loads(path.read_text())
+        raw = json.loads(atomic.read_text(path))
         rec = CacheRecord(raw["key"], raw["computed_at"], raw["result"], raw["digests"])
     except FileNotFoundError:
         return None, "not computed before"

@@ -117,8 +117,8 @@ def _read_manifest(folder: Path) -> dict[str, Any] | None:
     if not path.exists():
         return None
     try:
-        old = json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        old = json.loads(atomic.read_text(path))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, InvalidParameterError) as exc:
         raise _bad_manifest(folder, f"unreadable JSON: {exc}") from None
     if not isinstance(old, dict):
         raise _bad_manifest(folder, f"a JSON {type(old).__name__}, not an object")
@@ -162,8 +162,8 @@ def _read_chunk(path: Path, key: str, index: int,
     if not path.exists():
         return None, "missing"
     try:
-        text = path.read_text()
-    except (OSError, UnicodeDecodeError) as exc:
+        text = atomic.read_text(path)
+    except (OSError, UnicodeDecodeError, InvalidParameterError) as exc:
         return None, f"unreadable ({exc})"
     try:
         payload = json.loads(text)

@@ -250,3 +250,53 @@ def test_a_kill_between_chunk_and_manifest_recomputes_that_chunk(tmp_path, pool,
     monkeypatch.setattr(sweep_mod.os, "replace", real_replace)
     res = run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
     assert res.computed == 7 and "not recorded in the manifest" in res.rejected[0]
+
+
+def _not_a_small_file(path, kind):
+    """Replace ``path`` with a FIFO (a read would block forever), a sparse file past the read cap (a
+    read would take its whole size in memory) or a link to /dev/zero (a read never ends)."""
+    import os
+
+    from legval.sim import atomic
+
+    path.unlink()
+    if kind == "fifo":
+        os.mkfifo(path)
+    elif kind == "huge":
+        with open(path, "wb") as fh:  # sparse: no disk used
+            fh.truncate(atomic.MAX_READ_BYTES + 1)
+    else:
+        path.symlink_to("/dev/zero")
+
+
+KINDS = ["fifo", "huge", "dev-zero"]
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_a_chunk_that_is_not_a_small_file_is_recomputed_not_read(tmp_path, pool, kind):
+    # before: a FIFO or /dev/zero hung the resume, a huge file was read whole
+    _fresh(tmp_path, pool)
+    _not_a_small_file(tmp_path / "chunks" / "chunk_00002.json", kind)
+    res = run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
+    assert res.computed == 1 and list(res.rejected) == [2]
+    assert [r["k2"] for r in res.rows] == [k * k for k in range(20)]
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_a_manifest_that_is_not_a_small_file_is_refused(tmp_path, pool, kind):
+    _fresh(tmp_path, pool)
+    _not_a_small_file(tmp_path / "manifest.json", kind)
+    with pytest.raises(InvalidParameterError, match=r"is not a sweep manifest .*(regular file|bytes)"):
+        run_sweep("sq", square_chunk, TASKS, tmp_path, pool, chunk_size=3, progress=False)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_a_cache_record_that_is_not_a_small_file_is_not_reused(tmp_path, kind):
+    from legval.experiments.common import cache
+
+    key = {"section": "s", "version": 1}
+    cache.store(tmp_path, "s", key, {"ok": True}, [])
+    assert cache.lookup(tmp_path, "s", key)[0] is not None
+    _not_a_small_file(tmp_path / cache.CACHE_DIR / "s.json", kind)
+    rec, why = cache.lookup(tmp_path, "s", key)
+    assert rec is None and "unreadable cache record (InvalidParameterError)" in why
