@@ -34,6 +34,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import IO
 
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, OutputBusyError
 
 #: the prefix of the temporary files (hidden; a folder listing during a write shows the target only)
@@ -71,6 +72,10 @@ def _fsync_dir(folder: Path) -> None:
         os.close(fd)
 
 
+PATH = validate.FilePath()
+
+
+@validate.declare(path=PATH)
 @contextlib.contextmanager
 def temporary(path: str | os.PathLike) -> Iterator[Path]:
     """A temporary path to write ``path``'s new content to; renamed over ``path`` when the block ends
@@ -92,6 +97,7 @@ def temporary(path: str | os.PathLike) -> Iterator[Path]:
     _fsync_dir(target.parent)
 
 
+@validate.declare(path=PATH, newline=validate.Optional(validate.Instance(str)))
 @contextlib.contextmanager
 def open_text(path: str | os.PathLike, newline: str | None = None) -> Iterator[IO[str]]:
     """A text file object writing ``path`` atomically (:func:`temporary`)."""
@@ -99,6 +105,7 @@ def open_text(path: str | os.PathLike, newline: str | None = None) -> Iterator[I
         yield fh
 
 
+@validate.declare(path=PATH, text=validate.Instance(str, ""))
 def write_text(path: str | os.PathLike, text: str) -> Path:
     """Write ``text`` to ``path`` atomically; return the path."""
     with temporary(path) as tmp:
@@ -106,6 +113,7 @@ def write_text(path: str | os.PathLike, text: str) -> Path:
     return Path(path)
 
 
+@validate.declare(path=PATH, data=validate.Instance(bytes, b""))
 def write_bytes(path: str | os.PathLike, data: bytes) -> Path:
     """Write ``data`` to ``path`` atomically; return the path."""
     with temporary(path) as tmp:
@@ -118,6 +126,7 @@ def write_bytes(path: str | os.PathLike, data: bytes) -> Path:
 MAX_READ_BYTES = 64 * 2**20
 
 
+@validate.declare(path=PATH, limit=validate.Count(MAX_READ_BYTES, what="bytes"))
 def read_text(path: str | os.PathLike, limit: int = MAX_READ_BYTES) -> str:
     """The text of a file legval wrote and reads back (a manifest, a chunk, a cache record), checked
     first: a regular file (a FIFO or a device would block or never end) of at most ``limit`` bytes.
@@ -143,6 +152,7 @@ def read_text(path: str | os.PathLike, limit: int = MAX_READ_BYTES) -> str:
 LOCK_NAME = ".legval.lock"
 
 
+@validate.declare(folder=PATH, wait=validate.Flag(False), what=validate.Text("--out"))
 @contextlib.contextmanager
 def hold(folder: str | os.PathLike, *, wait: bool = False, what: str = "--out") -> Iterator[Path]:
     """Hold the lock of ``folder`` (created if missing) for the block.
@@ -173,6 +183,7 @@ def hold(folder: str | os.PathLike, *, wait: bool = False, what: str = "--out") 
         os.close(fd)  # releases the lock
 
 
+@validate.declare(folder=PATH)
 def remove_temporaries(folder: str | os.PathLike) -> int:
     """Remove the temporaries (:data:`TEMP_PREFIX`) under ``folder`` left by killed writers; return
     how many. Only for a folder this process holds (:func:`hold`): no other writer is at work."""

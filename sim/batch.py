@@ -200,7 +200,7 @@ def _check_rollout_memory(n_cases: int, duration: float, s: ContactSettings) -> 
             f"i.e. <= {cap * s.timestep:.6g} s")
 
 
-@validate.self_checked
+@validate.self_checked(settle_time=validate.Real(unit="s"), hold_time=validate.Real(unit="s"))
 def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSettings | str = "chosen",
                           settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME, nthread: int = 2,
                           errors: str = "raise") -> list[StaticRun | LegvalError]:

@@ -154,7 +154,7 @@ def crossing_time(t: np.ndarray, y: np.ndarray) -> float | None:
 BYTES_PER_STEP = 512
 
 
-@validate.self_checked
+@validate.self_checked(theta0=validate.Real(unit="rad"), omega0=validate.Real(unit="rad/s"))
 def check_start(params: standing.BipedParams, theta0: float, omega0: float) -> float:
     """R_z(0) of the start; raises LiftOffAtStartError when the servo constraint cannot hold.
 
@@ -415,7 +415,8 @@ class StandingResult:
     provenance: dict[str, Any]
 
 
-@validate.self_checked
+@validate.self_checked(theta0=validate.Real(unit="rad"), omega0=validate.Real(unit="rad/s"),
+                       duration=validate.Real(unit="s"), stop_after_liftoff=validate.Real(unit="s"))
 def simulate_standing(params: standing.BipedParams, theta0: float, omega0: float, duration: float, *,
                       contact: ContactSettings | None = None, gains: ServoGains | None = None,
                       stop_after_liftoff: float = 2e-3, preload: bool = True,

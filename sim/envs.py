@@ -322,7 +322,8 @@ class StaticLegTask(control.Task):
         return float(self._force[0]) if held else 0.0
 
 
-@validate.self_checked
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"),
+                       time_limit=validate.Real(unit="s"))
 def static_leg(params: LegParams, x: float, gamma: int, *, time_limit: float = 1.5,
                preload_torques: tuple[float, float] | None = None,
                settings: Any = "chosen") -> control.Environment:
@@ -439,7 +440,8 @@ class StandingTask(control.Task):
         return 0.0 if not self._forces[0, 1] > 0 else None  # lift-off ends the episode
 
 
-@validate.self_checked
+@validate.self_checked(theta0=validate.Real(unit="rad"), omega0=validate.Real(unit="rad/s"),
+                       time_limit=validate.Real(unit="s"))
 def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1.0, gains: Any = None,
              contact: Any = None) -> control.Environment:
     """The biped standing on one leg as a ``dm_control.rl.control.Environment``.
@@ -541,7 +543,8 @@ class WalkingTask(StandingTask):
         return 0.0 if fell else None
 
 
-@validate.self_checked
+@validate.self_checked(omega0=validate.Real(unit="rad/s"), time_limit=validate.Real(unit="s"),
+                       lead=validate.Real(unit="s"), retract=validate.Real(unit="m"))
 def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any = None, contact: Any = None,
             lead: float = 0.1, retract: float = 0.03) -> control.Environment:
     """The biped walking in place as a ``dm_control.rl.control.Environment``.

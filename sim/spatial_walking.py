@@ -126,7 +126,8 @@ class SpatialWalkResult:
         return int(self.switch_times.size)
 
 
-@validate.self_checked
+@validate.self_checked(omega0=validate.Real(unit="rad/s"), speed=validate.Real(unit="m/s"),
+                       n_steps=validate.Count(1, what="steps"))
 def check_inputs(params: Any, omega0: Any, speed: Any, n_steps: Any) -> None:
     """Typed errors before any MuJoCo call.
 
@@ -237,7 +238,9 @@ def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.B
     return float(pen)
 
 
-@validate.self_checked
+@validate.self_checked(omega0=validate.Real(unit="rad/s"), speed=validate.Real(unit="m/s"),
+                       n_steps=validate.Count(1, what="steps"), lead=validate.Real(unit="s"),
+                       clearance=validate.Real(unit="m"))
 def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed: float, n_steps: int, *,
                              contact: ContactSettings | None = None, gains: ServoGains | None = None,
                              lead: float = 0.1, clearance: float = 0.03, regulate: bool = True,

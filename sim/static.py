@@ -315,7 +315,9 @@ class StaticResult:
         return self.N / self.N_rigid - 1
 
 
-@validate.self_checked
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"),
+                       M1=validate.Real(unit="N·m"), M2=validate.Real(unit="N·m"),
+                       settle_time=validate.Real(unit="s"), hold_time=validate.Real(unit="s"))
 def check_static_inputs(params: LegParams, x: float, gamma: int, M1: float, M2: float,
                         settle_time: float, hold_time: float) -> None:
     """Typed errors for the arguments of :func:`simulate_static`, before any MuJoCo call."""
@@ -345,7 +347,9 @@ def check_durations(settle_time: float, hold_time: float, dt: float) -> None:
             f"at most {MAX_STATIC_STEPS:.0e} steps (<= {MAX_STATIC_STEPS * dt:.6g} s) are run")
 
 
-@validate.self_checked
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"),
+                       M1=validate.Real(unit="N·m"), M2=validate.Real(unit="N·m"),
+                       settle_time=validate.Real(unit="s"), hold_time=validate.Real(unit="s"))
 def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: float, *,
                     settings: ContactSettings | str = "chosen", box: bool = False,
                     settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME,
@@ -387,7 +391,7 @@ def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: floa
 # --------------------------------------------------------------------------------------------
 
 
-@validate.self_checked
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"))
 def threshold_path(params: LegParams, x: float, gamma: int) -> tuple[np.ndarray, np.ndarray, str]:
     """The line M* + t·d through the optimum that the threshold search follows.
 
@@ -422,7 +426,7 @@ def threshold_path(params: LegParams, x: float, gamma: int) -> tuple[np.ndarray,
     return M, d, "both torques beyond the box along f/|f| - v/|v|"
 
 
-@validate.self_checked
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"), lam=validate.Real())
 def torques_on_path(params: LegParams, x: float, gamma: int, lam: float) -> tuple[float, float]:
     """Torques on the line of :func:`threshold_path` through the optimum where the rigid ratio F/(μN) of
     (1.20) equals λ.
@@ -466,7 +470,8 @@ class HeldOptimum:
     optimum: Optimum
 
 
-@validate.self_checked
+@validate.self_checked(x=validate.Reals(0.05, unit="m"), gamma=validate.Sign("knee bend"),
+                       margin=validate.Real())
 def held_optimum(params: LegParams, x: ArrayLike, gamma: int, margin: float = EDGE_MARGIN) -> HeldOptimum:
     """The torques a simulation of the optimum runs: the optimum moved ``margin`` inside the friction
     cone where it lies on the cone's edge (see :data:`EDGE_MARGIN`), on the line of
@@ -548,7 +553,8 @@ def _simulate_unrecorded(params: LegParams, x: float, gamma: int, M1: float, M2:
     return simulate_static(params, x, gamma, M1, M2, settings=settings, with_provenance=False)
 
 
-@validate.self_checked
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"), rel_tol=validate.Real(),
+                       span=validate.Real(), lam_min=validate.Real())
 def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSettings | str = "chosen",
                    *, rel_tol: float = 1e-4, span: float = 0.01, lam_min: float = 0.25,
                    simulate: StaticSimulator | None = None) -> Threshold:
@@ -566,7 +572,19 @@ def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSet
             provenance). A caller that has already run some of the same cases (e.g. the optimum)
             may pass a function that returns those results instead of running them again; it
             must return what :func:`simulate_static` would.
+        rel_tol: in [1e-12, 0.1] (at most ~40 bisection runs). span: in (0, 1) (the bracket's lower
+            end 1 − span > 0). lam_min: in (0, 1).
+
+    Raises:
+        InvalidParameterError: an option out of its range, before any run; and as
+        :func:`max_friction`.
     """
+    validate.real("rel_tol", rel_tol, lo=1e-12, hi=0.1)
+    validate.real("span", span, lo=0.0, lo_open=True, hi=1.0, hi_open=True)
+    validate.real("lam_min", lam_min, lo=0.0, lo_open=True, hi=1.0, hi_open=True)
+    if simulate is not None and not callable(simulate):
+        raise InvalidParameterError(f"simulate must be None or a function like simulate_static; got "
+                                    f"{validate.typed(simulate)}")
     opt = max_friction(params, x, gamma)
     s = resolve_settings(settings)
     run_one = _simulate_unrecorded if simulate is None else simulate
@@ -654,7 +672,8 @@ class SlipGrowth:
     settings: ContactSettings
 
 
-@validate.self_checked
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"), lam=validate.Real(),
+                       duration=validate.Real(unit="s"))
 def slip_growth(params: LegParams, x: float, gamma: int, lam: float = GROWTH_LAMBDA, *, duration: float = 1.0,
                 settings: ContactSettings | str = "chosen") -> SlipGrowth:
     """Run the leg from its pre-loaded static start under the torques of :func:`torques_on_path` at
@@ -670,11 +689,9 @@ def slip_growth(params: LegParams, x: float, gamma: int, lam: float = GROWTH_LAM
         :func:`simulate_static`.
     """
     validate.real("lam", lam, lo=1.0, hi=2.0)
-    validate.positive("duration", duration, "s")
+    validate.real("duration", duration, lo=0.0, lo_open=True, hi=100.0, unit="s")
     s = resolve_settings(settings)
     check_durations(0.0, duration, s.timestep)
-    if not duration <= 100.0:
-        raise InvalidParameterError(f"duration must be <= 100 s; got {duration!r} s")
     M1, M2 = torques_on_path(params, x, gamma, lam)
     torques = ConstantTorques(M1, M2)
     N = float(contact_force(params, x, gamma, M1, M2)[1])

@@ -19,7 +19,7 @@ import mujoco
 import numpy as np
 
 from legval.controllers.servo import ServoGains
-from legval.controllers.walking import WalkingController
+from legval.controllers.walking import WalkingController, check_swing
 from legval.models.biped import build, qpos_index
 from legval.models.contact import ContactSettings
 from legval.sim import MUJOCO_STATE
@@ -116,7 +116,7 @@ def initial_walking_state(model: mujoco.MjModel, data: mujoco.MjData, params: st
 BYTES_PER_STEP = 256
 
 
-@validate.self_checked
+@validate.self_checked(omega0=validate.Real(unit="rad/s"), n_steps=validate.Count(1, what="steps"))
 def check_walking_inputs(params: standing.BipedParams, omega0: float, n_steps: int) -> None:
     """Typed errors (before any MuJoCo call) for a walk that cannot start: wrong types, n_steps < 1,
     or a start outside the oscillation/controllability region of §5."""
@@ -135,7 +135,8 @@ def check_walking_inputs(params: standing.BipedParams, omega0: float, n_steps: i
             f"|omega0| < sqrt(j)/T = {math.sqrt(j) / params.time_scale:.6g} rad/s; got omega0={omega0!r}")
 
 
-@validate.self_checked
+@validate.self_checked(omega0=validate.Real(unit="rad/s"), n_steps=validate.Count(1, what="steps"),
+                       lead=validate.Real(unit="s"), retract=validate.Real(unit="m"))
 def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, *,
                      contact: ContactSettings | None = None, gains: ServoGains | None = None,
                      lead: float = 0.1, retract: float = 0.03, regulate: bool = True) -> WalkingResult:
@@ -168,8 +169,7 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
         SimulationDivergedError: MuJoCo diverged.
     """
     check_walking_inputs(params, omega0, n_steps)
-    validate.positive("lead", lead, "s")
-    validate.positive("retract", retract, "m")
+    lead, retract = check_swing(lead, retract)  # as the walking environment checks them
     contact = ContactSettings() if contact is None else contact
     if not isinstance(contact, ContactSettings):
         raise InvalidParameterError(f"contact must be a ContactSettings; got {type(contact).__name__}")

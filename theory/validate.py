@@ -485,13 +485,21 @@ def declare(nonfinite: str | None = None, /, **kinds: Kind):
     return wrap
 
 
-def self_checked(fn):
-    """Decorator: declare every parameter of ``fn`` :class:`Checked` — the function checks its
-    own arguments (a runner that validates them with this module before any work). The generated
+def self_checked(fn=None, /, **kinds: Kind):
+    """Decorator: the function checks its own arguments (a runner that validates them with this
+    module before any work); those named in ``kinds`` are converted first, as :func:`declare` does
+    (numbers to float64 and int, so numpy scalars run as the numbers they hold), the others are
+    declared :class:`Checked`. ``@self_checked`` or ``@self_checked(x=Real(), ...)``. The generated
     boundary tests hold it to that: garbage in any required argument is a typed error."""
-    names = [n for n, p in inspect.signature(fn).parameters.items()
-             if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
-    return declare(**{n: Checked() for n in names})(fn)
+
+    def wrap(f):
+        names = [n for n, p in inspect.signature(f).parameters.items()
+                 if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
+        checked = declare(**{n: kinds.get(n, Checked()) for n in names})(f)
+        checked.__legval_self_checked__ = True
+        return checked
+
+    return wrap if fn is None else wrap(fn)
 
 
 def internal(reason: str):
@@ -569,6 +577,18 @@ class Text(Kind):
         if not isinstance(value, str) or not value:
             raise InvalidParameterError(f"{name} must be a non-empty string; got {show(value)}")
         return value
+
+
+class FilePath(Kind):
+    """A file or folder path: a non-empty ``str`` or ``os.PathLike``, returned as a :class:`Path`."""
+
+    def __init__(self, example: object = "out/file.txt") -> None:
+        self.example = example
+
+    def check(self, name: str, value: object) -> Path:
+        if not isinstance(value, str | os.PathLike) or str(value) == "":
+            raise InvalidParameterError(f"{name} must be a path; got {typed(value)}")
+        return Path(value)
 
 
 class Limit(Kind):
