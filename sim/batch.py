@@ -58,6 +58,7 @@ _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 MAX_THREADS = 256
 
 
+@validate.self_checked
 @dataclass(frozen=True)
 class StaticCase:
     """One static run: the leg, foot position x (m), knee bend γ, constant torques M1, M2 (N·m)."""

@@ -104,6 +104,7 @@ def support_force(model: mujoco.MjModel, data: mujoco.MjData, foot_geom: int) ->
     return f_y, f_z
 
 
+@validate.record
 @dataclasses.dataclass(frozen=True)
 class Trajectory:
     """One servo run, sampled every step (SI).
@@ -289,6 +290,7 @@ def check_finite(model: mujoco.MjModel, data: mujoco.MjData) -> None:
     DivergenceCheck(model, data)()
 
 
+@validate.internal(MUJOCO_STATE)
 class DivergenceCheck:
     """:func:`check_finite` for one MjData, with its views made once (a run calls it every step).
 
@@ -374,6 +376,7 @@ def run(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo, durati
 # --------------------------------------------------------------------------------------------
 # The public simulation API
 # --------------------------------------------------------------------------------------------
+@validate.record
 @dataclasses.dataclass(frozen=True)
 class StandingResult:
     """One simulated standing run (SI unless stated).

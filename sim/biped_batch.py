@@ -36,6 +36,7 @@ from legval.theory import standing, validate
 from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 
 
+@validate.record
 @dataclass(frozen=True)
 class BatchTrajectory:
     """K servo runs sampled every step (SI).

@@ -82,6 +82,7 @@ ACTION_SPEC = specs.BoundedArray((2,), float, -np.ones(2), np.ones(2), name="M1,
 ENV = validate.Instance(control.Environment)
 
 
+@validate.internal("dm_control's Physics of a legval model")
 class Physics(dm_mujoco.Physics):
     """dm_control physics that measures the contact forces inside each step.
 
@@ -196,6 +197,7 @@ def _gains(gains: object) -> Any:
     return gains
 
 
+@validate.record
 @dataclass(frozen=True)
 class Episode:
     """The observations, actions and rewards of one episode (arrays stacked over time).
@@ -232,6 +234,7 @@ def run_episode(env: control.Environment, policy: Policy) -> Episode:
 # The static leg (Bolotnik & Kumakshev 1997)
 # --------------------------------------------------------------------------------------------
 
+@validate.self_checked
 class StaticLegTask(control.Task):
     """The two-link leg with its foot on the plane at (x, −h); the policy sets the joint torques.
 
@@ -372,6 +375,7 @@ def leg_baseline(env: control.Environment) -> Policy:
 ACTION_LIMIT = 10.0
 
 
+@validate.self_checked
 class StandingTask(control.Task):
     """The biped on its support leg 1 (foot at S = (d, 0)), started at (θ0, ω0) as in
     ``legval.sim.biped.simulate_standing``: O = (0, H) at rest, the foot pre-loaded so the
@@ -495,6 +499,7 @@ def _state_policy(env: control.Environment,
 # The walking biped (Beletsky & Golubitskaya §5)
 # --------------------------------------------------------------------------------------------
 
+@validate.self_checked
 class WalkingTask(StandingTask):
     """The biped walking in place, started as ``legval.sim.walking.simulate_walking``: θ = 0,
     θ' = ω0, the first support leg 2 for ω0 > 0 (leg 1 otherwise), its foot pre-loaded."""

@@ -82,6 +82,7 @@ def _ffmpeg() -> None:
 # Overlays
 # --------------------------------------------------------------------------------------------
 
+@validate.internal("a drawing spec legval builds for its videos")
 @dataclass(frozen=True)
 class Arrow:
     """An arrow from ``start`` to ``start + vec`` (world coordinates, m).
@@ -95,6 +96,7 @@ class Arrow:
     width: float = 0.004  # m, shaft radius
 
 
+@validate.internal("a drawing spec legval builds for its videos")
 @dataclass(frozen=True)
 class FrictionCone:
     """The friction cone at a contact point, drawn as a wedge in the plane of motion.
@@ -120,6 +122,7 @@ class FrictionCone:
         return np.stack([c * n + s * t, c * n - s * t])
 
 
+@validate.internal("a drawing spec legval builds for its videos")
 @dataclass(frozen=True)
 class Overlay:
     """What is drawn over one frame.
@@ -390,6 +393,7 @@ def render_states(model: mujoco.MjModel, qpos: np.ndarray,
     return np.stack(frames)
 
 
+@validate.internal(MUJOCO_STATE)
 @dataclass
 class VideoRecorder:
     """Captures frames from a running simulation at a fixed video rate.

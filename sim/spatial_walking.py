@@ -58,6 +58,7 @@ REACH_MARGIN = 0.01
 MAX_STEPS = 1000
 
 
+@validate.record
 @dataclasses.dataclass(frozen=True)
 class SpatialWalkResult:
     """One simulated spatial walk (SI).
@@ -127,7 +128,7 @@ class SpatialWalkResult:
 
 
 @validate.self_checked(omega0=validate.Real(unit="rad/s"), speed=validate.Real(unit="m/s"),
-                       n_steps=validate.Count(1, what="steps"))
+                       n_steps=validate.Count(1))
 def check_inputs(params: Any, omega0: Any, speed: Any, n_steps: Any) -> None:
     """Typed errors before any MuJoCo call.
 
@@ -239,7 +240,7 @@ def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.B
 
 
 @validate.self_checked(omega0=validate.Real(unit="rad/s"), speed=validate.Real(unit="m/s"),
-                       n_steps=validate.Count(1, what="steps"), lead=validate.Real(unit="s"),
+                       n_steps=validate.Count(1), lead=validate.Real(unit="s"),
                        clearance=validate.Real(unit="m"))
 def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed: float, n_steps: int, *,
                              contact: ContactSettings | None = None, gains: ServoGains | None = None,

@@ -65,6 +65,7 @@ HOLD_TIME = 1.0
 EDGE_MARGIN = 1e-10
 
 
+@validate.record
 @dataclass(frozen=True)
 class StaticRun:
     """Result of one static run (SI units; forces of the plane on the foot in O1xy).
@@ -277,6 +278,7 @@ def _step(model: mujoco.MjModel, data: mujoco.MjData, controller: ConstantTorque
 # --------------------------------------------------------------------------------------------
 
 
+@validate.record
 @dataclass(frozen=True)
 class StaticResult:
     """One static run of the leg under constant torques (SI units).
@@ -448,6 +450,7 @@ def torques_on_path(params: LegParams, x: float, gamma: int, lam: float) -> tupl
     return float(M[0] + t * d[0]), float(M[1] + t * d[1])
 
 
+@validate.record
 @dataclass(frozen=True)
 class HeldOptimum:
     """The optimum of Problem 2.1 as it is simulated (arrays shaped like x).
@@ -504,6 +507,7 @@ def held_optimum(params: LegParams, x: ArrayLike, gamma: int, margin: float = ED
     return HeldOptimum(M1=M1, M2=M2, lam=F / (mu * N), F=F, N=N, margin=float(margin), optimum=opt)
 
 
+@validate.record
 @dataclass(frozen=True)
 class Threshold:
     """The sim's stick/slip threshold on the path of :func:`torques_on_path` (rigid threshold λ = 1).
@@ -647,6 +651,7 @@ GROWTH_WINDOW = (1e-10, 1e-5)
 GROWTH_LAMBDA = 1 + 1e-9
 
 
+@validate.record
 @dataclass(frozen=True)
 class SlipGrowth:
     """The foot's slip under constant torques on the threshold path at λ ≥ 1 (SI units).

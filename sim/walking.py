@@ -43,6 +43,7 @@ def lifted_off(normal_force: float, t: float, switch_times: list[float]) -> bool
     return normal_force <= 0.0 and t - last > SWITCH_GRACE
 
 
+@validate.record
 @dataclasses.dataclass(frozen=True)
 class WalkingResult:
     """One simulated walk in place (SI).
@@ -116,7 +117,7 @@ def initial_walking_state(model: mujoco.MjModel, data: mujoco.MjData, params: st
 BYTES_PER_STEP = 256
 
 
-@validate.self_checked(omega0=validate.Real(unit="rad/s"), n_steps=validate.Count(1, what="steps"))
+@validate.self_checked(omega0=validate.Real(unit="rad/s"), n_steps=validate.Count(1))
 def check_walking_inputs(params: standing.BipedParams, omega0: float, n_steps: int) -> None:
     """Typed errors (before any MuJoCo call) for a walk that cannot start: wrong types, n_steps < 1,
     or a start outside the oscillation/controllability region of §5."""
@@ -135,7 +136,7 @@ def check_walking_inputs(params: standing.BipedParams, omega0: float, n_steps: i
             f"|omega0| < sqrt(j)/T = {math.sqrt(j) / params.time_scale:.6g} rad/s; got omega0={omega0!r}")
 
 
-@validate.self_checked(omega0=validate.Real(unit="rad/s"), n_steps=validate.Count(1, what="steps"),
+@validate.self_checked(omega0=validate.Real(unit="rad/s"), n_steps=validate.Count(1),
                        lead=validate.Real(unit="s"), retract=validate.Real(unit="m"))
 def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, *,
                      contact: ContactSettings | None = None, gains: ServoGains | None = None,

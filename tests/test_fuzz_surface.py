@@ -261,13 +261,17 @@ def test_numpy_scalars_are_the_python_numbers_they_hold(name, obj, width_f, widt
 # the simulation layer: declared, and garbage refused at entry
 # --------------------------------------------------------------------------------------------
 
-def _sim_functions() -> list[tuple[str, object]]:
+def _sim_callables() -> list[tuple[str, object]]:
     import legval.sim
 
-    return [(n, o) for n, o in public_callables(legval.sim) if inspect.isfunction(o)]
+    return public_callables(legval.sim)
 
 
-SIM = _sim_functions()
+SIM_ALL = _sim_callables()
+SIM = [(n, o) for n, o in SIM_ALL if inspect.isfunction(o)]
+#: the classes a user builds (parameters, environments' tasks), checking their own arguments
+SIM_CLASSES = [(n, o) for n, o in SIM_ALL
+               if inspect.isclass(o) and getattr(o, "__legval_self_checked__", False)]
 #: values no parameter of a sim function accepts (strings and bools are valid for some: a preset
 #: name, a flag)
 GARBAGE = [None, object(), math.nan, -math.inf, 10**400, 1j, [[1.0], [2.0, 3.0]], np.array(["a"])]
@@ -278,7 +282,7 @@ def _required(obj) -> list[str]:
             if p.default is p.empty and p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
 
 
-SIM_CHECKED = [(n, o) for n, o in SIM if kinds_of(o) is not None and _required(o)
+SIM_CHECKED = [(n, o) for n, o in SIM + SIM_CLASSES if kinds_of(o) is not None and _required(o)
                and not all(isinstance(kinds_of(o)[k], validate.Unchecked) for k in _required(o))]
 
 
@@ -296,6 +300,14 @@ def test_every_public_sim_function_is_declared():
     # a function without parameters has nothing to declare
     undeclared = [n for n, o in SIM if kinds_of(o) is None and inspect.signature(o).parameters]
     assert not undeclared, f"public sim functions without declared parameter kinds: {undeclared}"
+
+
+def test_every_public_sim_class_is_declared():
+    # a result record, an enum or an exception, or a class whose constructor is declared (the
+    # environments' tasks, the batch's cases, the drawing specs)
+    undeclared = [n for n, o in SIM_ALL if inspect.isclass(o) and kinds_of(o) is None and not is_exempt(o)]
+    assert not undeclared, f"public sim classes without declared parameter kinds: {undeclared}"
+    assert len(SIM_CLASSES) >= 4, SIM_CLASSES
 
 
 @pytest.mark.parametrize("garbage", GARBAGE, ids=[type(g).__name__ for g in GARBAGE])
