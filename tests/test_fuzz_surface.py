@@ -320,3 +320,46 @@ def test_sim_refuses_garbage(name, obj, garbage):
     with budget(), pytest.raises(LegvalError) as info:
         obj(**args)
     assert str(info.value)
+
+
+# --------------------------------------------------------------------------------------------
+# the experiments' Python entry points: each command's function that a script calls
+# --------------------------------------------------------------------------------------------
+
+#: the names of a command module's Python entry points (what its ``run_cli`` calls)
+ENTRY_NAMES = ("run", "run_experiment", "design_leg", "leg_video")
+
+
+def _entry_points() -> list[tuple[str, object]]:
+    from legval.experiments.commands import COMMANDS
+
+    out = []
+    for module, _ in COMMANDS.values():
+        mod = importlib.import_module(module)
+        for sub in modules_of(mod) if hasattr(mod, "__path__") else [mod]:
+            found = [getattr(sub, n, None) for n in ENTRY_NAMES]
+            out += [(f"{sub.__name__}.{f.__name__}", f) for f in found
+                    if inspect.isfunction(f) and f.__module__ == sub.__name__]
+    import legval.experiments.leg.video as video  # the friction command's video
+
+    out.append(("legval.experiments.leg.video.leg_video", video.leg_video))
+    return sorted(set(out), key=lambda t: t[0])
+
+
+ENTRIES = _entry_points()
+ENTRIES_REQUIRED = [(n, o) for n, o in ENTRIES if _required(o)]
+
+
+def test_every_experiment_entry_point_is_declared():
+    assert len(ENTRIES) >= 10, [n for n, _ in ENTRIES]
+    undeclared = [n for n, o in ENTRIES if kinds_of(o) is None]
+    assert not undeclared, f"experiment entry points without declared parameter kinds: {undeclared}"
+
+
+@pytest.mark.parametrize("garbage", GARBAGE, ids=[type(g).__name__ for g in GARBAGE])
+@pytest.mark.parametrize("name, obj", ENTRIES_REQUIRED,
+                         ids=[n.removeprefix("legval.experiments.") for n, _ in ENTRIES_REQUIRED])
+def test_experiment_entry_points_refuse_garbage(name, obj, garbage):
+    with budget(), pytest.raises(LegvalError) as info:
+        obj(**{k: garbage for k in _required(obj)})
+    assert str(info.value)

@@ -591,6 +591,26 @@ class FilePath(Kind):
         return Path(value)
 
 
+class Folder(Kind):
+    """An output folder that is or can be made writable (:func:`writable_dir`), as a :class:`Path`."""
+
+    def __init__(self, example: object = "out") -> None:
+        self.example = example
+
+    def check(self, name: str, value: object) -> Path:
+        return writable_dir(name, value)
+
+
+class OutFile(Kind):
+    """A file to write (:func:`writable_file`), returned as a :class:`Path`."""
+
+    def __init__(self, example: object = "out/file.txt") -> None:
+        self.example = example
+
+    def check(self, name: str, value: object) -> Path:
+        return writable_file(name, value)
+
+
 class Limit(Kind):
     """A real > ``lo`` (default 0) or +inf (no limit), returned as a Python float."""
 

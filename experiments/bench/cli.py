@@ -11,6 +11,7 @@ from legval.experiments.bench import sim as _sim_benchmarks  # noqa: F401  (regi
 from legval.experiments.bench import theory as _theory_benchmarks  # noqa: F401  (registers its benchmarks)
 from legval.experiments.bench.core import BENCHMARKS, BenchConfig, BenchResult
 from legval.experiments.common.provenance import provenance, to_jsonable, write_json
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 
 # --------------------------------------------------------------------------------------------
@@ -18,6 +19,7 @@ from legval.theory.errors import InvalidParameterError
 # --------------------------------------------------------------------------------------------
 
 
+@validate.self_checked(config=validate.Instance(BenchConfig))
 def run(config: BenchConfig, only: list[str] | None = None) -> list[BenchResult]:
     """Run the named benchmarks (default: all) in registration order."""
     names = list(BENCHMARKS) if not only else only

@@ -37,7 +37,7 @@ from legval.experiments.common.sweep import (
     save_figure,
     write_table,
 )
-from legval.theory import standing
+from legval.theory import standing, validate
 from legval.theory.errors import LegvalError
 from legval.theory.standing import (
     classify,
@@ -169,6 +169,10 @@ def sim_subset(rows: list[Row], n: int) -> list[int]:
     return [ok[k] for k in np.unique(np.linspace(0, len(ok) - 1, min(n, len(ok))).round().astype(int))]
 
 
+@validate.self_checked(grid=validate.Instance(StandingGrid), out=validate.Folder(),
+                       sim_cases=validate.Count(4, lo=0), chunk_size=validate.Count(12),
+                       max_chunks=validate.Optional(validate.Count()), restart=validate.Flag(False),
+                       progress=validate.Flag(False))
 def run(grid: StandingGrid, out: Path, executor: Any, *, sim_cases: int = 4, chunk_size: int = 12,
         max_chunks: int | None = None, restart: bool = False, progress: bool = False) -> dict[str, Any]:
     """The whole grid through :func:`theory_chunk`, ``sim_cases`` of its rows through

@@ -33,7 +33,7 @@ from legval.experiments.common.figstyle import readable, save
 from legval.experiments.common.progress import track
 from legval.experiments.common.provenance import provenance, to_jsonable, write_json
 from legval.sim import atomic
-from legval.theory import standing
+from legval.theory import standing, validate
 from legval.theory.errors import InvalidParameterError
 
 #: (δ, h) window of the maps (dimensionless)
@@ -396,6 +396,7 @@ def write_regimes_csv(path: Path, rows: list[tuple], prov: dict) -> Path:
     return path
 
 
+@validate.self_checked(out=validate.Folder(), grids=validate.Instance(Grids), progress=validate.Flag())
 def run(out: Path, grids: Grids = QUICK, progress: bool = True) -> dict:
     """Draw Figs. 2–7 into ``out``; return the JSON summary (also ``out/figures_standing.json``)."""
     if min(grids.map_n, grids.strip_n) < 10 or grids.portrait_n < 21:

@@ -28,7 +28,7 @@ import numpy as np
 from legval.experiments.biped.cases import SPATIAL_BODIES, SPATIAL_M, SPATIAL_RHO, spatial_body
 from legval.experiments.common.rows import Status, row_dict
 from legval.sim import atomic
-from legval.theory import spatial_walking, standing, walking
+from legval.theory import spatial_walking, standing, validate, walking
 
 #: asked forward speeds (m/s) per size; the type-1° legs reach 2.65 m/s (:func:`speed_limit`)
 SPEEDS = {"quick": {"1": (0.0, 1.0), "4": (1.0,), "j=1.1": (0.5,)},
@@ -304,6 +304,8 @@ def _figures(rows: list[SpatialRow], out: Any) -> list[str]:
     return files
 
 
+@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
+                       quiet=validate.Flag())
 def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
     """Run ``legval spatial`` into ``out``; return (and write) the JSON payload."""
     from pathlib import Path

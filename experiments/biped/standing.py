@@ -28,7 +28,7 @@ from legval.sim.biped import (
     simulate_standing,
 )
 from legval.sim.discretization import euler_trajectory, ode_trajectory, resolved_timestep, step_error
-from legval.theory import standing
+from legval.theory import standing, validate
 
 
 def measured_period(t: np.ndarray, theta: np.ndarray, centre: float) -> tuple[float, int]:
@@ -615,6 +615,8 @@ def _figures(rows: list[StandingRow], out: Any) -> list[str]:
     return files
 
 
+@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
+                       quiet=validate.Flag())
 def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
     """Run every table of ``legval standing`` into ``out``; return (and write) the JSON summary."""
     from pathlib import Path

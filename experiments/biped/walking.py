@@ -21,7 +21,7 @@ from legval.experiments.common.rows import Status, row_dict
 from legval.models.contact import ContactSettings
 from legval.sim.biped import LOOP_RUNNER
 from legval.sim.walking import simulate_walking
-from legval.theory import standing, walking
+from legval.theory import standing, validate, walking
 
 
 def liftoff_theory(params: standing.BipedParams, omega0: float) -> standing.LiftoffResultSI:
@@ -351,6 +351,8 @@ def _figures(rows: list[WalkingRow], out: Any) -> list[str]:
     return files
 
 
+@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
+                       quiet=validate.Flag())
 def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
     """Run ``legval walking`` into ``out``; return (and write) the JSON payload."""
     from pathlib import Path

@@ -37,6 +37,7 @@ from legval.experiments.common.sweep import (
     write_table,
 )
 from legval.experiments.leg.cases import L1, M1MAX
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, LegvalError
 from legval.theory.static_atlas import reach_grid
 from legval.theory.static_force import LegParams, friction_bound, friction_bound_heavy, max_friction
@@ -160,6 +161,10 @@ def sim_subset(rows: list[Row], n: int) -> list[int]:
     return [ok[i] for i in pick]
 
 
+@validate.self_checked(grid=validate.Instance(StaticGrid), out=validate.Folder(),
+                       points=validate.Count(41, lo=3), sim_cases=validate.Count(6, lo=0),
+                       chunk_size=validate.Count(16), max_chunks=validate.Optional(validate.Count()),
+                       restart=validate.Flag(False), progress=validate.Flag(False))
 def run(grid: StaticGrid, out: Path, executor: Any, *, points: int = 41, sim_cases: int = 6,
         chunk_size: int = 16, max_chunks: int | None = None, restart: bool = False,
         progress: bool = False) -> dict[str, Any]:

@@ -37,6 +37,7 @@ from scipy.optimize import minimize_scalar
 from legval.experiments.common.provenance import provenance, to_jsonable, write_json
 from legval.experiments.common.sweep import save_figure, write_table
 from legval.experiments.leg.cases import M1MAX
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 from legval.theory.static_force import LegParams, max_friction
 
@@ -212,6 +213,7 @@ class DesignResult:
     rule: str
 
 
+@validate.self_checked(spec=validate.Instance(DesignSpec))
 def design_leg(spec: DesignSpec) -> DesignResult:
     """Choose γ, l2, M2⁰ and [x0, x0 + s] maximizing min F* over the stance (see the module docstring).
 

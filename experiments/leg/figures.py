@@ -42,6 +42,7 @@ from legval.experiments.common.progress import track
 from legval.experiments.common.provenance import provenance, to_jsonable, write_json
 from legval.experiments.leg.cases import H_GRID, L1, L2_ATLAS, M1MAX, MU_GRID, admissible_l2, leg
 from legval.sim import atomic
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 from legval.theory.static_atlas import characteristic_points, reach_grid
 from legval.theory.static_force import LegParams, friction_bound, max_friction
@@ -228,6 +229,7 @@ def _touch_summary(cd: CurveData) -> dict:
             "kappa": cd.params.kappa, "touch_intervals": [[iv.lo, iv.hi] for iv in cp.intervals]}
 
 
+@validate.self_checked(out=validate.Folder(), points=validate.Count(3, lo=3), progress=validate.Flag())
 def run(out: Path, points: int = DEFAULT_POINTS, figures: tuple[int, ...] = (2, 3, 4, 5, 6),
         progress: bool = True) -> dict:
     """Compute and draw the given figures (numbers 2–6) into ``out``; return the JSON summary

@@ -281,6 +281,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     add_video_argument(parser)
 
 
+@validate.self_checked(full=validate.Flag(False), with_default=validate.Flag(), quiet=validate.Flag())
 def run(full: bool = False, points: int = 15, threshold_points: int | None = None, threads: int = 2,
         with_default: bool = True, quiet: bool = True, select: str | None = None) -> dict[str, Any]:
     """Run the agreement and maximality sweeps; returns a summary with all rows

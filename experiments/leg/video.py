@@ -11,6 +11,7 @@ import numpy as np
 from legval.experiments.common.video import VideoInfo, finish, speed_text
 from legval.experiments.leg.cases import fig2_leg
 from legval.sim.render import Arrow, FrictionCone, Overlay, VideoRecorder, frame_camera
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 from legval.theory.static_force import LegParams
 
@@ -26,6 +27,12 @@ SLIP_TIME = 0.2
 # The two-link leg (Bolotnik & Kumakshev): the optimum holds, just past it the foot slips
 # --------------------------------------------------------------------------------------------
 
+@validate.self_checked(path=validate.OutFile("leg.mp4"),
+                       params=validate.Optional(validate.Instance(LegParams)), x=validate.Real(unit="m"),
+                       gamma=validate.Sign("knee bend"), overshoot=validate.Real(),
+                       hold=validate.Real(unit="s"),
+                       width=validate.Count(640), height=validate.Count(480), fps=validate.Real(),
+                       speed=validate.Real(), slip_speed=validate.Real(unit="m/s"))
 def leg_video(path: str | Path, params: LegParams | None = None, x: float = 0.05, gamma: int = 1, *,
               overshoot: float = 1.03, hold: float = 1.0, width: int = 640, height: int = 480,
               fps: float = 30.0, speed: float = 0.5, slip_speed: float = 0.05) -> VideoInfo:
