@@ -73,6 +73,27 @@ def test_a_stopped_report_stops_its_workers_and_leaves_whole_files(tmp_path, sig
             json.loads(p.read_text())  # whole: a half-written JSON file does not parse
 
 
+def test_a_stopped_sweep_stops_its_process_pool(tmp_path):
+    # the atlas's sweep on a process pool (not the report's): its workers stopped too, at once
+    out = tmp_path / "atlas"
+    proc = subprocess.Popen([*LEGVAL, "atlas", "static", "--out", str(out), "--workers", "2", "--quiet"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    t0 = time.monotonic()
+    while not list(out.rglob("chunk_*.json")):  # computing: the first chunk is written
+        assert proc.poll() is None, proc.stderr.read()
+        assert time.monotonic() - t0 < STARTED_S, "the sweep did not start"
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=30)  # a pool's shutdown would otherwise wait for its tasks
+    assert proc.returncode == EXIT_SIGTERM, err
+    assert err.strip().splitlines()[-1] == "legval: terminated (SIGTERM)", err
+    t0 = time.monotonic()
+    while _group_alive(proc.pid) and time.monotonic() - t0 < 10:
+        time.sleep(0.1)
+    assert not _group_alive(proc.pid), "a worker of the stopped sweep is still running"
+
+
 def test_a_second_report_into_a_held_out_is_refused_naming_the_holder(tmp_path):
     out = tmp_path / "report"
     with atomic.hold(out):

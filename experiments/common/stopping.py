@@ -24,23 +24,26 @@ class Terminated(BaseException):
     ``except Exception`` on the way out catches it)."""
 
 
-def _terminated(signum: int, frame: object) -> None:
-    raise Terminated
+def _stopped(signum: int, frame: object) -> None:
+    # the pool workers first: a process pool's shutdown on the way out would wait for their tasks
+    stop_workers()
+    raise KeyboardInterrupt if signum == signal.SIGINT else Terminated
 
 
 @contextlib.contextmanager
 def signals_raise() -> Iterator[None]:
-    """SIGTERM raises :class:`Terminated` in the block (SIGINT raises KeyboardInterrupt already);
-    the previous handler is restored after. Outside the main thread nothing changes (Python lets
-    only the main thread set handlers)."""
+    """In the block, SIGINT and SIGTERM stop this process's pool workers (:func:`stop_workers`), then
+    raise KeyboardInterrupt and :class:`Terminated`; the previous handlers are restored after.
+    Outside the main thread nothing changes (Python lets only the main thread set handlers)."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    old = signal.signal(signal.SIGTERM, _terminated)
+    old = {sig: signal.signal(sig, _stopped) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:
         yield
     finally:
-        signal.signal(signal.SIGTERM, old)
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
 
 
 def worker_signals() -> None:
