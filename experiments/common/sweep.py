@@ -40,6 +40,7 @@ import numpy as np
 
 from legval.experiments.common.progress import track
 from legval.experiments.common.provenance import to_jsonable
+from legval.experiments.common.stopping import worker_signals
 from legval.sim import atomic
 from legval.theory.errors import InvalidParameterError
 
@@ -296,7 +297,9 @@ def executor(workers: int = 2, kind: str = "process", dask: str | None = None) -
     pools = {"process": ProcessPoolExecutor, "thread": ThreadPoolExecutor}
     if kind not in pools:
         raise InvalidParameterError(f"executor kind must be one of {sorted(pools)}; got {kind!r}")
-    with pools[kind](max_workers=workers) as pool:
+    # process workers leave SIGINT/SIGTERM to the parent, which stops them (common.stopping)
+    options = {"initializer": worker_signals} if kind == "process" else {}
+    with pools[kind](max_workers=workers, **options) as pool:
         yield pool
 
 
