@@ -237,7 +237,16 @@ def _same(a, b) -> bool:
     return a == b
 
 
-@pytest.mark.parametrize("name, obj", FUZZED, ids=[n.removeprefix("legval.theory.") for n, _ in FUZZED])
+def _numeric(obj) -> bool:
+    """A callable with an example number to pass as a numpy scalar."""
+    examples = [(k, k.example) for k in kinds_of(obj).values()]  # an Instance builds a new one each time
+    return any(_as_numpy(k, e, np.float32, np.int64)[0] is not e for k, e in examples)
+
+
+NUMERIC = [(n, o) for n, o in FUZZED if _numeric(o)]
+
+
+@pytest.mark.parametrize("name, obj", NUMERIC, ids=[n.removeprefix("legval.theory.") for n, _ in NUMERIC])
 @pytest.mark.parametrize("width_f, width_i", [(np.float16, np.uint8), (np.float32, np.int64),
                                               (np.longdouble, np.uint64)])
 def test_numpy_scalars_are_the_python_numbers_they_hold(name, obj, width_f, width_i):
@@ -246,8 +255,7 @@ def test_numpy_scalars_are_the_python_numbers_they_hold(name, obj, width_f, widt
     # same types (before: float32 kept, or refused)
     kinds = kinds_of(obj)
     pairs = {k: _as_numpy(kind, kind.example, width_f, width_i) for k, kind in kinds.items()}
-    if all(a is b for a, b in pairs.values()):
-        pytest.skip("no numeric argument")
+    assert not all(a is b for a, b in pairs.values()), "no numeric example to convert"
     got, err = call(obj, {k: a for k, (a, _) in pairs.items()})
     want, err_want = call(obj, {k: b for k, (_, b) in pairs.items()})
     assert (err is None) == (err_want is None), (err, err_want)

@@ -172,8 +172,7 @@ def test_numpy_scalars_run_as_the_numbers_they_hold(name, obj):
     # before: np.float32 torques refused by simulate_static, float32 fields kept by the params
     short = {k: v for k, v in SHORT.items() if k in inspect.signature(obj).parameters}
     pairs = {k: _numpy(v) for k, v in {**_valid_args(name, obj), **short}.items()}
-    if all(a is b for a, b in pairs.values()):
-        pytest.skip("no numeric argument")
+    assert not all(a is b for a, b in pairs.values()), "a runner without a number to convert"
     try:
         want = obj(**{k: b for k, (_, b) in pairs.items()})
     except LegvalError as exc:  # then the numpy call is refused the same way
