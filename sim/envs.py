@@ -73,11 +73,16 @@ from dm_env import specs
 
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
-from legval.theory.static_force import LegParams, contact_force
+from legval.theory.static_force import LegParams, check_gamma, contact_force
 
 Policy = Callable[[dm_env.TimeStep], np.ndarray]
+#: an action spec of this module's form (the static leg's torques), the declared example of check_action
+ACTION_SPEC = specs.BoundedArray((2,), float, -np.ones(2), np.ones(2), name="M1,M2 (N m)")
+#: an environment built by this module (or any dm_control environment)
+ENV = validate.Instance(control.Environment)
 
 
+@validate.internal("dm_control's Physics of a legval model")
 class Physics(dm_mujoco.Physics):
     """dm_control physics that measures the contact forces inside each step.
 
@@ -106,6 +111,8 @@ class Physics(dm_mujoco.Physics):
             raise SimulationDivergedError(f"envs: MuJoCo diverged at t = {d.time:.6g} s: {exc}") from exc
 
 
+@validate.declare(action=validate.Checked(),
+                  spec=validate.Unchecked("the action spec of a legval environment", ACTION_SPEC))
 def check_action(action: Any, spec: specs.BoundedArray) -> np.ndarray:
     """``action`` as a float array, after checking it against ``spec``: its shape, finite real
     entries, each within [minimum, maximum] exactly (no clipping: an action outside the spec is
@@ -114,11 +121,11 @@ def check_action(action: Any, spec: specs.BoundedArray) -> np.ndarray:
     Raises:
         InvalidParameterError: naming the entry, its value and the bound it violates.
     """
-    try:
-        a = np.asarray(action, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidParameterError(f"envs: the action must be a real array of shape {spec.shape} "
-                                    f"({spec.name}); got {action!r}") from None
+    try:  # real entries only: a complex action is not cast (its imaginary part dropped), nor a bool one
+        a = np.asarray(validate.reals("envs: the action", action, finite=False), dtype=float)
+    except InvalidParameterError as exc:
+        raise InvalidParameterError(f"{exc}; it must be a real array of shape {spec.shape} ({spec.name})"
+                                    ) from None
     if a.shape != spec.shape:
         raise InvalidParameterError(f"envs: the action must have shape {spec.shape} ({spec.name}); "
                                     f"got shape {a.shape}")
@@ -141,6 +148,7 @@ def _release(version: str) -> tuple[int, ...]:
     return tuple(int(p) for p in version.split(".")[:3] if p.isdigit())
 
 
+@validate.declare(mujoco_version=validate.Text("3.3.7"), dm_control_version=validate.Text("1.0.34"))
 def check_dm_control(mujoco_version: str, dm_control_version: str) -> None:
     """Raise :class:`~legval.theory.errors.ModelError` when ``dm_control_version`` predates the
     dm-control made for ``mujoco_version`` (:data:`DM_CONTROL_FOR_MUJOCO`; a MuJoCo release it does not
@@ -158,10 +166,38 @@ def _physics(model: mujoco.MjModel) -> Physics:
     return Physics.from_model(wrapper.MjModel(model))
 
 
-def _time_limit(time_limit: float) -> float:
-    return validate.positive("envs: time_limit", time_limit, "s")
+#: bytes one time step of an episode's record takes in :func:`run_episode` (observations, action,
+#: reward, discount, time: a few tens of floats), for the cap on ``time_limit``
+EPISODE_BYTES_PER_STEP = 512
 
 
+def _time_limit(time_limit: object, timestep: float) -> float:
+    """A finite episode length > 0 whose steps' records fit in the record budget (checked when
+    the environment is built, before its model)."""
+    validate.steps("envs: time_limit", time_limit, timestep, EPISODE_BYTES_PER_STEP)
+    return float(time_limit)  # type: ignore[arg-type]
+
+
+def _contact(contact: object) -> Any:
+    from legval.models.contact import ContactSettings
+
+    if contact is None:
+        return ContactSettings()
+    if not isinstance(contact, ContactSettings):
+        raise InvalidParameterError(f"envs: contact must be a ContactSettings or None; got "
+                                    f"{validate.typed(contact)}")
+    return contact
+
+
+def _gains(gains: object) -> Any:
+    from legval.controllers.servo import ServoGains
+
+    if gains is not None and not isinstance(gains, ServoGains):
+        raise InvalidParameterError(f"envs: gains must be a ServoGains or None; got {validate.typed(gains)}")
+    return gains
+
+
+@validate.record
 @dataclass(frozen=True)
 class Episode:
     """The observations, actions and rewards of one episode (arrays stacked over time).
@@ -177,6 +213,7 @@ class Episode:
     time: np.ndarray  # s, of each observation
 
 
+@validate.declare(env=ENV, policy=validate.Instance(Callable))
 def run_episode(env: control.Environment, policy: Policy) -> Episode:
     """Run one episode of ``env`` under ``policy(time_step) -> action``; return its record."""
     ts = env.reset()
@@ -197,6 +234,7 @@ def run_episode(env: control.Environment, policy: Policy) -> Episode:
 # The static leg (Bolotnik & Kumakshev 1997)
 # --------------------------------------------------------------------------------------------
 
+@validate.self_checked
 class StaticLegTask(control.Task):
     """The two-link leg with its foot on the plane at (x, −h); the policy sets the joint torques.
 
@@ -211,7 +249,10 @@ class StaticLegTask(control.Task):
                  preload_torques: tuple[float, float] | None = None, settings: Any = "chosen"):
         from legval.models.leg import resolve_settings, static_pose
 
-        self.params, self.x, self.gamma = params, float(x), int(gamma)
+        if not isinstance(params, LegParams):
+            raise InvalidParameterError(f"envs: params must be a LegParams; got {validate.typed(params)}")
+        x, gamma = validate.real("x", x, unit="m"), check_gamma(gamma)
+        self.params, self.x, self.gamma = params, x, gamma
         self.pose = static_pose(params, x, gamma)  # validates the pose (typed errors)
         self.settings = resolve_settings(settings)
         if preload_torques is None:
@@ -219,6 +260,9 @@ class StaticLegTask(control.Task):
 
             held = held_optimum(params, x, gamma)
             preload_torques = (float(held.M1), float(held.M2))
+        if not (isinstance(preload_torques, tuple | list | np.ndarray) and len(preload_torques) == 2):
+            raise InvalidParameterError(f"envs: preload_torques must be two torques (M1, M2) in N·m; got "
+                                        f"{validate.typed(preload_torques)}")
         self.preload_torques = tuple(validate.real(f"preload_torques[{i}]", v, unit="N·m")
                                      for i, v in enumerate(preload_torques))
         self._force = np.zeros(2)
@@ -281,6 +325,8 @@ class StaticLegTask(control.Task):
         return float(self._force[0]) if held else 0.0
 
 
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"),
+                       time_limit=validate.Real(unit="s"))
 def static_leg(params: LegParams, x: float, gamma: int, *, time_limit: float = 1.5,
                preload_torques: tuple[float, float] | None = None,
                settings: Any = "chosen") -> control.Environment:
@@ -299,10 +345,12 @@ def static_leg(params: LegParams, x: float, gamma: int, *, time_limit: float = 1
     from legval.models.leg import build
 
     task = StaticLegTask(params, x, gamma, preload_torques, settings)
+    limit = _time_limit(time_limit, task.settings.timestep)
     physics = _physics(build(params, x, gamma, task.settings))
-    return control.Environment(physics, task, time_limit=_time_limit(time_limit), n_sub_steps=1)
+    return control.Environment(physics, task, time_limit=limit, n_sub_steps=1)
 
 
+@validate.declare(env=ENV)
 def leg_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: the constant optimal torques of Problem 2.1 as every static run takes them
     (:func:`legval.sim.static.held_optimum`: M1*, M2*, on a friction edge moved 1e-10 inside the cone, where
@@ -327,19 +375,19 @@ def leg_baseline(env: control.Environment) -> Policy:
 ACTION_LIMIT = 10.0
 
 
+@validate.self_checked
 class StandingTask(control.Task):
     """The biped on its support leg 1 (foot at S = (d, 0)), started at (θ0, ω0) as in
     ``legval.sim.biped.simulate_standing``: O = (0, H) at rest, the foot pre-loaded so the
     contact starts in equilibrium with the servo's first control."""
 
     def __init__(self, params: Any, theta0: float, omega0: float, gains: Any = None, contact: Any = None):
-        from legval.models.contact import ContactSettings
         from legval.sim.biped import check_start
 
         check_start(params, theta0, omega0)  # LiftOffAtStartError before MuJoCo
         self.params, self.theta0, self.omega0 = params, float(theta0), float(omega0)
-        self.gains = gains
-        self.contact = ContactSettings() if contact is None else contact
+        self.gains = _gains(gains)
+        self.contact = _contact(contact)
         self.servo = None
         self._forces = np.zeros((2, 2))
 
@@ -396,6 +444,8 @@ class StandingTask(control.Task):
         return 0.0 if not self._forces[0, 1] > 0 else None  # lift-off ends the episode
 
 
+@validate.self_checked(theta0=validate.Real(unit="rad"), omega0=validate.Real(unit="rad/s"),
+                       time_limit=validate.Real(unit="s"))
 def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1.0, gains: Any = None,
              contact: Any = None) -> control.Environment:
     """The biped standing on one leg as a ``dm_control.rl.control.Environment``.
@@ -412,10 +462,12 @@ def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1
     from legval.models.biped import build
 
     task = StandingTask(params, theta0, omega0, gains, contact)
+    limit = _time_limit(time_limit, task.contact.timestep)
     physics = _physics(build(params, task.contact))
-    return control.Environment(physics, task, time_limit=_time_limit(time_limit), n_sub_steps=1)
+    return control.Environment(physics, task, time_limit=limit, n_sub_steps=1)
 
 
+@validate.declare(env=ENV)
 def standing_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: the servo constraint (1.7) feedforward with hip-point
     stabilization (``legval.controllers.servo.StandingServo``), evaluated on the env's MuJoCo state."""
@@ -447,19 +499,20 @@ def _state_policy(env: control.Environment,
 # The walking biped (Beletsky & Golubitskaya §5)
 # --------------------------------------------------------------------------------------------
 
+@validate.self_checked
 class WalkingTask(StandingTask):
     """The biped walking in place, started as ``legval.sim.walking.simulate_walking``: θ = 0,
     θ' = ω0, the first support leg 2 for ω0 > 0 (leg 1 otherwise), its foot pre-loaded."""
 
     def __init__(self, params: Any, omega0: float, gains: Any = None, contact: Any = None,
                  lead: float = 0.1, retract: float = 0.03):
-        from legval.models.contact import ContactSettings
+        from legval.controllers.walking import check_swing
         from legval.sim.walking import check_walking_inputs
 
         check_walking_inputs(params, omega0, 1)  # typed errors before MuJoCo
-        self.params, self.omega0, self.gains = params, float(omega0), gains
-        self.lead, self.retract = lead, retract
-        self.contact = ContactSettings() if contact is None else contact
+        self.params, self.omega0, self.gains = params, float(omega0), _gains(gains)
+        self.lead, self.retract = check_swing(lead, retract)
+        self.contact = _contact(contact)
         self.controller = None
         self._forces = np.zeros((2, 2))
         self._unloaded_since: float | None = None
@@ -495,6 +548,8 @@ class WalkingTask(StandingTask):
         return 0.0 if fell else None
 
 
+@validate.self_checked(omega0=validate.Real(unit="rad/s"), time_limit=validate.Real(unit="s"),
+                       lead=validate.Real(unit="s"), retract=validate.Real(unit="m"))
 def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any = None, contact: Any = None,
             lead: float = 0.1, retract: float = 0.03) -> control.Environment:
     """The biped walking in place as a ``dm_control.rl.control.Environment``.
@@ -510,10 +565,12 @@ def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any =
     from legval.models.biped import build
 
     task = WalkingTask(params, omega0, gains=gains, contact=contact, lead=lead, retract=retract)
+    limit = _time_limit(time_limit, task.contact.timestep)
     physics = _physics(build(params, task.contact))
-    return control.Environment(physics, task, time_limit=_time_limit(time_limit), n_sub_steps=1)
+    return control.Environment(physics, task, time_limit=limit, n_sub_steps=1)
 
 
+@validate.declare(env=ENV)
 def walking_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: ``legval.controllers.walking.WalkingController`` (support switching at
     θ = 0, servo (1.7) on the support leg, timed swing leg), on the env's MuJoCo state."""

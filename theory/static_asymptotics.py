@@ -32,10 +32,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from legval.theory import validate
 from legval.theory.static_force import (
+    GAMMA,
+    LEG,
     ArrayLike,
     LegParams,
     Regime,
+    X,
     check_gamma,
     raise_invalid,
     require_massless,
@@ -70,6 +74,7 @@ class AsymptoticCase(enum.Enum):
         return 0.5 if self.finite else 0.0
 
 
+@validate.record
 @dataclass(frozen=True)
 class AsymptoticCoefficients:
     """Leading terms (3.20) of f1, f2, n1, n2 of (1.20) near x = ±x* (1/m; arrays like x).
@@ -88,6 +93,7 @@ class AsymptoticCoefficients:
     n2: np.ndarray
 
 
+@validate.record
 @dataclass(frozen=True)
 class AsymptoticOptimum:
     """Leading-order solution of Problem 2.1 (massless leg) as x → ±x* (arrays like x).
@@ -117,6 +123,7 @@ def _interior(p: LegParams, x: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.nd
     return xa, p.x_star - np.abs(xa), np.where(xa >= 0, 1.0, -1.0)
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def asymptotic_coefficients(p: LegParams, x: ArrayLike, gamma: int) -> AsymptoticCoefficients:
     """(3.20): f1, f2, n1, n2 to O(√(x* − |x|)) as x → ±x*; independent of the masses.
 
@@ -136,6 +143,7 @@ def asymptotic_coefficients(p: LegParams, x: ArrayLike, gamma: int) -> Asymptoti
         n2=gamma * p.h * s)
 
 
+@validate.declare(p=LEG, x=X)
 def asymptotic_case(p: LegParams, x: ArrayLike) -> np.ndarray:
     """Object array of the :class:`AsymptoticCase` that applies at each x (by sign x, μh vs x*)."""
     xa = np.asarray(x, dtype=float)
@@ -152,6 +160,7 @@ def asymptotic_case(p: LegParams, x: ArrayLike) -> np.ndarray:
     return case
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def asymptotic_max_friction(p: LegParams, x: ArrayLike, gamma: int) -> AsymptoticOptimum:
     """Leading term of F* and the limiting torques as x → ±x*, (3.21)–(3.22) corrected.
 
