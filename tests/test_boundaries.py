@@ -402,8 +402,6 @@ def test_declared_kinds_keep_the_results():
     (lambda: max_friction(LEG, np.zeros(validate.MAX_POINTS + 1), 1), "at most 1e\\+07 entries"),
     (lambda: __import__("legval.theory.walking", fromlist=["boundary"]).boundary(1.5, 0.6, 1.2, n=10**9),
      "must be an integer in"),
-    (lambda: __import__("legval.theory.spatial_walking", fromlist=["x"]).placement_ratio(
-        0.5, 1.2, np.full(10**5, 0.3)), "at most 10000 stances"),
 ])
 def test_theory_sizes_are_capped(call, match):
     # before: MemoryError or minutes of work

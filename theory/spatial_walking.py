@@ -68,8 +68,6 @@ ArrayLike = float | np.ndarray
 _RTOL = 1e-12
 #: |j − 1| allowed by :func:`check_point_mass` (a BipedParams with J_C = 0 gives j = 1 to rounding)
 J_TOLERANCE = 1e-12
-#: the most stances :func:`placement_ratio` integrates in one call (one quadrature each, ~10 ms)
-MAX_PLACEMENTS = 10**4
 
 
 def _point_mass_biped() -> standing.BipedParams:
@@ -240,17 +238,6 @@ def stance(delta: float, h: float, omega0: float, n: int = 801) -> Stance:
     return Stance(omega0=w, step_time=float(tk), theta_a=float(np.min(th)), transfer=P, ratio=ratio,
                   friction_in_place=fr, tau=t_eval, theta=th, omega=om, k=k, xi_odd=xi / vmid,
                   xi_odd_dot=xi_dot / vmid)
-
-
-@validate.declare(delta=DELTA, h=H, omega0=validate.Reals(0.1))
-def placement_ratio(delta: float, h: float, omega0: ArrayLike) -> ArrayLike:
-    """r(ω0) of (S2) (τ units), vectorized over ``omega0`` (one quadrature each)."""
-    w = np.asarray(omega0, float)
-    if w.size > MAX_PLACEMENTS:
-        raise InvalidParameterError(f"omega0 has {w.size} entries; at most {MAX_PLACEMENTS} stances "
-                                    f"(one quadrature each, ~10 ms) are integrated")
-    out = np.array([stance(delta, h, float(v), n=3).ratio for v in w.ravel()]).reshape(w.shape)
-    return _out(out)
 
 
 @validate.declare(transfer=validate.Reals(np.array([[1.0, 0.0], [-0.5, 1.0]]), shape=(2, 2)),

@@ -247,11 +247,6 @@ def steps(name: str, duration: object, dt: float, bytes_per_step: int) -> int:
     return max(1, int(round(n)))
 
 
-def step_count(name: str, value: object, cap: int) -> int:
-    """An integer count of steps/switches in [1, cap] (cap from what memory allows)."""
-    return count(name, value, lo=1, hi=cap)
-
-
 def tolerance(name: str, value: object, lo: float = MIN_RTOL, hi: float = MAX_RTOL) -> float:
     """A relative tolerance in [lo, hi] (default [:data:`MIN_RTOL`, :data:`MAX_RTOL`])."""
     return real(name, value, lo=lo, hi=hi)
