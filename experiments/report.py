@@ -33,7 +33,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
-from legval.experiments.common.equations import equation_counts
+from legval.experiments.common.equations import doc_text, equation_counts
 from legval.experiments.common.provenance import provenance, write_json
 from legval.experiments.page.render import SectionResult, csv_rows, render_html
 
@@ -335,21 +335,19 @@ def _csv_excerpt(path: Path) -> list[list[str]]:
     return csv_rows(path)[:TABLE_ROWS + 1]
 
 
-def _doc_path(name: str) -> Path | None:
-    for root in (Path.cwd(), Path(__file__).resolve().parent.parent):
-        path = root / "docs" / name
-        if path.exists():
-            return path
-    return None
-
-
 def _read_doc(name: str) -> str:
-    path = _doc_path(name)
-    return path.read_text() if path is not None else f"(docs/{name} not found)"
+    """The packaged doc ``name`` (:func:`~legval.experiments.common.equations.doc_text`); a broken
+    install that lacks it is said on the page, not hidden."""
+    try:
+        return doc_text(name)
+    except FileNotFoundError:
+        return f"(docs/{name} not found)"
 
 
 def equation_ledger_counts() -> dict[str, dict[str, int]]:
-    """Per paper, how many equations of ``docs/equations.md`` are confirmed, corrected, definitions
-    or not checked ({} when the ledger is not found)."""
-    path = _doc_path("equations.md")
-    return equation_counts(path) if path is not None else {}
+    """Per paper, how many equations of the packaged ``docs/equations.md`` are confirmed, corrected,
+    definitions or not checked ({} when the install lacks the ledger)."""
+    try:
+        return equation_counts()
+    except FileNotFoundError:
+        return {}

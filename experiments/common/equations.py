@@ -10,6 +10,11 @@ The evidence cites tests as ``tests/<path>.py::<test name>`` in backticks and li
 ``docs/errata.md`` as ``errata «<eq. cell of that row>»`` (a row of the errata ledger is named by
 its first cell, which is unique within its paper's table).
 
+The docs (``docs/`` of the repository) are installed with the package as ``legval.docs``
+(pyproject's ``package-dir`` mapping and ``package-data``): :func:`doc_text` reads them through
+:mod:`importlib.resources`, so a wheel installed anywhere reads its own copy, and a checkout or an
+editable install reads ``docs/`` itself. Every reader here takes the packaged copy by default.
+
 Standard library only, so that the report can import it without the scientific stack.
 """
 
@@ -17,7 +22,14 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
+
+#: the package the docs are installed as (``docs/`` of the repository)
+DOCS_PACKAGE = "legval.docs"
+#: the equation ledger and the errata ledger, by their names in :data:`DOCS_PACKAGE`
+LEDGER = "equations.md"
+ERRATA = "errata.md"
 
 #: the four statuses of a ledger row
 STATUSES = ("confirmed", "corrected", "definition", "not checked")
@@ -140,13 +152,37 @@ def parse_ledger(text: str) -> dict[str, PaperLedger]:
     return papers
 
 
-def read_ledger(path: str | Path) -> dict[str, PaperLedger]:
-    """:func:`parse_ledger` of the file at ``path`` (UTF-8)."""
-    return parse_ledger(Path(path).read_text(encoding="utf-8"))
+def doc_names() -> list[str]:
+    """The names of the docs the package ships (``equations.md``, ``errata.md``, ...), sorted."""
+    return sorted(f.name for f in resources.files(DOCS_PACKAGE).iterdir() if f.name.endswith(".md"))
 
 
-def equation_counts(path: str | Path) -> dict[str, dict[str, int]]:
-    """How many equations of each paper have each status: {paper key: {status: count}}.
+def doc_text(name: str) -> str:
+    """The text of the packaged doc ``name`` (e.g. ``"errata.md"``), UTF-8.
+
+    Raises:
+        FileNotFoundError: the package ships no doc of that name (:func:`doc_names` lists them).
+    """
+    doc = resources.files(DOCS_PACKAGE).joinpath(name)
+    if not doc.is_file():
+        raise FileNotFoundError(2, f"{DOCS_PACKAGE} ships no {name!r} (it has {', '.join(doc_names())})",
+                                name)
+    return doc.read_text(encoding="utf-8")
+
+
+def _text(path: str | Path | None, default: str) -> str:
+    """The text of the file at ``path``, or of the packaged doc ``default`` when ``path`` is None."""
+    return doc_text(default) if path is None else Path(path).read_text(encoding="utf-8")
+
+
+def read_ledger(path: str | Path | None = None) -> dict[str, PaperLedger]:
+    """:func:`parse_ledger` of the file at ``path`` (UTF-8; default: the packaged ``equations.md``)."""
+    return parse_ledger(_text(path, LEDGER))
+
+
+def equation_counts(path: str | Path | None = None) -> dict[str, dict[str, int]]:
+    """How many equations of each paper have each status: {paper key: {status: count}}, of the
+    ledger at ``path`` (default: the packaged ``equations.md``).
 
     Every status of :data:`STATUSES` is present (0 where unused), in that order.
 
@@ -169,8 +205,9 @@ def equation_numbers(text: str) -> list[str]:
     return [f"{a}.{b}" for a, b in sorted(found)]
 
 
-def errata_entries(path: str | Path) -> dict[str, set[str]]:
-    """The rows of ``docs/errata.md`` by paper: {paper key: {first cells}}.
+def errata_entries(path: str | Path | None = None) -> dict[str, set[str]]:
+    """The rows of ``docs/errata.md`` (the file at ``path``; default: the packaged copy) by paper:
+    {paper key: {first cells}}.
 
     Raises:
         ValueError: a table row outside a paper's section (before any heading, or under a
@@ -178,7 +215,7 @@ def errata_entries(path: str | Path) -> dict[str, set[str]]:
     """
     entries: dict[str, set[str]] = {}
     key = None
-    for lineno, line in enumerate(Path(path).read_text(encoding="utf-8").splitlines(), start=1):
+    for lineno, line in enumerate(_text(path, ERRATA).splitlines(), start=1):
         if line.startswith("## "):
             key = paper_of_heading(line)
             continue

@@ -121,3 +121,16 @@ def test_module_depends_only_on_the_standard_library():
     imported = {a.name.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
     imported |= {n.module.split(".")[0] for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
     assert imported and imported <= set(sys.stdlib_module_names) | {"__future__"}, imported
+
+
+def test_the_readers_take_the_packaged_docs_by_default():
+    """Without a path, the readers read the docs the package ships (legval.docs, here the checkout's
+    docs/ itself): the same text, the same counts and rows as the repository's files."""
+    for name in ("equations.md", "errata.md", "contact-model.md"):
+        assert equations.doc_text(name) == (ROOT / "docs" / name).read_text(encoding="utf-8"), name
+    assert set(equations.doc_names()) == {p.name for p in (ROOT / "docs").glob("*.md")}
+    assert equation_counts() == equation_counts(ROOT / "docs" / "equations.md")
+    assert read_ledger() == read_ledger(ROOT / "docs" / "equations.md")
+    assert errata_entries() == errata_entries(ROOT / "docs" / "errata.md")
+    with pytest.raises(FileNotFoundError, match="ships no 'nothing.md'.*equations.md"):
+        equations.doc_text("nothing.md")
