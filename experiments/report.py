@@ -34,10 +34,11 @@ from pathlib import Path
 from typing import Any
 
 from legval.experiments.common.equations import doc_text, equation_counts
+from legval.experiments.common.options import EXPECTED_FULL_S, EXPECTED_S, about, count
 from legval.experiments.common.provenance import provenance, write_json
 from legval.experiments.page.render import SectionResult, csv_rows, render_html
 
-__all__ = ["SECTIONS", "SectionResult", "configure", "equation_ledger_counts", "render_html", "run_cli"]
+__all__ = ["EXPECTED_FULL_S", "EXPECTED_S", "SECTIONS", "SectionResult", "configure", "equation_ledger_counts", "render_html", "run_cli"]
 
 #: (section id, command words, title) in page order
 SECTIONS: tuple[tuple[str, tuple[str, ...], str], ...] = (
@@ -58,22 +59,21 @@ _DOCS = ("equations.md", "errata.md", "contact-model.md")
 #: file name of the video a section's command is asked for (``--video``), when it takes one
 VIDEO = "video.mp4"
 
-#: expected wall time (s) of each section of the quick report, measured on 2 cores: the order in
-#: which the sections start (longest first) when no earlier run of this folder says better
-EXPECTED_S = {"standing": 70.0, "spatial": 60.0, "walking": 40.0, "friction": 25.0, "static-claims": 20.0,
-              "standing-claims": 12.0, "static-figures": 10.0, "standing-figures": 6.0}
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval report``."""
     parser.set_defaults(out="report")
+    quick, full = sum(EXPECTED_S.values()), sum(EXPECTED_FULL_S.values())
     parser.add_argument("--full", action="store_true",
-                        help="run every experiment at full size (the complete atlas; slow)")
-    parser.add_argument("--only", nargs="+", metavar="SECTION", choices=[s[0] for s in SECTIONS],
-                        help="run only these sections")
-    parser.add_argument("--jobs", type=int, default=None, metavar="N",
-                        help="sections run at once, each in its own process (default: the cores this "
-                             "process may use); 1 runs them one after another in this process")
+                        help="run every experiment at full size (every section's --full; the sections' "
+                             f"times add up to {about(full)} on 2 cores, against {about(quick)} quick)")
+    names = [s[0] for s in SECTIONS]
+    parser.add_argument("--only", nargs="+", metavar="SECTION", choices=names,
+                        help=f"run only these sections, of: {', '.join(names)} (default: all)")
+    parser.add_argument("--jobs", type=count(1, 256), default=default_jobs(), metavar="N",
+                        help="sections run at once, each in its own process (default: %(default)s, the "
+                             "cores this process may use); 1 runs them one after another in this process")
     parser.add_argument("--no-cache", action="store_true",
                         help="recompute every section (default: reuse a section whose inputs are unchanged "
                              "since it last succeeded in this folder)")
@@ -84,8 +84,8 @@ def run_cli(args: argparse.Namespace) -> int:
     from legval.theory.errors import InvalidParameterError
 
     out = Path(args.out)
-    jobs = default_jobs() if args.jobs is None else args.jobs
-    if jobs < 1:
+    jobs = args.jobs
+    if not (isinstance(jobs, int) and jobs >= 1):
         raise InvalidParameterError(f"--jobs must be >= 1; got {jobs}")
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()

@@ -248,11 +248,11 @@ def _figures(grid: StandingGrid, rows: list[Row], out: Path) -> list[Path]:
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval atlas standing``."""
-    parser.add_argument("--full", action="store_true",
-                        help=f"the full grid ({len(FULL.cases())} cases; default {len(QUICK.cases())})")
-    parser.add_argument("--sim", type=int, default=None, metavar="N",
-                        help="cases simulated in MuJoCo (default 4; --full 24)")
-    add_executor_arguments(parser)
+    from legval.experiments.common.options import add_full, add_sized
+
+    add_full(parser, f"the full grid: {len(FULL.cases())} cases (default: {len(QUICK.cases())})")
+    add_sized(parser, "--sim", 4, 24, "cases simulated in MuJoCo")
+    add_executor_arguments(parser, chunk_size=12)
 
 
 def run_cli(args: argparse.Namespace) -> int:
@@ -260,8 +260,7 @@ def run_cli(args: argparse.Namespace) -> int:
     grid = FULL if args.full else QUICK
     out = Path(args.out)
     with executor_from_args(args) as ex:
-        sim_cases = args.sim if args.sim is not None else (24 if args.full else 4)
-        summary = run(grid, out, ex, sim_cases=sim_cases, chunk_size=args.chunk_size or 12,
+        summary = run(grid, out, ex, sim_cases=args.sim, chunk_size=args.chunk_size,
                       max_chunks=args.max_chunks, restart=args.restart, progress=not args.quiet)
     done = f"atlas standing: {summary.get('cases')} cases, outcomes {summary.get('outcomes')}"
     return print_summary(args, summary, "atlas standing", done)

@@ -311,22 +311,30 @@ def executor(workers: int = 2, kind: str = "process", dask: str | None = None) -
         yield pool
 
 
-def add_executor_arguments(parser: argparse.ArgumentParser) -> None:
-    """``--workers``, ``--threads``, ``--dask ADDRESS``, ``--chunk-size``, ``--restart``, ``--max-chunks``."""
-    parser.add_argument("--workers", type=int, default=2, help="local pool size (default 2)")
-    parser.add_argument("--threads", action="store_true", help="a thread pool instead of processes")
+def add_executor_arguments(parser: argparse.ArgumentParser, chunk_size: int) -> None:
+    """``--jobs``, ``--pool``, ``--dask ADDRESS``, ``--chunk-size`` (default ``chunk_size``),
+    ``--restart``, ``--max-chunks`` (the older ``--workers N`` and ``--threads`` are hidden
+    deprecated aliases of ``--jobs N`` and ``--pool thread``)."""
+    from legval.experiments.common.options import add_deprecated_switch, add_jobs, count
+
+    add_jobs(parser, 2, "local pool workers")
+    parser.add_argument("--pool", choices=("process", "thread"), default="process",
+                        help="the local pool's kind (default: %(default)s)")
+    add_deprecated_switch(parser, "--threads", "pool", "thread", "--pool thread")
     parser.add_argument("--dask", metavar="ADDRESS", default=None,
                         help="run on the Dask cluster at ADDRESS (tcp://host:8786; needs "
-                             "legval[distributed])")
-    parser.add_argument("--chunk-size", type=int, default=None, help="tasks per chunk file")
+                             "legval[distributed]; default: none, the local pool)")
+    parser.add_argument("--chunk-size", type=count(1), default=chunk_size, metavar="N",
+                        help="tasks per chunk file (default: %(default)s)")
     parser.add_argument("--restart", action="store_true", help="discard the chunks already in --out")
-    parser.add_argument("--max-chunks", type=int, default=None,
-                        help="stop after computing this many chunks (rerun to continue)")
+    parser.add_argument("--max-chunks", type=count(0), default=None, metavar="N",
+                        help="stop after computing this many chunks, rerun to continue (default: no "
+                             "limit)")
 
 
 def executor_from_args(args: argparse.Namespace) -> contextlib.AbstractContextManager[Executor]:
     """:func:`executor` configured from :func:`add_executor_arguments`'s options."""
-    return executor(args.workers, "thread" if args.threads else "process", args.dask)
+    return executor(args.jobs, args.pool, args.dask)
 
 
 # --------------------------------------------------------------------------------------------

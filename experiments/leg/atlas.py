@@ -239,23 +239,20 @@ def _figures(grid: StaticGrid, rows: list[Row], out: Path) -> list[Path]:
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval atlas static``."""
-    parser.add_argument("--full", action="store_true",
-                        help=f"the full grid ({len(FULL.legs())} legs, 201 points; default "
-                             f"{len(QUICK.legs())} legs, 41 points)")
-    parser.add_argument("--points", type=int, default=None, help="foot positions per leg")
-    parser.add_argument("--sim", type=int, default=None, metavar="N",
-                        help="cases simulated in MuJoCo (default 6; --full 40)")
-    add_executor_arguments(parser)
+    from legval.experiments.common.options import add_full, add_sized
+
+    add_full(parser, f"the full grid: {len(FULL.legs())} legs (default: {len(QUICK.legs())})")
+    add_sized(parser, "--points", 41, 201, "foot positions per leg", least=1)
+    add_sized(parser, "--sim", 6, 40, "cases simulated in MuJoCo")
+    add_executor_arguments(parser, chunk_size=16)
 
 
 def run_cli(args: argparse.Namespace) -> int:
     """Entry point of ``legval atlas static``."""
     grid = FULL if args.full else QUICK
-    points = args.points or (201 if args.full else 41)
-    sim_cases = args.sim if args.sim is not None else (40 if args.full else 6)
     out = Path(args.out)
     with executor_from_args(args) as ex:
-        summary = run(grid, out, ex, points=points, sim_cases=sim_cases, chunk_size=args.chunk_size or 16,
+        summary = run(grid, out, ex, points=args.points, sim_cases=args.sim, chunk_size=args.chunk_size,
                       max_chunks=args.max_chunks, restart=args.restart, progress=not args.quiet)
     if not summary["complete"]:
         return print_summary(args, summary, "atlas static", "")

@@ -247,12 +247,15 @@ def _pmap(fn: Callable[[Any], Any], items: Sequence[Any], label: str, quiet: boo
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval friction``."""
-    parser.add_argument("--full", action="store_true",
-                        help="every curve of Figs. 2-6 and all foot positions (default: a quick subset)")
-    parser.add_argument("--points", type=int, default=15, help="foot positions per curve (default 15)")
-    parser.add_argument("--threshold-points", type=int, default=None,
-                        help="foot positions per curve for the threshold bisection (default 3, --full: 5)")
-    parser.add_argument("--threads", type=int, default=2, help="worker threads (default 2)")
+    from legval.experiments.common.options import add_full, add_jobs, add_sized, count, expected
+
+    add_full(parser, "every curve of Figs. 2-6 (default: a quick subset of them); "
+             f"{expected('friction')}")
+    parser.add_argument("--points", type=count(1, MAX_POINTS), default=15, metavar="N",
+                        help="foot positions per curve (default: %(default)s)")
+    add_sized(parser, "--threshold-points", 3, 5, "foot positions per curve whose stick/slip threshold "
+              "is bisected, evenly spread (the first box-vertex position is always added)", most=MAX_POINTS)
+    add_jobs(parser, 2, "worker threads", old="--threads")
     parser.add_argument("--curves", default=None, metavar="REGEX",
                         help="only the curves whose label matches REGEX (e.g. 'heavy', 'Fig2')")
     parser.add_argument("--no-default", action="store_true",
@@ -289,7 +292,7 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
     for name in names:
         rows += _pmap(lambda cx, name=name: _agreement_row(cx[0], cx[1], name, runs), cases,
                       f"agreement ({name} settings)", quiet, threads)
-    n_thr = threshold_points or (5 if full else 3)
+    n_thr = (5 if full else 3) if threshold_points is None else int(threshold_points)
     thr_cases = [(c, float(x)) for c in cs for x in _threshold_positions(c, points, n_thr)]
     thresholds: list[ThresholdRow] = []
     for name in names:
@@ -301,6 +304,7 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
     return {"summary": summary, "agreement": rows, "thresholds": thresholds,
             "curves": [{"label": c.label, "gamma": c.gamma, "params": c.params} for c in cs],
             "contact_settings": {n: resolve_settings(n) for n in names}, "targets": TARGETS,
+            "threshold_points": n_thr,
             "wall_time_s": time.perf_counter() - t0}
 
 
@@ -454,12 +458,12 @@ def _figure(result: dict[str, Any], out: Path) -> list[Path]:
 def run_cli(args: argparse.Namespace) -> int:
     """``legval friction``: run, write friction.json / agreement.csv / thresholds.csv / figures."""
     result = run(full=args.full, points=args.points, threshold_points=args.threshold_points,
-                 threads=args.threads, with_default=not args.no_default, quiet=args.quiet,
+                 threads=args.jobs, with_default=not args.no_default, quiet=args.quiet,
                  select=args.curves)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    prov = provenance({"full": args.full, "points": args.points, "threshold_points": args.threshold_points,
-                       "curves": args.curves}, contact_settings=result["contact_settings"])
+    prov = provenance({"full": args.full, "points": args.points, "threshold_points": result["threshold_points"],
+                       "jobs": args.jobs, "curves": args.curves}, contact_settings=result["contact_settings"])
     agreement = [r.to_dict() for r in result["agreement"]]  # the writers take dicts
     thresholds = [t.to_dict() for t in result["thresholds"]]
     write_json(out / "friction.json", {**result, "agreement": agreement, "thresholds": thresholds,
@@ -472,11 +476,14 @@ def run_cli(args: argparse.Namespace) -> int:
                  + [f.name for f in dataclasses.fields(Threshold)] + list(_SETTINGS_FIELDS))
     write_csv(out / "thresholds.csv", th_rows, th_fields, prov, "friction.json")
     figs = _paper_panels(result, out) + _figure(result, out)
+    outputs = [out / "friction.json", out / "agreement.csv", out / "thresholds.csv", *figs]
+    if args.video:
+        outputs.append(Path(args.video))
     summary = result["summary"]
     if args.json:
         import json
 
-        print(json.dumps(to_jsonable({"summary": summary, "outputs": [str(p) for p in figs]}), indent=2))
+        print(json.dumps(to_jsonable({"summary": summary, "outputs": [str(p) for p in outputs]}), indent=2))
     else:
         for name, s in summary.items():
             print(f"[{name}] {s['cases']} cases ({s['diverged']} diverged, {s['no_static_start']} without a "
@@ -487,8 +494,7 @@ def run_cli(args: argparse.Namespace) -> int:
                   f"[{s['min_lam_stick']:.6f}, {s['max_lam_slip']:.6f}] over "
                   f"{s['threshold_cases']} cases ({s['threshold_undetermined']} undetermined); box vertex "
                   f"max F/(mu N) = {s['box_vertex_max_F_over_muN']:.4g}")
-        print(f"wrote {out}/friction.json, agreement.csv, thresholds.csv, friction.png/svg "
-              f"({result['wall_time_s']:.1f} s)")
+        print(f"wrote {', '.join(str(p) for p in outputs)} ({result['wall_time_s']:.1f} s)")
     from legval.experiments.common.video import write_from_args
     from legval.experiments.leg.video import leg_video  # --video PATH: the leg at and past the optimum
 
