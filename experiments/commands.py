@@ -16,7 +16,10 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
+import signal
 import sys
+import threading
 from typing import NoReturn
 
 from legval.theory import validate
@@ -50,6 +53,10 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str]] = {
 }
 
 
+#: the commands that write no files: no ``--out``, ``--json`` or ``--quiet``
+NO_OUTPUT: frozenset[tuple[str, ...]] = frozenset({("view",)})
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse with its usage errors as one line, ``legval: error: ...``, exit code 2."""
 
@@ -59,7 +66,7 @@ class _Parser(argparse.ArgumentParser):
 
 def _add_common(parser: argparse.ArgumentParser, default_out: str) -> None:
     parser.add_argument("--out", default=default_out, metavar="DIR",
-                        help=f"output folder (default: {default_out})")
+                        help="output folder (default: %(default)s)")
     parser.add_argument("--json", action="store_true",
                         help="print a machine-readable JSON summary on stdout")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
@@ -73,6 +80,8 @@ def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
     """
     parser = _Parser(
         prog="legval", description="legval: walking-robot mechanics (two classic papers) checked in MuJoCo.")
+    parser.add_argument("--version", action="version", version=f"legval {version()}",
+                        help="print legval's version and exit")
     top = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     groups: dict[str, argparse._SubParsersAction] = {}
     for words, (module, help_) in COMMANDS.items():
@@ -86,10 +95,21 @@ def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
                                                     metavar="SYSTEM")
             sub = groups[words[0]].add_parser(words[1], help=help_, description=help_)
         sub.set_defaults(_module=module)
-        _add_common(sub, "out/" + "-".join(words))
+        if words not in NO_OUTPUT:
+            _add_common(sub, "out/" + "-".join(words))
         if argv is None or list(words) == [a for a in argv if not a.startswith("-")][:len(words)]:
             _configure(module, sub)
     return parser
+
+
+def version() -> str:
+    """The installed distribution's version (``0+unknown`` in a source tree that was never installed)."""
+    from importlib import metadata
+
+    try:
+        return metadata.version("legval")
+    except metadata.PackageNotFoundError:  # pragma: no cover - a source tree without an install
+        return "0+unknown"
 
 
 def _configure(module: str, sub: argparse.ArgumentParser) -> None:
@@ -104,15 +124,66 @@ def _configure(module: str, sub: argparse.ArgumentParser) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``legval`` console script."""
+    """Entry point of the ``legval`` console script.
+
+    Exit codes: 0 success; 2 a usage error or a :class:`LegvalError` (one line on stderr);
+    130 interrupted (Ctrl-C) and 143 terminated (SIGTERM), each with one line; 141 when stdout
+    was closed by its reader (``legval ... | head``), quietly.
+    """
     argv = sys.argv[1:] if argv is None else argv
-    args = build_parser(argv).parse_args(argv)
+    previous = _on_sigterm()
+    try:
+        return _main(argv)
+    except KeyboardInterrupt:
+        print("legval: interrupted", file=sys.stderr)
+        return 130
+    except _Terminated:
+        print("legval: terminated", file=sys.stderr)
+        return 143
+    except BrokenPipeError:
+        _silence_stdout()
+        return 141
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+
+
+class _Terminated(BaseException):
+    """Raised in the main thread by SIGTERM, so the command unwinds (``finally`` blocks, pools)."""
+
+
+def _on_sigterm() -> signal.Handlers | None:
+    """Make SIGTERM raise :class:`_Terminated` in the main thread; returns the previous handler."""
+    if threading.current_thread() is not threading.main_thread():
+        return None
+
+    def handler(signum: int, frame: object) -> None:
+        raise _Terminated
+
+    return signal.signal(signal.SIGTERM, handler)
+
+
+def _silence_stdout() -> None:
+    """After a closed pipe: point stdout at /dev/null so the interpreter's final flush is quiet."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):  # stdout is not a file descriptor (captured in a test)
+        pass
+
+
+def _main(argv: list[str]) -> int:
+    from legval.experiments.common.options import settle
+
+    args = settle(build_parser(argv).parse_args(argv))
     if getattr(args, "_missing", False):
-        print(f"legval: '{args._module}' is not implemented yet", file=sys.stderr)
+        print(f"legval: error: '{args._module}' is not implemented yet", file=sys.stderr)
         return 2
     try:
         check_common(args)
-        return int(importlib.import_module(args._module).run_cli(args) or 0)
+        rc = int(importlib.import_module(args._module).run_cli(args) or 0)
+        sys.stdout.flush()  # a closed pipe shows here, inside the handler, not at exit
+        return rc
     except LegvalError as exc:
         print(f"legval: error: {exc}", file=sys.stderr)
         return 2
@@ -131,7 +202,8 @@ def check_common(args: argparse.Namespace) -> None:
     Raises:
         InvalidParameterError: the first option that fails, named with its value.
     """
-    validate.writable_dir("--out", args.out)
+    if getattr(args, "out", None) is not None:
+        validate.writable_dir("--out", args.out)
     if getattr(args, "video", None):
         from legval.sim.render import video_options
 

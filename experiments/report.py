@@ -38,7 +38,7 @@ from legval.experiments.common.options import EXPECTED_FULL_S, EXPECTED_S, about
 from legval.experiments.common.provenance import provenance, write_json
 from legval.experiments.page.render import SectionResult, csv_rows, render_html
 
-__all__ = ["EXPECTED_FULL_S", "EXPECTED_S", "SECTIONS", "SectionResult", "configure", "equation_ledger_counts", "render_html", "run_cli"]
+__all__ = ["SECTIONS", "SectionResult", "configure", "equation_ledger_counts", "render_html", "run_cli"]
 
 #: (section id, command words, title) in page order
 SECTIONS: tuple[tuple[str, tuple[str, ...], str], ...] = (
@@ -72,8 +72,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--only", nargs="+", metavar="SECTION", choices=names,
                         help=f"run only these sections, of: {', '.join(names)} (default: all)")
     parser.add_argument("--jobs", type=count(1, 256), default=default_jobs(), metavar="N",
-                        help="sections run at once, each in its own process (default: %(default)s, the "
-                             "cores this process may use); 1 runs them one after another in this process")
+                        help="sections run at once, each in its own process; 1 runs them one after another "
+                             "in this process (default: %(default)s, from the cores this process may use)")
     parser.add_argument("--no-cache", action="store_true",
                         help="recompute every section (default: reuse a section whose inputs are unchanged "
                              "since it last succeeded in this folder)")

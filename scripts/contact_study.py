@@ -119,10 +119,10 @@ def table(rows: list[dict]) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="out/contact-study")
-    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
     jobs = [(s, c) for s in ladder() for c in cases()]
-    with quiet_mujoco_warnings(), ThreadPoolExecutor(max_workers=args.threads) as pool:
+    with quiet_mujoco_warnings(), ThreadPoolExecutor(max_workers=args.jobs) as pool:
         rows = list(pool.map(lambda sc: measure(*sc), jobs))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

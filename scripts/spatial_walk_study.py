@@ -1,6 +1,6 @@
 """Measure what the spatial biped's model choices do to the walk (not a timed test).
 
-    python scripts/spatial_walk_study.py --out out/spatial_mechanism.json [--workers 2]
+    python scripts/spatial_walk_study.py --out out/spatial_mechanism.json [--jobs 2]
 
 The type-1° body of ``legval spatial`` (M = 10 kg, ρ = 0.4 m, d = 0.2 m, H = 0.4 m: j = 1, δ = 0.5,
 h = 1; θ'(0) = 0.2 per unit τ) walks 6 switches at 0.5 m/s with one thing changed at a time from
@@ -62,9 +62,9 @@ def run_case(variant: tuple[str, dict, dict]) -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=Path("out/spatial_mechanism.json"))
-    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--jobs", type=int, default=2)
     args = parser.parse_args()
-    with ProcessPoolExecutor(args.workers) as pool:
+    with ProcessPoolExecutor(args.jobs) as pool:
         rows = list(pool.map(run_case, VARIANTS))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(rows, indent=2, default=float))

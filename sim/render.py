@@ -25,6 +25,7 @@ Coordinates of overlays are world coordinates in metres; arrows carry their own 
 from __future__ import annotations
 
 import argparse
+import math
 import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -498,12 +499,23 @@ def add_video_argument(parser: argparse.ArgumentParser) -> None:
     """Add ``--video PATH``, ``--video-speed`` and ``--video-size`` to an experiment command."""
     g = parser.add_argument_group("video")
     g.add_argument("--video", metavar="PATH", default=None,
-                   help="also write an MP4 of a representative run to PATH (headless, EGL)")
-    g.add_argument("--video-speed", type=float, default=None, metavar="S",
+                   help="also write an MP4 of a representative run to PATH, headless (EGL) (default: none)")
+    g.add_argument("--video-speed", type=_positive_real, default=None, metavar="S",
                    help="sim seconds per video second (1 = real time, 0.1 = 10x slow motion; "
                         "default: the command's choice)")
     g.add_argument("--video-size", default="640x480", metavar="WxH",
-                   help="frame size in pixels, even numbers (default 640x480)")
+                   help="frame size in pixels, even numbers (default: %(default)s)")
+
+
+def _positive_real(text: str) -> float:
+    """argparse ``type`` of ``--video-speed``: a finite real > 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a real number; got {text!r}") from None
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0; got {text!r}")
+    return value
 
 
 def parse_video_size(text: object) -> tuple[int, int]:

@@ -257,13 +257,13 @@ def test_cli_unreachable_dask_scheduler(tmp_path, capsys):
 def test_cli_report_jobs_checked_before_any_section(tmp_path, capsys):
     # checked before the first section runs: no section folder, no page is written
     err, dt = _cli_error(["report", "--jobs", "0", "--out", str(tmp_path / "r")], capsys)
-    assert "--jobs must be >= 1" in err and "got 0" in err and dt < 5, (err, dt)
+    assert "--jobs" in err and "[1, 256]" in err and "got 0" in err and dt < 5, (err, dt)
     assert not (tmp_path / "r").exists()
 
 
 def test_cli_usage_errors_are_one_line(capsys):
     err, _ = _cli_error(["friction", "--points", "abc"], capsys)
-    assert "invalid int value" in err
+    assert "--points" in err and "must be an integer" in err
     err, _ = _cli_error(["nonsense"], capsys)
     assert "invalid choice" in err
 
@@ -288,6 +288,6 @@ def test_bad_manifest_is_a_clear_error(tmp_path, capsys):
     (tmp_path / "theory").mkdir()
     for text in ("[]", '{"name": "atlas-standing"}', "{corrupt"):
         (tmp_path / "theory" / "manifest.json").write_text(text)
-        err, _ = _cli_error(["atlas", "standing", "--out", str(tmp_path), "--threads", "--max-chunks", "1",
-                             "--quiet"], capsys)
+        err, _ = _cli_error(["atlas", "standing", "--out", str(tmp_path), "--pool", "thread", "--max-chunks",
+                             "1", "--quiet"], capsys)
         assert "is not a sweep manifest" in err and "--restart" in err, err

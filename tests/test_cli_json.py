@@ -50,12 +50,12 @@ CASES = {
     "claims standing": ([], None),
     "friction": (["--curves", r"heavy delta=\+0.3 g=\+1", "--points", "2", "--threshold-points", "1",
                   "--no-default"], None),
-    "standing": (["--workers", "1"], _small_standing),
-    "walking": (["--workers", "1"], _small_walking),
-    "spatial": (["--workers", "1"], _small_spatial),
+    "standing": (["--jobs", "1"], _small_standing),
+    "walking": (["--jobs", "1"], _small_walking),
+    "spatial": (["--jobs", "1"], _small_spatial),
     "bench": (["--only", "static-lp", "--points", "2000", "--baseline-points", "20", "--repeat", "1"], None),
-    "atlas static": (["--points", "5", "--sim", "0", "--threads"], None),
-    "atlas standing": (["--threads", "--max-chunks", "1"], None),
+    "atlas static": (["--points", "5", "--sim", "0", "--pool", "thread"], None),
+    "atlas standing": (["--pool", "thread", "--max-chunks", "1"], None),
     "design leg": (["--n-l2", "3", "--n-M2", "2", "--step", "0.08", "--sim-points", "0"], None),
 }
 SLOW = {"report", "figures standing", "claims static", "claims standing", "walking", "spatial"}
@@ -82,9 +82,10 @@ def test_json_stdout_parses(words, tmp_path, capsys, monkeypatch):
     assert isinstance(payload, dict | list) and payload, f"legval {words} --json printed an empty value"
 
 
-def test_view_json_without_display_prints_nothing_on_stdout(tmp_path, capsys, monkeypatch):
-    monkeypatch.delenv("DISPLAY", raising=False)
-    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
-    rc = cli.main(["view", "leg", "--json", "--out", str(tmp_path)])
+def test_view_writes_nothing_and_takes_no_output_options(tmp_path, capsys):
+    # the viewer writes no file and prints no summary: --out and --json would be options that do
+    # nothing, so it refuses them as a usage error
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["view", "leg", "--json", "--out", str(tmp_path)])
     captured = capsys.readouterr()
-    assert rc == 2 and captured.out == "" and "display" in captured.err
+    assert exc.value.code == 2 and captured.out == "" and "unrecognized arguments" in captured.err

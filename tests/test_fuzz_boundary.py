@@ -205,7 +205,7 @@ def test_environment_actions(data):
 
 WORDS = [list(w) for w in cli.COMMANDS]
 OPTIONS = ["--out", "--json", "--quiet", "--points", "--curves", "--video", "--video-size", "--video-speed",
-           "--workers", "--threads", "--dask", "--chunk-size", "--max-chunks", "--full", "--quick", "--only",
+           "--jobs", "--pool", "--dask", "--chunk-size", "--max-chunks", "--full", "--quick", "--only",
            "--figures", "--step", "--x", "--restart", "--sim", "--repeat"]
 TOKENS = st.one_of(st.sampled_from(OPTIONS), st.sampled_from(["-1", "0", "abc", "nan", "(", "640x480", "3x",
                                                               "1e9", "/proc/x", ""]),

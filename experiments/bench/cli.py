@@ -43,31 +43,41 @@ def format_result(r: BenchResult) -> str:
                   "reasons_agree", "ratio", "reused", "compared")])
 
 
+#: the largest problem size ``legval bench`` takes (a theory benchmark holds a few arrays of this many
+#: points: 10^7 is a few hundred MB)
+MAX_BENCH_POINTS = 10_000_000
+#: what ``--quick`` sets, and the benchmarks it leaves out unless ``--only`` names them (each runs the
+#: quick report twice, minutes rather than seconds)
+QUICK_POINTS, QUICK_BASELINE_POINTS = 10_000, 50
+SLOW = ("report-concurrent", "report-cache")
+
+
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval bench``."""
+    from legval.experiments.common.options import add_full, add_sized, count
+
     d = BenchConfig()
     parser.add_argument("--only", nargs="+", metavar="NAME",
-                        help=f"benchmarks to run (default all: {', '.join(BENCHMARKS)})")
-    parser.add_argument("--points", type=int, default=d.points,
-                        help=f"problem size of the fast side (default {d.points})")
-    parser.add_argument("--baseline-points", type=int, default=d.baseline_points,
-                        help=f"subsample timed for the slow baseline (default {d.baseline_points})")
-    parser.add_argument("--repeat", type=int, default=d.repeat,
-                        help=f"time the fast side this many times, keep the best (default {d.repeat})")
-    parser.add_argument("--quick", action="store_true",
-                        help="10^4 points, 50 baseline points (a fast smoke run)")
+                        help=f"benchmarks to run, of: {', '.join(BENCHMARKS)} (default: all)")
+    add_full(parser, f"a fast smoke run: {QUICK_POINTS} points, {QUICK_BASELINE_POINTS} baseline points, "
+             f"and without {' and '.join(SLOW)} (each runs the quick report twice) unless --only names "
+             "them", option="--quick")
+    add_sized(parser, "--points", d.points, QUICK_POINTS, "problem size of the fast side", least=1,
+              most=MAX_BENCH_POINTS, switch="--quick")
+    add_sized(parser, "--baseline-points", d.baseline_points, QUICK_BASELINE_POINTS,
+              "subsample timed for the slow baseline, at most --points", least=1, most=MAX_BENCH_POINTS,
+              switch="--quick")
+    parser.add_argument("--repeat", type=count(1, 100), default=d.repeat, metavar="N",
+                        help="time the fast side this many times, keep the best (default: %(default)s)")
 
 
 def run_cli(args: argparse.Namespace) -> int:
     """Entry point of ``legval bench``: print the results, write ``--out``/bench.json."""
-    if args.quick:
-        config = BenchConfig(points=10_000, baseline_points=50, repeat=args.repeat,
-                             progress=not args.quiet)
-    else:
-        config = BenchConfig(points=args.points, baseline_points=args.baseline_points,
-                             repeat=args.repeat, progress=not args.quiet)
-    results = run(config, args.only)
-    payload = {"benchmarks": results, "provenance": provenance(config, only=args.only)}
+    config = BenchConfig(points=int(args.points), baseline_points=int(args.baseline_points),
+                         repeat=args.repeat, progress=not args.quiet)
+    only = args.only or ([n for n in BENCHMARKS if n not in SLOW] if args.quick else None)
+    results = run(config, only)
+    payload = {"benchmarks": results, "provenance": provenance(config, only=only)}
     write_json(Path(args.out) / "bench.json", payload)
     if args.json:
         print(json.dumps(to_jsonable(payload), indent=2))

@@ -426,6 +426,7 @@ def run(out: Path, grids: Grids = QUICK, progress: bool = True) -> dict:
                           else (FIG7, "Fig. 7: region R_z > 0 in strip 3°, sector 3°в"))
             paths, numbers[step] = draw_phase_figure(step, title, exs, grids, out, len(exs), zoom=True)
             files += paths
+    files.append(out / "figures_standing.json")  # this summary, written last
     payload = {"files": [f.name for f in files], "examples": numbers, "provenance": prov}
     write_json(out / "figures_standing.json", payload)
     return payload

@@ -324,11 +324,13 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval spatial``."""
+    from legval.experiments.common.options import add_jobs, expected
+
     parser.add_argument("--full", action="store_true",
                         help="types 1 and 4 at 0-2.5 m/s, 22 switches each, and the j = 1.1 body at "
-                             "0-1 m/s, 10 switches (~10 min on 2 cores); default: 4 walks of 4 switches "
-                             "(~1 min)")
-    parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+                             "0-1 m/s, 10 switches (default: 4 walks of 4 switches); "
+                             f"{expected('spatial')}")
+    add_jobs(parser, 2, "worker processes")
     from legval.sim.render import add_video_argument
 
     add_video_argument(parser)
@@ -338,7 +340,7 @@ def run_cli(args: argparse.Namespace) -> int:
     """``legval spatial``: spatial.csv, spatial.json and the figures (and ``--video``)."""
     from legval.experiments.common.provenance import print_summary
 
-    print_summary(run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet),
+    print_summary(run_experiment(args.out, full=args.full, workers=args.jobs, quiet=args.quiet),
                   args.out, args.json)
     from legval.experiments.biped.video import spatial_video
     from legval.experiments.common.video import write_from_args

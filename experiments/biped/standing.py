@@ -637,10 +637,13 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval standing``."""
+    from legval.experiments.common.options import add_jobs, expected
+
     parser.add_argument("--full", action="store_true",
                         help="every parameter set x amplitude x contact setting, all lift-off starts, "
-                             "leg-mass runs with and without leg weight on two sets (7 min on 2 cores)")
-    parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+                             "leg-mass runs with and without leg weight on two sets (default: the quick "
+                             f"subset); {expected('standing')}")
+    add_jobs(parser, 2, "worker processes")
     from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.biped.video)
 
     add_video_argument(parser)
@@ -652,7 +655,7 @@ def run_cli(args: argparse.Namespace) -> int:
 
     from legval.experiments.common.provenance import to_jsonable
 
-    payload = run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet)
+    payload = run_experiment(args.out, full=args.full, workers=args.jobs, quiet=args.quiet)
     if args.json:
         print(json.dumps(to_jsonable(payload["summary"]), indent=2))
     else:

@@ -373,11 +373,13 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval walking``."""
+    from legval.experiments.common.options import add_jobs, expected
+
     parser.add_argument("--full", action="store_true",
                         help="3 amplitudes per type, 22 switches each, plus unregulated walks at 0.6, "
-                             "3 outside starts (~10-20 min); "
-                             "default: one amplitude per type, 6 switches, 1 outside start (~1-2 min)")
-    parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+                             "3 outside starts (default: one amplitude per type, 6 switches, 1 outside "
+                             f"start); {expected('walking')}")
+    add_jobs(parser, 2, "worker processes")
     from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.biped.video)
 
     add_video_argument(parser)
@@ -387,7 +389,7 @@ def run_cli(args: argparse.Namespace) -> int:
     """``legval walking``: walks.csv, outside.csv, walking.json, Fig. 8/9 and period-amplitude figures."""
     from legval.experiments.common.provenance import print_summary
 
-    print_summary(run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet),
+    print_summary(run_experiment(args.out, full=args.full, workers=args.jobs, quiet=args.quiet),
                   args.out, args.json)
     from legval.experiments.biped.video import (
         walking_video,  # --video PATH: walking in place, support highlighted

@@ -5,8 +5,7 @@ a number typed twice). A size that ``--full`` changes is a preset (:func:`add_si
 holds the quick value, and ``--full`` replaces it unless the option was given, so the parsed
 namespace already holds the value used, with or without ``--full``. Counts are refused below their
 least value at parse time (:func:`count`), as one usage line naming the option. ``--jobs N`` is the
-one name for a worker count (:func:`add_jobs`); the older ``--workers`` is a hidden alias that says
-it is deprecated.
+one name for a worker count in every command (:func:`add_jobs`).
 
 The expected wall times the help quotes are the report's measured ones (:data:`EXPECTED_S`,
 :data:`EXPECTED_FULL_S`), which also order the report's sections.
@@ -16,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import sys
 from collections.abc import Callable
 from typing import Any
 
@@ -73,6 +71,14 @@ def real(text: str) -> float:
     return value
 
 
+def positive_real(text: str) -> float:
+    """An argparse ``type`` for a finite real number > 0."""
+    value = real(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be > 0; got {text!r}")
+    return value
+
+
 class Preset(int):
     """A size the parser holds before ``--full``: an int that no user typed, so ``--full`` may
     replace it (a value typed on the command line is a plain int)."""
@@ -84,7 +90,8 @@ class Preset(int):
 
 
 class _Full(argparse.Action):
-    """``--full``: sets ``full`` and moves each preset size to its full value."""
+    """A size switch (``--full``, ``--quick``): sets its flag and moves each preset size it governs
+    to the switch's value."""
 
     def __init__(self, option_strings: list[str], dest: str, **kwargs: Any) -> None:
         self.sizes: dict[str, int] = {}
@@ -98,46 +105,32 @@ class _Full(argparse.Action):
                 setattr(namespace, dest, Preset(full))
 
 
-def add_full(parser: argparse.ArgumentParser, help: str) -> None:
-    """``--full`` (a switch); :func:`add_sized` options registered after it follow it."""
-    parser.add_argument("--full", action=_Full, help=help)
+def add_full(parser: argparse.ArgumentParser, help: str, option: str = "--full") -> None:
+    """``--full`` (or another size switch, ``option``); the :func:`add_sized` options registered
+    after it with the same ``switch`` follow it."""
+    parser.add_argument(option, action=_Full, help=help)
 
 
 def add_sized(parser: argparse.ArgumentParser, option: str, quick: int, full: int, help: str,
-              least: int = 0, most: int | None = None, metavar: str = "N") -> None:
-    """A count whose default is ``quick``, or ``full`` with ``--full`` (added before, by
-    :func:`add_full`); its help states both."""
+              least: int = 0, most: int | None = None, metavar: str = "N", switch: str = "--full") -> None:
+    """A count whose default is ``quick``, or ``full`` with the size switch ``switch`` (added
+    before, by :func:`add_full`); its help states both. A value given on the command line wins
+    over the switch, in either order."""
     action = parser.add_argument(option, type=count(least, most), default=Preset(quick), metavar=metavar,
-                                 help=f"{help} (default: {quick}; with --full: {full})")
-    parser._option_string_actions["--full"].sizes[action.dest] = full
+                                 help=f"{help} (default: {quick}; with {switch}: {full})")
+    parser._option_string_actions[switch].sizes[action.dest] = full
 
 
-class _Deprecated(argparse.Action):
-    """A hidden old name of an option: stores like it and says, on stderr, which name to use."""
-
-    def __init__(self, option_strings: list[str], dest: str, new: str, const: Any = None,
-                 **kwargs: Any) -> None:
-        self.new = new
-        kwargs.setdefault("nargs", None if const is None else 0)
-        super().__init__(option_strings, dest, const=const, default=argparse.SUPPRESS,
-                         help=argparse.SUPPRESS, **kwargs)
-
-    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace, values: Any,
-                 option_string: str | None = None) -> None:
-        print(f"legval: note: {option_string} is deprecated; use {self.new}", file=sys.stderr)
-        setattr(namespace, self.dest, self.const if self.const is not None else values)
+def settle(namespace: argparse.Namespace) -> argparse.Namespace:
+    """Turn the parsed preset sizes into plain ints (the command sees the values it runs with)."""
+    for key, value in vars(namespace).items():
+        if type(value) is Preset:
+            setattr(namespace, key, int(value))
+    return namespace
 
 
 def add_jobs(parser: argparse.ArgumentParser, default: int, what: str = "worker processes",
-             old: str | None = "--workers", most: int = 256) -> None:
-    """``--jobs N``: the one name for a worker count (``old``: a hidden deprecated alias)."""
+             most: int = 256) -> None:
+    """``--jobs N``: the one name for a worker count, in every command."""
     parser.add_argument("--jobs", type=count(1, most), default=default, metavar="N",
-                        help=f"{what} run at once (default: %(default)s)")
-    if old:
-        parser.add_argument(old, dest="jobs", type=count(1, most), metavar="N", action=_Deprecated,
-                            new="--jobs N")
-
-
-def add_deprecated_switch(parser: argparse.ArgumentParser, old: str, dest: str, const: Any, new: str) -> None:
-    """A hidden old switch that sets ``dest`` to ``const`` and names ``new``."""
-    parser.add_argument(old, dest=dest, action=_Deprecated, const=const, new=new)
+                        help=f"{what} run at once, 1 to {most} (default: %(default)s)")

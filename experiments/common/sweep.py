@@ -312,15 +312,13 @@ def executor(workers: int = 2, kind: str = "process", dask: str | None = None) -
 
 
 def add_executor_arguments(parser: argparse.ArgumentParser, chunk_size: int) -> None:
-    """``--jobs``, ``--pool``, ``--dask ADDRESS``, ``--chunk-size`` (default ``chunk_size``),
-    ``--restart``, ``--max-chunks`` (the older ``--workers N`` and ``--threads`` are hidden
-    deprecated aliases of ``--jobs N`` and ``--pool thread``)."""
-    from legval.experiments.common.options import add_deprecated_switch, add_jobs, count
+    """``--jobs N``, ``--pool process|thread``, ``--dask ADDRESS``, ``--chunk-size`` (default
+    ``chunk_size``), ``--restart``, ``--max-chunks``."""
+    from legval.experiments.common.options import add_jobs, count
 
     add_jobs(parser, 2, "local pool workers")
     parser.add_argument("--pool", choices=("process", "thread"), default="process",
                         help="the local pool's kind (default: %(default)s)")
-    add_deprecated_switch(parser, "--threads", "pool", "thread", "--pool thread")
     parser.add_argument("--dask", metavar="ADDRESS", default=None,
                         help="run on the Dask cluster at ADDRESS (tcp://host:8786; needs "
                              "legval[distributed]; default: none, the local pool)")

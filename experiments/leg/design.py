@@ -310,24 +310,38 @@ def _figure(spec: DesignSpec, res: DesignResult, out: Path) -> Path:
     return save_figure(fig, out / "design_leg.png")
 
 
+#: the largest grid size along l2 or M2⁰, and the most stance points simulated, ``legval design leg``
+#: takes (100 x 100 x 2 knee bends is 20 000 legs, each a stance grid and a refinement)
+MAX_GRID = 100
+MAX_SIM_POINTS = 50
+
+
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval design leg``."""
+    from legval.experiments.common.options import count, real
+
     d = DesignSpec()
-    for name, help_ in (("l1", "thigh length (m)"), ("M1max", "hip torque limit (N·m)"),
-                        ("mu", "friction"), ("h", "hip height (m)"), ("delta", "plane inclination (rad)"),
-                        ("m1", "thigh mass (kg)"), ("m2", "shank mass (kg)"),
-                        ("step", "stance length s (m)")):
-        parser.add_argument(f"--{name}", type=float, default=getattr(d, name),
-                            help=f"{help_} (default %(default)s)")
-    parser.add_argument("--l2", type=float, nargs=2, default=d.l2_range, metavar=("LO", "HI"),
-                        help="range of l2 (m)")
-    parser.add_argument("--M2max", type=float, nargs=2, default=d.M2max_range, metavar=("LO", "HI"),
-                        help="range of M2⁰ (N·m)")
-    parser.add_argument("--n-l2", type=int, default=d.n_l2, help="l2 grid size")
-    parser.add_argument("--n-M2", type=int, default=d.n_M2, help="M2⁰ grid size")
-    parser.add_argument("--target-F", type=float, default=None,
-                        help="choose the smallest M2⁰ whose best stance guarantees this traction (N)")
-    parser.add_argument("--sim-points", type=int, default=3, help="stance points simulated (0: none)")
+    for name, help_ in (("l1", "thigh length, m"), ("M1max", "hip torque limit M1⁰, N·m"),
+                        ("mu", "friction coefficient, dimensionless"), ("h", "hip height, m"),
+                        ("delta", "plane inclination, rad"), ("m1", "thigh mass, kg"),
+                        ("m2", "shank mass, kg"), ("step", "stance length s, m")):
+        parser.add_argument(f"--{name}", type=real, default=getattr(d, name), metavar="V",
+                            help=f"{help_} (default: %(default)s)")
+    parser.add_argument("--l2", type=real, nargs=2, default=d.l2_range, metavar=("LO", "HI"),
+                        help="range of the shank length l2, m (default: {} {})".format(*d.l2_range))
+    parser.add_argument("--M2max", type=real, nargs=2, default=d.M2max_range, metavar=("LO", "HI"),
+                        help="range of the knee torque limit M2⁰, N·m (default: {} {})".format(
+                            *d.M2max_range))
+    parser.add_argument("--n-l2", type=count(1, MAX_GRID), default=d.n_l2, metavar="N",
+                        help=f"l2 grid size, 1 to {MAX_GRID} (default: %(default)s)")
+    parser.add_argument("--n-M2", type=count(1, MAX_GRID), default=d.n_M2, metavar="N",
+                        help=f"M2⁰ grid size, 1 to {MAX_GRID} (default: %(default)s)")
+    parser.add_argument("--target-F", type=real, default=None, metavar="F",
+                        help="choose the smallest M2⁰ whose best stance guarantees this traction, N "
+                             "(default: none, the largest M2⁰)")
+    parser.add_argument("--sim-points", type=count(0, MAX_SIM_POINTS), default=3, metavar="N",
+                        help=f"stance points simulated in MuJoCo, 0 (none) to {MAX_SIM_POINTS} "
+                             "(default: %(default)s)")
 
 
 def run_cli(args: argparse.Namespace) -> int:

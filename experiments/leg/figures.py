@@ -247,26 +247,32 @@ def run(out: Path, points: int = DEFAULT_POINTS, figures: tuple[int, ...] = (2, 
         files += draw(spec, curves, out)
         files.append(write_csv(out / f"{spec.name}_curves.csv.gz", curves, prov))
         summary += [_touch_summary(cd) for cd in curves]
+    files.append(out / "figures_static.json")  # this summary, written last
     payload = {"files": [f.name for f in files], "curves": summary,
                "provenance": provenance({**params, "figures": specs})}
     write_json(out / "figures_static.json", payload)
     return payload
 
 
+#: the most foot positions per curve ``legval figures static`` takes (each curve is a vectorized
+#: solve over its points: 10^6 of them is about 100 MB of arrays per curve)
+MAX_FIGURE_POINTS = 1_000_000
+
+
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval figures static``."""
-    parser.add_argument("--points", type=int, default=DEFAULT_POINTS,
-                        help=f"foot positions per curve (default {DEFAULT_POINTS})")
-    parser.add_argument("--quick", action="store_true",
-                        help=f"{QUICK_POINTS} points per curve (a fast smoke run)")
+    from legval.experiments.common.options import add_full, add_sized
+
+    add_full(parser, f"{QUICK_POINTS} points per curve (a fast smoke run)", option="--quick")
+    add_sized(parser, "--points", DEFAULT_POINTS, QUICK_POINTS, "foot positions per curve", least=3,
+              most=MAX_FIGURE_POINTS, switch="--quick")
     parser.add_argument("--figures", type=int, nargs="+", default=[2, 3, 4, 5, 6], metavar="N",
-                        help="which figures to draw (2..6; default all)")
+                        choices=(2, 3, 4, 5, 6), help="which figures to draw, of 2 3 4 5 6 (default: all)")
 
 
 def run_cli(args: argparse.Namespace) -> int:
     """Entry point of ``legval figures static``."""
-    points = QUICK_POINTS if args.quick else args.points
-    payload = run(Path(args.out), points, tuple(args.figures), progress=not args.quiet)
+    payload = run(Path(args.out), args.points, tuple(args.figures), progress=not args.quiet)
     if args.json:
         print(json.dumps(to_jsonable(payload), indent=2))
     else:

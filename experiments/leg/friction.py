@@ -274,9 +274,10 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="foot positions per curve (default: %(default)s)")
     add_sized(parser, "--threshold-points", 3, 5, "foot positions per curve whose stick/slip threshold "
               "is bisected, evenly spread (the first box-vertex position is always added)", most=MAX_POINTS)
-    add_jobs(parser, 2, "worker threads", old="--threads")
+    add_jobs(parser, 2, "worker threads")
     parser.add_argument("--curves", default=None, metavar="REGEX",
-                        help="only the curves whose label matches REGEX (e.g. 'heavy', 'Fig2')")
+                        help="only the curves whose label matches REGEX, e.g. 'heavy' or 'Fig2' (default: "
+                             "every curve of the run)")
     parser.add_argument("--no-default", action="store_true",
                         help="skip the comparison with MuJoCo's default contact settings")
     from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.leg.video)
@@ -298,7 +299,7 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
     validate.count("--points", points, lo=1, hi=MAX_POINTS)
     if threshold_points is not None:
         validate.count("--threshold-points", threshold_points, lo=0, hi=MAX_POINTS)
-    validate.count("--threads", threads, lo=1, hi=256)
+    validate.count("--jobs", threads, lo=1, hi=256)
     pattern = None if select is None else validate.regex("--curves", select)
     t0 = time.perf_counter()
     cs = [c for c in curves(full) if pattern is None or pattern.search(c.label)]
@@ -487,8 +488,9 @@ def run_cli(args: argparse.Namespace) -> int:
                  select=args.curves)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    prov = provenance({"full": args.full, "points": args.points, "threshold_points": result["threshold_points"],
-                       "jobs": args.jobs, "curves": args.curves}, contact_settings=result["contact_settings"])
+    prov = provenance({"full": args.full, "points": args.points,
+                       "threshold_points": result["threshold_points"], "jobs": args.jobs,
+                       "curves": args.curves}, contact_settings=result["contact_settings"])
     agreement = [r.to_dict() for r in result["agreement"]]  # the writers take dicts
     thresholds = [t.to_dict() for t in result["thresholds"]]
     write_json(out / "friction.json", {**result, "agreement": agreement, "thresholds": thresholds,

@@ -81,7 +81,7 @@ def test_static_bad_points(tmp_path):
 
 
 def test_static_cli(tmp_path):
-    rc = main(["atlas", "static", "--out", str(tmp_path), "--points", "5", "--sim", "0", "--threads",
+    rc = main(["atlas", "static", "--out", str(tmp_path), "--points", "5", "--sim", "0", "--pool", "thread",
                "--quiet"])
     assert rc == 0 and len(read_table(tmp_path / "atlas_static.csv")) == len(atlas_static.QUICK.legs()) * 5
 
@@ -138,7 +138,7 @@ def test_standing_simulated_cases_lift_off_when_theory_says(standing_rows):
 
 
 def test_standing_cli(tmp_path):
-    assert main(["atlas", "standing", "--out", str(tmp_path), "--threads", "--max-chunks", "1",
+    assert main(["atlas", "standing", "--out", str(tmp_path), "--pool", "thread", "--max-chunks", "1",
                  "--quiet"]) == 0
     assert not (tmp_path / "atlas_standing.csv").exists(), "stopped after one chunk: no table yet"
 

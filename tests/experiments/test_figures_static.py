@@ -77,7 +77,7 @@ def test_fig5_drops_l2_violating_4_5(out):
 def test_summary_json_lists_files_and_touch_intervals(out):
     payload = json.loads((out / "figures_static.json").read_text())
     assert set(payload["files"]) == {"fig2.png", "fig2.svg", "fig2_curves.csv.gz", "fig5.png",
-                                     "fig5.svg", "fig5_curves.csv.gz"}
+                                     "fig5.svg", "fig5_curves.csv.gz", "figures_static.json"}
     assert all((out / f).stat().st_size > 0 for f in payload["files"])
     fig2 = [c for c in payload["curves"] if c["figure"] == "fig2"]
     # Fig. 2 (case 4.1, kappa < 1): each curve touches (3.12) on one interval inside (0, x*)

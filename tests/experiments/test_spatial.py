@@ -55,7 +55,7 @@ def test_a_walk_the_legs_cannot_reach_is_an_error_row():
 
 
 def test_command_is_registered_with_its_options():
-    argv = ["spatial", "--full", "--workers", "1", "--out", "x"]
+    argv = ["spatial", "--full", "--jobs", "1", "--out", "x"]
     args = build_parser(argv).parse_args(argv)
     assert args._module == "legval.experiments.biped.spatial"
-    assert args.full and args.workers == 1 and args.out == "x"
+    assert args.full and args.jobs == 1 and args.out == "x"

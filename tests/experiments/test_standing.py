@@ -237,7 +237,7 @@ def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:
     monkeypatch.setattr(exp, "liftoff_cases", lambda full: lift)
     monkeypatch.setattr(exp, "slip_cases", lambda full: [])
     monkeypatch.setattr(exp, "legmass_cases", lambda full: [])
-    assert cli.main(["standing", "--out", str(tmp_path), "--workers", "1", "--quiet"]) == 0
+    assert cli.main(["standing", "--out", str(tmp_path), "--jobs", "1", "--quiet"]) == 0
     payload = json.loads((tmp_path / "standing.json").read_text())
     assert payload["provenance"]["versions"]["mujoco"] != "not installed"
     assert payload["provenance"]["contacts"]["chosen"]["timestep"] == 1e-4

@@ -16,7 +16,26 @@ def test_without_display_says_so_in_one_line(monkeypatch, capsys):
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
     assert cli.main(["view", "leg"]) == 2
     err = capsys.readouterr().err.strip()
-    assert len(err.splitlines()) == 1 and "no display" in err, err
+    # the common one-line format of every command's errors
+    assert len(err.splitlines()) == 1 and err.startswith("legval: error: ") and "display" in err, err
+
+
+def test_unreachable_foot_is_reported_before_a_missing_display(monkeypatch, capsys):
+    monkeypatch.setattr(view.sys, "platform", "linux")
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert cli.main(["view", "leg", "--x", "1.0"]) == 2  # 1 m > l1 + l2: unreachable (1.24)
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("legval: error: ") and "(1.24)" in err and "display" not in err, err
+
+
+@pytest.mark.parametrize("episode", ["0", "-1", "nan"])
+def test_episode_must_be_a_positive_time(episode, capsys):
+    # 0 used to be replaced by the system's default episode (``x or default``)
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["view", "leg", "--episode", episode])
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and "--episode" in err and err.startswith("legval: error:"), err
 
 
 def test_bad_parameter_is_one_line_before_the_viewer(monkeypatch, capsys):
