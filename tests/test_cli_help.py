@@ -195,7 +195,8 @@ def test_signal_ends_in_one_line_and_its_exit_code(tmp_path, sig, code, line):
 def test_closed_stdout_exits_quietly(tmp_path):
     # ``legval ... --json | head``: the reader is gone before the command prints (closed at
     # once, while the interpreter is still starting), so its JSON meets a closed pipe
-    argv = ["figures", "static", "--points", "3", "--figures", "2", "--json", "--quiet", "--out", str(tmp_path)]
+    argv = ["figures", "static", "--points", "3", "--figures", "2", "--json", "--quiet",
+            "--out", str(tmp_path)]
     proc = subprocess.Popen([sys.executable, "-m", "legval", *argv], cwd=tmp_path,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     proc.stdout.close()
