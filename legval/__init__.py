@@ -7,6 +7,13 @@ across internal moves::
     from legval import BipedParams                                    # Beletsky & Golubitskaya
     from legval import simulate_static, simulate_standing, simulate_walking, envs
     from legval import simulate_spatial_walking                       # the spatial walk (§5, end)
+    from legval import design_leg, DesignSpec, plot_friction          # a designer's workflow
+    from legval import friction_bound_heavy, StaticCase               # the bound with weight; batch runs
+
+A designer's workflow (docs/design.md, run by the tests): describe the leg family and the stance
+in a :class:`DesignSpec` (SI units), let :func:`design_leg` choose the knee bend γ, the shank l2,
+the knee limit M2⁰ and the stance [x0, x0 + s] that maximize the guaranteed traction min F*, and
+draw the chosen leg with :func:`plot_friction`.
 
 The analytic names come from :mod:`legval.theory` (numpy/scipy only); the simulation names
 (``simulate_*``, ``envs``) import MuJoCo and are loaded on first use, so ``import legval`` and
@@ -47,7 +54,12 @@ from legval.theory.errors import (  # noqa: E402
     UnreachableFootError,
 )
 from legval.theory.standing import BipedParams  # noqa: E402
-from legval.theory.static_force import LegParams, friction_bound, max_friction  # noqa: E402
+from legval.theory.static_force import (  # noqa: E402
+    LegParams,
+    friction_bound,
+    friction_bound_heavy,
+    max_friction,
+)
 
 use_headless_gl()
 
@@ -63,10 +75,15 @@ _LAZY: dict[str, tuple[str, str | None]] = {
     "simulate_walking": ("legval.sim.walking", "simulate_walking"),
     "simulate_spatial_walking": ("legval.sim.spatial_walking", "simulate_spatial_walking"),
     "envs": ("legval.sim.envs", None),
+    "StaticCase": ("legval.sim.batch", "StaticCase"),
+    "design_leg": ("legval.experiments.leg.design", "design_leg"),
+    "DesignSpec": ("legval.experiments.leg.design", "DesignSpec"),
+    "plot_friction": ("legval.experiments.leg.plot", "plot_friction"),
 }
 
 __all__ = [
     "BipedParams",
+    "DesignSpec",
     "InfeasibleTorqueLimitsError",
     "InvalidParameterError",
     "LegParams",
@@ -75,11 +92,15 @@ __all__ = [
     "ModelError",
     "SimulationDivergedError",
     "SingularConfigurationError",
+    "StaticCase",
     "UnreachableFootError",
     "__version__",
+    "design_leg",
     "envs",
     "friction_bound",
+    "friction_bound_heavy",
     "max_friction",
+    "plot_friction",
     "simulate_spatial_walking",
     "simulate_standing",
     "simulate_static",

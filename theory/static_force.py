@@ -99,12 +99,28 @@ class LegParams:
                 f"LegParams.delta (plane inclination) must satisfy |delta| < pi/2; got {self.delta!r}")
 
     @classmethod
-    def uniform_rods(cls, l1: float, l2: float, m1: float = 0.0, m2: float = 0.0,
-                     **kwargs: float) -> LegParams:
-        """Links that are uniform rods: a_i = l_i/2, b_i = 0 (the case of §4)."""
+    def uniform_rods(cls, l1: float, l2: float, m1: float = 0.0, m2: float = 0.0, *, mu: float, h: float,
+                     M1max: float, M2max: float, delta: float = 0.0, g: float = 9.81) -> LegParams:
+        """Links that are uniform rods: a_i = l_i/2, b_i = 0 (the case of §4).
+
+        Args:
+            l1, l2: thigh and shank lengths (m), > 0. m1, m2: their masses (kg), ≥ 0 (0: the
+                massless leg of §3). mu: Coulomb friction coefficient μ (dimensionless), > 0.
+            h: hip height above the plane Π (m), > 0. M1max, M2max: hip and knee torque limits
+                M1⁰, M2⁰ of (2.1) (N·m), > 0. delta: plane inclination δ (rad), |δ| < π/2.
+            g: gravitational acceleration (m/s²), ≥ 0.
+
+        Example::
+
+            >>> from legval import LegParams
+            >>> p = LegParams.uniform_rods(l1=0.15, l2=0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
+            >>> round(p.x_star, 6), round(p.kappa, 6)   # reach end (3.13) m, κ of §5
+            (0.21166, 0.376471)
+        """
         validate.real("LegParams.l1", l1)
         validate.real("LegParams.l2", l2)
-        return cls(l1=l1, l2=l2, a1=l1 / 2, b1=0.0, a2=l2 / 2, b2=0.0, m1=m1, m2=m2, **kwargs)
+        return cls(l1=l1, l2=l2, a1=l1 / 2, b1=0.0, a2=l2 / 2, b2=0.0, m1=m1, m2=m2, mu=mu, h=h,
+                   M1max=M1max, M2max=M2max, delta=delta, g=g)
 
     def replace(self, **changes: float) -> LegParams:
         """A copy with some fields changed (validated again)."""
@@ -476,8 +492,11 @@ def max_friction(p: LegParams, x: ArrayLike, gamma: int,
     """
     k, unreachable, singular = _prepare(p, x, gamma, errors)
     xa = k.config.x
-    M1v, M2v, Fv, vertex_ok = _box_vertex(p, k)
-    M1e, M2e, Fe, edge_a, edge_ok = _friction_edge(p, k)
+    # the unreachable and singular entries' coefficients are meaningless (NaN with weight) and
+    # are masked below: their arithmetic stays quiet
+    with np.errstate(invalid="ignore"):
+        M1v, M2v, Fv, vertex_ok = _box_vertex(p, k)
+        M1e, M2e, Fe, edge_a, edge_ok = _friction_edge(p, k)
     M1 = np.where(vertex_ok, M1v, M1e)
     M2 = np.where(vertex_ok, M2v, M2e)
     F = np.where(vertex_ok, Fv, Fe)
@@ -575,8 +594,8 @@ def require_massless(p: LegParams, what: str) -> None:
     if not p.massless:
         raise InvalidParameterError(
             f"{what} hold(s) only for the massless leg G1 = G2 = 0 of §3; got m1={p.m1} kg, "
-            f"m2={p.m2} kg, g={p.g} m/s^2 (use max_friction or friction_bound_heavy, or "
-            f"p.replace(m1=0, m2=0))")
+            f"m2={p.m2} kg, g={p.g} m/s^2 (use legval.max_friction or "
+            f"legval.friction_bound_heavy, or p.replace(m1=0, m2=0))")
 
 
 def _raise_infeasible(p: LegParams, k: ForceCoefficients, xa: np.ndarray,

@@ -38,6 +38,38 @@ def readable(fig: Any, dpi: float = DPI) -> None:
             t.set_fontsize(low)
 
 
+def legend_overflow(fig: Any) -> float:
+    """How far (px at the figure's dpi) the widest-reaching legend of ``fig`` (figure legends and
+    axes legends) extends past the figure's edges; 0 when every legend lies inside."""
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    legends = list(fig.legends) + [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+    worst = 0.0
+    for legend in legends:
+        b, f = legend.get_window_extent(renderer), fig.bbox
+        worst = max(worst, f.x0 - b.x0, b.x1 - f.x1, f.y0 - b.y0, b.y1 - f.y1)
+    return worst
+
+
+def fitted_legend(fig: Any, handles: list, labels: list[str], ncol: int, **kwargs: Any) -> int:
+    """A figure legend under the axes (``loc="lower center"``) with at most ``ncol`` columns:
+    the most that fit the figure's width (fewer columns, more rows, when the entries are long).
+    Call after :func:`readable`, which sets the font sizes the widths depend on; returns its
+    rows, for the space ``tight_layout`` leaves under the axes."""
+    import math
+
+    for n in range(max(1, min(ncol, len(labels))), 0, -1):
+        legend = fig.legend(handles, labels, loc="lower center", ncol=n, frameon=False, **kwargs)
+        low = min_points(fig)
+        for text in legend.get_texts():
+            if text.get_fontsize() < low:
+                text.set_fontsize(low)
+        if n == 1 or legend_overflow(fig) <= 0:
+            return math.ceil(len(labels) / n)
+        legend.remove()
+    return len(labels)  # pragma: no cover - n == 1 returned above
+
+
 def save(fig: Any, path: str | Path, dpi: float = DPI) -> Path:
     """Save ``fig`` to ``path``: SVG as is, PNG at ``dpi`` quantized to 256 colours."""
     path = Path(path)

@@ -32,7 +32,6 @@ import argparse
 import csv
 import gzip
 import json
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -170,7 +169,7 @@ def draw(spec: FigureSpec, curves: list[CurveData], out: Path) -> list[Path]:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from legval.experiments.common.figstyle import readable, save
+    from legval.experiments.common.figstyle import fitted_legend, readable, save
 
     nr, nc = len(spec.hs), len(spec.mus)
     size = (8.0, 5.2) if nr * nc == 1 else (3.9 * nc + 0.6, 3.0 * nr + 1.4)
@@ -189,9 +188,8 @@ def draw(spec: FigureSpec, curves: list[CurveData], out: Path) -> list[Path]:
     knee = "γ = +1 (knee forward)" if spec.gamma == 1 else "γ = −1 (knee backward)"
     fig.suptitle(f"Bolotnik & Kumakshev {spec.name.replace('fig', 'Fig. ')}: F*(x), {knee}, "
                  f"M2⁰ = {spec.M2max:g} N·m (theory)")
-    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 6), frameon=False)
     readable(fig)
-    rows = math.ceil(len(labels) / min(len(labels), 6))
+    rows = fitted_legend(fig, handles, labels, ncol=6)  # as many columns as fit the width
     fig.tight_layout(rect=(0, (0.2 + 0.3 * rows) / size[1], 1, 1))
     paths = [out / f"{spec.name}.{ext}" for ext in ("png", "svg")]
     for path in paths:
