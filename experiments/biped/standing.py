@@ -459,7 +459,7 @@ def summarize(rows: list[StandingRow]) -> dict[str, Any]:
 
 def _period_figure(osc: list[OscillationRow], out: Any, plt: Any) -> list[str]:
     """Period vs amplitude: simulation, quadrature of (1.4), linearization (2.3), per set."""
-    from legval.experiments.common.figstyle import readable, save
+    from legval.experiments.common.figstyle import fitted_legend, readable, save
 
     names = sorted({r.set for r in osc if sum(q.set == r.set for q in osc) > 1})
     if not names:
@@ -478,9 +478,9 @@ def _period_figure(osc: list[OscillationRow], out: Any, plt: Any) -> list[str]:
         ax.set_xlabel("amplitude θ₁° − θ_min (rad)")
         ax.set_ylabel("period (s)")
         ax.set_title(name)
-    fig.legend(*axes[0][0].get_legend_handles_labels(), loc="lower center", ncol=3, frameon=False)
     readable(fig)
-    fig.tight_layout(rect=(0, 0.5 / fig.get_figheight(), 1, 1))
+    rows = fitted_legend(fig, *axes[0][0].get_legend_handles_labels(), ncol=3)
+    fig.tight_layout(rect=(0, (0.2 + 0.3 * rows) / fig.get_figheight(), 1, 1))
     save(fig, out / "period_amplitude.png")
     plt.close(fig)
     return ["period_amplitude.png"]
@@ -493,7 +493,7 @@ def _portrait(value: str) -> str:
 
 def _theta_rz_figure(osc: list[OscillationRow], out: Any, plt: Any) -> str:
     """θ(t) and R_z(t) of each run, sim over theory, each with its residual panel below."""
-    from legval.experiments.common.figstyle import readable, save
+    from legval.experiments.common.figstyle import fitted_legend, readable, save
 
     fig = plt.figure(figsize=(11, 3.0 * len(osc) + 0.8))
     grid = fig.add_gridspec(2 * len(osc), 2, height_ratios=[2, 1] * len(osc))
@@ -531,9 +531,9 @@ def _theta_rz_figure(osc: list[OscillationRow], out: Any, plt: Any) -> str:
             if l_ not in labels_all:
                 handles_all.append(h_)
                 labels_all.append(l_)
-    fig.legend(handles_all, labels_all, loc="lower center", ncol=4, frameon=False)
     readable(fig)
-    fig.tight_layout(rect=(0, 0.5 / fig.get_figheight(), 1, 1))
+    rows = fitted_legend(fig, handles_all, labels_all, ncol=4)
+    fig.tight_layout(rect=(0, (0.2 + 0.3 * rows) / fig.get_figheight(), 1, 1))
     save(fig, out / "theta_Rz.png")
     plt.close(fig)
     return "theta_Rz.png"
@@ -546,7 +546,7 @@ def _figures(rows: list[StandingRow], out: Any) -> list[str]:
     import matplotlib.pyplot as plt
     from matplotlib.ticker import MaxNLocator
 
-    from legval.experiments.common.figstyle import readable, save
+    from legval.experiments.common.figstyle import fitted_legend, readable, save
 
     files = []
     osc = [r for r in rows if r.kind == "oscillation" and r.contact == "chosen" and r.status is Status.OK
@@ -577,12 +577,11 @@ def _figures(rows: list[StandingRow], out: Any) -> list[str]:
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    fig.legend(handles=[Line2D([], [], color="0.5", lw=0.8, label="theory: level sets of (1.4)"),
-                        Patch(fc="0.85", label="theory: R_z ≤ 0"),
-                        Line2D([], [], color="r", lw=1, label="MuJoCo orbits")],
-               loc="lower center", ncol=3, frameon=False)
     readable(fig)
-    fig.tight_layout(rect=(0, 0.5 / fig.get_figheight(), 1, 1))
+    rows = fitted_legend(fig, [Line2D([], [], color="0.5", lw=0.8, label="theory: level sets of (1.4)"),
+                               Patch(fc="0.85", label="theory: R_z ≤ 0"),
+                               Line2D([], [], color="r", lw=1, label="MuJoCo orbits")], ncol=3)
+    fig.tight_layout(rect=(0, (0.2 + 0.3 * rows) / fig.get_figheight(), 1, 1))
     save(fig, out / "phase_plane.png")
     plt.close(fig)
     files.append("phase_plane.png")

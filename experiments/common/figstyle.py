@@ -51,13 +51,15 @@ def legend_overflow(fig: Any) -> float:
     return worst
 
 
-def fitted_legend(fig: Any, handles: list, labels: list[str], ncol: int, **kwargs: Any) -> int:
+def fitted_legend(fig: Any, handles: list, labels: list[str] | None = None, *, ncol: int,
+                  **kwargs: Any) -> int:
     """A figure legend under the axes (``loc="lower center"``) with at most ``ncol`` columns:
     the most that fit the figure's width (fewer columns, more rows, when the entries are long).
     Call after :func:`readable`, which sets the font sizes the widths depend on; returns its
     rows, for the space ``tight_layout`` leaves under the axes."""
     import math
 
+    labels = [h.get_label() for h in handles] if labels is None else list(labels)
     for n in range(max(1, min(ncol, len(labels))), 0, -1):
         legend = fig.legend(handles, labels, loc="lower center", ncol=n, frameon=False, **kwargs)
         low = min_points(fig)
