@@ -38,12 +38,21 @@ biped pays 1 per step while a foot carries load and ends when none has for
 ``legval.experiments.biped.walking.SWITCH_GRACE`` or the hip point O has drifted ``HIP_DRIFT_FALL`` (a fall).
 
 Plugging in another policy: any callable ``policy(time_step) -> action`` (an array matching
-``env.action_spec()``) works with :func:`run_episode`; or drive the loop yourself::
+``env.action_spec()``) works with :func:`run_episode`; or drive the loop yourself, handing the
+policy the whole time step as :func:`run_episode` does::
 
-    env = envs.static_leg(params, x=0.05, gamma=+1, time_limit=1.5)
-    ts = env.reset()
-    while not ts.last():
-        ts = env.step(my_policy(ts.observation))
+    >>> import numpy as np
+    >>> from legval import LegParams, envs
+    >>> params = LegParams.uniform_rods(l1=0.15, l2=0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
+    >>> env = envs.static_leg(params, x=0.05, gamma=+1, time_limit=0.01)
+    >>> def my_policy(time_step):                  # TimeStep -> action (M1, M2), N·m
+    ...     F, N = time_step.observation["contact_force"]
+    ...     return np.array([-20.0, 8.6])
+    >>> ts = env.reset()
+    >>> while not ts.last():
+    ...     ts = env.step(my_policy(ts))
+    >>> bool(ts.observation["contact_force"][1] > 0)   # the plane still pushes on the foot
+    True
 
 The baselines :func:`leg_baseline`, :func:`standing_baseline` and :func:`walking_baseline` are
 the analytic controllers (constant optimal torques; the servo constraint (1.7) with hip-point

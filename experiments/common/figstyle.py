@@ -41,8 +41,13 @@ def readable(fig: Any, dpi: float = DPI) -> None:
 def legend_overflow(fig: Any) -> float:
     """How far (px at the figure's dpi) the widest-reaching legend of ``fig`` (figure legends and
     axes legends) extends past the figure's edges; 0 when every legend lies inside."""
-    fig.canvas.draw()
-    renderer = fig.canvas.get_renderer()
+    canvas = fig.canvas
+    if not hasattr(canvas, "get_renderer"):  # a Figure made without pyplot has no drawing canvas
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
     legends = list(fig.legends) + [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
     worst = 0.0
     for legend in legends:
