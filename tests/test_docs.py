@@ -43,3 +43,36 @@ def test_cited_files_exist() -> None:
     assert cited, "the docs cite files (models/biped.xml, scripts/contact_study.py, ...): the regex matches"
     missing = [c for c in cited if not (ROOT / c[1]).is_file()]
     assert not missing, f"cited files that do not exist: {missing}"
+
+
+def _ladder_rows(text: str) -> dict[tuple[str, str], list[str]]:
+    """(settings, case) -> cells of the contact study's table rows in ``text``."""
+    rows = {}
+    for line in text.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 12 and cells[0][:1] in "12345678" and " x=" in cells[1]:
+            rows[(cells[0], cells[1])] = cells[2:]
+    return rows
+
+
+@pytest.mark.slow
+def test_contact_study_regenerates_the_documented_table(tmp_path) -> None:
+    # the script on the locked versions (about 20 s on 2 cores): the rows where the foot holds
+    # at λ = 0.5 reproduce to the printed digit; the rows where it slips from the start or the
+    # run diverges run away (docs/contact-model.md says so) and reproduce their verdicts, H or S
+    # per λ
+    import subprocess
+    import sys
+
+    subprocess.run([sys.executable, str(ROOT / "scripts" / "contact_study.py"), "--out", str(tmp_path)],
+                   check=True, capture_output=True, timeout=600)
+    doc = _ladder_rows((ROOT / "docs" / "contact-model.md").read_text(encoding="utf-8"))
+    new = _ladder_rows((tmp_path / "contact_study.md").read_text(encoding="utf-8"))
+    assert len(doc) == 32 and doc.keys() == new.keys()
+    for key, cells in doc.items():
+        verdicts = [c[-1] for c in cells[4:9]]
+        assert verdicts == [c[-1] for c in new[key][4:9]], key
+        if verdicts[0] == "H":  # the foot holds at λ = 0.5: a settled run, every digit reproduces
+            assert cells == new[key], key
+    assert sum(cells[4].endswith("H") for cells in doc.values()) >= 4, \
+        "the chosen settings hold at λ = 0.5 in its 4 cases: the digit-for-digit branch runs"
