@@ -246,12 +246,16 @@ def _figures(grid: StandingGrid, rows: list[Row], out: Path) -> list[Path]:
     return paths
 
 
+#: the most MuJoCo cases ``legval atlas standing`` takes (each a standing run of seconds)
+MAX_SIM_CASES = 1000
+
+
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval atlas standing``."""
     from legval.experiments.common.options import add_full, add_sized
 
     add_full(parser, f"the full grid: {len(FULL.cases())} cases (default: {len(QUICK.cases())})")
-    add_sized(parser, "--sim", 4, 24, "cases simulated in MuJoCo")
+    add_sized(parser, "--sim", 4, 24, f"cases simulated in MuJoCo, 0 to {MAX_SIM_CASES}", most=MAX_SIM_CASES)
     add_executor_arguments(parser, chunk_size=12)
 
 

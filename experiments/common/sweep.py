@@ -311,6 +311,10 @@ def executor(workers: int = 2, kind: str = "process", dask: str | None = None) -
         yield pool
 
 
+#: the most tasks in one chunk file: a chunk is rewritten whole, so it stays a small file
+MAX_CHUNK_TASKS = 10_000
+
+
 def add_executor_arguments(parser: argparse.ArgumentParser, chunk_size: int) -> None:
     """``--jobs N``, ``--pool process|thread``, ``--dask ADDRESS``, ``--chunk-size`` (default
     ``chunk_size``), ``--restart``, ``--max-chunks``."""
@@ -322,10 +326,10 @@ def add_executor_arguments(parser: argparse.ArgumentParser, chunk_size: int) -> 
     parser.add_argument("--dask", metavar="ADDRESS", default=None,
                         help="run on the Dask cluster at ADDRESS (tcp://host:8786; needs "
                              "legval[distributed]; default: none, the local pool)")
-    parser.add_argument("--chunk-size", type=count(1), default=chunk_size, metavar="N",
-                        help="tasks per chunk file (default: %(default)s)")
+    parser.add_argument("--chunk-size", type=count(1, MAX_CHUNK_TASKS), default=chunk_size, metavar="N",
+                        help=f"tasks per chunk file, 1 to {MAX_CHUNK_TASKS} (default: %(default)s)")
     parser.add_argument("--restart", action="store_true", help="discard the chunks already in --out")
-    parser.add_argument("--max-chunks", type=count(0), default=None, metavar="N",
+    parser.add_argument("--max-chunks", type=count(0, 10**9), default=None, metavar="N",
                         help="stop after computing this many chunks, rerun to continue (default: no "
                              "limit)")
 

@@ -242,13 +242,20 @@ def _figures(grid: StaticGrid, rows: list[Row], out: Path) -> list[Path]:
     return paths
 
 
+#: the most foot positions per leg and MuJoCo cases ``legval atlas static`` takes (the full grid
+#: at 10 001 points per leg is 58 million optima)
+MAX_POINTS_PER_LEG = 10_001
+MAX_SIM_CASES = 1000
+
+
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval atlas static``."""
     from legval.experiments.common.options import add_full, add_sized
 
     add_full(parser, f"the full grid: {len(FULL.legs())} legs (default: {len(QUICK.legs())})")
-    add_sized(parser, "--points", 41, 201, "foot positions per leg", least=1)
-    add_sized(parser, "--sim", 6, 40, "cases simulated in MuJoCo")
+    add_sized(parser, "--points", 41, 201, f"foot positions per leg, 1 to {MAX_POINTS_PER_LEG}", least=1,
+              most=MAX_POINTS_PER_LEG)
+    add_sized(parser, "--sim", 6, 40, f"cases simulated in MuJoCo, 0 to {MAX_SIM_CASES}", most=MAX_SIM_CASES)
     add_executor_arguments(parser, chunk_size=16)
 
 
