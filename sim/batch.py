@@ -39,6 +39,7 @@ from legval.sim.static import (
     SETTLE_TIME,
     STICK_DISPLACEMENT,
     STICK_SPEED,
+    RigidComparison,
     StaticRun,
     contact_force_paper,
     foot_contact,
@@ -64,6 +65,20 @@ class StaticCase:
     M2: float
 
 
+@dataclass(frozen=True)
+class StaticBatchRun(StaticRun, RigidComparison):
+    """One run of :func:`simulate_static_batch`: the measurement of :class:`~legval.sim.static.StaticRun`
+    and, as :class:`~legval.sim.static.StaticResult` has them, the rigid prediction (1.20) for the
+    case's torques.
+
+    Attributes:
+        F_rigid, N_rigid: the rigid friction and normal force for the same torques (N).
+    """
+
+    F_rigid: float
+    N_rigid: float
+
+
 @dataclass
 class _Prepared:
     model: mujoco.MjModel
@@ -73,6 +88,8 @@ class _Prepared:
     ctrl: np.ndarray
     F0: float
     N0: float
+    F_rigid: float
+    N_rigid: float
     offset: float
     eps: float
     x_start: float
@@ -98,7 +115,7 @@ def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepar
     (:func:`legval.sim.static.preload`)."""
     torques = ConstantTorques(case.M1, case.M2)
     pose = static_pose(case.params, case.x, case.gamma)
-    _, N_rig = (float(v) for v in contact_force(case.params, case.x, case.gamma, torques.M1, torques.M2))
+    F_rig, N_rig = (float(v) for v in contact_force(case.params, case.x, case.gamma, torques.M1, torques.M2))
     require_pressing(N_rig)
     model, data = _model_for(cache, case, settings, pose)
     set_penetration(model, case.params, pose, 0.0)
@@ -107,13 +124,13 @@ def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepar
     state0 = np.empty(mujoco.mj_stateSize(model, _STATE))
     mujoco.mj_getState(model, data, state0, _STATE)
     return _Prepared(model=model, pose=pose, state0=state0, warmstart=data.qacc_warmstart.copy(),
-                     ctrl=data.ctrl.copy(), F0=F0, N0=N0,
+                     ctrl=data.ctrl.copy(), F0=F0, N0=N0, F_rigid=F_rig, N_rigid=N_rig,
                      offset=float(math.hypot(p0[0] - pose.x, p0[1] + case.params.h)), eps=eps,
                      x_start=foot_x(model, data))
 
 
 def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, n_hold: int,
-             data: mujoco.MjData) -> StaticRun:
+             data: mujoco.MjData) -> StaticBatchRun:
     """Read a case's rollout states (``data``: scratch MjData of a model of the same sizes; every
     field read here is set from the state first).
 
@@ -145,10 +162,11 @@ def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, 
     displacement = x_end - p.x_start
     in_contact = foot_contact(model, data) is not None
     sticks = in_contact and slip_speed <= STICK_SPEED and abs(displacement) <= STICK_DISPLACEMENT
-    return StaticRun(F=F, N=N, F_start=p.F0, N_start=p.N0, sticks=bool(sticks), slip_speed=slip_speed,
-                     displacement=displacement, penetration=p.eps, depth_end=penetration_depth(model, data),
-                     contact_offset=p.offset, in_contact=in_contact, settle_time=n_settle * dt,
-                     hold_time=n_hold * dt)
+    return StaticBatchRun(F=F, N=N, F_start=p.F0, N_start=p.N0, sticks=bool(sticks), slip_speed=slip_speed,
+                          displacement=displacement, penetration=p.eps,
+                          depth_end=penetration_depth(model, data), contact_offset=p.offset,
+                          in_contact=in_contact, settle_time=n_settle * dt, hold_time=n_hold * dt,
+                          F_rigid=p.F_rigid, N_rigid=p.N_rigid)
 
 
 def rollout_cases(prepared: Sequence[_Prepared], nstep: int, nthread: int = 2) -> np.ndarray:
@@ -165,8 +183,9 @@ def rollout_cases(prepared: Sequence[_Prepared], nstep: int, nthread: int = 2) -
 
 def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSettings | str = "chosen",
                           settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME, nthread: int = 2,
-                          errors: str = "raise") -> list[StaticRun | LegvalError]:
-    """Static runs of many cases in one threaded rollout; one :class:`~legval.sim.static.StaticRun` per case.
+                          errors: str = "raise") -> list[StaticBatchRun | LegvalError]:
+    """Static runs of many cases in one threaded rollout; one :class:`StaticBatchRun` per case
+    (the measurement, with the rigid F, N of (1.20) and ``rel_error_F``/``rel_error_N``).
 
     Args:
         cases: the runs (each validated as by ``simulate_static``; all with the same settings).
@@ -187,7 +206,7 @@ def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSetti
         raise InvalidParameterError(f"errors must be 'raise' or 'report'; got {errors!r}")
     s = resolve_settings(settings)
     cache: dict = {}
-    out: list[StaticRun | LegvalError | None] = [None] * len(cases)
+    out: list[StaticBatchRun | LegvalError | None] = [None] * len(cases)
     prepared: dict[int, _Prepared] = {}
     for i, c in enumerate(cases):
         try:

@@ -269,8 +269,27 @@ def _step(model: mujoco.MjModel, data: mujoco.MjData, controller: ConstantTorque
 # --------------------------------------------------------------------------------------------
 
 
+class RigidComparison:
+    """``rel_error_F``, ``rel_error_N`` of a run that holds F, N and the rigid F_rigid, N_rigid (N)."""
+
+    F: float
+    N: float
+    F_rigid: float
+    N_rigid: float
+
+    @property
+    def rel_error_F(self) -> float:
+        """F/F_rigid − 1 (NaN where the rigid F is 0)."""
+        return self.F / self.F_rigid - 1 if self.F_rigid != 0 else math.nan
+
+    @property
+    def rel_error_N(self) -> float:
+        """N/N_rigid − 1."""
+        return self.N / self.N_rigid - 1
+
+
 @dataclass(frozen=True)
-class StaticResult:
+class StaticResult(RigidComparison):
     """One static run of the leg under constant torques (SI units).
 
     Attributes:
@@ -296,15 +315,6 @@ class StaticResult:
     settings: ContactSettings
     provenance: dict[str, Any]
 
-    @property
-    def rel_error_F(self) -> float:
-        """F/F_rigid − 1."""
-        return self.F / self.F_rigid - 1 if self.F_rigid != 0 else math.nan
-
-    @property
-    def rel_error_N(self) -> float:
-        """N/N_rigid − 1."""
-        return self.N / self.N_rigid - 1
 
 
 def check_static_inputs(params: LegParams, x: float, gamma: int, M1: float, M2: float,

@@ -57,6 +57,17 @@ def test_same_forces(both):
                         rtol=1e-12, err_msg=f"pre-load for {ids}")
 
 
+def test_rigid_prediction_and_its_error_as_simulate_static_has_them(both):
+    # the rigid F, N of (1.20) are one closed form on both paths: equal to the last bit; the
+    # errors F/F_rigid - 1 then agree to the F tolerance of test_same_forces (1e-9 relative)
+    cases, batch, _ = both
+    for c, b in zip(cases, batch, strict=True):
+        r = simulate_static(c.params, c.x, c.gamma, c.M1, c.M2, with_provenance=False)
+        assert (b.F_rigid, b.N_rigid) == (r.F_rigid, r.N_rigid), c
+        assert_allclose([b.rel_error_F, b.rel_error_N], [r.rel_error_F, r.rel_error_N], rtol=0,
+                        atol=2e-9, err_msg=f"x={c.x}, gamma={c.gamma}")
+
+
 def test_same_trajectory(both):
     """Slip distance, slip speed and the end contact: the batch steps the loop's trajectory.
 
