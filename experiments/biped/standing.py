@@ -479,8 +479,8 @@ def _period_figure(osc: list[OscillationRow], out: Any, plt: Any) -> list[str]:
         ax.set_ylabel("period (s)")
         ax.set_title(name)
     readable(fig)
-    rows = fitted_legend(fig, *axes[0][0].get_legend_handles_labels(), ncol=3)
-    fig.tight_layout(rect=(0, (0.2 + 0.3 * rows) / fig.get_figheight(), 1, 1))
+    legend_rows = fitted_legend(fig, *axes[0][0].get_legend_handles_labels(), ncol=3)
+    fig.tight_layout(rect=(0, (0.2 + 0.3 * legend_rows) / fig.get_figheight(), 1, 1))
     save(fig, out / "period_amplitude.png")
     plt.close(fig)
     return ["period_amplitude.png"]
@@ -532,8 +532,8 @@ def _theta_rz_figure(osc: list[OscillationRow], out: Any, plt: Any) -> str:
                 handles_all.append(h_)
                 labels_all.append(l_)
     readable(fig)
-    rows = fitted_legend(fig, handles_all, labels_all, ncol=4)
-    fig.tight_layout(rect=(0, (0.2 + 0.3 * rows) / fig.get_figheight(), 1, 1))
+    legend_rows = fitted_legend(fig, handles_all, labels_all, ncol=4)
+    fig.tight_layout(rect=(0, (0.2 + 0.3 * legend_rows) / fig.get_figheight(), 1, 1))
     save(fig, out / "theta_Rz.png")
     plt.close(fig)
     return "theta_Rz.png"
@@ -578,10 +578,10 @@ def _figures(rows: list[StandingRow], out: Any) -> list[str]:
     from matplotlib.patches import Patch
 
     readable(fig)
-    rows = fitted_legend(fig, [Line2D([], [], color="0.5", lw=0.8, label="theory: level sets of (1.4)"),
-                               Patch(fc="0.85", label="theory: R_z ≤ 0"),
-                               Line2D([], [], color="r", lw=1, label="MuJoCo orbits")], ncol=3)
-    fig.tight_layout(rect=(0, (0.2 + 0.3 * rows) / fig.get_figheight(), 1, 1))
+    key = [Line2D([], [], color="0.5", lw=0.8, label="theory: level sets of (1.4)"),
+           Patch(fc="0.85", label="theory: R_z ≤ 0"), Line2D([], [], color="r", lw=1, label="MuJoCo orbits")]
+    legend_rows = fitted_legend(fig, key, ncol=3)
+    fig.tight_layout(rect=(0, (0.2 + 0.3 * legend_rows) / fig.get_figheight(), 1, 1))
     save(fig, out / "phase_plane.png")
     plt.close(fig)
     files.append("phase_plane.png")
