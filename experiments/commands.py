@@ -20,7 +20,7 @@ import os
 import signal
 import sys
 import threading
-from typing import NoReturn
+from typing import Any, NoReturn
 
 from legval.theory import validate
 from legval.theory.errors import LegvalError
@@ -131,7 +131,8 @@ def main(argv: list[str] | None = None) -> int:
     was closed by its reader (``legval ... | head``), quietly.
     """
     argv = sys.argv[1:] if argv is None else argv
-    previous = _on_sigterm()
+    main_thread = threading.current_thread() is threading.main_thread()
+    previous = _on_sigterm() if main_thread else None
     try:
         return _main(argv)
     except KeyboardInterrupt:
@@ -144,18 +145,16 @@ def main(argv: list[str] | None = None) -> int:
         _silence_stdout()
         return 141
     finally:
-        if previous is not None:
-            signal.signal(signal.SIGTERM, previous)
+        if main_thread:  # the handler that was there (SIG_DFL when none was set from Python)
+            signal.signal(signal.SIGTERM, signal.SIG_DFL if previous is None else previous)
 
 
 class _Terminated(BaseException):
     """Raised in the main thread by SIGTERM, so the command unwinds (``finally`` blocks, pools)."""
 
 
-def _on_sigterm() -> signal.Handlers | None:
-    """Make SIGTERM raise :class:`_Terminated` in the main thread; returns the previous handler."""
-    if threading.current_thread() is not threading.main_thread():
-        return None
+def _on_sigterm() -> Any:
+    """Make SIGTERM raise :class:`_Terminated` (call in the main thread); returns the previous handler."""
 
     def handler(signum: int, frame: object) -> None:
         raise _Terminated
