@@ -55,20 +55,38 @@ def _ladder_rows(text: str) -> dict[tuple[str, str], list[str]]:
     return rows
 
 
+#: the heading of the ladder table made on mujoco 4.2.0; the table before it is 4.0.1's
+LADDER_420 = "#### The ladder on mujoco 4.2.0"
+
+
+def _documented_ladders() -> dict[str, dict[tuple[str, str], list[str]]]:
+    """mujoco version -> the contact study's table docs/contact-model.md prints for it."""
+    text = (ROOT / "docs" / "contact-model.md").read_text(encoding="utf-8")
+    before, after = text.split(LADDER_420, 1)
+    return {"4.0.1": _ladder_rows(before), "4.2.0": _ladder_rows(after.split("\n## ", 1)[0])}
+
+
 @pytest.mark.slow
 def test_contact_study_regenerates_the_documented_table(tmp_path) -> None:
-    # the script on the locked versions (about 20 s on 2 cores): the rows where the foot holds
-    # at λ = 0.5 reproduce to the printed digit; the rows where it slips from the start or the
-    # run diverges run away (docs/contact-model.md says so) and reproduce their verdicts, H or S
-    # per λ
+    # the script on the installed release (about 10-20 s on 2 cores), against the table the doc
+    # prints for that release: the rows where the foot holds at λ = 0.5 reproduce to the printed
+    # digit; the rows where it slips from the start or the run diverges run away (the doc says so)
+    # and reproduce their verdicts, H or S per λ
     import subprocess
     import sys
 
+    import mujoco
+
+    tables = _documented_ladders()
+    assert all(len(t) == 32 for t in tables.values()), {v: len(t) for v, t in tables.items()}
+    if mujoco.__version__ not in tables:
+        pytest.skip(f"docs/contact-model.md has the ladder for mujoco {sorted(tables)}; installed "
+                    f"{mujoco.__version__}")
+    doc = tables[mujoco.__version__]
     subprocess.run([sys.executable, str(ROOT / "scripts" / "contact_study.py"), "--out", str(tmp_path)],
                    check=True, capture_output=True, timeout=600)
-    doc = _ladder_rows((ROOT / "docs" / "contact-model.md").read_text(encoding="utf-8"))
     new = _ladder_rows((tmp_path / "contact_study.md").read_text(encoding="utf-8"))
-    assert len(doc) == 32 and doc.keys() == new.keys()
+    assert doc.keys() == new.keys()
     for key, cells in doc.items():
         verdicts = [c[-1] for c in cells[4:9]]
         assert verdicts == [c[-1] for c in new[key][4:9]], key
