@@ -33,7 +33,8 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
-from legval.experiments.common.equations import equation_counts
+from legval.experiments.common.equations import doc_text, equation_counts
+from legval.experiments.common.options import EXPECTED_FULL_S, EXPECTED_S, about, count
 from legval.experiments.common.provenance import provenance, write_json
 from legval.experiments.common.stopping import stop_workers, worker_signals
 from legval.experiments.page.render import SectionResult, csv_rows, render_html
@@ -61,22 +62,21 @@ _DOCS = ("equations.md", "errata.md", "contact-model.md")
 #: file name of the video a section's command is asked for (``--video``), when it takes one
 VIDEO = "video.mp4"
 
-#: expected wall time (s) of each section of the quick report, measured on 2 cores: the order in
-#: which the sections start (longest first) when no earlier run of this folder says better
-EXPECTED_S = {"standing": 70.0, "spatial": 60.0, "walking": 40.0, "friction": 25.0, "static-claims": 20.0,
-              "standing-claims": 12.0, "static-figures": 10.0, "standing-figures": 6.0, "robot-leg": 15.0}
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval report``."""
     parser.set_defaults(out="report")
+    quick, full = sum(EXPECTED_S.values()), sum(EXPECTED_FULL_S.values())
     parser.add_argument("--full", action="store_true",
-                        help="run every experiment at full size (the complete atlas; slow)")
-    parser.add_argument("--only", nargs="+", metavar="SECTION", choices=[s[0] for s in SECTIONS],
-                        help="run only these sections")
-    parser.add_argument("--jobs", type=int, default=None, metavar="N",
-                        help="sections run at once, each in its own process (default: the cores this "
-                             "process may use); 1 runs them one after another in this process")
+                        help="run every experiment at full size (every section's --full; the sections' "
+                             f"times add up to {about(full)} on 2 cores, against {about(quick)} quick)")
+    names = [s[0] for s in SECTIONS]
+    parser.add_argument("--only", nargs="+", metavar="SECTION", choices=names,
+                        help=f"run only these sections, of: {', '.join(names)} (default: all)")
+    parser.add_argument("--jobs", type=count(1, 256), default=default_jobs(), metavar="N",
+                        help="sections run at once, each in its own process; 1 runs them one after another "
+                             "in this process (default: %(default)s, from the cores this process may use)")
     parser.add_argument("--wait", action="store_true",
                         help="when another run holds --out, wait for it to end (default: stop with an error "
                              "naming it)")
@@ -90,8 +90,8 @@ def run_cli(args: argparse.Namespace) -> int:
     from legval.theory.errors import InvalidParameterError
 
     out = Path(args.out)
-    jobs = default_jobs() if args.jobs is None else args.jobs
-    if jobs < 1:
+    jobs = args.jobs
+    if not (isinstance(jobs, int) and jobs >= 1):
         raise InvalidParameterError(f"--jobs must be >= 1; got {jobs}")
     with atomic.hold(out, wait=getattr(args, "wait", False)):
         try:
@@ -352,21 +352,19 @@ def _csv_excerpt(path: Path) -> list[list[str]]:
     return csv_rows(path)[:TABLE_ROWS + 1]
 
 
-def _doc_path(name: str) -> Path | None:
-    for root in (Path.cwd(), Path(__file__).resolve().parent.parent):
-        path = root / "docs" / name
-        if path.exists():
-            return path
-    return None
-
-
 def _read_doc(name: str) -> str:
-    path = _doc_path(name)
-    return path.read_text() if path is not None else f"(docs/{name} not found)"
+    """The packaged doc ``name`` (:func:`~legval.experiments.common.equations.doc_text`); a broken
+    install that lacks it is said on the page, not hidden."""
+    try:
+        return doc_text(name)
+    except FileNotFoundError:
+        return f"(docs/{name} not found)"
 
 
 def equation_ledger_counts() -> dict[str, dict[str, int]]:
-    """Per paper, how many equations of ``docs/equations.md`` are confirmed, corrected, definitions
-    or not checked ({} when the ledger is not found)."""
-    path = _doc_path("equations.md")
-    return equation_counts(path) if path is not None else {}
+    """Per paper, how many equations of the packaged ``docs/equations.md`` are confirmed, corrected,
+    definitions or not checked ({} when the install lacks the ledger)."""
+    try:
+        return equation_counts()
+    except FileNotFoundError:
+        return {}

@@ -32,7 +32,6 @@ import argparse
 import csv
 import gzip
 import json
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -172,7 +171,7 @@ def draw(spec: FigureSpec, curves: list[CurveData], out: Path) -> list[Path]:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from legval.experiments.common.figstyle import readable, save
+    from legval.experiments.common.figstyle import fitted_legend, readable, save
 
     nr, nc = len(spec.hs), len(spec.mus)
     size = (8.0, 5.2) if nr * nc == 1 else (3.9 * nc + 0.6, 3.0 * nr + 1.4)
@@ -191,9 +190,8 @@ def draw(spec: FigureSpec, curves: list[CurveData], out: Path) -> list[Path]:
     knee = "γ = +1 (knee forward)" if spec.gamma == 1 else "γ = −1 (knee backward)"
     fig.suptitle(f"Bolotnik & Kumakshev {spec.name.replace('fig', 'Fig. ')}: F*(x), {knee}, "
                  f"M2⁰ = {spec.M2max:g} N·m (theory)")
-    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 6), frameon=False)
     readable(fig)
-    rows = math.ceil(len(labels) / min(len(labels), 6))
+    rows = fitted_legend(fig, handles, labels, ncol=6)  # as many columns as fit the width
     fig.tight_layout(rect=(0, (0.2 + 0.3 * rows) / size[1], 1, 1))
     paths = [out / f"{spec.name}.{ext}" for ext in ("png", "svg")]
     for path in paths:
@@ -250,26 +248,32 @@ def run(out: Path, points: int = DEFAULT_POINTS, figures: tuple[int, ...] = (2, 
         files += draw(spec, curves, out)
         files.append(write_csv(out / f"{spec.name}_curves.csv.gz", curves, prov))
         summary += [_touch_summary(cd) for cd in curves]
+    files.append(out / "figures_static.json")  # this summary, written last
     payload = {"files": [f.name for f in files], "curves": summary,
                "provenance": provenance({**params, "figures": specs})}
     write_json(out / "figures_static.json", payload)
     return payload
 
 
+#: the most foot positions per curve ``legval figures static`` takes (each curve is a vectorized
+#: solve over its points: 10^6 of them is about 100 MB of arrays per curve)
+MAX_FIGURE_POINTS = 1_000_000
+
+
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval figures static``."""
-    parser.add_argument("--points", type=int, default=DEFAULT_POINTS,
-                        help=f"foot positions per curve (default {DEFAULT_POINTS})")
-    parser.add_argument("--quick", action="store_true",
-                        help=f"{QUICK_POINTS} points per curve (a fast smoke run)")
+    from legval.experiments.common.options import add_full, add_sized
+
+    add_full(parser, f"{QUICK_POINTS} points per curve (a fast smoke run)", option="--quick")
+    add_sized(parser, "--points", DEFAULT_POINTS, QUICK_POINTS, "foot positions per curve", least=3,
+              most=MAX_FIGURE_POINTS, switch="--quick")
     parser.add_argument("--figures", type=int, nargs="+", default=[2, 3, 4, 5, 6], metavar="N",
-                        help="which figures to draw (2..6; default all)")
+                        choices=(2, 3, 4, 5, 6), help="which figures to draw, of 2 3 4 5 6 (default: all)")
 
 
 def run_cli(args: argparse.Namespace) -> int:
     """Entry point of ``legval figures static``."""
-    points = QUICK_POINTS if args.quick else args.points
-    payload = run(Path(args.out), points, tuple(args.figures), progress=not args.quiet)
+    payload = run(Path(args.out), args.points, tuple(args.figures), progress=not args.quiet)
     if args.json:
         print(json.dumps(to_jsonable(payload), indent=2))
     else:

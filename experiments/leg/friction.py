@@ -306,14 +306,18 @@ def _pmap(fn: Callable[[Any], Any], items: Sequence[Any], label: str, quiet: boo
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval friction``."""
-    parser.add_argument("--full", action="store_true",
-                        help="every curve of Figs. 2-6 and all foot positions (default: a quick subset)")
-    parser.add_argument("--points", type=int, default=15, help="foot positions per curve (default 15)")
-    parser.add_argument("--threshold-points", type=int, default=None,
-                        help="foot positions per curve for the threshold bisection (default 3, --full: 5)")
-    parser.add_argument("--threads", type=int, default=2, help="worker threads (default 2)")
+    from legval.experiments.common.options import add_full, add_jobs, add_sized, count, expected
+
+    add_full(parser, "every curve of Figs. 2-6 (default: a quick subset of them); "
+             f"{expected('friction')}")
+    parser.add_argument("--points", type=count(1, MAX_POINTS), default=15, metavar="N",
+                        help="foot positions per curve (default: %(default)s)")
+    add_sized(parser, "--threshold-points", 3, 5, "foot positions per curve whose stick/slip threshold "
+              "is bisected, evenly spread (the first box-vertex position is always added)", most=MAX_POINTS)
+    add_jobs(parser, 2, "worker threads")
     parser.add_argument("--curves", default=None, metavar="REGEX",
-                        help="only the curves whose label matches REGEX (e.g. 'heavy', 'Fig2')")
+                        help="only the curves whose label matches REGEX, e.g. 'heavy' or 'Fig2' (default: "
+                             "every curve of the run)")
     parser.add_argument("--no-default", action="store_true",
                         help="skip the comparison with MuJoCo's default contact settings")
     from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.leg.video)
@@ -336,7 +340,7 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
     validate.count("--points", points, lo=1, hi=MAX_POINTS)
     if threshold_points is not None:
         validate.count("--threshold-points", threshold_points, lo=0, hi=MAX_POINTS)
-    validate.count("--threads", threads, lo=1, hi=256)
+    validate.count("--jobs", threads, lo=1, hi=256)
     pattern = None if select is None else validate.regex("--curves", select)
     t0 = time.perf_counter()
     cs = [c for c in curves(full) if pattern is None or pattern.search(c.label)]
@@ -349,7 +353,7 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
     for name in names:
         rows += _pmap(lambda cx, name=name: _agreement_row(cx[0], cx[1], name, runs), cases,
                       f"agreement ({name} settings)", quiet, threads)
-    n_thr = threshold_points or (5 if full else 3)
+    n_thr = (5 if full else 3) if threshold_points is None else int(threshold_points)
     thr_cases = [(c, float(x)) for c in cs for x in _threshold_positions(c, points, n_thr)]
     thresholds: list[ThresholdRow] = []
     for name in names:
@@ -367,6 +371,7 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
     return {"summary": summary, "agreement": rows, "thresholds": thresholds, "slip_growth": growth,
             "curves": [{"label": c.label, "gamma": c.gamma, "params": c.params} for c in cs],
             "contact_settings": {n: resolve_settings(n) for n in names}, "targets": TARGETS,
+            "threshold_points": n_thr,
             "wall_time_s": time.perf_counter() - t0}
 
 
@@ -535,11 +540,12 @@ def _figure(result: dict[str, Any], out: Path) -> list[Path]:
 def run_cli(args: argparse.Namespace) -> int:
     """``legval friction``: run, write friction.json / agreement.csv / thresholds.csv / figures."""
     result = run(full=args.full, points=args.points, threshold_points=args.threshold_points,
-                 threads=args.threads, with_default=not args.no_default, quiet=args.quiet,
+                 threads=args.jobs, with_default=not args.no_default, quiet=args.quiet,
                  select=args.curves)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    prov = provenance({"full": args.full, "points": args.points, "threshold_points": args.threshold_points,
+    prov = provenance({"full": args.full, "points": args.points,
+                       "threshold_points": result["threshold_points"], "jobs": args.jobs,
                        "curves": args.curves}, contact_settings=result["contact_settings"])
     agreement = [r.to_dict() for r in result["agreement"]]  # the writers take dicts
     thresholds = [t.to_dict() for t in result["thresholds"]]
@@ -557,11 +563,15 @@ def run_cli(args: argparse.Namespace) -> int:
     write_csv(out / "slip_growth.csv", growth, [f.name for f in dataclasses.fields(GrowthRow)], prov,
               "friction.json")
     figs = _paper_panels(result, out) + _figure(result, out)
+    outputs = [out / "friction.json", out / "agreement.csv", out / "thresholds.csv", out / "slip_growth.csv",
+               *figs]
+    if args.video:
+        outputs.append(Path(args.video))
     summary = result["summary"]
     if args.json:
         import json
 
-        print(json.dumps(to_jsonable({"summary": summary, "outputs": [str(p) for p in figs]}), indent=2))
+        print(json.dumps(to_jsonable({"summary": summary, "outputs": [str(p) for p in outputs]}), indent=2))
     else:
         for name, s in summary.items():
             print(f"[{name}] {s['cases']} cases ({s['diverged']} diverged, {s['no_static_start']} without a "
@@ -578,8 +588,7 @@ def run_cli(args: argparse.Namespace) -> int:
               f"growth rate "
               f"vs theory max |err| = {c['max_abs_rel_err_growth']:.3g} (rates up to "
               f"{c['max_predicted_growth_rate']:.4g} 1/s)")
-        print(f"wrote {out}/friction.json, agreement.csv, thresholds.csv, slip_growth.csv, friction.png/svg "
-              f"({result['wall_time_s']:.1f} s)")
+        print(f"wrote {', '.join(str(p) for p in outputs)} ({result['wall_time_s']:.1f} s)")
     from legval.experiments.common.video import write_from_args
     from legval.experiments.leg.video import leg_video  # --video PATH: the leg at and past the optimum
 
