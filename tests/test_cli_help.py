@@ -183,8 +183,8 @@ def _start(tmp_path: Path, argv: list[str], **kw) -> subprocess.Popen:
                             **kw)
 
 
-@pytest.mark.parametrize("sig, code, line", [(signal.SIGINT, 130, "legval: interrupted"),
-                                             (signal.SIGTERM, 143, "legval: terminated")])
+@pytest.mark.parametrize("sig, code, line", [(signal.SIGINT, 130, "legval: interrupted (SIGINT)"),
+                                             (signal.SIGTERM, 143, "legval: terminated (SIGTERM)")])
 def test_signal_ends_in_one_line_and_its_exit_code(tmp_path, sig, code, line):
     proc = _start(tmp_path, LONG, stdout=subprocess.DEVNULL)
     time.sleep(4.0)  # past the imports (about 1-2 s): the benchmark is running

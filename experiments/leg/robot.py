@@ -303,26 +303,31 @@ def parse_range(text: str | None) -> tuple[float, float] | None:
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval robot-leg``."""
+    from legval.experiments.common.options import count, positive_real, real
+
     parser.add_argument("path", metavar="PATH", nargs="?", default=None,
                         help=f"the robot's MJCF file (default: legval's own {BUILTIN})")
     parser.add_argument("--foot", default=None,
-                        help=f"a geom, site or body name of the foot (required with PATH; default "
-                             f"{BUILTIN_FOOT!r} on {BUILTIN})")
+                        help=f"a geom, site or body name of the foot, required with PATH (default: "
+                             f"{BUILTIN_FOOT} on {BUILTIN})")
     parser.add_argument("--pose", default=None, metavar="KEY|JOINT=ANGLE,...",
-                        help="reference pose: a keyframe name or joint angles (rad); default: the first "
-                             "keyframe, else qpos0")
+                        help="reference pose: a keyframe name or joint angles (rad) (default: the first "
+                             "keyframe, else qpos0)")
     parser.add_argument("--hip", default=None, help="hip-pitch joint (default: found from the foot up)")
     parser.add_argument("--knee", default=None, help="knee joint (default: the first hinge above the foot)")
-    parser.add_argument("--mu", type=float, default=0.6, help="friction coefficient (default 0.6)")
-    parser.add_argument("--delta", type=float, default=0.0, help="plane inclination, rad (default 0)")
-    parser.add_argument("--h", type=float, default=None,
-                        help="hip height, m (default: at the reference pose)")
+    parser.add_argument("--mu", type=positive_real, default=0.6,
+                        help="friction coefficient μ (dimensionless) (default: %(default)s)")
+    parser.add_argument("--delta", type=real, default=0.0,
+                        help="plane inclination δ (rad) (default: %(default)s)")
+    parser.add_argument("--h", type=positive_real, default=None,
+                        help="hip height h (m) (default: at the reference pose)")
     parser.add_argument("--x-range", default=None, metavar="LO,HI",
                         help="contact positions along the trunk's x, m; write --x-range=-0.1,0.1 "
                              "when LO < 0 (default: where an optimum is feasible)")
-    parser.add_argument("--points", type=int, default=201, help="positions of the F*(x) curve (default 201)")
-    parser.add_argument("--sim-points", type=int, default=5,
-                        help="simulated positions per direction and contact setting (default 5)")
+    parser.add_argument("--points", type=count(2, MAX_POINTS), default=201,
+                        help="positions of the F*(x) curve (default: %(default)s)")
+    parser.add_argument("--sim-points", type=count(0, MAX_SIM_POINTS), default=5,
+                        help="simulated positions per direction and contact setting (default: %(default)s)")
     parser.add_argument("--no-threshold", action="store_true", help="skip the stick/slip threshold bisection")
     from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.leg.robot_video)
 

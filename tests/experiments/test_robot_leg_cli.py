@@ -85,7 +85,11 @@ def test_robot_leg_json_and_a_site_foot(tmp_path: Path, capsys: pytest.CaptureFi
         "points"])
 def test_bad_input_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str], args: list[str],
                                words: str) -> None:
-    assert main(["robot-leg", *args, "--out", str(tmp_path), "--quiet"]) == 2
+    try:  # a number the command line cannot read is argparse's usage error (exit 2) at parse time
+        rc = main(["robot-leg", *args, "--out", str(tmp_path), "--quiet"])
+    except SystemExit as stop:
+        rc = stop.code
+    assert rc == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("legval: error:") and "\n" not in err and words in err, err
     assert not (tmp_path / "robot_leg.json").exists(), "refused before any output"
