@@ -60,7 +60,10 @@ class _Parser(argparse.ArgumentParser):
     """argparse with its usage errors as one line, ``legval: error: ...``, exit code 2."""
 
     def error(self, message: str) -> NoReturn:
-        self.exit(2, f"legval: error: {self.prog}: {message} (see '{self.prog} --help')\n")
+        # an argument that holds a line break or another control character is quoted as Python would
+        # (argparse puts arguments into its message as they are): the error stays one line
+        one_line = "".join(c if c.isprintable() else repr(c)[1:-1] for c in message)
+        self.exit(2, f"legval: error: {self.prog}: {one_line} (see '{self.prog} --help')\n")
 
 
 def _add_common(parser: argparse.ArgumentParser, default_out: str) -> None:

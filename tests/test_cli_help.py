@@ -206,3 +206,12 @@ def test_closed_stdout_exits_quietly(tmp_path):
     err = proc.stderr.read().decode()
     proc.wait(timeout=120)
     assert proc.returncode == 141 and err == "", (proc.returncode, err)
+
+
+@pytest.mark.parametrize("argv", [["report", "\n"], ["\n"], ["friction", "--points", "1\t2"]])
+def test_a_usage_error_naming_a_control_character_stays_one_line(argv, capsys):
+    # argparse quotes arguments into its message as they are: a line break made it two lines
+    with pytest.raises(SystemExit) as stop:
+        cli.build_parser(argv).parse_args(argv)
+    err = capsys.readouterr().err.strip()
+    assert stop.value.code == 2 and err.startswith("legval: error:") and "\n" not in err, err
