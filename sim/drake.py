@@ -1,0 +1,577 @@
+"""Static runs of the two-link leg in Drake, judged by the same rules as the MuJoCo runs.
+
+A second engine for the stick/slip verdict of :mod:`legval.sim.static`: the leg is a discrete
+``MultibodyPlant`` (two revolute joints about the hinge axis, a sphere foot on link 2, a
+half-space ground), the torques M1, M2 act through the actuation input port from t = 0, the
+incline is gravity tilted by δ in the paper's frame. The verdict uses the constants and the torque
+path of :mod:`legval.sim.static` (:data:`~legval.sim.static.SETTLE_TIME`,
+:data:`~legval.sim.static.HOLD_TIME`, :data:`~legval.sim.static.STICK_SPEED`,
+:data:`~legval.sim.static.STICK_DISPLACEMENT`, :func:`~legval.sim.static.torques_on_path`), and the
+threshold is bisected by :func:`legval.sim.static.find_threshold` itself with this module's run.
+
+Frames: Drake's world is the paper's frame O1xy as :mod:`legval.models.leg` lays it out: world x
+is the hinge axis, world y the paper's x (along the plane), world z the paper's y (from the plane
+towards O1); gravity is g·(0, −sin δ, −cos δ), so the joint angles are the paper's q1, q2.
+
+Masses as :mod:`legval.models.leg` has them: a massless leg runs with gravity off and links of
+:data:`~legval.models.leg.DYNAMIC_MASS`; a massless link of a heavy leg gets that mass and a
+constant upward force m·g at its centre of mass (Drake has no per-body gravity compensation, and
+a constant world force at a body point is exactly that compensation).
+
+Pre-load: as for MuJoCo, the plane is put at y = −h + ε/2 and the sphere centre at
+P + (r − ε/2)·n, so the overlap is ε and its middle is P; ε is solved so that the first step's
+contact normal force equals the rigid N of (1.20). Drake (``pydrake``) is an optional extra
+(``pip install 'legval[drake]'``) imported only inside this module's functions.
+
+Contact forces: ``PointPairContactInfo.contact_force`` is the force on body B,
+``HydroelasticContactInfo.F_Ac_W`` the spatial force on body A; both are turned into the force on
+the foot in one place, :func:`_foot_force`.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from legval.models.leg import CHOSEN, DYNAMIC_MASS, static_pose
+from legval.sim import static as mujoco_static
+from legval.sim.provenance import provenance
+from legval.sim.static import (
+    HOLD_TIME,
+    SETTLE_TIME,
+    STICK_DISPLACEMENT,
+    STICK_SPEED,
+    Threshold,
+    check_durations,
+    check_static_inputs,
+    require_pressing,
+)
+from legval.theory import validate
+from legval.theory.errors import InvalidParameterError, LegvalError, ModelError, SimulationDivergedError
+from legval.theory.static_force import LegParams, contact_force
+
+#: how to install the extra this module needs
+INSTALL_HINT = "pip install 'legval[drake]'"
+
+
+class DrakeNotInstalledError(LegvalError):
+    """Drake (``pydrake``) is not installed; it is the optional extra ``legval[drake]``."""
+
+
+def _pydrake() -> Any:
+    """Import pydrake (its multibody, geometry and systems modules), or raise a typed error."""
+    try:
+        import pydrake.geometry
+        import pydrake.math
+        import pydrake.multibody.plant
+        import pydrake.multibody.tree
+        import pydrake.systems.analysis
+        import pydrake.systems.framework
+    except ImportError as exc:
+        raise DrakeNotInstalledError(f"the Drake engine needs pydrake: {INSTALL_HINT} ({exc})") from None
+    return pydrake
+
+
+def drake_version() -> str:
+    """The installed Drake version (raises :class:`DrakeNotInstalledError` without it)."""
+    _pydrake()
+    from importlib import metadata
+
+    try:
+        return metadata.version("drake")
+    except metadata.PackageNotFoundError:  # a source build of pydrake
+        return "unknown"
+
+
+@dataclass(frozen=True)
+class DrakeSettings:
+    """Drake contact and plant settings of one static run (SI units).
+
+    Attributes:
+        name: the preset's name. time_step: the discrete plant's step (s).
+        approximation: ``discrete_contact_approximation`` (``"tamsi"``, ``"sap"``, ``"lagged"``,
+            ``"similar"``). contact_model: ``"point"``, ``"hydroelastic"`` or
+            ``"hydroelastic_with_fallback"``.
+        stiction_tolerance: the regularized friction's stiction speed (m/s; TAMSI and the
+            Lagged/Similar approximations; SAP ignores it).
+        point_stiffness: point-contact stiffness of each geometry (N/m; the pair's is half of
+            it), None for Drake's estimate from ``penetration_allowance``.
+        dissipation: Hunt–Crossley dissipation (s/m), None for Drake's default.
+        relaxation_time: SAP's linear dissipation time (s), None for Drake's default.
+        near_rigid_threshold: SAP's near-rigid regime threshold (0 keeps a stiff contact as set).
+        hydroelastic_modulus: the compliant sphere's modulus (Pa), with ``resolution_hint`` (m) of
+            its mesh; the half-space is rigid. Used only by ``contact_model="hydroelastic"``.
+        foot_radius: sphere radius (m). rotor_inertia: reflected rotor inertia of each joint (kg·m²).
+        penetration_allowance: Drake's default-stiffness estimate parameter (m).
+        description: one line for tables.
+    """
+
+    name: str
+    time_step: float
+    approximation: str
+    contact_model: str = "point"
+    stiction_tolerance: float = 1e-4
+    point_stiffness: float | None = None
+    dissipation: float | None = None
+    relaxation_time: float | None = None
+    near_rigid_threshold: float = 1.0
+    hydroelastic_modulus: float | None = None
+    resolution_hint: float | None = None
+    foot_radius: float = CHOSEN.foot_radius
+    rotor_inertia: float = 0.0
+    penetration_allowance: float = 1e-3
+    description: str = field(default="", compare=False)
+
+
+#: point-contact stiffness per geometry (N/m) of the tuned presets: the pair's 1e7 N/m gives a
+#: pre-load ε = N/k of 7–50 µm at N = 70–500 N, the range of MuJoCo's chosen settings
+_STIFFNESS = 2e7
+
+#: the named presets of ``contact=``
+CONTACTS: dict[str, DrakeSettings] = {
+    "default": DrakeSettings(
+        "default", 1e-3, "lagged", "hydroelastic_with_fallback",
+        description="Drake's MultibodyPlantConfig defaults (Lagged, stiction 1e-4 m/s, dt 1 ms)"),
+    "tamsi": DrakeSettings(
+        "tamsi", 1e-3, "tamsi", "point", stiction_tolerance=1e-8, point_stiffness=_STIFFNESS,
+        dissipation=10.0, description="TAMSI, stiction tolerance 1e-8 m/s, dt 1 ms, point contact 1e7 N/m"),
+    # SAP ignores the stiction tolerance: its friction is regularized in proportion to the step and
+    # the inverse effective mass at the contact, so a rotor inertia on each joint (it changes the
+    # dynamics, not the statics) is what keeps its creep below the 1 µm/s verdict
+    "sap": DrakeSettings(
+        "sap", 1e-3, "sap", "point", point_stiffness=_STIFFNESS, dissipation=10.0, relaxation_time=1e-3,
+        near_rigid_threshold=0.0, rotor_inertia=10.0,
+        description="SAP, dt 1 ms, near-rigid threshold 0, rotor inertia 10 kg·m² per joint, point contact "
+                    "1e7 N/m"),
+    "hydroelastic": DrakeSettings(
+        "hydroelastic", 1e-3, "tamsi", "hydroelastic", stiction_tolerance=1e-8, dissipation=10.0,
+        hydroelastic_modulus=1e9, resolution_hint=5e-4,
+        description="hydroelastic sphere (E = 1e9 Pa, mesh 0.5 mm) on a rigid half-space, TAMSI, "
+                    "stiction 1e-8 m/s, dt 1 ms"),
+}
+
+
+#: the values Drake accepts for DrakeSettings.approximation and .contact_model
+APPROXIMATIONS = ("tamsi", "sap", "lagged", "similar")
+CONTACT_MODELS = ("point", "hydroelastic", "hydroelastic_with_fallback")
+
+
+def check_settings(s: DrakeSettings) -> DrakeSettings:
+    """Typed errors for a hand-made :class:`DrakeSettings`, before Drake sees it."""
+    if s.approximation not in APPROXIMATIONS:
+        raise InvalidParameterError(f"DrakeSettings.approximation must be one of {APPROXIMATIONS}; "
+                                    f"got {s.approximation!r}")
+    if s.contact_model not in CONTACT_MODELS:
+        raise InvalidParameterError(f"DrakeSettings.contact_model must be one of {CONTACT_MODELS}; "
+                                    f"got {s.contact_model!r}")
+    for name in ("time_step", "stiction_tolerance", "foot_radius", "penetration_allowance"):
+        validate.positive(f"DrakeSettings.{name}", getattr(s, name))
+    optional = ("point_stiffness", "dissipation", "relaxation_time", "hydroelastic_modulus",
+                "resolution_hint")
+    for name in optional:
+        if getattr(s, name) is not None:
+            validate.real(f"DrakeSettings.{name}", getattr(s, name), lo=0.0)
+    validate.real("DrakeSettings.rotor_inertia", s.rotor_inertia, lo=0.0, unit="kg·m²")
+    validate.real("DrakeSettings.near_rigid_threshold", s.near_rigid_threshold, lo=0.0)
+    if s.contact_model == "hydroelastic" and not (s.hydroelastic_modulus and s.resolution_hint):
+        raise InvalidParameterError("a hydroelastic DrakeSettings needs hydroelastic_modulus > 0 (Pa) and "
+                                    f"resolution_hint > 0 (m); got {s.hydroelastic_modulus!r}, "
+                                    f"{s.resolution_hint!r}")
+    return s
+
+
+def resolve_contact(contact: DrakeSettings | str) -> DrakeSettings:
+    """A :class:`DrakeSettings` from itself (checked) or a preset name of :data:`CONTACTS`."""
+    if isinstance(contact, DrakeSettings):
+        return check_settings(contact)
+    if not isinstance(contact, str) or contact not in CONTACTS:
+        raise InvalidParameterError(f"contact must be a DrakeSettings or one of {sorted(CONTACTS)}; "
+                                    f"got {contact!r}")
+    return CONTACTS[contact]
+
+
+# --------------------------------------------------------------------------------------------
+# The plant
+# --------------------------------------------------------------------------------------------
+
+
+class _Leg:
+    """The built diagram of one case: plant, scene graph, simulator and the foot geometry."""
+
+    def __init__(self, params: LegParams, x: float, gamma: int, s: DrakeSettings) -> None:
+        pd = _pydrake()
+        from pydrake.geometry import (
+            AddCompliantHydroelasticProperties,
+            AddContactMaterial,
+            AddRigidHydroelasticProperties,
+            HalfSpace,
+            ProximityProperties,
+            Sphere,
+        )
+        from pydrake.math import RigidTransform
+        from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
+        from pydrake.multibody.tree import FixedOffsetFrame, RevoluteJoint, RotationalInertia, SpatialInertia
+
+        self.params, self.settings = params, s
+        self.pose = static_pose(params, x, gamma)
+        if s.foot_radius >= 0.5 * params.l2:
+            raise ModelError(f"foot radius {s.foot_radius} m must be < l2/2 = {params.l2 / 2} m")
+        config = MultibodyPlantConfig(time_step=s.time_step, use_sampled_output_ports=False,
+                                      penetration_allowance=s.penetration_allowance,
+                                      stiction_tolerance=s.stiction_tolerance, contact_model=s.contact_model,
+                                      discrete_contact_approximation=s.approximation,
+                                      sap_near_rigid_threshold=s.near_rigid_threshold)
+        builder = pd.systems.framework.DiagramBuilder()
+        plant, scene_graph = AddMultibodyPlant(config, builder)
+        self.comp: list[tuple[Any, np.ndarray, float]] = []  # (body, com in body, mass) gravity-compensated
+        bodies = []
+        for i, (m, length, a, b) in enumerate(((params.m1, params.l1, params.a1, params.b1),
+                                               (params.m2, params.l2, params.a2, params.b2)), start=1):
+            mass = m if m > 0 else DYNAMIC_MASS
+            com = np.array([0.0, b, -a])  # link axes: x' along the body's -z, y' along +y
+            rod = mass * length**2 / 12
+            inertia = SpatialInertia.MakeFromCentralInertia(
+                mass, com, RotationalInertia(rod, rod, mass * length**2 * 1e-4))
+            body = plant.AddRigidBody(f"link{i}", inertia)
+            bodies.append(body)
+            if not params.massless and m == 0:
+                self.comp.append((body, com, mass))
+        link1, link2 = bodies
+        hip = plant.AddJoint(RevoluteJoint("hip", plant.world_frame(), link1.body_frame(), [1.0, 0.0, 0.0]))
+        knee_frame = plant.AddFrame(FixedOffsetFrame("O2", link1.body_frame(),
+                                                     RigidTransform([0.0, 0.0, -params.l1])))
+        knee = plant.AddJoint(RevoluteJoint("knee", knee_frame, link2.body_frame(), [1.0, 0.0, 0.0]))
+        for joint in (hip, knee):
+            act = plant.AddJointActuator(f"{joint.name()}_motor", joint)
+            act.set_default_rotor_inertia(s.rotor_inertia)
+        friction = CoulombFriction(params.mu, params.mu)
+        foot_props, plane_props = ProximityProperties(), ProximityProperties()
+        for props in (foot_props, plane_props):
+            AddContactMaterial(dissipation=s.dissipation, point_stiffness=s.point_stiffness,
+                               friction=friction, properties=props)
+            if s.relaxation_time is not None:
+                props.AddProperty("material", "relaxation_time", s.relaxation_time)
+        if s.contact_model == "hydroelastic":
+            AddCompliantHydroelasticProperties(s.resolution_hint, s.hydroelastic_modulus, foot_props)
+            AddRigidHydroelasticProperties(plane_props)
+        self.sphere, self.halfspace = Sphere(s.foot_radius), HalfSpace()
+        self.foot_id = plant.RegisterCollisionGeometry(link2, RigidTransform(), self.sphere, "foot",
+                                                       foot_props)
+        # the plane on a body welded to the world: SceneGraph moves a geometry of a frame per context
+        # (ChangeShape), which its proximity engine did not follow for a world-anchored half-space
+        ground = plant.AddRigidBody("ground", SpatialInertia.SolidSphereWithMass(1.0, 0.01))
+        plant.WeldFrames(plant.world_frame(), ground.body_frame())
+        self.plane_id = plant.RegisterCollisionGeometry(ground, RigidTransform([0.0, 0.0, -params.h]),
+                                                        self.halfspace, "plane", plane_props)
+        self.plane_share = 0.0 if s.contact_model == "hydroelastic" else 0.5  # see set_penetration
+        g = 0.0 if params.massless else params.g
+        self.gravity = np.array([0.0, -g * math.sin(params.delta), -g * math.cos(params.delta)])
+        plant.mutable_gravity_field().set_gravity_vector(self.gravity)
+        plant.Finalize()
+        self.plant, self.scene_graph, self.link2 = plant, scene_graph, link2
+        self.diagram = builder.Build()
+        self.simulator = pd.systems.analysis.Simulator(self.diagram)
+        self.context = self.simulator.get_mutable_context()
+        self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
+        self.sg_context = scene_graph.GetMyMutableContextFromRoot(self.context)
+        self.eps = math.nan
+        self._fix_inputs(0.0, 0.0)
+
+    def _fix_inputs(self, M1: float, M2: float) -> None:
+        from pydrake.multibody.math import SpatialForce
+        from pydrake.multibody.plant import ExternallyAppliedSpatialForce
+
+        plant = self.plant
+        plant.get_actuation_input_port().FixValue(self.plant_context, np.array([M1, M2]))
+        forces = []
+        for body, com, mass in self.comp:
+            f = ExternallyAppliedSpatialForce()
+            f.body_index = body.index()
+            f.p_BoBq_B = com
+            f.F_Bq_W = SpatialForce(np.zeros(3), -mass * self.gravity)
+            forces.append(f)
+        plant.get_applied_spatial_force_input_port().FixValue(self.plant_context, forces)
+        self.M = (M1, M2)
+
+    def set_penetration(self, eps: float) -> None:
+        """Overlap ε (m) with its contact point at P; the leg at its static pose at rest, t = 0.
+
+        Point contact puts its contact point in the middle of the overlap: the plane goes to
+        y = −h + ε/2 and the sphere centre to P + (r − ε/2)·n (link 2's frame), as in MuJoCo. A
+        hydroelastic contact with a rigid half-space lies on the half-space's surface: the plane
+        stays at y = −h and the centre goes to P + (r − ε)·n (the sphere's mesh is rebuilt).
+        """
+        from pydrake.math import RigidTransform
+
+        p, pose, r = self.params, self.pose, self.settings.foot_radius
+        share = self.plane_share
+        lever = r - (1 - share) * eps
+        nx, ny = pose.normal_link2  # along (x'', y''): body (-z, +y)
+        centre = [0.0, lever * ny, -(p.l2 + lever * nx)]
+        source = self.plant.get_source_id()
+        self.scene_graph.ChangeShape(self.sg_context, source, self.foot_id, self.sphere,
+                                     RigidTransform(centre))
+        if share:
+            self.scene_graph.ChangeShape(self.sg_context, source, self.plane_id, self.halfspace,
+                                         RigidTransform([0.0, 0.0, -p.h + share * eps]))
+        self.centre_B = np.array(centre)
+        self.plane_y = -p.h + share * eps
+        self.context.SetTime(0.0)
+        self.plant.SetPositions(self.plant_context, [pose.q1, pose.q2])
+        self.plant.SetVelocities(self.plant_context, [0.0, 0.0])
+        self.eps = eps
+
+    def eps_guess(self, N: float) -> float:
+        """A first guess of the pre-load ε for the normal force N (m): N/k of the point pair (its
+        stiffness k/2 with k of each geometry), or N = πEε² of a compliant sphere with Drake's
+        linear pressure field E·(depth/r) on a rigid plane (small ε); 1e-5 m for Drake's estimate."""
+        s = self.settings
+        if s.contact_model == "hydroelastic":
+            return math.sqrt(N / (math.pi * s.hydroelastic_modulus))
+        return 2 * N / s.point_stiffness if s.point_stiffness else 1e-5
+
+    def foot_force(self) -> tuple[float, float, np.ndarray, int]:
+        """(F, N, contact point (x, y) in O1xy, contacts) of the plane on the foot over the next step."""
+        results = self.plant.get_contact_results_output_port().Eval(self.plant_context)
+        return _foot_force(results, self.link2.index(), self.foot_id)
+
+    def foot_x(self) -> float:
+        """Paper x of the sphere centre (m), as :func:`legval.sim.static.foot_x`."""
+        X = self.plant.EvalBodyPoseInWorld(self.plant_context, self.link2)
+        return float((X.multiply(self.centre_B))[1])
+
+    def gap(self) -> float:
+        """Distance of the sphere's surface from the plane (m; < 0: penetrating)."""
+        X = self.plant.EvalBodyPoseInWorld(self.plant_context, self.link2)
+        return float(X.multiply(self.centre_B)[2] - self.settings.foot_radius - self.plane_y)
+
+
+def _foot_force(results: Any, foot_body: Any, foot_geometry: Any) -> tuple[float, float, np.ndarray, int]:
+    """The force on the foot in O1xy from Drake's ContactResults: point pairs give the force on body B
+    (negated when the foot is body A), hydroelastic contacts the spatial force on body A at the patch
+    centroid (negated when the foot is the surface's second geometry N)."""
+    force, point, n = np.zeros(3), np.full(3, np.nan), 0
+    for i in range(results.num_point_pair_contacts()):
+        info = results.point_pair_contact_info(i)
+        sign = 1.0 if info.bodyB_index() == foot_body else -1.0
+        force += sign * np.asarray(info.contact_force())
+        point = np.asarray(info.contact_point())
+        n += 1
+    for i in range(results.num_hydroelastic_contacts()):
+        info = results.hydroelastic_contact_info(i)
+        surface = info.contact_surface()
+        sign = 1.0 if surface.id_M() == foot_geometry else -1.0
+        force += sign * np.asarray(info.F_Ac_W().translational())
+        point = np.asarray(surface.centroid())
+        n += 1
+    return float(force[1]), float(force[2]), point[1:3].copy(), n
+
+
+def gravity_torques(params: LegParams, x: float, gamma: int) -> tuple[float, float]:
+    """(G1, G2) of Drake's plant at the static pose (N·m): the joint torques that hold the leg at rest
+    against gravity and the compensation forces (no contact, no actuation), from inverse dynamics."""
+    from pydrake.multibody.tree import JacobianWrtVariable, MultibodyForces
+
+    leg = _Leg(params, x, gamma, CONTACTS["tamsi"])
+    leg.set_penetration(0.0)
+    plant, ctx = leg.plant, leg.plant_context
+    forces = MultibodyForces(plant)
+    plant.CalcForceElementsContribution(ctx, forces)
+    for body, com, mass in leg.comp:  # the compensation force's generalized force Jᵀ f
+        J = plant.CalcJacobianTranslationalVelocity(ctx, JacobianWrtVariable.kV, body.body_frame(), com,
+                                                    plant.world_frame(), plant.world_frame())
+        forces.mutable_generalized_forces()[:] += J.T @ (-mass * leg.gravity)
+    tau = plant.CalcInverseDynamics(ctx, np.zeros(2), forces)
+    return float(tau[0]), float(tau[1])
+
+
+# --------------------------------------------------------------------------------------------
+# One static run
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class DrakeStaticResult:
+    """One static run of the leg in Drake under constant torques (SI units; forces of the plane on the
+    foot in O1xy), judged as :mod:`legval.sim.static` judges MuJoCo's.
+
+    Attributes:
+        F, N: friction and normal force at the end of the run (N).
+        sticks: the foot held (creep ≤ STICK_SPEED over the hold window, |slip| ≤ STICK_DISPLACEMENT
+            from start to end, in contact at the end).
+        slip_m: x-displacement of the foot centre from the start to the end of the run (m).
+        creep_m_s: |Δx| of the foot centre over the hold window over its length (m/s).
+        F_rigid, N_rigid: the rigid prediction (1.20) for the same torques (N).
+        F_start, N_start: the first step's contact force after the pre-load (N).
+        penetration: the pre-load ε (m). contact_offset: distance of the first step's contact point
+            (hydroelastic: patch centroid) from P (m). in_contact: touching at the end.
+        lost_contact_at: time the run was stopped because the foot left the plane (s; NaN if not).
+        x, gamma, M1, M2: the case. settle_time, hold_time: s. wall_s: seconds the run took.
+        settings: the Drake settings. provenance: parameters, versions (Drake's too), git revision.
+    """
+
+    F: float
+    N: float
+    sticks: bool
+    slip_m: float
+    creep_m_s: float
+    F_rigid: float
+    N_rigid: float
+    F_start: float
+    N_start: float
+    penetration: float
+    contact_offset: float
+    in_contact: bool
+    lost_contact_at: float
+    x: float
+    gamma: int
+    M1: float
+    M2: float
+    settle_time: float
+    hold_time: float
+    wall_s: float
+    settings: DrakeSettings
+    provenance: dict[str, Any]
+
+    @property
+    def slip_speed(self) -> float:
+        """The hold-window slip speed (m/s), named as in :class:`legval.sim.static.StaticResult`."""
+        return self.creep_m_s
+
+    @property
+    def rel_error_F(self) -> float:
+        """F/F_rigid − 1."""
+        return self.F / self.F_rigid - 1 if self.F_rigid != 0 else math.nan
+
+    @property
+    def rel_error_N(self) -> float:
+        """N/N_rigid − 1."""
+        return self.N / self.N_rigid - 1
+
+
+def _preload(leg: _Leg, N_target: float) -> float:
+    """ε (m) with the first step's normal force equal to ``N_target`` (Brent, 1e-13 relative in N)."""
+    from scipy.optimize import brentq
+
+    def residual(eps: float) -> float:
+        leg.set_penetration(eps)
+        return leg.foot_force()[1] - N_target
+
+    if residual(0.0) >= 0:
+        return 0.0
+    cap = min(0.5 * leg.params.h, leg.settings.foot_radius)
+    lo, hi = 0.0, min(2 * leg.eps_guess(N_target), cap)
+    if residual(0.5 * hi) < 0:
+        lo = 0.5 * hi
+    while residual(hi) < 0:
+        lo, hi = hi, 2 * hi
+        if hi > cap:
+            raise ModelError(f"no penetration below the foot radius gives N = {N_target:.6g} N in Drake "
+                             f"({leg.settings.name} settings): contact too soft")
+    eps = brentq(residual, lo, hi, xtol=1e-16, rtol=1e-13, maxiter=200)
+    residual(eps)
+    return float(eps)
+
+
+#: the run is advanced in chunks of this many seconds, and stopped after the first chunk that ends
+#: with the foot off the plane (a Python monitor at every step doubled the cost of a run)
+CHECK_INTERVAL = 0.01
+
+
+def _run(leg: _Leg, settle_time: float, hold_time: float) -> dict[str, Any]:
+    """Settle and hold from the pre-loaded start; stop when the foot has left the plane."""
+    dt = leg.settings.time_step
+    n_settle, n_hold = round(settle_time / dt), round(hold_time / dt)
+    chunk = max(1, round(CHECK_INTERVAL / dt))
+    limit = 0.5 * leg.settings.foot_radius  # a lifted foot: its surface half a radius off the plane
+    sim = leg.simulator
+    sim.Initialize()
+    lost = math.nan
+
+    def advance(first: int, last: int) -> None:
+        nonlocal lost
+        for k in range(first, last, chunk):
+            sim.AdvanceTo(min(k + chunk, last) * dt)
+            if leg.gap() > limit:
+                lost = leg.context.get_time()
+                return
+
+    x_start = leg.foot_x()
+    try:
+        advance(0, n_settle)
+        x_hold = leg.foot_x()
+        if math.isnan(lost):
+            advance(n_settle, n_settle + n_hold)
+        x_end = leg.foot_x()
+    except RuntimeError as exc:  # SceneGraph's non-finite pose of a flailing leg, a failed solve
+        raise SimulationDivergedError(f"the Drake static run failed at t = {leg.context.get_time():.4g} s "
+                                      f"({leg.settings.name} settings): {exc}") from None
+    if not (math.isfinite(x_hold) and math.isfinite(x_end)):
+        raise SimulationDivergedError(f"the Drake static run diverged (non-finite foot position) at "
+                                      f"t = {leg.context.get_time():.4g} s")
+    F, N, _, n = leg.foot_force()
+    in_contact = math.isnan(lost) and n > 0
+    creep = abs(x_end - x_hold) / (n_hold * dt) if math.isnan(lost) else math.inf
+    slip = x_end - x_start
+    sticks = in_contact and creep <= STICK_SPEED and abs(slip) <= STICK_DISPLACEMENT
+    return dict(F=F, N=N, sticks=bool(sticks), slip_m=slip, creep_m_s=creep, in_contact=in_contact,
+                lost_contact_at=lost, settle_time=n_settle * dt, hold_time=n_hold * dt)
+
+
+def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: float,
+                    contact: DrakeSettings | str = "tamsi", *, settle_time: float = SETTLE_TIME,
+                    hold_time: float = HOLD_TIME, with_provenance: bool = True) -> DrakeStaticResult:
+    """Simulate the leg in Drake with its foot at (x, −h) under constant torques M1, M2.
+
+    As :func:`legval.sim.static.simulate_static`: the contact is pre-loaded to the rigid normal
+    force of (1.20), the torques act from t = 0, the leg settles for ``settle_time`` and the verdict
+    is taken over ``hold_time``. A run whose foot leaves the plane is stopped there (not holding).
+
+    Args:
+        contact: Drake settings or a preset name of :data:`CONTACTS` (``"default"``, ``"tamsi"``,
+            ``"sap"``, ``"hydroelastic"``).
+
+    Raises:
+        InvalidParameterError (bad arguments or settings, too many steps), UnreachableFootError,
+        SingularConfigurationError, ModelError (pose, N ≤ 0, contact too soft),
+        SimulationDivergedError, DrakeNotInstalledError — before any long work where they can be.
+    """
+    check_static_inputs(params, x, gamma, M1, M2, settle_time, hold_time)
+    s = resolve_contact(contact)
+    check_durations(settle_time, hold_time, s.time_step)
+    F_rig, N_rig = (float(v) for v in contact_force(params, x, gamma, M1, M2))
+    require_pressing(N_rig)
+    t0 = time.perf_counter()
+    leg = _Leg(params, float(x), int(gamma), s)
+    leg._fix_inputs(float(M1), float(M2))
+    eps = _preload(leg, N_rig)
+    F0, N0, p0, _ = leg.foot_force()
+    offset = float(math.hypot(p0[0] - leg.pose.x, p0[1] + params.h))
+    out = _run(leg, settle_time, hold_time)
+    wall = time.perf_counter() - t0
+    prov = provenance(params, x=x, gamma=gamma, M1=M1, M2=M2, drake_settings=s,
+                      drake=drake_version()) if with_provenance else {}
+    return DrakeStaticResult(**out, F_rigid=F_rig, N_rigid=N_rig, F_start=F0, N_start=N0, penetration=eps,
+                             contact_offset=offset, x=float(x), gamma=int(gamma), M1=float(M1),
+                             M2=float(M2), wall_s=wall, settings=s, provenance=prov)
+
+
+def find_threshold(params: LegParams, x: float, gamma: int, contact: DrakeSettings | str = "tamsi", *,
+                   rel_tol: float = 1e-4, span: float = 0.01, lam_min: float = 0.25) -> Threshold:
+    """The Drake run's stick/slip threshold λ on :func:`legval.sim.static.torques_on_path`, bisected by
+    :func:`legval.sim.static.find_threshold` itself (same bracket, same rules) with Drake's runs.
+
+    Returns the same :class:`~legval.sim.static.Threshold` (``lam_stick``, ``lam_slip``,
+    ``F_sustained``, ``ratio`` = F_sustained / F at λ = 1, ...).
+    """
+    s = resolve_contact(contact)
+
+    def run(p: LegParams, x_: float, g: int, M1: float, M2: float, _mujoco: Any) -> Any:
+        return simulate_static(p, x_, g, M1, M2, s, with_provenance=False)
+
+    return mujoco_static.find_threshold(params, x, gamma, rel_tol=rel_tol, span=span, lam_min=lam_min,
+                                        simulate=run)
