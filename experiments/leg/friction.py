@@ -255,6 +255,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--threads", type=int, default=2, help="worker threads (default 2)")
     parser.add_argument("--curves", default=None, metavar="REGEX",
                         help="only the curves whose label matches REGEX (e.g. 'heavy', 'Fig2')")
+    parser.add_argument("--engine", choices=("mujoco", "drake"), default="mujoco",
+                        help="drake: the cross-engine table, MuJoCo and Drake on the same cases "
+                             "(needs pip install 'legval[drake]')")
     parser.add_argument("--no-default", action="store_true",
                         help="skip the comparison with MuJoCo's default contact settings")
     from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.leg.video)
@@ -452,7 +455,12 @@ def _figure(result: dict[str, Any], out: Path) -> list[Path]:
 
 
 def run_cli(args: argparse.Namespace) -> int:
-    """``legval friction``: run, write friction.json / agreement.csv / thresholds.csv / figures."""
+    """``legval friction``: run, write friction.json / agreement.csv / thresholds.csv / figures
+    (``--engine drake``: the cross-engine table of :mod:`legval.experiments.leg.engines`)."""
+    if getattr(args, "engine", "mujoco") == "drake":
+        from legval.experiments.leg.engines import run_cli as engines_cli
+
+        return engines_cli(args)
     result = run(full=args.full, points=args.points, threshold_points=args.threshold_points,
                  threads=args.threads, with_default=not args.no_default, quiet=args.quiet,
                  select=args.curves)

@@ -1,0 +1,246 @@
+"""The leg's stick/slip at F* in two engines: MuJoCo and Drake, on the same cases by the same rules.
+
+``legval friction --engine drake`` runs the cases of :func:`cases` (the Fig. 2 leg, massless and
+with 0.6/0.4 kg rods, x = −0.15 … 0.15 m, both knee bends, all on a friction edge at μ = 0.2,
+h = 0.24 m) in MuJoCo (:func:`legval.sim.static.simulate_static`, chosen and default settings) and
+in Drake (:func:`legval.sim.drake.simulate_static`, the presets of :data:`legval.sim.drake.CONTACTS`),
+with the torques of :func:`legval.sim.static.torques_on_path` and the threshold bisected by
+:func:`legval.sim.static.find_threshold`, and writes one row per engine × settings: held at λ = 1
+(the optimum), the threshold bracket, the worst |F_sustained/F* − 1|, the creep at λ = 0.9 and
+0.99, and the time per run (``engines.csv``, ``engines_cases.csv``, ``engines.json``,
+``engines.md``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import statistics
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from legval.experiments.common.progress import parallel_map
+from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
+from legval.sim import static
+from legval.theory.errors import ModelError, SimulationDivergedError
+from legval.theory.static_force import LegParams
+
+#: the foot positions of every curve (m)
+XS = (-0.15, -0.10, -0.05, 0.0, 0.05, 0.10, 0.15)
+#: the legs: the Fig. 2 leg (l2 = 0.17 m, M2⁰ = 8.6 N·m) massless and with uniform rods of 0.6/0.4 kg
+LEGS = {"massless": (0.0, 0.0), "rods 0.6/0.4 kg": (0.6, 0.4)}
+
+
+@dataclass(frozen=True)
+class EngineSetting:
+    """One column of the table: an engine, its settings, the cases it runs and the bisection's
+    resolution (the slow settings run a subset of the cases at a coarser resolution)."""
+
+    engine: str
+    settings: str
+    every: int  # every n-th case
+    rel_tol: float
+
+
+#: the engine × settings rows. Drake's defaults (~1.4 s per run on the shared 2-core machine) run 7 of
+#: the 28 cases, SAP (~2 s) and hydroelastic (~7 s) 4
+SETTINGS = (EngineSetting("mujoco", "chosen", 1, 1e-7), EngineSetting("mujoco", "default", 1, 1e-4),
+            EngineSetting("drake", "default", 4, 1e-4), EngineSetting("drake", "tamsi", 1, 1e-7),
+            EngineSetting("drake", "sap", 7, 1e-6), EngineSetting("drake", "hydroelastic", 7, 1e-4))
+
+
+@dataclass(frozen=True)
+class Case:
+    """A leg, a knee bend and a foot position."""
+
+    leg: str
+    params: LegParams
+    gamma: int
+    x: float
+
+    @property
+    def label(self) -> str:
+        return f"{self.leg} g={self.gamma:+d} x={self.x:+.2f}"
+
+
+def cases() -> list[Case]:
+    """The 28 cases (2 legs × 2 knee bends × 7 foot positions), ordered by leg, γ, x."""
+    out = []
+    for leg, (m1, m2) in LEGS.items():
+        p = LegParams.uniform_rods(0.15, 0.17, m1, m2, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
+        out += [Case(leg, p, g, x) for g in (1, -1) for x in XS]
+    return out
+
+
+class Runs:
+    """Static runs of one engine × settings, each made once, with the wall time of each."""
+
+    def __init__(self, setting: EngineSetting) -> None:
+        self.setting = setting
+        self.done: dict[tuple[Any, ...], Any] = {}
+        self.walls: list[float] = []
+
+    def __call__(self, params: LegParams, x: float, gamma: int, M1: float, M2: float,
+                 _settings: Any = None) -> Any:
+        """The run (a StaticResult or DrakeStaticResult); raises what the run raised."""
+        key = (params, float(x), int(gamma), float(M1), float(M2))
+        if key not in self.done:
+            t0 = time.perf_counter()
+            try:
+                if self.setting.engine == "mujoco":
+                    r: Any = static.simulate_static(params, x, gamma, M1, M2, settings=self.setting.settings,
+                                                    with_provenance=False)
+                else:
+                    from legval.sim import drake
+
+                    r = drake.simulate_static(params, x, gamma, M1, M2, self.setting.settings,
+                                              with_provenance=False)
+            except (SimulationDivergedError, ModelError) as exc:
+                r = exc.with_traceback(None)
+            self.walls.append(time.perf_counter() - t0)
+            self.done[key] = r
+        r = self.done[key]
+        if isinstance(r, Exception):
+            raise r
+        return r
+
+    def at(self, case: Case, lam: float) -> Any:
+        """The run at λ on the threshold path, or None when it diverged / could not start."""
+        try:
+            return self(case.params, case.x, case.gamma, *static.torques_on_path(case.params, case.x,
+                                                                                  case.gamma, lam))
+        except (SimulationDivergedError, ModelError):
+            return None
+
+
+def _creep(r: Any) -> float:
+    return math.nan if r is None else float(r.slip_speed)
+
+
+def case_row(setting: EngineSetting, case: Case) -> dict[str, Any]:
+    """One case in one engine × settings: the threshold and the runs at λ = 0.9, 0.99, 1."""
+    runs = Runs(setting)
+    with static.quiet_mujoco_warnings():
+        th = static.find_threshold(case.params, case.x, case.gamma, rel_tol=setting.rel_tol, simulate=runs)
+        at = {lam: runs.at(case, lam) for lam in (0.9, 0.99, 1.0)}
+    return {"engine": setting.engine, "settings": setting.settings, "case": case.label, "leg": case.leg,
+            "gamma": case.gamma, "x": case.x, "regime": th.regime, "F_star": th.F_star,
+            "held_at_1": bool(at[1.0] is not None and at[1.0].sticks),
+            "held_at_0.99": bool(at[0.99] is not None and at[0.99].sticks),
+            "creep_0.9": _creep(at[0.9]), "creep_0.99": _creep(at[0.99]),
+            "lam_stick": th.lam_stick, "lam_slip": th.lam_slip, "F_sustained": th.F_sustained,
+            "F_sus_over_F_star_minus_1": th.ratio - 1, "rel_tol": setting.rel_tol, "runs": len(runs.walls),
+            "wall_per_run_s": statistics.median(runs.walls), "wall_s": sum(runs.walls)}
+
+
+def _finite(values: Any) -> list[float]:
+    return [v for v in map(float, values) if math.isfinite(v)]
+
+
+def summarize(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """One row per engine × settings (in :data:`SETTINGS` order)."""
+    out = []
+    for s in SETTINGS:
+        rs = [r for r in rows if r["engine"] == s.engine and r["settings"] == s.settings]
+        if not rs:
+            continue
+        found = [r for r in rs if math.isfinite(r["lam_stick"])]
+        out.append({
+            "engine": s.engine, "settings": s.settings, "cases": len(rs),
+            "held_at_1": sum(r["held_at_1"] for r in rs), "held_at_0.99": sum(r["held_at_0.99"] for r in rs),
+            "threshold_found": len(found),
+            "lam_stick_min": min(_finite(r["lam_stick"] for r in rs), default=math.nan),
+            "lam_slip_max": max(_finite(r["lam_slip"] for r in rs), default=math.nan),
+            "worst_F_sus_err": max((abs(r["F_sus_over_F_star_minus_1"]) for r in found), default=math.nan),
+            "creep_0.9_max": max(_measured(r["creep_0.9"] for r in rs), default=math.nan),
+            "creep_0.99_max": max(_measured(r["creep_0.99"] for r in rs), default=math.nan),
+            "rel_tol": s.rel_tol, "runs": sum(r["runs"] for r in rs),
+            "wall_per_run_s": statistics.median(r["wall_per_run_s"] for r in rs),
+        })
+    return out
+
+
+def _g(v: float, fmt: str = ".1e") -> str:
+    if math.isnan(v):
+        return "— (diverged)"
+    return "∞ (slid off)" if math.isinf(v) else format(v, fmt)
+
+
+def _measured(values: Any) -> list[float]:
+    """The values that are not NaN (a run that diverged); ∞ (a foot that slid off) is kept."""
+    return [v for v in map(float, values) if not math.isnan(v)]
+
+
+def markdown(summary: list[dict[str, Any]]) -> str:
+    """The summary as a markdown table."""
+    head = ("| engine | settings | cases | held at λ = 1 | held at λ = 0.99 | threshold λ (stick, slip) "
+            "| worst \\|F_sus/F* − 1\\| | creep at λ = 0.9 (m/s) | creep at λ = 0.99 (m/s) "
+            "| time per run (s) |\n"
+            "|---|---|---|---|---|---|---|---|---|---|\n")
+    lines = []
+    for s in summary:
+        bracket = (f"[{s['lam_stick_min']:.7f}, {s['lam_slip_max']:.7f}] ({s['threshold_found']} found)"
+                   if s["threshold_found"] else f"none found (0 of {s['cases']})")
+        worst = _g(s["worst_F_sus_err"]) if s["threshold_found"] else "—"
+        lines.append(f"| {s['engine']} | {s['settings']} | {s['cases']} | {s['held_at_1']} | "
+                     f"{s['held_at_0.99']} | {bracket} | {worst} | "
+                     f"{_g(s['creep_0.9_max'])} | {_g(s['creep_0.99_max'])} | {s['wall_per_run_s']:.3f} |")
+    return head + "\n".join(lines) + "\n"
+
+
+def run(threads: int = 2, quiet: bool = True, settings: tuple[EngineSetting, ...] = SETTINGS,
+        stride: int = 1) -> dict[str, Any]:
+    """Every engine × settings on its cases (every ``stride``-th of them in addition); returns
+    ``{"summary", "rows", "settings", "wall_time_s"}``. Raises DrakeNotInstalledError without Drake."""
+    from legval.sim import drake
+
+    drake.drake_version()  # a typed error naming the extra before any long work
+    t0 = time.perf_counter()
+    cs = cases()
+    jobs = [(s, c) for s in settings for c in cs[::s.every * stride]]
+    rows = parallel_map(lambda sc: case_row(*sc), jobs, "friction engines", quiet, threads, kind="thread")
+    return {"summary": summarize(rows), "rows": rows, "settings": {
+        "drake": {k: v for k, v in drake.CONTACTS.items()},
+        "mujoco": {n: static.resolve_settings(n) for n in ("chosen", "default")}},
+        "wall_time_s": time.perf_counter() - t0}
+
+
+_CASE_FIELDS = ("engine", "settings", "case", "leg", "gamma", "x", "regime", "F_star", "held_at_1",
+                "held_at_0.99", "creep_0.9", "creep_0.99", "lam_stick", "lam_slip", "F_sustained",
+                "F_sus_over_F_star_minus_1", "rel_tol", "runs", "wall_per_run_s", "wall_s")
+_SUMMARY_FIELDS = ("engine", "settings", "cases", "held_at_1", "held_at_0.99", "threshold_found",
+                   "lam_stick_min", "lam_slip_max", "worst_F_sus_err", "creep_0.9_max", "creep_0.99_max",
+                   "rel_tol", "runs", "wall_per_run_s")
+
+
+def run_cli(args: argparse.Namespace) -> int:
+    """``legval friction --engine drake``: the cross-engine table."""
+    from legval.sim import drake
+
+    result = run(threads=args.threads, quiet=args.quiet)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    prov = provenance({"cases": [c.label for c in cases()], "settings": SETTINGS},
+                      drake=drake.drake_version(), contact_settings=result["settings"])
+    write_json(out / "engines.json", {**result, "provenance": prov})
+    write_csv(out / "engines.csv", result["summary"], _SUMMARY_FIELDS, prov, "engines.json")
+    write_csv(out / "engines_cases.csv", result["rows"], _CASE_FIELDS, prov, "engines.json")
+    table = markdown(result["summary"])
+    (out / "engines.md").write_text(
+        f"<!-- legval friction --engine drake; git {prov['git_revision']}, "
+        f"mujoco {prov['versions']['mujoco']}, drake {prov['drake']} -->\n" + table)
+    if args.json:
+        import json
+
+        print(json.dumps(to_jsonable({"summary": result["summary"]}), indent=2))
+    else:
+        print(table)
+        print(f"wrote {out}/engines.json, engines.csv, engines_cases.csv, engines.md "
+              f"({result['wall_time_s']:.1f} s)")
+    return 0
+
+
+__all__ = ["SETTINGS", "Case", "EngineSetting", "Runs", "case_row", "cases", "markdown", "run", "run_cli",
+           "summarize"]
