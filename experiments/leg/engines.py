@@ -5,10 +5,13 @@ with 0.6/0.4 kg rods, x = −0.15 … 0.15 m, both knee bends, all on a friction
 h = 0.24 m) in MuJoCo (:func:`legval.sim.static.simulate_static`, chosen and default settings) and
 in Drake (:func:`legval.sim.drake.simulate_static`, the presets of :data:`legval.sim.drake.CONTACTS`),
 with the torques of :func:`legval.sim.static.torques_on_path` and the threshold bisected by
-:func:`legval.sim.static.find_threshold`, and writes one row per engine × settings: held at λ = 1
-(the optimum), the threshold bracket, the worst |F_sustained/F* − 1|, the creep at λ = 0.9 and
-0.99, and the time per run (``engines.csv``, ``engines_cases.csv``, ``engines.json``,
-``engines.md``).
+:func:`legval.sim.static.find_threshold`, and writes one row per engine × settings: held at the
+optimum as the MuJoCo checks run it (:func:`legval.sim.static.held_optimum`, λ = 1 − EDGE_MARGIN on a
+friction edge: the verdict) and the worst |F/F* − 1| there, held at λ = 1 exactly (a limiting
+equilibrium, unstable against slip, that an engine holds or not by its round-off or its friction
+law: reported, not judged), held at λ = 0.99, the threshold bracket, the worst |F_sustained/F* − 1|,
+the creep at λ = 0.9 and 0.99, and the time per run (``engines.csv``, ``engines_cases.csv``,
+``engines.json``, ``engines.md``).
 """
 
 from __future__ import annotations
@@ -120,14 +123,23 @@ def _creep(r: Any) -> float:
 
 
 def case_row(setting: EngineSetting, case: Case) -> dict[str, Any]:
-    """One case in one engine × settings: the threshold and the runs at λ = 0.9, 0.99, 1."""
+    """One case in one engine × settings: the threshold, the optimum as the MuJoCo checks run it
+    (:func:`legval.sim.static.held_optimum`: λ = 1 − EDGE_MARGIN on these friction edges, judged), the
+    optimum itself (λ = 1, the limiting equilibrium: reported) and the runs at λ = 0.9, 0.99."""
     runs = Runs(setting)
     with static.quiet_mujoco_warnings():
         th = static.find_threshold(case.params, case.x, case.gamma, rel_tol=setting.rel_tol, simulate=runs)
-        at = {lam: runs.at(case, lam) for lam in (0.9, 0.99, 1.0)}
+        at = {lam: runs.at(case, lam) for lam in (0.9, 0.99)}
+        held = static.held_optimum(case.params, case.x, case.gamma)
+        try:
+            r_held = runs(case.params, case.x, case.gamma, float(held.M1), float(held.M2))
+        except (SimulationDivergedError, ModelError):
+            r_held = None
+    F_held_err = r_held.F / th.F_star - 1 if r_held is not None and r_held.sticks else math.nan
     return {"engine": setting.engine, "settings": setting.settings, "case": case.label, "leg": case.leg,
             "gamma": case.gamma, "x": case.x, "regime": th.regime, "F_star": th.F_star,
-            "held_at_1": bool(at[1.0] is not None and at[1.0].sticks),
+            "lam_held": float(held.lam), "held_at_optimum": th.held_sticks,
+            "F_held_over_F_star_minus_1": F_held_err, "held_at_1": th.optimum_sticks,
             "held_at_0.99": bool(at[0.99] is not None and at[0.99].sticks),
             "creep_0.9": _creep(at[0.9]), "creep_0.99": _creep(at[0.99]),
             "lam_stick": th.lam_stick, "lam_slip": th.lam_slip, "F_sustained": th.F_sustained,
@@ -149,6 +161,9 @@ def summarize(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
         found = [r for r in rs if math.isfinite(r["lam_stick"])]
         out.append({
             "engine": s.engine, "settings": s.settings, "cases": len(rs),
+            "held_at_optimum": sum(r["held_at_optimum"] for r in rs),
+            "worst_F_held_err": max((abs(r["F_held_over_F_star_minus_1"]) for r in rs
+                                     if r["held_at_optimum"]), default=math.nan),
             "held_at_1": sum(r["held_at_1"] for r in rs), "held_at_0.99": sum(r["held_at_0.99"] for r in rs),
             "threshold_found": len(found),
             "lam_stick_min": min(_finite(r["lam_stick"] for r in rs), default=math.nan),
@@ -175,17 +190,19 @@ def _measured(values: Any) -> list[float]:
 
 def markdown(summary: list[dict[str, Any]]) -> str:
     """The summary as a markdown table."""
-    head = ("| engine | settings | cases | held at λ = 1 | held at λ = 0.99 | threshold λ (stick, slip) "
-            "| worst \\|F_sus/F* − 1\\| | creep at λ = 0.9 (m/s) | creep at λ = 0.99 (m/s) "
-            "| time per run (s) |\n"
-            "|---|---|---|---|---|---|---|---|---|---|\n")
+    head = (f"| engine | settings | cases | held at the optimum (λ = 1 − {static.EDGE_MARGIN:.0e}) "
+            "| worst \\|F/F* − 1\\| there | held at λ = 1 (limiting) | held at λ = 0.99 "
+            "| threshold λ (stick, slip) | worst \\|F_sus/F* − 1\\| | creep at λ = 0.9 (m/s) "
+            "| creep at λ = 0.99 (m/s) | time per run (s) |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|---|\n")
     lines = []
     for s in summary:
         bracket = (f"[{s['lam_stick_min']:.7f}, {s['lam_slip_max']:.7f}] ({s['threshold_found']} found)"
                    if s["threshold_found"] else f"none found (0 of {s['cases']})")
         worst = _g(s["worst_F_sus_err"]) if s["threshold_found"] else "—"
-        lines.append(f"| {s['engine']} | {s['settings']} | {s['cases']} | {s['held_at_1']} | "
-                     f"{s['held_at_0.99']} | {bracket} | {worst} | "
+        worst_held = _g(s["worst_F_held_err"]) if s["held_at_optimum"] else "—"
+        lines.append(f"| {s['engine']} | {s['settings']} | {s['cases']} | {s['held_at_optimum']} | "
+                     f"{worst_held} | {s['held_at_1']} | {s['held_at_0.99']} | {bracket} | {worst} | "
                      f"{_g(s['creep_0.9_max'])} | {_g(s['creep_0.99_max'])} | {s['wall_per_run_s']:.3f} |")
     return head + "\n".join(lines) + "\n"
 
@@ -207,12 +224,13 @@ def run(threads: int = 2, quiet: bool = True, settings: tuple[EngineSetting, ...
         "wall_time_s": time.perf_counter() - t0}
 
 
-_CASE_FIELDS = ("engine", "settings", "case", "leg", "gamma", "x", "regime", "F_star", "held_at_1",
-                "held_at_0.99", "creep_0.9", "creep_0.99", "lam_stick", "lam_slip", "F_sustained",
-                "F_sus_over_F_star_minus_1", "rel_tol", "runs", "wall_per_run_s", "wall_s")
-_SUMMARY_FIELDS = ("engine", "settings", "cases", "held_at_1", "held_at_0.99", "threshold_found",
-                   "lam_stick_min", "lam_slip_max", "worst_F_sus_err", "creep_0.9_max", "creep_0.99_max",
-                   "rel_tol", "runs", "wall_per_run_s")
+_CASE_FIELDS = ("engine", "settings", "case", "leg", "gamma", "x", "regime", "F_star", "lam_held",
+               "held_at_optimum", "F_held_over_F_star_minus_1", "held_at_1", "held_at_0.99", "creep_0.9",
+               "creep_0.99", "lam_stick", "lam_slip", "F_sustained", "F_sus_over_F_star_minus_1", "rel_tol",
+               "runs", "wall_per_run_s", "wall_s")
+_SUMMARY_FIELDS = ("engine", "settings", "cases", "held_at_optimum", "worst_F_held_err", "held_at_1",
+                   "held_at_0.99", "threshold_found", "lam_stick_min", "lam_slip_max", "worst_F_sus_err",
+                   "creep_0.9_max", "creep_0.99_max", "rel_tol", "runs", "wall_per_run_s")
 
 
 def run_cli(args: argparse.Namespace) -> int:

@@ -86,7 +86,9 @@ def test_threshold_is_just_below_coulombs(pydrake: None) -> None:
     th = drake.find_threshold(FIG2, 0.1, 1, "tamsi", rel_tol=1e-6, span=1e-4)
     assert 1 - 1e-4 < th.lam_stick < th.lam_slip <= 1.0
     assert th.lam_slip - th.lam_stick <= 1e-6
-    assert not th.optimum_sticks
+    # so neither the optimum run EDGE_MARGIN = 1e-10 inside the cone (the MuJoCo checks' held point)
+    # nor the limiting λ = 1 holds in Drake
+    assert not th.held_sticks and not th.optimum_sticks
     assert abs(th.ratio - 1) < 1e-4
 
 
