@@ -76,6 +76,16 @@ def _pydrake() -> Any:
     return pydrake
 
 
+def available() -> bool:
+    """Whether pydrake can be imported (found on the path; nothing is imported)."""
+    import importlib.util
+
+    try:
+        return importlib.util.find_spec("pydrake") is not None
+    except (ImportError, ValueError):  # a None entry in sys.modules: imports of it are blocked
+        return False
+
+
 def drake_version() -> str:
     """The installed Drake version (raises :class:`DrakeNotInstalledError` without it)."""
     _pydrake()

@@ -19,8 +19,12 @@ from legval.theory.errors import InvalidParameterError
 
 
 def run(config: BenchConfig, only: list[str] | None = None) -> list[BenchResult]:
-    """Run the named benchmarks (default: all) in registration order."""
-    names = list(BENCHMARKS) if not only else only
+    """Run the named benchmarks (default: all, less those whose optional extra is not installed:
+    :data:`~legval.experiments.bench.core.NEEDS_EXTRA`) in registration order; a named one whose extra
+    is missing raises its typed error."""
+    from legval.experiments.bench.core import NEEDS_EXTRA
+
+    names = [n for n in BENCHMARKS if n not in NEEDS_EXTRA or NEEDS_EXTRA[n]()] if not only else only
     unknown = [n for n in names if n not in BENCHMARKS]
     if unknown:
         raise InvalidParameterError(

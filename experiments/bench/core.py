@@ -82,6 +82,10 @@ class Benchmark:
     run: Callable[[BenchConfig], BenchResult]
 
 
+#: name -> whether the optional extra a benchmark needs is installed (the default run leaves it out
+#: when not)
+NEEDS_EXTRA: dict[str, Callable[[], bool]] = {}
+
 #: name -> benchmark, in registration order
 BENCHMARKS: dict[str, Benchmark] = {}
 

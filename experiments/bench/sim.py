@@ -13,6 +13,10 @@
 - ``servo-solve``: the servos' per-step linear solves in scalars
   (:func:`legval.controllers.servo.solve_2x2`, :func:`~legval.controllers.servo.solve_3x3`)
   against ``numpy.linalg.solve`` on the same systems, one system per call as in a servo step.
+- ``drake-static``: one static run of the leg in Drake (:func:`legval.sim.drake.simulate_static`,
+  the TAMSI preset) against MuJoCo's (:func:`legval.sim.static.simulate_static`, chosen settings) on
+  the same cases and torques, as a ratio of times per run; needs the extra legval[drake] (left out
+  of the default run without it).
 
 The report's benchmarks are in :mod:`legval.experiments.bench.report`.
 """
@@ -25,11 +29,26 @@ import mujoco
 import mujoco.rollout
 import numpy as np
 
-from legval.experiments.bench.core import BENCHMARKS, BenchConfig, BenchResult, best_time, register
+from legval.experiments.bench.core import (
+    BENCHMARKS,
+    NEEDS_EXTRA,
+    BenchConfig,
+    BenchResult,
+    best_time,
+    register,
+)
 from legval.experiments.bench.theory import STATIC_LP_LEG
 from legval.models.leg import resolve_settings
+from legval.sim import drake
 from legval.sim.batch import StaticCase, prepare, simulate_static_batch
-from legval.sim.static import HOLD_TIME, SETTLE_TIME, held_optimum, quiet_mujoco_warnings
+from legval.sim.static import (
+    HOLD_TIME,
+    SETTLE_TIME,
+    held_optimum,
+    quiet_mujoco_warnings,
+    simulate_static,
+    torques_on_path,
+)
 
 #: the target: batched sweep ≥ 80 % of the bare rollout's steps/s
 STATIC_ROLLOUT_TARGET = 0.8
@@ -174,3 +193,48 @@ def bench_servo_solve(config: BenchConfig) -> BenchResult:
                  "candidate_us_per_solve": 1e6 * cand_s / (2 * n),
                  "baseline_us_per_solve": 1e6 * base_s / (2 * n), "repeat": config.repeat,
                  "compared": "every solution component, relative to the solution's largest; 0 = bit for bit"})
+
+
+#: λ of the Drake bench's runs on the threshold path: both engines hold there (Drake's regularized
+#: friction cannot hold at the optimum itself, docs/contact-model.md), so both run the same 1.5 s
+DRAKE_BENCH_LAMBDA = 0.9
+
+
+@register("drake-static", "a Drake static run (sim.drake, TAMSI) vs a MuJoCo one (sim.static), time per run")
+def bench_drake_static(config: BenchConfig) -> BenchResult:
+    """Four cases of the bench leg (γ = +1, x across the reach) at λ = 0.9 on the threshold path: the
+    whole run each (plant/model build, pre-load, 1.5 s simulated), Drake TAMSI against MuJoCo chosen.
+    ``speedup`` is MuJoCo's time over Drake's (below 1: Drake is slower); ``max_rel_diff`` the largest
+    |F_Drake/F_MuJoCo − 1| (both held: the rigid F at the foot's end position in each)."""
+    drake.drake_version()  # the typed error naming the extra, before any run
+    p = STATIC_LP_LEG
+    xs = [float(v) for v in p.x_star * np.linspace(-0.6, 0.6, 4)]
+    torques = [torques_on_path(p, x, 1, DRAKE_BENCH_LAMBDA) for x in xs]
+
+    def drake_runs() -> list:
+        return [drake.simulate_static(p, x, 1, *M, "tamsi", with_provenance=False)
+                for x, M in zip(xs, torques, strict=True)]
+
+    def mujoco_runs() -> list:
+        with quiet_mujoco_warnings():
+            return [simulate_static(p, x, 1, *M, with_provenance=False)
+                    for x, M in zip(xs, torques, strict=True)]
+
+    cand_s, cand = best_time(drake_runs, config.repeat)
+    base_s, base = best_time(mujoco_runs, config.repeat)
+    rel = max(abs(c.F / b.F - 1) for c, b in zip(cand, base, strict=True))
+    n = len(xs)
+    return BenchResult(
+        name="drake-static", description=BENCHMARKS["drake-static"].description,
+        candidate=f"legval.sim.drake.simulate_static, TAMSI preset: {n} runs of 1.5 s",
+        baseline=f"legval.sim.static.simulate_static, chosen settings: the same {n} runs",
+        points=n, baseline_points=n, candidate_s=cand_s, baseline_s=base_s, baseline_extrapolated=False,
+        speedup=base_s / cand_s, max_rel_diff=float(rel),
+        details={"drake_s_per_run": cand_s / n, "mujoco_s_per_run": base_s / n,
+                 "drake_over_mujoco": cand_s / base_s, "lambda": DRAKE_BENCH_LAMBDA,
+                 "held": f"drake {sum(r.sticks for r in cand)}/{n}, mujoco {sum(r.sticks for r in base)}/{n}",
+                 "drake": drake.drake_version(), "repeat": config.repeat,
+                 "compared": "max |F_Drake/F_MuJoCo - 1| over the cases"})
+
+
+NEEDS_EXTRA["drake-static"] = drake.available
