@@ -45,6 +45,8 @@ SECTIONS: tuple[tuple[str, tuple[str, ...], str], ...] = (
      "Bolotnik & Kumakshev — the atlas of F*(x) (Figs. 2–6)"),
     ("static-claims", ("claims", "static"), "Bolotnik & Kumakshev — claims ledger"),
     ("friction", ("friction",), "Two-link leg in MuJoCo vs the analytic optimum"),
+    ("friction-engines", ("friction", "--engine", "drake"),
+     "Two-link leg: stick/slip at F* in two engines, MuJoCo and Drake"),
     ("standing-figures", ("figures", "standing"),
      "Beletsky & Golubitskaya — portraits and regions (Figs. 2–7)"),
     ("standing-claims", ("claims", "standing"), "Beletsky & Golubitskaya — claims ledger"),
@@ -55,12 +57,20 @@ SECTIONS: tuple[tuple[str, tuple[str, ...], str], ...] = (
 
 _DOCS = ("equations.md", "errata.md", "contact-model.md")
 
+#: sections that need an optional extra: id -> (install hint, whether it is installed). Without it the
+#: section is shown as "skipped" with the hint, not run (and not failed)
+NEEDS_EXTRA: dict[str, tuple[str, Any]] = {
+    "friction-engines": ("pip install 'legval[drake]'",
+                         lambda: importlib.import_module("legval.sim.drake").available()),
+}
+
 #: file name of the video a section's command is asked for (``--video``), when it takes one
 VIDEO = "video.mp4"
 
 #: expected wall time (s) of each section of the quick report, measured on 2 cores: the order in
 #: which the sections start (longest first) when no earlier run of this folder says better
 EXPECTED_S = {"standing": 70.0, "spatial": 60.0, "walking": 40.0, "friction": 25.0, "static-claims": 20.0,
+              "friction-engines": 30.0,
               "standing-claims": 12.0, "static-figures": 10.0, "standing-figures": 6.0}
 
 
@@ -228,6 +238,11 @@ def run_sections(sections: Sequence[tuple[str, tuple[str, ...], str]], out: Path
             continue
         if plan.module is None:
             yield SectionResult(sid, title, "legval " + " ".join(plan.argv), "not implemented"), ()
+            continue
+        if sid in NEEDS_EXTRA and not NEEDS_EXTRA[sid][1]():
+            hint = NEEDS_EXTRA[sid][0]
+            yield SectionResult(sid, title, "legval " + " ".join(plan.argv), "skipped",
+                                note=f"Needs an optional extra that is not installed: {hint}."), ()
             continue
         rec, why = cache.lookup(out, sid, plan.key) if use_cache else (None, "--no-cache")
         if rec is not None:

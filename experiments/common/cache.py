@@ -40,7 +40,7 @@ from legval.sim.provenance import to_jsonable, versions
 #: the cache folder, under the report's output folder
 CACHE_DIR = ".cache"
 #: distributions whose versions are part of the key (besides :func:`legval.sim.provenance.versions`)
-EXTRA_DISTS = ("matplotlib",)
+EXTRA_DISTS = ("matplotlib", "drake")
 #: options that do not change what a command writes
 NEUTRAL_OPTIONS = ("--quiet",)
 #: options whose value is a path under the section's folder: the key keeps only the file name

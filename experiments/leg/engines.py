@@ -233,14 +233,20 @@ _SUMMARY_FIELDS = ("engine", "settings", "cases", "held_at_optimum", "worst_F_he
                    "creep_0.9_max", "creep_0.99_max", "rel_tol", "runs", "wall_per_run_s")
 
 
+#: the quick table's stride over the cases (``--full``: 1, every case): 4 of the 28 for MuJoCo and
+#: Drake TAMSI, one for the slow settings
+QUICK_STRIDE = 7
+
+
 def run_cli(args: argparse.Namespace) -> int:
-    """``legval friction --engine drake``: the cross-engine table."""
+    """``legval friction --engine drake``: the cross-engine table (every case with ``--full``)."""
     from legval.sim import drake
 
-    result = run(threads=args.threads, quiet=args.quiet)
+    stride = 1 if args.full else QUICK_STRIDE
+    result = run(threads=args.threads, quiet=args.quiet, stride=stride)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    prov = provenance({"cases": [c.label for c in cases()], "settings": SETTINGS},
+    prov = provenance({"cases": [c.label for c in cases()], "settings": SETTINGS, "stride": stride},
                       drake=drake.drake_version(), contact_settings=result["settings"])
     write_json(out / "engines.json", {**result, "provenance": prov})
     write_csv(out / "engines.csv", result["summary"], _SUMMARY_FIELDS, prov, "engines.json")
@@ -260,5 +266,5 @@ def run_cli(args: argparse.Namespace) -> int:
     return 0
 
 
-__all__ = ["SETTINGS", "Case", "EngineSetting", "Runs", "case_row", "cases", "markdown", "run", "run_cli",
-           "summarize"]
+__all__ = ["QUICK_STRIDE", "SETTINGS", "Case", "EngineSetting", "Runs", "case_row", "cases", "markdown",
+           "run", "run_cli", "summarize"]

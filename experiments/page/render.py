@@ -26,8 +26,9 @@ DOCS = {"errata.md": ("errata", False), "equations.md": ("equations", False),
 
 @dataclass
 class SectionResult:
-    """What one section's command produced (``status``: "ok", "failed", "not implemented",
-    "running" while the report is still being written, "pending" before it starts)."""
+    """What one section's command produced (``status``: "ok", "failed", "not implemented", "skipped"
+    (an optional extra it needs is not installed), "running" while the report is still being written,
+    "pending" before it starts)."""
 
     id: str
     title: str
@@ -308,7 +309,8 @@ table.headline{width:100%;
  white-space:nowrap;font-weight:600}
 .mark{font-weight:600;
  white-space:nowrap} .pass{color:#176b17} .fail,.failed{color:#b00} .base{color:#666}
-.ok{color:#176b17} .running{color:#8a6400;font-style:italic} p.note{color:#444;font-style:italic}
+.ok{color:#176b17} .skipped{color:#666} .running{color:#8a6400;font-style:italic}
+p.note{color:#444;font-style:italic}
 tr.fail td{background:#fbe3e3} tr.baseline td{background:#f1f1f1;color:#555} td.tag{font-size:11px;
  color:#777}
 tr.confirmed td.verdict{background:#e6f6e6} tr.contradicted td.verdict{background:#fbe3e3}

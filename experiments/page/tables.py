@@ -153,6 +153,19 @@ SPECS: dict[str, TableSpec] = {
         else ("" if r["undetermined"] == "0" and _f(r["lam_stick"]) >= 0.998 and _f(r["lam_slip"]) <= 1.002
               else "fail"),
         lambda rows: _group(rows, ("curve", "settings"), _threshold_group)),
+    "friction-engines/engines.csv": TableSpec(
+        "The same friction-edge cases in two engines by the same rules: held at the optimum as the MuJoCo "
+        "checks run it (λ = 1 − 1e-10), held at λ = 1 exactly (a limiting equilibrium, unstable against "
+        "slip: reported, not judged), the stick/slip threshold λ and the creep at λ = 0.99 (the verdict "
+        "holds a foot at ≤ 1e-6 m/s); a regularized friction (Drake's) needs a sliding speed for any "
+        "friction force, so it cannot hold at F = μN",
+        (text("engine", "engine"), text("settings", "settings"), col("cases", "cases"),
+         col("held at the optimum", "held_at_optimum"),
+         col("worst |F/F*−1| there", "worst_F_held_err", digits=3), col("held at λ = 1", "held_at_1"),
+         col("min λ_stick", "lam_stick_min", digits=7), col("max λ_slip", "lam_slip_max", digits=7),
+         col("max creep at λ = 0.99 (m/s)", "creep_0.99_max", digits=3),
+         col("time per run (s)", "wall_per_run_s", digits=3)),
+        lambda r: "baseline" if r["settings"] in BASELINES else ""),
     "standing/oscillation.csv": TableSpec(
         "Oscillations about the lower equilibrium: θ against the ODE (1.2), the period against the "
         "quadrature of (1.4), R_z against the corrected (1.8)",

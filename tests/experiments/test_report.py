@@ -426,9 +426,33 @@ def test_results_json_lists_every_section_run(quick_report):
     res = json.loads((quick_report / "results.json").read_text())
     assert [s["id"] for s in res["sections"]] == [sid for sid, _, _ in SECTIONS]
     status = [(s["id"], s["status"]) for s in res["sections"]]
-    assert all(st == "ok" for _, st in status), status
+    # a section needing an optional extra that is not installed is skipped (and only such a one)
+    from legval.experiments.report import NEEDS_EXTRA
+
+    expected = {sid: "skipped" if sid in NEEDS_EXTRA and not NEEDS_EXTRA[sid][1]() else "ok"
+                for sid, _ in status}
+    assert dict(status) == expected, status
     prov = res["provenance"]
     assert prov["versions"]["mujoco"] and prov.get("wall_time_s", 0) > 0 and prov.get("date"), prov
+
+
+def test_section_without_its_extra_is_skipped_with_the_hint(tmp_path, monkeypatch):
+    """The cross-engine section without Drake: shown as skipped with pip install 'legval[drake]', never run,
+    and the report still succeeds (an optional extra is not a failure)."""
+    from legval.experiments import report
+
+    ran = []
+    monkeypatch.setitem(report.NEEDS_EXTRA, "friction-engines",
+                        ("pip install 'legval[drake]'", lambda: False))
+    monkeypatch.setattr(report, "execute", lambda plan: ran.append(plan.sid))
+    code = cli.main(["report", "--only", "friction-engines", "--out", str(tmp_path), "--quiet",
+                     "--jobs", "1"])
+    assert code == 0 and ran == []
+    res = json.loads((tmp_path / "results.json").read_text())
+    assert [(s["id"], s["status"]) for s in res["sections"]] == [("friction-engines", "skipped")]
+    html = (tmp_path / "index.html").read_text()
+    i = html.index("id='friction-engines'")
+    assert "skipped" in html[i:i + 2000] and "legval[drake]" in html[i:i + 2000]
 
 
 def test_page_is_rewritten_after_each_section(tmp_path, monkeypatch):
