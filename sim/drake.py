@@ -87,8 +87,10 @@ def available() -> bool:
 
 
 def drake_version() -> str:
-    """The installed Drake version (raises :class:`DrakeNotInstalledError` without it)."""
-    _pydrake()
+    """The installed Drake version (raises :class:`DrakeNotInstalledError` without it). Imports nothing
+    of pydrake, so that a process pool forked after it starts clean."""
+    if not available():
+        raise DrakeNotInstalledError(f"the Drake engine needs pydrake: {INSTALL_HINT} (pydrake not found)")
     from importlib import metadata
 
     try:

@@ -147,6 +147,11 @@ def case_row(setting: EngineSetting, case: Case) -> dict[str, Any]:
             "wall_per_run_s": statistics.median(runs.walls), "wall_s": sum(runs.walls)}
 
 
+def _case_job(job: tuple[EngineSetting, Case]) -> dict[str, Any]:
+    """:func:`case_row` of one (setting, case) pair (a module-level function: picklable)."""
+    return case_row(*job)
+
+
 def _finite(values: Any) -> list[float]:
     return [v for v in map(float, values) if math.isfinite(v)]
 
@@ -217,7 +222,10 @@ def run(threads: int = 2, quiet: bool = True, settings: tuple[EngineSetting, ...
     t0 = time.perf_counter()
     cs = cases()
     jobs = [(s, c) for s in settings for c in cs[::s.every * stride]]
-    rows = parallel_map(lambda sc: case_row(*sc), jobs, "friction engines", quiet, threads, kind="thread")
+    # processes, not threads: two threads running Drake deadlocked once in a full table (every thread
+    # waiting on a lock, no CPU used for 20 min; pydrake's bridge of Drake's C++ log messages into
+    # Python's logging is the likely lock); processes share nothing of pydrake
+    rows = parallel_map(_case_job, jobs, "friction engines", quiet, threads, kind="process")
     return {"summary": summarize(rows), "rows": rows, "settings": {
         "drake": {k: v for k, v in drake.CONTACTS.items()},
         "mujoco": {n: static.resolve_settings(n) for n in ("chosen", "default")}},
