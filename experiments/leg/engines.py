@@ -47,11 +47,13 @@ class EngineSetting:
     rel_tol: float
 
 
-#: the engine × settings rows. Drake's defaults (~1.4 s per run on the shared 2-core machine) run 7 of
-#: the 28 cases, SAP (~2 s) and hydroelastic (~7 s) 4
+#: the engine × settings rows. The slower Drake settings run every 4th (defaults: 7 cases) or 5th case
+#: (SAP, hydroelastic: 6 cases, both legs, both γ, x from −0.15 to 0.1 m; every 7th would be x = −0.15
+#: alone); measured per run on the shared 2-core machine: defaults 0.3 s, SAP 0.4 s, hydroelastic 1.7 s,
+#: TAMSI 0.15 s, MuJoCo 0.07 s
 SETTINGS = (EngineSetting("mujoco", "chosen", 1, 1e-7), EngineSetting("mujoco", "default", 1, 1e-4),
             EngineSetting("drake", "default", 4, 1e-4), EngineSetting("drake", "tamsi", 1, 1e-7),
-            EngineSetting("drake", "sap", 7, 1e-6), EngineSetting("drake", "hydroelastic", 7, 1e-4))
+            EngineSetting("drake", "sap", 5, 1e-6), EngineSetting("drake", "hydroelastic", 5, 1e-6))
 
 
 @dataclass(frozen=True)
@@ -242,8 +244,8 @@ _SUMMARY_FIELDS = ("engine", "settings", "cases", "held_at_optimum", "worst_F_he
 
 
 #: the quick table's stride over the cases (``--full``: 1, every case): 4 of the 28 for MuJoCo and
-#: Drake TAMSI, one for the slow settings
-QUICK_STRIDE = 7
+#: Drake TAMSI (both legs, both γ, x = −0.15, −0.05, 0.05, 0.15 m), one for the slower settings
+QUICK_STRIDE = 9
 
 
 def run_cli(args: argparse.Namespace) -> int:
