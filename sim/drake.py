@@ -580,8 +580,9 @@ def find_threshold(params: LegParams, x: float, gamma: int, contact: DrakeSettin
     Returns the same :class:`~legval.sim.static.Threshold` (``lam_stick``, ``lam_slip``,
     ``F_sustained``, ``ratio`` = F_sustained / F at λ = 1, ``held_sticks``: the verdict at the optimum
     as the MuJoCo checks run it, :func:`legval.sim.static.held_optimum`; ``optimum_sticks``: at M1*, M2*
-    exactly, the limiting case, reported). Drake's friction is regularized: on a friction edge its
-    threshold lies below λ = 1 − EDGE_MARGIN (TAMSI), so ``held_sticks`` is False there.
+    exactly, the limiting case, reported). Drake's friction is regularized: with the ``"tamsi"`` preset
+    the threshold on a friction edge lies below λ = 1 − EDGE_MARGIN, so ``held_sticks`` is False there
+    (the other presets: docs/contact-model.md).
     """
     s = resolve_contact(contact)
 
