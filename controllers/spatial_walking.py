@@ -49,10 +49,11 @@ import math
 import mujoco
 import numpy as np
 
-from legval.controllers.servo import ServoGains, solve_3x3
+from legval.controllers.servo import ServoGains, mirror_sign, solve_3x3
+from legval.controllers.walking import regulate_switch
 from legval.models.biped_3d import dof_index
 from legval.theory import spatial_walking, standing, walking
-from legval.theory.errors import InvalidParameterError, SimulationDivergedError
+from legval.theory.errors import SimulationDivergedError
 
 #: length (s) of the swing foot's speed-up and slow-down at the ends of its path (:func:`_ramped`).
 #: The foot lifts and lands at rest while the hip moves at v; over a ramp the hip gains on it by
@@ -60,13 +61,6 @@ from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 #: minimum-jerk path over the whole swing, slow at both ends, pulled the leg 51 mm (2.5 m/s) and
 #: 29 mm (2 m/s) past its slide limit (docs/contact-model.md, "Spatial biped")
 SWING_RAMP = 0.01
-
-
-def mirror_sign(support: int) -> float:
-    """+1 for leg 1 (foot at +d), −1 for leg 2 (foot at −d)."""
-    if support not in (1, 2):
-        raise InvalidParameterError(f"support leg must be 1 or 2; got {support!r}")
-    return 1.0 if support == 1 else -1.0
 
 
 def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -288,12 +282,9 @@ class SpatialWalkingController:
     def _regulate(self, theta_f: float, omega_f: float) -> float:
         """The first integral (1.4) of the old support's orbit at the switch; sets the next offset
         (deadbeat on c, as controllers.walking)."""
-        w = omega_f * self.T
-        c = float(standing.first_integral(theta_f, w, 1.0, self.delta, self.h))
-        if self.c_target is not None and w != 0:
-            sens = 4 * self.delta * (1.0 - w * w) / ((1.0 + self.h) * w * w)
-            eps = -(c / self.c_target - 1.0) / sens if sens > 0 else 0.0
-            self.offset = max(-self.max_offset, min(self.max_offset, eps))
+        c, self.offset = regulate_switch(theta_f, omega_f * self.T, 1.0, self.delta, self.h,
+                                         c_target=self.c_target, max_offset=self.max_offset,
+                                         offset=self.offset)
         return c
 
     # ------------------------------------------------------------------ the legs
