@@ -33,9 +33,12 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
-from legval.experiments.common.equations import equation_counts
+from legval.experiments.common.equations import doc_text, equation_counts
+from legval.experiments.common.options import EXPECTED_FULL_S, EXPECTED_S, about, count
 from legval.experiments.common.provenance import provenance, write_json
+from legval.experiments.common.stopping import stop_workers, worker_signals
 from legval.experiments.page.render import SectionResult, csv_rows, render_html
+from legval.sim import atomic
 
 __all__ = ["SECTIONS", "SectionResult", "configure", "equation_ledger_counts", "render_html", "run_cli"]
 
@@ -68,23 +71,24 @@ NEEDS_EXTRA: dict[str, tuple[str, Any]] = {
 #: file name of the video a section's command is asked for (``--video``), when it takes one
 VIDEO = "video.mp4"
 
-#: expected wall time (s) of each section of the quick report, measured on 2 cores: the order in
-#: which the sections start (longest first) when no earlier run of this folder says better
-EXPECTED_S = {"standing": 70.0, "spatial": 60.0, "walking": 40.0, "friction": 25.0, "static-claims": 20.0,
-              "friction-engines": 30.0,
-              "standing-claims": 12.0, "static-figures": 10.0, "standing-figures": 6.0, "robot-leg": 15.0}
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval report``."""
     parser.set_defaults(out="report")
+    quick, full = sum(EXPECTED_S.values()), sum(EXPECTED_FULL_S.values())
     parser.add_argument("--full", action="store_true",
-                        help="run every experiment at full size (the complete atlas; slow)")
-    parser.add_argument("--only", nargs="+", metavar="SECTION", choices=[s[0] for s in SECTIONS],
-                        help="run only these sections")
-    parser.add_argument("--jobs", type=int, default=None, metavar="N",
-                        help="sections run at once, each in its own process (default: the cores this "
-                             "process may use); 1 runs them one after another in this process")
+                        help="run every experiment at full size (every section's --full; the sections' "
+                             f"times add up to {about(full)} on 2 cores, against {about(quick)} quick)")
+    names = [s[0] for s in SECTIONS]
+    parser.add_argument("--only", nargs="+", metavar="SECTION", choices=names,
+                        help=f"run only these sections, of: {', '.join(names)} (default: all)")
+    parser.add_argument("--jobs", type=count(1, 256), default=default_jobs(), metavar="N",
+                        help="sections run at once, each in its own process; 1 runs them one after another "
+                             "in this process (default: %(default)s, from the cores this process may use)")
+    parser.add_argument("--wait", action="store_true",
+                        help="when another run holds --out, wait for it to end (default: stop with an error "
+                             "naming it)")
     parser.add_argument("--no-cache", action="store_true",
                         help="recompute every section (default: reuse a section whose inputs are unchanged "
                              "since it last succeeded in this folder)")
@@ -95,10 +99,17 @@ def run_cli(args: argparse.Namespace) -> int:
     from legval.theory.errors import InvalidParameterError
 
     out = Path(args.out)
-    jobs = default_jobs() if args.jobs is None else args.jobs
-    if jobs < 1:
+    jobs = args.jobs
+    if not (isinstance(jobs, int) and jobs >= 1):
         raise InvalidParameterError(f"--jobs must be >= 1; got {jobs}")
-    out.mkdir(parents=True, exist_ok=True)
+    with atomic.hold(out, wait=getattr(args, "wait", False)):
+        try:
+            return _run_locked(args, out, jobs)
+        finally:  # stopped or failed: the temporaries of stopped workers go (each write is atomic)
+            atomic.remove_temporaries(out)
+
+
+def _run_locked(args: argparse.Namespace, out: Path, jobs: int) -> int:
     t0 = time.perf_counter()
     started = datetime.now(UTC).strftime("%Y-%m-%d %H:%M:%S UTC")
     selected = [s for s in SECTIONS if not args.only or s[0] in args.only]
@@ -143,9 +154,7 @@ def write_page(out: Path, results: list[SectionResult], selected: Sequence[tuple
                       reused=[r.id for r in results if r.reused])
     write_json(out / "results.json", {"provenance": prov, "sections": [_slim(r) for r in shown],
                                       "docs": docs, "equations": equations})
-    tmp = out / "index.html.tmp"
-    tmp.write_text(render_html(shown, docs, prov, out, equations))
-    tmp.replace(out / "index.html")  # a reader never sees a half-written page
+    atomic.write_text(out / "index.html", render_html(shown, docs, prov, out, equations))  # never half a page
 
 
 #: a list longer than this in a section's JSON (its per-run rows) is named, not copied, in results.json
@@ -292,15 +301,21 @@ def execute_all(plans: list[SectionPlan], jobs: int) -> Iterator[tuple[SectionPl
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
-    with ProcessPoolExecutor(max_workers=min(jobs, len(plans)),
-                             mp_context=multiprocessing.get_context("fork")) as pool:
+    fork = multiprocessing.get_context("fork")
+    workers = min(jobs, len(plans))
+    with ProcessPoolExecutor(max_workers=workers, mp_context=fork, initializer=worker_signals) as pool:
         futures = {pool.submit(execute, plan): plan for plan in plans}
         ended: set[str] = set()
-        for fut in as_completed(futures):
-            plan = futures[fut]
-            ended.add(plan.sid)
-            waiting = [p.sid for p in plans if p.sid not in ended]
-            yield (plan, *fut.result(), tuple(waiting[:jobs]))
+        try:
+            for fut in as_completed(futures):
+                plan = futures[fut]
+                ended.add(plan.sid)
+                waiting = [p.sid for p in plans if p.sid not in ended]
+                yield (plan, *fut.result(), tuple(waiting[:jobs]))
+        except BaseException:  # SIGINT/SIGTERM, or the caller stopped: no worker runs on
+            pool.shutdown(wait=False, cancel_futures=True)
+            stop_workers()
+            raise
 
 
 def execute(plan: SectionPlan) -> tuple[SectionResult, str]:
@@ -351,21 +366,19 @@ def _csv_excerpt(path: Path) -> list[list[str]]:
     return csv_rows(path)[:TABLE_ROWS + 1]
 
 
-def _doc_path(name: str) -> Path | None:
-    for root in (Path.cwd(), Path(__file__).resolve().parent.parent):
-        path = root / "docs" / name
-        if path.exists():
-            return path
-    return None
-
-
 def _read_doc(name: str) -> str:
-    path = _doc_path(name)
-    return path.read_text() if path is not None else f"(docs/{name} not found)"
+    """The packaged doc ``name`` (:func:`~legval.experiments.common.equations.doc_text`); a broken
+    install that lacks it is said on the page, not hidden."""
+    try:
+        return doc_text(name)
+    except FileNotFoundError:
+        return f"(docs/{name} not found)"
 
 
 def equation_ledger_counts() -> dict[str, dict[str, int]]:
-    """Per paper, how many equations of ``docs/equations.md`` are confirmed, corrected, definitions
-    or not checked ({} when the ledger is not found)."""
-    path = _doc_path("equations.md")
-    return equation_counts(path) if path is not None else {}
+    """Per paper, how many equations of the packaged ``docs/equations.md`` are confirmed, corrected,
+    definitions or not checked ({} when the install lacks the ledger)."""
+    try:
+        return equation_counts()
+    except FileNotFoundError:
+        return {}

@@ -36,10 +36,13 @@ from legval.models.contact import ContactSettings
 from legval.models.leg import StaticPose, build, resolve_settings, set_penetration, static_pose
 from legval.sim.static import (
     HOLD_TIME,
+    MAX_STATIC_STEPS,
     SETTLE_TIME,
     STICK_DISPLACEMENT,
     STICK_SPEED,
+    RigidComparison,
     StaticRun,
+    check_durations,
     contact_force_paper,
     foot_contact,
     foot_x,
@@ -47,12 +50,16 @@ from legval.sim.static import (
     preload,
     require_pressing,
 )
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, LegvalError, SimulationDivergedError
-from legval.theory.static_force import LegParams, contact_force
+from legval.theory.static_force import LegParams, check_gamma, contact_force
 
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+#: the most rollout threads (the machine's cores are far fewer; more only cost memory)
+MAX_THREADS = 256
 
 
+@validate.self_checked
 @dataclass(frozen=True)
 class StaticCase:
     """One static run: the leg, foot position x (m), knee bend γ, constant torques M1, M2 (N·m)."""
@@ -62,6 +69,31 @@ class StaticCase:
     gamma: int
     M1: float
     M2: float
+
+    def __post_init__(self) -> None:
+        """The checks of :func:`legval.sim.static.simulate_static` on its case arguments; the numbers
+        are kept as Python floats (float64) and γ as an int."""
+        if not isinstance(self.params, LegParams):
+            raise InvalidParameterError(f"StaticCase.params must be a LegParams; got "
+                                        f"{validate.typed(self.params)}")
+        validate.store(self, "x", validate.real("StaticCase.x", self.x, unit="m"))
+        validate.store(self, "gamma", check_gamma(self.gamma))
+        validate.store(self, "M1", validate.real("StaticCase.M1", self.M1, unit="N·m"))
+        validate.store(self, "M2", validate.real("StaticCase.M2", self.M2, unit="N·m"))
+
+
+@dataclass(frozen=True)
+class StaticBatchRun(StaticRun, RigidComparison):
+    """One run of :func:`simulate_static_batch`: the measurement of :class:`~legval.sim.static.StaticRun`
+    and, as :class:`~legval.sim.static.StaticResult` has them, the rigid prediction (1.20) for the
+    case's torques.
+
+    Attributes:
+        F_rigid, N_rigid: the rigid friction and normal force for the same torques (N).
+    """
+
+    F_rigid: float
+    N_rigid: float
 
 
 @dataclass
@@ -73,6 +105,8 @@ class _Prepared:
     ctrl: np.ndarray
     F0: float
     N0: float
+    F_rigid: float
+    N_rigid: float
     offset: float
     eps: float
     x_start: float
@@ -93,12 +127,14 @@ def _model_for(cache: dict, case: StaticCase, s: ContactSettings,
     return model, scratch
 
 
+@validate.declare(case=validate.Instance(StaticCase), settings=validate.Instance(ContactSettings),
+                  cache=validate.Instance(dict))
 def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepared:
     """Validate a case, build (or copy) its model and pre-load its contact
     (:func:`legval.sim.static.preload`)."""
     torques = ConstantTorques(case.M1, case.M2)
     pose = static_pose(case.params, case.x, case.gamma)
-    _, N_rig = (float(v) for v in contact_force(case.params, case.x, case.gamma, torques.M1, torques.M2))
+    F_rig, N_rig = (float(v) for v in contact_force(case.params, case.x, case.gamma, torques.M1, torques.M2))
     require_pressing(N_rig)
     model, data = _model_for(cache, case, settings, pose)
     set_penetration(model, case.params, pose, 0.0)
@@ -107,13 +143,13 @@ def prepare(case: StaticCase, settings: ContactSettings, cache: dict) -> _Prepar
     state0 = np.empty(mujoco.mj_stateSize(model, _STATE))
     mujoco.mj_getState(model, data, state0, _STATE)
     return _Prepared(model=model, pose=pose, state0=state0, warmstart=data.qacc_warmstart.copy(),
-                     ctrl=data.ctrl.copy(), F0=F0, N0=N0,
+                     ctrl=data.ctrl.copy(), F0=F0, N0=N0, F_rigid=F_rig, N_rigid=N_rig,
                      offset=float(math.hypot(p0[0] - pose.x, p0[1] + case.params.h)), eps=eps,
                      x_start=foot_x(model, data))
 
 
 def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, n_hold: int,
-             data: mujoco.MjData) -> StaticRun:
+             data: mujoco.MjData) -> StaticBatchRun:
     """Read a case's rollout states (``data``: scratch MjData of a model of the same sizes; every
     field read here is set from the state first).
 
@@ -145,12 +181,16 @@ def _verdict(case: StaticCase, p: _Prepared, states: np.ndarray, n_settle: int, 
     displacement = x_end - p.x_start
     in_contact = foot_contact(model, data) is not None
     sticks = in_contact and slip_speed <= STICK_SPEED and abs(displacement) <= STICK_DISPLACEMENT
-    return StaticRun(F=F, N=N, F_start=p.F0, N_start=p.N0, sticks=bool(sticks), slip_speed=slip_speed,
-                     displacement=displacement, penetration=p.eps, depth_end=penetration_depth(model, data),
-                     contact_offset=p.offset, in_contact=in_contact, settle_time=n_settle * dt,
-                     hold_time=n_hold * dt)
+    return StaticBatchRun(F=F, N=N, F_start=p.F0, N_start=p.N0, sticks=bool(sticks), slip_speed=slip_speed,
+                          displacement=displacement, penetration=p.eps,
+                          depth_end=penetration_depth(model, data), contact_offset=p.offset,
+                          in_contact=in_contact, settle_time=n_settle * dt, hold_time=n_hold * dt,
+                          F_rigid=p.F_rigid, N_rigid=p.N_rigid)
 
 
+@validate.declare(prepared=validate.Unchecked("the cases of prepare()"),
+                  nstep=validate.Count(10, hi=MAX_STATIC_STEPS, what="steps"),
+                  nthread=validate.Count(2, hi=1024, what="threads"))
 def rollout_cases(prepared: Sequence[_Prepared], nstep: int, nthread: int = 2) -> np.ndarray:
     """One ``Rollout.rollout`` over the prepared cases: states (ncase, nstep, nstate)."""
     models = [p.model for p in prepared]
@@ -163,10 +203,28 @@ def rollout_cases(prepared: Sequence[_Prepared], nstep: int, nthread: int = 2) -
     return states
 
 
+def _check_rollout_memory(n_cases: int, duration: float, s: ContactSettings) -> None:
+    """The rollout returns every case's full state at every step: all of it must fit in the record
+    budget (one leg model's state size, the same for every leg; checked before any case is built)."""
+    from legval.models import load_spec
+
+    model = load_spec("two_link_leg.xml").compile()
+    per_step = n_cases * 8 * mujoco.mj_stateSize(model, _STATE)
+    steps = round(duration / s.timestep)
+    cap = validate.max_steps(per_step)
+    if steps > cap:
+        raise InvalidParameterError(
+            f"settle_time + hold_time = {duration!r} s is {steps} steps of {n_cases} cases' states "
+            f"({per_step} B per step); they must fit in {validate.record_budget() / 2**30:.3g} GiB, "
+            f"i.e. <= {cap * s.timestep:.6g} s")
+
+
+@validate.self_checked(settle_time=validate.Real(unit="s"), hold_time=validate.Real(unit="s"))
 def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSettings | str = "chosen",
                           settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME, nthread: int = 2,
-                          errors: str = "raise") -> list[StaticRun | LegvalError]:
-    """Static runs of many cases in one threaded rollout; one :class:`~legval.sim.static.StaticRun` per case.
+                          errors: str = "raise") -> list[StaticBatchRun | LegvalError]:
+    """Static runs of many cases in one threaded rollout; one :class:`StaticBatchRun` per case
+    (the measurement, with the rigid F, N of (1.20) and ``rel_error_F``/``rel_error_N``).
 
     Args:
         cases: the runs (each validated as by ``simulate_static``; all with the same settings).
@@ -179,15 +237,22 @@ def simulate_static_batch(cases: Sequence[StaticCase], *, settings: ContactSetti
         UnreachableFootError, SingularConfigurationError, ModelError (pose, N ≤ 0 (1.18)) for the
         first bad case, before any stepping; SimulationDivergedError: a case's state became non-finite.
     """
-    if not cases:
-        raise InvalidParameterError("simulate_static_batch needs at least one case")
-    if not (isinstance(nthread, int) and nthread >= 1):
-        raise InvalidParameterError(f"nthread must be an integer >= 1; got {nthread!r}")
-    if errors not in ("raise", "report"):
-        raise InvalidParameterError(f"errors must be 'raise' or 'report'; got {errors!r}")
+    if not isinstance(cases, Sequence) or isinstance(cases, str) or not cases:
+        raise InvalidParameterError(f"simulate_static_batch needs at least one case (a sequence of "
+                                    f"StaticCase); got {validate.typed(cases)}")
+    for i, c in enumerate(cases):
+        if not isinstance(c, StaticCase):
+            raise InvalidParameterError(f"cases[{i}] must be a StaticCase; got {validate.typed(c)}")
+    nthread = validate.count("nthread", nthread, lo=1, hi=MAX_THREADS)
+    errors = validate.choice("errors", errors, ("raise", "report"))
+    # the same checks as simulate_static: settle >= 0, hold >= one step, at most MAX_STATIC_STEPS
+    settle_time = validate.real("settle_time", settle_time, lo=0.0, unit="s")
+    hold_time = validate.positive("hold_time", hold_time, "s")
     s = resolve_settings(settings)
+    check_durations(settle_time, hold_time, s.timestep)
+    _check_rollout_memory(len(cases), settle_time + hold_time, s)
     cache: dict = {}
-    out: list[StaticRun | LegvalError | None] = [None] * len(cases)
+    out: list[StaticBatchRun | LegvalError | None] = [None] * len(cases)
     prepared: dict[int, _Prepared] = {}
     for i, c in enumerate(cases):
         try:

@@ -26,6 +26,7 @@ from scipy.optimize import brentq
 
 from legval.controllers.servo import ServoGains, mirror_sign
 from legval.controllers.spatial_walking import SpatialWalkingController
+from legval.controllers.walking import check_swing
 from legval.models.biped_3d import (
     SPATIAL_CONTACT,
     build,
@@ -36,10 +37,11 @@ from legval.models.biped_3d import (
     qpos_index,
 )
 from legval.models.contact import ContactSettings
+from legval.sim import MUJOCO_STATE
 from legval.sim.biped import DivergenceCheck, foot_force_lists
 from legval.sim.provenance import provenance
 from legval.sim.walking import HIP_DRIFT_FALL, lifted_off
-from legval.theory import spatial_walking, standing, walking
+from legval.theory import spatial_walking, standing, validate, walking
 from legval.theory.errors import (
     InvalidParameterError,
     ModelError,
@@ -56,6 +58,7 @@ REACH_MARGIN = 0.01
 MAX_STEPS = 1000
 
 
+@validate.record
 @dataclasses.dataclass(frozen=True)
 class SpatialWalkResult:
     """One simulated spatial walk (SI).
@@ -124,6 +127,8 @@ class SpatialWalkResult:
         return int(self.switch_times.size)
 
 
+@validate.self_checked(omega0=validate.Real(unit="rad/s"), speed=validate.Real(unit="m/s"),
+                       n_steps=validate.Count(1))
 def check_inputs(params: Any, omega0: Any, speed: Any, n_steps: Any) -> None:
     """Typed errors before any MuJoCo call.
 
@@ -137,16 +142,9 @@ def check_inputs(params: Any, omega0: Any, speed: Any, n_steps: Any) -> None:
         raise InvalidParameterError(
             f"params must be a theory.standing.BipedParams; got {type(params).__name__}")
     spatial_walking.check_point_mass(params.nondimensional()[0])
-    for name, value in (("omega0", omega0), ("speed", speed)):
-        if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer) \
-                or not math.isfinite(value):
-            raise InvalidParameterError(f"{name} must be a finite real number; got {name}={value!r}")
-    if speed < 0:
-        raise InvalidParameterError(f"speed (m/s along +NX) must be >= 0; got speed={speed!r}")
-    if isinstance(n_steps, bool) or not isinstance(n_steps, int | np.integer) \
-            or not 1 <= n_steps <= MAX_STEPS:
-        raise InvalidParameterError(
-            f"n_steps (support switches) must be an integer in [1, {MAX_STEPS}]; got n_steps={n_steps!r}")
+    validate.real("omega0", omega0, unit="rad/s")
+    validate.real("speed (m/s along +NX)", speed, lo=0.0)
+    validate.count("n_steps (support switches)", n_steps, lo=1, hi=MAX_STEPS)
 
 
 def _set_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, omega0: float,
@@ -182,6 +180,7 @@ def _set_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.Bipe
     mujoco.mj_forward(model, data)
 
 
+@validate.internal(MUJOCO_STATE)
 def foot_normal_acceleration(model: mujoco.MjModel, data: mujoco.MjData, ctrl: SpatialWalkingController
                              ) -> tuple[float, float]:
     """(a_n, a_Jdot) of the support foot's contact point under the controller's first control (m/s²).
@@ -209,6 +208,7 @@ def foot_normal_acceleration(model: mujoco.MjModel, data: mujoco.MjData, ctrl: S
     return float("nan"), float("nan")
 
 
+@validate.internal(MUJOCO_STATE)
 def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedParams, omega0: float,
                   g: spatial_walking.Gait, ctrl: SpatialWalkingController, lift: float = 2e-3) -> float:
     """Pre-load the support foot (Brent on the penetration) so that its contact point's true normal
@@ -239,6 +239,9 @@ def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.B
     return float(pen)
 
 
+@validate.self_checked(omega0=validate.Real(unit="rad/s"), speed=validate.Real(unit="m/s"),
+                       n_steps=validate.Count(1), lead=validate.Real(unit="s"),
+                       clearance=validate.Real(unit="m"))
 def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed: float, n_steps: int, *,
                              contact: ContactSettings | None = None, gains: ServoGains | None = None,
                              lead: float = 0.1, clearance: float = 0.03, regulate: bool = True,
@@ -279,6 +282,7 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     else:
         law_params = params
     check_inputs(law_params, omega0, speed, n_steps)
+    lead, clearance = check_swing(lead, clearance, "clearance")  # nan would run on and report a fall
     if omega0 == 0:
         raise InvalidParameterError("omega0 = dtheta/dt at the switch must be nonzero (§5); got omega0=0")
     contact = SPATIAL_CONTACT if contact is None else contact

@@ -24,6 +24,7 @@ from numpy.typing import ArrayLike
 from legval.controllers.constant import ConstantTorques
 from legval.models.contact import ContactSettings
 from legval.models.leg import StaticPose, build, leg_inertia, resolve_settings, set_penetration, static_pose
+from legval.sim import MUJOCO_STATE
 from legval.sim.provenance import provenance
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, ModelError, SimulationDivergedError
@@ -65,6 +66,7 @@ HOLD_TIME = 1.0
 EDGE_MARGIN = 1e-10
 
 
+@validate.record
 @dataclass(frozen=True)
 class StaticRun:
     """Result of one static run (SI units; forces of the plane on the foot in O1xy).
@@ -113,6 +115,7 @@ def quiet_mujoco_warnings() -> Iterator[list[str]]:
         mujoco.set_mju_user_warning(previous)
 
 
+@validate.internal(MUJOCO_STATE)
 def foot_contact(model: mujoco.MjModel, data: mujoco.MjData) -> int | None:
     foot, plane = model.geom("foot").id, model.geom("plane").id
     for i in range(data.ncon):
@@ -122,6 +125,7 @@ def foot_contact(model: mujoco.MjModel, data: mujoco.MjData) -> int | None:
     return None
 
 
+@validate.internal(MUJOCO_STATE)
 def contact_force_paper(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float, np.ndarray]:
     """(F, N, contact point) of the plane on the foot in the paper's frame O1xy.
 
@@ -150,6 +154,7 @@ def contact_force_paper(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[flo
     return float(f_paper[1]), float(f_paper[2]), p_paper[1:3].copy()
 
 
+@validate.internal(MUJOCO_STATE)
 def penetration_depth(model: mujoco.MjModel, data: mujoco.MjData) -> float:
     i = foot_contact(model, data)
     return 0.0 if i is None else float(-data.contact[i].dist)
@@ -161,6 +166,7 @@ def _reset(model: mujoco.MjModel, data: mujoco.MjData, controller: ConstantTorqu
     mujoco.mj_forward(model, data)
 
 
+@validate.declare(N=validate.Real(10.0, unit="N"))
 def require_pressing(N: float) -> None:
     """Raise :class:`ModelError` unless the rigid normal force N (N) is positive, (1.18)."""
     if not N > 0:
@@ -168,6 +174,7 @@ def require_pressing(N: float) -> None:
                          f"violates (1.18) N > 0 (the torques would lift the foot off)")
 
 
+@validate.internal(MUJOCO_STATE)
 def preload(model: mujoco.MjModel, data: mujoco.MjData, params: LegParams, pose: StaticPose,
             controller: ConstantTorques, N_target: float) -> float:
     """Solve the penetration ε so that the first contact normal force equals ``N_target``.
@@ -209,6 +216,7 @@ def _check(model: mujoco.MjModel, data: mujoco.MjData, what: str) -> None:
             f"{bool(np.all(np.isfinite(data.qpos)))}/{bool(np.all(np.isfinite(data.qacc)))}")
 
 
+@validate.internal(MUJOCO_STATE)
 def foot_x(model: mujoco.MjModel, data: mujoco.MjData) -> float:
     """Paper x of the foot sphere's centre (m): it moves with the contact point when the foot slides
     (a rotation of link 2 by Δq at a 3 mm radius adds at most 3e-3·Δq m)."""
@@ -218,6 +226,7 @@ def foot_x(model: mujoco.MjModel, data: mujoco.MjData) -> float:
     return float(centre[1])
 
 
+@validate.internal(MUJOCO_STATE)
 def run_static(model: mujoco.MjModel, params: LegParams, pose: StaticPose, controller: ConstantTorques,
                N_target: float, *, settle_time: float = SETTLE_TIME,
                hold_time: float = HOLD_TIME) -> StaticRun:
@@ -270,8 +279,29 @@ def _step(model: mujoco.MjModel, data: mujoco.MjData, controller: ConstantTorque
 # --------------------------------------------------------------------------------------------
 
 
+@validate.record
+class RigidComparison:
+    """``rel_error_F``, ``rel_error_N`` of a run that holds F, N and the rigid F_rigid, N_rigid (N)."""
+
+    F: float
+    N: float
+    F_rigid: float
+    N_rigid: float
+
+    @property
+    def rel_error_F(self) -> float:
+        """F/F_rigid − 1 (NaN where the rigid F is 0)."""
+        return self.F / self.F_rigid - 1 if self.F_rigid != 0 else math.nan
+
+    @property
+    def rel_error_N(self) -> float:
+        """N/N_rigid − 1."""
+        return self.N / self.N_rigid - 1
+
+
+@validate.record
 @dataclass(frozen=True)
-class StaticResult:
+class StaticResult(RigidComparison):
     """One static run of the leg under constant torques (SI units).
 
     Attributes:
@@ -297,17 +327,11 @@ class StaticResult:
     settings: ContactSettings
     provenance: dict[str, Any]
 
-    @property
-    def rel_error_F(self) -> float:
-        """F/F_rigid − 1."""
-        return self.F / self.F_rigid - 1 if self.F_rigid != 0 else math.nan
-
-    @property
-    def rel_error_N(self) -> float:
-        """N/N_rigid − 1."""
-        return self.N / self.N_rigid - 1
 
 
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"),
+                       M1=validate.Real(unit="N·m"), M2=validate.Real(unit="N·m"),
+                       settle_time=validate.Real(unit="s"), hold_time=validate.Real(unit="s"))
 def check_static_inputs(params: LegParams, x: float, gamma: int, M1: float, M2: float,
                         settle_time: float, hold_time: float) -> None:
     """Typed errors for the arguments of :func:`simulate_static`, before any MuJoCo call."""
@@ -321,6 +345,9 @@ def check_static_inputs(params: LegParams, x: float, gamma: int, M1: float, M2: 
     validate.positive("hold_time", hold_time, "s")
 
 
+@validate.declare(settle_time=validate.Real(0.0, lo=0.0, unit="s"),
+                  hold_time=validate.Real(0.01, lo=0.0, lo_open=True, unit="s"),
+                  dt=validate.Real(1e-3, lo=0.0, lo_open=True, unit="s"))
 def check_durations(settle_time: float, hold_time: float, dt: float) -> None:
     """The hold window spans at least one time step ``dt`` (the slip speed divides by it), and the
     whole run at most :data:`MAX_STATIC_STEPS` steps."""
@@ -334,6 +361,9 @@ def check_durations(settle_time: float, hold_time: float, dt: float) -> None:
             f"at most {MAX_STATIC_STEPS:.0e} steps (<= {MAX_STATIC_STEPS * dt:.6g} s) are run")
 
 
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"),
+                       M1=validate.Real(unit="N·m"), M2=validate.Real(unit="N·m"),
+                       settle_time=validate.Real(unit="s"), hold_time=validate.Real(unit="s"))
 def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: float, *,
                     settings: ContactSettings | str = "chosen", box: bool = False,
                     settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME,
@@ -375,6 +405,7 @@ def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: floa
 # --------------------------------------------------------------------------------------------
 
 
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"))
 def threshold_path(params: LegParams, x: float, gamma: int) -> tuple[np.ndarray, np.ndarray, str]:
     """The line M* + t·d through the optimum that the threshold search follows.
 
@@ -409,6 +440,7 @@ def threshold_path(params: LegParams, x: float, gamma: int) -> tuple[np.ndarray,
     return M, d, "both torques beyond the box along f/|f| - v/|v|"
 
 
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"), lam=validate.Real())
 def torques_on_path(params: LegParams, x: float, gamma: int, lam: float) -> tuple[float, float]:
     """Torques on the line of :func:`threshold_path` through the optimum where the rigid ratio F/(μN) of
     (1.20) equals λ.
@@ -430,6 +462,7 @@ def torques_on_path(params: LegParams, x: float, gamma: int, lam: float) -> tupl
     return float(M[0] + t * d[0]), float(M[1] + t * d[1])
 
 
+@validate.record
 @dataclass(frozen=True)
 class HeldOptimum:
     """The optimum of Problem 2.1 as it is simulated (arrays shaped like x).
@@ -452,6 +485,8 @@ class HeldOptimum:
     optimum: Optimum
 
 
+@validate.self_checked(x=validate.Reals(0.05, unit="m"), gamma=validate.Sign("knee bend"),
+                       margin=validate.Real())
 def held_optimum(params: LegParams, x: ArrayLike, gamma: int, margin: float = EDGE_MARGIN) -> HeldOptimum:
     """The torques a simulation of the optimum runs: the optimum moved ``margin`` inside the friction
     cone where it lies on the cone's edge (see :data:`EDGE_MARGIN`), on the line of
@@ -484,6 +519,7 @@ def held_optimum(params: LegParams, x: ArrayLike, gamma: int, margin: float = ED
     return HeldOptimum(M1=M1, M2=M2, lam=F / (mu * N), F=F, N=N, margin=float(margin), optimum=opt)
 
 
+@validate.record
 @dataclass(frozen=True)
 class Threshold:
     """The sim's stick/slip threshold on the path of :func:`torques_on_path` (rigid threshold λ = 1).
@@ -533,6 +569,8 @@ def _simulate_unrecorded(params: LegParams, x: float, gamma: int, M1: float, M2:
     return simulate_static(params, x, gamma, M1, M2, settings=settings, with_provenance=False)
 
 
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"), rel_tol=validate.Real(),
+                       span=validate.Real(), lam_min=validate.Real())
 def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSettings | str = "chosen",
                    *, rel_tol: float = 1e-4, span: float = 0.01, lam_min: float = 0.25,
                    simulate: StaticSimulator | None = None) -> Threshold:
@@ -550,7 +588,19 @@ def find_threshold(params: LegParams, x: float, gamma: int, settings: ContactSet
             provenance). A caller that has already run some of the same cases (e.g. the optimum)
             may pass a function that returns those results instead of running them again; it
             must return what :func:`simulate_static` would.
+        rel_tol: in [1e-12, 0.1] (at most ~40 bisection runs). span: in (0, 1) (the bracket's lower
+            end 1 − span > 0). lam_min: in (0, 1).
+
+    Raises:
+        InvalidParameterError: an option out of its range, before any run; and as
+        :func:`max_friction`.
     """
+    validate.real("rel_tol", rel_tol, lo=1e-12, hi=0.1)
+    validate.real("span", span, lo=0.0, lo_open=True, hi=1.0, hi_open=True)
+    validate.real("lam_min", lam_min, lo=0.0, lo_open=True, hi=1.0, hi_open=True)
+    if simulate is not None and not callable(simulate):
+        raise InvalidParameterError(f"simulate must be None or a function like simulate_static; got "
+                                    f"{validate.typed(simulate)}")
     opt = max_friction(params, x, gamma)
     s = resolve_settings(settings)
     run_one = _simulate_unrecorded if simulate is None else simulate
@@ -615,6 +665,14 @@ GROWTH_WINDOW = (1e-10, 1e-5)
 GROWTH_LAMBDA = 1 + 1e-8
 
 
+#: the most samples :func:`fit_growth_rate` fits (each σ tried solves a least-squares problem of that many
+#: rows, ~70 in all): five times a :func:`slip_growth` run of its longest duration, 100 s at 0.5 ms
+MAX_FIT_SAMPLES = 10**6
+
+
+@validate.declare(t=validate.Reals(np.array([0.0, 0.1, 0.2, 0.3]), ndim=1, max_size=MAX_FIT_SAMPLES),
+                  u=validate.Reals(np.array([1e-9, 3e-9, 1e-8, 3e-8]), ndim=1, max_size=MAX_FIT_SAMPLES),
+                  bounds=validate.Checked((1e-2, 1e4)))
 def fit_growth_rate(t: ArrayLike, u: ArrayLike, bounds: tuple[float, float] = (1e-2, 1e4)) -> float:
     """The growth rate σ (1/s) of u(t) = c + a e^(σt) + b e^(−σt), the general solution of the
     linearized slip m ü = k u + f (k > 0, constant forcing f), fitted by variable projection: for each
@@ -634,7 +692,11 @@ def fit_growth_rate(t: ArrayLike, u: ArrayLike, bounds: tuple[float, float] = (1
                                     f"{u.shape}")
     if not (np.all(np.isfinite(t)) and np.all(np.isfinite(u)) and np.all(np.diff(t) > 0) and np.all(u != 0)):
         raise InvalidParameterError("t must be finite and increasing, u finite and nonzero")
-    lo, hi = bounds
+    if not (isinstance(bounds, tuple | list) and len(bounds) == 2):
+        raise InvalidParameterError(f"bounds must be (lo, hi) of the growth rate (1/s); got "
+                                    f"{validate.typed(bounds)}")
+    lo = validate.real("bounds[0]", bounds[0], lo=0.0, lo_open=True, unit="1/s")
+    hi = validate.real("bounds[1]", bounds[1], lo=lo, lo_open=True, unit="1/s")
     w = 1 / np.abs(u)
     tau0, tau1 = t - t[0], t - t[-1]  # each exponential is 1 at its own end of the window: no overflow
 
@@ -651,6 +713,7 @@ def fit_growth_rate(t: ArrayLike, u: ArrayLike, bounds: tuple[float, float] = (1
                                  options={"xatol": 1e-9 * b}).x)
 
 
+@validate.record
 @dataclass(frozen=True)
 class SlipGrowth:
     """The foot's slip under constant torques on the threshold path at λ ≥ 1 (SI units).
@@ -689,6 +752,8 @@ class SlipGrowth:
         return self.rate / self.predicted - 1 if self.predicted > 0 else math.nan
 
 
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"), lam=validate.Real(),
+                       duration=validate.Real(unit="s"))
 def slip_growth(params: LegParams, x: float, gamma: int, lam: float = GROWTH_LAMBDA, *, duration: float = 1.0,
                 settings: ContactSettings | str = "chosen") -> SlipGrowth:
     """Run the leg from its pre-loaded static start under the torques of :func:`torques_on_path` at
@@ -704,11 +769,9 @@ def slip_growth(params: LegParams, x: float, gamma: int, lam: float = GROWTH_LAM
         :func:`simulate_static` and of :func:`~legval.theory.static_stability.slip_dynamics`.
     """
     validate.real("lam", lam, lo=1.0, hi=2.0)
-    validate.positive("duration", duration, "s")
+    validate.real("duration", duration, lo=0.0, lo_open=True, hi=100.0, unit="s")
     s = resolve_settings(settings)
     check_durations(0.0, duration, s.timestep)
-    if not duration <= 100.0:
-        raise InvalidParameterError(f"duration must be <= 100 s; got {duration!r} s")
     M1, M2 = torques_on_path(params, x, gamma, lam)
     torques = ConstantTorques(M1, M2)
     N = float(contact_force(params, x, gamma, M1, M2)[1])

@@ -47,6 +47,11 @@ ErrorMode = Literal["raise", "report"]
 _BOX_RTOL = 1e-12
 
 
+@validate.params(l1=validate.Real(0.15), l2=validate.Real(0.17), a1=validate.Real(0.075),
+                 b1=validate.Real(0.0), a2=validate.Real(0.085), b2=validate.Real(0.0),
+                 m1=validate.Real(0.0), m2=validate.Real(0.0), g=validate.Real(9.81),
+                 delta=validate.Real(0.0), mu=validate.Real(0.2), h=validate.Real(0.24),
+                 M1max=validate.Real(43.0), M2max=validate.Real(8.6))
 @dataclass(frozen=True, kw_only=True)
 class LegParams:
     """Parameters of the two-link leg (SI units; angles in rad). One source of truth for theory
@@ -81,8 +86,8 @@ class LegParams:
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):  # finite reals: no bools (True is not 1 m), no strings
-            validate.real(f"LegParams.{f.name}", getattr(self, f.name), physical=True,
-                          divisor=f.name in ("l1", "l2", "h"))
+            validate.store(self, f.name, validate.real(f"LegParams.{f.name}", getattr(self, f.name),
+                                                       physical=True, divisor=f.name in ("l1", "l2", "h")))
         positive = {"l1": "link length", "l2": "link length", "h": "hip height above the plane",
                     "mu": "friction coefficient", "M1max": "torque limit M1⁰ of (2.1)",
                     "M2max": "torque limit M2⁰ of (2.1)"}
@@ -99,12 +104,28 @@ class LegParams:
                 f"LegParams.delta (plane inclination) must satisfy |delta| < pi/2; got {self.delta!r}")
 
     @classmethod
-    def uniform_rods(cls, l1: float, l2: float, m1: float = 0.0, m2: float = 0.0,
-                     **kwargs: float) -> LegParams:
-        """Links that are uniform rods: a_i = l_i/2, b_i = 0 (the case of §4)."""
-        validate.real("LegParams.l1", l1)
-        validate.real("LegParams.l2", l2)
-        return cls(l1=l1, l2=l2, a1=l1 / 2, b1=0.0, a2=l2 / 2, b2=0.0, m1=m1, m2=m2, **kwargs)
+    def uniform_rods(cls, l1: float, l2: float, m1: float = 0.0, m2: float = 0.0, *, mu: float, h: float,
+                     M1max: float, M2max: float, delta: float = 0.0, g: float = 9.81) -> LegParams:
+        """Links that are uniform rods: a_i = l_i/2, b_i = 0 (the case of §4).
+
+        Args:
+            l1, l2: thigh and shank lengths (m), > 0. m1, m2: their masses (kg), ≥ 0 (0: the
+                massless leg of §3). mu: Coulomb friction coefficient μ (dimensionless), > 0.
+            h: hip height above the plane Π (m), > 0. M1max, M2max: hip and knee torque limits
+                M1⁰, M2⁰ of (2.1) (N·m), > 0. delta: plane inclination δ (rad), |δ| < π/2.
+            g: gravitational acceleration (m/s²), ≥ 0.
+
+        Example::
+
+            >>> from legval import LegParams
+            >>> p = LegParams.uniform_rods(l1=0.15, l2=0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
+            >>> round(p.x_star, 6), round(p.kappa, 6)   # reach end (3.13) m, κ of §5
+            (0.21166, 0.376471)
+        """
+        l1 = validate.real("LegParams.l1", l1)
+        l2 = validate.real("LegParams.l2", l2)
+        return cls(l1=l1, l2=l2, a1=l1 / 2, b1=0.0, a2=l2 / 2, b2=0.0, m1=m1, m2=m2, mu=mu, h=h,
+                   M1max=M1max, M2max=M2max, delta=delta, g=g)
 
     def replace(self, **changes: float) -> LegParams:
         """A copy with some fields changed (validated again)."""
@@ -143,11 +164,28 @@ class LegParams:
         return -self.x_star, self.x_star
 
 
+def _fig2_leg() -> LegParams:
+    return LegParams.uniform_rods(l1=0.15, l2=0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
+
+
+#: the declared kinds of this module's arguments (legval.theory.validate.declare): a leg (its
+#: example the massless leg of Fig. 2), foot positions and angles (arrays of finite reals; x
+#: non-finite only where ``errors="report"`` flags it), the knee bend γ = ±1
+LEG = validate.Instance(LegParams, _fig2_leg)
+X = validate.Reals(0.05, unit="m")
+X_REPORT = validate.Reals(0.05, finite=False, unit="m")
+ANGLES = validate.Reals(0.3, unit="rad")
+GAMMA = validate.Sign("knee bend, eq. 1.23")
+TORQUES = validate.Reals(1.0, unit="N·m")
+ERRORS = validate.Choice("raise", "report")
+
+
 # --------------------------------------------------------------------------------------------
 # Kinematics (1.13), (1.22)–(1.24)
 # --------------------------------------------------------------------------------------------
 
 
+@validate.record
 @dataclass(frozen=True)
 class Configuration:
     """Leg configuration for foot positions x (arrays shaped like x).
@@ -172,24 +210,27 @@ class Configuration:
     c2: np.ndarray
 
 
+@validate.declare(gamma=validate.Checked(1))
 def check_gamma(gamma: int) -> int:
-    if gamma not in (1, -1):
-        raise InvalidParameterError(f"gamma (knee bend, eq. 1.23) must be +1 or -1; got {gamma!r}")
-    return int(gamma)
+    """The knee bend γ as a Python int, +1 or −1 (an integer: not True, not 1.0)."""
+    return validate.sign("gamma", gamma, "knee bend, eq. 1.23")
 
 
+@validate.declare(p=LEG, x=X)
 def radical_A(p: LegParams, x: ArrayLike) -> np.ndarray:
     """A² of (1.23) — may be negative (unreachable foot); shape of x, m⁴."""
     r2 = np.asarray(x, dtype=float) ** 2 + p.h**2
     return 2 * (p.l1**2 + p.l2**2) * r2 - r2**2 - (p.l1**2 - p.l2**2) ** 2
 
 
+@validate.declare(p=LEG, x=X)
 def reachable(p: LegParams, x: ArrayLike) -> np.ndarray:
     """Boolean mask of (1.24): |l1 − l2| ≤ √(x² + h²) ≤ l1 + l2."""
     r = np.hypot(np.asarray(x, dtype=float), p.h)
     return (abs(p.l1 - p.l2) <= r) & (r <= p.l1 + p.l2)
 
 
+@validate.declare("NaN and inf pass through (validate_x flags them)", x=validate.Checked(0.05))
 def foot_positions(x: ArrayLike) -> np.ndarray:
     """``x`` as a float array: real numbers only (no bools, strings or complex), any shape (m)."""
     try:
@@ -202,6 +243,7 @@ def foot_positions(x: ArrayLike) -> np.ndarray:
     return xa.astype(float)
 
 
+@validate.declare(p=LEG, x=validate.Checked(0.05), errors=ERRORS)
 def validate_x(p: LegParams, x: ArrayLike, errors: str = "raise"
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(x array, unreachable mask, singular mask).
@@ -226,6 +268,8 @@ def validate_x(p: LegParams, x: ArrayLike, errors: str = "raise"
     return xa, unreachable, singular
 
 
+@validate.declare(p=LEG, xa=validate.Reals(np.array([0.05]), finite=False), unreachable=validate.Bools(),
+                  singular=validate.Bools())
 def raise_invalid(p: LegParams, xa: np.ndarray, unreachable: np.ndarray,
                    singular: np.ndarray) -> None:
     if np.any(unreachable):
@@ -240,6 +284,7 @@ def raise_invalid(p: LegParams, xa: np.ndarray, unreachable: np.ndarray,
             f"got x={bad[:5].tolist()} m with l1={p.l1} m, l2={p.l2} m, h={p.h} m")
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def inverse_kinematics(p: LegParams, x: ArrayLike, gamma: int) -> Configuration:
     """Joint angles placing the foot at (x, −h), eqs. (1.22)–(1.23).
 
@@ -270,6 +315,7 @@ def _ik(p: LegParams, xa: np.ndarray, gamma: int) -> Configuration:
                          s1=s1, c1=c1, s12=s12, c12=c12, s2=s2, c2=c2)
 
 
+@validate.declare(p=LEG, q1=ANGLES, q2=ANGLES)
 def forward_kinematics(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Foot position (x, y) in O1xy from the joint angles, eq. (1.13) (m)."""
     q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
@@ -278,6 +324,7 @@ def forward_kinematics(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> tuple[np.n
     return x, y
 
 
+@validate.declare(p=LEG, q1=ANGLES)
 def knee_position(p: LegParams, q1: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Knee O2 in O1xy: l1·(sin q1, −cos q1) (m)."""
     q1 = np.asarray(q1, dtype=float)
@@ -289,6 +336,7 @@ def knee_position(p: LegParams, q1: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
 # --------------------------------------------------------------------------------------------
 
 
+@validate.declare(p=LEG, q1=ANGLES, q2=ANGLES)
 def gravity_torques(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """G1, G2 of (1.16): ∂U/∂q1, ∂U/∂q2 of the potential energy (1.10) (N·m)."""
     q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
@@ -299,6 +347,7 @@ def gravity_torques(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> tuple[np.ndar
     return G1, G2
 
 
+@validate.record
 @dataclass(frozen=True)
 class ForceCoefficients:
     """F = f1 M1 + f2 M2 + f0, N = n1 M1 + n2 M2 + n0 (1.20); v_i = μ n_i − f_i (2.5).
@@ -320,6 +369,7 @@ class ForceCoefficients:
     v2: np.ndarray
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def force_coefficients(p: LegParams, x: ArrayLike, gamma: int) -> ForceCoefficients:
     """The linear map (M1, M2) → (F, N) of (1.20) at foot position(s) x, and v of (2.5).
 
@@ -347,6 +397,7 @@ def _coefficients(p: LegParams, c: Configuration) -> ForceCoefficients:
                              v0=v0, v1=v1, v2=v2)
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA, M1=TORQUES, M2=TORQUES)
 def contact_force(p: LegParams, x: ArrayLike, gamma: int, M1: ArrayLike,
                   M2: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """(F, N) of the plane on the foot for given joint torques, eq. (1.20) (N)."""
@@ -355,6 +406,7 @@ def contact_force(p: LegParams, x: ArrayLike, gamma: int, M1: ArrayLike,
     return k.f1 * M1 + k.f2 * M2 + k.f0, k.n1 * M1 + k.n2 * M2 + k.n0
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA, F=validate.Reals(1.0, unit="N"), N=validate.Reals(1.0, unit="N"))
 def torques_for_force(p: LegParams, x: ArrayLike, gamma: int, F: ArrayLike,
                       N: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Joint torques (M1, M2) that hold the foot in equilibrium under (F, N), eq. (1.17) (N·m)."""
@@ -387,6 +439,7 @@ class Regime(enum.Enum):
         return self in (Regime.FRICTION_EDGE_M1, Regime.FRICTION_EDGE_M2)
 
 
+@validate.record
 @dataclass(frozen=True)
 class Optimum:
     """The solution of Problem 2.1 at each foot position (arrays shaped like x).
@@ -453,6 +506,7 @@ def _friction_edge(p: LegParams, k: ForceCoefficients) -> tuple[np.ndarray, ...]
             use_a, ok_a | ok_b)
 
 
+@validate.declare("NaN on the entries errors=\"report\" flags", p=LEG, x=X_REPORT, gamma=GAMMA, errors=ERRORS)
 def max_friction(p: LegParams, x: ArrayLike, gamma: int,
                  errors: ErrorMode = "raise") -> Optimum:
     """Solve Problem 2.1: the torques in the box (2.1) maximizing F subject to (2.2), (2.3).
@@ -476,8 +530,11 @@ def max_friction(p: LegParams, x: ArrayLike, gamma: int,
     """
     k, unreachable, singular = _prepare(p, x, gamma, errors)
     xa = k.config.x
-    M1v, M2v, Fv, vertex_ok = _box_vertex(p, k)
-    M1e, M2e, Fe, edge_a, edge_ok = _friction_edge(p, k)
+    # the unreachable and singular entries' coefficients are meaningless (NaN with weight) and
+    # are masked below: their arithmetic stays quiet
+    with np.errstate(invalid="ignore"):
+        M1v, M2v, Fv, vertex_ok = _box_vertex(p, k)
+        M1e, M2e, Fe, edge_a, edge_ok = _friction_edge(p, k)
     M1 = np.where(vertex_ok, M1v, M1e)
     M2 = np.where(vertex_ok, M2v, M2e)
     F = np.where(vertex_ok, Fv, Fe)
@@ -527,6 +584,7 @@ def _assemble(k: ForceCoefficients, M1: np.ndarray, M2: np.ndarray, F: np.ndarra
                    coefficients=k)
 
 
+@validate.declare("NaN on the entries errors=\"report\" flags", p=LEG, x=X_REPORT, gamma=GAMMA, errors=ERRORS)
 def max_friction_massless(p: LegParams, x: ArrayLike, gamma: int,
                           errors: ErrorMode = "raise") -> Optimum:
     """Closed-form solution (3.15)–(3.17) of Problem 2.1 for the massless leg (G1 = G2 = 0).
@@ -570,13 +628,14 @@ def max_friction_massless(p: LegParams, x: ArrayLike, gamma: int,
     return _assemble(k, M1, M2, F, vertex, m2_saturated, none, unreachable, singular)
 
 
+@validate.declare(p=LEG, what=validate.Text())
 def require_massless(p: LegParams, what: str) -> None:
     """Raise unless G1 = G2 = 0 identically (the case of §3 that ``what`` assumes)."""
     if not p.massless:
         raise InvalidParameterError(
             f"{what} hold(s) only for the massless leg G1 = G2 = 0 of §3; got m1={p.m1} kg, "
-            f"m2={p.m2} kg, g={p.g} m/s^2 (use max_friction or friction_bound_heavy, or "
-            f"p.replace(m1=0, m2=0))")
+            f"m2={p.m2} kg, g={p.g} m/s^2 (use legval.max_friction or "
+            f"legval.friction_bound_heavy, or p.replace(m1=0, m2=0))")
 
 
 def _raise_infeasible(p: LegParams, k: ForceCoefficients, xa: np.ndarray,
@@ -599,6 +658,7 @@ def _raise_infeasible(p: LegParams, k: ForceCoefficients, xa: np.ndarray,
         f"{p.M1max}, |{pick['G2']:.6g}| <= {p.M2max} N·m ({int(infeasible.sum())} entries infeasible)")
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def sufficient_condition(p: LegParams, x: ArrayLike, gamma: int) -> np.ndarray:
     """Boolean mask of the sufficient solvability condition (2.9): |G1| ≤ M1⁰, |G2| ≤ M2⁰."""
     c = inverse_kinematics(p, x, gamma)
@@ -606,6 +666,7 @@ def sufficient_condition(p: LegParams, x: ArrayLike, gamma: int) -> np.ndarray:
     return (np.abs(G1) <= p.M1max) & (np.abs(G2) <= p.M2max)
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def no_solution_conditions(p: LegParams, x: ArrayLike, gamma: int) -> tuple[np.ndarray, np.ndarray]:
     """Masks of the no-solution conditions (2.6) (N < 0 always) and (2.7) (F < 0 always)."""
     k = force_coefficients(p, x, gamma)
@@ -619,6 +680,7 @@ def no_solution_conditions(p: LegParams, x: ArrayLike, gamma: int) -> tuple[np.n
 # --------------------------------------------------------------------------------------------
 
 
+@validate.declare("+inf on the jamming interval -mu h <= x < 0", p=LEG, x=X)
 def friction_bound(p: LegParams, x: ArrayLike) -> np.ndarray:
     """The upper bound (3.12) of F for the massless leg: M1⁰ μ / |x + μh| where x ≥ 0 or
     x < −μh; +inf on the jamming interval −μh ≤ x < 0, where (3.3)–(3.5) give no finite bound.
@@ -639,6 +701,7 @@ def friction_bound(p: LegParams, x: ArrayLike) -> np.ndarray:
         return np.where(jam, np.inf, p.M1max * p.mu / np.abs(np.where(jam, 1.0, xa + p.mu * p.h)))
 
 
+@validate.declare(p=LEG, x=X, gamma=GAMMA)
 def friction_bound_heavy(p: LegParams, x: ArrayLike, gamma: int) -> np.ndarray:
     """(3.12) generalized to G1 ≠ 0 (not in the paper): Problem 3.1 with −M1 + G1 in place of
     −M1 gives (M1⁰ + G1) μ/(x + μh) for x ≥ 0 and (M1⁰ − G1) μ/|x + μh| for x < −μh (N)."""
@@ -652,6 +715,7 @@ def friction_bound_heavy(p: LegParams, x: ArrayLike, gamma: int) -> np.ndarray:
     return np.where(jam, np.inf, bound)
 
 
+@validate.declare(p=LEG, x=X)
 def jamming(p: LegParams, x: ArrayLike) -> np.ndarray:
     """Mask of the jamming interval −μh ≤ x < 0 of §3 ("заклинивание"), where (3.12) is void."""
     xa = np.asarray(x, dtype=float)

@@ -37,7 +37,7 @@ from legval.experiments.common.sweep import (
     save_figure,
     write_table,
 )
-from legval.theory import standing
+from legval.theory import standing, validate
 from legval.theory.errors import LegvalError
 from legval.theory.standing import (
     classify,
@@ -169,6 +169,10 @@ def sim_subset(rows: list[Row], n: int) -> list[int]:
     return [ok[k] for k in np.unique(np.linspace(0, len(ok) - 1, min(n, len(ok))).round().astype(int))]
 
 
+@validate.self_checked(grid=validate.Instance(StandingGrid), out=validate.Folder(),
+                       sim_cases=validate.Count(4, lo=0), chunk_size=validate.Count(12),
+                       max_chunks=validate.Optional(validate.Count()), restart=validate.Flag(False),
+                       progress=validate.Flag(False))
 def run(grid: StandingGrid, out: Path, executor: Any, *, sim_cases: int = 4, chunk_size: int = 12,
         max_chunks: int | None = None, restart: bool = False, progress: bool = False) -> dict[str, Any]:
     """The whole grid through :func:`theory_chunk`, ``sim_cases`` of its rows through
@@ -246,13 +250,17 @@ def _figures(grid: StandingGrid, rows: list[Row], out: Path) -> list[Path]:
     return paths
 
 
+#: the most MuJoCo cases ``legval atlas standing`` takes (each a standing run of seconds)
+MAX_SIM_CASES = 1000
+
+
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval atlas standing``."""
-    parser.add_argument("--full", action="store_true",
-                        help=f"the full grid ({len(FULL.cases())} cases; default {len(QUICK.cases())})")
-    parser.add_argument("--sim", type=int, default=None, metavar="N",
-                        help="cases simulated in MuJoCo (default 4; --full 24)")
-    add_executor_arguments(parser)
+    from legval.experiments.common.options import add_full, add_sized
+
+    add_full(parser, f"the full grid: {len(FULL.cases())} cases (default: {len(QUICK.cases())})")
+    add_sized(parser, "--sim", 4, 24, f"cases simulated in MuJoCo, 0 to {MAX_SIM_CASES}", most=MAX_SIM_CASES)
+    add_executor_arguments(parser, chunk_size=12)
 
 
 def run_cli(args: argparse.Namespace) -> int:
@@ -260,8 +268,7 @@ def run_cli(args: argparse.Namespace) -> int:
     grid = FULL if args.full else QUICK
     out = Path(args.out)
     with executor_from_args(args) as ex:
-        sim_cases = args.sim if args.sim is not None else (24 if args.full else 4)
-        summary = run(grid, out, ex, sim_cases=sim_cases, chunk_size=args.chunk_size or 12,
+        summary = run(grid, out, ex, sim_cases=args.sim, chunk_size=args.chunk_size,
                       max_chunks=args.max_chunks, restart=args.restart, progress=not args.quiet)
     done = f"atlas standing: {summary.get('cases')} cases, outcomes {summary.get('outcomes')}"
     return print_summary(args, summary, "atlas standing", done)

@@ -27,7 +27,8 @@ import numpy as np
 
 from legval.experiments.biped.cases import SPATIAL_BODIES, SPATIAL_M, SPATIAL_RHO, spatial_body
 from legval.experiments.common.rows import Status, row_dict
-from legval.theory import spatial_walking, standing, walking
+from legval.sim import atomic
+from legval.theory import spatial_walking, standing, validate, walking
 
 #: asked forward speeds (m/s) per size; the type-1° legs reach 2.65 m/s (:func:`speed_limit`)
 SPEEDS = {"quick": {"1": (0.0, 1.0), "4": (1.0,), "j=1.1": (0.5,)},
@@ -268,7 +269,8 @@ def _figures(rows: list[SpatialRow], out: Any) -> list[str]:
             dax.text(0.5, 0.5, "no in-place walk of this body", transform=dax.transAxes, ha="center")
     fig.tight_layout()
     for ext in ("png", "svg"):
-        fig.savefig(out / f"spatial_theta.{ext}", dpi=110)
+        with atomic.temporary(out / f"spatial_theta.{ext}") as tmp:
+            fig.savefig(tmp, dpi=110)
         files.append(f"spatial_theta.{ext}")
     plt.close(fig)
 
@@ -295,12 +297,15 @@ def _figures(rows: list[SpatialRow], out: Any) -> list[str]:
     a2.legend(fontsize=7)
     fig.tight_layout()
     for ext in ("png", "svg"):
-        fig.savefig(out / f"spatial_speed.{ext}", dpi=110)
+        with atomic.temporary(out / f"spatial_speed.{ext}") as tmp:
+            fig.savefig(tmp, dpi=110)
         files.append(f"spatial_speed.{ext}")
     plt.close(fig)
     return files
 
 
+@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
+                       quiet=validate.Flag())
 def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
     """Run ``legval spatial`` into ``out``; return (and write) the JSON payload."""
     from pathlib import Path
@@ -324,11 +329,13 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
 
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval spatial``."""
+    from legval.experiments.common.options import add_jobs, expected
+
     parser.add_argument("--full", action="store_true",
                         help="types 1 and 4 at 0-2.5 m/s, 22 switches each, and the j = 1.1 body at "
-                             "0-1 m/s, 10 switches (~10 min on 2 cores); default: 4 walks of 4 switches "
-                             "(~1 min)")
-    parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+                             "0-1 m/s, 10 switches (default: 4 walks of 4 switches); "
+                             f"{expected('spatial')}")
+    add_jobs(parser, 2, "worker processes")
     from legval.sim.render import add_video_argument
 
     add_video_argument(parser)
@@ -338,7 +345,7 @@ def run_cli(args: argparse.Namespace) -> int:
     """``legval spatial``: spatial.csv, spatial.json and the figures (and ``--video``)."""
     from legval.experiments.common.provenance import print_summary
 
-    print_summary(run_experiment(args.out, full=args.full, workers=args.workers, quiet=args.quiet),
+    print_summary(run_experiment(args.out, full=args.full, workers=args.jobs, quiet=args.quiet),
                   args.out, args.json)
     from legval.experiments.biped.video import spatial_video
     from legval.experiments.common.video import write_from_args

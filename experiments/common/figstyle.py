@@ -12,6 +12,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from legval.sim import atomic
+
 #: widest a figure is shown on the report page (px)
 DISPLAY_PX = 1130
 #: smallest text on the page (px at the displayed size)
@@ -38,11 +40,51 @@ def readable(fig: Any, dpi: float = DPI) -> None:
             t.set_fontsize(low)
 
 
+def legend_overflow(fig: Any) -> float:
+    """How far (px at the figure's dpi) the widest-reaching legend of ``fig`` (figure legends and
+    axes legends) extends past the figure's edges; 0 when every legend lies inside."""
+    canvas = fig.canvas
+    if not hasattr(canvas, "get_renderer"):  # a Figure made without pyplot has no drawing canvas
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    legends = list(fig.legends) + [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+    worst = 0.0
+    for legend in legends:
+        b, f = legend.get_window_extent(renderer), fig.bbox
+        worst = max(worst, f.x0 - b.x0, b.x1 - f.x1, f.y0 - b.y0, b.y1 - f.y1)
+    return worst
+
+
+def fitted_legend(fig: Any, handles: list, labels: list[str] | None = None, *, ncol: int,
+                  **kwargs: Any) -> int:
+    """A figure legend under the axes (``loc="lower center"``) with at most ``ncol`` columns:
+    the most that fit the figure's width (fewer columns, more rows, when the entries are long).
+    Call after :func:`readable`, which sets the font sizes the widths depend on; returns its
+    rows, for the space ``tight_layout`` leaves under the axes."""
+    import math
+
+    labels = [h.get_label() for h in handles] if labels is None else list(labels)
+    for n in range(max(1, min(ncol, len(labels))), 0, -1):
+        legend = fig.legend(handles, labels, loc="lower center", ncol=n, frameon=False, **kwargs)
+        low = min_points(fig)
+        for text in legend.get_texts():
+            if text.get_fontsize() < low:
+                text.set_fontsize(low)
+        if n == 1 or legend_overflow(fig) <= 0:
+            return math.ceil(len(labels) / n)
+        legend.remove()
+    return len(labels)  # pragma: no cover - n == 1 returned above
+
+
 def save(fig: Any, path: str | Path, dpi: float = DPI) -> Path:
     """Save ``fig`` to ``path``: SVG as is, PNG at ``dpi`` quantized to 256 colours."""
     path = Path(path)
     if path.suffix != ".png":
-        fig.savefig(path)
+        with atomic.temporary(path) as tmp:
+            fig.savefig(tmp)
         return path
     import io
 
@@ -53,5 +95,6 @@ def save(fig: Any, path: str | Path, dpi: float = DPI) -> Path:
     fig.savefig(buf, format="png", dpi=dpi, pil_kwargs={"compress_level": 0})
     img = Image.open(io.BytesIO(buf.getvalue())).convert("RGB")
     img = img.quantize(colors=256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
-    img.save(path, optimize=True)
+    with atomic.temporary(path) as tmp:
+        img.save(tmp, optimize=True)
     return path

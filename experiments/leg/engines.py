@@ -253,7 +253,7 @@ def run_cli(args: argparse.Namespace) -> int:
     from legval.sim import drake
 
     stride = 1 if args.full else QUICK_STRIDE
-    result = run(threads=args.threads, quiet=args.quiet, stride=stride)
+    result = run(threads=args.jobs, quiet=args.quiet, stride=stride)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     prov = provenance({"cases": [c.label for c in cases()], "settings": SETTINGS, "stride": stride},

@@ -1,0 +1,373 @@
+"""The generated boundary test: every public callable of ``legval.theory`` (listed from the package
+itself, not from a hand-kept list) is declared, and holds under random, mostly bad, arguments.
+
+Listing: the modules of the ``legval.theory`` subpackage, walked from its own ``__path__`` (the
+theory folder; ``legval.__path__`` of a source checkout holds the repository root too, which
+``pkgutil.walk_packages`` would recurse through), less the validation layer itself
+(``validate``, ``errors``). A public callable is a function or class defined in its module whose
+name has no leading underscore. Each must be one of:
+
+* a function with declared parameter kinds (``legval.theory.validate.declare``);
+* a parameter class with declared field kinds (``validate.params``);
+* a result record (``validate.record``), an enum, or an exception.
+
+A new public function without a declaration fails :func:`test_every_public_callable_is_declared`.
+
+Fuzzing: each declared callable is called with its declared kinds' examples, some arguments
+replaced by bad values (wrong types, numpy scalars of every width, bools, NaN/inf, huge and
+negative numbers and sizes, empty and mis-shaped arrays). Each call must end, within
+:data:`BUDGET_S` seconds, in a :class:`~legval.LegvalError` with a message, or in a result whose
+numbers are finite — unless the declaration documents where a result may hold ±inf or NaN
+(``declare("...", ...)``). With the examples alone a call must succeed (the examples are valid),
+so that the fuzzing starts from a working call.
+
+Size: :data:`EXAMPLES` per callable (6; 60 with LEGVAL_SLOW_SCALE=full).
+
+Numpy scalars (:func:`test_numpy_scalars_are_the_python_numbers_they_hold`): each declared theory
+callable called with its examples as numpy scalars of several widths gives, bit for bit, the result
+of the call with the Python numbers those scalars hold.
+
+The simulation layer (``legval.sim``, listed the same way): every public function is declared —
+with kinds, as checking its own arguments (``validate.self_checked``), or as a step-loop building
+block of MuJoCo state (``validate.internal``, not checked: legval builds its arguments) — and every
+function that is not internal refuses garbage in its required arguments with a typed error within
+the budget, before any simulation (:func:`test_sim_refuses_garbage`).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import enum
+import importlib
+import inspect
+import math
+import os
+import pkgutil
+import signal
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import legval.theory
+from legval import LegvalError
+from legval.theory import validate
+
+#: seconds a single call may take: the slowest valid example (an ODE integration such as
+#: slip_or_liftoff or stance) takes ~0.2 s measured; a refusal ~1 ms
+BUDGET_S = 10
+EXAMPLES = 60 if os.environ.get("LEGVAL_SLOW_SCALE") == "full" else 6
+FUZZ = settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None,
+                suppress_health_check=list(HealthCheck))
+#: the validation layer itself: its functions take (name, value) and are the checks
+LAYER = {"legval.theory.validate", "legval.theory.errors"}
+
+
+def modules_of(package) -> list:
+    mods = [package]
+    for info in pkgutil.walk_packages(package.__path__, package.__name__ + "."):
+        if info.name not in LAYER:
+            mods.append(importlib.import_module(info.name))
+    return mods
+
+
+def public_callables(package=legval.theory) -> list[tuple[str, object]]:
+    out = []
+    for mod in modules_of(package):
+        for name, obj in vars(mod).items():
+            if name.startswith("_") or getattr(obj, "__module__", None) != mod.__name__:
+                continue
+            if inspect.isfunction(obj) or inspect.isclass(obj):
+                out.append((f"{mod.__name__}.{name}", obj))
+    return sorted(out, key=lambda t: t[0])
+
+
+def kinds_of(obj) -> dict | None:
+    return getattr(obj, "__legval_kinds__", None)
+
+
+def is_exempt(obj) -> bool:
+    return inspect.isclass(obj) and (issubclass(obj, enum.Enum | BaseException)
+                                     or getattr(obj, "__legval_record__", False))
+
+
+CALLABLES = public_callables()
+FUZZED = [(n, o) for n, o in CALLABLES if kinds_of(o) is not None
+          and not all(isinstance(k, validate.Unchecked) for k in kinds_of(o).values())]
+
+
+def test_the_listing_finds_the_surface():
+    names = {n for n, _ in CALLABLES}
+    # a few names of each module: the walk reached the subpackage and its modules
+    for expected in ("legval.theory.static_force.max_friction", "legval.theory.standing.law.Phi",
+                     "legval.theory.standing.orbits.liftoff", "legval.theory.walking.boundary",
+                     "legval.theory.spatial_walking.gait", "legval.theory.static_atlas.reach_grid"):
+        assert expected in names
+    assert len(FUZZED) >= 90, len(FUZZED)
+
+
+def test_every_public_callable_is_declared():
+    undeclared = [n for n, o in CALLABLES if kinds_of(o) is None and not is_exempt(o)]
+    assert not undeclared, f"public callables without declared parameter kinds: {undeclared}"
+
+
+# --------------------------------------------------------------------------------------------
+# bad values
+# --------------------------------------------------------------------------------------------
+
+NUMPY_SCALARS = [t(v) for t in (np.float16, np.float32, np.float64, np.longdouble)
+                 for v in (1.5, -2.0, np.nan, np.inf)]
+NUMPY_SCALARS += [t(v) for t in (np.int8, np.int16, np.int32, np.int64) for v in (3, -1, 0)]
+NUMPY_SCALARS += [np.uint8(2), np.uint64(2**63), np.bool_(True), np.complex64(1 + 1j)]
+BAD = [math.nan, math.inf, -math.inf, -1.0, 0.0, -0.0, 1e308, -1e308, 1e-320, True, False, 0, -1, -(10**9),
+       10**9, 10**400, -(10**400), "1", "", None, 1j, [1.0], [], (), {}, object(), [[1.0], [2.0, 3.0]],
+       np.array([]), np.zeros((0, 3)), np.zeros((2, 3)), np.full(3, np.nan), np.array([1 + 1j]),
+       np.array([True, False]), np.array(["a"]), np.array([1.0, np.inf]), np.zeros(10**6 + 1, dtype=np.int8)]
+
+
+def bad_value():
+    return st.sampled_from(BAD + NUMPY_SCALARS)
+
+
+def _timeout(signum, frame):
+    raise TimeoutError(f"no answer within {BUDGET_S} s")
+
+
+@contextlib.contextmanager
+def budget():
+    old = signal.signal(signal.SIGALRM, _timeout)
+    signal.alarm(BUDGET_S)
+    try:
+        yield
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def numbers_in(value, depth: int = 0):
+    """Every float (and float array) in a result: a number, an array, a dataclass's fields,
+    a tuple/list's items."""
+    if depth > 4:
+        return
+    if isinstance(value, bool | np.bool_ | enum.Enum | str) or value is None:
+        return
+    if isinstance(value, float | np.floating):
+        yield float(value)
+    elif isinstance(value, np.ndarray) and value.dtype.kind == "f":
+        yield value
+    elif dataclasses.is_dataclass(value) and not isinstance(value, type):
+        for f in dataclasses.fields(value):
+            yield from numbers_in(getattr(value, f.name), depth + 1)
+    elif isinstance(value, tuple | list):
+        for v in value:
+            yield from numbers_in(v, depth + 1)
+
+
+def call(obj, kwargs):
+    with budget():
+        try:
+            return obj(**kwargs), None
+        except LegvalError as exc:
+            assert str(exc), "a typed error without a message"
+            return None, exc
+
+
+def check_result(name, obj, result, kwargs):
+    nonfinite = getattr(obj, "__legval_nonfinite__", None)
+    if nonfinite is not None or inspect.isclass(obj):
+        return
+    for v in numbers_in(result):
+        assert np.all(np.isfinite(v)), f"{name}({kwargs!r}) returned a non-finite number: {v!r}"
+
+
+@pytest.mark.parametrize("name, obj", FUZZED, ids=[n.removeprefix("legval.theory.") for n, _ in FUZZED])
+def test_examples_are_valid(name, obj):
+    kwargs = {k: kind.example for k, kind in kinds_of(obj).items()}
+    result, err = call(obj, kwargs)
+    assert err is None, f"{name} with its declared examples {kwargs!r}: {err}"
+    check_result(name, obj, result, kwargs)
+
+
+@pytest.mark.parametrize("name, obj", FUZZED, ids=[n.removeprefix("legval.theory.") for n, _ in FUZZED])
+@FUZZ
+@given(data=st.data())
+def test_fuzz(name, obj, data):
+    kinds = kinds_of(obj)
+    kwargs = {}
+    for k, kind in kinds.items():
+        values = st.one_of(st.just(kind.example), bad_value()) if len(kinds) > 1 else bad_value()
+        kwargs[k] = data.draw(values, label=k)
+    result, err = call(obj, kwargs)
+    if err is None:
+        check_result(name, obj, result, kwargs)
+
+
+# --------------------------------------------------------------------------------------------
+# class 1 over the declared surface: numpy scalars of every width are the Python numbers they hold
+# --------------------------------------------------------------------------------------------
+
+REAL_KINDS = (validate.Real, validate.Reals, validate.Limit, validate.Tolerance)
+WIDTHS_F = (np.float16, np.float32, np.float64, np.longdouble)
+WIDTHS_I = (np.int8, np.int16, np.int32, np.int64, np.uint8, np.uint16, np.uint32, np.uint64)
+
+
+def _as_numpy(kind, value, width_f, width_i):
+    """``value`` as a numpy scalar of the given widths where ``kind`` takes a number, and the Python
+    number that scalar holds (what the call must equal); other values as they are."""
+    fits = type(value) is int and 0 <= value <= np.iinfo(width_i).max
+    if isinstance(kind, validate.Count | validate.Sign) and fits:
+        return width_i(value), value
+    if isinstance(kind, REAL_KINDS) and type(value) is float:
+        v = width_f(value)
+        return v, float(v)
+    return value, value
+
+
+def _same(a, b) -> bool:
+    if dataclasses.is_dataclass(a) and not isinstance(a, type):
+        return all(_same(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a))
+    if isinstance(a, tuple | list):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
+    if isinstance(a, np.ndarray) and a.dtype.kind not in "fc":
+        return type(b) is np.ndarray and a.dtype == b.dtype and np.array_equal(a, b)
+    if isinstance(a, np.ndarray | float | np.floating):
+        return np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True) and type(a) is type(b)
+    return a == b
+
+
+def _numeric(obj) -> bool:
+    """A callable with an example number to pass as a numpy scalar."""
+    examples = [(k, k.example) for k in kinds_of(obj).values()]  # an Instance builds a new one each time
+    return any(_as_numpy(k, e, np.float32, np.int64)[0] is not e for k, e in examples)
+
+
+NUMERIC = [(n, o) for n, o in FUZZED if _numeric(o)]
+
+
+@pytest.mark.parametrize("name, obj", NUMERIC, ids=[n.removeprefix("legval.theory.") for n, _ in NUMERIC])
+@pytest.mark.parametrize("width_f, width_i", [(np.float16, np.uint8), (np.float32, np.int64),
+                                              (np.longdouble, np.uint64)])
+def test_numpy_scalars_are_the_python_numbers_they_hold(name, obj, width_f, width_i):
+    # the rule: every real is converted once to a float64 Python float, every count to an int; so a
+    # call with numpy scalars is the call with the Python numbers they hold, bit for bit and of the
+    # same types (before: float32 kept, or refused)
+    kinds = kinds_of(obj)
+    pairs = {k: _as_numpy(kind, kind.example, width_f, width_i) for k, kind in kinds.items()}
+    assert not all(a is b for a, b in pairs.values()), "no numeric example to convert"
+    got, err = call(obj, {k: a for k, (a, _) in pairs.items()})
+    want, err_want = call(obj, {k: b for k, (_, b) in pairs.items()})
+    assert (err is None) == (err_want is None), (err, err_want)
+    if err is None:
+        assert _same(got, want), f"{name}: numpy scalars gave {got!r}, their Python numbers {want!r}"
+    else:
+        assert str(err).split(";")[0] == str(err_want).split(";")[0]
+
+
+# --------------------------------------------------------------------------------------------
+# the simulation layer: declared, and garbage refused at entry
+# --------------------------------------------------------------------------------------------
+
+def _sim_callables() -> list[tuple[str, object]]:
+    import legval.sim
+
+    return public_callables(legval.sim)
+
+
+SIM_ALL = _sim_callables()
+SIM = [(n, o) for n, o in SIM_ALL if inspect.isfunction(o)]
+#: the classes a user builds (parameters, environments' tasks), checking their own arguments
+SIM_CLASSES = [(n, o) for n, o in SIM_ALL
+               if inspect.isclass(o) and getattr(o, "__legval_self_checked__", False)]
+#: values no parameter of a sim function accepts (strings and bools are valid for some: a preset
+#: name, a flag)
+GARBAGE = [None, object(), math.nan, -math.inf, 10**400, 1j, [[1.0], [2.0, 3.0]], np.array(["a"])]
+
+
+def _required(obj) -> list[str]:
+    return [n for n, p in inspect.signature(obj).parameters.items()
+            if p.default is p.empty and p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
+
+
+SIM_CHECKED = [(n, o) for n, o in SIM + SIM_CLASSES if kinds_of(o) is not None and _required(o)
+               and not all(isinstance(kinds_of(o)[k], validate.Unchecked) for k in _required(o))]
+
+
+def test_the_sim_listing_finds_the_surface():
+    names = {n for n, _ in SIM}
+    for expected in ("legval.sim.static.simulate_static", "legval.sim.static.held_optimum",
+                     "legval.sim.static.slip_growth", "legval.sim.envs.check_dm_control",
+                     "legval.sim.batch.simulate_static_batch",
+                     "legval.sim.spatial_walking.simulate_spatial_walking"):
+        assert expected in names
+    assert len(SIM_CHECKED) >= 40, len(SIM_CHECKED)
+
+
+def test_every_public_sim_function_is_declared():
+    # a function without parameters has nothing to declare
+    undeclared = [n for n, o in SIM if kinds_of(o) is None and inspect.signature(o).parameters]
+    assert not undeclared, f"public sim functions without declared parameter kinds: {undeclared}"
+
+
+def test_every_public_sim_class_is_declared():
+    # a result record, an enum or an exception, or a class whose constructor is declared (the
+    # environments' tasks, the batch's cases, the drawing specs)
+    undeclared = [n for n, o in SIM_ALL if inspect.isclass(o) and kinds_of(o) is None and not is_exempt(o)]
+    assert not undeclared, f"public sim classes without declared parameter kinds: {undeclared}"
+    assert len(SIM_CLASSES) >= 4, SIM_CLASSES
+
+
+@pytest.mark.parametrize("garbage", GARBAGE, ids=[type(g).__name__ for g in GARBAGE])
+@pytest.mark.parametrize("name, obj", SIM_CHECKED,
+                         ids=[n.removeprefix("legval.sim.") for n, _ in SIM_CHECKED])
+def test_sim_refuses_garbage(name, obj, garbage):
+    kinds = kinds_of(obj)
+    args = {k: (kinds[k].example if isinstance(kinds[k], validate.Unchecked) else garbage)
+            for k in _required(obj)}
+    with budget(), pytest.raises(LegvalError) as info:
+        obj(**args)
+    assert str(info.value)
+
+
+# --------------------------------------------------------------------------------------------
+# the experiments' Python entry points: each command's function that a script calls
+# --------------------------------------------------------------------------------------------
+
+#: the names of a command module's Python entry points (what its ``run_cli`` calls)
+ENTRY_NAMES = ("run", "run_experiment", "design_leg", "leg_video")
+
+
+def _entry_points() -> list[tuple[str, object]]:
+    from legval.experiments.commands import COMMANDS
+
+    out = []
+    for module, _ in COMMANDS.values():
+        mod = importlib.import_module(module)
+        for sub in modules_of(mod) if hasattr(mod, "__path__") else [mod]:
+            found = [getattr(sub, n, None) for n in ENTRY_NAMES]
+            out += [(f"{sub.__name__}.{f.__name__}", f) for f in found
+                    if inspect.isfunction(f) and f.__module__ == sub.__name__]
+    import legval.experiments.leg.video as video  # the friction command's video
+
+    out.append(("legval.experiments.leg.video.leg_video", video.leg_video))
+    return sorted(set(out), key=lambda t: t[0])
+
+
+ENTRIES = _entry_points()
+ENTRIES_REQUIRED = [(n, o) for n, o in ENTRIES if _required(o)]
+
+
+def test_every_experiment_entry_point_is_declared():
+    assert len(ENTRIES) >= 10, [n for n, _ in ENTRIES]
+    undeclared = [n for n, o in ENTRIES if kinds_of(o) is None]
+    assert not undeclared, f"experiment entry points without declared parameter kinds: {undeclared}"
+
+
+@pytest.mark.parametrize("garbage", GARBAGE, ids=[type(g).__name__ for g in GARBAGE])
+@pytest.mark.parametrize("name, obj", ENTRIES_REQUIRED,
+                         ids=[n.removeprefix("legval.experiments.") for n, _ in ENTRIES_REQUIRED])
+def test_experiment_entry_points_refuse_garbage(name, obj, garbage):
+    with budget(), pytest.raises(LegvalError) as info:
+        obj(**{k: garbage for k in _required(obj)})
+    assert str(info.value)
