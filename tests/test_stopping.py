@@ -76,8 +76,8 @@ def test_a_stopped_report_stops_its_workers_and_leaves_whole_files(tmp_path, sig
 def test_a_stopped_sweep_stops_its_process_pool(tmp_path):
     # the atlas's sweep on a process pool (not the report's): its workers stopped too, at once
     out = tmp_path / "atlas"
-    proc = subprocess.Popen([*LEGVAL, "atlas", "static", "--out", str(out), "--jobs", "2", "--pool", "process",
-                             "--quiet"],
+    proc = subprocess.Popen([*LEGVAL, "atlas", "static", "--out", str(out), "--jobs", "2",
+                             "--pool", "process", "--quiet"],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
     t0 = time.monotonic()
