@@ -30,14 +30,16 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="leg: the two-link leg at the optimum M1*, M2* (Bolotnik & Kumakshev); "
                              "standing: the biped on one leg, servo (1.7) (Beletsky & Golubitskaya); "
                              "walking: walking in place, support switching at theta = 0 (§5)")
+    from legval.experiments.leg.cases import fig2_leg
+
     leg = parser.add_argument_group("leg (defaults: the Fig. 2 leg with l2 = 0.17 m)")
-    for name, default, what in (("l1", 0.15, "thigh length, m"), ("l2", 0.17, "shank length, m"),
-                                ("m1", 0.0, "thigh mass, kg"), ("m2", 0.0, "shank mass, kg"),
-                                ("mu", 0.2, "friction coefficient, dimensionless"),
-                                ("h", 0.24, "hip height above the plane, m"),
-                                ("M1max", 43.0, "hip torque limit, N·m"),
-                                ("M2max", 8.6, "knee torque limit, N·m"),
-                                ("delta", 0.0, "plane inclination, rad"), ("x", 0.05, "foot position, m")):
+    fig2 = fig2_leg()
+    for name, what in (("l1", "thigh length, m"), ("l2", "shank length, m"), ("m1", "thigh mass, kg"),
+                       ("m2", "shank mass, kg"), ("mu", "friction coefficient, dimensionless"),
+                       ("h", "hip height above the plane, m"), ("M1max", "hip torque limit, N·m"),
+                       ("M2max", "knee torque limit, N·m"), ("delta", "plane inclination, rad"),
+                       ("x", "foot position, m")):
+        default = 0.05 if name == "x" else getattr(fig2, name)
         leg.add_argument(f"--{name}", type=real, default=default, metavar="V",
                          help=f"{what} (default: %(default)s)")
     leg.add_argument("--gamma", type=int, choices=(-1, 1), default=1,

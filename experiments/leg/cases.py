@@ -17,14 +17,22 @@ MU_GRID = (0.2, 0.5, 1.0)
 L2_ATLAS = (0.15, 0.17, 0.19, 0.21)
 
 
+def l2_range(h: float, l1: float = L1) -> tuple[float, float]:
+    """The paper's range (4.5) of the second link, [max(l1, h − l1), h) (m): (low, high)."""
+    return max(l1, h - l1), h
+
+
 def admissible_l2(l2: float, h: float, l1: float = L1) -> bool:
-    """The paper's range (4.5) of the second link: max(l1, h − l1) ≤ l2 < h."""
-    return max(l1, h - l1) <= l2 < h
+    """l2 in the paper's range (4.5): max(l1, h − l1) ≤ l2 < h."""
+    lo, hi = l2_range(h, l1)
+    return lo <= l2 < hi
 
 
-def leg(l2: float, h: float, mu: float, M2max: float) -> LegParams:
-    """The massless §4 leg of uniform rods with (4.1)."""
-    return LegParams.uniform_rods(L1, l2, 0.0, 0.0, mu=mu, h=h, M1max=M1MAX, M2max=M2max)
+def leg(l2: float, h: float, mu: float, M2max: float, m1: float = 0.0, m2: float = 0.0,
+        delta: float = 0.0) -> LegParams:
+    """The §4 leg of uniform rods with (4.1) (l1 = 0.15 m, M1⁰ = 43 N·m): massless unless m1, m2 (kg)
+    are given, on a plane inclined at δ (rad)."""
+    return LegParams.uniform_rods(L1, l2, m1, m2, mu=mu, h=h, M1max=M1MAX, M2max=M2max, delta=delta)
 
 
 def fig2_leg() -> LegParams:

@@ -36,7 +36,7 @@ from scipy.optimize import minimize_scalar
 
 from legval.experiments.common.provenance import provenance, to_jsonable, write_json
 from legval.experiments.common.sweep import save_figure, write_table
-from legval.experiments.leg.cases import M1MAX
+from legval.experiments.leg.cases import L1, M1MAX
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 from legval.theory.static_force import LegParams, max_friction
@@ -64,7 +64,7 @@ class DesignSpec:
         target_F: the traction (N) the cheapest M2⁰ must guarantee, or None (largest M2⁰).
     """
 
-    l1: float = 0.15
+    l1: float = L1
     M1max: float = M1MAX
     l2_range: tuple[float, float] = (0.15, 0.23)
     M2max_range: tuple[float, float] = (8.6, 30.0)

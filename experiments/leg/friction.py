@@ -32,6 +32,7 @@ import numpy as np
 from legval.experiments.common.progress import parallel_map
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
 from legval.experiments.common.rows import Status, row_dict
+from legval.experiments.leg.cases import admissible_l2, leg
 from legval.models.contact import ContactSettings
 from legval.models.leg import resolve_settings
 from legval.sim.static import (
@@ -65,12 +66,6 @@ class Curve:
     gamma: int
 
 
-def _rods(l2: float, h: float, mu: float, M2max: float, m1: float = 0.0, m2: float = 0.0,
-          delta: float = 0.0) -> LegParams:
-    """§4's uniform rods with (4.1) l1 = 0.15 m, M1⁰ = 43 N·m."""
-    return LegParams.uniform_rods(0.15, l2, m1, m2, mu=mu, h=h, M1max=43.0, M2max=M2max, delta=delta)
-
-
 #: most foot positions per curve (each is a MuJoCo run of ~0.1 s; the default is 15)
 MAX_POINTS = 10_000
 #: (h, μ) panels used for Figs. 3–6 (the paper does not print its grid): μh < x* and μh ≥ x*
@@ -91,17 +86,17 @@ def curves(full: bool) -> list[Curve]:
     out: list[Curve] = []
     fig2_l2 = [0.15 + 0.01 * i for i in range(8)] if full else [0.15, 0.22]
     for gamma in (1, -1):
-        out += [Curve(f"Fig2 l2={l2:.2f} g={gamma:+d}", _rods(l2, 0.24, 0.2, 8.6), gamma) for l2 in fig2_l2]
+        out += [Curve(f"Fig2 l2={l2:.2f} g={gamma:+d}", leg(l2, 0.24, 0.2, 8.6), gamma) for l2 in fig2_l2]
     panels = FIG36_PANELS if full else FIG36_PANELS[1:]
     l2s = (0.15, 0.17, 0.19, 0.21) if full else (0.17,)
     for fig, gamma, M2max in ((3, 1, 10.0), (4, 1, 30.0), (5, -1, 10.0), (6, -1, 30.0)):
         for h, mu in panels:
             for l2 in l2s:
-                if max(0.15, h - 0.15) <= l2 < h:  # (4.5)
-                    out.append(Curve(f"Fig{fig} h={h} mu={mu} l2={l2}", _rods(l2, h, mu, M2max), gamma))
+                if admissible_l2(l2, h):
+                    out.append(Curve(f"Fig{fig} h={h} mu={mu} l2={l2}", leg(l2, h, mu, M2max), gamma))
     for delta in HEAVY["deltas"]:
         for gamma in (1, -1):
-            p = _rods(0.17, 0.24, 0.5, 10.0, HEAVY["m1"], HEAVY["m2"], delta)
+            p = leg(0.17, 0.24, 0.5, 10.0, HEAVY["m1"], HEAVY["m2"], delta)
             out.append(Curve(f"heavy delta={delta:+.1f} g={gamma:+d}", p, gamma))
     return out
 

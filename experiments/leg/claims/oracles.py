@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from legval.experiments.leg.cases import H_GRID, L1, L2_ATLAS, M1MAX, MU_GRID, admissible_l2, leg
+from legval.experiments.leg.cases import H_GRID, L1, L2_ATLAS, M1MAX, MU_GRID, admissible_l2, l2_range, leg
 from legval.theory.static_atlas import ON_BOUND_RTOL, CharacteristicPoints, characteristic_points, curve
 from legval.theory.static_force import LegParams, friction_bound
 
@@ -42,7 +42,7 @@ def random_legs(n: int, kappa: str | None = None, seed: int = SEED) -> list[LegP
     out = []
     for _ in range(n):
         h = rng.uniform(0.16, 0.32)
-        l2 = rng.uniform(max(L1, h - L1) + 0.005, h)
+        l2 = rng.uniform(l2_range(h)[0] + 0.005, h)
         mu = float(np.exp(rng.uniform(np.log(0.05), np.log(2.0))))
         u = {"lt1": rng.uniform(0.05, 0.95), "ge1": rng.uniform(1.02, 4.0),
              None: float(np.exp(rng.uniform(np.log(0.05), np.log(4.0))))}[kappa]

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from legval.experiments.common.ledger import ClaimResult, Ledger, Verdict, verdict
-from legval.experiments.leg.cases import L1, leg
+from legval.experiments.leg.cases import l2_range, leg
 from legval.experiments.leg.claims.oracles import (
     N_GRID,
     N_RANDOM,
@@ -33,7 +33,7 @@ def _l2_pairs(kappa: str, seed: int) -> list[tuple[LegParams, LegParams]]:
     """Pairs of random legs differing only in l2 (l2 < l2'), both in (4.5) and both of ``kappa``."""
     out = []
     for p in random_legs(N_RANDOM, kappa, seed):
-        lo = max(L1, p.h - L1) + 0.005
+        lo = l2_range(p.h)[0] + 0.005
         l2b = min(p.h - 1e-4, p.l2 + 0.3 * (p.h - lo))
         q = p.replace(l2=l2b, a2=l2b / 2)
         if q.l2 > p.l2 and (q.kappa >= 1) == (p.kappa >= 1):
