@@ -35,12 +35,34 @@ from typing import Any
 
 # From a source checkout put first on sys.path (``python -m pytest`` or ``python -m legval`` in the
 # repository root), this folder shadows the installed package; the layers are then the sibling
-# folders of the checkout (theory/, models/, ...), which this adds to the package's search path.
+# folders of the checkout (theory/, models/, ...), found by the finder below for exactly the
+# subpackages pyproject.toml's package-dir names — so ``legval.tests`` or ``legval.legval`` do not
+# import, and ``legval.__path__`` stays this folder alone (``pkgutil.walk_packages`` ends).
 # Installed (wheel or editable), the layers come from the install and nothing is added.
 _CHECKOUT = _Path(__file__).resolve().parent.parent
-if (_CHECKOUT / "pyproject.toml").is_file() and (_CHECKOUT / "theory" / "__init__.py").is_file() \
-        and str(_CHECKOUT) not in __path__:
-    __path__.append(str(_CHECKOUT))
+#: legval's subpackages and their folders in a checkout (pyproject.toml's package-dir)
+_LAYERS = ("theory", "models", "controllers", "sim", "experiments", "docs")
+
+
+class _CheckoutLayers:
+    """A meta-path finder: ``legval.<layer>`` from the checkout's ``<layer>/`` folder (docs/, which has
+    no ``__init__.py``, as a namespace package), nothing else."""
+
+    @staticmethod
+    def find_spec(fullname: str, path: object = None, target: object = None) -> Any:
+        from importlib.machinery import PathFinder
+
+        head, _, layer = fullname.partition(".")
+        if head != "legval" or layer not in _LAYERS:
+            return None
+        return PathFinder.find_spec(fullname, [str(_CHECKOUT)])
+
+
+if (_CHECKOUT / "pyproject.toml").is_file() and (_CHECKOUT / "theory" / "__init__.py").is_file():
+    import sys as _sys
+
+    if not any(isinstance(f, type) and f.__name__ == "_CheckoutLayers" for f in _sys.meta_path):
+        _sys.meta_path.insert(0, _CheckoutLayers)
 
 # the imports below need the search path above: E402
 from legval.sim import use_headless_gl  # noqa: E402  (sets MUJOCO_GL=egl, when unset, before MuJoCo is imported)

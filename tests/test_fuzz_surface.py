@@ -2,8 +2,7 @@
 itself, not from a hand-kept list) is declared, and holds under random, mostly bad, arguments.
 
 Listing: the modules of the ``legval.theory`` subpackage, walked from its own ``__path__`` (the
-theory folder; ``legval.__path__`` of a source checkout holds the repository root too, which
-``pkgutil.walk_packages`` would recurse through), less the validation layer itself
+theory folder), less the validation layer itself
 (``validate``, ``errors``). A public callable is a function or class defined in its module whose
 name has no leading underscore. Each must be one of:
 

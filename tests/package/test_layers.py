@@ -182,3 +182,19 @@ def test_a_checker_that_sees_a_cycle_and_an_upward_import(tmp_path) -> None:
     assert ea == [("legval.experiments.x", ["_y"], 2)]
     assert layer(ea[0][0]) > layer("legval.theory.a")
     assert imports("legval.experiments.x", b, known) == [("legval.theory.z", [], 1)]
+
+
+def test_the_checkout_exposes_only_legvals_subpackages():
+    """From the repository root the checkout's folders stand in for the installed layers, and only
+    those: ``legval.tests`` and ``legval.legval`` do not import, and walking the package ends."""
+    import importlib
+    import pkgutil
+
+    import legval
+
+    for name in ("legval.tests", "legval.legval", "legval.scripts"):
+        with pytest.raises(ModuleNotFoundError):
+            importlib.import_module(name)
+    walked = [m.name for m in pkgutil.walk_packages(legval.__path__, "legval.")]
+    assert walked and all(n.count(".") == 1 for n in walked), walked
+    assert importlib.import_module("legval.theory").__name__ == "legval.theory"
