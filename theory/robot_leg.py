@@ -53,8 +53,11 @@ import numpy as np
 from legval.theory import validate
 from legval.theory.errors import InfeasibleTorqueLimitsError, InvalidParameterError
 from legval.theory.static_force import (
+    ERRORS,
+    GAMMA,
+    LEG,
+    X_REPORT,
     LegParams,
-    check_gamma,
     foot_positions,
     force_coefficients,
     inverse_kinematics,
@@ -70,6 +73,8 @@ ArrayLike = float | np.ndarray
 LP_RTOL = 1e-12
 
 
+@validate.params(lo1=validate.Real(-43.0), hi1=validate.Real(43.0), lo2=validate.Real(-8.6),
+                 hi2=validate.Real(8.6))
 @dataclass(frozen=True)
 class TorqueBox:
     """The torque box lo_i ≤ M_i ≤ hi_i (N·m), in the paper's sign (counter-clockwise positive).
@@ -84,7 +89,8 @@ class TorqueBox:
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            validate.real(f"TorqueBox.{f.name}", getattr(self, f.name), physical=True, unit="N·m")
+            validate.store(self, f.name, validate.real(f"TorqueBox.{f.name}", getattr(self, f.name),
+                                                       physical=True, unit="N·m"))
         for i in (1, 2):
             lo, hi = getattr(self, f"lo{i}"), getattr(self, f"hi{i}")
             if not lo < hi:
@@ -138,6 +144,7 @@ _CANDIDATE_REGIME = ([TractionRegime.BOX_VERTEX] * 4 + [TractionRegime.FRICTION_
                      + [TractionRegime.CAP_EDGE_M2] * 2 + [TractionRegime.FRICTION_CAP])
 
 
+@validate.record
 @dataclass(frozen=True)
 class TractionOptimum:
     """The optimum of the generalized Problem 2.1 (arrays shaped like the coefficients).
@@ -172,12 +179,13 @@ class TractionOptimum:
         return mask
 
 
+@validate.declare(direction=validate.Checked(1))
 def check_direction(direction: int) -> int:
-    if direction not in (1, -1) or isinstance(direction, bool):
-        raise InvalidParameterError(f"direction (of F along x) must be +1 or -1; got {direction!r}")
-    return int(direction)
+    """The direction s of F along x as a Python int, +1 or −1 (an integer: not True, not 1.0)."""
+    return validate.sign("direction", direction, "of F along x")
 
 
+@validate.declare("inf for None (no cap)", n_max=validate.Checked(100.0))
 def check_n_max(n_max: float | None) -> float:
     """The cap on N as a float (inf for None): a finite real > 0."""
     if n_max is None:
@@ -185,20 +193,61 @@ def check_n_max(n_max: float | None) -> float:
     return validate.positive("n_max (cap on the normal force N)", n_max, "N")
 
 
+def _toy_box() -> TorqueBox:
+    return TorqueBox.symmetric(1.0, 1.0)
+
+
+#: the declared kinds of this module's arguments (legval.theory.validate.declare); the examples are
+#: a toy problem (F = M1 + M2, N = M1 − M2 + 5, |M_i| ≤ 1, μ = 0.6: its optimum the box vertex
+#: (1, 1)) and a leg of 0.2 m links with a 2 cm foot at 0.3 m hip height
+MU = validate.Real(0.6, lo=0.0, lo_open=True, divisor=True)
+BOX = validate.Instance(TorqueBox, _toy_box)
+N_MAX = validate.Optional(validate.Real(100.0, lo=0.0, lo_open=True, physical=True, unit="N"))
+DIRECTION = validate.Sign("of F along x")
+HIP_HEIGHT = validate.Real(0.3, lo=0.0, lo_open=True, physical=True, unit="m")
+DELTA = validate.Real(0.0, lo=-math.pi / 2, hi=math.pi / 2, lo_open=True, hi_open=True, unit="rad")
+#: the coefficients of F = f·M + f0, N = n·M + n0 (1/m for f_i, n_i; N for f0, n0), NaN or ±inf
+#: where a pose has none (flagged SINGULAR)
+_COEFFICIENT_NAMES = ("f1", "f2", "f0", "n1", "n2", "n0")
+_COEFFICIENTS = {name: validate.Reals(v, finite=False, unit="N" if name.endswith("0") else "1/m")
+                 for name, v in zip(_COEFFICIENT_NAMES, (1.0, 1.0, 0.0, 1.0, -1.0, 5.0), strict=True)}
+
+
+@validate.declare("NaN on the entries without an optimum (regimes INFEASIBLE, SINGULAR)", **_COEFFICIENTS,
+                  mu=MU, box=BOX, n_max=N_MAX, direction=DIRECTION)
 def solve_traction(f1: ArrayLike, f2: ArrayLike, f0: ArrayLike, n1: ArrayLike, n2: ArrayLike,
                    n0: ArrayLike, mu: float, box: TorqueBox, n_max: float | None = None,
                    direction: int = 1) -> TractionOptimum:
     """Maximize s·F, F = f·M + f0, over lo ≤ M ≤ hi with s·F ≥ 0, s·F ≤ μN, N = n·M + n0 ≤ n_max.
 
-    Vectorized over the coefficient arrays (broadcast together). Entries whose coefficients are
-    not finite get regime SINGULAR; entries without an admissible point, INFEASIBLE (NaN numbers).
+    Vectorized over the coefficient arrays (broadcast together, at most
+    :data:`~legval.theory.validate.MAX_POINTS` entries). Entries whose coefficients are not finite
+    get regime SINGULAR; entries without an admissible point, INFEASIBLE (NaN numbers). The finite
+    coefficients are physical: of magnitude at most :data:`~legval.theory.validate.MAX_MAGNITUDE`.
     See the module docstring for the derivation.
     """
-    s = check_direction(direction)
-    mu = validate.positive("mu (friction coefficient)", mu)
-    cap = check_n_max(n_max)
-    if not isinstance(box, TorqueBox):
-        raise InvalidParameterError(f"box must be a TorqueBox; got {type(box).__name__}")
+    coefficients = (f1, f2, f0, n1, n2, n0)
+    try:
+        shape = np.broadcast_shapes(*(np.shape(a) for a in coefficients))
+    except ValueError:
+        raise InvalidParameterError(
+            "the coefficients f1, f2, f0, n1, n2, n0 must broadcast together; got shapes "
+            + ", ".join(str(np.shape(a)) for a in coefficients)) from None
+    if math.prod(shape) > validate.MAX_POINTS:
+        raise InvalidParameterError(f"the coefficients broadcast to {math.prod(shape):.3g} entries; at most "
+                                    f"{validate.MAX_POINTS:.3g}")
+    for name, a in zip(_COEFFICIENT_NAMES, coefficients, strict=True):
+        a = np.asarray(a)
+        big = np.isfinite(a) & (np.abs(a) > validate.MAX_MAGNITUDE)
+        if np.any(big):
+            raise InvalidParameterError(f"{name} must be of magnitude <= {validate.MAX_MAGNITUDE:g} (SI) "
+                                        f"where finite; got {a[big].ravel()[:3].tolist()}")
+    return _solve_traction(*coefficients, mu, box, check_n_max(n_max), direction)
+
+
+def _solve_traction(f1: ArrayLike, f2: ArrayLike, f0: ArrayLike, n1: ArrayLike, n2: ArrayLike,
+                    n0: ArrayLike, mu: float, box: TorqueBox, cap: float, s: int) -> TractionOptimum:
+    """:func:`solve_traction` on checked arguments (``cap`` = inf without a cap, ``s`` = ±1)."""
     arrs = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (f1, f2, f0, n1, n2, n0)))
     bad = ~np.all(np.isfinite(np.stack(arrs)), axis=0)
     f1, f2, f0, n1, n2, n0 = (np.where(bad, 0.0, a) for a in arrs)
@@ -275,8 +324,19 @@ def solve_traction(f1: ArrayLike, f2: ArrayLike, f0: ArrayLike, n1: ArrayLike, n
                            regime=regime, direction=s)
 
 
+def _toy_optimum() -> TractionOptimum:
+    return solve_traction(1.0, 1.0, 0.0, 1.0, -1.0, 5.0, 0.6, _toy_box())
+
+
+@validate.declare("NaN on the entries of mask and those without an optimum",
+                  opt=validate.Instance(TractionOptimum, _toy_optimum), mask=validate.Bools(np.array(False)),
+                  regime=validate.Choice(*TractionRegime))
 def mark(opt: TractionOptimum, mask: np.ndarray, regime: TractionRegime) -> TractionOptimum:
-    """A copy with the entries of ``mask`` set to ``regime`` and NaN (an invalid pose)."""
+    """A copy with the entries of ``mask`` (shaped like the optimum) set to ``regime`` and NaN (an
+    invalid pose)."""
+    if np.shape(mask) != np.shape(opt.regime):
+        raise InvalidParameterError(f"mask must have the optimum's shape {np.shape(opt.regime)}; got "
+                                    f"{np.shape(mask)}")
     if not np.any(mask):
         return opt
     r = opt.regime.copy()
@@ -300,6 +360,8 @@ def _raise_unsolved(opt: TractionOptimum, x: np.ndarray, what: str) -> None:
             f"x={xs[:5].tolist()} m ({xs.size} entries)")
 
 
+@validate.declare("NaN on the entries errors=\"report\" flags", p=LEG, x=X_REPORT, gamma=GAMMA,
+                  box=validate.Optional(BOX), n_max=N_MAX, direction=DIRECTION, errors=ERRORS)
 def max_friction_box(p: LegParams, x: ArrayLike, gamma: int, box: TorqueBox | None = None,
                      n_max: float | None = None, direction: int = 1,
                      errors: str = "raise") -> TractionOptimum:
@@ -313,10 +375,8 @@ def max_friction_box(p: LegParams, x: ArrayLike, gamma: int, box: TorqueBox | No
     Raises:
         UnreachableFootError, SingularConfigurationError, InfeasibleTorqueLimitsError (errors="raise").
     """
-    gamma = check_gamma(gamma)
-    if errors not in ("raise", "report"):
-        raise InvalidParameterError(f"errors must be 'raise' or 'report'; got {errors!r}")
     box = TorqueBox.of(p) if box is None else box
+    cap = check_n_max(n_max)
     xa, unreachable, singular = validate_x(p, x, errors)
     if errors == "raise":
         raise_invalid(p, xa, unreachable, singular)
@@ -324,10 +384,10 @@ def max_friction_box(p: LegParams, x: ArrayLike, gamma: int, box: TorqueBox | No
     x_ok = _regular_x(p, xa, invalid)
     if x_ok is None:
         nan = np.full(xa.shape, np.nan)
-        opt = solve_traction(nan, nan, nan, nan, nan, nan, p.mu, box, n_max, direction)
+        opt = _solve_traction(nan, nan, nan, nan, nan, nan, p.mu, box, cap, direction)
     else:
         k = force_coefficients(p, x_ok, gamma)
-        opt = solve_traction(k.f1, k.f2, k.f0, k.n1, k.n2, k.n0, p.mu, box, n_max, direction)
+        opt = _solve_traction(k.f1, k.f2, k.f0, k.n1, k.n2, k.n0, p.mu, box, cap, direction)
     opt = mark(mark(opt, singular, TractionRegime.SINGULAR), unreachable, TractionRegime.UNREACHABLE)
     if errors == "raise":
         _raise_unsolved(opt, xa, "the leg's Problem 2.1 with the box " + repr(box))
@@ -348,6 +408,9 @@ def _regular_x(p: LegParams, xa: np.ndarray, invalid: np.ndarray) -> np.ndarray 
 # --------------------------------------------------------------------------------------------
 
 
+@validate.params(l1=validate.Real(0.2), l2=validate.Real(0.2), a1=validate.Real(0.1), b1=validate.Real(0.0),
+                 a2=validate.Real(0.1), b2=validate.Real(0.0), m1=validate.Real(1.0), m2=validate.Real(0.2),
+                 foot_radius=validate.Real(0.02), g=validate.Real(9.81))
 @dataclass(frozen=True, kw_only=True)
 class SagittalLeg:
     """A leg in its sagittal plane (paper frame), its link 2 ending at a round foot's centre S.
@@ -372,7 +435,8 @@ class SagittalLeg:
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            validate.real(f"SagittalLeg.{f.name}", getattr(self, f.name), physical=True)
+            validate.store(self, f.name, validate.real(f"SagittalLeg.{f.name}", getattr(self, f.name),
+                                                       physical=True))
         for name in ("l1", "l2"):
             validate.real(f"SagittalLeg.{name}", getattr(self, name), lo=0.0, lo_open=True, unit="m",
                           divisor=True)
@@ -388,6 +452,14 @@ class SagittalLeg:
                          M1max=1.0, M2max=1.0)
 
 
+def _example_leg() -> SagittalLeg:
+    return SagittalLeg(l1=0.2, l2=0.2, a1=0.1, b1=0.0, a2=0.1, b2=0.0, m1=1.0, m2=0.2, foot_radius=0.02)
+
+
+SAGITTAL_LEG = validate.Instance(SagittalLeg, _example_leg)
+
+
+@validate.record
 @dataclass(frozen=True)
 class SagittalPose:
     """The pose whose contact point C lies at (x, −h) (arrays shaped like x).
@@ -411,13 +483,14 @@ class SagittalPose:
         return self.unreachable | self.singular
 
 
+@validate.declare("NaN angles on the entries errors=\"report\" flags", leg=SAGITTAL_LEG, x=X_REPORT,
+                  h=HIP_HEIGHT, gamma=GAMMA, errors=ERRORS)
 def sagittal_pose(leg: SagittalLeg, x: ArrayLike, h: float, gamma: int,
                   errors: str = "raise") -> SagittalPose:
     """Inverse kinematics of the contact point: the sphere's centre S at (x, −h + r), (1.22).
 
     Raises (errors="raise"): UnreachableFootError, SingularConfigurationError.
     """
-    gamma = check_gamma(gamma)
     p = leg.centre_leg(h)
     xa, unreachable, singular = validate_x(p, x, errors)
     if errors == "raise":
@@ -433,6 +506,7 @@ def sagittal_pose(leg: SagittalLeg, x: ArrayLike, h: float, gamma: int,
                         unreachable=unreachable, singular=singular)
 
 
+@validate.record
 @dataclass(frozen=True)
 class LegStatics:
     """F = f·M + f0, N = n·M + n0 at a pose, from the moments at the contact point (arrays)."""
@@ -457,6 +531,12 @@ def _rot_sc(sin: np.ndarray, cos: np.ndarray, a: float, b: float) -> tuple[np.nd
     return a * sin + b * cos, -a * cos + b * sin
 
 
+def _example_pose() -> SagittalPose:
+    return sagittal_pose(_example_leg(), 0.05, 0.3, 1)
+
+
+@validate.declare("NaN on the pose's invalid entries; ±inf where O1, the knee and C are in line",
+                  leg=SAGITTAL_LEG, pose=validate.Instance(SagittalPose, _example_pose), delta=DELTA)
 def leg_statics(leg: SagittalLeg, pose: SagittalPose, delta: float) -> LegStatics:
     """The linear map (M1, M2) → (F, N) at the pose: the equilibrium M = G − Jᵀ(F, N) solved.
 
@@ -465,8 +545,6 @@ def leg_statics(leg: SagittalLeg, pose: SagittalPose, delta: float) -> LegStatic
     R = G − M. G_i = Σ_j m_j (g × (r_j − O_i))_z over the mass centres distal to joint i, with
     g = g(−sin δ, −cos δ) (1.16). Invalid entries of the pose give NaN.
     """
-    validate.real("delta (plane inclination)", delta, lo=-math.pi / 2, hi=math.pi / 2, lo_open=True,
-                  hi_open=True, unit="rad")
     q1, q12 = pose.q1, pose.q1 + pose.q2
     x, h = pose.x, pose.h
     s1, c1, s12, c12 = np.sin(q1), np.cos(q1), np.sin(q12), np.cos(q12)
@@ -490,6 +568,8 @@ def leg_statics(leg: SagittalLeg, pose: SagittalPose, delta: float) -> LegStatic
                       G1=G1, G2=G2)
 
 
+@validate.declare(leg=SAGITTAL_LEG, x=validate.Real(0.05, unit="m"), h=HIP_HEIGHT, gamma=GAMMA, delta=DELTA,
+                  mu=MU, box=BOX)
 def equivalent_params(leg: SagittalLeg, x: float, h: float, gamma: int, delta: float, mu: float,
                       box: TorqueBox) -> tuple[LegParams, int]:
     """The paper's leg at one pose: link 2 = knee → contact point C, the mass centre of link 2
@@ -499,7 +579,7 @@ def equivalent_params(leg: SagittalLeg, x: float, h: float, gamma: int, delta: f
     Returns:
         (LegParams, γ') with force_coefficients(params, x, γ') = leg_statics at this pose.
     """
-    pose = sagittal_pose(leg, float(x), h, gamma)
+    pose = sagittal_pose(leg, x, h, gamma)
     q1, q12 = float(pose.q1), float(pose.q1 + pose.q2)
     kx, ky = (float(v) for v in _rot(np.asarray(q1), leg.l1, 0.0))
     cx, cy = float(x) - kx, -h - ky  # K → C
@@ -516,6 +596,8 @@ def equivalent_params(leg: SagittalLeg, x: float, h: float, gamma: int, delta: f
     return p, gamma_c
 
 
+@validate.declare("NaN on the entries errors=\"report\" flags", leg=SAGITTAL_LEG, x=X_REPORT, h=HIP_HEIGHT,
+                  gamma=GAMMA, delta=DELTA, mu=MU, box=BOX, n_max=N_MAX, direction=DIRECTION, errors=ERRORS)
 def leg_max_friction(leg: SagittalLeg, x: ArrayLike, h: float, gamma: int, *, delta: float = 0.0,
                      mu: float, box: TorqueBox, n_max: float | None = None, direction: int = 1,
                      errors: str = "raise") -> tuple[SagittalPose, TractionOptimum]:
@@ -524,11 +606,9 @@ def leg_max_friction(leg: SagittalLeg, x: ArrayLike, h: float, gamma: int, *, de
     Returns the pose and the optimum (paper signs). Unreachable and singular entries raise
     (errors="raise") or are flagged in the optimum's regime (errors="report").
     """
-    if errors not in ("raise", "report"):
-        raise InvalidParameterError(f"errors must be 'raise' or 'report'; got {errors!r}")
     pose = sagittal_pose(leg, x, h, gamma, errors)
     k = leg_statics(leg, pose, delta)
-    opt = solve_traction(k.f1, k.f2, k.f0, k.n1, k.n2, k.n0, mu, box, n_max, direction)
+    opt = _solve_traction(k.f1, k.f2, k.f0, k.n1, k.n2, k.n0, mu, box, check_n_max(n_max), direction)
     opt = mark(mark(opt, pose.singular, TractionRegime.SINGULAR), pose.unreachable,
                TractionRegime.UNREACHABLE)
     if errors == "raise":
@@ -541,6 +621,7 @@ def leg_max_friction(leg: SagittalLeg, x: ArrayLike, h: float, gamma: int, *, de
 # --------------------------------------------------------------------------------------------
 
 
+@validate.record
 @dataclass(frozen=True)
 class TractionPath:
     """The line M(t) = M* + t·d through an optimum (paper sign, N·m) on which the rigid ratio
@@ -557,6 +638,30 @@ class TractionPath:
     lam_optimum: float
 
 
+def _toy_statics() -> LegStatics:
+    """The statics of the toy problem of :data:`MU`'s comment (G1 = G2 = 0)."""
+    c = dict(zip(_COEFFICIENT_NAMES, (1.0, 1.0, 0.0, 1.0, -1.0, 5.0), strict=True))
+    return LegStatics(**{k: np.array(v) for k, v in c.items()}, G1=np.array(0.0), G2=np.array(0.0))
+
+
+STATICS = validate.Instance(LegStatics, _toy_statics)
+TORQUE = validate.Real(1.0, physical=True, unit="N·m")
+
+
+def _one_pose(k: LegStatics, M: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """(f, n, F, N) of the statics ``k`` at one pose for the torques M; a typed error unless k holds
+    six finite numbers (one regular pose)."""
+    c = [np.asarray(getattr(k, name)) for name in _COEFFICIENT_NAMES]
+    if not all(a.size == 1 and np.isfinite(a).all() for a in c):
+        raise InvalidParameterError(f"k must be the statics at one regular pose (six finite numbers); got "
+                                    f"shapes {[a.shape for a in c]}")
+    f1, f2, f0, n1, n2, n0 = (float(a.reshape(())) for a in c)
+    f, n = np.array([f1, f2]), np.array([n1, n2])
+    return f, n, float(f @ M + f0), float(n @ M + n0)
+
+
+@validate.declare(k=STATICS, M1=TORQUE, M2=TORQUE, regime=validate.Choice(*TractionRegime), mu=MU,
+                  direction=DIRECTION)
 def traction_path(k: LegStatics, M1: float, M2: float, regime: TractionRegime, mu: float,
                   direction: int) -> TractionPath:
     """The threshold path through one optimum (scalars), the generalization of the two-link leg's
@@ -571,14 +676,15 @@ def traction_path(k: LegStatics, M1: float, M2: float, regime: TractionRegime, m
 
     Raises:
         InvalidParameterError: a regime with the cap N = n_max active or without an optimum (the
-        path is that of the problem without a cap), or f ∥ v at a box vertex.
+        path is that of the problem without a cap), f ∥ v at a box vertex, or k not at one regular
+        pose, or the torques not pressing the foot (N ≤ 0).
     """
-    s = check_direction(direction)
-    f = np.array([float(k.f1), float(k.f2)])
-    n = np.array([float(k.n1), float(k.n2)])
-    M = np.array([float(M1), float(M2)])
-    F0 = float(f @ M + float(k.f0))
-    N0 = float(n @ M + float(k.n0))
+    s = direction
+    M = np.array([M1, M2])
+    f, n, F0, N0 = _one_pose(k, M)
+    if not mu * N0 > 0:
+        raise InvalidParameterError(f"the torques {M.tolist()} N·m must press the foot (N > 0) for the ratio "
+                                    f"s·F/(mu N) of (1.20); got N = {N0!r} N")
     lam0 = s * F0 / (mu * N0)
     if regime in (TractionRegime.FRICTION_EDGE_M1, TractionRegime.FRICTION_EDGE_M2):
         free = 1 if regime is TractionRegime.FRICTION_EDGE_M1 else 0
@@ -597,23 +703,31 @@ def traction_path(k: LegStatics, M1: float, M2: float, regime: TractionRegime, m
         d = np.zeros(2)
         d[free] = np.sign(sf[free])
         return TractionPath(M, d, f"M{2 - free} at its bound, M{free + 1} beyond the box", lam0)
-    d = sf / np.linalg.norm(sf) - v / np.linalg.norm(v)
+    norm_sf, norm_v = np.linalg.norm(sf), np.linalg.norm(v)
+    d = sf / norm_sf - v / norm_v if norm_sf > 0 and norm_v > 0 else np.zeros(2)  # a zero vector: parallel
     if np.linalg.norm(d) < 1e-12:
         raise InvalidParameterError("f and v of (2.5) are parallel at this pose: no torque direction raises "
                                     "the traction and leaves the friction cone (2.3)")
     return TractionPath(M, d, "both torques beyond the box along s f/|f| - v/|v|", lam0)
 
 
+def _toy_path() -> TractionPath:
+    return traction_path(_toy_statics(), 1.0, 1.0, TractionRegime.BOX_VERTEX, 0.6, 1)
+
+
+@validate.declare(k=STATICS, path=validate.Instance(TractionPath, _toy_path),
+                  lam=validate.Real(1.0, lo=0.0, lo_open=True, physical=True), mu=MU, direction=DIRECTION)
 def torques_on_path(k: LegStatics, path: TractionPath, lam: float, mu: float, direction: int) -> np.ndarray:
     """The torques (paper sign, N·m) on ``path`` where the rigid s·F/(μN) of (1.20) equals λ:
     s(f·M + f0) = λμ(n·M + n0) solved for t on M = M* + t d."""
-    s = check_direction(direction)
-    f = np.array([float(k.f1), float(k.f2)])
-    n = np.array([float(k.n1), float(k.n2)])
-    F0 = float(f @ path.M + float(k.f0))
-    N0 = float(n @ path.M + float(k.n0))
+    s = direction
+    f, n, F0, N0 = _one_pose(k, path.M)
     denom = s * float(f @ path.d) - lam * mu * float(n @ path.d)
     if denom == 0:
         raise InvalidParameterError(f"λ = {lam} is not reached on the path {path.description!r}")
     t = (lam * mu * N0 - s * F0) / denom
-    return path.M + t * path.d
+    M = path.M + t * path.d
+    if not np.all(np.isfinite(M)):
+        raise InvalidParameterError(f"λ = {lam} is not reached on the path {path.description!r} at finite "
+                                    f"torques (t = {t!r})")
+    return M
