@@ -30,6 +30,7 @@ import numpy as np
 
 from legval.models.leg import CHOSEN
 from legval.models.robot_leg import HoldBinding, LegBinding, bind_leg, build_hold, set_penetration
+from legval.sim import MUJOCO_STATE
 from legval.sim.static import (
     EDGE_MARGIN,
     HOLD_TIME,
@@ -57,6 +58,7 @@ from legval.theory.robot_leg import (
 from legval.theory.static_force import foot_positions
 
 
+@validate.record
 @dataclass(frozen=True)
 class RobotLegOptimum:
     """The traction limit at each contact position (arrays shaped like x; NaN where there is none).
@@ -94,6 +96,7 @@ class RobotLegOptimum:
     n_max: float
 
 
+@validate.record
 @dataclass(frozen=True)
 class RobotLegRun:
     """One static hold of the robot's leg in MuJoCo (SI units).
@@ -127,6 +130,7 @@ class RobotLegRun:
     optimum: RobotLegOptimum
 
 
+@validate.record
 @dataclass(frozen=True)
 class HoldStart:
     """A built and pre-loaded static hold (see :meth:`RobotLeg.start_hold`): the model, its data at
@@ -142,6 +146,7 @@ class HoldStart:
     penetration: float
 
 
+@validate.record
 @dataclass(frozen=True)
 class RobotLegThreshold:
     """The simulation's stick/slip threshold on :meth:`RobotLeg.threshold_path` (rigid: λ = 1).
@@ -170,6 +175,7 @@ class RobotLegThreshold:
     runs: int
 
 
+@validate.internal(MUJOCO_STATE)
 def hold_contact_force(model: mujoco.MjModel, data: mujoco.MjData,
                    hold: HoldBinding) -> tuple[float, float, bool]:
     """(F, N, touching): the plane's force on the foot in the trunk's (= world) frame, summed over the
@@ -189,6 +195,7 @@ def hold_contact_force(model: mujoco.MjModel, data: mujoco.MjData,
     return float(total[0]), float(total[2]), found
 
 
+@validate.internal(MUJOCO_STATE)
 def hold_foot_x(data: mujoco.MjData, hold: HoldBinding) -> float:
     return float(data.geom_xpos[hold.foot_geom][0])
 
@@ -240,11 +247,10 @@ def _step(model: mujoco.MjModel, data: mujoco.MjData, n: int, chunk: int = 250) 
 CONTACTS = ("legval", "shipped")
 
 
+@validate.declare(contact=validate.Checked(CONTACTS[0]))
 def check_contact(contact: str) -> str:
     """``contact`` must be one of :data:`CONTACTS`."""
-    if contact not in CONTACTS:
-        raise InvalidParameterError(f"contact must be one of {CONTACTS}; got {contact!r}")
-    return contact
+    return validate.choice("contact", contact, CONTACTS)
 
 
 def _torques(hip_torque: float, knee_torque: float) -> np.ndarray:
@@ -252,6 +258,7 @@ def _torques(hip_torque: float, knee_torque: float) -> np.ndarray:
                      validate.real("knee_torque", knee_torque, unit="N·m")])
 
 
+@validate.self_checked
 class RobotLeg:
     """One leg of a robot's MJCF, bound once (see :meth:`from_mjcf`).
 
@@ -480,8 +487,8 @@ class RobotLeg:
         """
         check_contact(contact)
         tau = _torques(hip_torque, knee_torque)
-        validate.real("settle_time", settle_time, lo=0.0, unit="s")
-        validate.positive("hold_time", hold_time, "s")
+        settle_time = validate.real("settle_time", settle_time, lo=0.0, unit="s")
+        hold_time = validate.positive("hold_time", hold_time, "s")
         opt = self._posable_optimum(x, mu, delta, h, direction)
         start = self._start(opt, tau, contact, edit)
         model, data, hold = start.model, start.data, start.hold

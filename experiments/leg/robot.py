@@ -153,6 +153,13 @@ def _sim_positions(xs: np.ndarray, feasible: np.ndarray, n: int) -> list[float]:
     return [float(cand[i]) for i in idx]
 
 
+@validate.self_checked(path=validate.FilePath(BUILTIN), foot=validate.Text(BUILTIN_FOOT),
+                       hip=validate.Optional(validate.Text()), knee=validate.Optional(validate.Text()),
+                       mu=validate.Real(0.6), delta=validate.Real(0.0),
+                       h=validate.Optional(validate.Real(unit="m")),
+                       points=validate.Count(201, lo=2, hi=MAX_POINTS, what="--points"),
+                       sim_points=validate.Count(5, lo=0, hi=MAX_SIM_POINTS, what="--sim-points"),
+                       thresholds=validate.Flag())
 def run(path: str | Path, foot: str, pose: str | dict[str, float] | None = None, *, hip: str | None = None,
         knee: str | None = None, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
         x_range: tuple[float, float] | None = None, points: int = 201, sim_points: int = 5,
@@ -164,11 +171,12 @@ def run(path: str | Path, foot: str, pose: str | dict[str, float] | None = None,
         (checked before any simulation).
     """
     t0 = time.perf_counter()
-    points = validate.count("--points", points, lo=2, hi=MAX_POINTS)
-    sim_points = validate.count("--sim-points", sim_points, lo=0, hi=MAX_SIM_POINTS)
     leg = RobotLeg.from_mjcf(path, foot=foot, pose=pose, hip=hip, knee=knee)
     leg.max_friction(0.0, mu=mu, delta=delta, h=h, errors="report")  # the arguments, checked once
     if x_range is not None:
+        if not (isinstance(x_range, tuple | list) and len(x_range) == 2):
+            raise InvalidParameterError(f"--x-range must be two positions (low, high) in m; got "
+                                        f"{validate.typed(x_range)}")
         lo = validate.real("--x-range low end", x_range[0], unit="m")
         hi = validate.real("--x-range high end", x_range[1], lo=lo, lo_open=True, unit="m")
         x_range = (lo, hi)
