@@ -52,7 +52,7 @@ from legval.sim.static import (
 )
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError, LegvalError, ModelError, SimulationDivergedError
-from legval.theory.static_force import LegParams, contact_force
+from legval.theory.static_force import GAMMA, LEG, LegParams, contact_force
 
 #: how to install the extra this module needs
 INSTALL_HINT = "pip install 'legval[drake]'"
@@ -99,6 +99,39 @@ def drake_version() -> str:
         return "unknown"
 
 
+#: the values Drake accepts for DrakeSettings.approximation and .contact_model
+APPROXIMATIONS = ("tamsi", "sap", "lagged", "similar")
+CONTACT_MODELS = ("point", "hydroelastic", "hydroelastic_with_fallback")
+
+
+@validate.declare(s=validate.Checked())
+def check_settings(s: DrakeSettings) -> DrakeSettings:
+    """Typed errors for a hand-made :class:`DrakeSettings`, before Drake sees it."""
+    if not isinstance(s, DrakeSettings):
+        raise InvalidParameterError(f"s must be a DrakeSettings; got {type(s).__name__}")
+    if s.approximation not in APPROXIMATIONS:
+        raise InvalidParameterError(f"DrakeSettings.approximation must be one of {APPROXIMATIONS}; "
+                                    f"got {s.approximation!r}")
+    if s.contact_model not in CONTACT_MODELS:
+        raise InvalidParameterError(f"DrakeSettings.contact_model must be one of {CONTACT_MODELS}; "
+                                    f"got {s.contact_model!r}")
+    for name in ("time_step", "stiction_tolerance", "foot_radius", "penetration_allowance"):
+        validate.positive(f"DrakeSettings.{name}", getattr(s, name))
+    optional = ("point_stiffness", "dissipation", "relaxation_time", "hydroelastic_modulus",
+                "resolution_hint")
+    for name in optional:
+        if getattr(s, name) is not None:
+            validate.real(f"DrakeSettings.{name}", getattr(s, name), lo=0.0)
+    validate.real("DrakeSettings.rotor_inertia", s.rotor_inertia, lo=0.0, unit="kg·m²")
+    validate.real("DrakeSettings.near_rigid_threshold", s.near_rigid_threshold, lo=0.0)
+    if s.contact_model == "hydroelastic" and not (s.hydroelastic_modulus and s.resolution_hint):
+        raise InvalidParameterError("a hydroelastic DrakeSettings needs hydroelastic_modulus > 0 (Pa) and "
+                                    f"resolution_hint > 0 (m); got {s.hydroelastic_modulus!r}, "
+                                    f"{s.resolution_hint!r}")
+    return s
+
+
+@validate.self_checked
 @dataclass(frozen=True)
 class DrakeSettings:
     """Drake contact and plant settings of one static run (SI units).
@@ -138,6 +171,16 @@ class DrakeSettings:
     penetration_allowance: float = 1e-3
     description: str = field(default="", compare=False)
 
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str):
+            raise InvalidParameterError(f"DrakeSettings.name must be a string; got {self.name!r}")
+        validate.positive("DrakeSettings.time_step", self.time_step, "s")
+        for name in ("approximation", "contact_model"):
+            if not isinstance(getattr(self, name), str):
+                raise InvalidParameterError(f"DrakeSettings.{name} must be a string; got "
+                                            f"{getattr(self, name)!r}")
+        check_settings(self)
+
 
 #: point-contact stiffness per geometry (N/m) of the tuned presets: the pair's 1e7 N/m gives a
 #: pre-load ε = N/k of 7–50 µm at N = 70–500 N, the range of MuJoCo's chosen settings
@@ -167,35 +210,7 @@ CONTACTS: dict[str, DrakeSettings] = {
 }
 
 
-#: the values Drake accepts for DrakeSettings.approximation and .contact_model
-APPROXIMATIONS = ("tamsi", "sap", "lagged", "similar")
-CONTACT_MODELS = ("point", "hydroelastic", "hydroelastic_with_fallback")
-
-
-def check_settings(s: DrakeSettings) -> DrakeSettings:
-    """Typed errors for a hand-made :class:`DrakeSettings`, before Drake sees it."""
-    if s.approximation not in APPROXIMATIONS:
-        raise InvalidParameterError(f"DrakeSettings.approximation must be one of {APPROXIMATIONS}; "
-                                    f"got {s.approximation!r}")
-    if s.contact_model not in CONTACT_MODELS:
-        raise InvalidParameterError(f"DrakeSettings.contact_model must be one of {CONTACT_MODELS}; "
-                                    f"got {s.contact_model!r}")
-    for name in ("time_step", "stiction_tolerance", "foot_radius", "penetration_allowance"):
-        validate.positive(f"DrakeSettings.{name}", getattr(s, name))
-    optional = ("point_stiffness", "dissipation", "relaxation_time", "hydroelastic_modulus",
-                "resolution_hint")
-    for name in optional:
-        if getattr(s, name) is not None:
-            validate.real(f"DrakeSettings.{name}", getattr(s, name), lo=0.0)
-    validate.real("DrakeSettings.rotor_inertia", s.rotor_inertia, lo=0.0, unit="kg·m²")
-    validate.real("DrakeSettings.near_rigid_threshold", s.near_rigid_threshold, lo=0.0)
-    if s.contact_model == "hydroelastic" and not (s.hydroelastic_modulus and s.resolution_hint):
-        raise InvalidParameterError("a hydroelastic DrakeSettings needs hydroelastic_modulus > 0 (Pa) and "
-                                    f"resolution_hint > 0 (m); got {s.hydroelastic_modulus!r}, "
-                                    f"{s.resolution_hint!r}")
-    return s
-
-
+@validate.declare(contact=validate.Checked("tamsi"))
 def resolve_contact(contact: DrakeSettings | str) -> DrakeSettings:
     """A :class:`DrakeSettings` from itself (checked) or a preset name of :data:`CONTACTS`."""
     if isinstance(contact, DrakeSettings):
@@ -383,6 +398,7 @@ def _foot_force(results: Any, foot_body: Any, foot_geometry: Any) -> tuple[float
     return float(force[1]), float(force[2]), point[1:3].copy(), n
 
 
+@validate.declare(params=LEG, x=validate.Real(0.05, unit="m"), gamma=GAMMA)
 def gravity_torques(params: LegParams, x: float, gamma: int) -> tuple[float, float]:
     """(G1, G2) of Drake's plant at the static pose (N·m): the joint torques that hold the leg at rest
     against gravity and the compensation forces (no contact, no actuation), from inverse dynamics."""
@@ -406,6 +422,7 @@ def gravity_torques(params: LegParams, x: float, gamma: int) -> tuple[float, flo
 # --------------------------------------------------------------------------------------------
 
 
+@validate.record
 @dataclass(frozen=True)
 class DrakeStaticResult:
     """One static run of the leg in Drake under constant torques (SI units; forces of the plane on the
@@ -534,6 +551,9 @@ def _run(leg: _Leg, settle_time: float, hold_time: float) -> dict[str, Any]:
                 lost_contact_at=lost, settle_time=n_settle * dt, hold_time=n_hold * dt)
 
 
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"),
+                       M1=validate.Real(unit="N·m"), M2=validate.Real(unit="N·m"),
+                       settle_time=validate.Real(unit="s"), hold_time=validate.Real(unit="s"))
 def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: float,
                     contact: DrakeSettings | str = "tamsi", *, settle_time: float = SETTLE_TIME,
                     hold_time: float = HOLD_TIME, with_provenance: bool = True) -> DrakeStaticResult:
@@ -572,6 +592,8 @@ def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: floa
                              M2=float(M2), wall_s=wall, settings=s, provenance=prov)
 
 
+@validate.self_checked(x=validate.Real(unit="m"), gamma=validate.Sign("knee bend"), rel_tol=validate.Real(),
+                       span=validate.Real(), lam_min=validate.Real())
 def find_threshold(params: LegParams, x: float, gamma: int, contact: DrakeSettings | str = "tamsi", *,
                    rel_tol: float = 1e-4, span: float = 0.01, lam_min: float = 0.25) -> Threshold:
     """The Drake run's stick/slip threshold λ on :func:`legval.sim.static.torques_on_path`, bisected by

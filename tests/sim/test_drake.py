@@ -129,11 +129,11 @@ def test_result_records_settings_and_provenance(pydrake: None) -> None:
 
 @pytest.mark.parametrize("kwargs, error, words", [
     ({"contact": "bogus"}, InvalidParameterError, "contact must be"),
-    ({"contact": dataclasses.replace(drake.CONTACTS["tamsi"], approximation="implicit")},
+    ({"contact": lambda: dataclasses.replace(drake.CONTACTS["tamsi"], approximation="implicit")},
      InvalidParameterError, "approximation"),
-    ({"contact": dataclasses.replace(drake.CONTACTS["tamsi"], time_step=-1e-3)}, InvalidParameterError,
-     "time_step"),
-    ({"contact": dataclasses.replace(drake.CONTACTS["hydroelastic"], hydroelastic_modulus=None)},
+    ({"contact": lambda: dataclasses.replace(drake.CONTACTS["tamsi"], time_step=-1e-3)},
+     InvalidParameterError, "time_step"),
+    ({"contact": lambda: dataclasses.replace(drake.CONTACTS["hydroelastic"], hydroelastic_modulus=None)},
      InvalidParameterError, "hydroelastic_modulus"),
     ({"hold_time": 1e-4}, InvalidParameterError, "hold_time"),
     ({"M1": float("nan")}, InvalidParameterError, "M1"),
@@ -141,10 +141,12 @@ def test_result_records_settings_and_provenance(pydrake: None) -> None:
     ({"M1": 0.0, "M2": 0.0}, ModelError, "does not press"),  # N = 0 for the massless leg
 ])
 def test_bad_input(kwargs: dict, error: type, words: str) -> None:
-    """Typed errors naming the parameter, before Drake is imported or any run (no pydrake needed)."""
+    """Typed errors naming the parameter, before Drake is imported or any run (no pydrake needed); a
+    bad hand-made DrakeSettings is refused when it is made."""
     args = {"x": 0.1, "gamma": 1, "M1": 1.0, "M2": -2.0} | kwargs
     contact = args.pop("contact", "tamsi")
     with pytest.raises(error, match=words):
+        contact = contact() if callable(contact) else contact
         drake.simulate_static(FIG2, args.pop("x"), args.pop("gamma"), args.pop("M1"), args.pop("M2"), contact,
                               **args)
 
