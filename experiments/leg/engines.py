@@ -26,7 +26,7 @@ from typing import Any
 
 from legval.experiments.common.progress import parallel_map
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
-from legval.sim import static
+from legval.sim import atomic, static
 from legval.theory.errors import ModelError, SimulationDivergedError
 from legval.theory.static_force import LegParams
 
@@ -262,9 +262,9 @@ def run_cli(args: argparse.Namespace) -> int:
     write_csv(out / "engines.csv", result["summary"], _SUMMARY_FIELDS, prov, "engines.json")
     write_csv(out / "engines_cases.csv", result["rows"], _CASE_FIELDS, prov, "engines.json")
     table = markdown(result["summary"])
-    (out / "engines.md").write_text(
-        f"<!-- legval friction --engine drake; git {prov['git_revision']}, "
-        f"mujoco {prov['versions']['mujoco']}, drake {prov['drake']} -->\n" + table)
+    atomic.write_text(out / "engines.md",
+                      f"<!-- legval friction --engine drake; git {prov['git_revision']}, "
+                      f"mujoco {prov['versions']['mujoco']}, drake {prov['drake']} -->\n" + table)
     if args.json:
         import json
 

@@ -63,8 +63,11 @@ def test_the_installed_wheel_makes_a_complete_page_outside_the_clone(wheel: Path
     purelib = subprocess.run([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
                              check=True, capture_output=True, text=True).stdout.strip()
     Path(purelib, "_deps.pth").write_text("\n".join(site.getsitepackages()) + "\n")
+    # --ignore-installed: where this interpreter has legval installed (not editable, as .ci/run does),
+    # pip would see it through the path file and install nothing
     subprocess.run([sys.executable, "-m", "pip", "--python", str(py), "install", "-q", "--no-deps",
-                    str(wheel)], check=True, capture_output=True, text=True, timeout=300)
+                    "--ignore-installed", str(wheel)], check=True, capture_output=True, text=True,
+                   timeout=300)
     work = tmp_path / "elsewhere"
     work.mkdir()
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}

@@ -55,7 +55,7 @@ def _cases():
 
 #: valid required arguments by name, per module where they differ (callables: built on use)
 def _params(mod: str):
-    if mod in ("static", "envs.leg"):
+    if mod in ("static", "envs.leg", "drake"):  # the two-link leg, in MuJoCo or in Drake
         return LEG
     if mod == "spatial_walking":
         return POINT_MASS
@@ -155,7 +155,7 @@ def _numpy(value):
 def _equal(a, b) -> bool:
     if dataclasses.is_dataclass(a) and not isinstance(a, type):
         return all(_equal(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a)
-                   if f.name not in ("provenance", "wall_time_s"))
+                   if f.name not in ("provenance", "wall_time_s", "wall_s"))  # timings differ
     if isinstance(a, tuple | list):
         return len(a) == len(b) and all(_equal(x, y) for x, y in zip(a, b, strict=True))
     if isinstance(a, dict):
