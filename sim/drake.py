@@ -45,6 +45,7 @@ from legval.sim.static import (
     SETTLE_TIME,
     STICK_DISPLACEMENT,
     STICK_SPEED,
+    RigidComparison,
     Threshold,
     check_durations,
     check_static_inputs,
@@ -424,7 +425,7 @@ def gravity_torques(params: LegParams, x: float, gamma: int) -> tuple[float, flo
 
 @validate.record
 @dataclass(frozen=True)
-class DrakeStaticResult:
+class DrakeStaticResult(RigidComparison):
     """One static run of the leg in Drake under constant torques (SI units; forces of the plane on the
     foot in O1xy), judged as :mod:`legval.sim.static` judges MuJoCo's.
 
@@ -470,16 +471,6 @@ class DrakeStaticResult:
     def slip_speed(self) -> float:
         """The hold-window slip speed (m/s), named as in :class:`legval.sim.static.StaticResult`."""
         return self.creep_m_s
-
-    @property
-    def rel_error_F(self) -> float:
-        """F/F_rigid − 1."""
-        return self.F / self.F_rigid - 1 if self.F_rigid != 0 else math.nan
-
-    @property
-    def rel_error_N(self) -> float:
-        """N/N_rigid − 1."""
-        return self.N / self.N_rigid - 1
 
 
 def _preload(leg: _Leg, N_target: float) -> float:
