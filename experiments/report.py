@@ -36,7 +36,7 @@ from typing import Any
 from legval.experiments.common.equations import doc_text, equation_counts
 from legval.experiments.common.options import EXPECTED_FULL_S, EXPECTED_S, about, count
 from legval.experiments.common.provenance import provenance, write_json
-from legval.experiments.common.stopping import stop_workers, worker_signals
+from legval.experiments.common.stopping import local_pool
 from legval.experiments.page.render import SectionResult, csv_rows, render_html
 from legval.sim import atomic
 
@@ -299,23 +299,18 @@ def execute_all(plans: list[SectionPlan], jobs: int) -> Iterator[tuple[SectionPl
             yield (plan, *execute(plan), nxt)
         return
     import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures import as_completed
 
     fork = multiprocessing.get_context("fork")
-    workers = min(jobs, len(plans))
-    with ProcessPoolExecutor(max_workers=workers, mp_context=fork, initializer=worker_signals) as pool:
+    # SIGINT/SIGTERM, or the caller stopped: no worker runs on (common.stopping.local_pool)
+    with local_pool(min(jobs, len(plans)), "process", mp_context=fork) as pool:
         futures = {pool.submit(execute, plan): plan for plan in plans}
         ended: set[str] = set()
-        try:
-            for fut in as_completed(futures):
-                plan = futures[fut]
-                ended.add(plan.sid)
-                waiting = [p.sid for p in plans if p.sid not in ended]
-                yield (plan, *fut.result(), tuple(waiting[:jobs]))
-        except BaseException:  # SIGINT/SIGTERM, or the caller stopped: no worker runs on
-            pool.shutdown(wait=False, cancel_futures=True)
-            stop_workers()
-            raise
+        for fut in as_completed(futures):
+            plan = futures[fut]
+            ended.add(plan.sid)
+            waiting = [p.sid for p in plans if p.sid not in ended]
+            yield (plan, *fut.result(), tuple(waiting[:jobs]))
 
 
 def execute(plan: SectionPlan) -> tuple[SectionResult, str]:

@@ -14,7 +14,11 @@ from legval.experiments.commands import main as _run
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``legval`` console script and of ``python -m legval``."""
-    return _run(sys.argv[1:] if argv is None else argv)
+    from legval.experiments.common.stopping import exit_now_if_abandoned
+
+    code = _run(sys.argv[1:] if argv is None else argv)
+    exit_now_if_abandoned(code)  # a stop that left a pool ends the process here
+    return code
 
 
 if __name__ == "__main__":

@@ -167,3 +167,49 @@ def test_threads_other_than_main_leave_the_handlers_alone():
     t.start()
     t.join()
     assert seen == [before] and signal.getsignal(signal.SIGTERM) is before
+
+
+#: a script whose block is stopped (KeyboardInterrupt, as SIGINT raises it) while its pool's one
+#: worker runs a 60 s task; it prints the seconds the stop took and the pools it abandoned, then ends
+#: as the console script does after a stop
+_STOP_IN_POOL = """
+import sys, time
+from legval.experiments.common import stopping
+t0 = None
+try:
+    with stopping.local_pool(1, sys.argv[1]) as pool:
+        pool.submit(time.sleep, 60.0)
+        time.sleep(1.0)  # the worker has started the task
+        t0 = time.monotonic()
+        raise KeyboardInterrupt
+except KeyboardInterrupt:
+    print(round(time.monotonic() - t0, 3), stopping.abandoned_pools(), flush=True)
+stopping.exit_now_if_abandoned(stopping.EXIT_SIGINT)
+"""
+
+
+@pytest.mark.parametrize("kind", ["process", "thread"])
+def test_a_stop_does_not_wait_for_a_local_pool(kind):
+    # a pool's own shutdown waits for the running task (60 s here), and a process pool whose worker
+    # was stopped mid-write waits for ever (its manager thread in recv); a stop waits for neither.
+    # 10 s bounds the stop (measured ~0.01 s; a worker's SIGTERM-to-exit is ms) and the whole run,
+    # imports included, stays far below the task's 60 s
+    r = subprocess.run([sys.executable, "-c", _STOP_IN_POOL, kind], capture_output=True, text=True,
+                       timeout=30)
+    assert r.returncode == EXIT_SIGINT, r.stderr
+    took, abandoned = r.stdout.split()
+    assert float(took) < 10.0 and abandoned == "1", r.stdout
+
+
+def test_an_error_in_a_local_pool_waits_for_its_running_tasks():
+    # an ordinary error is not a stop: the pool finishes what runs (cancelling the queue), abandons nothing
+    from legval.experiments.common import stopping
+
+    with pytest.raises(ZeroDivisionError):
+        with stopping.local_pool(1, "thread") as pool:
+            running = pool.submit(time.sleep, 0.3)
+            queued = pool.submit(time.sleep, 0.3)
+            time.sleep(0.05)
+            1 / 0
+    assert running.done() and not running.cancelled() and queued.cancelled()
+    assert stopping.abandoned_pools() == 0

@@ -47,10 +47,9 @@ def parallel_map(fn: Any, items: Sequence[Any], label: str, quiet: bool = False,
         kind: ``"process"`` (Python-bound loops, e.g. a servo controller per step) or ``"thread"``
             (MuJoCo releases the GIL in ``mj_step``; closures allowed).
     """
-    from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+    from legval.experiments.common.stopping import local_pool
 
     if workers <= 1:
         return [fn(i) for i in track(items, label, enabled=not quiet)]
-    pool_type = {"process": ProcessPoolExecutor, "thread": ThreadPoolExecutor}[kind]
-    with pool_type(max_workers=workers) as pool:
+    with local_pool(workers, kind) as pool:  # a stop ends it at once
         return list(track(pool.map(fn, items), label, total=len(items), enabled=not quiet))

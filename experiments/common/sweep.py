@@ -31,7 +31,7 @@ import json
 import shutil
 import sys
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import Executor, Future, ProcessPoolExecutor, ThreadPoolExecutor, as_completed
+from concurrent.futures import Executor, Future, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -40,7 +40,7 @@ import numpy as np
 
 from legval.experiments.common.progress import track
 from legval.experiments.common.provenance import to_jsonable
-from legval.experiments.common.stopping import worker_signals
+from legval.experiments.common.stopping import local_pool
 from legval.sim import atomic
 from legval.theory.errors import InvalidParameterError
 
@@ -294,12 +294,9 @@ def executor(workers: int = 2, kind: str = "process", dask: str | None = None) -
         return
     if not (isinstance(workers, int) and workers >= 1):
         raise InvalidParameterError(f"workers must be an integer >= 1; got {workers!r}")
-    pools = {"process": ProcessPoolExecutor, "thread": ThreadPoolExecutor}
-    if kind not in pools:
-        raise InvalidParameterError(f"executor kind must be one of {sorted(pools)}; got {kind!r}")
-    # process workers leave SIGINT/SIGTERM to the parent, which stops them (common.stopping)
-    options = {"initializer": worker_signals} if kind == "process" else {}
-    with pools[kind](max_workers=workers, **options) as pool:
+    if kind not in ("process", "thread"):
+        raise InvalidParameterError(f"executor kind must be one of ['process', 'thread']; got {kind!r}")
+    with local_pool(workers, kind) as pool:  # a stop ends it at once (common.stopping)
         yield pool
 
 
