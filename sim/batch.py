@@ -62,7 +62,12 @@ MAX_THREADS = 256
 @validate.self_checked
 @dataclass(frozen=True)
 class StaticCase:
-    """One static run: the leg, foot position x (m), knee bend γ, constant torques M1, M2 (N·m)."""
+    """One static run of :func:`simulate_static_batch`.
+
+    Attributes:
+        params: the leg. x: foot position along the plane (m). gamma: knee bend, +1 or −1.
+        M1, M2: constant hip and knee torques (N·m).
+    """
 
     params: LegParams
     x: float

@@ -127,6 +127,10 @@ def check_action(action: Any, spec: specs.BoundedArray) -> np.ndarray:
     entries, each within [minimum, maximum] exactly (no clipping: an action outside the spec is
     an error, not a silently changed command).
 
+    Args:
+        action: the policy's action (torques N·m or forces N, as the environment's spec says).
+        spec: the environment's ``action_spec()``.
+
     Raises:
         InvalidParameterError: naming the entry, its value and the bound it violates.
     """
@@ -161,7 +165,11 @@ def _release(version: str) -> tuple[int, ...]:
 def check_dm_control(mujoco_version: str, dm_control_version: str) -> None:
     """Raise :class:`~legval.theory.errors.ModelError` when ``dm_control_version`` predates the
     dm-control made for ``mujoco_version`` (:data:`DM_CONTROL_FOR_MUJOCO`; a MuJoCo release it does not
-    list is not checked)."""
+    list is not checked).
+
+    Args:
+        mujoco_version, dm_control_version: release strings, e.g. ``"4.2.0"`` and ``"1.0.54"``.
+    """
     need = DM_CONTROL_FOR_MUJOCO.get(".".join(mujoco_version.split(".")[:2]))
     if need is not None and _release(dm_control_version) < _release(need):
         raise ModelError(f"dm-control {dm_control_version} does not match mujoco {mujoco_version}: its "
@@ -213,6 +221,13 @@ class Episode:
 
     ``observations[k]`` is the k-th time step's observation (k = 0 is ``reset``);
     ``actions[k]`` and ``rewards[k]`` belong to the step from k to k + 1.
+
+    Attributes:
+        observations: {name: array (n_steps + 1, ...)} (mixed units: m, rad, m/s, N — each key's
+            own, as documented by the environment's observation spec).
+        actions: (n_steps, n_actions), in the action spec's units (N·m, N).
+        rewards, discounts: (n_steps,) (dimensionless).
+        time: simulated time of each observation (s), (n_steps + 1,).
     """
 
     observations: dict[str, np.ndarray]
@@ -224,7 +239,12 @@ class Episode:
 
 @validate.declare(env=ENV, policy=validate.Instance(Callable))
 def run_episode(env: control.Environment, policy: Policy) -> Episode:
-    """Run one episode of ``env`` under ``policy(time_step) -> action``; return its record."""
+    """Run one episode of ``env`` under ``policy(time_step) -> action``; return its record.
+
+    Args:
+        env: a legval environment (:func:`static_leg`, :func:`standing`, :func:`walking`).
+        policy: called with each ``dm_env.TimeStep``; returns the action.
+    """
     ts = env.reset()
     obs, acts, rews, disc, times = [ts.observation], [], [], [], [env.physics.data.time]
     while not ts.last():
@@ -252,6 +272,11 @@ class StaticLegTask(control.Task):
     ``preload_torques`` (default the optimal torques of Problem 2.1 as every static run takes them,
     :func:`legval.sim.static.held_optimum`: M1*, M2*, moved 1e-10 inside the friction cone on a friction
     edge).
+
+    Args:
+        params: the leg (SI). x: foot position along the plane (m). gamma: knee bend, +1 or −1.
+        preload_torques: (M1, M2) whose rigid normal force pre-loads the contact (N·m), or None.
+        settings: contact settings or preset name of ``legval.models.leg``.
     """
 
     def __init__(self, params: LegParams, x: float, gamma: int,
@@ -363,7 +388,11 @@ def static_leg(params: LegParams, x: float, gamma: int, *, time_limit: float = 1
 def leg_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: the constant optimal torques of Problem 2.1 as every static run takes them
     (:func:`legval.sim.static.held_optimum`: M1*, M2*, on a friction edge moved 1e-10 inside the cone, where
-    F = μN exactly is a limiting equilibrium that round-off decides)."""
+    F = μN exactly is a limiting equilibrium that round-off decides).
+
+    Args:
+        env: an environment of :func:`static_leg`.
+    """
     from legval.sim.static import held_optimum
 
     task: StaticLegTask = env.task
@@ -388,7 +417,13 @@ ACTION_LIMIT = 10.0
 class StandingTask(control.Task):
     """The biped on its support leg 1 (foot at S = (d, 0)), started at (θ0, ω0) as in
     ``legval.sim.biped.simulate_standing``: O = (0, H) at rest, the foot pre-loaded so the
-    contact starts in equilibrium with the servo's first control."""
+    contact starts in equilibrium with the servo's first control.
+
+    Args:
+        params: ``legval.theory.standing.BipedParams`` (SI). theta0: initial θ (rad).
+        omega0: initial dθ/dt (rad/s). gains: the baseline's servo gains.
+        contact: ``legval.models.contact.ContactSettings`` (default: the chosen ones).
+    """
 
     def __init__(self, params: Any, theta0: float, omega0: float, gains: Any = None, contact: Any = None):
         from legval.sim.biped import check_start
@@ -462,7 +497,7 @@ def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1
     Args:
         params: ``legval.theory.standing.BipedParams`` (SI; ``leg_mass``, ``mu`` set the model).
         theta0: initial θ (rad, paper's convention). omega0: initial dθ/dt (rad/s).
-        time_limit: s. gains: ``legval.controllers.servo.ServoGains`` of the baseline.
+        time_limit: episode length (s). gains: ``legval.controllers.servo.ServoGains`` of the baseline.
         contact: ``legval.models.contact.ContactSettings`` (default: the chosen ones).
 
     Raises:
@@ -479,7 +514,11 @@ def standing(params: Any, theta0: float, omega0: float, *, time_limit: float = 1
 @validate.declare(env=ENV)
 def standing_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: the servo constraint (1.7) feedforward with hip-point
-    stabilization (``legval.controllers.servo.StandingServo``), evaluated on the env's MuJoCo state."""
+    stabilization (``legval.controllers.servo.StandingServo``), evaluated on the env's MuJoCo state.
+
+    Args:
+        env: an environment of :func:`standing`.
+    """
     return _state_policy(env, lambda: None if env.task.servo is None else env.task.servo.control)
 
 
@@ -511,7 +550,14 @@ def _state_policy(env: control.Environment,
 @validate.self_checked
 class WalkingTask(StandingTask):
     """The biped walking in place, started as ``legval.sim.walking.simulate_walking``: θ = 0,
-    θ' = ω0, the first support leg 2 for ω0 > 0 (leg 1 otherwise), its foot pre-loaded."""
+    θ' = ω0, the first support leg 2 for ω0 > 0 (leg 1 otherwise), its foot pre-loaded.
+
+    Args:
+        params: ``legval.theory.standing.BipedParams`` (SI). omega0: θ' at θ = 0 (rad/s).
+        gains: the baseline's servo gains. contact: ``legval.models.contact.ContactSettings``.
+        lead: swing-leg extension lead before the predicted crossing (s).
+        retract: swing-leg retraction (m).
+    """
 
     def __init__(self, params: Any, omega0: float, gains: Any = None, contact: Any = None,
                  lead: float = 0.1, retract: float = 0.03):
@@ -565,7 +611,9 @@ def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any =
 
     Args:
         params: ``legval.theory.standing.BipedParams`` (SI). omega0: θ' at the start θ = 0 (rad/s).
-        time_limit: s. gains, lead, retract: of the baseline (``legval.controllers.walking``).
+        time_limit: episode length (s). gains: the baseline's servo gains.
+        lead: swing-leg extension lead before the predicted crossing (s).
+        retract: swing-leg retraction (m) (both of the baseline, ``legval.controllers.walking``).
         contact: ``legval.models.contact.ContactSettings``.
 
     Raises:
@@ -582,5 +630,9 @@ def walking(params: Any, omega0: float, *, time_limit: float = 2.0, gains: Any =
 @validate.declare(env=ENV)
 def walking_baseline(env: control.Environment) -> Policy:
     """The analytic baseline: ``legval.controllers.walking.WalkingController`` (support switching at
-    θ = 0, servo (1.7) on the support leg, timed swing leg), on the env's MuJoCo state."""
+    θ = 0, servo (1.7) on the support leg, timed swing leg), on the env's MuJoCo state.
+
+    Args:
+        env: an environment of :func:`walking`.
+    """
     return _state_policy(env, lambda: None if env.task.controller is None else env.task.controller.control)

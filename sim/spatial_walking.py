@@ -263,8 +263,9 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
         lead: the swing foot is down this long before the predicted crossing (s).
         clearance: swing foot lift (m).
         regulate: hold the first integral (1.4) by switching-angle offsets (≤ 1e-3 rad).
-        orientation_inertia: Iyy/(Mρ²) = Izz/(Mρ²) of the body (models.biped_3d default).
-        foot_share: the share of each leg's mass at its foot (models.biped_3d.FOOT_MASS_SHARE).
+        orientation_inertia: Iyy/(Mρ²) = Izz/(Mρ²) of the body (dimensionless; models.biped_3d default).
+        foot_share: the share of each leg's mass at its foot (dimensionless, 0..1;
+            models.biped_3d.FOOT_MASS_SHARE).
         allow_inertia: run a body with J_C > 0 too (j > 1, outside the paper's spatial model; the
             controller still uses the j = 1 laws) — to measure how far independence breaks.
 

@@ -80,7 +80,7 @@ class StaticRun:
         penetration: the pre-load penetration ε (m). depth_end: penetration at the end (m).
         contact_offset: distance of the t = 0 contact point from the paper's P (m).
         in_contact: the foot touched the plane at the end of the run.
-        settle_time, hold_time: s.
+        settle_time, hold_time: the settle and hold windows actually run (s).
     """
 
     F: float
@@ -377,6 +377,8 @@ def simulate_static(params: LegParams, x: float, gamma: int, M1: float, M2: floa
         params: the leg. x: foot position (m). gamma: knee bend ±1. M1, M2: torques (N·m).
         settings: contact settings or preset name (``"chosen"``, ``"default"``).
         box: require |M1| ≤ M1⁰, |M2| ≤ M2⁰ (2.1). with_provenance: record provenance().
+        settle_time: time the leg settles under the torques before the verdict (s), ≥ 0.
+        hold_time: the window the verdict is taken over (s), at least one time step.
 
     Raises:
         UnreachableFootError, SingularConfigurationError, ModelError (pose, or N ≤ 0 (1.18)),

@@ -210,6 +210,6 @@ def test_an_error_in_a_local_pool_waits_for_its_running_tasks():
             running = pool.submit(time.sleep, 0.3)
             queued = pool.submit(time.sleep, 0.3)
             time.sleep(0.05)
-            1 / 0
+            raise ZeroDivisionError("an ordinary error in the block")
     assert running.done() and not running.cancelled() and queued.cancelled()
     assert stopping.abandoned_pools() == 0

@@ -64,7 +64,7 @@ class LegParams:
         m1, m2: link masses (kg), ≥ 0 (0 = the massless leg of §3).
         g: gravitational acceleration (m/s²), ≥ 0.
         delta: inclination δ of the plane Π to the horizontal (rad), |δ| < π/2.
-        mu: Coulomb friction coefficient μ, > 0.
+        mu: Coulomb friction coefficient μ (dimensionless), > 0.
         h: distance from the hip O1 to the plane (m), > 0.
         M1max, M2max: torque limits M1⁰, M2⁰ of (2.1) (N·m), > 0.
     """
@@ -689,6 +689,12 @@ def friction_bound(p: LegParams, x: ArrayLike) -> np.ndarray:
     (G1 ≠ 0) is refused, because F* can exceed it there (the weight adds G1 to the hip torque);
     use :func:`friction_bound_heavy`, the true bound for G1 ≠ 0.
 
+    Args:
+        p: the massless leg. x: foot position(s) along the plane (m).
+
+    Returns:
+        the bound (N), shaped like x.
+
     Raises:
         InvalidParameterError: the leg has mass (not ``p.massless``), or x is not finite.
     """
@@ -704,7 +710,18 @@ def friction_bound(p: LegParams, x: ArrayLike) -> np.ndarray:
 @validate.declare(p=LEG, x=X, gamma=GAMMA)
 def friction_bound_heavy(p: LegParams, x: ArrayLike, gamma: int) -> np.ndarray:
     """(3.12) generalized to G1 ≠ 0 (not in the paper): Problem 3.1 with −M1 + G1 in place of
-    −M1 gives (M1⁰ + G1) μ/(x + μh) for x ≥ 0 and (M1⁰ − G1) μ/|x + μh| for x < −μh (N)."""
+    −M1 gives (M1⁰ + G1) μ/(x + μh) for x ≥ 0 and (M1⁰ − G1) μ/|x + μh| for x < −μh (N).
+
+    Args:
+        p: the leg (any mass). x: foot position(s) along the plane (m). gamma: knee bend, +1 or −1
+            (G1 depends on the pose).
+
+    Returns:
+        the bound (N), shaped like x; +inf on the jamming interval.
+
+    Raises:
+        UnreachableFootError: (1.24) violated for some x.
+    """
     c = inverse_kinematics(p, x, gamma)
     G1, _ = gravity_torques(p, c.q1, c.q2)
     xa = c.x

@@ -57,7 +57,7 @@ class DesignSpec:
         l1: thigh length (m). M1max: hip torque limit M1⁰ (N·m).
         l2_range, M2max_range: (low, high) of the shank length (m) and knee torque limit (N·m).
         n_l2, n_M2: grid sizes over those ranges (≥ 1; 1 takes the low end).
-        mu, h, delta: friction coefficient, hip height (m), plane inclination (rad).
+        mu, h, delta: friction coefficient μ (dimensionless), hip height (m), plane inclination (rad).
         m1, m2: link masses (kg, uniform rods). step: stance length s (m), > 0.
         stance_steps: grid steps per stance (dx = s / stance_steps), ≥ 2.
         refine_points: stance samples of the refinement, ≥ 3.
@@ -97,7 +97,11 @@ class DesignSpec:
         self.leg(self.l2_range[0], self.M2max_range[0])  # validates l1, M1max, mu, h, delta, masses
 
     def leg(self, l2: float, M2max: float) -> LegParams:
-        """The leg with shank l2 (m) and knee limit M2⁰ (N·m)."""
+        """The spec's leg with another shank and knee limit.
+
+        Args:
+            l2: shank length (m). M2max: knee torque limit M2⁰ (N·m).
+        """
         return LegParams.uniform_rods(l1=self.l1, l2=l2, m1=self.m1, m2=self.m2, delta=self.delta,
                                       mu=self.mu, h=self.h, M1max=self.M1max, M2max=M2max)
 
@@ -216,6 +220,12 @@ class DesignResult:
 @validate.self_checked(spec=validate.Instance(DesignSpec))
 def design_leg(spec: DesignSpec) -> DesignResult:
     """Choose γ, l2, M2⁰ and [x0, x0 + s] maximizing min F* over the stance (see the module docstring).
+
+    Args:
+        spec: the design's inputs (SI units; :class:`DesignSpec`).
+
+    Returns:
+        :class:`DesignResult`: the chosen design and the grid's ranking.
 
     Raises:
         InvalidParameterError: no (γ, l2, M2⁰) of the grid has a feasible stance of length s, or no

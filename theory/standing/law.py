@@ -289,7 +289,7 @@ class BipedParams:
         g: gravitational acceleration (m/s²), > 0.
         leg_mass: mass of each leg in the MuJoCo model (kg), ≥ 0; None → :attr:`leg_mass_kg`
             default 1e-3·M (the theory's legs are massless).
-        mu: Coulomb friction coefficient of the foot in the MuJoCo model, > 0.
+        mu: Coulomb friction coefficient of the foot in the MuJoCo model (dimensionless), > 0.
     """
 
     M: float
