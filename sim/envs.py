@@ -34,8 +34,9 @@ the pre-loaded static start.
 Rewards: the static leg pays F (N) while the foot holds (slip speed ≤ ``legval.sim.static.STICK_SPEED``)
 and 0 once it slides, so maximizing it is Problem 2.1 itself; the standing biped pays 1 per
 step while its support foot is loaded (R_z > 0) and the episode ends at lift-off; the walking
-biped pays 1 per step while a foot carries load and ends when none has for
-:data:`legval.sim.walking.SWITCH_GRACE` or the hip point O has drifted ``HIP_DRIFT_FALL`` (a fall).
+biped pays 1 per step while a foot carries load and ends at a fall as the walking runs define it
+(:func:`legval.sim.walking.fall`: the support foot's lift-off later than ``SWITCH_GRACE`` after a switch, or
+the hip point O drifted ``HIP_DRIFT_FALL``).
 
 Plugging in another policy: any callable ``policy(time_step) -> action`` (an array matching
 ``env.action_spec()``) works with :func:`run_episode`; or drive the loop yourself, handing the
@@ -570,7 +571,6 @@ class WalkingTask(StandingTask):
         self.contact = _contact(contact)
         self.controller = None
         self._forces = np.zeros((2, 2))
-        self._unloaded_since: float | None = None
 
     def initialize_episode(self, physics: Physics) -> None:
         from legval.controllers.walking import WalkingController
@@ -581,7 +581,6 @@ class WalkingTask(StandingTask):
                                             gains=self.gains, lead=self.lead, retract=self.retract)
         self.controller.predict_next(0.0, self.omega0)
         initial_walking_state(m, d, self.params, self.omega0, self.controller)
-        self._unloaded_since = None
         self._measure(physics)
         physics.measure = self._measure
 
@@ -590,17 +589,12 @@ class WalkingTask(StandingTask):
 
     def get_termination(self, physics: Physics) -> float | None:
         from legval.models.biped import qpos_index
-        from legval.sim.walking import HIP_DRIFT_FALL, SWITCH_GRACE
+        from legval.sim.walking import fall
 
-        m, d = physics.model.ptr, physics.data.ptr
-        if np.any(self._forces[:, 1] > 0):
-            self._unloaded_since = None
-        elif self._unloaded_since is None:
-            self._unloaded_since = d.time
+        m, d, ctrl = physics.model.ptr, physics.data.ptr, self.controller
         drift = math.hypot(d.qpos[qpos_index(m, "body_y")], d.qpos[qpos_index(m, "body_z")])
-        fell = drift > HIP_DRIFT_FALL or (self._unloaded_since is not None
-                                          and d.time - self._unloaded_since > SWITCH_GRACE)
-        return 0.0 if fell else None
+        r_z = self._forces[ctrl.support - 1, 1]  # the support foot's normal force
+        return 0.0 if fall(r_z, d.time, ctrl.switch_times, drift) is not None else None
 
 
 @validate.self_checked(omega0=validate.Real(unit="rad/s"), time_limit=validate.Real(unit="s"),

@@ -10,7 +10,8 @@ Public API (a contract)::
 The walk starts at a switch: θ = 0, dθ/dt = ω0, the hip O = (0, 0, H) moving at the gait's entry
 speed along +X, the support foot pre-loaded a ahead of the hip (theory.spatial_walking.gait), the
 swing foot just lifted a behind. The fall rules (lift-off after :data:`legval.sim.walking.SWITCH_GRACE`,
-the hip drifting more than :data:`legval.sim.walking.HIP_DRIFT_FALL`) and the divergence check
+the hip drifting more than :data:`legval.sim.walking.HIP_DRIFT_FALL`, the torso's yaw beyond
+:data:`legval.sim.walking.YAW_FALL`: :func:`legval.sim.walking.fall`) and the divergence check
 (:class:`legval.sim.biped.DivergenceCheck`) are the planar walk's.
 """
 
@@ -40,7 +41,7 @@ from legval.models.contact import ContactSettings
 from legval.sim import MUJOCO_STATE
 from legval.sim.biped import DivergenceCheck, foot_force_lists
 from legval.sim.provenance import provenance
-from legval.sim.walking import HIP_DRIFT_FALL, lifted_off
+from legval.sim.walking import Fall, fall
 from legval.theory import spatial_walking, standing, validate, walking
 from legval.theory.errors import (
     InvalidParameterError,
@@ -49,8 +50,6 @@ from legval.theory.errors import (
     UnreachableFootError,
 )
 
-#: the torso's x axis (the lateral hinge) turned farther than this (rad) from NX counts as a fall
-YAW_FALL = 0.2
 #: the support leg at the switches, and the swing leg at touchdown, stay this much (m) shorter than
 #: the model's slide limit
 REACH_MARGIN = 0.01
@@ -349,14 +348,12 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
         other = 1 if ctrl.support == 1 else 0
         single[k] = force[k, other, 2] == 0.0
         drift = max(drift, math.hypot(hip[1], hip[2] - params.H))
-        if lifted_off(force[k, ctrl.support - 1, 2], t, ctrl.switch_times):
-            fell, fall_time, reason = True, t, "the support foot lifted off (R_z = 0)"
-            break
-        if drift > HIP_DRIFT_FALL:
-            fell, fall_time, reason = True, t, f"the hip point O drifted {drift:.3g} m from Y = 0, Z = H"
-            break
-        if abs(yaw) > YAW_FALL:
-            fell, fall_time, reason = True, t, f"the torso turned {yaw:.3g} rad about the vertical"
+        why = fall(force[k, ctrl.support - 1, 2], t, ctrl.switch_times, drift, yaw)
+        if why is not None:
+            fell, fall_time = True, t
+            reason = {Fall.LIFT_OFF: "the support foot lifted off (R_z = 0)",
+                      Fall.HIP_DRIFT: f"the hip point O drifted {drift:.3g} m from Y = 0, Z = H",
+                      Fall.YAW: f"the torso turned {yaw:.3g} rad about the vertical"}[why]
             break
         if len(ctrl.switch_times) >= n_steps:
             break

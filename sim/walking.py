@@ -12,6 +12,7 @@ The start uses the same pose and pre-load path as standing (:func:`legval.sim.bi
 from __future__ import annotations
 
 import dataclasses
+import enum
 import math
 from typing import Any
 
@@ -33,6 +34,18 @@ from legval.theory.errors import InvalidParameterError, LiftOffAtStartError, Sim
 SWITCH_GRACE = 5e-3
 #: the hip point O wandering farther than this (m) from (0, H) counts as a fall
 HIP_DRIFT_FALL = 0.02
+#: the torso's x axis (the spatial biped's lateral hinge) turned farther than this (rad) from NX
+#: about the vertical counts as a fall (the spatial walk; the planar walk has no yaw)
+YAW_FALL = 0.2
+
+
+class Fall(enum.Enum):
+    """Why a walk ended early. One definition (:func:`fall`) for the planar walk, the spatial walk
+    and the walking environment (``legval.sim.envs``)."""
+
+    LIFT_OFF = "lift-off"      #: the support foot's R_z ≤ 0, later than SWITCH_GRACE after a switch
+    HIP_DRIFT = "hip drift"    #: O farther than HIP_DRIFT_FALL from its place
+    YAW = "yaw"                #: the torso turned more than YAW_FALL about the vertical
 
 
 @validate.internal("a per-step test of the walking runs on their own numbers")
@@ -41,6 +54,22 @@ def lifted_off(normal_force: float, t: float, switch_times: list[float]) -> bool
     lift-off: zero or less, later than :data:`SWITCH_GRACE` after the last of ``switch_times``."""
     last = switch_times[-1] if switch_times else -math.inf
     return normal_force <= 0.0 and t - last > SWITCH_GRACE
+
+
+@validate.internal("a per-step test of the walking runs on their own numbers")
+def fall(normal_force: float, t: float, switch_times: list[float], drift: float,
+         yaw: float = 0.0) -> Fall | None:
+    """The fall a walk's state shows, or None: a lift-off of the support foot (:func:`lifted_off`:
+    its normal force ``normal_force`` at time ``t`` (s) after the ``switch_times``), then the hip
+    point's ``drift`` (m) beyond :data:`HIP_DRIFT_FALL`, then the torso's ``yaw`` (rad) beyond
+    :data:`YAW_FALL` — checked in this order."""
+    if lifted_off(normal_force, t, switch_times):
+        return Fall.LIFT_OFF
+    if drift > HIP_DRIFT_FALL:
+        return Fall.HIP_DRIFT
+    if abs(yaw) > YAW_FALL:
+        return Fall.YAW
+    return None
 
 
 @validate.record
@@ -225,14 +254,15 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
         sup_hist[k] = ctrl.support
         drift = max(drift, math.hypot(qpos[iy], qpos[iz]))
         fz = force[k, ctrl.support - 1, 1]
-        if lifted_off(fz, t, ctrl.switch_times):
+        why = fall(fz, t, ctrl.switch_times, drift)
+        if why is Fall.LIFT_OFF:
             fz0 = force[k - 1, ctrl.support - 1, 1] if k > 0 else fz
             frac = fz0 / (fz0 - fz) if fz0 > fz else 1.0           # interpolate the zero of F_Z
             fall_time = out[k - 1, 0] + frac * (t - out[k - 1, 0]) if k > 0 else t
             fall_theta = out[k - 1, 1] + frac * (th - out[k - 1, 1]) if k > 0 else th
             fell, reason = True, "the support foot lifted off (R_z = 0)"
             break
-        if drift > HIP_DRIFT_FALL:
+        if why is Fall.HIP_DRIFT:
             fell, fall_time, fall_theta, reason = True, t, th, f"the hip point O drifted {drift:.3g} m"
             break
         if len(ctrl.switch_times) >= n_steps:

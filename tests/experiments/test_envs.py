@@ -183,6 +183,27 @@ def test_walking_episode_matches_simulate_walking():
     assert_allclose(env.task.controller.switch_times, r.switch_times, rtol=SAME, err_msg="switch times")
 
 
+def test_walking_episode_ends_at_the_fall_simulate_walking_reports():
+    # one definition of a fall (legval.sim.walking.fall): a start of type 3 beyond the switching
+    # speed lifts off in the first step; the env's episode ends on the very step where
+    # simulate_walking records the lift-off (the same MuJoCo steps: time to 1e-12 s, SAME's reason)
+    from legval.experiments.biped.cases import TYPE_SETS, si_params
+    from legval.sim.walking import simulate_walking
+    from legval.theory import walking
+
+    j, delta, h = TYPE_SETS["3"]
+    b = walking.boundary(j, delta, h)
+    p = si_params(j, delta, h, rho=0.1, mu=500.0)  # μ = 500: the foot does not slip before it lifts
+    w = (b.omega_switch + 0.5 * (math.sqrt(j) - b.omega_switch)) / p.time_scale
+    r = simulate_walking(p, w, 2)
+    assert r.fell and "lifted off" in r.fall_reason
+    env = envs.walking(p, w, time_limit=1.0)  # s: far past the fall
+    ep = envs.run_episode(env, envs.walking_baseline(env))
+    assert ep.discounts[-1] == 0.0, "the episode did not end at a fall"
+    # r.t[k] is the time before step k; the env's last observation is after the step that fell
+    assert_allclose(ep.time[-1], r.t[-1] + 1e-4, rtol=0, atol=1e-12, err_msg="the fall's step")
+
+
 def test_walking_start_beyond_the_switch_limit_is_typed():
     from legval.experiments.biped.cases import TYPE_SETS, si_params
     from legval.theory.errors import LiftOffAtStartError
