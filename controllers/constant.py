@@ -49,7 +49,14 @@ class ConstantTorques:
         """The optimum M1*, M2* of Problem 2.1 at entry ``index`` of a :class:`Optimum`."""
         return cls(float(opt.M1.ravel()[index]), float(opt.M2.ravel()[index]))
 
-    def apply(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+    def control(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Write the torques into ``data.ctrl`` (motors of gear 1: ctrl is the torque)."""
         data.ctrl[model.actuator("hip_motor").id] = self.M1
         data.ctrl[model.actuator("knee_motor").id] = self.M2
+
+    def reset(self) -> None:
+        """Nothing to forget: the torques are constant and nothing is recorded."""
+
+    def feedback_share(self) -> float:
+        """0: constant torques have no feedback (dimensionless)."""
+        return 0.0

@@ -285,7 +285,7 @@ class StandingServo:
         self.u_ff.append(ff_h)
         self.u_total.append(total_h)
 
-    def clear_history(self) -> None:
+    def reset(self) -> None:
         """Forget the recorded torques (after a trial control, e.g. the pre-load search)."""
         self.u_ff.clear()
         self.u_total.clear()

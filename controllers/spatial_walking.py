@@ -404,6 +404,13 @@ class SpatialWalkingController:
         self.u_ff.append(u_ff)
         self.u_total.append(total)
 
+    def reset(self) -> None:
+        """Forget the records of the controls so far: the torques, the switches and the placements
+        (after the pre-load's trial controls and before the run)."""
+        for record in (self.switch_times, self.switch_omega, self.switch_c, self.offsets, self.placements,
+                       self.touchdown_leads, self.entries, self.u_ff, self.u_total):
+            record.clear()
+
     def feedback_share(self) -> float:
         """rms(feedback)/rms(total) of the support actuators' ctrl over the run (each column
         scaled by its own rms total, so hip torques and leg forces weigh alike) (-)."""

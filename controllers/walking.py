@@ -146,10 +146,10 @@ class WalkingController:
         servo.swing_s = 0.0 if data.time >= self.t_next - self.lead else -self.retract
         servo.control(model, data)
 
-    def clear_history(self) -> None:
+    def reset(self) -> None:
         """Forget both servos' recorded torques (after a trial control, e.g. the pre-load search)."""
         for s in self.servos.values():
-            s.clear_history()
+            s.reset()
 
     def feedback_share(self) -> float:
         """rms(hip feedback)/rms(hip total) over both legs' support phases (-)."""

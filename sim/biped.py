@@ -19,7 +19,6 @@ The pose and pre-load path (:func:`set_pose`, :func:`preload_pose`) serves stand
 from __future__ import annotations
 
 import dataclasses
-import math
 from typing import Any
 
 import mujoco
@@ -30,13 +29,13 @@ from legval.controllers.servo import ServoGains, StandingServo, mirror_sign, pre
 from legval.models.biped import FOOT_RADIUS, build, leg_joint_state, nominal_leg_length, qpos_index
 from legval.models.contact import ContactSettings
 from legval.sim import MUJOCO_STATE
+from legval.sim.loop import step_loop
 from legval.sim.provenance import provenance
 from legval.theory import standing, validate
 from legval.theory.errors import (
     InvalidParameterError,
     LiftOffAtStartError,
     ModelError,
-    SimulationDivergedError,
 )
 from legval.theory.standing.law import BIPED
 
@@ -216,11 +215,11 @@ def set_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedP
 def foot_normal_acc(model: mujoco.MjModel, data: mujoco.MjData, controller: Any, support: int) -> float:
     """Vertical acceleration (m/s²) of the support foot's centre under the controller's first control.
 
-    ``controller`` has ``control(model, data)`` and ``clear_history()`` (a StandingServo or a
-    WalkingController); the trial control is forgotten afterwards.
+    ``controller`` is a :class:`legval.controllers.base.Controller` (a StandingServo or a
+    WalkingController); the trial control is forgotten afterwards (its ``reset``).
     """
     controller.control(model, data)
-    controller.clear_history()
+    controller.reset()
     mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
     mujoco.mj_rnePostConstraint(model, data)  # fills cacc for mj_objectAcceleration
     acc = np.zeros(6)
@@ -285,41 +284,6 @@ def initial_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.B
 
 
 @validate.internal(MUJOCO_STATE)
-def check_finite(model: mujoco.MjModel, data: mujoco.MjData) -> None:
-    """Raise SimulationDivergedError on NaN/Inf in qpos/qvel or any MuJoCo warning counted so far."""
-    DivergenceCheck(model, data)()
-
-
-@validate.internal(MUJOCO_STATE)
-class DivergenceCheck:
-    """:func:`check_finite` for one MjData, with its views made once (a run calls it every step).
-
-    The common case (no warning counted, the sum of qpos and qvel finite, which every NaN or Inf
-    makes non-finite) costs two float sums; anything else is examined entry by entry and warning
-    by warning, and raises only on a NaN, an Inf or a warning (huge finite values whose sum
-    overflows pass).
-    """
-
-    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        self.model, self.data = model, data
-        self._warnings, self._qpos, self._qvel = data.warning.number, data.qpos, data.qvel
-
-    def __call__(self) -> None:
-        """Raise SimulationDivergedError on NaN/Inf in qpos/qvel or any MuJoCo warning so far."""
-        qpos, qvel = self._qpos, self._qvel
-        if not any(self._warnings.tolist()) and math.isfinite(sum(qpos.tolist()) + sum(qvel.tolist())):
-            return
-        if not self._warnings.any() and np.isfinite(qpos).all() and np.isfinite(qvel).all():
-            return
-        data = self.data
-        bad = [name for name, w in mujoco.mjtWarning.__members__.items()
-               if name != "mjNWARNING" and data.warning[w].number > 0]
-        raise SimulationDivergedError(
-            f"MuJoCo diverged at t={data.time:.6f} s (warnings {bad}, "
-            f"qpos finite={bool(np.all(np.isfinite(qpos)))}): check the timestep and contact settings")
-
-
-@validate.internal(MUJOCO_STATE)
 def run(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo, duration: float,
         stop_after_liftoff: float = 2e-3) -> Trajectory:
     """Step the servo-controlled biped from its current state for ``duration`` seconds.
@@ -341,23 +305,24 @@ def run(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo, durati
     k_end = n
     vel = np.zeros(6)
     qpos, qvel, site_xpos = data.qpos, data.qvel, data.site_xpos  # views, made once
-    step1, step2, object_velocity = mujoco.mj_step1, mujoco.mj_step2, mujoco.mj_objectVelocity
-    site_type = mujoco.mjtObj.mjOBJ_SITE
-    diverged = DivergenceCheck(model, data)
-    for k in range(n + 1):
-        step1(model, data)
+    object_velocity, site_type = mujoco.mj_objectVelocity, mujoco.mjtObj.mjOBJ_SITE
+    state: tuple[float, ...] = ()
+
+    def before(k: int) -> None:
+        nonlocal state
         state = (data.time, qpos[ith], qvel[ith], qpos[iy], qpos[iz], site_xpos[site, 2] - radius)
         object_velocity(model, data, site_type, site, vel, 0)
-        servo.control(model, data)
-        step2(model, data)
-        diverged()
+
+    def after(k: int) -> bool:
+        nonlocal liftoff_k, k_end
         f_y, f_z = support_force(model, data, foot)
         out[k] = (*state, vel[4], f_y, f_z)
         if liftoff_k is None and f_z <= 0.0:
             liftoff_k = k
             k_end = min(n, k + int(round(stop_after_liftoff / model.opt.timestep)))
-        if k >= k_end:
-            break
+        return k >= k_end
+
+    k = step_loop(model, data, servo, n, before=before, after=after).last
     out = out[:k + 1]
     t = out[:, 0]
     force = out[:, 7:9]

@@ -91,8 +91,7 @@ def start_batch(model: mujoco.MjModel, params: standing.BipedParams, theta0: Seq
         d = mujoco.MjData(model)
         initial_state(model, d, params, float(th), float(w), servo)
         datas.append(d)
-    servo.u_ff.clear()
-    servo.u_total.clear()
+    servo.reset()
     return datas
 
 

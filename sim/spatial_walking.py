@@ -12,7 +12,7 @@ speed along +X, the support foot pre-loaded a ahead of the hip (theory.spatial_w
 swing foot just lifted a behind. The fall rules (lift-off after :data:`legval.sim.walking.SWITCH_GRACE`,
 the hip drifting more than :data:`legval.sim.walking.HIP_DRIFT_FALL`, the torso's yaw beyond
 :data:`legval.sim.walking.YAW_FALL`: :func:`legval.sim.walking.fall`) and the divergence check
-(:class:`legval.sim.biped.DivergenceCheck`) are the planar walk's.
+(:class:`legval.sim.loop.DivergenceCheck`) are the planar walk's: one loop, :func:`legval.sim.loop.step_loop`.
 """
 
 from __future__ import annotations
@@ -39,14 +39,14 @@ from legval.models.biped_3d import (
 )
 from legval.models.contact import ContactSettings
 from legval.sim import MUJOCO_STATE
-from legval.sim.biped import DivergenceCheck, foot_force_lists
+from legval.sim.biped import foot_force_lists
+from legval.sim.loop import step_loop
 from legval.sim.provenance import provenance
 from legval.sim.walking import Fall, fall
 from legval.theory import spatial_walking, standing, validate, walking
 from legval.theory.errors import (
     InvalidParameterError,
     ModelError,
-    SimulationDivergedError,
     UnreachableFootError,
 )
 
@@ -190,8 +190,7 @@ def foot_normal_acceleration(model: mujoco.MjModel, data: mujoco.MjData, ctrl: S
     centripetal acceleration ≈ v²H/L² upwards, and only the contact's leak (1 − dmax)·N/m_foot
     holds the foot down against it. NaN, NaN without a contact on the support foot."""
     ctrl.control(model, data)
-    ctrl.u_ff.clear()
-    ctrl.u_total.clear()
+    ctrl.reset()
     mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
     geom = model.geom(f"foot{ctrl.support}").id
     body = model.body(f"shin{ctrl.support}").id
@@ -303,9 +302,7 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
                                     c_target=((1.0 + h) * w0) ** 2 if regulate else None,
                                     reach=hi - REACH_MARGIN)
     initial_state(model, data, params, float(omega0), g, ctrl)
-    ctrl.switch_times.clear()
-    ctrl.placements.clear()
-    ctrl.entries.clear()
+    ctrl.reset()
     ctrl.start(data, float(omega0))
     step = g.step_time
     if allow_inertia:                 # the body's own j sets its period (longer than the j = 1 laws')
@@ -324,24 +321,19 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
     single = np.zeros(n + 1, dtype=bool)
     drift = 0.0
     fell, fall_time, reason = False, None, ""
-    k = 0
-    diverged = DivergenceCheck(model, data)
     qpos, torso_xmat = data.qpos, data.xmat[tid]           # views, made once
-    step1, step2 = mujoco.mj_step1, mujoco.mj_step2
-    for k in range(n + 1):
-        step1(model, data)
+    t, yaw, hip = 0.0, 0.0, qpos[0:3].copy()
+
+    def before(k: int) -> None:
+        nonlocal t, yaw, hip
         t = data.time
         yaw = math.atan2(torso_xmat[3], torso_xmat[0])   # torso x axis in the X-Y plane
         hip = qpos[0:3].copy()
         q_hist[k] = qpos
-        try:
-            ctrl.control(model, data)       # measures (θ, dθ/dt) as body_angle does
-        except SimulationDivergedError as exc:
-            fell, fall_time, reason = True, t, f"servo lost its support: {exc}"
-            break
+
+    def after(k: int) -> bool:  # the control measured (θ, dθ/dt) as body_angle does
+        nonlocal drift, fell, fall_time, reason
         u_hist[k] = (ctrl.u_total[-1], ctrl.u_ff[-1])
-        step2(model, data)
-        diverged()
         out[k] = (t, ctrl.theta, ctrl.theta_dot, *hip, yaw)
         force[k] = foot_force_lists(model, data, geoms)
         sup_hist[k] = ctrl.support
@@ -354,10 +346,12 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
             reason = {Fall.LIFT_OFF: "the support foot lifted off (R_z = 0)",
                       Fall.HIP_DRIFT: f"the hip point O drifted {drift:.3g} m from Y = 0, Z = H",
                       Fall.YAW: f"the torso turned {yaw:.3g} rad about the vertical"}[why]
-            break
-        if len(ctrl.switch_times) >= n_steps:
-            break
-    m = k + 1
+        return fell or len(ctrl.switch_times) >= n_steps
+
+    end = step_loop(model, data, ctrl, n, before=before, after=after, controller_errors_end=True)
+    if end.controller_error is not None:
+        fell, fall_time, reason = True, t, f"servo lost its support: {end.controller_error}"
+    m = end.last + 1
     keep = np.isfinite(out[:m, 0])
     out, force, sup_hist, single = out[:m][keep], force[:m][keep], sup_hist[:m][keep], single[:m][keep]
     u_hist, q_hist = u_hist[:m][keep], q_hist[:m][keep]

@@ -162,7 +162,7 @@ def penetration_depth(model: mujoco.MjModel, data: mujoco.MjData) -> float:
 
 def _reset(model: mujoco.MjModel, data: mujoco.MjData, controller: ConstantTorques) -> None:
     mujoco.mj_resetDataKeyframe(model, data, model.key("static_start").id)
-    controller.apply(model, data)
+    controller.control(model, data)
     mujoco.mj_forward(model, data)
 
 
@@ -268,7 +268,7 @@ def _step(model: mujoco.MjModel, data: mujoco.MjData, controller: ConstantTorque
     done = 0
     while done < n:
         k = min(chunk, n - done)
-        controller.apply(model, data)
+        controller.control(model, data)
         mujoco.mj_step(model, data, nstep=k)
         _check(model, data, "static run")
         done += k
@@ -787,7 +787,7 @@ def slip_growth(params: LegParams, x: float, gamma: int, lam: float = GROWTH_LAM
     t, slip = np.empty(n), np.empty(n)
     k = 0
     for k in range(n):
-        torques.apply(model, data)
+        torques.control(model, data)
         mujoco.mj_step(model, data)
         if foot_contact(model, data) is None or not math.isfinite(data.qpos[0]):
             break

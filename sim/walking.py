@@ -24,10 +24,11 @@ from legval.controllers.walking import WalkingController, check_swing
 from legval.models.biped import build, qpos_index
 from legval.models.contact import ContactSettings
 from legval.sim import MUJOCO_STATE
-from legval.sim.biped import DivergenceCheck, foot_force_lists, preload_pose
+from legval.sim.biped import foot_force_lists, preload_pose
+from legval.sim.loop import step_loop
 from legval.sim.provenance import provenance
 from legval.theory import standing, validate, walking
-from legval.theory.errors import InvalidParameterError, LiftOffAtStartError, SimulationDivergedError
+from legval.theory.errors import InvalidParameterError, LiftOffAtStartError
 
 #: after a switch, the new support foot may still be taking up its load: a zero normal force
 #: within this time (s) is not counted as a lift-off
@@ -232,23 +233,17 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
     drift = 0.0
     switch_rz: list[float] = []
     fell, fall_time, fall_theta, reason = False, None, None, ""
-    k = 0
-    diverged = DivergenceCheck(model, data)
     qpos, qvel = data.qpos, data.qvel                     # views, made once
-    step1, step2 = mujoco.mj_step1, mujoco.mj_step2
-    for k in range(n + 1):
-        step1(model, data)
-        before = ctrl.support
-        t, th, om = data.time, float(qpos[ith]), float(qvel[ith])
-        try:
-            ctrl.control(model, data)
-        except SimulationDivergedError as exc:
-            fell, fall_time, fall_theta, reason = True, t, th, f"servo lost its support: {exc}"
-            break
-        if ctrl.support != before and k > 0:
-            switch_rz.append(float(force[k - 1, before - 1, 1]))
-        step2(model, data)
-        diverged()
+    support, t, th, om = ctrl.support, 0.0, 0.0, 0.0
+
+    def before(k: int) -> None:
+        nonlocal support, t, th, om
+        support, t, th, om = ctrl.support, data.time, float(qpos[ith]), float(qvel[ith])
+
+    def after(k: int) -> bool:
+        nonlocal drift, fell, fall_time, fall_theta, reason
+        if ctrl.support != support and k > 0:
+            switch_rz.append(float(force[k - 1, support - 1, 1]))
         out[k] = (t, th, om)
         force[k] = [[f_y / mg, f_z / mg] for _, f_y, f_z in foot_force_lists(model, data, feet)]
         sup_hist[k] = ctrl.support
@@ -261,13 +256,14 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
             fall_time = out[k - 1, 0] + frac * (t - out[k - 1, 0]) if k > 0 else t
             fall_theta = out[k - 1, 1] + frac * (th - out[k - 1, 1]) if k > 0 else th
             fell, reason = True, "the support foot lifted off (R_z = 0)"
-            break
-        if why is Fall.HIP_DRIFT:
+        elif why is Fall.HIP_DRIFT:
             fell, fall_time, fall_theta, reason = True, t, th, f"the hip point O drifted {drift:.3g} m"
-            break
-        if len(ctrl.switch_times) >= n_steps:
-            break
-    m = k + 1
+        return fell or len(ctrl.switch_times) >= n_steps
+
+    end = step_loop(model, data, ctrl, n, before=before, after=after, controller_errors_end=True)
+    if end.controller_error is not None:
+        fell, fall_time, fall_theta, reason = True, t, th, f"servo lost its support: {end.controller_error}"
+    m = end.last + 1
     out, force, sup_hist = out[:m], force[:m], sup_hist[:m]
     keep = np.isfinite(out[:, 0])
     out, force, sup_hist = out[keep], force[keep], sup_hist[keep]

@@ -98,7 +98,7 @@ def leg_video(path: str | Path, params: LegParams | None = None, x: float = 0.05
         rec.capture(data, overlay)
         duration = hold if k == 0 else min(hold, SLIP_TIME)
         while data.time - t0 < duration - 1e-12:
-            torques.apply(model, data)
+            torques.control(model, data)
             mujoco.mj_step(model, data)
             if not np.all(np.isfinite(data.qpos)):
                 break

@@ -12,8 +12,6 @@ from numpy.testing import assert_allclose
 from legval.controllers.servo import StandingServo
 from legval.models.biped import build
 from legval.sim.biped import (
-    DivergenceCheck,
-    check_finite,
     check_start,
     foot_force_lists,
     foot_forces,
@@ -22,6 +20,7 @@ from legval.sim.biped import (
     run,
 )
 from legval.sim.discretization import ode_trajectory
+from legval.sim.loop import DivergenceCheck, check_finite
 from legval.theory import standing
 from legval.theory.errors import LiftOffAtStartError, SimulationDivergedError
 from legval.theory.standing import BipedParams
