@@ -107,7 +107,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("before", type=Path)
     ap.add_argument("after", type=Path)
-    ap.add_argument("--rtol", type=float, default=0.0, help="relative differences up to this pass (default 0)")
+    ap.add_argument("--rtol", type=float, default=0.0, help="relative differences that pass (default 0)")
     ap.add_argument("--show", type=int, default=40, help="differences printed (default 40)")
     args = ap.parse_args(argv)
     diffs = compare(args.before, args.after)
@@ -115,7 +115,8 @@ def main(argv: list[str] | None = None) -> int:
     over = [d for d in diffs if d[2] > args.rtol]
     for file, key, rel, va, vb in sorted(over, key=lambda d: -d[2])[:args.show]:
         print(f"{file}: {key}: {va!r} -> {vb!r} (rel {rel:.3g})")
-    print(f"{n_files} files compared; {len(diffs)} values differ, {len(over)} by more than rtol={args.rtol:g}")
+    print(f"{n_files} files compared; {len(diffs)} values differ, "
+          f"{len(over)} by more than rtol={args.rtol:g}")
     return 1 if over else 0
 
 
