@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import mujoco
 
+from legval.models.leg import bind
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 from legval.theory.static_force import LegParams, Optimum
@@ -51,8 +52,9 @@ class ConstantTorques:
 
     def control(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Write the torques into ``data.ctrl`` (motors of gear 1: ctrl is the torque)."""
-        data.ctrl[model.actuator("hip_motor").id] = self.M1
-        data.ctrl[model.actuator("knee_motor").id] = self.M2
+        b = bind(model)
+        data.ctrl[b.hip_motor] = self.M1
+        data.ctrl[b.knee_motor] = self.M2
 
     def reset(self) -> None:
         """Nothing to forget: the torques are constant and nothing is recorded."""

@@ -28,7 +28,7 @@ import math
 import mujoco
 import numpy as np
 
-from legval.models.biped import qpos_index
+from legval.models.biped import bind
 from legval.theory import standing
 from legval.theory.errors import InvalidParameterError, SimulationDivergedError
 
@@ -183,19 +183,19 @@ class StandingServo:
         self._sign = mirror_sign(support)
         self._law = standing.SupportLaw(*params.nondimensional())
         self._time_scale = params.time_scale
-        self._q = {name: qpos_index(model, name) for name in ("body_y", "body_z", "theta")}
-        self.support_actuators = (model.actuator(f"hip{support}").id, model.actuator(f"knee{support}").id)
-        self.swing_actuators = (model.actuator(f"hip{swing}").id, model.actuator(f"knee{swing}").id)
-        self._swing_q = (qpos_index(model, f"hip{swing}"), qpos_index(model, f"knee{swing}"))
-        self._sup_q = (qpos_index(model, f"hip{support}"), qpos_index(model, f"knee{support}"))
-        self._swing_dof = tuple(int(model.jnt_dofadr[model.joint(n).id])
-                                for n in (f"hip{swing}", f"knee{swing}"))
-        phi0 = math.atan2(params.d, params.H - model.geom(f"foot{support}").size[0])
+        b = bind(model)
+        self._q = {name: b.qpos[name] for name in ("body_y", "body_z", "theta")}
+        self.support_actuators = (b.actuator[f"hip{support}"], b.actuator[f"knee{support}"])
+        self.swing_actuators = (b.actuator[f"hip{swing}"], b.actuator[f"knee{swing}"])
+        self._swing_q = (b.qpos[f"hip{swing}"], b.qpos[f"knee{swing}"])
+        self._sup_q = (b.qpos[f"hip{support}"], b.qpos[f"knee{support}"])
+        self._swing_dof = (b.dof[f"hip{swing}"], b.dof[f"knee{swing}"])
+        phi0 = math.atan2(params.d, params.H - model.geom_size[b.foot_geom[support]][0])
         self.swing_phi = -self._sign * phi0  # the swing leg's absolute angle target (rad)
         self.swing_s = -swing_retract  # slide target (m)
-        length = float(-model.geom(f"foot{swing}").pos[2])
+        length = float(-model.geom_pos[b.foot_geom[swing]][2])
         half = 0.5 * params.leg_mass_kg
-        inertia_hip = half * length ** 2 + 2 * float(model.body_inertia[model.body(f"leg{swing}").id][0])
+        inertia_hip = half * length ** 2 + 2 * float(model.body_inertia[b.leg_body[swing]][0])
         w = self.gains.swing_omega
         self.swing_gains = ((inertia_hip * w * w, 2 * inertia_hip * w), (half * w * w, 2 * half * w))
         self.u_ff: list[float] = []

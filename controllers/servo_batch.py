@@ -12,7 +12,7 @@ import mujoco
 import numpy as np
 
 from legval.controllers.servo import StandingServo, hip_ctrl_from_body_torque
-from legval.models.biped import qpos_index
+from legval.models.biped import bind
 from legval.theory import standing
 from legval.theory.errors import InvalidParameterError
 
@@ -27,10 +27,9 @@ class BatchServo:
         self.params, self.servo = params, servo
         self.j, self.delta, self.h = params.nondimensional()
         self.T = params.time_scale
-        dof = {n: int(model.jnt_dofadr[model.joint(n).id]) for n in ("body_y", "body_z", "theta", "hip1",
-                                                                      "hip2", "knee2")}
-        self.q = {n: qpos_index(model, n) for n in ("body_y", "body_z", "theta", "hip1", "hip2", "knee2")}
-        self.dof = dof
+        b, names = bind(model), ("body_y", "body_z", "theta", "hip1", "hip2", "knee2")
+        self.q = {n: b.qpos[n] for n in names}
+        self.dof = {n: b.dof[n] for n in names}
         self.sup = np.array(servo.support_actuators)
         self.swing = np.array(servo.swing_actuators)
         self.mg = params.M * params.g

@@ -51,7 +51,7 @@ import numpy as np
 
 from legval.controllers.servo import ServoGains, mirror_sign, solve_3x3
 from legval.controllers.walking import check_swing, regulate_switch
-from legval.models.biped_3d import dof_index
+from legval.models.biped_3d import bind
 from legval.theory import spatial_walking, standing, walking
 from legval.theory.errors import SimulationDivergedError
 
@@ -76,7 +76,7 @@ def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def body_angle(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float]:
     """(θ, dθ/dt) of the torso from its z axis (along OC) projected on the plane Y-Z (rad, rad/s):
     θ = atan2(−z_Y, z_Z), the paper's angle."""
-    return angle_from(data.xmat[_torso_id(model)].reshape(3, 3), data.qvel[3:6])
+    return angle_from(data.xmat[bind(model).torso].reshape(3, 3), data.qvel[3:6])
 
 
 def angle_from(rot: np.ndarray, wb: np.ndarray) -> tuple[float, float]:
@@ -93,10 +93,6 @@ def angle_from(rot: np.ndarray, wb: np.ndarray) -> tuple[float, float]:
 
 #: the body frame's z axis (along OC)
 _EZ = np.array([0.0, 0.0, 1.0])
-
-
-def _torso_id(model: mujoco.MjModel) -> int:
-    return int(model.body("torso").id)
 
 
 def _min_jerk(s: float) -> tuple[float, float, float]:
@@ -169,15 +165,14 @@ class SpatialWalkingController:
         spatial_walking.check_point_mass(j)
         self.T = params.time_scale
         self.entry_nd = entry_speed * self.T / params.rho          # ξ'* (per unit τ)
-        self.radius = float(model.geom("foot1").size[0]) if foot_radius is None else foot_radius
-        self._torso = _torso_id(model)
-        self._shin = {k: int(model.body(f"shin{k}").id) for k in (1, 2)}
-        self._foot_site = {k: int(model.site(f"foot{k}").id) for k in (1, 2)}
-        self._c_site = int(model.site("C").id)
-        self._dofs = {k: [dof_index(model, f"{n}{k}{x}") for n, x in (("hip", "_x"), ("hip", "_y"),
-                                                                       ("knee", ""))] for k in (1, 2)}
-        self._acts = {k: [int(model.actuator(f"{n}{k}{x}").id) for n, x in (("hip", "_x"), ("hip", "_y"),
-                                                                           ("knee", ""))] for k in (1, 2)}
+        b = bind(model)
+        self.radius = float(model.geom_size[b.foot_geom[1]][0]) if foot_radius is None else foot_radius
+        self._torso = b.torso
+        self._shin = dict(b.shin_body)
+        self._foot_site = dict(b.foot_site)
+        self._c_site = b.c_site
+        self._dofs = {k: list(v) for k, v in b.leg_dofs.items()}
+        self._acts = {k: list(v) for k, v in b.leg_actuators.items()}
         self._dof_idx = {k: np.array(v) for k, v in self._dofs.items()}
         self._act_idx = {k: np.array(v) for k, v in self._acts.items()}
         self._m_foot = float(model.body_mass[self._shin[1]])
@@ -186,7 +181,7 @@ class SpatialWalkingController:
         self._data: mujoco.MjData | None = None
         self.theta = self.theta_dot = math.nan
         if reach is None:
-            knee = model.joint("knee1").id
+            knee = b.knee_joint[1]
             reach = float(np.linalg.norm(model.site_pos[self._foot_site[1]]) + model.jnt_range[knee][1])
         self.reach = reach
         self._jac = np.zeros((3, model.nv))

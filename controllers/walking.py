@@ -37,7 +37,7 @@ import math
 import mujoco
 
 from legval.controllers.servo import ServoGains, StandingServo, mirror_sign
-from legval.models.biped import qpos_index
+from legval.models.biped import bind
 from legval.theory import standing, validate, walking
 
 #: the longest swing lead (s) and retraction (m): a step of the papers' bodies lasts a few tenths
@@ -96,7 +96,7 @@ class WalkingController:
         self.support = support
         self.lead = lead
         self.retract = retract
-        self._ith = qpos_index(model, "theta")
+        self._ith = bind(model).qpos["theta"]
         self._jdh = params.nondimensional()
         self.switch_times: list[float] = []
         self.switch_omega: list[float] = []

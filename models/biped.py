@@ -14,12 +14,15 @@ angle phi_k = theta + alpha_k and its foot-sphere centre is O + (L0 + s_k)(sin p
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any
 
 import mujoco
 import numpy as np
 
 from legval.models import load_spec
+from legval.models.binding import cached, qpos_address
 from legval.models.contact import ContactSettings
 from legval.theory.errors import InvalidParameterError, ModelError
 
@@ -167,7 +170,43 @@ def build(params: Any, contact: ContactSettings | None = None, leg_weight: bool 
 
 def qpos_index(model: mujoco.MjModel, joint: str) -> int:
     """qpos address of a named joint (all joints of the biped are 1-DOF)."""
-    return int(model.jnt_qposadr[model.joint(joint).id])
+    return qpos_address(model, joint)
+
+
+@dataclass(frozen=True)
+class BipedBinding:
+    """The ids of the planar biped's model (:func:`build`), looked up once (:func:`bind`).
+
+    Attributes:
+        qpos, dof: {joint of :data:`JOINTS`: its qpos / dof address}.
+        actuator: {actuator of :data:`ACTUATORS`: its id} (motors of gear 1).
+        foot_geom, foot_site, leg_body, shin_body: {leg 1 or 2: the foot sphere's geom, the site at
+            its centre, the leg's (hip) body, the shin's body}.
+    """
+
+    qpos: Mapping[str, int]
+    dof: Mapping[str, int]
+    actuator: Mapping[str, int]
+    foot_geom: Mapping[int, int]
+    foot_site: Mapping[int, int]
+    leg_body: Mapping[int, int]
+    shin_body: Mapping[int, int]
+
+
+def _bind(model: mujoco.MjModel) -> BipedBinding:
+    joints = {name: model.joint(name).id for name in JOINTS}
+    return BipedBinding(qpos={n: int(model.jnt_qposadr[j]) for n, j in joints.items()},
+                        dof={n: int(model.jnt_dofadr[j]) for n, j in joints.items()},
+                        actuator={n: model.actuator(n).id for n in ACTUATORS},
+                        foot_geom={k: model.geom(f"foot{k}").id for k in (1, 2)},
+                        foot_site={k: model.site(f"foot{k}").id for k in (1, 2)},
+                        leg_body={k: model.body(f"leg{k}").id for k in (1, 2)},
+                        shin_body={k: model.body(f"shin{k}").id for k in (1, 2)})
+
+
+def bind(model: mujoco.MjModel) -> BipedBinding:
+    """The planar biped's :class:`BipedBinding` (made once per model)."""
+    return cached(model, _bind)
 
 
 def leg_joint_state(theta: float, omega: float, hip: np.ndarray, foot_center: np.ndarray,

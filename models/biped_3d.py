@@ -19,6 +19,8 @@ hip or leg actuator can reach (docs/contact-model.md, "Spatial biped").
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Any
 
 import mujoco
@@ -26,6 +28,7 @@ import numpy as np
 
 from legval.models import biped as planar
 from legval.models import load_spec
+from legval.models.binding import cached, dof_address
 from legval.models.biped import qpos_index as qpos_index  # the same joints API for both bipeds
 from legval.models.biped import set_legs
 from legval.models.contact import ContactSettings
@@ -184,4 +187,47 @@ def leg_joints(v_torso: np.ndarray, leg_length0: float) -> tuple[float, float, f
 
 def dof_index(model: mujoco.MjModel, joint: str) -> int:
     """qvel/dof address of a named joint (the first dof of the freejoint "root")."""
-    return int(model.jnt_dofadr[model.joint(joint).id])
+    return dof_address(model, joint)
+
+
+@dataclass(frozen=True)
+class Biped3DBinding:
+    """The ids of the spatial biped's model (:func:`build`), looked up once (:func:`bind`).
+
+    Attributes:
+        torso: the torso's body id (its free joint "root" holds qpos[0:7], qvel[0:6]).
+        c_site: the site at the mass centre C.
+        leg_qpos, leg_dofs, leg_actuators: {leg 1 or 2: (hip_x, hip_y, knee) qpos addresses, dof
+            addresses, actuator ids}.
+        knee_joint: {leg: the knee slide's joint id}.
+        foot_geom, foot_site, shin_body: {leg: the foot sphere's geom, the site at its centre, the
+            shin's body}.
+    """
+
+    torso: int
+    c_site: int
+    leg_qpos: Mapping[int, tuple[int, int, int]]
+    leg_dofs: Mapping[int, tuple[int, int, int]]
+    leg_actuators: Mapping[int, tuple[int, int, int]]
+    knee_joint: Mapping[int, int]
+    foot_geom: Mapping[int, int]
+    foot_site: Mapping[int, int]
+    shin_body: Mapping[int, int]
+
+
+def _bind(model: mujoco.MjModel) -> Biped3DBinding:
+    names = {k: (f"hip{k}_x", f"hip{k}_y", f"knee{k}") for k in (1, 2)}
+    return Biped3DBinding(
+        torso=model.body("torso").id, c_site=model.site("C").id,
+        leg_qpos={k: tuple(qpos_index(model, n) for n in v) for k, v in names.items()},
+        leg_dofs={k: tuple(dof_index(model, n) for n in v) for k, v in names.items()},
+        leg_actuators={k: tuple(model.actuator(n).id for n in v) for k, v in names.items()},
+        knee_joint={k: model.joint(f"knee{k}").id for k in (1, 2)},
+        foot_geom={k: model.geom(f"foot{k}").id for k in (1, 2)},
+        foot_site={k: model.site(f"foot{k}").id for k in (1, 2)},
+        shin_body={k: model.body(f"shin{k}").id for k in (1, 2)})
+
+
+def bind(model: mujoco.MjModel) -> Biped3DBinding:
+    """The spatial biped's :class:`Biped3DBinding` (made once per model)."""
+    return cached(model, _bind)

@@ -31,6 +31,7 @@ import mujoco
 import numpy as np
 
 from legval.models import load_spec
+from legval.models.binding import cached
 from legval.models.contact import ContactSettings, settings_from_spec
 from legval.theory.errors import InvalidParameterError, ModelError
 from legval.theory.static_force import LegParams, inverse_kinematics, knee_position
@@ -242,3 +243,34 @@ def set_penetration(model: mujoco.MjModel, params: LegParams, pose: StaticPose, 
     lever = r - eps / 2
     # centre in link 2's axes: P + lever·n = (l2 + lever·nx, lever·ny) along (x'', y'')
     model.body_pos[model.body("foot").id] = _paper_to_body(params.l2 + lever * nx, lever * ny)
+
+
+@dataclass(frozen=True)
+class StaticLegBinding:
+    """The ids of the two-link leg's model (:func:`build`), looked up once (:func:`bind`).
+
+    Attributes:
+        hip_motor, knee_motor: actuator ids (motors of gear 1: ctrl is the torque, N·m).
+        foot_geom, plane_geom: the foot sphere's and the plane's geom ids.
+        foot_body: the foot's body id (its frame's origin is the sphere's centre).
+        plane_frame: the body whose y, z axes are the paper's x, y (origin O1, the hip axis).
+    """
+
+    hip_motor: int
+    knee_motor: int
+    foot_geom: int
+    plane_geom: int
+    foot_body: int
+    plane_frame: int
+
+
+def _bind(model: mujoco.MjModel) -> StaticLegBinding:
+    return StaticLegBinding(hip_motor=model.actuator("hip_motor").id,
+                            knee_motor=model.actuator("knee_motor").id,
+                            foot_geom=model.geom("foot").id, plane_geom=model.geom("plane").id,
+                            foot_body=model.body("foot").id, plane_frame=model.body("plane_frame").id)
+
+
+def bind(model: mujoco.MjModel) -> StaticLegBinding:
+    """The leg model's :class:`StaticLegBinding` (made once per model)."""
+    return cached(model, _bind)

@@ -26,7 +26,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from legval.controllers.servo import ServoGains, StandingServo, mirror_sign, predicted_support
-from legval.models.biped import FOOT_RADIUS, build, leg_joint_state, nominal_leg_length, qpos_index
+from legval.models.biped import FOOT_RADIUS, bind, build, leg_joint_state, nominal_leg_length
 from legval.models.contact import ContactSettings
 from legval.sim import MUJOCO_STATE
 from legval.sim.loop import step_loop
@@ -191,7 +191,8 @@ def set_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedP
     ``swing_s`` (m), turning at −ω0 relative to the body. Ends with ``mj_forward``.
     """
     swing = 2 if support == 1 else 1
-    radius = float(model.geom(f"foot{support}").size[0])
+    b = bind(model)
+    radius = float(model.geom_size[b.foot_geom[support]][0])
     length0 = nominal_leg_length(params, radius)
     data.qpos[:] = 0.0
     data.qvel[:] = 0.0
@@ -199,9 +200,8 @@ def set_pose(model: mujoco.MjModel, data: mujoco.MjData, params: standing.BipedP
     alpha, s, alpha_dot, s_dot = leg_joint_state(theta0, omega0, np.array([0.0, params.H]), foot, length0)
     for name, value in (("theta", theta0), (f"hip{support}", alpha), (f"knee{support}", s),
                         (f"hip{swing}", swing_phi - theta0), (f"knee{swing}", swing_s)):
-        data.qpos[qpos_index(model, name)] = value
-    dof = {n: int(model.jnt_dofadr[model.joint(n).id])
-           for n in ("theta", f"hip{support}", f"knee{support}", f"hip{swing}")}
+        data.qpos[b.qpos[name]] = value
+    dof = b.dof
     data.qvel[dof["theta"]] = omega0
     data.qvel[dof[f"hip{support}"]] = alpha_dot
     data.qvel[dof[f"knee{support}"]] = s_dot
@@ -223,7 +223,7 @@ def foot_normal_acc(model: mujoco.MjModel, data: mujoco.MjData, controller: Any,
     mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
     mujoco.mj_rnePostConstraint(model, data)  # fills cacc for mj_objectAcceleration
     acc = np.zeros(6)
-    site = model.site(f"foot{support}").id
+    site = bind(model).foot_site[support]
     mujoco.mj_objectAcceleration(model, data, mujoco.mjtObj.mjOBJ_SITE, site, acc, 0)
     # MuJoCo's RNE starts from the world accelerating at -gravity, so cacc is the accelerometer
     # reading a - g; the foot's true acceleration is acc + gravity
@@ -295,11 +295,12 @@ def run(model: mujoco.MjModel, data: mujoco.MjData, servo: StandingServo, durati
         SimulationDivergedError: NaN/Inf or a MuJoCo warning, or a singular servo solve.
     """
     n = int(round(duration / model.opt.timestep))
-    foot = model.geom("foot1").id
+    b = bind(model)
+    foot = b.foot_geom[1]
     radius = float(model.geom_size[foot][0])
     mu = float(model.geom_friction[foot][0])
-    iy, iz, ith = (qpos_index(model, n_) for n_ in ("body_y", "body_z", "theta"))
-    site = model.site("foot1").id
+    iy, iz, ith = (b.qpos[n_] for n_ in ("body_y", "body_z", "theta"))
+    site = b.foot_site[1]
     out = np.full((n + 1, 9), np.nan)
     liftoff_k = None
     k_end = n

@@ -322,21 +322,20 @@ class StaticLegTask(control.Task):
         F, N, _ = contact_force_paper(physics.model.ptr, physics.data.ptr)
         self._force = np.array([F, N])
 
-    @staticmethod
-    def _plane(physics: Physics) -> tuple[np.ndarray, np.ndarray]:
-        d, body = physics.data.ptr, physics.model.ptr.body("plane_frame").id
-        return d.xmat[body].reshape(3, 3), d.xpos[body]
-
     def foot_x(self, physics: Physics) -> float:
         """Paper x of the foot sphere's centre (m), as ``legval.sim.static`` measures slip."""
-        rot, o1 = self._plane(physics)
-        return float((rot.T @ (physics.data.ptr.xpos[physics.model.ptr.body("foot").id] - o1))[1])
+        from legval.sim.static import foot_x
+
+        return foot_x(physics.model.ptr, physics.data.ptr)
 
     def _foot_speed(self, physics: Physics) -> float:
+        from legval.models.leg import bind
+
         m, d = physics.model.ptr, physics.data.ptr
+        b = bind(m)
         vel = np.zeros(6)
-        mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, m.body("foot").id, vel, 0)
-        rot, _ = self._plane(physics)
+        mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, b.foot_body, vel, 0)
+        rot = d.xmat[b.plane_frame].reshape(3, 3)
         return float((rot.T @ vel[3:])[1])
 
     def action_spec(self, physics: Physics) -> specs.BoundedArray:
@@ -447,10 +446,12 @@ class StandingTask(control.Task):
         physics.measure = self._measure
 
     def _measure(self, physics: Physics) -> None:
+        from legval.models.biped import bind
         from legval.sim.biped import support_force
 
         m, d = physics.model.ptr, physics.data.ptr
-        self._forces = np.array([support_force(m, d, m.geom(f"foot{k}").id) for k in (1, 2)])
+        feet = bind(m).foot_geom
+        self._forces = np.array([support_force(m, d, feet[k]) for k in (1, 2)])
 
     @property
     def contact_forces(self) -> np.ndarray:
@@ -473,14 +474,15 @@ class StandingTask(control.Task):
         physics.set_control(check_action(action, self.action_spec(physics)))
 
     def get_observation(self, physics: Physics) -> collections.OrderedDict:
-        from legval.models.biped import qpos_index
+        from legval.models.biped import bind
 
         m, d = physics.model.ptr, physics.data.ptr
-        ith = qpos_index(m, "theta")
+        b = bind(m)
+        ith = b.qpos["theta"]
         return collections.OrderedDict(
-            theta=np.array(d.qpos[ith]), omega=np.array(d.qvel[m.jnt_dofadr[m.joint("theta").id]]),
+            theta=np.array(d.qpos[ith]), omega=np.array(d.qvel[b.dof["theta"]]),
             contact_forces=self._forces.copy(),
-            hip=np.array([d.qpos[qpos_index(m, "body_y")], d.qpos[qpos_index(m, "body_z")]]))
+            hip=np.array([d.qpos[b.qpos["body_y"]], d.qpos[b.qpos["body_z"]]]))
 
     def get_reward(self, physics: Physics) -> float:
         return 1.0 if self._forces[0, 1] > 0 else 0.0
@@ -588,11 +590,12 @@ class WalkingTask(StandingTask):
         return 1.0 if np.any(self._forces[:, 1] > 0) else 0.0
 
     def get_termination(self, physics: Physics) -> float | None:
-        from legval.models.biped import qpos_index
+        from legval.models.biped import bind
         from legval.sim.walking import fall
 
         m, d, ctrl = physics.model.ptr, physics.data.ptr, self.controller
-        drift = math.hypot(d.qpos[qpos_index(m, "body_y")], d.qpos[qpos_index(m, "body_z")])
+        q = bind(m).qpos
+        drift = math.hypot(d.qpos[q["body_y"]], d.qpos[q["body_z"]])
         r_z = self._forces[ctrl.support - 1, 1]  # the support foot's normal force
         return 0.0 if fall(r_z, d.time, ctrl.switch_times, drift) is not None else None
 

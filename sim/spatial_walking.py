@@ -30,12 +30,11 @@ from legval.controllers.spatial_walking import SpatialWalkingController
 from legval.controllers.walking import check_swing
 from legval.models.biped_3d import (
     SPATIAL_CONTACT,
+    bind,
     build,
-    dof_index,
     leg_joints,
     leg_length_limits,
     nominal_leg_length,
-    qpos_index,
 )
 from legval.models.contact import ContactSettings
 from legval.sim import MUJOCO_STATE
@@ -150,7 +149,8 @@ def _set_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.Bipe
                g: spatial_walking.Gait, support: int, penetration: float, lift: float) -> None:
     """θ = 0, dθ/dt = ω0, O = (0, 0, H) moving at the entry speed; support foot a ahead pressed
     ``penetration`` (m) into the floor and still; swing foot a behind, ``lift`` (m) up, still."""
-    radius = float(model.geom("foot1").size[0])
+    b = bind(model)
+    radius = float(model.geom_size[b.foot_geom[1]][0])
     length0 = nominal_leg_length(params, radius)
     swing = 2 if support == 1 else 1
     a = g.foot_offset
@@ -162,17 +162,17 @@ def _set_state(model: mujoco.MjModel, data: mujoco.MjData, params: standing.Bipe
             swing: np.array([-a, mirror_sign(swing) * params.d, radius + lift - params.H])}
     for leg, rel in feet.items():
         ja, jb, s = leg_joints(rel, length0)
-        for name, value in ((f"hip{leg}_x", ja), (f"hip{leg}_y", jb), (f"knee{leg}", s)):
-            data.qpos[qpos_index(model, name)] = value
+        for adr, value in zip(b.leg_qpos[leg], (ja, jb, s), strict=True):  # hip_x, hip_y, knee
+            data.qpos[adr] = value
     data.qvel[0] = g.entry_speed
     data.qvel[3] = omega0                     # body-frame angular velocity about x = NX at θ = 0
     mujoco.mj_kinematics(model, data)
     mujoco.mj_comPos(model, data)
     jac = np.zeros((3, model.nv))
     for leg in (1, 2):                       # each foot's lowest point still: J_leg q̇_leg = −J_root q̇_root
-        point = data.site_xpos[model.site(f"foot{leg}").id] - np.array([0.0, 0.0, radius])
-        mujoco.mj_jac(model, data, jac, None, point, model.body(f"shin{leg}").id)
-        dofs = [dof_index(model, n) for n in (f"hip{leg}_x", f"hip{leg}_y", f"knee{leg}")]
+        point = data.site_xpos[b.foot_site[leg]] - np.array([0.0, 0.0, radius])
+        mujoco.mj_jac(model, data, jac, None, point, b.shin_body[leg])
+        dofs = list(b.leg_dofs[leg])
         data.qvel[dofs] = np.linalg.solve(jac[:, dofs], -jac[:, 0:6] @ data.qvel[0:6])
     data.time = 0.0
     data.ctrl[:] = 0.0
@@ -192,8 +192,8 @@ def foot_normal_acceleration(model: mujoco.MjModel, data: mujoco.MjData, ctrl: S
     ctrl.control(model, data)
     ctrl.reset()
     mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_VEL, 1)
-    geom = model.geom(f"foot{ctrl.support}").id
-    body = model.body(f"shin{ctrl.support}").id
+    b = bind(model)
+    geom, body = b.foot_geom[ctrl.support], b.shin_body[ctrl.support]
     jac = np.zeros((3, model.nv))
     jdot = np.zeros((3, model.nv))
     for i in range(data.ncon):
@@ -311,8 +311,9 @@ def simulate_spatial_walking(params: standing.BipedParams, omega0: float, speed:
                                            unilateral=False) * params.time_scale)
     t_max = (n_steps + 0.5) * step
     n = int(math.ceil(t_max / model.opt.timestep))
-    geoms = (model.geom("foot1").id, model.geom("foot2").id)
-    tid = model.body("torso").id
+    b = bind(model)
+    geoms = (b.foot_geom[1], b.foot_geom[2])
+    tid = b.torso
     out = np.full((n + 1, 7), np.nan)
     force = np.full((n + 1, 2, 3), np.nan)
     sup_hist = np.zeros(n + 1, dtype=int)

@@ -23,7 +23,15 @@ from numpy.typing import ArrayLike
 
 from legval.controllers.constant import ConstantTorques
 from legval.models.contact import ContactSettings
-from legval.models.leg import StaticPose, build, leg_inertia, resolve_settings, set_penetration, static_pose
+from legval.models.leg import (
+    StaticPose,
+    bind,
+    build,
+    leg_inertia,
+    resolve_settings,
+    set_penetration,
+    static_pose,
+)
 from legval.sim import MUJOCO_STATE
 from legval.sim.provenance import provenance
 from legval.theory import validate
@@ -117,7 +125,8 @@ def quiet_mujoco_warnings() -> Iterator[list[str]]:
 
 @validate.internal(MUJOCO_STATE)
 def foot_contact(model: mujoco.MjModel, data: mujoco.MjData) -> int | None:
-    foot, plane = model.geom("foot").id, model.geom("plane").id
+    b = bind(model)
+    foot, plane = b.foot_geom, b.plane_geom
     for i in range(data.ncon):
         c = data.contact[i]
         if {int(c.geom1), int(c.geom2)} == {foot, plane}:
@@ -145,9 +154,10 @@ def contact_force_paper(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[flo
     mujoco.mj_contactForce(model, data, i, f6)
     frame = np.asarray(c.frame).reshape(3, 3)  # rows: normal, tangent1, tangent2 (world)
     f_world = frame.T @ f6[:3]
-    if int(c.geom1) == model.geom("foot").id:
+    b = bind(model)
+    if int(c.geom1) == b.foot_geom:
         f_world = -f_world
-    body = model.body("plane_frame").id
+    body = b.plane_frame
     rot = data.xmat[body].reshape(3, 3)  # plane_frame -> world
     f_paper = rot.T @ f_world
     p_paper = rot.T @ (np.asarray(c.pos) - data.xpos[body])
@@ -220,9 +230,9 @@ def _check(model: mujoco.MjModel, data: mujoco.MjData, what: str) -> None:
 def foot_x(model: mujoco.MjModel, data: mujoco.MjData) -> float:
     """Paper x of the foot sphere's centre (m): it moves with the contact point when the foot slides
     (a rotation of link 2 by Δq at a 3 mm radius adds at most 3e-3·Δq m)."""
-    body = model.body("plane_frame").id
-    rot = data.xmat[body].reshape(3, 3)
-    centre = rot.T @ (data.xpos[model.body("foot").id] - data.xpos[body])
+    b = bind(model)
+    rot = data.xmat[b.plane_frame].reshape(3, 3)
+    centre = rot.T @ (data.xpos[b.foot_body] - data.xpos[b.plane_frame])
     return float(centre[1])
 
 

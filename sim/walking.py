@@ -21,7 +21,7 @@ import numpy as np
 
 from legval.controllers.servo import ServoGains
 from legval.controllers.walking import WalkingController, check_swing
-from legval.models.biped import build, qpos_index
+from legval.models.biped import bind, build
 from legval.models.contact import ContactSettings
 from legval.sim import MUJOCO_STATE
 from legval.sim.biped import foot_force_lists, preload_pose
@@ -224,8 +224,9 @@ def simulate_walking(params: standing.BipedParams, omega0: float, n_steps: int, 
     initial_walking_state(model, data, params, omega0, ctrl)
     t_max = (n_steps + 0.5) * step
     n = int(math.ceil(t_max / model.opt.timestep))
-    feet = (model.geom("foot1").id, model.geom("foot2").id)
-    ith, iy, iz = (qpos_index(model, q) for q in ("theta", "body_y", "body_z"))
+    b = bind(model)
+    feet = (b.foot_geom[1], b.foot_geom[2])
+    ith, iy, iz = (b.qpos[q] for q in ("theta", "body_y", "body_z"))
     mg = params.M * params.g
     out = np.full((n + 1, 3), np.nan)
     force = np.full((n + 1, 2, 2), np.nan)

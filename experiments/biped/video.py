@@ -106,14 +106,14 @@ def _biped_recorder(env: Any, p: Any, scale: float, width: int, height: int, fps
 
 def _biped_overlay(m: mujoco.MjModel, d: mujoco.MjData, p: Any, forces_mg: np.ndarray, scale: float,
                    label: str, speed: float) -> Overlay:
-    from legval.models.biped import qpos_index
+    from legval.models.biped import bind
     from legval.sim.biped import predicted_forces
 
-    ith = qpos_index(m, "theta")
-    th, om = float(d.qpos[ith]), float(d.qvel[m.jnt_dofadr[m.joint("theta").id]])
+    b = bind(m)
+    th, om = float(d.qpos[b.qpos["theta"]]), float(d.qvel[b.dof["theta"]])
     rz_th, ry_th = (float(v) for v in predicted_forces(p, np.array(th), np.array(om)))
     ry, rz = forces_mg[0]
-    foot = d.site_xpos[m.site("foot1").id] - np.array([0.0, 0.0, float(m.geom("foot1").size[0])])
+    foot = d.site_xpos[b.foot_site[1]] - np.array([0.0, 0.0, float(m.geom_size[b.foot_geom[1]][0])])
     text = [f"Beletsky & Golubitskaya biped: {label}", f"t = {d.time:.4f} s, theta = {th:.4f} rad, "
             f"theta' = {om:.3f} rad/s", f"sim: R_z = {rz:.4f} Mg, R_y = {ry:+.4f} Mg",
             f"theory (1.8) at this state: R_z = {rz_th:.4f} Mg, R_y = {ry_th:+.4f} Mg", speed_text(speed)]
@@ -137,6 +137,7 @@ def walking_video(path: str | Path, *, kind: str = "1", fraction: float = 0.4, s
     period (switch to switch) beside the quadrature's step time (``legval.theory.walking.step_time``).
     """
     from legval.experiments.biped.cases import TYPE_SETS, si_params
+    from legval.models.biped import bind
     from legval.sim import envs
     from legval.theory import walking as wk
 
@@ -147,6 +148,7 @@ def walking_video(path: str | Path, *, kind: str = "1", fraction: float = 0.4, s
     env = envs.walking(p, w0, time_limit=(switches + 0.5) * step)
     policy = envs.walking_baseline(env)
     m, d = env.physics.model.ptr, env.physics.data.ptr
+    ids = bind(m)
     ts = env.reset()
     mg, scale = p.M * p.g, 0.4 * p.H  # N; m per Mg
     # frame the biped itself (feet at ±d, the body up to H + ρ) and the force arrows, not the plane
@@ -169,7 +171,7 @@ def walking_video(path: str | Path, *, kind: str = "1", fraction: float = 0.4, s
         for k in (1, 2):
             fy, fz = task.contact_forces[k - 1] / mg
             if fz > 0:
-                foot = dd.site_xpos[m.site(f"foot{k}").id] - [0.0, 0.0, float(m.geom(f"foot{k}").size[0])]
+                foot = dd.site_xpos[ids.foot_site[k]] - [0.0, 0.0, float(m.geom_size[ids.foot_geom[k]][0])]
                 arrows.append(Arrow(foot, np.array([0.0, fy, fz]) * scale, width=0.006))
         leg = ctrl.support  # the whole support leg is highlighted: its 1 cm foot alone is hard to see
         return Overlay(text=text, arrows=tuple(arrows),
@@ -204,7 +206,7 @@ def spatial_video(path: str | Path, *, body: str = "1", walk_speed: float = 1.0,
     lateral half period beside the theory's step time.
     """
     from legval.experiments.biped.cases import spatial_body
-    from legval.models.biped_3d import build
+    from legval.models.biped_3d import bind, build
     from legval.sim.render import render_states
     from legval.sim.spatial_walking import simulate_spatial_walking
 
@@ -216,10 +218,11 @@ def spatial_video(path: str | Path, *, body: str = "1", walk_speed: float = 1.0,
     idx = idx[idx < r.t.size]
     vx = np.gradient(r.hip[:, 0], r.t)
     mg, scale = params.M * params.g, 0.3 * params.H      # N; m per Mg
-    radius = float(model.geom("foot1").size[0])
+    b = bind(model)
+    radius = float(model.geom_size[b.foot_geom[1]][0])
     cam = mujoco.MjvCamera()
     cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-    cam.trackbodyid = model.body("torso").id
+    cam.trackbodyid = b.torso
     cam.distance, cam.azimuth, cam.elevation = 2.2, -120.0, -15.0
 
     def overlay(k: int, dd: mujoco.MjData) -> Overlay:
@@ -237,7 +240,7 @@ def spatial_video(path: str | Path, *, body: str = "1", walk_speed: float = 1.0,
         for k2 in (1, 2):
             f = r.force[i, k2 - 1] / mg
             if f[2] > 0:
-                foot = dd.site_xpos[model.site(f"foot{k2}").id] - [0.0, 0.0, radius]
+                foot = dd.site_xpos[b.foot_site[k2]] - [0.0, 0.0, radius]
                 arrows.append(Arrow(foot, f * scale, width=0.006))
         return Overlay(text=text, arrows=tuple(arrows),
                        highlight=(f"thigh{leg}", f"shank{leg}", f"foot{leg}"))

@@ -10,6 +10,7 @@ import numpy as np
 
 from legval.experiments.common.video import VideoInfo, finish, speed_text
 from legval.experiments.leg.cases import fig2_leg
+from legval.models.leg import bind
 from legval.sim.render import Arrow, FrictionCone, Overlay, VideoRecorder, frame_camera
 from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
@@ -120,7 +121,7 @@ def leg_video(path: str | Path, params: LegParams | None = None, x: float = 0.05
 def _leg_recorder(model: mujoco.MjModel, data: mujoco.MjData, p: LegParams, scale: float,
                   width: int, height: int, fps: float, speed: float) -> VideoRecorder:
     mujoco.mj_forward(model, data)
-    frame = model.body("plane_frame").id
+    frame = bind(model).plane_frame
     rot, o1 = data.xmat[frame].reshape(3, 3), data.xpos[frame]
     reach = p.l1 + p.l2
     # keep the hip, the plane under the reachable feet and the arrows' room in view
@@ -135,7 +136,7 @@ def _leg_overlay(model: mujoco.MjModel, d: mujoco.MjData, p: LegParams, scale: f
     from legval.sim.static import contact_force_paper
 
     F, N, pc = contact_force_paper(model, d)
-    frame = model.body("plane_frame").id
+    frame = bind(model).plane_frame
     rot, o1 = d.xmat[frame].reshape(3, 3), d.xpos[frame]
     text = [*header, f"t = {t:.3f} s   sim: F = {F:.4g} N, N = {N:.4g} N",
             f"F/(mu N) = {F / (p.mu * N):.4f}" if N > 0 else "no contact",
