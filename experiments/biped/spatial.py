@@ -27,6 +27,7 @@ import numpy as np
 
 from legval.experiments.biped.cases import SPATIAL_BODIES, SPATIAL_M, SPATIAL_RHO, spatial_body
 from legval.experiments.common.rows import Status, row_dict
+from legval.experiments.common.targets import Target, number, target
 from legval.sim import atomic
 from legval.theory import spatial_walking, standing, validate, walking
 
@@ -306,6 +307,26 @@ def _figures(rows: list[SpatialRow], out: Any) -> list[str]:
 
 @validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
                        quiet=validate.Flag())
+def headline(summary: dict[str, Any]) -> list[Target]:
+    """The key figures of the j = 1 walks, judged against :data:`TARGETS`; keys into spatial.json."""
+    t = summary.get("targets", TARGETS)
+    tp, ts, tv = (number(t.get(k)) for k in ("period_rel", "spread_rel", "speed_rel"))
+    s = summary
+    return [
+        target("j = 1 walks along NX without a fall", "summary.walked_without_fall", "all",
+               s["walked_without_fall"] == s["walks"], count=int(s["walks"])),
+        target("lateral period vs the planar glued period, worst |T/T_th − 1|",
+               "summary.max_abs_period_rel_err", f"≤ {100 * tp:g} %",
+               number(s["max_abs_period_rel_err"]) <= tp, scale=100.0, unit="%"),
+        target("spread of the periods over the speeds", "summary.max_period_spread_rel", f"≤ {100 * ts:g} %",
+               number(s["max_period_spread_rel"]) <= ts, scale=100.0, unit="%"),
+        target("mean forward speed vs asked, worst |v/v_asked − 1|", "summary.max_abs_speed_rel_err",
+               f"≤ {100 * tv:g} %", number(s["max_abs_speed_rel_err"]) <= tv, scale=100.0, unit="%"),
+        target("smallest R_Z in single support", "summary.min_Rz_sim", "> 0", number(s["min_Rz_sim"]) > 0,
+               unit="Mg"),
+    ]
+
+
 def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
     """Run ``legval spatial`` into ``out``; return (and write) the JSON payload."""
     from pathlib import Path
@@ -323,8 +344,9 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
                       gains=ServoGains(),
                       full=full, speeds=SPEEDS[size], steps=STEPS[size], targets=TARGETS)
     dicts = [row_dict(r) for r in rows]
+    summary = summarize(rows, full)
     return write_results(out, "spatial", {"spatial": (dicts, _FIELDS)}, lambda: _figures(rows, out),
-                         summarize(rows, full), dicts, prov)
+                         summary, dicts, prov, headline(summary))
 
 
 def configure(parser: argparse.ArgumentParser) -> None:

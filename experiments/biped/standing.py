@@ -18,6 +18,7 @@ import numpy as np
 from legval.controllers.servo import ServoGains
 from legval.experiments.biped.cases import PARAMETER_SETS
 from legval.experiments.common.rows import Status, row_dict
+from legval.experiments.common.targets import Target, number, target
 from legval.models.biped import FOOT_RADIUS
 from legval.models.contact import ContactSettings
 from legval.sim.biped import (
@@ -457,6 +458,31 @@ def summarize(rows: list[StandingRow]) -> dict[str, Any]:
     return out
 
 
+def headline(summary: dict[str, Any]) -> list[Target]:
+    """The key figures of the run (chosen settings judged against the summary's targets, MuJoCo's
+    defaults shown); keys into standing.json."""
+    t, c, pre = summary.get("targets", {}), summary.get("chosen", {}), "summary.chosen"
+    out = []
+    if "theta_err_over_amplitude_max" in c:
+        tt, tp, tr = (number(t.get(k)) for k in ("theta_err_over_amplitude", "period_rel_err", "Rz_err"))
+        out += [
+            target("θ vs ODE (1.2), worst error / amplitude", f"{pre}.theta_err_over_amplitude_max",
+                   f"≤ {100 * tt:g} %", c["theta_err_over_amplitude_max"] <= tt, scale=100.0, unit="%"),
+            target("period vs quadrature (1.4), worst |T/T_th − 1|", f"{pre}.period_rel_err_max",
+                   f"≤ {100 * tp:g} %", c["period_rel_err_max"] <= tp, scale=100.0, unit="%"),
+            target("R_z vs corrected (1.8), worst |ΔR_z|", f"{pre}.Rz_err_max", f"≤ {tr:g} Mg",
+                   c["Rz_err_max"] <= tr, unit="Mg"),
+        ]
+    if c.get("liftoff_err_s") and None not in c["liftoff_err_s"]:
+        out.append(target("lift-off time vs first zero of R_z",
+                          (f"{pre}.liftoff_err_s.0", f"{pre}.liftoff_err_s.1"), str(t.get("liftoff", "")),
+                          bool(c["liftoff_within_tolerance"]), scale=1e3, unit="ms"))
+    if "mujoco-default" in summary:
+        out.append(target("MuJoCo defaults: oscillation runs that lost contact",
+                          "summary.mujoco-default.oscillation_runs_lost_contact", "none", None))
+    return out
+
+
 def _period_figure(osc: list[OscillationRow], out: Any, plt: Any) -> list[str]:
     """Period vs amplitude: simulation, quadrature of (1.4), linearization (2.3), per set."""
     from legval.experiments.common.figstyle import fitted_legend, readable, save
@@ -633,7 +659,9 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
                                  "method": "sim.discretization.resolved_timestep"})
     dicts = [_as_dict(r) for r in rows]
     tables = {kind: ([d for d in dicts if d["kind"] == kind], fields) for kind, fields in _CSV_FIELDS.items()}
-    return write_results(out, "standing", tables, lambda: _figures(rows, out), summarize(rows), dicts, prov)
+    summary = summarize(rows)
+    return write_results(out, "standing", tables, lambda: _figures(rows, out), summary, dicts, prov,
+                         headline(summary))
 
 
 def configure(parser: argparse.ArgumentParser) -> None:

@@ -18,6 +18,7 @@ import numpy as np
 from legval.controllers.servo import ServoGains
 from legval.experiments.biped.cases import TYPE_SETS, si_params
 from legval.experiments.common.rows import Status, row_dict
+from legval.experiments.common.targets import Target, number, target
 from legval.models.contact import ContactSettings
 from legval.sim.biped import LOOP_RUNNER
 from legval.sim.walking import simulate_walking
@@ -353,6 +354,21 @@ def _figures(rows: list[WalkingRow], out: Any) -> list[str]:
 
 @validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
                        quiet=validate.Flag())
+def headline(summary: dict[str, Any]) -> list[Target]:
+    """The key figures of the run, judged against :data:`TARGETS`; keys into walking.json."""
+    t = summary.get("targets", TARGETS)
+    tp = number(t.get("period_rel_err"))
+    out = [target("walks without a fall", "summary.walked_without_fall", "all",
+                  summary["walked_without_fall"] == summary["walks"], count=int(summary["walks"])),
+           target("period vs quadrature, worst |T/T_th − 1|", "summary.max_abs_period_rel_err",
+                  f"≤ {100 * tp:g} %", bool(summary["period_within_0.5pct"]), scale=100.0, unit="%")]
+    if summary.get("outside"):
+        out.append(target("starts outside the region: lifted off", "summary.outside_lifted_off",
+                          f"all, in {t.get('liftoff', 'tolerance')}",
+                          bool(summary["outside_liftoff_within_tolerance"]), count=int(summary["outside"])))
+    return out
+
+
 def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
     """Run ``legval walking`` into ``out``; return (and write) the JSON payload."""
     from pathlib import Path
@@ -370,7 +386,9 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
     dicts = [row_dict(r) for r in rows]
     tables = {kind: ([d for d in dicts if d["kind"] == ("walk" if kind == "walks" else "outside")], fields)
               for kind, fields in _FIELDS.items()}
-    return write_results(out, "walking", tables, lambda: _figures(rows, out), summarize(rows), dicts, prov)
+    summary = summarize(rows)
+    return write_results(out, "walking", tables, lambda: _figures(rows, out), summary, dicts, prov,
+                         headline(summary))
 
 
 def configure(parser: argparse.ArgumentParser) -> None:

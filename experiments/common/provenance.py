@@ -8,10 +8,11 @@ produced it.
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+from legval.experiments.common.targets import HEADLINE_KEY, Target, as_json
 from legval.sim import atomic
 from legval.sim.provenance import git_revision, provenance, to_jsonable, versions
 
@@ -45,8 +46,8 @@ def write_csv(path: str | Path, rows: Any, fields: Any, prov: dict[str, Any], de
 
 
 def write_results(out: Path, stem: str, tables: dict[str, tuple[Any, Any]], figures: Callable[[], list[str]],
-                  summary: dict[str, Any], rows: list[dict[str, Any]], prov: dict[str, Any]
-                  ) -> dict[str, Any]:
+                  summary: dict[str, Any], rows: list[dict[str, Any]], prov: dict[str, Any],
+                  headline: Sequence[Target] = ()) -> dict[str, Any]:
     """Write an experiment's tables and ``<stem>.json``; return the JSON payload.
 
     Args:
@@ -55,13 +56,15 @@ def write_results(out: Path, stem: str, tables: dict[str, tuple[Any, Any]], figu
         figures: called once the tables are on disk; returns the figure file names it wrote.
         summary: the summary entry. rows: every row; their ``"trace"`` (plot data) stays out.
         prov: the :func:`provenance` record.
+        headline: the key figures the experiment judged (``legval.experiments.common.targets``),
+            written under ``"headline"`` for the report page to display.
     """
     details = f"{stem}.json"
     for name, (sel, fields) in tables.items():
         write_csv(out / f"{name}.csv", sel, fields, prov, details)
     files = [f"{name}.csv" for name in tables] + figures()
     payload = {"summary": summary, "rows": [{k: v for k, v in r.items() if k != "trace"} for r in rows],
-               "files": files + [details], "provenance": prov}
+               "files": files + [details], HEADLINE_KEY: as_json(headline), "provenance": prov}
     write_json(out / details, payload)
     return payload
 

@@ -32,6 +32,7 @@ import numpy as np
 from legval.experiments.common.progress import parallel_map
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
 from legval.experiments.common.rows import Status, row_dict
+from legval.experiments.common.targets import HEADLINE_KEY, Target, as_json, number, target
 from legval.experiments.leg.cases import admissible_l2, leg
 from legval.models.contact import ContactSettings
 from legval.models.leg import resolve_settings
@@ -535,6 +536,45 @@ def _figure(result: dict[str, Any], out: Path) -> list[Path]:
     return paths
 
 
+def headline(summary: dict[str, Any]) -> list[Target]:
+    """The key figures of the run, judged against :data:`TARGETS` (MuJoCo's default settings shown,
+    not judged); keys into friction.json."""
+    t, out = TARGETS, []
+    for name, base in (("chosen", False), ("default", True)):
+        if name not in summary:
+            continue
+        e, pre = summary[name], f"summary.{name}"
+        who = "MuJoCo defaults: " if base else ""
+        margin = number(e.get("edge_margin"))
+        at = f" (friction edges at λ = 1 − {margin:.0e})" if math.isfinite(margin) else ""
+        out.append(target(f"{who}feet held at the optimum F*{at}", f"{pre}.stuck_at_optimum", "all",
+                          None if base else e["stuck_at_optimum"] == e["cases"], count=int(e["cases"])))
+        out.append(target(f"{who}worst |F/F* − 1|", f"{pre}.max_abs_rel_err_F", f"≤ {t['rel_err_F']:g}",
+                          None if base else number(e["max_abs_rel_err_F"]) <= t["rel_err_F"]))
+        if base:
+            out.append(target(f"{who}runs diverged", f"{pre}.diverged", "none", None, count=int(e["cases"])))
+            continue
+        if "max_abs_rel_err_F_rigid" in e:
+            out.append(target("worst |F/F_rigid − 1|: the statics (1.20), same torques",
+                              f"{pre}.max_abs_rel_err_F_rigid", f"≤ {t['rel_err_F_rigid']:g}",
+                              number(e["max_abs_rel_err_F_rigid"]) <= t["rel_err_F_rigid"]))
+        if "held_at_lambda_1" in e:
+            out.append(target("held at λ = 1 exactly (round-off decides; not judged)",
+                              f"{pre}.held_at_lambda_1", "—", None, count=int(e["edge_threshold_cases"])))
+        if "slip_growth_cases" in e:
+            n, lam = int(e["slip_growth_cases"]), number(e.get("growth_lambda"))
+            rate = number(e.get("max_abs_rel_err_growth"))
+            label = f"slips at λ = 1 + {lam - 1:.0e} as predicted (rate off by ≤ {100 * rate:.2g} %)"
+            held = int(e["slipped_as_predicted"]) == n
+            out.append(target(label, f"{pre}.slipped_as_predicted", "all", held, count=n))
+        lo, hi = t["threshold_lambda"]
+        lam_lo, lam_hi = number(e["min_lam_stick"]), number(e["max_lam_slip"])
+        out.append(target("stick/slip threshold λ (rigid: 1)",
+                          (f"{pre}.min_lam_stick", f"{pre}.max_lam_slip"), f"within [{lo:g}, {hi:g}]",
+                          lo <= lam_lo <= 1.0 <= lam_hi <= hi, digits=7))
+    return out
+
+
 def run_cli(args: argparse.Namespace) -> int:
     """``legval friction``: run, write friction.json / agreement.csv / thresholds.csv / figures
     (``--engine drake``: the cross-engine table of :mod:`legval.experiments.leg.engines`)."""
@@ -554,6 +594,7 @@ def run_cli(args: argparse.Namespace) -> int:
     thresholds = [t.to_dict() for t in result["thresholds"]]
     write_json(out / "friction.json", {**result, "agreement": agreement, "thresholds": thresholds,
                                        "slip_growth": [dataclasses.asdict(g) for g in result["slip_growth"]],
+                                       HEADLINE_KEY: as_json(headline(result["summary"])),
                                        "provenance": prov})
     with_settings = [r | _settings_columns(r["settings"]) for r in agreement]
     write_csv(out / "agreement.csv", with_settings, _CSV_FIELDS + _SETTINGS_FIELDS, prov, "friction.json")
