@@ -37,7 +37,7 @@ from legval.experiments.common.equations import doc_text, equation_counts
 from legval.experiments.common.options import EXPECTED_FULL_S, EXPECTED_S, about, count
 from legval.experiments.common.provenance import provenance, write_json
 from legval.experiments.common.stopping import local_pool
-from legval.experiments.page.render import SectionResult, csv_rows, render_html
+from legval.experiments.page.render import SectionResult, SectionStatus, csv_rows, render_html
 from legval.sim import atomic
 
 __all__ = ["SECTIONS", "SectionResult", "configure", "equation_ledger_counts", "render_html", "run_cli"]
@@ -126,7 +126,7 @@ def _run_locked(args: argparse.Namespace, out: Path, jobs: int) -> int:
     wall = time.perf_counter() - t0
     order = [s[0] for s in selected]
     results.sort(key=lambda r: order.index(r.id))  # page order, not the order they ended in
-    failed = [r.id for r in results if r.status == "failed"]
+    failed = [r.id for r in results if r.status is SectionStatus.FAILED]
     summary = {"report": str(out / "index.html"), "wall_time_s": round(wall, 1),
                "sections": {r.id: r.status for r in results},
                "reused": [r.id for r in results if r.reused]}
@@ -143,7 +143,7 @@ def write_page(out: Path, results: list[SectionResult], selected: Sequence[tuple
     during the run. ``page`` holds the run's options, start date, start time and jobs."""
     done = {r.id for r in results}
     shown = list(results) + [SectionResult(sid, title, "legval " + " ".join(words),
-                                           "running" if sid in running else "pending")
+                                           SectionStatus.RUNNING if sid in running else SectionStatus.PENDING)
                              for sid, words, title in selected if sid not in done]
     order = [s[0] for s in selected]
     shown.sort(key=lambda r: order.index(r.id))
@@ -243,23 +243,24 @@ def run_sections(sections: Sequence[tuple[str, tuple[str, ...], str]], out: Path
         try:
             plan = plan_section(sid, words, title, out, args)
         except SystemExit as exc:  # argparse rejected an option (e.g. --full unsupported)
-            yield SectionResult(sid, title, "legval " + " ".join(words), "failed",
+            yield SectionResult(sid, title, "legval " + " ".join(words), SectionStatus.FAILED,
                                 error=f"argument error (exit {exc.code})"), ()
             continue
         if plan.module is None:
-            yield SectionResult(sid, title, "legval " + " ".join(plan.argv), "not implemented"), ()
+            yield SectionResult(sid, title, "legval " + " ".join(plan.argv),
+                                SectionStatus.NOT_IMPLEMENTED), ()
             continue
         if sid in NEEDS_EXTRA and not NEEDS_EXTRA[sid][1]():
             hint = NEEDS_EXTRA[sid][0]
-            yield SectionResult(sid, title, "legval " + " ".join(plan.argv), "skipped",
+            yield SectionResult(sid, title, "legval " + " ".join(plan.argv), SectionStatus.SKIPPED,
                                 note=f"Needs an optional extra that is not installed: {hint}."), ()
             continue
         rec, why = cache.lookup(out, sid, plan.key) if use_cache else (None, "--no-cache")
         if rec is not None:
             yield collect(SectionResult(
-                sid, title, rec.result["command"], rec.result["status"], float(rec.result["wall_s"]),
-                rec.result.get("error", ""), rec.result.get("note", ""), reused=True,
-                computed_at=rec.computed_at), out), ()
+                sid, title, rec.result["command"], SectionStatus(rec.result["status"]),
+                float(rec.result["wall_s"]), rec.result.get("error", ""), rec.result.get("note", ""),
+                reused=True, computed_at=rec.computed_at), out), ()
             continue
         cache.drop(out, sid)
         todo.append(dataclasses.replace(plan, why=why))
@@ -268,16 +269,15 @@ def run_sections(sections: Sequence[tuple[str, tuple[str, ...], str]], out: Path
     if todo:
         yield None, tuple(p.sid for p in todo[:jobs])
     for plan, res, text, running in execute_all(todo, jobs):
-        res = collect(res, out)
-        res.cache = plan.why
+        res = dataclasses.replace(collect(res, out), cache=plan.why)
         if text and not args.quiet:
             print(text, end="" if text.endswith("\n") else "\n", flush=True)
-        if res.status == "ok":
-            rec = cache.store(out, plan.sid, plan.key, {"command": res.command, "status": res.status,
+        if res.status is SectionStatus.OK:
+            rec = cache.store(out, plan.sid, plan.key, {"command": res.command, "status": res.status.value,
                                                         "wall_s": res.wall_s, "error": res.error,
                                                         "note": res.note},
                               res.files)
-            res.computed_at = rec.computed_at
+            res = dataclasses.replace(res, computed_at=rec.computed_at)
         yield res, running
 
 
@@ -317,7 +317,7 @@ def execute(plan: SectionPlan) -> tuple[SectionResult, str]:
     """Run one section's command; (its result without files/data, what it printed)."""
     from legval.experiments import commands as cli
 
-    res = SectionResult(plan.sid, plan.title, "legval " + " ".join(plan.argv), "ok", note=plan.note)
+    error = ""
     buf = io.StringIO()
     t0 = time.perf_counter()
     try:
@@ -325,23 +325,24 @@ def execute(plan: SectionPlan) -> tuple[SectionResult, str]:
             sub = cli.build_parser(plan.argv).parse_args(plan.argv)
             code = importlib.import_module(sub._module).run_cli(sub)
         if code:
-            res.status, res.error = "failed", f"exit code {code}"
+            error = f"exit code {code}"
     except SystemExit as exc:  # argparse rejected an option
-        res.status, res.error = "failed", f"argument error (exit {exc.code})"
+        error = f"argument error (exit {exc.code})"
     except Exception as exc:  # noqa: BLE001 - shown on the page, never hidden
-        res.status, res.error = "failed", f"{type(exc).__name__}: {exc}"
-    res.wall_s = time.perf_counter() - t0
-    return res, buf.getvalue()
+        error = f"{type(exc).__name__}: {exc}"
+    status = SectionStatus.FAILED if error else SectionStatus.OK
+    return SectionResult(plan.sid, plan.title, "legval " + " ".join(plan.argv), status,
+                         wall_s=time.perf_counter() - t0, error=error, note=plan.note), buf.getvalue()
 
 
 def collect(res: SectionResult, out: Path) -> SectionResult:
     """Fill in the files the section's folder holds and the data the page shows."""
     folder = out / res.id
-    res.files = sorted(str(p.relative_to(out)) for p in folder.rglob("*") if p.is_file()) \
+    files = sorted(str(p.relative_to(out)) for p in folder.rglob("*") if p.is_file()) \
         if folder.exists() else []
-    res.data = {f: json.loads((out / f).read_text()) for f in res.files if f.endswith(".json")}
-    res.data |= {f: _csv_excerpt(out / f) for f in res.files if _is_table(f)}
-    return res
+    data = {f: json.loads((out / f).read_text()) for f in files if f.endswith(".json")}
+    data |= {f: _csv_excerpt(out / f) for f in files if _is_table(f)}
+    return dataclasses.replace(res, files=files, data=data)
 
 
 #: rows of each CSV shown on the page (and copied into results.json; the CSV has them all)

@@ -8,6 +8,7 @@ The page only arranges what the commands wrote; every link is relative to the re
 from __future__ import annotations
 
 import csv
+import enum
 import html
 import json
 import re
@@ -26,16 +27,25 @@ DOCS = {"errata.md": ("errata", False), "equations.md": ("equations", False),
         "contact-model.md": ("contact-model", True)}
 
 
-@dataclass
+class SectionStatus(enum.StrEnum):
+    """A section's state on the page (a string enum: written to results.json as its value)."""
+
+    OK = "ok"
+    FAILED = "failed"
+    NOT_IMPLEMENTED = "not implemented"
+    SKIPPED = "skipped"  #: an optional extra it needs is not installed
+    RUNNING = "running"  #: the report is still being written
+    PENDING = "pending"  #: not started yet
+
+
+@dataclass(frozen=True)
 class SectionResult:
-    """What one section's command produced (``status``: "ok", "failed", "not implemented", "skipped"
-    (an optional extra it needs is not installed), "running" while the report is still being written,
-    "pending" before it starts)."""
+    """What one section's command produced."""
 
     id: str
     title: str
     command: str
-    status: str
+    status: SectionStatus
     wall_s: float = 0.0
     error: str = ""
     note: str = ""  # how it ran, not an error: e.g. the options its command does not take
@@ -201,7 +211,8 @@ def section_html(r: SectionResult, out: Path) -> str:
                      "page is rewritten when the section has finished.</p></section>")
         return "\n".join(parts)
     if r.error:
-        parts.append(f"<pre class='error'>{esc(_command(SectionResult('', '', r.error, ''), out))}</pre>")
+        failed = SectionResult("", "", r.error, SectionStatus.FAILED)
+        parts.append(f"<pre class='error'>{esc(_command(failed, out))}</pre>")
     if r.note:
         parts.append(f"<p class='note'>{esc(r.note)}</p>")
     for f in r.files:

@@ -35,6 +35,7 @@ import pytest
 from legval.experiments import commands as cli
 from legval.experiments.common.equations import errata_counts
 from legval.experiments.page.headline import lookup
+from legval.experiments.page.render import SectionStatus
 from legval.experiments.report import SECTIONS, SectionResult, render_html
 
 ARTIFACTS = Path(__file__).resolve().parents[2] / "test-artifacts"
@@ -497,7 +498,7 @@ def test_assembled_video_and_figure_play_in_chromium(browser, tmp_path):
     write_video(sec / "video.mp4", np.broadcast_to(ramp, (12, 64, 96, 3)).copy(), fps=12)
     (sec / "table.csv").write_text("# provenance: {}\nx,F\n0.1,2.5\n")
     files = ["demo/fig.png", "demo/table.csv", "demo/video.mp4"]
-    r = SectionResult("demo", "Demo", "legval demo", "ok", 0.1, files=files)
+    r = SectionResult("demo", "Demo", "legval demo", SectionStatus.OK, 0.1, files=files)
     page = tmp_path / "index.html"
     (tmp_path / "results.json").write_text("{}")  # the page links it (legval report writes it)
     errata = ("# E\n## Bolotnik & Kumakshev\n| eq. | printed | corrected | evidence |\n|---|---|---|---|\n"
@@ -515,7 +516,7 @@ def test_assembled_video_and_figure_play_in_chromium(browser, tmp_path):
 
 def test_a_missing_image_is_caught(browser, tmp_path):
     """Negative control: the page check fails on an <img> whose file does not exist."""
-    r = SectionResult("demo", "Demo", "legval demo", "ok", files=["demo/gone.png"])
+    r = SectionResult("demo", "Demo", "legval demo", SectionStatus.OK, files=["demo/gone.png"])
     page = tmp_path / "index.html"
     (tmp_path / "results.json").write_text("{}")
     page.write_text(render_html([r], {}, {}, tmp_path))
