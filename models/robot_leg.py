@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import mujoco
@@ -472,14 +472,23 @@ def build_hold(b: LegBinding, q_hip: float, q_knee: float, h: float, delta: floa
     solref/solimp, given to the plane as well so that MuJoCo's mix is the foot's; joint friction
     loss and damping kept).
 
+    A site foot whose binding has a radius r > 0 (:meth:`legval.sim.robot_leg.RobotLeg.sphere_foot`)
+    is simulated as a massless sphere geom of radius r centred at the site (:func:`site_sphere`): a
+    point cannot touch a plane in MuJoCo.
+
     Raises:
-        ModelError: a site foot (no geom to touch the plane).
+        ModelError: a site foot of radius 0 (no geom to touch the plane), or on an unnamed body.
     """
-    if b.foot_geom is None:
-        raise ModelError(f"foot {b.foot!r} is a site: a simulation needs a sphere or capsule geom to touch "
-                         f"the plane")
     spec = mujoco.MjSpec.from_file(b.path)
-    model0 = mujoco.MjModel.from_xml_path(b.path)
+    if b.foot_geom is None:
+        site_sphere(spec, b)
+        try:
+            model0 = spec.compile()
+        except ValueError as exc:
+            raise ModelError(f"{b.path!r} with the site foot's sphere does not compile: {exc}") from exc
+        b = replace(b, foot_geom=model0.geom(SITE_SPHERE).id)
+    else:
+        model0 = mujoco.MjModel.from_xml_path(b.path)
     ref = {_joint(model0, j): float(b.qpos_ref[model0.jnt_qposadr[j]]) for j in range(model0.njnt)
            if int(model0.jnt_type[j]) in (_HINGE, _SLIDE)}
     ref[b.hip_joint], ref[b.knee_joint] = float(q_hip), float(q_knee)
@@ -567,6 +576,33 @@ def build_hold(b: LegBinding, q_hip: float, q_knee: float, h: float, delta: floa
     model.geom_sameframe[fg] = int(mujoco.mjtSameFrame.mjSAMEFRAME_NONE)
     set_penetration(model, hold, 0.0)
     return model, hold
+
+
+#: name of the sphere geom :func:`site_sphere` adds at a site foot
+SITE_SPHERE = "legval_site_foot"
+
+
+def site_sphere(spec: mujoco.MjSpec, b: LegBinding) -> None:
+    """Add to ``spec`` the sphere a site foot is simulated with: radius ``b.leg.foot_radius``, centred
+    at the site, on the site's body, massless (``mass=0``: the links' masses and mass centres stay
+    the file's, so the binding's leg is the simulated one), out of every collision (:func:`build_hold`
+    enables it against the plane).
+
+    Raises:
+        ModelError: the foot is not a site, the radius is 0, or the site's body has no name.
+    """
+    r = b.leg.foot_radius
+    if b.foot_kind != "site" or not r > 0:
+        raise ModelError(f"foot {b.foot!r} is a site of radius {r:g} m: a point cannot touch a plane in "
+                         f"MuJoCo; simulate it as a small sphere (RobotLeg.sphere_foot, or site_radius=)"
+                         if b.foot_kind == "site" else f"foot {b.foot!r} is a {b.foot_kind}, not a site")
+    base = mujoco.MjModel.from_xml_path(b.path)
+    body_name = mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_BODY, b.foot_body)
+    if body_name is None:
+        raise ModelError(f"the body carrying the site foot {b.foot!r} has no name: name it in the MJCF to "
+                         f"simulate the foot")
+    spec.body(body_name).add_geom(name=SITE_SPHERE, type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[r, 0.0, 0.0],
+                                  pos=list(base.site_pos[b.foot_id]), mass=0.0, contype=0, conaffinity=0)
 
 
 def _freeze_held(spec: mujoco.MjSpec, model0: mujoco.MjModel, b: LegBinding) -> set[str]:

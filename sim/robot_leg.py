@@ -16,13 +16,23 @@ Frames: the plane is normal to the trunk's z, x is the trunk's +x, and the plane
 foot, F along +x and N along the plane's normal; torques and angles are in each MJCF joint's own
 sign. The contact point lies at (x, −h) from the hip-pitch axis, so a sphere foot's centre is at
 (x, −h + r).
+
+A site foot is a point: :meth:`RobotLeg.max_friction` gives its traction limit, but MuJoCo cannot
+touch a plane with a point, so the simulations (``simulate``, ``simulate_torques``, ``threshold``,
+``start_hold``) run it as a massless sphere of radius ``site_radius`` (default :data:`SITE_RADIUS`)
+centred at the site (:meth:`RobotLeg.sphere_foot`) and compare with that round foot's own optimum
+(the run's ``optimum`` and ``foot_radius`` say which). The sphere moves F* by first order in r: on
+the test quadruped with a site foot (tests/models/robots/quadruped_offset.xml, foot LF_toe, μ = 0.6,
+x ∈ [−0.1, 0.1] m) |F*_sphere/F*_point − 1| ≤ 0.32 % at r = 1 mm with the same joint pose (the
+default h, the plane moved down by r), ≤ 0.47 % at the same h; ≈ 3.2 r/m in both directions, i.e. of
+the order r/h (h = 0.351 m).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import mujoco
@@ -56,6 +66,13 @@ from legval.theory.robot_leg import (
     traction_path,
 )
 from legval.theory.static_force import foot_positions
+
+#: the default radius (m) of the sphere a site foot is simulated with: 1 mm, small against a robot's
+#: shank (0.1–0.3 m) and its hip height, so F* moves by ~ r/h ≈ 0.3 % (see the module docstring)
+SITE_RADIUS = 1e-3
+#: the largest site_radius as a fraction of l2: the sphere stands for the site's point; a tenth of the
+#: shank is already a different (round) foot, whose F* differs by several per cent
+SITE_RADIUS_MAX = 0.1
 
 
 @validate.record
@@ -111,7 +128,9 @@ class RobotLegRun:
         lam: the rigid s·F/(μN) of the applied torques (1 on the friction cone).
         hip_torque, knee_torque: the torques applied (N·m, MJCF sign).
         penetration: the pre-load ε (m). contact: "legval" or "shipped". timestep: s.
-        optimum: the optimum the run started from.
+        foot_radius: the simulated foot's radius (m): the file's sphere or capsule, or for a site
+            foot the sphere it was simulated with (``site_radius``).
+        optimum: the optimum the run started from (that foot's: a site foot's sphere-foot optimum).
     """
 
     sticks: bool
@@ -127,6 +146,7 @@ class RobotLegRun:
     penetration: float
     contact: str
     timestep: float
+    foot_radius: float
     optimum: RobotLegOptimum
 
 
@@ -135,7 +155,7 @@ class RobotLegRun:
 class HoldStart:
     """A built and pre-loaded static hold (see :meth:`RobotLeg.start_hold`): the model, its data at
     the static start (torques in ``data.ctrl``), its ids, the optimum whose pose it is, the rigid
-    (F, N) of the torques (N) and the pre-load's penetration (m)."""
+    (F, N) of the torques (N), the pre-load's penetration (m) and the simulated foot's radius (m)."""
 
     model: mujoco.MjModel
     data: mujoco.MjData
@@ -144,6 +164,7 @@ class HoldStart:
     F_rigid: float
     N_rigid: float
     penetration: float
+    foot_radius: float
 
 
 @validate.record
@@ -157,7 +178,7 @@ class RobotLegThreshold:
         lam_stick, lam_slip: the bracket the bisection ended with (NaN if undetermined).
         held_sticks: the foot held under :meth:`RobotLeg.held_torques` (the verdict on the optimum).
         held: that run (None if it diverged or could not start).
-        runs: simulations used.
+        runs: simulations used. foot_radius: the simulated foot's radius (m; a site's sphere).
     """
 
     x: float
@@ -173,6 +194,7 @@ class RobotLegThreshold:
     held_sticks: bool
     held: RobotLegRun | None
     runs: int
+    foot_radius: float
 
 
 @validate.internal(MUJOCO_STATE)
@@ -348,6 +370,46 @@ class RobotLeg:
     def mass(self) -> float:
         return self.binding.mass
 
+    def sphere_foot(self, site_radius: float = SITE_RADIUS) -> RobotLeg:
+        """A site foot simulated as a sphere: the same leg with a massless sphere of radius
+        ``site_radius`` (m) centred at the site, its contact point r below the centre. l2 (knee →
+        site) and the masses are unchanged; :attr:`hip_height` becomes the site's + r (the plane
+        tangent to the sphere at the reference pose), so at the default h the joint angles at a given
+        x are the point foot's. Its :meth:`max_friction` is the round foot's optimum that the
+        simulations of a site foot compare with.
+
+        Raises:
+            InvalidParameterError: the foot is not a site, or site_radius is not in
+            (0, :data:`SITE_RADIUS_MAX` × l2].
+        """
+        b = self.binding
+        if b.foot_kind != "site":
+            raise InvalidParameterError(f"site_radius applies to a site foot (a point); foot {b.foot!r} is a "
+                                        f"{b.foot_kind} of radius {b.leg.foot_radius:g} m")
+        r = validate.real(f"site_radius (of the sphere a site foot is simulated with; at most "
+                          f"{SITE_RADIUS_MAX:g} l2, small against the shank)", site_radius, lo=0.0,
+                          lo_open=True, hi=SITE_RADIUS_MAX * b.leg.l2, unit="m")
+        point_height = b.hip_height - b.leg.foot_radius
+        leg = replace(b.leg, foot_radius=r)
+        return RobotLeg(replace(b, leg=leg, hip_height=point_height + r))
+
+    def as_simulated(self, site_radius: float | None = None) -> RobotLeg:
+        """The leg as the simulations run it: itself for a round foot (a sphere or capsule geom, or a
+        site already given its sphere), :meth:`sphere_foot` (``site_radius``, default
+        :data:`SITE_RADIUS`) for a site foot.
+
+        Raises:
+            InvalidParameterError: site_radius given for a foot that is round already; a bad
+            site_radius.
+        """
+        b = self.binding
+        if b.foot_kind == "site" and b.leg.foot_radius == 0.0:
+            return self.sphere_foot(SITE_RADIUS if site_radius is None else site_radius)
+        if site_radius is not None:
+            raise InvalidParameterError(f"site_radius applies to a site foot (a point); foot {b.foot!r} is "
+                                        f"round already (radius {b.leg.foot_radius:g} m)")
+        return self
+
     def torque_box(self) -> TorqueBox:
         """The torque box in the paper's sign (hip → M1, knee → M2)."""
         b = self.binding
@@ -439,27 +501,32 @@ class RobotLeg:
     def simulate(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                  contact: str = "legval", scale: float = 1.0, *, direction: int = 1,
                  margin: float = EDGE_MARGIN, settle_time: float = SETTLE_TIME,
-                 hold_time: float = HOLD_TIME) -> RobotLegRun:
+                 hold_time: float = HOLD_TIME, site_radius: float | None = None) -> RobotLegRun:
         """Hold the optimum in MuJoCo on the robot's own MJCF and judge whether the foot sticks: the
         torques of :meth:`held_torques` (the optimum, λ = 1 − ``margin`` on a friction edge) × ``scale``,
-        run by :meth:`simulate_torques`.
+        run by :meth:`simulate_torques`. A site foot is simulated as a sphere of radius
+        ``site_radius`` (m, default :data:`SITE_RADIUS`) centred at the site, against that round
+        foot's own optimum (:meth:`sphere_foot`; the run's ``foot_radius`` and ``optimum``).
 
         Raises:
-            InvalidParameterError: bad arguments, or the pose at x outside the joint ranges.
-            ModelError: a site foot; the rigid N ≤ 0 for the scaled torques. Errors of
-            :meth:`max_friction`. SimulationDivergedError.
+            InvalidParameterError: bad arguments (site_radius for a round foot, or outside
+            (0, SITE_RADIUS_MAX × l2]), or the pose at x outside the joint ranges.
+            ModelError: the rigid N ≤ 0 for the scaled torques. Errors of :meth:`max_friction`.
+            SimulationDivergedError.
         """
         scale = validate.real("scale (of the optimum's torques)", scale, unit="")
         check_contact(contact)
-        tau = np.array(self.held_torques(x, mu, delta, h, direction, margin)) * scale
-        return self.simulate_torques(x, float(tau[0]), float(tau[1]), mu, delta, h, contact,
-                                     direction=direction, settle_time=settle_time, hold_time=hold_time)
+        leg = self.as_simulated(site_radius)
+        tau = np.array(leg.held_torques(x, mu, delta, h, direction, margin)) * scale
+        return leg.simulate_torques(x, float(tau[0]), float(tau[1]), mu, delta, h, contact,
+                                    direction=direction, settle_time=settle_time, hold_time=hold_time)
 
     def simulate_torques(self, x: float, hip_torque: float, knee_torque: float, mu: float = 0.6,
                          delta: float = 0.0, h: float | None = None, contact: str = "legval", *,
                          direction: int = 1, settle_time: float = SETTLE_TIME,
                          hold_time: float = HOLD_TIME,
-                         edit: Callable[[mujoco.MjModel], None] | None = None) -> RobotLegRun:
+                         edit: Callable[[mujoco.MjModel], None] | None = None,
+                         site_radius: float | None = None) -> RobotLegRun:
         """Hold the leg in the pose of the optimum at x under the given torques (N·m, MJCF sign) in
         MuJoCo on the robot's own MJCF and judge whether the foot sticks.
 
@@ -479,18 +546,23 @@ class RobotLeg:
                 loss and damping).
             edit: called with the built model before the run (e.g. to vary one of the file's
                 contact settings; scripts/robot_leg_contact.py).
+            site_radius: for a site foot, the radius (m) of the sphere centred at the site that is
+                simulated (default :data:`SITE_RADIUS`); the pose and the rigid prediction are that
+                round foot's (:meth:`sphere_foot`). Not for a round foot.
 
         Raises:
-            InvalidParameterError: bad arguments, or the pose at x outside the joint ranges.
-            ModelError: a site foot; the rigid N ≤ 0 for the torques. Errors of
-            :meth:`max_friction`. SimulationDivergedError.
+            InvalidParameterError: bad arguments (site_radius as :meth:`simulate`), or the pose at
+            x outside the joint ranges.
+            ModelError: the rigid N ≤ 0 for the torques. Errors of :meth:`max_friction`.
+            SimulationDivergedError.
         """
         check_contact(contact)
         tau = _torques(hip_torque, knee_torque)
         settle_time = validate.real("settle_time", settle_time, lo=0.0, unit="s")
         hold_time = validate.positive("hold_time", hold_time, "s")
-        opt = self._posable_optimum(x, mu, delta, h, direction)
-        start = self._start(opt, tau, contact, edit)
+        leg = self.as_simulated(site_radius)
+        opt = leg._posable_optimum(x, mu, delta, h, direction)
+        start = leg._start(opt, tau, contact, edit)
         model, data, hold = start.model, start.data, start.hold
         F_rig, N_rig, eps = start.F_rigid, start.N_rigid, start.penetration
         x0 = hold_foot_x(data, hold)
@@ -508,15 +580,18 @@ class RobotLeg:
         return RobotLegRun(sticks=bool(sticks), F=F, N=N, slip_m=float(slip), slip_speed=float(slip_speed),
                            F_rigid=F_rig, N_rigid=N_rig, lam=opt.direction * F_rig / (opt.mu * N_rig),
                            hip_torque=float(tau[0]), knee_torque=float(tau[1]), penetration=eps,
-                           contact=contact, timestep=float(dt), optimum=opt)
+                           contact=contact, timestep=float(dt), foot_radius=start.foot_radius, optimum=opt)
 
     def start_hold(self, x: float, hip_torque: float, knee_torque: float, mu: float = 0.6, delta: float = 0.0,
-                   h: float | None = None, contact: str = "legval", *, direction: int = 1) -> HoldStart:
+                   h: float | None = None, contact: str = "legval", *, direction: int = 1,
+                   site_radius: float | None = None) -> HoldStart:
         """The static start :meth:`simulate_torques` runs from (the model built, the contact
-        pre-loaded, the torques in ``data.ctrl``): for a caller that steps it itself (a video)."""
+        pre-loaded, the torques in ``data.ctrl``): for a caller that steps it itself (a video). A
+        site foot is the sphere of ``site_radius`` (as :meth:`simulate_torques`)."""
         check_contact(contact)
-        opt = self._posable_optimum(x, mu, delta, h, direction)
-        return self._start(opt, _torques(hip_torque, knee_torque), contact, None)
+        leg = self.as_simulated(site_radius)
+        opt = leg._posable_optimum(x, mu, delta, h, direction)
+        return leg._start(opt, _torques(hip_torque, knee_torque), contact, None)
 
     def _posable_optimum(self, x: float, mu: float, delta: float, h: float | None,
                          direction: int) -> RobotLegOptimum:
@@ -543,23 +618,30 @@ class RobotLeg:
         data = mujoco.MjData(model)
         eps = _preload(model, data, hold, tau, N_rig)
         return HoldStart(model=model, data=data, hold=hold, optimum=opt, F_rigid=F_rig, N_rigid=N_rig,
-                         penetration=eps)
+                         penetration=eps, foot_radius=b.leg.foot_radius)
 
     def threshold(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                   contact: str = "legval", *, direction: int = 1, rel_tol: float = 1e-4, span: float = 0.01,
-                  lam_min: float = 0.25, lam_max: float = 2.0) -> RobotLegThreshold:
+                  lam_min: float = 0.25, lam_max: float = 2.0,
+                  site_radius: float | None = None) -> RobotLegThreshold:
         """Bisect the simulation's stick/slip threshold λ on :meth:`threshold_path` to ``rel_tol``,
         as :func:`legval.sim.static.find_threshold` does for the two-link leg.
 
         The bracket starts at 1 ± ``span``; a lower end that slips is moved down geometrically (not
         below ``lam_min``: the threshold is then undetermined, NaN), an upper end that sticks up (to
-        ``lam_max``). A diverged run, or torques whose rigid N ≤ 0, count as not holding.
+        ``lam_max``). A diverged run, or torques whose rigid N ≤ 0, count as not holding. A site
+        foot is the sphere of ``site_radius`` and λ that round foot's (as :meth:`simulate`).
 
         Raises:
-            InvalidParameterError: bad arguments (0 < rel_tol < span, 0 < lam_min < 1 < lam_max),
-            the pose outside the joint ranges. Errors of :meth:`max_friction`.
+            InvalidParameterError: bad arguments (0 < rel_tol < span, 0 < lam_min < 1 < lam_max,
+            site_radius as :meth:`simulate`), the pose outside the joint ranges. Errors of
+            :meth:`max_friction`.
         """
         check_contact(contact)
+        leg = self.as_simulated(site_radius)
+        if leg is not self:
+            return leg.threshold(x, mu, delta, h, contact, direction=direction, rel_tol=rel_tol, span=span,
+                                 lam_min=lam_min, lam_max=lam_max)
         span = validate.real("span", span, lo=0.0, hi=1.0, lo_open=True, hi_open=True, unit="")
         rel_tol = validate.real("rel_tol", rel_tol, lo=0.0, hi=span, lo_open=True, unit="")
         lam_min = validate.real("lam_min", lam_min, lo=0.0, hi=1.0 - span, lo_open=True, unit="")
@@ -596,7 +678,8 @@ class RobotLeg:
             x=float(x), direction=opt.direction, contact=contact, regime=opt.regime[()],
             path=path.description, F_star=float(opt.F), N_star=float(opt.N), lam_optimum=path.lam_optimum,
             lam_stick=lo if found else nan, lam_slip=hi if found else nan,
-            held_sticks=bool(held is not None and held.sticks), held=held, runs=len(runs))
+            held_sticks=bool(held is not None and held.sticks), held=held, runs=len(runs),
+            foot_radius=self.foot_radius)
 
     def __repr__(self) -> str:
         b = self.binding
@@ -604,5 +687,6 @@ class RobotLeg:
                 f"l1={self.l1:.4g} m, l2={self.l2:.4g} m, r={self.foot_radius:.4g} m)")
 
 
-__all__ = ["CONTACTS", "HoldStart", "RobotLeg", "RobotLegOptimum", "RobotLegRun", "RobotLegThreshold",
-           "TractionRegime", "check_contact", "hold_contact_force", "hold_foot_x"]
+__all__ = ["CONTACTS", "SITE_RADIUS", "SITE_RADIUS_MAX", "HoldStart", "RobotLeg", "RobotLegOptimum",
+           "RobotLegRun", "RobotLegThreshold", "TractionRegime", "check_contact", "hold_contact_force",
+           "hold_foot_x"]

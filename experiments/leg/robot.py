@@ -109,7 +109,8 @@ def traction_rows(leg: RobotLeg, xs: np.ndarray, mu: float, delta: float, h: flo
 
 def _sim_row(leg: RobotLeg, x: float, s: int, contact: str, mu: float, delta: float,
              h: float | None) -> SimRow:
-    F_star = float(leg.max_friction(x, mu=mu, delta=delta, h=h, direction=s).F)
+    # a site foot is simulated as a small sphere, against that round foot's own optimum
+    F_star = float(leg.as_simulated().max_friction(x, mu=mu, delta=delta, h=h, direction=s).F)
     try:
         r = leg.simulate(x, mu=mu, delta=delta, h=h, contact=contact, direction=s)
     except (SimulationDivergedError, ModelError) as exc:
@@ -190,13 +191,14 @@ def run(path: str | Path, foot: str, pose: str | dict[str, float] | None = None,
         xs_sim = _sim_positions(xs, feas, sim_points)
         for contact in CONTACTS:
             sims += [_sim_row(leg, x, s, contact, mu, delta, h) for x in xs_sim]
-        if thresholds and xs_sim and leg.binding.foot_geom is not None:
+        if thresholds and xs_sim:
             mid = xs_sim[len(xs_sim) // 2]
             ths += [leg.threshold(mid, mu=mu, delta=delta, h=h, contact=c, direction=s) for c in CONTACTS]
     return {"leg": leg, "curve": curve, "simulated": sims, "thresholds": ths, "n_max": n_max,
             "case": {"path": str(Path(path).resolve()), "foot": foot, "pose": pose, "mu": mu, "delta": delta,
                      "h": leg.hip_height if h is None else h, "x_range": (float(xs[0]), float(xs[-1])),
-                     "points": points, "sim_points": sim_points, "edge_margin": EDGE_MARGIN},
+                     "points": points, "sim_points": sim_points, "edge_margin": EDGE_MARGIN,
+                     "simulated_foot_radius_m": leg.as_simulated().foot_radius},
             "wall_time_s": time.perf_counter() - t0}
 
 
@@ -399,10 +401,7 @@ def run_cli(args: argparse.Namespace) -> int:
 
 
 def video_position(result: dict[str, Any]) -> float:
-    """The video's contact position: the feasible forward optimum nearest x = 0 (with a sphere foot)."""
-    leg: RobotLeg = result["leg"]
-    if leg.binding.foot_geom is None:
-        raise ModelError(f"--video: foot {leg.binding.foot!r} is a site, which cannot touch a plane")
+    """The video's contact position: the feasible forward optimum nearest x = 0."""
     rows = [r for r in result["curve"] if r.direction == 1 and r.cap == "none" and r.feasible]
     if not rows:
         raise ModelError("--video: no feasible forward optimum in --x-range")

@@ -26,8 +26,9 @@ def robot_leg_video(path: str | Path, leg: RobotLeg, x: float = 0.0, *, mu: floa
                     width: int = 640, height: int = 480, fps: float = 30.0, speed: float = 0.5,
                     slip_speed: float = 0.1) -> VideoInfo:
     """The robot's leg on the plane (legval's contact settings) under the held optimum's torques
-    (:meth:`RobotLeg.held_torques`), then under the torques on the threshold path where the rigid
-    F/(μN) is ``overshoot``: the foot holds, then slips. On screen: the plane's force on the foot
+    (:meth:`RobotLeg.held_torques`; a site foot as the sphere of :meth:`RobotLeg.as_simulated`),
+    then under the torques on the threshold path where the rigid F/(μN) is ``overshoot``: the foot
+    holds, then slips. On screen: the plane's force on the foot
     (arrow), the friction cone, F*, the simulated F, N, F/(μN) and the foot's displacement.
 
     Args:
@@ -38,6 +39,7 @@ def robot_leg_video(path: str | Path, leg: RobotLeg, x: float = 0.0, *, mu: floa
     """
     if not overshoot > 1:
         raise InvalidParameterError(f"robot_leg_video: overshoot F/(mu N) must be > 1; got {overshoot}")
+    leg = leg.as_simulated()  # a site foot: the small sphere it is simulated with, and its optimum
     opt = leg.max_friction(x, mu=mu, delta=delta, h=h, direction=direction)
     F_star = float(opt.F)
     phases = [("held optimum (1e-10 inside the cone)",

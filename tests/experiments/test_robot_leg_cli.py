@@ -59,16 +59,49 @@ def test_robot_leg_on_the_shipped_quadruped(tmp_path: Path) -> None:
 
 
 def test_robot_leg_json_and_a_site_foot(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """A site foot has its curve; it cannot touch a plane, so each simulated point records why."""
-    code = main(["robot-leg", str(ROBOTS / "quadruped_offset.xml"), "--foot", "LF_toe", "--points", "5",
-                 "--sim-points", "1", "--x-range=-0.05,0.05", "--json", "--out", str(tmp_path)])
+    """A site foot has its point-foot curve; its simulated points and thresholds are the small sphere's
+    (SITE_RADIUS, centred at the site) against that round foot's own optimum, held to the tolerances
+    of tests/sim/test_robot_leg_site.py (F within 1e-9 of F*: λ = 1 − 1e-10 on a friction edge)."""
+    from legval.sim.robot_leg import SITE_RADIUS
+
+    xml = ROBOTS / "quadruped_offset.xml"
+    code = main(["robot-leg", str(xml), "--foot", "LF_toe", "--points", "5", "--sim-points", "1",
+                 "--x-range=-0.05,0.05", "--json", "--out", str(tmp_path)])
     assert code == 0
     summary = json.loads(capsys.readouterr().out)
     assert summary["leg"]["foot_radius"] == 0.0
-    sims = _rows(tmp_path / "simulated.csv")
-    assert sims and all(r["status"] == "failed" and "site" in r["error"] for r in sims)
+    payload = json.loads((tmp_path / "robot_leg.json").read_text())
+    assert payload["case"]["simulated_foot_radius_m"] == SITE_RADIUS
     xs = np.array([float(r["x_m"]) for r in _rows(tmp_path / "traction_curves.csv")])
     assert xs.min() == -0.05 and xs.max() == 0.05
+    sphere = RobotLeg.from_mjcf(xml, foot="LF_toe").sphere_foot(SITE_RADIUS)
+    sims = _rows(tmp_path / "simulated.csv")
+    legval = [r for r in sims if r["contact"] == "legval"]
+    assert len(legval) == 2 and all(r["status"] == "ok" and r["sticks"] == "True" for r in legval)
+    for r in legval:
+        F_star = float(sphere.max_friction(float(r["x_m"]), direction=int(r["direction"])).F)
+        assert float(r["F_star_N"]) == F_star, "F* of the row is the sphere foot's"
+        assert abs(float(r["F_N"]) / F_star - 1) <= 1e-9
+    ths = [t for t in _rows(tmp_path / "thresholds.csv") if t["contact"] == "legval"]
+    assert len(ths) == 2 and all(float(t["foot_radius"]) == SITE_RADIUS for t in ths)
+    assert all(float(t["lam_stick"]) <= 1 <= float(t["lam_slip"]) for t in ths)
+
+
+def test_robot_leg_site_foot_from_the_command_line(tmp_path: Path) -> None:
+    """``python -m legval robot-leg PATH --foot SITE``, as a user types it: exit 0, the files written."""
+    import os
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[2]
+    env = {**os.environ, "PYTHONPATH": str(root)}
+    done = subprocess.run([sys.executable, "-m", "legval", "robot-leg", str(ROBOTS / "quadruped_offset.xml"),
+                           "--foot", "LF_toe", "--points", "5", "--sim-points", "1", "--no-threshold",
+                           "--out", str(tmp_path)], capture_output=True, text=True, env=env, cwd=tmp_path,
+                          timeout=600, check=False)
+    assert done.returncode == 0, done.stderr
+    assert "legval_held: 2/2" in done.stdout, done.stdout
+    assert (tmp_path / "robot_leg.json").stat().st_size > 0
 
 
 @pytest.mark.parametrize(("args", "words"), [

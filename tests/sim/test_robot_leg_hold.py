@@ -150,10 +150,8 @@ def test_bad_simulate_inputs(kwargs, error, words) -> None:
         _quadruped().simulate(0.0, **kwargs)
 
 
-def test_site_foot_and_pose_out_of_range_refused() -> None:
-    off = RobotLeg.from_mjcf(ROBOTS / "quadruped_offset.xml", foot="LF_toe")
-    with pytest.raises(ModelError, match="site"):
-        off.simulate(0.0)
+def test_pose_out_of_range_refused() -> None:
+    """(A site foot is simulated as a small sphere: tests/sim/test_robot_leg_site.py.)"""
     leg = _quadruped()
     opt = leg.max_friction(np.linspace(-0.4, 0.4, 81), errors="report")
     solved = np.vectorize(lambda r: r.solved, otypes=[bool])(opt.regime)
