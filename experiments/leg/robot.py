@@ -41,6 +41,10 @@ BUILTIN_FOOT = "FR"
 #: the most positions of the F*(x) curve and of the simulated points
 MAX_POINTS = 100_000
 MAX_SIM_POINTS = 200
+#: the agreement targets of the holds under legval's contact settings: |F/F* − 1| (the project's
+#: 1e-4, as ``legval friction``) and the bracket the simulated stick/slip threshold λ must lie in
+#: (the bisection resolves it to 1e-4; rigid statics: 1)
+TARGETS = {"rel_err_F": 1e-4, "threshold_lambda": (0.998, 1.002)}
 
 
 @dataclass(frozen=True)
@@ -233,6 +237,31 @@ def summarize(result: dict[str, Any]) -> dict[str, Any]:
         word = "forward" if t.direction == 1 else "backward"
         out[f"{t.contact}_{word}_threshold_lambda"] = [t.lam_stick, t.lam_slip]
     out["weight_limit_N"] = result["n_max"]
+    out.update(verdicts(result))
+    return out
+
+
+def verdicts(result: dict[str, Any]) -> dict[str, Any]:
+    """The experiment's verdicts on legval's contact settings against :data:`TARGETS` (the report's
+    headline shows these): every simulated optimum held with |F/F* − 1| ≤ the target, and every
+    bisected threshold bracket inside the target's. The file's own settings are a finding, counted
+    but not judged."""
+    lo, hi = TARGETS["threshold_lambda"]
+    out: dict[str, Any] = {"targets": TARGETS}
+    for contact in CONTACTS:
+        rs = [r for r in result["simulated"] if r.contact == contact]
+        out[f"{contact}_runs"] = len(rs)
+        out[f"{contact}_held_count"] = sum(r.status is Status.OK and r.sticks for r in rs)
+    rs = [r for r in result["simulated"] if r.contact == "legval"]
+    out["legval_holds_F_star"] = bool(rs) and all(
+        r.status is Status.OK and r.sticks and abs(r.F_rel_err) <= TARGETS["rel_err_F"] for r in rs)
+    ths = [t for t in result["thresholds"] if t.contact == "legval"]
+    out["legval_thresholds"] = len(ths)
+    # np.min/np.max: an undetermined bracket (NaN) shows as NaN
+    lams = (np.array([[t.lam_stick, t.lam_slip] for t in ths]) if ths else np.full((1, 2), _NAN))
+    out["legval_threshold_lambda_range"] = [float(np.min(lams[:, 0])), float(np.max(lams[:, 1]))]
+    out["legval_threshold_within_target"] = bool(ths) and all(
+        lo <= t.lam_stick <= 1.0 <= t.lam_slip <= hi for t in ths)
     return out
 
 

@@ -210,10 +210,35 @@ def _spatial(data: dict[str, Any]) -> list[Figure]:
     ]
 
 
+def _robot_leg(data: dict[str, Any]) -> list[Figure]:
+    """A robot's own MJCF (legval's quadruped) under legval's contact settings: the experiment's
+    verdicts as it wrote them."""
+    f = "robot-leg/robot_leg.json"
+    s = data[f]["summary"]
+    if "legval_holds_F_star" not in s:  # written before the experiment gave its verdicts
+        return []
+    t, pre = s.get("targets", {}), f"{f}#summary"
+    margin = _num(data[f].get("case", {}).get("edge_margin"))
+    at = f" (friction edges at λ = 1 − {margin:.0e})" if math.isfinite(margin) else ""
+    lo, hi = (_num(v) for v in t.get("threshold_lambda", (math.nan, math.nan)))
+    err_target = _num(t.get("rel_err_F"))
+    out = [_fig(data, "robot-leg", f"feet held at F* on the robot's own MJCF{at}",
+                (f"{pre}.legval_held_count",), "all", bool(s["legval_holds_F_star"]),
+                count=int(s["legval_runs"])),
+           _fig(data, "robot-leg", "worst |F/F* − 1| there", (f"{pre}.legval_max_abs_F_rel_err",),
+                f"≤ {err_target:g}", _num(s["legval_max_abs_F_rel_err"]) <= err_target)]
+    if s.get("legval_thresholds"):
+        out.append(_fig(data, "robot-leg", "stick/slip threshold λ there (rigid: 1)",
+                        (f"{pre}.legval_threshold_lambda_range.0", f"{pre}.legval_threshold_lambda_range.1"),
+                        f"within [{lo:g}, {hi:g}]", bool(s["legval_threshold_within_target"]), digits=7))
+    return out
+
+
 _EXPERIMENTS = {"friction": ("friction/friction.json", _friction),
                 "standing": ("standing/standing.json", _standing),
                 "walking": ("walking/walking.json", _walking),
-                "spatial": ("spatial/spatial.json", _spatial)}
+                "spatial": ("spatial/spatial.json", _spatial),
+                "robot-leg": ("robot-leg/robot_leg.json", _robot_leg)}
 
 
 def figures(sections: dict[str, dict[str, Any]]) -> list[Figure]:

@@ -170,3 +170,45 @@ def test_video_shows_the_hold_and_the_slip(tmp_path: Path) -> None:
     assert main(["robot-leg", "--points", "5", "--sim-points", "0", "--no-threshold", "--quiet", "--out",
                  str(out), "--video", str(out / "v.mp4"), "--video-size", "160x120"]) == 0
     assert (out / "v.mp4").stat().st_size > 0
+
+
+def test_report_headline_rows_show_what_the_experiment_wrote(tmp_path: Path) -> None:
+    """The report's robot-leg rows are the numbers and verdicts of robot_leg.json, read back from it:
+    the held count, the worst |F/F* − 1| and the threshold bracket under legval's contact settings;
+    the verdicts agree with the rows the experiment wrote (targets: 1e-4, λ in [0.998, 1.002]) and the
+    page follows the file's verdict (a flipped one shows as a fail)."""
+    from legval.experiments.page.headline import figures, lookup
+    from legval.experiments.page.render import SectionResult, headline_html
+
+    assert main(["robot-leg", "--points", "21", "--sim-points", "2", "--out", str(tmp_path), "--quiet"]) == 0
+    payload = json.loads((tmp_path / "robot_leg.json").read_text())
+    s = payload["summary"]
+    data = {"robot-leg/robot_leg.json": payload}
+    rows = [f for f in figures({"robot-leg": data}) if f.section == "robot-leg"]
+    assert len(rows) == 3
+    held, err, lam = rows
+    assert held.values == (s["legval_held_count"],) and held.count == s["legval_runs"] == 4
+    assert err.values == (s["legval_max_abs_F_rel_err"],)
+    assert lam.values == tuple(s["legval_threshold_lambda_range"])
+    for f in rows:  # each number names where it was read
+        assert f.values == tuple(float(lookup(data, src)) for src in f.sources)
+    sims = [r for r in _rows(tmp_path / "simulated.csv") if r["contact"] == "legval"]
+    assert s["legval_holds_F_star"] == all(r["sticks"] == "True" and abs(float(r["F_rel_err"])) <= 1e-4
+                                           for r in sims)
+    ths = [t for t in _rows(tmp_path / "thresholds.csv") if t["contact"] == "legval"]
+    assert s["legval_threshold_within_target"] == all(
+        0.998 <= float(t["lam_stick"]) <= 1 <= float(t["lam_slip"]) <= 1.002 for t in ths)
+    assert held.passed is s["legval_holds_F_star"] and lam.passed is s["legval_threshold_within_target"]
+
+    def page(summary: dict) -> str:
+        result = SectionResult("robot-leg", "robot leg", "legval robot-leg", "ok",
+                               data={"robot-leg/robot_leg.json": {**payload, "summary": summary}})
+        return headline_html([result], "", {})
+
+    html = page(s)
+    assert f"{s['legval_held_count']}/{s['legval_runs']}" in html
+    assert "robot-leg/robot_leg.json#summary.legval_threshold_lambda_range.1" in html
+    # on legval's quadruped both verdicts hold (tests/sim/test_robot_leg_hold.py): the rows pass
+    assert s["legval_holds_F_star"] and s["legval_threshold_within_target"]
+    flipped = page({**s, "legval_holds_F_star": not s["legval_holds_F_star"]})
+    assert flipped.count("✗ fail") == html.count("✗ fail") + (1 if s["legval_holds_F_star"] else -1)
