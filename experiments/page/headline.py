@@ -106,7 +106,8 @@ def _friction(data: dict[str, Any]) -> list[Figure]:
         who = "MuJoCo defaults: " if base else ""
         held = e["stuck_at_optimum"] == e["cases"]
         margin = _num(e.get("edge_margin"))
-        at = f" (friction edges at λ = 1 − {margin:.0e})" if math.isfinite(margin) else ""
+        # the margin is said once, on the chosen settings' row (the defaults' row follows it)
+        at = f" (friction edges at λ = 1 − {margin:.0e})" if math.isfinite(margin) and not base else ""
         out.append(_fig(data, "friction", f"{who}feet held at the optimum F*{at}",
                         (f"{pre}.stuck_at_optimum",), "all", None if base else held, count=int(e["cases"])))
         err_target = _num(t.get("rel_err_F"))

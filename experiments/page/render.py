@@ -311,7 +311,7 @@ table{border-collapse:collapse;margin:.6em 0;font-size:13.5px} td,th{border:1px 
  padding:3px 6px;
  vertical-align:top;text-align:left} th{background:#eee}
 table.headline{width:100%;
- margin:8px 0 2px} table.headline td{padding:2px 6px} td.num{font-variant-numeric:tabular-nums;
+ margin:8px 0 2px} table.headline td{padding:1px 6px} td.num{font-variant-numeric:tabular-nums;
  white-space:nowrap;font-weight:600}
 .mark{font-weight:600;
  white-space:nowrap} .pass{color:#176b17} .fail,.failed{color:#b00} .base{color:#666}
