@@ -120,6 +120,11 @@ def test_sphere_foot_geometry() -> None:
     assert sphere.hip_height == leg.hip_height + 3e-3
     assert sphere.sphere_foot(1e-3).hip_height == pytest.approx(leg.hip_height + 1e-3, abs=1e-15)
     assert leg.as_simulated().foot_radius == SITE_RADIUS and leg.as_simulated(2e-3).foot_radius == 2e-3
+    # at the default h the sphere's centre is where the point was: the same joint angles (the inverse
+    # kinematics of one point, round-off 1e-12 rad)
+    xs = np.linspace(-0.1, 0.1, 5)
+    p, q = leg.max_friction(xs), sphere.max_friction(xs)
+    assert np.max(np.abs(q.q_hip - p.q_hip)) <= 1e-12 and np.max(np.abs(q.q_knee - p.q_knee)) <= 1e-12
 
 
 @pytest.mark.parametrize("r", [0.0, -1e-3, math.nan, math.inf, "1e-3", True, 0.5],
