@@ -546,7 +546,8 @@ def headline(summary: dict[str, Any]) -> list[Target]:
         e, pre = summary[name], f"summary.{name}"
         who = "MuJoCo defaults: " if base else ""
         margin = number(e.get("edge_margin"))
-        at = f" (friction edges at λ = 1 − {margin:.0e})" if math.isfinite(margin) else ""
+        # the margin is said once, on the chosen settings' row (the defaults' row follows it)
+        at = f" (friction edges at λ = 1 − {margin:.0e})" if math.isfinite(margin) and not base else ""
         out.append(target(f"{who}feet held at the optimum F*{at}", f"{pre}.stuck_at_optimum", "all",
                           None if base else e["stuck_at_optimum"] == e["cases"], count=int(e["cases"])))
         out.append(target(f"{who}worst |F/F* − 1|", f"{pre}.max_abs_rel_err_F", f"≤ {t['rel_err_F']:g}",

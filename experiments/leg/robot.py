@@ -29,6 +29,7 @@ import numpy as np
 
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
 from legval.experiments.common.rows import Status, row_dict
+from legval.experiments.common.targets import HEADLINE_KEY, Target, as_json, number, target
 from legval.models import model_path
 from legval.sim.robot_leg import CONTACTS, RobotLeg, RobotLegThreshold
 from legval.sim.static import EDGE_MARGIN
@@ -41,6 +42,10 @@ BUILTIN_FOOT = "FR"
 #: the most positions of the F*(x) curve and of the simulated points
 MAX_POINTS = 100_000
 MAX_SIM_POINTS = 200
+#: the agreement targets of the holds under legval's contact settings: |F/F* − 1| (the project's
+#: 1e-4, as ``legval friction``) and the bracket the simulated stick/slip threshold λ must lie in
+#: (the bisection resolves it to 1e-4; rigid statics: 1)
+TARGETS = {"rel_err_F": 1e-4, "threshold_lambda": (0.998, 1.002)}
 
 
 @dataclass(frozen=True)
@@ -109,7 +114,8 @@ def traction_rows(leg: RobotLeg, xs: np.ndarray, mu: float, delta: float, h: flo
 
 def _sim_row(leg: RobotLeg, x: float, s: int, contact: str, mu: float, delta: float,
              h: float | None) -> SimRow:
-    F_star = float(leg.max_friction(x, mu=mu, delta=delta, h=h, direction=s).F)
+    # a site foot is simulated as a small sphere, against that round foot's own optimum
+    F_star = float(leg.as_simulated().max_friction(x, mu=mu, delta=delta, h=h, direction=s).F)
     try:
         r = leg.simulate(x, mu=mu, delta=delta, h=h, contact=contact, direction=s)
     except (SimulationDivergedError, ModelError) as exc:
@@ -190,13 +196,14 @@ def run(path: str | Path, foot: str, pose: str | dict[str, float] | None = None,
         xs_sim = _sim_positions(xs, feas, sim_points)
         for contact in CONTACTS:
             sims += [_sim_row(leg, x, s, contact, mu, delta, h) for x in xs_sim]
-        if thresholds and xs_sim and leg.binding.foot_geom is not None:
+        if thresholds and xs_sim:
             mid = xs_sim[len(xs_sim) // 2]
             ths += [leg.threshold(mid, mu=mu, delta=delta, h=h, contact=c, direction=s) for c in CONTACTS]
     return {"leg": leg, "curve": curve, "simulated": sims, "thresholds": ths, "n_max": n_max,
             "case": {"path": str(Path(path).resolve()), "foot": foot, "pose": pose, "mu": mu, "delta": delta,
                      "h": leg.hip_height if h is None else h, "x_range": (float(xs[0]), float(xs[-1])),
-                     "points": points, "sim_points": sim_points, "edge_margin": EDGE_MARGIN},
+                     "points": points, "sim_points": sim_points, "edge_margin": EDGE_MARGIN,
+                     "simulated_foot_radius_m": leg.as_simulated().foot_radius},
             "wall_time_s": time.perf_counter() - t0}
 
 
@@ -231,6 +238,49 @@ def summarize(result: dict[str, Any]) -> dict[str, Any]:
         word = "forward" if t.direction == 1 else "backward"
         out[f"{t.contact}_{word}_threshold_lambda"] = [t.lam_stick, t.lam_slip]
     out["weight_limit_N"] = result["n_max"]
+    out.update(verdicts(result))
+    return out
+
+
+def verdicts(result: dict[str, Any]) -> dict[str, Any]:
+    """The experiment's verdicts on legval's contact settings against :data:`TARGETS` (the report's
+    headline shows these): every simulated optimum held with |F/F* − 1| ≤ the target, and every
+    bisected threshold bracket inside the target's. The file's own settings are a finding, counted
+    but not judged."""
+    lo, hi = TARGETS["threshold_lambda"]
+    out: dict[str, Any] = {"targets": TARGETS}
+    for contact in CONTACTS:
+        rs = [r for r in result["simulated"] if r.contact == contact]
+        out[f"{contact}_runs"] = len(rs)
+        out[f"{contact}_held_count"] = sum(r.status is Status.OK and r.sticks for r in rs)
+    rs = [r for r in result["simulated"] if r.contact == "legval"]
+    out["legval_holds_F_star"] = bool(rs) and all(
+        r.status is Status.OK and r.sticks and abs(r.F_rel_err) <= TARGETS["rel_err_F"] for r in rs)
+    ths = [t for t in result["thresholds"] if t.contact == "legval"]
+    out["legval_thresholds"] = len(ths)
+    # np.min/np.max: an undetermined bracket (NaN) shows as NaN
+    lams = (np.array([[t.lam_stick, t.lam_slip] for t in ths]) if ths else np.full((1, 2), _NAN))
+    out["legval_threshold_lambda_range"] = [float(np.min(lams[:, 0])), float(np.max(lams[:, 1]))]
+    out["legval_threshold_within_target"] = bool(ths) and all(
+        lo <= t.lam_stick <= 1.0 <= t.lam_slip <= hi for t in ths)
+    return out
+
+
+def headline(summary: dict[str, Any], case: dict[str, Any]) -> list[Target]:
+    """The key figures of the robot's own MJCF under legval's contact settings, as
+    :func:`verdicts` judged them; keys into robot_leg.json."""
+    t, s = TARGETS, summary
+    margin = number(case.get("edge_margin"))
+    at = f" (friction edges at λ = 1 − {margin:.0e})" if math.isfinite(margin) else ""
+    lo, hi = t["threshold_lambda"]
+    out = [target(f"feet held at F* on the robot's own MJCF{at}", "summary.legval_held_count", "all",
+                  bool(s["legval_holds_F_star"]), count=int(s["legval_runs"])),
+           target("worst |F/F* − 1| there", "summary.legval_max_abs_F_rel_err", f"≤ {t['rel_err_F']:g}",
+                  number(s["legval_max_abs_F_rel_err"]) <= t["rel_err_F"])]
+    if s.get("legval_thresholds"):
+        keys = ("summary.legval_threshold_lambda_range.0", "summary.legval_threshold_lambda_range.1")
+        out.append(target("stick/slip threshold λ there (rigid: 1)", keys, f"within [{lo:g}, {hi:g}]",
+                          bool(s["legval_threshold_within_target"]), digits=7))
     return out
 
 
@@ -375,7 +425,7 @@ def run_cli(args: argparse.Namespace) -> int:
     payload = {"summary": summary, "leg": leg_summary(result["leg"]), "case": result["case"],
                "simulated": sims, "thresholds": ths, "traction": curve, "provenance": prov,
                "files": ["traction_curves.csv", "simulated.csv", "thresholds.csv"] + [p.name for p in figs],
-               "wall_time_s": result["wall_time_s"]}
+               HEADLINE_KEY: as_json(headline(summary, result["case"])), "wall_time_s": result["wall_time_s"]}
     write_json(out / "robot_leg.json", payload)
     if args.json:
         import json
@@ -399,10 +449,7 @@ def run_cli(args: argparse.Namespace) -> int:
 
 
 def video_position(result: dict[str, Any]) -> float:
-    """The video's contact position: the feasible forward optimum nearest x = 0 (with a sphere foot)."""
-    leg: RobotLeg = result["leg"]
-    if leg.binding.foot_geom is None:
-        raise ModelError(f"--video: foot {leg.binding.foot!r} is a site, which cannot touch a plane")
+    """The video's contact position: the feasible forward optimum nearest x = 0."""
     rows = [r for r in result["curve"] if r.direction == 1 and r.cap == "none" and r.feasible]
     if not rows:
         raise ModelError("--video: no feasible forward optimum in --x-range")

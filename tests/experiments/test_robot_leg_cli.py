@@ -59,16 +59,49 @@ def test_robot_leg_on_the_shipped_quadruped(tmp_path: Path) -> None:
 
 
 def test_robot_leg_json_and_a_site_foot(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """A site foot has its curve; it cannot touch a plane, so each simulated point records why."""
-    code = main(["robot-leg", str(ROBOTS / "quadruped_offset.xml"), "--foot", "LF_toe", "--points", "5",
-                 "--sim-points", "1", "--x-range=-0.05,0.05", "--json", "--out", str(tmp_path)])
+    """A site foot has its point-foot curve; its simulated points and thresholds are the small sphere's
+    (SITE_RADIUS, centred at the site) against that round foot's own optimum, held to the tolerances
+    of tests/sim/test_robot_leg_site.py (F within 1e-9 of F*: λ = 1 − 1e-10 on a friction edge)."""
+    from legval.sim.robot_leg import SITE_RADIUS
+
+    xml = ROBOTS / "quadruped_offset.xml"
+    code = main(["robot-leg", str(xml), "--foot", "LF_toe", "--points", "5", "--sim-points", "1",
+                 "--x-range=-0.05,0.05", "--json", "--out", str(tmp_path)])
     assert code == 0
     summary = json.loads(capsys.readouterr().out)
     assert summary["leg"]["foot_radius"] == 0.0
-    sims = _rows(tmp_path / "simulated.csv")
-    assert sims and all(r["status"] == "failed" and "site" in r["error"] for r in sims)
+    payload = json.loads((tmp_path / "robot_leg.json").read_text())
+    assert payload["case"]["simulated_foot_radius_m"] == SITE_RADIUS
     xs = np.array([float(r["x_m"]) for r in _rows(tmp_path / "traction_curves.csv")])
     assert xs.min() == -0.05 and xs.max() == 0.05
+    sphere = RobotLeg.from_mjcf(xml, foot="LF_toe").sphere_foot(SITE_RADIUS)
+    sims = _rows(tmp_path / "simulated.csv")
+    legval = [r for r in sims if r["contact"] == "legval"]
+    assert len(legval) == 2 and all(r["status"] == "ok" and r["sticks"] == "True" for r in legval)
+    for r in legval:
+        F_star = float(sphere.max_friction(float(r["x_m"]), direction=int(r["direction"])).F)
+        assert float(r["F_star_N"]) == F_star, "F* of the row is the sphere foot's"
+        assert abs(float(r["F_N"]) / F_star - 1) <= 1e-9
+    ths = [t for t in _rows(tmp_path / "thresholds.csv") if t["contact"] == "legval"]
+    assert len(ths) == 2 and all(float(t["foot_radius"]) == SITE_RADIUS for t in ths)
+    assert all(float(t["lam_stick"]) <= 1 <= float(t["lam_slip"]) for t in ths)
+
+
+def test_robot_leg_site_foot_from_the_command_line(tmp_path: Path) -> None:
+    """``python -m legval robot-leg PATH --foot SITE``, as a user types it: exit 0, the files written."""
+    import os
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[2]
+    env = {**os.environ, "PYTHONPATH": str(root)}
+    done = subprocess.run([sys.executable, "-m", "legval", "robot-leg", str(ROBOTS / "quadruped_offset.xml"),
+                           "--foot", "LF_toe", "--points", "5", "--sim-points", "1", "--no-threshold",
+                           "--out", str(tmp_path)], capture_output=True, text=True, env=env, cwd=tmp_path,
+                          timeout=600, check=False)
+    assert done.returncode == 0, done.stderr
+    assert "legval_held: 2/2" in done.stdout, done.stdout
+    assert (tmp_path / "robot_leg.json").stat().st_size > 0
 
 
 @pytest.mark.parametrize(("args", "words"), [
@@ -137,3 +170,48 @@ def test_video_shows_the_hold_and_the_slip(tmp_path: Path) -> None:
     assert main(["robot-leg", "--points", "5", "--sim-points", "0", "--no-threshold", "--quiet", "--out",
                  str(out), "--video", str(out / "v.mp4"), "--video-size", "160x120"]) == 0
     assert (out / "v.mp4").stat().st_size > 0
+
+
+def test_report_headline_rows_show_what_the_experiment_wrote(tmp_path: Path) -> None:
+    """The report's robot-leg rows are the numbers and verdicts of robot_leg.json, read back from it:
+    the held count, the worst |F/F* − 1| and the threshold bracket under legval's contact settings;
+    the verdicts agree with the rows the experiment wrote (targets: 1e-4, λ in [0.998, 1.002]) and the
+    page follows the verdict the file's headline holds (a flipped one shows as a fail)."""
+    from legval.experiments.page.headline import figures, lookup
+    from legval.experiments.common.targets import HEADLINE_KEY
+    from legval.experiments.page.render import SectionResult, SectionStatus, headline_html
+
+    assert main(["robot-leg", "--points", "21", "--sim-points", "2", "--out", str(tmp_path), "--quiet"]) == 0
+    payload = json.loads((tmp_path / "robot_leg.json").read_text())
+    s = payload["summary"]
+    data = {"robot-leg/robot_leg.json": payload}
+    rows = [f for f in figures({"robot-leg": data}) if f.section == "robot-leg"]
+    assert len(rows) == 3
+    held, err, lam = rows
+    assert held.values == (s["legval_held_count"],) and held.count == s["legval_runs"] == 4
+    assert err.values == (s["legval_max_abs_F_rel_err"],)
+    assert lam.values == tuple(s["legval_threshold_lambda_range"])
+    for f in rows:  # each number names where it was read
+        assert f.values == tuple(float(lookup(data, src)) for src in f.sources)
+    sims = [r for r in _rows(tmp_path / "simulated.csv") if r["contact"] == "legval"]
+    assert s["legval_holds_F_star"] == all(r["sticks"] == "True" and abs(float(r["F_rel_err"])) <= 1e-4
+                                           for r in sims)
+    ths = [t for t in _rows(tmp_path / "thresholds.csv") if t["contact"] == "legval"]
+    assert s["legval_threshold_within_target"] == all(
+        0.998 <= float(t["lam_stick"]) <= 1 <= float(t["lam_slip"]) <= 1.002 for t in ths)
+    assert held.passed is s["legval_holds_F_star"] and lam.passed is s["legval_threshold_within_target"]
+
+    def page(targets: list) -> str:
+        result = SectionResult("robot-leg", "robot leg", "legval robot-leg", SectionStatus.OK,
+                               data={"robot-leg/robot_leg.json": {**payload, HEADLINE_KEY: targets}})
+        return headline_html([result], "", {})
+
+    html = page(payload[HEADLINE_KEY])
+    assert f"{s['legval_held_count']}/{s['legval_runs']}" in html
+    assert "robot-leg/robot_leg.json#summary.legval_threshold_lambda_range.1" in html
+    # on legval's quadruped both verdicts hold (tests/sim/test_robot_leg_hold.py): the rows pass
+    assert s["legval_holds_F_star"] and s["legval_threshold_within_target"]
+    first = payload[HEADLINE_KEY][0]  # the held count's verdict, as the experiment wrote it
+    flipped = page([{**first, "verdict": "failed" if first["verdict"] == "passed" else "passed"},
+                    *payload[HEADLINE_KEY][1:]])
+    assert flipped.count("✗ fail") == html.count("✗ fail") + (1 if s["legval_holds_F_star"] else -1)
