@@ -177,8 +177,8 @@ def test_report_headline_rows_show_what_the_experiment_wrote(tmp_path: Path) -> 
     the held count, the worst |F/F* − 1| and the threshold bracket under legval's contact settings;
     the verdicts agree with the rows the experiment wrote (targets: 1e-4, λ in [0.998, 1.002]) and the
     page follows the verdict the file's headline holds (a flipped one shows as a fail)."""
-    from legval.experiments.page.headline import figures, lookup
     from legval.experiments.common.targets import HEADLINE_KEY
+    from legval.experiments.page.headline import figures, lookup
     from legval.experiments.page.render import SectionResult, SectionStatus, headline_html
 
     assert main(["robot-leg", "--points", "21", "--sim-points", "2", "--out", str(tmp_path), "--quiet"]) == 0
