@@ -40,6 +40,7 @@ import numpy as np
 from legval.models.leg import CHOSEN, DYNAMIC_MASS, static_pose
 from legval.sim import static as mujoco_static
 from legval.sim.provenance import provenance
+from legval.sim.robot_leg import RobotLeg
 from legval.sim.static import (
     HOLD_TIME,
     SETTLE_TIME,
@@ -307,6 +308,8 @@ class _Leg:
         self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
         self.sg_context = scene_graph.GetMyMutableContextFromRoot(self.context)
         self.eps = math.nan
+        self.eps_cap = min(0.5 * params.h, s.foot_radius)  # the largest pre-load tried (m)
+        self.lift_limit = 0.5 * s.foot_radius  # a lifted foot: its surface half a radius off the plane
         self._fix_inputs(0.0, 0.0)
 
     def _fix_inputs(self, M1: float, M2: float) -> None:
@@ -354,18 +357,14 @@ class _Leg:
         self.eps = eps
 
     def eps_guess(self, N: float) -> float:
-        """A first guess of the pre-load ε for the normal force N (m): N/k of the point pair (its
-        stiffness k/2 with k of each geometry), or N = πEε² of a compliant sphere with Drake's
-        linear pressure field E·(depth/r) on a rigid plane (small ε); 1e-5 m for Drake's estimate."""
-        s = self.settings
-        if s.contact_model == "hydroelastic":
-            return math.sqrt(N / (math.pi * s.hydroelastic_modulus))
-        return 2 * N / s.point_stiffness if s.point_stiffness else 1e-5
+        """A first guess of the pre-load ε for the normal force N (m): :func:`_eps_guess`."""
+        return _eps_guess(self.settings, N)
 
     def foot_force(self) -> tuple[float, float, np.ndarray, int]:
         """(F, N, contact point (x, y) in O1xy, contacts) of the plane on the foot over the next step."""
         results = self.plant.get_contact_results_output_port().Eval(self.plant_context)
-        return _foot_force(results, self.link2.index(), self.foot_id)
+        force, point, n = _foot_force(results, self.link2.index(), self.foot_id)
+        return float(force[1]), float(force[2]), point[1:3].copy(), n
 
     def foot_x(self) -> float:
         """Paper x of the sphere centre (m), as :func:`legval.sim.static.foot_x`."""
@@ -378,8 +377,18 @@ class _Leg:
         return float(X.multiply(self.centre_B)[2] - self.settings.foot_radius - self.plane_y)
 
 
-def _foot_force(results: Any, foot_body: Any, foot_geometry: Any) -> tuple[float, float, np.ndarray, int]:
-    """The force on the foot in O1xy from Drake's ContactResults: point pairs give the force on body B
+def _eps_guess(s: DrakeSettings, N: float) -> float:
+    """A first guess of the pre-load ε for the normal force N (m): N/k of the point pair (its
+    stiffness k/2 with k of each geometry), or N = πEε² of a compliant sphere with Drake's linear
+    pressure field E·(depth/r) on a rigid plane (small ε); 1e-5 m for Drake's estimate."""
+    if s.contact_model == "hydroelastic":
+        return math.sqrt(N / (math.pi * s.hydroelastic_modulus))
+    return 2 * N / s.point_stiffness if s.point_stiffness else 1e-5
+
+
+def _foot_force(results: Any, foot_body: Any, foot_geometry: Any) -> tuple[np.ndarray, np.ndarray, int]:
+    """The force on the foot in the world (N) and the contact point (m; NaN without contact) from
+    Drake's ContactResults, and the number of contacts: point pairs give the force on body B
     (negated when the foot is body A), hydroelastic contacts the spatial force on body A at the patch
     centroid (negated when the foot is the surface's second geometry N)."""
     force, point, n = np.zeros(3), np.full(3, np.nan), 0
@@ -396,7 +405,7 @@ def _foot_force(results: Any, foot_body: Any, foot_geometry: Any) -> tuple[float
         force += sign * np.asarray(info.F_Ac_W().translational())
         point = np.asarray(surface.centroid())
         n += 1
-    return float(force[1]), float(force[2]), point[1:3].copy(), n
+    return force, point, n
 
 
 @validate.declare(params=LEG, x=validate.Real(0.05, unit="m"), gamma=GAMMA)
@@ -483,7 +492,7 @@ def _preload(leg: _Leg, N_target: float) -> float:
 
     if residual(0.0) >= 0:
         return 0.0
-    cap = min(0.5 * leg.params.h, leg.settings.foot_radius)
+    cap = leg.eps_cap
     lo, hi = 0.0, min(2 * leg.eps_guess(N_target), cap)
     if residual(0.5 * hi) < 0:
         lo = 0.5 * hi
@@ -507,7 +516,7 @@ def _run(leg: _Leg, settle_time: float, hold_time: float) -> dict[str, Any]:
     dt = leg.settings.time_step
     n_settle, n_hold = round(settle_time / dt), round(hold_time / dt)
     chunk = max(1, round(CHECK_INTERVAL / dt))
-    limit = 0.5 * leg.settings.foot_radius  # a lifted foot: its surface half a radius off the plane
+    limit = leg.lift_limit
     sim = leg.simulator
     sim.Initialize()
     lost = math.nan
@@ -604,3 +613,558 @@ def find_threshold(params: LegParams, x: float, gamma: int, contact: DrakeSettin
 
     return mujoco_static.find_threshold(params, x, gamma, rel_tol=rel_tol, span=span, lam_min=lam_min,
                                         simulate=run)
+
+
+# --------------------------------------------------------------------------------------------
+# A robot's own leg (legval.sim.robot_leg.RobotLeg) read by Drake's MJCF parser
+# --------------------------------------------------------------------------------------------
+
+
+class DrakeModelError(ModelError):
+    """Drake's MJCF parser cannot read the robot's file as MuJoCo does, so that the leg it builds
+    is not the leg :class:`legval.sim.robot_leg.RobotLeg` binds (the message names the element and
+    the reason: an element Drake ignores, a foot it has no geometry for, a pose or mass that differs)."""
+
+
+#: largest distance (m) between Drake's and MuJoCo's positions of the hip and knee axes and the
+#: foot at the hold's pose that counts as the same model: both compose the file's own numbers in
+#: double precision (~1e-16 m of round-off on a metre), while a misread element moves them by its
+#: offset (mm or more)
+POSE_TOL = 1e-9
+#: largest relative difference of the leg's mass (Drake's bodies moved by the hip pitch vs MuJoCo's
+#: subtree) that counts as the same model: the same sum of the file's masses, round-off only
+MASS_TOL = 1e-12
+
+
+def _capture_drake_warnings() -> tuple[Any, list[str]]:
+    """A handler on the ``drake`` logger that collects the parser's warnings (text only)."""
+    import logging
+
+    messages: list[str] = []
+
+    class _Collect(logging.Handler):
+        def emit(self, record: logging.LogRecord) -> None:
+            messages.append(record.getMessage())
+
+    return _Collect(level=logging.WARNING), messages
+
+
+def parse_mjcf(plant: Any, path: str) -> list[str]:
+    """Add the MJCF at ``path`` to ``plant`` with Drake's parser; return the parser's warnings
+    (the elements and attributes it ignores). A file Drake refuses is a :class:`DrakeModelError`
+    with Drake's reason (its first line), never a raw pydrake traceback."""
+    import logging
+
+    from pydrake.multibody.parsing import Parser
+
+    handler, messages = _capture_drake_warnings()
+    logger = logging.getLogger("drake")
+    propagate = logger.propagate
+    logger.addHandler(handler)
+    logger.propagate = False  # the warnings go to the result, not the console
+    try:
+        Parser(plant).AddModels(path)
+    except RuntimeError as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise DrakeModelError(f"Drake's MJCF parser refuses {path!r}: {first}") from None
+    finally:
+        logger.removeHandler(handler)
+        logger.propagate = propagate
+    return [m.split("warning: ", 1)[-1] for m in messages]
+
+
+def _relevant(warnings: list[str], words: tuple[str, ...]) -> list[str]:
+    """The parser's warnings that mention one of ``words`` (names or tags)."""
+    return [w for w in warnings if any(f"'{w_}'" in w or f" {w_} " in w for w_ in words)]
+
+
+class _RobotPlant:
+    """The robot's own MJCF in a Drake MultibodyPlant, edited for the static hold of one leg.
+
+    As :func:`legval.models.robot_leg.build_hold` edits it for MuJoCo: the trunk welded level at its
+    reference position; every joint but the hip pitch and the knee welded at the reference pose
+    (removed and replaced by a weld: exactly rigid, as MuJoCo's hold makes the bodies whose joints
+    are all held); the file's actuators removed and two of legval's (no effort limit, the settings'
+    rotor inertia) on the hip and knee, whose damping is set to 0 (legval's ideal joints); gravity
+    (−g sin δ, 0, −g cos δ) in the trunk's frame; a half-space ground normal to the trunk's z; every
+    geometry but the foot's without its proximity role (nothing else touches anything), the foot's
+    proximity properties replaced by the settings' (friction μ). Drake keeps the MJCF joint axes and
+    angles (a revolute joint about the file's axis, q = 0 at the file's pose), so the MJCF angles and
+    torques are Drake's positions and generalized forces with the same sign."""
+
+    def __init__(self, leg: RobotLeg, q_hip: float, q_knee: float, h: float, delta: float, mu: float,
+                 s: DrakeSettings) -> None:
+        pd = _pydrake()
+        from pydrake.common.eigen_geometry import AngleAxis
+        from pydrake.geometry import (
+            AddCompliantHydroelasticProperties,
+            AddContactMaterial,
+            AddRigidHydroelasticProperties,
+            Capsule,
+            HalfSpace,
+            ProximityProperties,
+            Role,
+            RoleAssign,
+            Sphere,
+        )
+        from pydrake.math import RigidTransform, RotationMatrix
+        from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
+        from pydrake.multibody.tree import (
+            JointActuatorIndex,
+            JointIndex,
+            PrismaticJoint,
+            RevoluteJoint,
+            SpatialInertia,
+        )
+
+        from legval.models.robot_leg import load_model
+
+        b = leg.binding
+        self.settings, self.binding = s, b
+        if b.foot_kind == "site":
+            raise DrakeModelError(f"foot {b.foot!r} of {b.path!r} is a <site>: Drake's MJCF parser ignores "
+                                  f"<site> elements (and a site has no shape to touch the plane)")
+        mj = load_model(b.path)
+        import mujoco
+
+        def mj_name(obj: Any, i: int) -> str:
+            return mujoco.mj_id2name(mj, obj, i) or ""
+
+        foot_geom = mj_name(mujoco.mjtObj.mjOBJ_GEOM, b.foot_geom)
+        foot_body = mj_name(mujoco.mjtObj.mjOBJ_BODY, b.foot_body)
+        config = MultibodyPlantConfig(time_step=s.time_step, use_sampled_output_ports=False,
+                                      penetration_allowance=s.penetration_allowance,
+                                      stiction_tolerance=s.stiction_tolerance, contact_model=s.contact_model,
+                                      discrete_contact_approximation=s.approximation,
+                                      sap_near_rigid_threshold=s.near_rigid_threshold)
+        builder = pd.systems.framework.DiagramBuilder()
+        plant, scene_graph = AddMultibodyPlant(config, builder)
+        self.warnings = parse_mjcf(plant, b.path)
+
+        def missing(what: str, name: str) -> DrakeModelError:
+            said = _relevant(self.warnings, (name, "frame", "replicate", "include"))
+            why = f"; Drake warned: {said}" if said else ""
+            return DrakeModelError(f"Drake's MJCF parser did not build the {what} {name!r} of "
+                                   f"{b.path!r}{why}")
+
+        for what, name in (("trunk body", b.trunk), ("foot body", foot_body)):
+            if not name or not plant.HasBodyNamed(name):
+                raise missing(what, name)
+        for what, name in (("hip joint", b.hip_joint), ("knee joint", b.knee_joint)):
+            if not plant.HasJointNamed(name):
+                raise missing(what, name)
+        hip, knee = plant.GetJointByName(b.hip_joint), plant.GetJointByName(b.knee_joint)
+        for j in (hip, knee):
+            if not isinstance(j, RevoluteJoint):
+                raise DrakeModelError(f"Drake reads joint {j.name()!r} of {b.path!r} as a {j.type_name()} "
+                                      f"joint; MuJoCo's is a hinge")
+        # the foot's geometry
+        inspector = scene_graph.model_inspector()
+        body = plant.GetBodyByName(foot_body)
+        frame_id = plant.GetBodyFrameIdOrThrow(body.index())
+        foot_ids = [g for g in inspector.GetGeometries(frame_id, Role.kProximity)
+                    if inspector.GetName(g).split("::")[-1] == foot_geom]
+        if len(foot_ids) != 1:
+            said = _relevant(self.warnings, (foot_geom, "geom"))
+            raise DrakeModelError(f"Drake's MJCF parser gave the foot geom {foot_geom!r} of {b.path!r} "
+                                  f"{len(foot_ids)} collision geometries (one expected)"
+                                  + (f"; Drake warned: {said}" if said else ""))
+        self.foot_id = foot_ids[0]
+        shape = inspector.GetShape(self.foot_id)
+        if isinstance(shape, Sphere):
+            self.radius, self.half_length = float(shape.radius()), 0.0
+        elif isinstance(shape, Capsule):
+            self.radius, self.half_length = float(shape.radius()), 0.5 * float(shape.length())
+        else:
+            raise DrakeModelError(f"Drake reads the foot geom {foot_geom!r} of {b.path!r} as a "
+                                  f"{type(shape).__name__}; a sphere or capsule is needed")
+        if abs(self.radius - b.leg.foot_radius) > POSE_TOL:
+            raise DrakeModelError(f"Drake's foot radius {self.radius!r} m differs from MuJoCo's "
+                                  f"{b.leg.foot_radius!r} m in {b.path!r}")
+        self.shape = shape
+        self.X_BG0 = inspector.GetPoseInFrame(self.foot_id)
+        # the trunk welded level at its reference position; the file's actuators removed
+        trunk = plant.GetBodyByName(b.trunk)
+        p_trunk = np.asarray(b.qpos_ref[b.trunk_qadr:b.trunk_qadr + 3], dtype=float)
+        for a in [plant.get_joint_actuator(JointActuatorIndex(i)) for i in range(plant.num_actuators())]:
+            plant.RemoveJointActuator(a)
+        for j in [plant.get_joint(JointIndex(i)) for i in range(plant.num_joints())]:
+            if j.name() in (b.hip_joint, b.knee_joint) or j.num_velocities() == 0:
+                continue
+            jid = mujoco.mj_name2id(mj, mujoco.mjtObj.mjOBJ_JOINT, j.name())
+            if jid < 0:
+                raise DrakeModelError(f"Drake's joint {j.name()!r} of {b.path!r} is not a joint of MuJoCo's "
+                                      f"model (an unnamed MJCF joint): it cannot be held at the reference "
+                                      f"pose")
+            q = float(b.qpos_ref[mj.jnt_qposadr[jid]])
+            if isinstance(j, RevoluteJoint):
+                X_FM = RigidTransform(RotationMatrix(AngleAxis(q, j.revolute_axis())), np.zeros(3))
+            elif isinstance(j, PrismaticJoint):
+                X_FM = RigidTransform(q * np.asarray(j.translation_axis()))
+            else:
+                raise DrakeModelError(f"joint {j.name()!r} of {b.path!r} is a {j.type_name()} joint in "
+                                      f"Drake: "
+                                      f"only hinge and slide joints can be held at the reference pose")
+            F, M = j.frame_on_parent(), j.frame_on_child()
+            plant.RemoveJoint(j)
+            plant.WeldFrames(F, M, X_FM)
+        if trunk.index() in [plant.get_joint(JointIndex(i)).child_body().index()
+                             for i in plant.GetJointIndices()]:
+            raise DrakeModelError(f"Drake gave the trunk {b.trunk!r} of {b.path!r} an explicit joint")
+        plant.WeldFrames(plant.world_frame(), trunk.body_frame(), RigidTransform(p_trunk))
+        for j in (hip, knee):
+            j.set_default_damping(0.0)
+            act = plant.AddJointActuator(f"legval_{j.name()}", j, math.inf)
+            act.set_default_rotor_inertia(s.rotor_inertia)
+        # contact: only the foot, with legval's properties, against the new ground
+        source = plant.get_source_id()
+        for g in inspector.GetAllGeometryIds(Role.kProximity):
+            if g != self.foot_id:
+                scene_graph.RemoveRole(source, g, Role.kProximity)
+        friction = CoulombFriction(mu, mu)
+        foot_props, plane_props = ProximityProperties(), ProximityProperties()
+        for props in (foot_props, plane_props):
+            AddContactMaterial(dissipation=s.dissipation, point_stiffness=s.point_stiffness,
+                               friction=friction, properties=props)
+            if s.relaxation_time is not None:
+                props.AddProperty("material", "relaxation_time", s.relaxation_time)
+        if s.contact_model == "hydroelastic":
+            AddCompliantHydroelasticProperties(s.resolution_hint, s.hydroelastic_modulus, foot_props)
+            AddRigidHydroelasticProperties(plane_props)
+        scene_graph.AssignRole(source, self.foot_id, foot_props, RoleAssign.kReplace)
+        self.halfspace = HalfSpace()
+        ground = plant.AddRigidBody("legval_ground", plant.AddModelInstance("legval"),
+                                    SpatialInertia.SolidSphereWithMass(1.0, 0.01))
+        plant.WeldFrames(plant.world_frame(), ground.body_frame())
+        self.plane_id = plant.RegisterCollisionGeometry(ground, RigidTransform(), self.halfspace,
+                                                        "legval_plane", plane_props)
+        self.plane_share = 0.0 if s.contact_model == "hydroelastic" else 0.5
+        g = b.gravity
+        self.gravity = np.array([-g * math.sin(delta), 0.0, -g * math.cos(delta)])
+        plant.mutable_gravity_field().set_gravity_vector(self.gravity)
+        plant.Finalize()
+        if plant.num_velocities() != 2:
+            raise DrakeModelError(f"the held leg of {b.path!r} has {plant.num_velocities()} degrees of "
+                                  f"freedom "
+                                  f"in Drake (2 expected: hip and knee)")
+        self.plant, self.scene_graph, self.hip, self.knee, self.body = plant, scene_graph, hip, knee, body
+        self.diagram = builder.Build()
+        self.simulator = pd.systems.analysis.Simulator(self.diagram)
+        self.context = self.simulator.get_mutable_context()
+        self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
+        self.sg_context = scene_graph.GetMyMutableContextFromRoot(self.context)
+        self.q = (float(q_hip), float(q_knee))
+        self._set_pose()
+        ctx = self.plant_context
+        X_WB = plant.EvalBodyPoseInWorld(ctx, body)
+        self.down_B = X_WB.rotation().inverse().multiply(np.array([0.0, 0.0, -1.0]))
+        self.plane_z = float(hip.frame_on_child().CalcPoseInWorld(ctx).translation()[2]) - float(h)
+        self._check_against_mujoco(mj, q_hip, q_knee, foot_geom)
+        self.eps = math.nan
+        self.eps_cap = min(0.5 * h, self.radius)
+        self.lift_limit = 0.5 * self.radius
+        self.torques(0.0, 0.0)
+
+    def _set_pose(self) -> None:
+        self.context.SetTime(0.0)
+        self.hip.set_angle(self.plant_context, self.q[0])
+        self.knee.set_angle(self.plant_context, self.q[1])
+        self.plant.SetVelocities(self.plant_context, np.zeros(2))
+
+    def _check_against_mujoco(self, mj: Any, q_hip: float, q_knee: float, foot_geom: str) -> None:
+        """Drake's hip and knee axes and foot centre at the pose, and the leg's mass, against MuJoCo's
+        model of the same file (else a :class:`DrakeModelError` naming what differs and why)."""
+        import mujoco
+
+        b = self.binding
+        data = mujoco.MjData(mj)
+        data.qpos[:] = b.qpos_ref
+        data.qpos[b.hip_qadr], data.qpos[b.knee_qadr] = q_hip, q_knee
+        mujoco.mj_kinematics(mj, data)
+        ctx = self.plant_context
+        X_WB = self.plant.EvalBodyPoseInWorld(ctx, self.body)
+        ours = {"hip axis": self.hip.frame_on_child().CalcPoseInWorld(ctx).translation(),
+                "knee axis": self.knee.frame_on_child().CalcPoseInWorld(ctx).translation(),
+                f"foot {foot_geom!r}": X_WB.multiply(self.X_BG0.translation())}
+        theirs = {"hip axis": data.xanchor[b.hip_id], "knee axis": data.xanchor[b.knee_id],
+                  f"foot {foot_geom!r}": data.geom_xpos[b.foot_geom]}
+        for what, p in ours.items():
+            d = float(np.linalg.norm(np.asarray(p) - theirs[what]))
+            if not d <= POSE_TOL:
+                said = _relevant(self.warnings, ("frame", "replicate", "include", "body", "joint", "geom"))
+                raise DrakeModelError(
+                    f"Drake places the {what} of {b.path!r} {d:.3g} m from MuJoCo's at the same pose "
+                    f"(> {POSE_TOL:g} m): its MJCF parser reads the file differently"
+                    + (f"; Drake warned: {said[:6]}" if said else ""))
+        moved = self.plant.GetBodiesKinematicallyAffectedBy([self.hip.index()])
+        m_drake = sum(self.plant.get_body(i).default_mass() for i in moved)
+        m_mj = b.leg.m1 + b.leg.m2
+        if not abs(m_drake - m_mj) <= MASS_TOL * max(m_mj, 1e-12):
+            raise DrakeModelError(f"Drake's leg below the hip {b.hip_joint!r} of {b.path!r} weighs "
+                                  f"{m_drake:.9g} kg, MuJoCo's {m_mj:.9g} kg: the file's inertials are read "
+                                  f"differently (e.g. a mass from geoms)")
+
+    def torques(self, hip_torque: float, knee_torque: float) -> None:
+        """The hip and knee torques (N·m, MJCF sign) on the actuation input from t = 0."""
+        port = self.plant.get_actuation_input_port()
+        port.FixValue(self.plant_context, np.array([hip_torque, knee_torque]))
+
+    def foot_centre_B(self) -> np.ndarray:
+        return np.asarray(self.X_BG.translation())
+
+    def set_penetration(self, eps: float) -> None:
+        """Overlap ε (m), its middle kept at the pose's contact point: point contact moves the plane
+        up by ε/2 and the foot by ε/2 along the plane's −normal in its body (as MuJoCo's hold);
+        hydroelastic keeps the plane and moves the foot by ε (the patch lies on the rigid plane)."""
+        from pydrake.math import RigidTransform
+
+        share = self.plane_share
+        shift = (1 - share) * eps * self.down_B
+        self.X_BG = RigidTransform(self.X_BG0.rotation(), self.X_BG0.translation() + shift)
+        source = self.plant.get_source_id()
+        self.scene_graph.ChangeShape(self.sg_context, source, self.foot_id, self.shape, self.X_BG)
+        self.plane_y = self.plane_z + share * eps
+        self.scene_graph.ChangeShape(self.sg_context, source, self.plane_id, self.halfspace,
+                                     RigidTransform([0.0, 0.0, self.plane_y]))
+        self._set_pose()
+        self.eps = eps
+
+    def eps_guess(self, N: float) -> float:
+        """A first guess of the pre-load ε for the normal force N (m): :func:`_eps_guess`."""
+        return _eps_guess(self.settings, N)
+
+    def foot_force(self) -> tuple[float, float, np.ndarray, int]:
+        """(F along the trunk's x, N along z, contact point, contacts): the plane's force on the foot."""
+        results = self.plant.get_contact_results_output_port().Eval(self.plant_context)
+        force, point, n = _foot_force(results, self.body.index(), self.foot_id)
+        return float(force[0]), float(force[2]), point, n
+
+    def foot_x(self) -> float:
+        """x of the foot geometry's centre in the world (m), as MuJoCo's hold reads geom_xpos."""
+        X = self.plant.EvalBodyPoseInWorld(self.plant_context, self.body)
+        return float(X.multiply(self.X_BG.translation())[0])
+
+    def gap(self) -> float:
+        """Distance of the foot's lowest point from the plane (m; < 0: penetrating)."""
+        X = self.plant.EvalBodyPoseInWorld(self.plant_context, self.body).multiply(self.X_BG)
+        axis = X.rotation().col(2)
+        z = float(X.translation()[2]) - abs(float(axis[2])) * self.half_length
+        return z - self.radius - self.plane_y
+
+    def gravity_torques(self) -> tuple[float, float]:
+        """(hip, knee) torques that hold the leg at rest against gravity at the current pose (N·m, MJCF
+        sign): −(gravity's generalized force), the quantity MuJoCo's qfrc_bias is at rest."""
+        tau = -np.asarray(self.plant.CalcGravityGeneralizedForces(self.plant_context))
+        v = (self.hip.velocity_start(), self.knee.velocity_start())
+        return float(tau[v[0]]), float(tau[v[1]])
+
+
+@validate.record
+@dataclass(frozen=True)
+class DrakeRobotLegResult(RigidComparison):
+    """One static hold of a robot's leg in Drake (SI units; the ground's force on the foot, F along the
+    trunk's +x, N along the plane's normal), judged as :meth:`legval.sim.robot_leg.RobotLeg.simulate_torques`
+    judges MuJoCo's.
+
+    Attributes:
+        F, N, sticks, slip_m, creep_m_s, F_rigid, N_rigid, F_start, N_start, penetration,
+        in_contact, lost_contact_at, settle_time, hold_time, wall_s, settings: as
+        :class:`DrakeStaticResult`. lam: the rigid s·F/(μN) of the torques.
+        x, direction, hip_torque, knee_torque (N·m, MJCF sign), q_hip, q_knee (rad): the case.
+        warnings: what Drake's MJCF parser ignored in the file. provenance: parameters, versions.
+    """
+
+    F: float
+    N: float
+    sticks: bool
+    slip_m: float
+    creep_m_s: float
+    F_rigid: float
+    N_rigid: float
+    F_start: float
+    N_start: float
+    lam: float
+    penetration: float
+    in_contact: bool
+    lost_contact_at: float
+    x: float
+    direction: int
+    hip_torque: float
+    knee_torque: float
+    q_hip: float
+    q_knee: float
+    settle_time: float
+    hold_time: float
+    wall_s: float
+    settings: DrakeSettings
+    warnings: tuple[str, ...]
+    provenance: dict[str, Any]
+
+    @property
+    def slip_speed(self) -> float:
+        """The hold-window slip speed (m/s), named as in :class:`legval.sim.robot_leg.RobotLegRun`."""
+        return self.creep_m_s
+
+
+def _posable(leg: RobotLeg, x: float, mu: float, delta: float, h: float | None, direction: int) -> Any:
+    """The optimum at one x (:meth:`RobotLeg.max_friction`) whose pose is inside the joint ranges."""
+    validate.real("x", x, unit="m")
+    opt = leg.max_friction(float(x), mu=mu, delta=delta, h=h, direction=direction)
+    if not bool(opt.in_range):
+        raise InvalidParameterError(
+            f"the pose at x={x} m (hip {float(opt.q_hip):.6g} rad, knee {float(opt.q_knee):.6g} rad) is "
+            f"outside the joint ranges hip {leg.hip_range}, knee {leg.knee_range}")
+    return opt
+
+
+def _rigid_force(leg: RobotLeg, opt: Any, hip_torque: float, knee_torque: float) -> tuple[float, float]:
+    """The rigid (F, N) of (1.20) for the torques (MJCF sign) at the optimum's pose (N)."""
+    from legval.theory.robot_leg import leg_statics, sagittal_pose
+
+    b = leg.binding
+    k = leg_statics(b.leg, sagittal_pose(b.leg, float(opt.x), opt.h, b.gamma), opt.delta)
+    M1, M2 = b.hip_sign * hip_torque, b.knee_sign * knee_torque
+    return float(k.f1 * M1 + k.f2 * M2 + k.f0), float(k.n1 * M1 + k.n2 * M2 + k.n0)
+
+
+def robot_leg_plant(leg: RobotLeg, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
+                    contact: DrakeSettings | str = "tamsi", *, direction: int = 1) -> Any:
+    """The Drake plant of the hold at the optimum's pose at x (for checks: its
+    ``gravity_torques()``, ``warnings``, ``plant``), before any pre-load.
+
+    Raises:
+        DrakeModelError: the file as Drake reads it is not the leg MuJoCo binds. Errors of
+        :meth:`RobotLeg.max_friction`; InvalidParameterError (the pose outside the joint ranges).
+    """
+    s = resolve_contact(contact)
+    opt = _posable(leg, x, mu, delta, h, direction)
+    return _RobotPlant(leg, float(opt.q_hip), float(opt.q_knee), opt.h, opt.delta, opt.mu, s)
+
+
+def simulate_robot_leg(leg: RobotLeg, x: float, hip_torque: float, knee_torque: float, mu: float = 0.6,
+                       delta: float = 0.0, h: float | None = None, contact: DrakeSettings | str = "tamsi", *,
+                       direction: int = 1, settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME,
+                       with_provenance: bool = True) -> DrakeRobotLegResult:
+    """Hold a robot's leg in Drake, on its own MJCF read by Drake's parser, in the pose of the
+    optimum at x under constant hip and knee torques (N·m, MJCF sign), and judge whether the foot
+    sticks — the hold of :meth:`legval.sim.robot_leg.RobotLeg.simulate_torques` in MuJoCo (see
+    :class:`_RobotPlant` for the edits), with the pre-load and the verdict of :func:`simulate_static`.
+
+    Raises:
+        InvalidParameterError (bad arguments, the pose outside the joint ranges), ModelError (the
+        rigid N ≤ 0, contact too soft), DrakeModelError (a file Drake reads differently: a site foot,
+        an element it ignores under the leg), SimulationDivergedError, DrakeNotInstalledError.
+    """
+    tau = (validate.real("hip_torque", hip_torque, unit="N·m"),
+           validate.real("knee_torque", knee_torque, unit="N·m"))
+    settle_time = validate.real("settle_time", settle_time, lo=0.0, unit="s")
+    hold_time = validate.positive("hold_time", hold_time, "s")
+    s = resolve_contact(contact)
+    check_durations(settle_time, hold_time, s.time_step)
+    opt = _posable(leg, x, mu, delta, h, direction)
+    F_rig, N_rig = _rigid_force(leg, opt, *tau)
+    require_pressing(N_rig)
+    t0 = time.perf_counter()
+    robot = _RobotPlant(leg, float(opt.q_hip), float(opt.q_knee), opt.h, opt.delta, opt.mu, s)
+    robot.torques(*tau)
+    eps = _preload(robot, N_rig)
+    F0, N0, _, _ = robot.foot_force()
+    out = _run(robot, settle_time, hold_time)
+    wall = time.perf_counter() - t0
+    prov = provenance(x=x, hip_torque=tau[0], knee_torque=tau[1], mu=mu, delta=delta, h=opt.h,
+                      direction=direction, mjcf=leg.binding.path, foot=leg.binding.foot, drake_settings=s,
+                      drake=drake_version()) if with_provenance else {}
+    return DrakeRobotLegResult(**out, F_rigid=F_rig, N_rigid=N_rig, F_start=F0, N_start=N0,
+                               lam=opt.direction * F_rig / (opt.mu * N_rig), penetration=eps, x=float(x),
+                               direction=opt.direction, hip_torque=tau[0], knee_torque=tau[1],
+                               q_hip=float(opt.q_hip), q_knee=float(opt.q_knee), wall_s=wall, settings=s,
+                               warnings=tuple(robot.warnings), provenance=prov)
+
+
+@validate.record
+@dataclass(frozen=True)
+class DrakeRobotLegThreshold:
+    """Drake's stick/slip threshold on :meth:`RobotLeg.threshold_path` (rigid: λ = 1), as
+    :class:`legval.sim.robot_leg.RobotLegThreshold` has MuJoCo's.
+
+    Attributes:
+        x, direction, contact (the Drake preset's name), regime, path, F_star, N_star, lam_optimum,
+        lam_stick, lam_slip, held_sticks, runs: as :class:`~legval.sim.robot_leg.RobotLegThreshold`.
+        held: the run at :meth:`RobotLeg.held_torques` (None if it diverged or could not start).
+        F_sustained: the largest |F| of a holding run on the path (N; NaN if none);
+            ratio: F_sustained / |F*|. wall_s: seconds per run (mean).
+    """
+
+    x: float
+    direction: int
+    contact: str
+    regime: Any
+    path: str
+    F_star: float
+    N_star: float
+    lam_optimum: float
+    lam_stick: float
+    lam_slip: float
+    held_sticks: bool
+    held: DrakeRobotLegResult | None
+    F_sustained: float
+    ratio: float
+    wall_s: float
+    runs: int
+
+
+def robot_leg_threshold(leg: RobotLeg, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
+                        contact: DrakeSettings | str = "tamsi", *, direction: int = 1, rel_tol: float = 1e-4,
+                        span: float = 0.01, lam_min: float = 0.25,
+                        lam_max: float = 2.0) -> DrakeRobotLegThreshold:
+    """Bisect Drake's stick/slip threshold λ on the torque path of :meth:`RobotLeg.torques_at` to
+    ``rel_tol``, by the rules of :meth:`RobotLeg.threshold` (:func:`legval.sim.static.bisect_threshold`:
+    the bracket from 1 ± ``span``, moved out geometrically to ``lam_min``/``lam_max``; a diverged run
+    or torques with rigid N ≤ 0 count as not holding).
+
+    Raises:
+        InvalidParameterError: bad arguments (0 < rel_tol < span < 1, 0 < lam_min < 1 − span,
+        lam_max ≥ 1 + span), the pose outside the joint ranges. DrakeModelError (the file), errors of
+        :meth:`RobotLeg.max_friction`.
+    """
+    s = resolve_contact(contact)
+    span = validate.real("span", span, lo=0.0, hi=1.0, lo_open=True, hi_open=True, unit="")
+    rel_tol = validate.real("rel_tol", rel_tol, lo=0.0, hi=span, lo_open=True, unit="")
+    lam_min = validate.real("lam_min", lam_min, lo=0.0, hi=1.0 - span, lo_open=True, unit="")
+    lam_max = validate.real("lam_max", lam_max, lo=1.0 + span, unit="")
+    _posable(leg, x, mu, delta, h, direction)
+    opt, path = leg.threshold_path(x, mu, delta, h, direction)
+    runs: dict[tuple[float, float], DrakeRobotLegResult | None] = {}
+    on_path: set[tuple[float, float]] = set()
+
+    def run(tau: tuple[float, float]) -> DrakeRobotLegResult | None:
+        if tau not in runs:
+            try:
+                runs[tau] = simulate_robot_leg(leg, x, *tau, mu, delta, h, s, direction=direction,
+                                               with_provenance=False)
+            except (SimulationDivergedError, ModelError) as exc:
+                if isinstance(exc, DrakeModelError):
+                    raise
+                runs[tau] = None
+        return runs[tau]
+
+    def holds(lam: float) -> bool:
+        tau = leg.torques_at(x, lam, mu, delta, h, direction)
+        on_path.add(tau)
+        r = run(tau)
+        return r is not None and r.sticks
+
+    held = run(leg.held_torques(x, mu, delta, h, direction))
+    lo, hi, found = mujoco_static.bisect_threshold(holds, rel_tol=rel_tol, span=span, lam_min=lam_min,
+                                                   lam_max=lam_max)
+    stick = [r for tau, r in runs.items() if tau in on_path and r is not None and r.sticks]
+    F_sus = max((opt.direction * r.F for r in stick), default=math.nan) * opt.direction
+    done = [r for r in runs.values() if r is not None]
+    nan = math.nan
+    return DrakeRobotLegThreshold(
+        x=float(x), direction=opt.direction, contact=s.name, regime=opt.regime[()], path=path.description,
+        F_star=float(opt.F), N_star=float(opt.N), lam_optimum=path.lam_optimum,
+        lam_stick=lo if found else nan, lam_slip=hi if found else nan,
+        held_sticks=bool(held is not None and held.sticks), held=held,
+        F_sustained=F_sus if found else nan, ratio=F_sus / float(opt.F) if found else nan,
+        wall_s=sum(r.wall_s for r in done) / len(done) if done else nan, runs=len(runs))

@@ -37,6 +37,7 @@ from legval.sim.static import (
     SETTLE_TIME,
     STICK_DISPLACEMENT,
     STICK_SPEED,
+    bisect_threshold,
     check_durations,
     require_pressing,
 )
@@ -581,16 +582,7 @@ class RobotLeg:
             return r is not None and r.sticks
 
         held = run(self.held_torques(x, mu, delta, h, direction))
-        lo, hi = 1.0 - span, 1.0 + span
-        while not holds(lo) and lo > lam_min:
-            lo = max(lam_min, 1.0 - 2.0 * (1.0 - lo))
-        while holds(hi) and hi < lam_max:
-            hi = min(lam_max, 1.0 + 2.0 * (hi - 1.0))
-        found = holds(lo) and not holds(hi)
-        if found:
-            while hi - lo > rel_tol:
-                mid = 0.5 * (lo + hi)
-                lo, hi = (mid, hi) if holds(mid) else (lo, mid)
+        lo, hi, found = bisect_threshold(holds, rel_tol=rel_tol, span=span, lam_min=lam_min, lam_max=lam_max)
         nan = math.nan
         return RobotLegThreshold(
             x=float(x), direction=opt.direction, contact=contact, regime=opt.regime[()],

@@ -564,6 +564,26 @@ class Threshold:
 StaticSimulator = Callable[[LegParams, float, int, float, float, ContactSettings], StaticResult]
 
 
+def bisect_threshold(holds: Callable[[float], bool], *, rel_tol: float, span: float, lam_min: float,
+                     lam_max: float) -> tuple[float, float, bool]:
+    """(lam_stick, lam_slip, found): the stick/slip threshold of ``holds(λ)`` bisected to ``rel_tol``.
+
+    The bracket starts at 1 ± ``span``; a lower end that slips is moved down geometrically (to
+    ``lam_min`` at most), an upper end that sticks up (to ``lam_max``); ``found`` is False when the
+    ends do not bracket a threshold then. The arguments are the caller's, checked there."""
+    lo, hi = 1.0 - span, 1.0 + span
+    while not holds(lo) and lo > lam_min:
+        lo = max(lam_min, 1.0 - 2.0 * (1.0 - lo))
+    while holds(hi) and hi < lam_max:
+        hi = min(lam_max, 1.0 + 2.0 * (hi - 1.0))
+    found = holds(lo) and not holds(hi)
+    if found:
+        while hi - lo > rel_tol:
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if holds(mid) else (lo, mid)
+    return lo, hi, found
+
+
 def _simulate_unrecorded(params: LegParams, x: float, gamma: int, M1: float, M2: float,
                          settings: ContactSettings) -> StaticResult:
     return simulate_static(params, x, gamma, M1, M2, settings=settings, with_provenance=False)
