@@ -20,7 +20,9 @@ from __future__ import annotations
 import argparse
 import hashlib
 import math
+import statistics
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -41,6 +43,8 @@ BUILTIN_FOOT = "FR"
 #: the most positions of the F*(x) curve and of the simulated points
 MAX_POINTS = 100_000
 MAX_SIM_POINTS = 200
+#: the engines of ``--engine``: MuJoCo alone, or MuJoCo and Drake (the optional extra legval[drake])
+ENGINES = ("mujoco", "drake")
 
 
 @dataclass(frozen=True)
@@ -108,10 +112,13 @@ def traction_rows(leg: RobotLeg, xs: np.ndarray, mu: float, delta: float, h: flo
 
 
 def _sim_row(leg: RobotLeg, x: float, s: int, contact: str, mu: float, delta: float,
-             h: float | None) -> SimRow:
+             h: float | None, simulate: Callable[[], Any] | None = None) -> SimRow:
+    """One held optimum: MuJoCo's :meth:`RobotLeg.simulate` with ``contact``, or ``simulate()`` (a run
+    with the same attributes, e.g. Drake's) labelled ``contact``."""
     F_star = float(leg.max_friction(x, mu=mu, delta=delta, h=h, direction=s).F)
     try:
-        r = leg.simulate(x, mu=mu, delta=delta, h=h, contact=contact, direction=s)
+        r = simulate() if simulate is not None else leg.simulate(x, mu=mu, delta=delta, h=h, contact=contact,
+                                                                 direction=s)
     except (SimulationDivergedError, ModelError) as exc:
         status = Status.DIVERGED if isinstance(exc, SimulationDivergedError) else Status.FAILED
         return SimRow(x_m=x, direction=s, contact=contact, status=status, sticks=False, F_star_N=F_star,
@@ -123,6 +130,73 @@ def _sim_row(leg: RobotLeg, x: float, s: int, contact: str, mu: float, delta: fl
                   F_rel_err=r.F / F_star - 1, slip_m=r.slip_m, slip_speed_m_s=r.slip_speed,
                   penetration_m=r.penetration, hip_torque_Nm=r.hip_torque, knee_torque_Nm=r.knee_torque,
                   error="")
+
+
+#: the Drake settings of ``--engine drake`` (legval.sim.drake.CONTACTS), each labelled "drake-NAME"
+DRAKE_CONTACTS = ("default", "tamsi", "sap", "hydroelastic")
+
+
+def drake_rows(leg: RobotLeg, positions: dict[int, list[float]], mu: float, delta: float, h: float | None,
+               thresholds: bool) -> dict[str, Any]:
+    """Drake's holds (:func:`legval.sim.drake.simulate_robot_leg` under :meth:`RobotLeg.held_torques`) at
+    the positions of each direction, and its thresholds (:func:`legval.sim.drake.robot_leg_threshold`)
+    at the middle one, per preset of :data:`DRAKE_CONTACTS`. A file Drake's parser does not read as
+    MuJoCo does gives no rows and its reason (``unreadable``)."""
+    from legval.sim import drake
+
+    first = next((xs[0] for xs in positions.values() if xs), None)
+    out: dict[str, Any] = {"simulated": [], "thresholds": [], "unreadable": "", "warnings": [],
+                           "version": drake.drake_version()}
+    if first is None:
+        return out
+    try:
+        direction = next(s for s, xs in positions.items() if xs)
+        plant = drake.robot_leg_plant(leg, first, mu, delta, h, direction=direction)
+    except drake.DrakeModelError as exc:
+        out["unreadable"] = str(exc)
+        return out
+    out["warnings"] = list(plant.warnings)
+    for s, xs in positions.items():
+        for preset in DRAKE_CONTACTS:
+            label = f"drake-{preset}"
+
+            def held(x: float = 0.0, preset: str = preset, s: int = s) -> Any:
+                tau = leg.held_torques(x, mu, delta, h, s)
+                return drake.simulate_robot_leg(leg, x, *tau, mu, delta, h, preset, direction=s,
+                                                with_provenance=False)
+
+            out["simulated"] += [_sim_row(leg, x, s, label, mu, delta, h, lambda x=x, f=held: f(x))
+                                 for x in xs]
+            if thresholds and xs:
+                mid = xs[len(xs) // 2]
+                th = drake.robot_leg_threshold(leg, mid, mu, delta, h, preset, direction=s)
+                out["thresholds"].append(th)
+    return out
+
+
+def drake_table(result: dict[str, Any]) -> list[dict[str, Any]]:
+    """Per Drake preset: held at λ = 1 − margin (:meth:`RobotLeg.held_torques`), the worst |F/F* − 1|
+    there, the threshold brackets, the worst |F_sustained/F* − 1|, the mean time per run (s); MuJoCo's
+    settings beside them from the same positions."""
+    rows = []
+    d = result.get("drake") or {}
+    labels = list(CONTACTS) + [f"drake-{c}" for c in DRAKE_CONTACTS]
+    for label in labels:
+        sims = [r for r in result["simulated"] + d.get("simulated", []) if r.contact == label]
+        if not sims:
+            continue
+        ok = [r for r in sims if r.status is Status.OK]
+        ths = [t for t in result["thresholds"] if t.contact == label] + \
+              [t for t in d.get("thresholds", []) if f"drake-{t.contact}" == label]
+        ratios = [abs(t.ratio - 1) for t in ths if hasattr(t, "ratio") and math.isfinite(t.ratio)]
+        walls = [t.wall_s for t in ths if hasattr(t, "wall_s") and math.isfinite(t.wall_s)]
+        rows.append({"settings": label, "held": f"{sum(r.sticks for r in ok)}/{len(sims)}",
+                     "max_abs_F_rel_err": max((abs(r.F_rel_err) for r in ok if r.sticks), default=_NAN),
+                     "thresholds": "; ".join(f"{'fwd' if t.direction == 1 else 'back'} x={t.x:.4g}: "
+                                             f"[{t.lam_stick:.7g}, {t.lam_slip:.7g}]" for t in ths),
+                     "max_abs_F_sustained_rel_err": max(ratios, default=_NAN),
+                     "s_per_run": statistics.fmean(walls) if walls else _NAN})
+    return rows
 
 
 def feasible_positions(leg: RobotLeg, x_range: tuple[float, float] | None, points: int, mu: float,
@@ -159,11 +233,11 @@ def _sim_positions(xs: np.ndarray, feasible: np.ndarray, n: int) -> list[float]:
                        h=validate.Optional(validate.Real(unit="m")),
                        points=validate.Count(201, lo=2, hi=MAX_POINTS, what="--points"),
                        sim_points=validate.Count(5, lo=0, hi=MAX_SIM_POINTS, what="--sim-points"),
-                       thresholds=validate.Flag())
+                       thresholds=validate.Flag(), engine=validate.Choice(*ENGINES))
 def run(path: str | Path, foot: str, pose: str | dict[str, float] | None = None, *, hip: str | None = None,
         knee: str | None = None, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
         x_range: tuple[float, float] | None = None, points: int = 201, sim_points: int = 5,
-        thresholds: bool = True) -> dict[str, Any]:
+        thresholds: bool = True, engine: str = "mujoco") -> dict[str, Any]:
     """Bind the leg and compute everything ``legval robot-leg`` writes (see the module docstring).
 
     Raises:
@@ -185,19 +259,30 @@ def run(path: str | Path, foot: str, pose: str | dict[str, float] | None = None,
     curve = traction_rows(leg, xs, mu, delta, h, n_max)
     sims: list[SimRow] = []
     ths: list[RobotLegThreshold] = []
+    positions: dict[int, list[float]] = {}
     for s in (1, -1):
         feas = np.array([r.feasible for r in curve if r.direction == s and r.cap == "none"])
         xs_sim = _sim_positions(xs, feas, sim_points)
+        positions[s] = xs_sim
         for contact in CONTACTS:
             sims += [_sim_row(leg, x, s, contact, mu, delta, h) for x in xs_sim]
         if thresholds and xs_sim and leg.binding.foot_geom is not None:
             mid = xs_sim[len(xs_sim) // 2]
             ths += [leg.threshold(mid, mu=mu, delta=delta, h=h, contact=c, direction=s) for c in CONTACTS]
-    return {"leg": leg, "curve": curve, "simulated": sims, "thresholds": ths, "n_max": n_max,
+    d = drake_rows(leg, positions, mu, delta, h, thresholds) if engine == "drake" else None
+    return {"leg": leg, "curve": curve, "simulated": sims, "thresholds": ths, "n_max": n_max, "drake": d,
             "case": {"path": str(Path(path).resolve()), "foot": foot, "pose": pose, "mu": mu, "delta": delta,
                      "h": leg.hip_height if h is None else h, "x_range": (float(xs[0]), float(xs[-1])),
-                     "points": points, "sim_points": sim_points, "edge_margin": EDGE_MARGIN},
+                     "points": points, "sim_points": sim_points, "edge_margin": EDGE_MARGIN,
+                     "engine": engine},
             "wall_time_s": time.perf_counter() - t0}
+
+
+def drake_threshold_fields() -> list[str]:
+    """The columns of drake_thresholds.csv (:class:`legval.sim.drake.DrakeRobotLegThreshold`)."""
+    from legval.sim.drake import DrakeRobotLegThreshold
+
+    return list(DrakeRobotLegThreshold.__dataclass_fields__)
 
 
 def leg_summary(leg: RobotLeg) -> dict[str, Any]:
@@ -230,6 +315,17 @@ def summarize(result: dict[str, Any]) -> dict[str, Any]:
     for t in result["thresholds"]:
         word = "forward" if t.direction == 1 else "backward"
         out[f"{t.contact}_{word}_threshold_lambda"] = [t.lam_stick, t.lam_slip]
+    d = result.get("drake")
+    if d is not None:
+        if d["unreadable"]:
+            out["drake_unreadable"] = d["unreadable"]
+        for row in drake_table(result):
+            if row["settings"].startswith("drake-"):
+                out[f"{row['settings']}_held"] = row["held"]
+                out[f"{row['settings']}_max_abs_F_sustained_rel_err"] = row["max_abs_F_sustained_rel_err"]
+        for t in d["thresholds"]:
+            word = "forward" if t.direction == 1 else "backward"
+            out[f"drake-{t.contact}_{word}_threshold_lambda"] = [t.lam_stick, t.lam_slip]
     out["weight_limit_N"] = result["n_max"]
     return out
 
@@ -337,6 +433,11 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--sim-points", type=count(0, MAX_SIM_POINTS), default=5,
                         help="simulated positions per direction and contact setting (default: %(default)s)")
     parser.add_argument("--no-threshold", action="store_true", help="skip the stick/slip threshold bisection")
+    parser.add_argument("--engine", choices=ENGINES, default="mujoco",
+                        help="drake: Drake's rows beside MuJoCo's, on the robot's own MJCF read by Drake's "
+                             f"parser, settings {', '.join(DRAKE_CONTACTS)} (drake.csv, drake_simulated.csv, "
+                             "drake_thresholds.csv; needs pip install 'legval[drake]') "
+                             "(default: %(default)s)")
     from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.leg.robot_video)
 
     add_video_argument(parser)
@@ -355,9 +456,14 @@ def resolve_model(path: str | None, foot: str | None) -> tuple[Path, str]:
 def run_cli(args: argparse.Namespace) -> int:
     """``legval robot-leg``: run, write robot_leg.json, the CSVs and the figure."""
     path, foot = resolve_model(args.path, args.foot)
+    engine = getattr(args, "engine", "mujoco")
+    if engine == "drake":
+        from legval.sim import drake
+
+        drake.drake_version()  # a typed error without the extra, before any work
     result = run(path, foot, parse_pose(args.pose), hip=args.hip, knee=args.knee, mu=args.mu,
                  delta=args.delta, h=args.h, x_range=parse_range(args.x_range), points=args.points,
-                 sim_points=args.sim_points, thresholds=not args.no_threshold)
+                 sim_points=args.sim_points, thresholds=not args.no_threshold, engine=engine)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     sha = hashlib.sha256(path.read_bytes()).hexdigest()
@@ -372,10 +478,27 @@ def run_cli(args: argparse.Namespace) -> int:
     th_fields = [f for f in RobotLegThreshold.__dataclass_fields__ if f != "held"]
     write_csv(out / "thresholds.csv", ths, th_fields, prov, "robot_leg.json")
     figs = _figure(result, out)
+    files = ["traction_curves.csv", "simulated.csv", "thresholds.csv"]
+    d = result.get("drake")
+    if d is not None:
+        prov["versions"]["drake"] = d["version"]
+        d_sims = [row_dict(r) for r in d["simulated"]]
+        d_ths = [{k: v for k, v in row_dict(t).items() if k != "held"} for t in d["thresholds"]]
+        table = drake_table(result)
+        columns = ["settings", "held", "max_abs_F_rel_err", "thresholds", "max_abs_F_sustained_rel_err",
+                   "s_per_run"]
+        write_csv(out / "drake.csv", table, columns, prov, "robot_leg.json")
+        write_csv(out / "drake_simulated.csv", d_sims, sim_fields, prov, "robot_leg.json")
+        d_fields = [f for f in drake_threshold_fields() if f != "held"]
+        write_csv(out / "drake_thresholds.csv", d_ths, d_fields, prov, "robot_leg.json")
+        files += ["drake.csv", "drake_simulated.csv", "drake_thresholds.csv"]
+        d_payload = {"table": table, "simulated": d_sims, "thresholds": d_ths, "unreadable": d["unreadable"],
+                     "parser_warnings": d["warnings"]}
     payload = {"summary": summary, "leg": leg_summary(result["leg"]), "case": result["case"],
                "simulated": sims, "thresholds": ths, "traction": curve, "provenance": prov,
-               "files": ["traction_curves.csv", "simulated.csv", "thresholds.csv"] + [p.name for p in figs],
-               "wall_time_s": result["wall_time_s"]}
+               "files": files + [p.name for p in figs], "wall_time_s": result["wall_time_s"]}
+    if d is not None:
+        payload["drake"] = d_payload
     write_json(out / "robot_leg.json", payload)
     if args.json:
         import json
@@ -386,8 +509,8 @@ def run_cli(args: argparse.Namespace) -> int:
         print(repr(leg))
         for key, value in to_jsonable(summary).items():
             print(f"{key}: {value}")
-        print(f"wrote robot_leg.json, traction_curves.csv, simulated.csv, thresholds.csv, robot_leg.png/svg "
-              f"to {out} ({result['wall_time_s']:.1f} s)")
+        print(f"wrote robot_leg.json, {', '.join(files)}, robot_leg.png/svg to {out} "
+              f"({result['wall_time_s']:.1f} s)")
     if getattr(args, "video", None):
         from legval.experiments.common.video import write_from_args
         from legval.experiments.leg.robot_video import robot_leg_video
