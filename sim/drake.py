@@ -666,7 +666,9 @@ def parse_mjcf(plant: Any, path: str) -> list[str]:
         Parser(plant).AddModels(path)
     except RuntimeError as exc:
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise DrakeModelError(f"Drake's MJCF parser refuses {path!r}: {first}") from None
+        ignored = [m.split("warning: ", 1)[-1] for m in messages if "The tag '" in m]
+        why = f" (it ignored: {ignored[:4]})" if ignored else ""
+        raise DrakeModelError(f"Drake's MJCF parser refuses {path!r}: {first}{why}") from None
     finally:
         logger.removeHandler(handler)
         logger.propagate = propagate
@@ -829,7 +831,10 @@ class _RobotPlant:
             if s.relaxation_time is not None:
                 props.AddProperty("material", "relaxation_time", s.relaxation_time)
         if s.contact_model == "hydroelastic":
-            AddCompliantHydroelasticProperties(s.resolution_hint, s.hydroelastic_modulus, foot_props)
+            # the preset's mesh in foot radii (its resolution_hint is for its own foot_radius): the
+            # same hint on a robot's 20-mm foot made ~10⁴× more tetrahedra, 45–60 s a run
+            hint = s.resolution_hint * self.radius / s.foot_radius
+            AddCompliantHydroelasticProperties(hint, s.hydroelastic_modulus, foot_props)
             AddRigidHydroelasticProperties(plane_props)
         scene_graph.AssignRole(source, self.foot_id, foot_props, RoleAssign.kReplace)
         self.halfspace = HalfSpace()
