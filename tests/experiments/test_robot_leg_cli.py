@@ -137,3 +137,36 @@ def test_video_shows_the_hold_and_the_slip(tmp_path: Path) -> None:
     assert main(["robot-leg", "--points", "5", "--sim-points", "0", "--no-threshold", "--quiet", "--out",
                  str(out), "--video", str(out / "v.mp4"), "--video-size", "160x120"]) == 0
     assert (out / "v.mp4").stat().st_size > 0
+
+
+def test_engine_drake_adds_drakes_rows(tmp_path: Path) -> None:
+    """``--engine drake``: Drake's holds beside MuJoCo's at the same positions, one row per preset in
+    drake.csv, Drake's version in the provenance; each Drake row's rigid F is the one MuJoCo's row at
+    the same position and direction has (same torques: held_torques; 1e-12, round-off of (1.20))."""
+    pytest.importorskip("pydrake", reason="Drake is the optional extra legval[drake]")
+    from legval.experiments.leg.robot import DRAKE_CONTACTS
+
+    assert main(["robot-leg", "--points", "11", "--sim-points", "1", "--no-threshold", "--engine", "drake",
+                 "--quiet", "--out", str(tmp_path)]) == 0
+    payload = json.loads((tmp_path / "robot_leg.json").read_text())
+    assert payload["provenance"]["versions"]["drake"] and not payload["drake"]["unreadable"]
+    table = _rows(tmp_path / "drake.csv")
+    assert [r["settings"] for r in table] == ["legval", "shipped"] + [f"drake-{c}" for c in DRAKE_CONTACTS]
+    drake_sims = _rows(tmp_path / "drake_simulated.csv")
+    mujoco_sims = {(r["x_m"], r["direction"]): r for r in _rows(tmp_path / "simulated.csv")
+                   if r["contact"] == "legval"}
+    assert len(drake_sims) == 2 * len(DRAKE_CONTACTS)
+    for r in drake_sims:
+        m = mujoco_sims[(r["x_m"], r["direction"])]
+        assert r["status"] == "ok"
+        assert abs(float(r["F_rigid_N"]) / float(m["F_rigid_N"]) - 1) < 1e-12
+
+
+def test_engine_drake_on_a_site_foot_says_why(tmp_path: Path) -> None:
+    """A file Drake's parser cannot read as MuJoCo does (a site foot) gives its reason, no Drake rows."""
+    pytest.importorskip("pydrake", reason="Drake is the optional extra legval[drake]")
+    assert main(["robot-leg", str(ROBOTS / "quadruped_offset.xml"), "--foot", "LF_toe", "--points", "5",
+                 "--sim-points", "1", "--no-threshold", "--engine", "drake", "--quiet", "--out",
+                 str(tmp_path)]) == 0
+    payload = json.loads((tmp_path / "robot_leg.json").read_text())
+    assert "<site>" in payload["drake"]["unreadable"] and payload["drake"]["simulated"] == []
