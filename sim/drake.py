@@ -832,7 +832,7 @@ class _RobotPlant:
                 props.AddProperty("material", "relaxation_time", s.relaxation_time)
         if s.contact_model == "hydroelastic":
             # the preset's mesh in foot radii (its resolution_hint is for its own foot_radius): the
-            # same hint on a robot's 20-mm foot made ~10⁴× more tetrahedra, 45–60 s a run
+            # same 0.5 mm on the quadruped's 23-mm sphere took 45–60 s a run, scaled 0.6–1.2 s
             hint = s.resolution_hint * self.radius / s.foot_radius
             AddCompliantHydroelasticProperties(hint, s.hydroelastic_modulus, foot_props)
             AddRigidHydroelasticProperties(plane_props)
