@@ -23,6 +23,7 @@ from legval.models import model_path
 from legval.models.robot_leg import load_model
 from legval.sim import drake
 from legval.sim.static import STICK_DISPLACEMENT, STICK_SPEED
+from legval.theory.errors import InvalidParameterError, ModelError, UnreachableFootError
 from legval.theory.robot_leg import leg_statics, sagittal_pose
 
 ROBOTS = Path(__file__).resolve().parents[1] / "models" / "robots"
@@ -67,25 +68,26 @@ def test_gravity_torques_are_mujocos(pydrake: None, make, x: float, s: int, delt
     np.testing.assert_allclose(got, expected, rtol=1e-12, atol=0)
 
 
-@pytest.mark.parametrize(("x", "s"), [(0.06, 1), (-0.06, -1)], ids=["fwd", "back"])
-def test_held_force_is_the_rigid_one_and_mujocos(pydrake: None, x: float, s: int) -> None:
+@pytest.mark.parametrize(("x", "s", "delta"), [(0.06, 1, 0.0), (-0.06, -1, 0.0), (0.06, 1, 0.2)],
+                         ids=["fwd", "back", "fwd-delta+0.2"])
+def test_held_force_is_the_rigid_one_and_mujocos(pydrake: None, x: float, s: int, delta: float) -> None:
     """At λ = 0.9 on the path past the optimum the foot holds; the pre-load gives the rigid N at the
     first step (1e-12: Brent to 1e-13); at the end F and N are the rigid (1.20) of the torques at the
     pose and MuJoCo's run of the same torques within 1e-6 relative: TAMSI's regularized friction
     creeps (~1e-8 m over the run, measured 6–7e-8 relative in F), MuJoCo's chosen settings hold F to
     1e-13."""
     leg = _quadruped()
-    tau = leg.torques_at(x, 0.9, direction=s)
-    r = drake.simulate_robot_leg(leg, x, *tau, direction=s)
+    tau = leg.torques_at(x, 0.9, delta=delta, direction=s)
+    r = drake.simulate_robot_leg(leg, x, *tau, delta=delta, direction=s)
     assert abs(r.N_start / r.N_rigid - 1) < 1e-12
     assert r.sticks and r.in_contact and r.creep_m_s <= STICK_SPEED and abs(r.slip_m) <= STICK_DISPLACEMENT
     b = leg.binding
-    k = leg_statics(b.leg, sagittal_pose(b.leg, x, leg.hip_height, b.gamma), 0.0)
+    k = leg_statics(b.leg, sagittal_pose(b.leg, x, leg.hip_height, b.gamma), delta)
     M1, M2 = b.hip_sign * tau[0], b.knee_sign * tau[1]
     F_rig, N_rig = k.f1 * M1 + k.f2 * M2 + k.f0, k.n1 * M1 + k.n2 * M2 + k.n0
     assert abs(r.F_rigid / F_rig - 1) < 1e-12 and abs(r.N_rigid / N_rig - 1) < 1e-12
     assert s * r.F > 0, "F along the direction of traction"
-    mj = leg.simulate_torques(x, *tau, direction=s)
+    mj = leg.simulate_torques(x, *tau, delta=delta, direction=s)
     for value, rigid, other in ((r.F, F_rig, mj.F), (r.N, N_rig, mj.N)):
         assert abs(value / rigid - 1) < 1e-6 and abs(value / other - 1) < 1e-6
     assert r.provenance["drake"] == drake.drake_version()
@@ -175,3 +177,17 @@ def test_file_drake_cannot_parse_is_a_typed_error(pydrake: None, tmp_path: Path)
     path.write_text("<mujoco><worldbody>")
     with pytest.raises(drake.DrakeModelError, match="refuses"):
         drake.parse_mjcf(MultibodyPlant(1e-3), str(path))
+
+
+@pytest.mark.parametrize(("kwargs", "error", "words"), [
+    ({"hip_torque": float("nan")}, InvalidParameterError, "hip_torque"),
+    ({"contact": "bogus"}, InvalidParameterError, "contact must be"),
+    ({"x": 0.5}, UnreachableFootError, "1.24"),
+    ({"hold_time": 0.0}, InvalidParameterError, "hold_time"),
+    ({"knee_torque": -200.0}, ModelError, "does not press"),
+])
+def test_bad_input(kwargs: dict, error: type, words: str) -> None:
+    """Typed errors naming the parameter, before Drake is imported or any run (no pydrake needed)."""
+    args = {"x": 0.06, "hip_torque": 23.7, "knee_torque": 26.0} | kwargs
+    with pytest.raises(error, match=words):
+        drake.simulate_robot_leg(_quadruped(), **args)
