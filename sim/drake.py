@@ -649,6 +649,12 @@ def _capture_drake_warnings() -> tuple[Any, list[str]]:
     return _Collect(level=logging.WARNING), messages
 
 
+def _first_line(exc: BaseException) -> str:
+    """The first line of an exception's message (its type's name if empty)."""
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
+
+
 def parse_mjcf(plant: Any, path: str) -> list[str]:
     """Add the MJCF at ``path`` to ``plant`` with Drake's parser; return the parser's warnings
     (the elements and attributes it ignores). A file Drake refuses is a :class:`DrakeModelError`
@@ -665,7 +671,7 @@ def parse_mjcf(plant: Any, path: str) -> list[str]:
     try:
         Parser(plant).AddModels(path)
     except RuntimeError as exc:
-        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        first = _first_line(exc)
         ignored = [m.split("warning: ", 1)[-1] for m in messages if "The tag '" in m]
         why = f" (it ignored: {ignored[:4]})" if ignored else ""
         raise DrakeModelError(f"Drake's MJCF parser refuses {path!r}: {first}{why}") from None
@@ -1043,7 +1049,17 @@ def robot_leg_plant(leg: RobotLeg, x: float, mu: float = 0.6, delta: float = 0.0
     """
     s = resolve_contact(contact)
     opt = _posable(leg, x, mu, delta, h, direction)
-    return _RobotPlant(leg, float(opt.q_hip), float(opt.q_knee), opt.h, opt.delta, opt.mu, s)
+    return _build_robot_plant(leg, opt, s)
+
+
+def _build_robot_plant(leg: RobotLeg, opt: Any, s: DrakeSettings) -> _RobotPlant:
+    """The hold's plant at the optimum's pose; a RuntimeError of Drake while editing the parsed model
+    (a weld, a role, Finalize) becomes a :class:`DrakeModelError` with Drake's first line."""
+    try:
+        return _RobotPlant(leg, float(opt.q_hip), float(opt.q_knee), opt.h, opt.delta, opt.mu, s)
+    except RuntimeError as exc:
+        first = _first_line(exc)
+        raise DrakeModelError(f"Drake cannot build the hold of {leg.binding.path!r}: {first}") from None
 
 
 def simulate_robot_leg(leg: RobotLeg, x: float, hip_torque: float, knee_torque: float, mu: float = 0.6,
@@ -1070,7 +1086,7 @@ def simulate_robot_leg(leg: RobotLeg, x: float, hip_torque: float, knee_torque: 
     F_rig, N_rig = _rigid_force(leg, opt, *tau)
     require_pressing(N_rig)
     t0 = time.perf_counter()
-    robot = _RobotPlant(leg, float(opt.q_hip), float(opt.q_knee), opt.h, opt.delta, opt.mu, s)
+    robot = _build_robot_plant(leg, opt, s)
     robot.torques(*tau)
     eps = _preload(robot, N_rig)
     F0, N0, _, _ = robot.foot_force()
