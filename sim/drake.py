@@ -655,6 +655,7 @@ def _first_line(exc: BaseException) -> str:
     return text.splitlines()[0] if text else type(exc).__name__
 
 
+@validate.internal("a MultibodyPlant being built and the path of a file MuJoCo has compiled (the caller's)")
 def parse_mjcf(plant: Any, path: str) -> list[str]:
     """Add the MJCF at ``path`` to ``plant`` with Drake's parser; return the parser's warnings
     (the elements and attributes it ignores). A file Drake refuses is a :class:`DrakeModelError`
@@ -1038,6 +1039,7 @@ def _rigid_force(leg: RobotLeg, opt: Any, hip_torque: float, knee_torque: float)
     return float(k.f1 * M1 + k.f2 * M2 + k.f0), float(k.n1 * M1 + k.n2 * M2 + k.n0)
 
 
+@validate.self_checked(leg=validate.Instance(RobotLeg), x=validate.Real(unit="m"))
 def robot_leg_plant(leg: RobotLeg, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                     contact: DrakeSettings | str = "tamsi", *, direction: int = 1) -> Any:
     """The Drake plant of the hold at the optimum's pose at x (for checks: its
@@ -1062,6 +1064,8 @@ def _build_robot_plant(leg: RobotLeg, opt: Any, s: DrakeSettings) -> _RobotPlant
         raise DrakeModelError(f"Drake cannot build the hold of {leg.binding.path!r}: {first}") from None
 
 
+@validate.self_checked(leg=validate.Instance(RobotLeg), x=validate.Real(unit="m"),
+                       hip_torque=validate.Real(unit="N·m"), knee_torque=validate.Real(unit="N·m"))
 def simulate_robot_leg(leg: RobotLeg, x: float, hip_torque: float, knee_torque: float, mu: float = 0.6,
                        delta: float = 0.0, h: float | None = None, contact: DrakeSettings | str = "tamsi", *,
                        direction: int = 1, settle_time: float = SETTLE_TIME, hold_time: float = HOLD_TIME,
@@ -1134,6 +1138,7 @@ class DrakeRobotLegThreshold:
     runs: int
 
 
+@validate.self_checked(leg=validate.Instance(RobotLeg), x=validate.Real(unit="m"))
 def robot_leg_threshold(leg: RobotLeg, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                         contact: DrakeSettings | str = "tamsi", *, direction: int = 1, rel_tol: float = 1e-4,
                         span: float = 0.01, lam_min: float = 0.25,

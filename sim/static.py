@@ -564,6 +564,7 @@ class Threshold:
 StaticSimulator = Callable[[LegParams, float, int, float, float, ContactSettings], StaticResult]
 
 
+@validate.internal("a holds(λ) function and the bracket's options, checked by the caller")
 def bisect_threshold(holds: Callable[[float], bool], *, rel_tol: float, span: float, lam_min: float,
                      lam_max: float) -> tuple[float, float, bool]:
     """(lam_stick, lam_slip, found): the stick/slip threshold of ``holds(λ)`` bisected to ``rel_tol``.
