@@ -170,3 +170,15 @@ def test_engine_drake_on_a_site_foot_says_why(tmp_path: Path) -> None:
                  str(tmp_path)]) == 0
     payload = json.loads((tmp_path / "robot_leg.json").read_text())
     assert "<site>" in payload["drake"]["unreadable"] and payload["drake"]["simulated"] == []
+
+
+def test_engine_drake_without_drake_names_the_extra(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                                    capsys: pytest.CaptureFixture[str]) -> None:
+    """Without pydrake, ``--engine drake`` is one typed line naming pip install 'legval[drake]', exit 2,
+    before any work."""
+    from legval.sim import drake
+
+    monkeypatch.setattr(drake, "available", lambda: False)
+    assert main(["robot-leg", "--engine", "drake", "--out", str(tmp_path)]) == 2
+    assert "legval[drake]" in capsys.readouterr().err
+    assert not (tmp_path / "robot_leg.json").exists()
