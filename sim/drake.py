@@ -23,6 +23,12 @@ P + (r − ε/2)·n, so the overlap is ε and its middle is P; ε is solved so t
 contact normal force equals the rigid N of (1.20). Drake (``pydrake``) is an optional extra
 (``pip install 'legval[drake]'``) imported only inside this module's functions.
 
+A robot's own leg (:class:`legval.sim.robot_leg.RobotLeg`): :func:`simulate_robot_leg` and
+:func:`robot_leg_threshold` run the hold of :meth:`RobotLeg.simulate_torques` on the robot's MJCF
+as Drake's MJCF parser reads it (:class:`_RobotPlant`), checked against MuJoCo's model of the same
+file first; a file Drake reads differently (a site foot, a ``<frame>`` it ignores) is a
+:class:`DrakeModelError` naming the element and the reason (docs/robot-leg.md, "On Drake").
+
 Contact forces: ``PointPairContactInfo.contact_force`` is the force on body B,
 ``HydroelasticContactInfo.F_Ac_W`` the spatial force on body A; both are turned into the force on
 the foot in one place, :func:`_foot_force`.
