@@ -41,6 +41,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
+import mujoco
 import numpy as np
 
 from legval.models.leg import CHOSEN, DYNAMIC_MASS, static_pose
@@ -740,7 +741,6 @@ class _RobotPlant:
             raise DrakeModelError(f"foot {b.foot!r} of {b.path!r} is a <site>: Drake's MJCF parser ignores "
                                   f"<site> elements (and a site has no shape to touch the plane)")
         mj = load_model(b.path)
-        import mujoco
 
         def mj_name(obj: Any, i: int) -> str:
             return mujoco.mj_id2name(mj, obj, i) or ""
@@ -892,8 +892,6 @@ class _RobotPlant:
     def _check_against_mujoco(self, mj: Any, q_hip: float, q_knee: float, foot_geom: str) -> None:
         """Drake's hip and knee axes and foot centre at the pose, and the leg's mass, against MuJoCo's
         model of the same file (else a :class:`DrakeModelError` naming what differs and why)."""
-        import mujoco
-
         b = self.binding
         data = mujoco.MjData(mj)
         data.qpos[:] = b.qpos_ref
@@ -926,9 +924,6 @@ class _RobotPlant:
         """The hip and knee torques (N·m, MJCF sign) on the actuation input from t = 0."""
         port = self.plant.get_actuation_input_port()
         port.FixValue(self.plant_context, np.array([hip_torque, knee_torque]))
-
-    def foot_centre_B(self) -> np.ndarray:
-        return np.asarray(self.X_BG.translation())
 
     def set_penetration(self, eps: float) -> None:
         """Overlap ε (m), its middle kept at the pose's contact point: point contact moves the plane
