@@ -291,6 +291,9 @@ class RobotLeg:
         frames (m; link 2's frame along knee → foot centre). foot_radius (m, 0 for a site).
         hip_range, knee_range (rad). hip_torque, knee_torque: (lo, hi) N·m in the MJCF sign.
         hip_height: hip axis → the plane tangent to the foot (m). mass: the whole robot (kg).
+
+    Args:
+        binding: the leg's :class:`~legval.models.robot_leg.LegBinding` (made by :meth:`from_mjcf`).
     """
 
     def __init__(self, binding: LegBinding) -> None:
@@ -302,10 +305,14 @@ class RobotLeg:
     @classmethod
     def from_mjcf(cls, path: str | Path, foot: str, pose: str | Mapping[str, float] | None = None, *,
                   hip: str | None = None, knee: str | None = None) -> RobotLeg:
-        """Bind the leg of ``foot`` (a geom, site or body name) in the MJCF at ``path``.
+        """Bind the leg of ``foot`` in the MJCF at ``path``.
 
-        ``pose``: None (the first keyframe, else qpos0), a keyframe name, or {joint: angle} on top.
-        ``hip``, ``knee``: joint names overriding the search from the foot up.
+        Args:
+            path: the robot's MJCF file.
+            foot: a geom, site or body name (a body: its sphere or capsule geom farthest from the knee).
+            pose: the reference pose: None (the first keyframe, else qpos0), a keyframe name, or
+                {joint: angle (rad, m for a slide)} applied on top.
+            hip, knee: joint names overriding the search from the foot up (None: searched).
         """
         _, binding = bind_leg(path, foot, pose, hip=hip, knee=knee)
         return cls(binding)
@@ -379,6 +386,9 @@ class RobotLeg:
         x are the point foot's. Its :meth:`max_friction` is the round foot's optimum that the
         simulations of a site foot compare with.
 
+        Args:
+            site_radius: the sphere's radius (m), in (0, :data:`SITE_RADIUS_MAX` × l2].
+
         Raises:
             InvalidParameterError: the foot is not a site, or site_radius is not in
             (0, :data:`SITE_RADIUS_MAX` × l2].
@@ -398,6 +408,9 @@ class RobotLeg:
         """The leg as the simulations run it: itself for a round foot (a sphere or capsule geom, or a
         site already given its sphere), :meth:`sphere_foot` (``site_radius``, default
         :data:`SITE_RADIUS`) for a site foot.
+
+        Args:
+            site_radius: the sphere's radius for a site foot (m), or None (:data:`SITE_RADIUS`).
 
         Raises:
             InvalidParameterError: site_radius given for a foot that is round already; a bad
@@ -428,7 +441,7 @@ class RobotLeg:
         at (x, −h) from the hip axis, on the plane inclined at δ with friction μ, N ≤ n_max.
 
         Args:
-            x: contact position(s) along the trunk's +x (m). mu: friction coefficient, > 0.
+            x: contact position(s) along the trunk's +x (m). mu: friction coefficient (dimensionless), > 0.
             delta: plane inclination (rad), |δ| < π/2. h: hip height (m), default :attr:`hip_height`.
             direction: +1 or −1. n_max: cap on N (N), e.g. the robot's weight; None for none.
             errors: ``"raise"`` raises on an unreachable or singular x or an infeasible box;
@@ -470,7 +483,13 @@ class RobotLeg:
     def threshold_path(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                        direction: int = 1) -> tuple[RobotLegOptimum, TractionPath]:
         """The optimum at x (no cap on N) and the line of torques past it on which the rigid ratio
-        λ = s·F/(μN) grows through 1 (:func:`legval.theory.robot_leg.traction_path`, paper sign)."""
+        λ = s·F/(μN) grows through 1 (:func:`legval.theory.robot_leg.traction_path`, paper sign).
+
+        Args:
+            x, mu, delta, h, direction: the optimum's contact position along the trunk's +x (m),
+                friction coefficient (dimensionless), plane inclination (rad), hip height (m, None:
+                :attr:`hip_height`) and direction ±1 — as :meth:`max_friction`.
+        """
         validate.real("x", x, unit="m")
         opt = self.max_friction(float(x), mu=mu, delta=delta, h=h, direction=direction)
         b = self.binding
@@ -479,7 +498,14 @@ class RobotLeg:
 
     def torques_at(self, x: float, lam: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                    direction: int = 1) -> tuple[float, float]:
-        """(hip, knee) torques (N·m, MJCF sign) on :meth:`threshold_path` where the rigid s·F/(μN) is λ."""
+        """(hip, knee) torques (N·m, MJCF sign) on :meth:`threshold_path` where the rigid s·F/(μN) is λ.
+
+        Args:
+            lam: the rigid ratio λ = s·F/(μN) asked (dimensionless), > 0.
+            x, mu, delta, h, direction: the optimum's contact position along the trunk's +x (m),
+                friction coefficient (dimensionless), plane inclination (rad), hip height (m, None:
+                :attr:`hip_height`) and direction ±1 — as :meth:`max_friction`.
+        """
         lam = validate.positive("lam (the rigid F/(mu N))", lam, "")
         opt, path = self.threshold_path(x, mu, delta, h, direction)
         M = torques_on_path(self._pose_statics(opt), path, lam, opt.mu, opt.direction)
@@ -492,7 +518,14 @@ class RobotLeg:
         :func:`legval.sim.static.held_optimum`: at a box vertex the optimum's own (inside the
         cone already); on a friction edge the bound torque kept and the free one moved along the
         box edge to λ = 1 − ``margin`` (an optimum exactly on the cone is a limiting equilibrium,
-        unstable against slip: :data:`legval.sim.static.EDGE_MARGIN`)."""
+        unstable against slip: :data:`legval.sim.static.EDGE_MARGIN`).
+
+        Args:
+            x, mu, delta, h, direction: the optimum's contact position along the trunk's +x (m),
+                friction coefficient (dimensionless), plane inclination (rad), hip height (m, None:
+                :attr:`hip_height`) and direction ±1 — as :meth:`max_friction`.
+            margin: how far inside the cone a friction-edge optimum is held (dimensionless), in [0, 1).
+        """
         margin = validate.real("margin", margin, lo=0.0, hi=1.0, hi_open=True, unit="")
         opt, path = self.threshold_path(x, mu, delta, h, direction)
         if path.lam_optimum < 1.0:
@@ -508,6 +541,19 @@ class RobotLeg:
         run by :meth:`simulate_torques`. A site foot is simulated as a sphere of radius
         ``site_radius`` (m, default :data:`SITE_RADIUS`) centred at the site, against that round
         foot's own optimum (:meth:`sphere_foot`; the run's ``foot_radius`` and ``optimum``).
+
+        Args:
+            x, mu, delta, h, direction: the optimum's contact position along the trunk's +x (m),
+                friction coefficient (dimensionless), plane inclination (rad), hip height (m, None:
+                :attr:`hip_height`) and direction ±1 — as :meth:`max_friction`.
+            contact: ``"legval"`` (legval's chosen contact settings, ideal hip and knee) or
+                ``"shipped"`` (the file's own options, the foot's solref/solimp, joint friction
+                loss and damping).
+            scale: factor on the held torques (dimensionless; 1: the optimum).
+            margin: as :meth:`held_torques` (dimensionless).
+            settle_time, hold_time: the settle time and the window of the verdict (s), as
+                :meth:`simulate_torques`.
+            site_radius: a site foot's sphere radius (m), or None (:data:`SITE_RADIUS`).
 
         Raises:
             InvalidParameterError: bad arguments (site_radius for a round foot, or outside
@@ -541,7 +587,12 @@ class RobotLeg:
         :mod:`legval.sim.static`.
 
         Args:
-            x, mu, delta, h, direction: as :meth:`max_friction` (the pose is the optimum's).
+            x, mu, delta, h, direction: the optimum's contact position along the trunk's +x (m),
+                friction coefficient (dimensionless), plane inclination (rad), hip height (m, None:
+                :attr:`hip_height`) and direction ±1 — as :meth:`max_friction`.
+            hip_torque, knee_torque: the torques applied at hip pitch and knee (N·m, MJCF sign).
+            settle_time: time the leg settles under the torques before the verdict (s), ≥ 0.
+            hold_time: the window the verdict is taken over (s), at least one time step.
             contact: ``"legval"`` (legval's chosen contact settings, ideal hip and knee) or
                 ``"shipped"`` (the file's own options, the foot's solref/solimp, joint friction
                 loss and damping).
@@ -588,7 +639,16 @@ class RobotLeg:
                    site_radius: float | None = None) -> HoldStart:
         """The static start :meth:`simulate_torques` runs from (the model built, the contact
         pre-loaded, the torques in ``data.ctrl``): for a caller that steps it itself (a video). A
-        site foot is the sphere of ``site_radius`` (as :meth:`simulate_torques`)."""
+        site foot is the sphere of ``site_radius`` (as :meth:`simulate_torques`).
+
+        Args:
+            x, mu, delta, h, direction: the optimum's contact position along the trunk's +x (m),
+                friction coefficient (dimensionless), plane inclination (rad), hip height (m, None:
+                :attr:`hip_height`) and direction ±1 — as :meth:`max_friction`.
+            hip_torque, knee_torque: the torques applied at hip pitch and knee (N·m, MJCF sign).
+            contact: ``"legval"`` or ``"shipped"``, as :meth:`simulate_torques`.
+            site_radius: a site foot's sphere radius (m), or None (:data:`SITE_RADIUS`).
+        """
         check_contact(contact)
         leg = self.as_simulated(site_radius)
         opt = leg._posable_optimum(x, mu, delta, h, direction)
@@ -632,6 +692,17 @@ class RobotLeg:
         below ``lam_min``: the threshold is then undetermined, NaN), an upper end that sticks up (to
         ``lam_max``). A diverged run, or torques whose rigid N ≤ 0, count as not holding. A site
         foot is the sphere of ``site_radius`` and λ that round foot's (as :meth:`simulate`).
+
+        Args:
+            x, mu, delta, h, direction: the optimum's contact position along the trunk's +x (m),
+                friction coefficient (dimensionless), plane inclination (rad), hip height (m, None:
+                :attr:`hip_height`) and direction ±1 — as :meth:`max_friction`.
+            contact: ``"legval"`` or ``"shipped"``, as :meth:`simulate_torques`.
+            site_radius: a site foot's sphere radius (m), or None (:data:`SITE_RADIUS`).
+            rel_tol: the bracket's final width in λ (dimensionless), 0 < rel_tol < span.
+            span: the first bracket's half width about λ = 1 (dimensionless), in (0, 1).
+            lam_min, lam_max: how far the bracket's ends may move (dimensionless),
+                0 < lam_min ≤ 1 − span and lam_max ≥ 1 + span.
 
         Raises:
             InvalidParameterError: bad arguments (0 < rel_tol < span, 0 < lam_min < 1 < lam_max,
