@@ -36,6 +36,7 @@ the foot in one place, :func:`_foot_force`.
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from dataclasses import dataclass, field
@@ -71,8 +72,32 @@ class DrakeNotInstalledError(LegvalError):
     """Drake (``pydrake``) is not installed; it is the optional extra ``legval[drake]``."""
 
 
+class _OncePerProcess:
+    """A filter on the ``drake`` logger: each distinct message once per process. Drake logs the same
+    notice at every plant it builds (TAMSI's deprecation, "half spaces are not supported for
+    deformable contact"); a table of hundreds of runs would repeat it hundreds of times."""
+
+    def __init__(self) -> None:
+        self.seen: set[str] = set()
+
+    def filter(self, record: Any) -> bool:
+        message = record.getMessage()
+        if message in self.seen:
+            return False
+        self.seen.add(message)
+        return True
+
+
+_ONCE = _OncePerProcess()
+
+
 def _pydrake() -> Any:
     """Import pydrake (its multibody, geometry and systems modules), or raise a typed error."""
+    import logging
+
+    logger = logging.getLogger("drake")
+    if _ONCE not in logger.filters:
+        logger.addFilter(_ONCE)
     try:
         import pydrake.geometry
         import pydrake.math
@@ -235,6 +260,54 @@ def resolve_contact(contact: DrakeSettings | str) -> DrakeSettings:
 # --------------------------------------------------------------------------------------------
 
 
+class DrakeSettingUnavailableError(InvalidParameterError):
+    """The installed Drake cannot run a contact setting (e.g. a discrete contact approximation a
+    release removed: Drake announced TAMSI's removal for a release on or after 2026-09-01)."""
+
+
+@functools.cache
+def unsupported(s: DrakeSettings) -> str | None:
+    """Why the installed Drake cannot run the settings ``s``, or None: a one-sphere plant with the
+    settings' configuration is built and advanced one step (once per process and setting)."""
+    pd = _pydrake()
+    from pydrake.multibody.plant import AddMultibodyPlant
+
+    try:
+        builder = pd.systems.framework.DiagramBuilder()
+        plant, _ = AddMultibodyPlant(_config(s), builder)
+        plant.AddRigidBody("probe", pd.multibody.tree.SpatialInertia.SolidSphereWithMass(1.0, 0.01))
+        plant.Finalize()
+        simulator = pd.systems.analysis.Simulator(builder.Build())
+        simulator.AdvanceTo(s.time_step)
+    except Exception as exc:  # noqa: BLE001 - any refusal of this Drake is the answer
+        return f"{type(exc).__name__}: {_first_line(exc)}"
+    return None
+
+
+def plant_config(s: DrakeSettings) -> Any:
+    """The ``MultibodyPlantConfig`` of the settings ``s``.
+
+    Raises:
+        DrakeSettingUnavailableError: the installed Drake cannot run them (:func:`unsupported`).
+    """
+    why = unsupported(s)
+    if why is not None:
+        raise DrakeSettingUnavailableError(
+            f"Drake {drake_version()} cannot run the contact setting {s.name!r} (discrete contact "
+            f"approximation {s.approximation!r}, contact model {s.contact_model!r}): {why}")
+    return _config(s)
+
+
+def _config(s: DrakeSettings) -> Any:
+    from pydrake.multibody.plant import MultibodyPlantConfig
+
+    return MultibodyPlantConfig(time_step=s.time_step, use_sampled_output_ports=False,
+                                penetration_allowance=s.penetration_allowance,
+                                stiction_tolerance=s.stiction_tolerance, contact_model=s.contact_model,
+                                discrete_contact_approximation=s.approximation,
+                                sap_near_rigid_threshold=s.near_rigid_threshold)
+
+
 class _Leg:
     """The built diagram of one case: plant, scene graph, simulator and the foot geometry."""
 
@@ -249,18 +322,14 @@ class _Leg:
             Sphere,
         )
         from pydrake.math import RigidTransform
-        from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
+        from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction
         from pydrake.multibody.tree import FixedOffsetFrame, RevoluteJoint, RotationalInertia, SpatialInertia
 
         self.params, self.settings = params, s
         self.pose = static_pose(params, x, gamma)
         if s.foot_radius >= 0.5 * params.l2:
             raise ModelError(f"foot radius {s.foot_radius} m must be < l2/2 = {params.l2 / 2} m")
-        config = MultibodyPlantConfig(time_step=s.time_step, use_sampled_output_ports=False,
-                                      penetration_allowance=s.penetration_allowance,
-                                      stiction_tolerance=s.stiction_tolerance, contact_model=s.contact_model,
-                                      discrete_contact_approximation=s.approximation,
-                                      sap_near_rigid_threshold=s.near_rigid_threshold)
+        config = plant_config(s)  # a typed error where this Drake lacks the setting
         builder = pd.systems.framework.DiagramBuilder()
         plant, scene_graph = AddMultibodyPlant(config, builder)
         self.comp: list[tuple[Any, np.ndarray, float]] = []  # (body, com in body, mass) gravity-compensated
@@ -676,6 +745,7 @@ def parse_mjcf(plant: Any, path: str) -> list[str]:
     propagate = logger.propagate
     logger.addHandler(handler)
     logger.propagate = False  # the warnings go to the result, not the console
+    logger.removeFilter(_ONCE)  # every parse reports its own warnings
     try:
         Parser(plant).AddModels(path)
     except RuntimeError as exc:
@@ -686,6 +756,7 @@ def parse_mjcf(plant: Any, path: str) -> list[str]:
     finally:
         logger.removeHandler(handler)
         logger.propagate = propagate
+        logger.addFilter(_ONCE)
     return [m.split("warning: ", 1)[-1] for m in messages]
 
 
@@ -724,7 +795,7 @@ class _RobotPlant:
             Sphere,
         )
         from pydrake.math import RigidTransform, RotationMatrix
-        from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
+        from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction
         from pydrake.multibody.tree import (
             JointActuatorIndex,
             JointIndex,
@@ -747,11 +818,7 @@ class _RobotPlant:
 
         foot_geom = mj_name(mujoco.mjtObj.mjOBJ_GEOM, b.foot_geom)
         foot_body = mj_name(mujoco.mjtObj.mjOBJ_BODY, b.foot_body)
-        config = MultibodyPlantConfig(time_step=s.time_step, use_sampled_output_ports=False,
-                                      penetration_allowance=s.penetration_allowance,
-                                      stiction_tolerance=s.stiction_tolerance, contact_model=s.contact_model,
-                                      discrete_contact_approximation=s.approximation,
-                                      sap_near_rigid_threshold=s.near_rigid_threshold)
+        config = plant_config(s)  # a typed error where this Drake lacks the setting
         builder = pd.systems.framework.DiagramBuilder()
         plant, scene_graph = AddMultibodyPlant(config, builder)
         self.warnings = parse_mjcf(plant, b.path)

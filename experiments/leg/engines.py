@@ -150,8 +150,22 @@ def case_row(setting: EngineSetting, case: Case) -> dict[str, Any]:
 
 
 def _case_job(job: tuple[EngineSetting, Case]) -> dict[str, Any]:
-    """:func:`case_row` of one (setting, case) pair (a module-level function: picklable)."""
-    return case_row(*job)
+    """:func:`case_row` of one (setting, case) pair (a module-level function: picklable); for a Drake
+    preset the installed Drake cannot run, ``{"engine", "settings", "case", "unavailable": why}``
+    (checked in the worker: the parent imports nothing of pydrake before the pool forks)."""
+    setting, case = job
+    if setting.engine == "drake":
+        from legval.sim import drake
+
+        why = drake.unsupported(drake.CONTACTS[setting.settings])
+        if why is not None:
+            return {"engine": "drake", "settings": setting.settings, "case": case.label, "unavailable": why}
+    return case_row(setting, case)
+
+
+def unavailable(rows: list[dict[str, Any]]) -> dict[str, str]:
+    """{settings: why} of the Drake presets the installed Drake could not run (none is left out silently)."""
+    return {f"{r['engine']}-{r['settings']}": r["unavailable"] for r in rows if "unavailable" in r}
 
 
 def _finite(values: Any) -> list[float]:
@@ -195,8 +209,8 @@ def _measured(values: Any) -> list[float]:
     return [v for v in map(float, values) if not math.isnan(v)]
 
 
-def markdown(summary: list[dict[str, Any]]) -> str:
-    """The summary as a markdown table."""
+def markdown(summary: list[dict[str, Any]], missing: dict[str, str] | None = None) -> str:
+    """The summary as a markdown table (and a line per setting the installed Drake cannot run)."""
     head = (f"| engine | settings | cases | held at the optimum (λ = 1 − {static.EDGE_MARGIN:.0e}) "
             "| worst \\|F/F* − 1\\| there | held at λ = 1 (limiting) | held at λ = 0.99 "
             "| threshold λ (stick, slip) | worst \\|F_sus/F* − 1\\| | creep at λ = 0.9 (m/s) "
@@ -211,7 +225,9 @@ def markdown(summary: list[dict[str, Any]]) -> str:
         lines.append(f"| {s['engine']} | {s['settings']} | {s['cases']} | {s['held_at_optimum']} | "
                      f"{worst_held} | {s['held_at_1']} | {s['held_at_0.99']} | {bracket} | {worst} | "
                      f"{_g(s['creep_0.9_max'])} | {_g(s['creep_0.99_max'])} | {s['wall_per_run_s']:.3f} |")
-    return head + "\n".join(lines) + "\n"
+    gone = [f"\nNot run: {name}: the installed Drake cannot run it ({why})."
+            for name, why in (missing or {}).items()]
+    return head + "\n".join(lines) + "\n" + "\n".join(gone) + ("\n" if gone else "")
 
 
 def run(threads: int = 2, quiet: bool = True, settings: tuple[EngineSetting, ...] = SETTINGS,
@@ -227,8 +243,9 @@ def run(threads: int = 2, quiet: bool = True, settings: tuple[EngineSetting, ...
     # processes, not threads: two threads running Drake deadlocked once in a full table (every thread
     # waiting on a lock, no CPU used for 20 min; pydrake's bridge of Drake's C++ log messages into
     # Python's logging is the likely lock); processes share nothing of pydrake
-    rows = parallel_map(_case_job, jobs, "friction engines", quiet, threads, kind="process")
-    return {"summary": summarize(rows), "rows": rows, "settings": {
+    done = parallel_map(_case_job, jobs, "friction engines", quiet, threads, kind="process")
+    rows = [r for r in done if "unavailable" not in r]
+    return {"summary": summarize(rows), "rows": rows, "unavailable": unavailable(done), "settings": {
         "drake": {k: v for k, v in drake.CONTACTS.items()},
         "mujoco": {n: static.resolve_settings(n) for n in ("chosen", "default")}},
         "wall_time_s": time.perf_counter() - t0}
@@ -261,7 +278,7 @@ def run_cli(args: argparse.Namespace) -> int:
     write_json(out / "engines.json", {**result, "provenance": prov})
     write_csv(out / "engines.csv", result["summary"], _SUMMARY_FIELDS, prov, "engines.json")
     write_csv(out / "engines_cases.csv", result["rows"], _CASE_FIELDS, prov, "engines.json")
-    table = markdown(result["summary"])
+    table = markdown(result["summary"], result["unavailable"])
     atomic.write_text(out / "engines.md",
                       f"<!-- legval friction --engine drake; git {prov['git_revision']}, "
                       f"mujoco {prov['versions']['mujoco']}, drake {prov['drake']} -->\n" + table)
@@ -277,4 +294,4 @@ def run_cli(args: argparse.Namespace) -> int:
 
 
 __all__ = ["QUICK_STRIDE", "SETTINGS", "Case", "EngineSetting", "Runs", "case_row", "cases", "markdown",
-           "run", "run_cli", "summarize"]
+           "run", "run_cli", "summarize", "unavailable"]

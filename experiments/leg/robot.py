@@ -152,7 +152,7 @@ def drake_rows(leg: RobotLeg, positions: dict[int, list[float]], mu: float, delt
 
     first = next((xs[0] for xs in positions.values() if xs), None)
     out: dict[str, Any] = {"simulated": [], "thresholds": [], "unreadable": "", "warnings": [],
-                           "version": drake.drake_version()}
+                           "unavailable": {}, "version": drake.drake_version()}
     if first is None:
         return out
     try:
@@ -162,8 +162,11 @@ def drake_rows(leg: RobotLeg, positions: dict[int, list[float]], mu: float, delt
         out["unreadable"] = str(exc)
         return out
     out["warnings"] = list(plant.warnings)
+    # a preset the installed Drake cannot run (a removed contact approximation) is named, not run
+    out["unavailable"] = {p: why for p in DRAKE_CONTACTS
+                          if (why := drake.unsupported(drake.CONTACTS[p])) is not None}
     for s, xs in positions.items():
-        for preset in DRAKE_CONTACTS:
+        for preset in (p for p in DRAKE_CONTACTS if p not in out["unavailable"]):
             label = f"drake-{preset}"
 
             def held(x: float = 0.0, preset: str = preset, s: int = s) -> Any:
@@ -542,7 +545,7 @@ def run_cli(args: argparse.Namespace) -> int:
         write_csv(out / "drake_thresholds.csv", d_ths, d_fields, prov, "robot_leg.json")
         files += ["drake.csv", "drake_simulated.csv", "drake_thresholds.csv"]
         d_payload = {"table": table, "simulated": d_sims, "thresholds": d_ths, "unreadable": d["unreadable"],
-                     "parser_warnings": d["warnings"]}
+                     "parser_warnings": d["warnings"], "unavailable_settings": d["unavailable"]}
     payload = {"summary": summary, "leg": leg_summary(result["leg"]), "case": result["case"],
                "simulated": sims, "thresholds": ths, "traction": curve, "provenance": prov,
                "files": files + [p.name for p in figs],

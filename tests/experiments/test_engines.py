@@ -81,3 +81,26 @@ def test_missing_drake_is_a_clear_cli_error(monkeypatch: pytest.MonkeyPatch,
     err = capsys.readouterr().err
     assert "legval[drake]" in err and "Traceback" not in err
     assert not (tmp_path / "e").exists()
+
+
+def test_every_preset_runs_on_the_installed_drake() -> None:
+    """The installed Drake runs every preset (the probe builds and steps a one-sphere plant); TAMSI is
+    deprecated upstream, so the day a release removes it this names the preset and Drake's reason."""
+    pytest.importorskip("pydrake", reason=f"Drake is the optional extra legval[drake]: {drake.INSTALL_HINT}")
+    assert {name: drake.unsupported(s) for name, s in drake.CONTACTS.items()} == dict.fromkeys(drake.CONTACTS)
+
+
+def test_a_preset_drake_cannot_run_is_named_not_run(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A preset the installed Drake refuses (as a release without TAMSI would) is left out of the table
+    with its reason, the other settings run, and a direct run of it is a typed error (not pydrake's)."""
+    pytest.importorskip("pydrake", reason=f"Drake is the optional extra legval[drake]: {drake.INSTALL_HINT}")
+    real = drake.unsupported
+    monkeypatch.setattr(drake, "unsupported",
+                        lambda s: "RuntimeError: no such approximation" if s.name == "tamsi" else real(s))
+    res = engines.run(threads=1, quiet=True, settings=PAIR, stride=len(engines.cases()))
+    assert res["unavailable"] == {"drake-tamsi": "RuntimeError: no such approximation"}
+    assert [(r["engine"], r["settings"]) for r in res["summary"]] == [("mujoco", "chosen")]
+    assert "Not run: drake-tamsi" in engines.markdown(res["summary"], res["unavailable"])
+    c = engines.cases()[0]
+    with pytest.raises(drake.DrakeSettingUnavailableError, match="'tamsi'.*no such approximation"):
+        drake.simulate_static(c.params, c.x, c.gamma, 1.0, 1.0, contact="tamsi")
