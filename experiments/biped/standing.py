@@ -18,7 +18,7 @@ import numpy as np
 from legval.controllers.servo import ServoGains
 from legval.experiments.biped.cases import PARAMETER_SETS
 from legval.experiments.common.rows import Status, row_dict
-from legval.experiments.common.targets import Target, number, target
+from legval.experiments.common.targets import Target, Verdict, number, target
 from legval.models.biped import FOOT_RADIUS
 from legval.models.contact import ContactSettings
 from legval.sim.biped import (
@@ -306,8 +306,25 @@ class SlipRow(SimulatedRow):
 
 
 def _as_dict(row: StandingRow) -> dict[str, Any]:
-    """The dict the writers take (rows.row_dict), without the unset fields of :data:`_OMITTED_IF_NONE`."""
-    return {k: v for k, v in row_dict(row).items() if not (v is None and k in _OMITTED_IF_NONE)}
+    """The dict the writers take (rows.row_dict), without the unset fields of :data:`_OMITTED_IF_NONE`,
+    with the row's :func:`row_verdict`."""
+    out = {k: v for k, v in row_dict(row).items() if not (v is None and k in _OMITTED_IF_NONE)}
+    return out | {"verdict": row_verdict(row).value}
+
+
+def row_verdict(row: StandingRow) -> Verdict:
+    """One run against its table's target: an oscillation run whole (no lift-off) with θ within
+    :data:`THETA_TARGET` of the ODE; a lift-off within its tolerance; a slip run or a leg-mass run that
+    ran. A failed run fails whatever its contact; a run that met its target under settings other than
+    the chosen ones is a baseline, not judged (the leg-mass runs, chosen settings only, are judged)."""
+    ok = row.status is Status.OK
+    if row.kind == "oscillation":
+        ok = ok and row.theta_err_over_amplitude <= THETA_TARGET and row.liftoff_time_s is None
+    elif row.kind == "liftoff":
+        ok = ok and row.liftoff_err_s is not None and abs(row.liftoff_err_s) <= row.liftoff_tolerance_s
+    if not ok:
+        return Verdict.FAILED
+    return Verdict.PASSED if row.kind == "legmass" or row.contact == "chosen" else Verdict.NOT_JUDGED
 
 
 def _step_error_row(case: Case, r: StandingResult, theta_ode: np.ndarray) -> dict[str, Any]:
@@ -411,16 +428,17 @@ _CSV_FIELDS = {
                     "theta_err_vs_euler_over_amplitude", "theta_step_err_at_named_dt", "Rz_err_max",
                     "Ry_err_max", "feedback_share", "hip_drift_m",
                     "max_penetration_m", "foot_slide_m", "liftoff_time_s", "mujoco_warnings", "runner",
-                    "error"),
+                    "error", "verdict"),
     "liftoff": ("set", "theta0_rad", "omega0_rad_s", "mu", "contact", "timestep_s", "solref_timeconst_s",
                 "status", "preloaded", "liftoff_theory_s", "liftoff_time_s", "liftoff_err_s",
                 "liftoff_tolerance_s", "separated", "slip_time_s", "Rz_err_max", "feedback_share",
-                "mujoco_warnings", "runner", "error"),
+                "mujoco_warnings", "runner", "error", "verdict"),
     "slip": ("set", "theta0_rad", "omega0_rad_s", "mu", "contact", "status", "slip_theory_s", "slip_time_s",
-             "slip_err_s", "liftoff_time_s", "mujoco_warnings", "runner", "error"),
+             "slip_err_s", "liftoff_time_s", "mujoco_warnings", "runner", "error", "verdict"),
     "legmass": ("set", "leg_mass_ratio", "leg_weight", "timestep_s", "status", "theta_err_over_amplitude",
                 "theta_err_vs_euler_over_amplitude", "period_rel_err", "Rz_err_max", "Ry_err_max",
-                "feedback_share", "max_penetration_m", "foot_slide_m", "mujoco_warnings", "runner", "error"),
+                "feedback_share", "max_penetration_m", "foot_slide_m", "mujoco_warnings", "runner", "error",
+                "verdict"),
 }
 
 

@@ -18,7 +18,7 @@ import numpy as np
 from legval.controllers.servo import ServoGains
 from legval.experiments.biped.cases import TYPE_SETS, si_params
 from legval.experiments.common.rows import Status, row_dict
-from legval.experiments.common.targets import Target, number, target
+from legval.experiments.common.targets import Target, Verdict, number, target
 from legval.models.contact import ContactSettings
 from legval.sim.biped import LOOP_RUNNER
 from legval.sim.walking import simulate_walking
@@ -199,12 +199,21 @@ _FIELDS = {
               "status", "n_switches", "period_sim_s", "period_quadrature_s", "period_rel_err",
               "amplitude_sim_rad", "amplitude_quadrature_rad", "amplitude_rel_err", "switch_omega_drift",
               "switch_Rz_sim", "switch_Rz_theory", "c_drift", "max_offset_rad", "feedback_share",
-              "hip_drift_m", "fall_reason", "runner", "error"),
+              "hip_drift_m", "fall_reason", "runner", "error", "verdict"),
     "outside": ("type", "j", "delta", "h", "rho_m", "mu", "fraction", "omega0_rad_s", "omega0_tau", "status",
                 "liftoff_theory_s", "liftoff_time_s", "liftoff_err_s", "liftoff_tolerance_s",
                 "liftoff_within_tolerance", "liftoff_theta_theory_rad", "fall_theta_rad", "fall_reason",
-                "runner", "error"),
+                "runner", "error", "verdict"),
 }
+
+
+def row_verdict(r: WalkingRow) -> Verdict:
+    """A walk against the period target (walked, |T/T_th − 1| ≤ :data:`TARGETS`' period_rel_err); a start
+    outside the region against its lift-off tolerance."""
+    if r.kind == "walk":
+        err = getattr(r, "period_rel_err", math.nan)
+        return Verdict.of(r.status is Status.WALKED and abs(err) <= TARGETS["period_rel_err"])
+    return Verdict.of(bool(getattr(r, "liftoff_within_tolerance", False)))
 
 
 def summarize(rows: list[WalkingRow]) -> dict[str, Any]:
@@ -383,7 +392,7 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
                       contact=ContactSettings(), gains=ServoGains(), full=full, lead_s=0.1,
                       retract_m=0.03, fractions=FRACTIONS, outside=OUTSIDE, mu_liftoff=MU_LIFTOFF,
                       liftoff_tolerance=LIFTOFF_TOL)
-    dicts = [row_dict(r) for r in rows]
+    dicts = [row_dict(r) | {"verdict": row_verdict(r).value} for r in rows]
     tables = {kind: ([d for d in dicts if d["kind"] == ("walk" if kind == "walks" else "outside")], fields)
               for kind, fields in _FIELDS.items()}
     summary = summarize(rows)

@@ -26,6 +26,7 @@ from typing import Any
 
 from legval.experiments.common.progress import parallel_map
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
+from legval.experiments.common.targets import Verdict
 from legval.sim import atomic, static
 from legval.theory.errors import ModelError, SimulationDivergedError
 from legval.theory.static_force import LegParams
@@ -194,6 +195,9 @@ def summarize(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
             "creep_0.99_max": max(_measured(r["creep_0.99"] for r in rs), default=math.nan),
             "rel_tol": s.rel_tol, "runs": sum(r["runs"] for r in rs),
             "wall_per_run_s": statistics.median(r["wall_per_run_s"] for r in rs),
+            # nothing here is judged (a regularized friction cannot hold at F = μN); the engines'
+            # defaults are marked as the baselines they are
+            "verdict": Verdict.NOT_JUDGED.value if s.settings == "default" else "",
         })
     return out
 
@@ -257,7 +261,7 @@ _CASE_FIELDS = ("engine", "settings", "case", "leg", "gamma", "x", "regime", "F_
                "runs", "wall_per_run_s", "wall_s")
 _SUMMARY_FIELDS = ("engine", "settings", "cases", "held_at_optimum", "worst_F_held_err", "held_at_1",
                    "held_at_0.99", "threshold_found", "lam_stick_min", "lam_slip_max", "worst_F_sus_err",
-                   "creep_0.9_max", "creep_0.99_max", "rel_tol", "runs", "wall_per_run_s")
+                   "creep_0.9_max", "creep_0.99_max", "rel_tol", "runs", "wall_per_run_s", "verdict")
 
 
 #: the quick table's stride over the cases (``--full``: 1, every case): 4 of the 28 for MuJoCo and

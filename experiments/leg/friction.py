@@ -32,7 +32,7 @@ import numpy as np
 from legval.experiments.common.progress import parallel_map
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
 from legval.experiments.common.rows import Status, row_dict
-from legval.experiments.common.targets import HEADLINE_KEY, Target, as_json, number, target
+from legval.experiments.common.targets import HEADLINE_KEY, Target, Verdict, as_json, number, target
 from legval.experiments.leg.cases import admissible_l2, leg
 from legval.models.contact import ContactSettings
 from legval.models.leg import resolve_settings
@@ -74,6 +74,8 @@ FIG36_PANELS: tuple[tuple[float, float], ...] = ((0.2, 0.2), (0.24, 0.5), (0.28,
 #: the agreement targets: |F/F* − 1| and |N/N* − 1| under the optimal torques, and how far the
 #: sim's stick/slip threshold λ (F/(μN) of the rigid statics at which the foot starts to slip) may
 #: lie from 1 (the bisection resolves it to 1e-4)
+#: the contact settings the targets judge (the others, MuJoCo's defaults, are shown beside them)
+JUDGED = "chosen"
 TARGETS = {"rel_err_F": 1e-4, "rel_err_N": 1e-4, "threshold_lambda": (0.998, 1.002),
            # the statics alone: F_sim against (1.20) under the simulated torques (measured <= 3e-13;
            # 1e-9 leaves the solver tolerance 1e-12 three decades)
@@ -123,7 +125,7 @@ def _threshold_positions(curve: Curve, points: int, n: int) -> list[float]:
 _CSV_FIELDS = ("curve", "settings", "x", "gamma", "regime", "l1", "l2", "a1", "b1", "a2", "b2", "m1", "m2",
                "g", "delta", "mu", "h", "M1max", "M2max", "M1", "M2", "lam", "F_rigid", "N_rigid", "F_star",
                "N_star", "F_sim", "N_sim", "rel_err_F", "rel_err_N", "rel_err_F_rigid", "sticks",
-               "slip_speed", "penetration", "status")
+               "slip_speed", "penetration", "status", "verdict")
 #: contact-settings columns of every CSV row
 _SETTINGS_FIELDS = ("cone", "impratio", "solref", "solimp", "noslip_iterations", "timestep", "integrator",
                     "lateral_slide", "foot_radius")
@@ -182,9 +184,18 @@ class AgreementRow:
         """The ``status`` column: ``"ok"``, or e.g. ``"diverged: <the error's message>"``."""
         return self.status.value if self.message is None else f"{self.status.value}: {self.message}"
 
+    @property
+    def verdict(self) -> Verdict:
+        """Held at the optimum with |F/F* − 1| ≤ the target; MuJoCo's default settings not judged."""
+        if self.settings != JUDGED:
+            return Verdict.NOT_JUDGED
+        held = self.status is Status.OK and self.sticks
+        return Verdict.of(held and abs(self.rel_err_F) <= TARGETS["rel_err_F"])
+
     def to_dict(self) -> dict[str, Any]:
-        """The row as the writers take it: the leg's fields as columns, ``status`` as its text."""
-        out: dict[str, Any] = {}
+        """The row as the writers take it: the leg's fields as columns, ``status`` as its text, and
+        its :attr:`verdict`."""
+        out: dict[str, Any] = {"verdict": self.verdict.value}
         for name, value in row_dict(self).items():
             if name == "params":
                 out |= dataclasses.asdict(value)
@@ -203,9 +214,18 @@ class ThresholdRow:
     settings: str
     threshold: Threshold
 
+    @property
+    def verdict(self) -> Verdict:
+        """The bisected threshold inside the target bracket; the default settings not judged."""
+        if self.settings != JUDGED:
+            return Verdict.NOT_JUDGED
+        lo, hi = TARGETS["threshold_lambda"]
+        return Verdict.of(lo <= self.threshold.lam_stick and self.threshold.lam_slip <= hi)
+
     def to_dict(self) -> dict[str, Any]:
-        """The row as the writers take it: the :class:`Threshold` fields as columns."""
-        return {"curve": self.curve, "settings": self.settings, **to_jsonable(self.threshold)}
+        """The row as the writers take it: the :class:`Threshold` fields as columns, its :attr:`verdict`."""
+        return {"curve": self.curve, "settings": self.settings, **to_jsonable(self.threshold),
+                "verdict": self.verdict.value}
 
 
 @dataclass(frozen=True)
@@ -602,7 +622,7 @@ def run_cli(args: argparse.Namespace) -> int:
     params = {c["label"]: dataclasses.asdict(c["params"]) for c in result["curves"]}
     th_rows = [t | params[t["curve"]] | _settings_columns(t["settings"]) for t in thresholds]
     th_fields = (["curve", "settings"] + [f.name for f in dataclasses.fields(LegParams)]
-                 + [f.name for f in dataclasses.fields(Threshold)] + list(_SETTINGS_FIELDS))
+                 + [f.name for f in dataclasses.fields(Threshold)] + ["verdict"] + list(_SETTINGS_FIELDS))
     write_csv(out / "thresholds.csv", th_rows, th_fields, prov, "friction.json")
     growth = [dataclasses.asdict(g) for g in result["slip_growth"]]
     write_csv(out / "slip_growth.csv", growth, [f.name for f in dataclasses.fields(GrowthRow)], prov,

@@ -31,7 +31,7 @@ import numpy as np
 
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
 from legval.experiments.common.rows import Status, row_dict
-from legval.experiments.common.targets import HEADLINE_KEY, Target, as_json, number, target
+from legval.experiments.common.targets import HEADLINE_KEY, Target, Verdict, as_json, number, target
 from legval.models import model_path
 from legval.sim.robot_leg import CONTACTS, RobotLeg, RobotLegThreshold
 from legval.sim.static import EDGE_MARGIN
@@ -352,16 +352,31 @@ def verdicts(result: dict[str, Any]) -> dict[str, Any]:
         out[f"{contact}_runs"] = len(rs)
         out[f"{contact}_held_count"] = sum(r.status is Status.OK and r.sticks for r in rs)
     rs = [r for r in result["simulated"] if r.contact == "legval"]
-    out["legval_holds_F_star"] = bool(rs) and all(
-        r.status is Status.OK and r.sticks and abs(r.F_rel_err) <= TARGETS["rel_err_F"] for r in rs)
+    out["legval_holds_F_star"] = bool(rs) and all(sim_verdict(r) is Verdict.PASSED for r in rs)
     ths = [t for t in result["thresholds"] if t.contact == "legval"]
     out["legval_thresholds"] = len(ths)
     # np.min/np.max: an undetermined bracket (NaN) shows as NaN
     lams = (np.array([[t.lam_stick, t.lam_slip] for t in ths]) if ths else np.full((1, 2), _NAN))
     out["legval_threshold_lambda_range"] = [float(np.min(lams[:, 0])), float(np.max(lams[:, 1]))]
     out["legval_threshold_within_target"] = bool(ths) and all(
-        lo <= t.lam_stick <= 1.0 <= t.lam_slip <= hi for t in ths)
+        threshold_verdict(t) is Verdict.PASSED for t in ths)
     return out
+
+
+def sim_verdict(r: SimRow) -> Verdict:
+    """A hold under legval's settings: held with |F/F* − 1| ≤ the target. The file's own settings and
+    Drake's are findings, not judged."""
+    if r.contact != "legval":
+        return Verdict.NOT_JUDGED
+    return Verdict.of(r.status is Status.OK and r.sticks and abs(r.F_rel_err) <= TARGETS["rel_err_F"])
+
+
+def threshold_verdict(t: Any) -> Verdict:
+    """A threshold under legval's settings: the optimum held and the bracket inside the target's."""
+    if t.contact != "legval":
+        return Verdict.NOT_JUDGED
+    lo, hi = TARGETS["threshold_lambda"]
+    return Verdict.of(bool(t.held_sticks) and lo <= t.lam_stick <= 1.0 <= t.lam_slip <= hi)
 
 
 def headline(summary: dict[str, Any], case: dict[str, Any]) -> list[Target]:
@@ -522,19 +537,20 @@ def run_cli(args: argparse.Namespace) -> int:
     prov = provenance(result["case"], mjcf_sha256=sha)
     summary = summarize(result)
     curve = [row_dict(r) for r in result["curve"]]
-    sims = [row_dict(r) for r in result["simulated"]]
-    ths = [{k: v for k, v in row_dict(t).items() if k != "held"} for t in result["thresholds"]]
+    sims = [row_dict(r) | {"verdict": sim_verdict(r).value} for r in result["simulated"]]
+    ths = [{k: v for k, v in row_dict(t).items() if k != "held"} | {"verdict": threshold_verdict(t).value}
+           for t in result["thresholds"]]
     write_csv(out / "traction_curves.csv", curve, list(curve[0]), prov, "robot_leg.json")
-    sim_fields = list(SimRow.__dataclass_fields__)
+    sim_fields = [*SimRow.__dataclass_fields__, "verdict"]
     write_csv(out / "simulated.csv", sims, sim_fields, prov, "robot_leg.json")
-    th_fields = [f for f in RobotLegThreshold.__dataclass_fields__ if f != "held"]
+    th_fields = [*(f for f in RobotLegThreshold.__dataclass_fields__ if f != "held"), "verdict"]
     write_csv(out / "thresholds.csv", ths, th_fields, prov, "robot_leg.json")
     figs = _figure(result, out)
     files = ["traction_curves.csv", "simulated.csv", "thresholds.csv"]
     d = result.get("drake")
     if d is not None:
         prov["versions"]["drake"] = d["version"]
-        d_sims = [row_dict(r) for r in d["simulated"]]
+        d_sims = [row_dict(r) | {"verdict": sim_verdict(r).value} for r in d["simulated"]]
         d_ths = [{k: v for k, v in row_dict(t).items() if k != "held"} for t in d["thresholds"]]
         table = drake_table(result)
         columns = ["settings", "held", "max_abs_F_rel_err", "thresholds", "max_abs_F_sustained_rel_err",

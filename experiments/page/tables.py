@@ -17,8 +17,9 @@ Row = dict[str, str]
 
 #: portrait values of the CSVs (theory.standing.Portrait) -> the papers' letters а–д
 CYRILLIC = {"a": "а", "b": "б", "v": "в", "g": "г", "d": "д"}
-#: contact settings that are baselines (MuJoCo's defaults, or one default restored), not the chosen ones
-BASELINES = ("default", "mujoco-default", "default-softness", "pyramidal", "dt0.5ms", "impedance0.999")
+#: the page's mark of a row from the verdict its experiment wrote in the CSV's ``verdict`` column
+#: (legval.experiments.common.targets.Verdict); a row without one is shown unmarked
+MARKS = {"failed": "fail", "not judged": "baseline", "passed": ""}
 MAX_COLUMNS = 10
 
 
@@ -83,10 +84,15 @@ def yes(v: str) -> str:
     return {"True": "✓ yes", "False": "✗ no"}.get(v, v or "—")
 
 
-def _contact_mark(r: Row, ok: Callable[[Row], bool]) -> str:
-    if not ok(r):
-        return "fail"
-    return "baseline" if r.get("contact", r.get("settings")) in BASELINES else ""
+def verdict_mark(r: Row) -> str:
+    """The mark of a (grouped) row: its experiment's verdict (:data:`MARKS`)."""
+    return MARKS.get(r.get("verdict", ""), "")
+
+
+def _group_verdict(g: list[Row]) -> str:
+    """A group's verdict: failed if one row failed, not judged if none was judged, else passed."""
+    vs = {r.get("verdict", "") for r in g}
+    return "failed" if "failed" in vs else ("not judged" if vs <= {"not judged", ""} else "passed")
 
 
 def _group(rows: list[Row], keys: tuple[str, str], agg: Callable[[list[Row]], Row]) -> list[Row]:
@@ -108,7 +114,7 @@ def _agreement_group(g: list[Row]) -> Row:
             "diverged": str(sum(r["status"].startswith("diverged") for r in g)),
             "err_F": str(_worst(ok, "rel_err_F")), "err_N": str(_worst(ok, "rel_err_N")),
             "slip": str(_worst(ok, "slip_speed")), "pen": str(_worst(ok, "penetration")),
-            "F_star_max": str(max(_f(r["F_star"]) for r in g))}
+            "F_star_max": str(max(_f(r["F_star"]) for r in g)), "verdict": _group_verdict(g)}
 
 
 def _threshold_group(g: list[Row]) -> Row:
@@ -118,11 +124,7 @@ def _threshold_group(g: list[Row]) -> Row:
             "lam_stick": str(min((_f(r["lam_stick"]) for r in fin), default=math.nan)),
             "lam_slip": str(max((_f(r["lam_slip"]) for r in fin), default=math.nan)),
             "ratio": str(_worst([{"d": str(_f(r["ratio"]) - 1)} for r in g], "d")),
-            "vertex": str(sum(r["regime"] == "BOX_VERTEX" for r in g))}
-
-
-def _agreement_ok(r: Row) -> bool:
-    return r["diverged"] == "0" and r["held"] == r["feet"] and _f(r["err_F"]) <= 1e-4
+            "vertex": str(sum(r["regime"] == "BOX_VERTEX" for r in g)), "verdict": _group_verdict(g)}
 
 
 #: which runner stepped the row's MuJoCo run ("loop": one robot, the servo solved at each step's
@@ -140,8 +142,7 @@ SPECS: dict[str, TableSpec] = {
          col("held", "held"), col("diverged", "diverged"), col("max F* (N)", "F_star_max"),
          col("worst |F/F*−1|", "err_F", digits=3), col("worst |N/N*−1|", "err_N", digits=3),
          col("max slip speed (m/s)", "slip", digits=3), col("max penetration (m)", "pen", digits=3)),
-        lambda r: "baseline" if r["settings"] in BASELINES else ("" if _agreement_ok(r) else "fail"),
-        lambda rows: _group(rows, ("curve", "settings"), _agreement_group)),
+        verdict_mark, lambda rows: _group(rows, ("curve", "settings"), _agreement_group)),
     "friction/thresholds.csv": TableSpec(
         "The sim's stick/slip threshold, bisected along the active constraint: the rigid ratio λ = F/(μN) "
         "at which the foot still sticks (λ_stick) and already slips (λ_slip); rigid statics: 1",
@@ -149,10 +150,7 @@ SPECS: dict[str, TableSpec] = {
          col("undetermined", "undetermined"), col("box-vertex cases", "vertex"),
          col("min λ_stick", "lam_stick", digits=7), col("max λ_slip", "lam_slip", digits=7),
          col("worst |F_sus/F_thr − 1|", "ratio", digits=3)),
-        lambda r: "baseline" if r["settings"] in BASELINES
-        else ("" if r["undetermined"] == "0" and _f(r["lam_stick"]) >= 0.998 and _f(r["lam_slip"]) <= 1.002
-              else "fail"),
-        lambda rows: _group(rows, ("curve", "settings"), _threshold_group)),
+        verdict_mark, lambda rows: _group(rows, ("curve", "settings"), _threshold_group)),
     "friction-engines/engines.csv": TableSpec(
         "The same friction-edge cases in two engines by the same rules: held at the optimum as the MuJoCo "
         "checks run it (λ = 1 − 1e-10), held at λ = 1 exactly (a limiting equilibrium, unstable against "
@@ -165,7 +163,7 @@ SPECS: dict[str, TableSpec] = {
          col("min λ_stick", "lam_stick_min", digits=7), col("max λ_slip", "lam_slip_max", digits=7),
          col("max creep at λ = 0.99 (m/s)", "creep_0.99_max", digits=3),
          col("time per run (s)", "wall_per_run_s", digits=3)),
-        lambda r: "baseline" if r["settings"] in BASELINES else ""),
+        verdict_mark),
     "robot-leg/simulated.csv": TableSpec(
         "legval's quadruped (models/quadruped_leg.xml, foot FR): the traction limit held on the robot's own "
         "model, under legval's contact settings and the file's own (shipped: a finding about the file, "
@@ -174,9 +172,7 @@ SPECS: dict[str, TableSpec] = {
          text("held", "sticks", yes), col("F* (N)", "F_star_N"), col("λ = F/(μN)", "lam", digits=11),
          col("F sim (N)", "F_N"), col("|F/F* − 1|", "F_rel_err", digits=3),
          col("slip speed (m/s)", "slip_speed_m_s", digits=3), text("status", "status")),
-        lambda r: "baseline" if r["contact"] == "shipped"
-        else ("" if r["status"] == "ok" and r["sticks"] == "True" and abs(_f(r["F_rel_err"])) <= 1e-4
-              else "fail")),
+        verdict_mark),
     "robot-leg/thresholds.csv": TableSpec(
         "The quadruped's stick/slip threshold, bisected on the line of torques past the optimum: λ_stick "
         "still held, λ_slip not (rigid statics: 1; undetermined, —, where the foot creeps at every load)",
@@ -184,9 +180,7 @@ SPECS: dict[str, TableSpec] = {
          text("regime", "regime"), col("F* (N)", "F_star"), col("λ at the optimum", "lam_optimum", digits=6),
          col("λ_stick", "lam_stick", digits=7), col("λ_slip", "lam_slip", digits=7),
          text("optimum held", "held_sticks", yes), col("runs", "runs")),
-        lambda r: "baseline" if r["contact"] == "shipped"
-        else ("" if _f(r["lam_stick"]) >= 0.998 and _f(r["lam_slip"]) <= 1.002 and r["held_sticks"] == "True"
-              else "fail")),
+        verdict_mark),
     "standing/oscillation.csv": TableSpec(
         "Oscillations about the lower equilibrium: θ against the ODE (1.2), the period against the "
         "quadrature of (1.4), R_z against the corrected (1.8)",
@@ -197,8 +191,7 @@ SPECS: dict[str, TableSpec] = {
          col("period sim (s)", "period_sim_s"), col("period (1.4) (s)", "period_quadrature_s"),
          col("|ΔT|/T", "period_rel_err", digits=3), col("|ΔR_z| max (Mg)", "Rz_err_max", digits=3),
          RUNNER),
-        lambda r: _contact_mark(r, lambda r: r["status"] == "ok" and _f(r["theta_err_over_amplitude"]) <= 0.01
-                                and not r.get("liftoff_time_s"))),
+        verdict_mark),
     "standing/liftoff.csv": TableSpec(
         "Lift-off: the sim's first R_z = 0 against the theory's (1.8) along (1.2)",
         (text("set", "set"), col("θ₀ (rad)", "theta0_rad"), col("θ'₀ (rad/s)", "omega0_rad_s"),
@@ -206,15 +199,14 @@ SPECS: dict[str, TableSpec] = {
          col("sim (ms)", "liftoff_time_s", 1e3), col("error (ms)", "liftoff_err_s", 1e3, 3),
          col("tolerance (ms)", "liftoff_tolerance_s", 1e3, 3), col("slip onset (ms)", "slip_time_s", 1e3),
          RUNNER),
-        lambda r: _contact_mark(r, lambda r: r["status"] == "ok" and r.get("liftoff_err_s", "") != ""
-                                and abs(_f(r["liftoff_err_s"])) <= _f(r["liftoff_tolerance_s"]))),
+        verdict_mark),
     "standing/slip.csv": TableSpec(
         "Slip onset: the sim's first slip against the theory's |R_y| = μR_z along (1.2)",
         (text("set", "set"), col("θ₀ (rad)", "theta0_rad"), col("θ'₀ (rad/s)", "omega0_rad_s"),
          col("μ", "mu"), text("contact", "contact"), col("theory (ms)", "slip_theory_s", 1e3),
          col("sim (ms)", "slip_time_s", 1e3), col("error (ms)", "slip_err_s", 1e3, 3),
          col("lift-off (ms)", "liftoff_time_s", 1e3), RUNNER),
-        lambda r: _contact_mark(r, lambda r: r["status"] == "ok")),
+        verdict_mark),
     "standing/legmass.csv": TableSpec(
         "Leg mass: how far a leg of mass m (fraction of M, the theory's legs are massless) moves θ, "
         "the period and R_z",
@@ -224,7 +216,7 @@ SPECS: dict[str, TableSpec] = {
                                                 "(%)", "theta_err_over_amplitude", 100, 3),
          col("ΔT/T", "period_rel_err", digits=3), col("|ΔR_z| max (Mg)", "Rz_err_max", digits=3),
          col("|ΔR_y| max (Mg)", "Ry_err_max", digits=3), text("status", "status"), RUNNER),
-        lambda r: "" if r["status"] == "ok" else "fail"),
+        verdict_mark),
     "walking/walks.csv": TableSpec(
         "Walking in place: support switched at θ = 0; the sim's period and amplitude against the "
         "quadrature of the glued portrait",
@@ -232,14 +224,14 @@ SPECS: dict[str, TableSpec] = {
          text("status", "status"), col("switches", "n_switches"), col("period sim (s)", "period_sim_s"),
          col("period theory (s)", "period_quadrature_s"), col("ΔT/T", "period_rel_err", digits=3),
          col("amplitude sim (rad)", "amplitude_sim_rad"), RUNNER),
-        lambda r: "" if r["status"] == "walked" and abs(_f(r["period_rel_err"])) <= 5e-3 else "fail"),
+        verdict_mark),
     "walking/outside.csv": TableSpec(
         "Starts outside the region of controllability: the foot must lift off where R_z = 0",
         (text("type", "type", lambda v: f"{v}°"), col("j", "j"), col("δ", "delta"), col("h", "h"),
          col("μ", "mu"), text("status", "status"), col("lift-off theory (ms)", "liftoff_theory_s", 1e3),
          col("lift-off sim (ms)", "liftoff_time_s", 1e3), col("error (ms)", "liftoff_err_s", 1e3, 3),
          text("in tolerance", "liftoff_within_tolerance", yes), RUNNER),
-        lambda r: "" if r.get("liftoff_within_tolerance") == "True" else "fail"),
+        verdict_mark),
 }
 
 

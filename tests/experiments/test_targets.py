@@ -39,3 +39,19 @@ def test_friction_judges_its_own_figures():
     assert got["worst |F/F* − 1|"] is Verdict.FAILED  # twice the target: failed
     assert got["feet held at the optimum F*"] is Verdict.PASSED
     assert got["stick/slip threshold λ"] is Verdict.PASSED
+
+
+def test_a_table_mark_is_the_verdict_its_csv_row_holds():
+    # the page's tables mark what the experiment's verdict column says (no threshold on the page);
+    # a group of rows fails when one of its rows failed
+    from legval.experiments.page import tables
+
+    walks = [["type", "status", "period_rel_err", "verdict"], ["1", "walked", "0.1", "passed"],
+             ["2", "walked", "0.0", "failed"], ["3", "fell", "nan", "not judged"]]
+    assert tables.summarize("walking/walks.csv", walks).marks == ("", "fail", "baseline")
+    head = ["curve", "settings", "status", "sticks", "rel_err_F", "F_star", "verdict"]
+    rows = [head, ["a", "chosen", "ok", "True", "0.5", "1", "passed"],
+            ["a", "chosen", "ok", "True", "0.0", "1", "failed"],
+            ["b", "chosen", "ok", "True", "0.0", "1", "passed"],
+            ["b", "default", "ok", "False", "0", "1", "not judged"]]
+    assert tables.summarize("friction/agreement.csv", rows).marks == ("fail", "", "baseline")
