@@ -265,6 +265,7 @@ class DrakeSettingUnavailableError(InvalidParameterError):
     release removed: Drake announced TAMSI's removal for a release on or after 2026-09-01)."""
 
 
+@validate.internal("a DrakeSettings (a preset of CONTACTS or one checked by resolve_contact)")
 @functools.cache
 def unsupported(s: DrakeSettings) -> str | None:
     """Why the installed Drake cannot run the settings ``s``, or None: a one-sphere plant with the
@@ -284,6 +285,7 @@ def unsupported(s: DrakeSettings) -> str | None:
     return None
 
 
+@validate.internal("a DrakeSettings (a preset of CONTACTS or one checked by resolve_contact)")
 def plant_config(s: DrakeSettings) -> Any:
     """The ``MultibodyPlantConfig`` of the settings ``s``.
 

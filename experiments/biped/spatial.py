@@ -305,8 +305,6 @@ def _figures(rows: list[SpatialRow], out: Any) -> list[str]:
     return files
 
 
-@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
-                       quiet=validate.Flag())
 def headline(summary: dict[str, Any]) -> list[Target]:
     """The key figures of the j = 1 walks, judged against :data:`TARGETS`; keys into spatial.json."""
     t = summary.get("targets", TARGETS)
@@ -327,6 +325,8 @@ def headline(summary: dict[str, Any]) -> list[Target]:
     ]
 
 
+@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
+                       quiet=validate.Flag())
 def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
     """Run ``legval spatial`` into ``out``; return (and write) the JSON payload."""
     from pathlib import Path

@@ -361,8 +361,6 @@ def _figures(rows: list[WalkingRow], out: Any) -> list[str]:
     return files
 
 
-@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
-                       quiet=validate.Flag())
 def headline(summary: dict[str, Any]) -> list[Target]:
     """The key figures of the run, judged against :data:`TARGETS`; keys into walking.json."""
     t = summary.get("targets", TARGETS)
@@ -378,6 +376,8 @@ def headline(summary: dict[str, Any]) -> list[Target]:
     return out
 
 
+@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
+                       quiet=validate.Flag())
 def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
     """Run ``legval walking`` into ``out``; return (and write) the JSON payload."""
     from pathlib import Path

@@ -186,7 +186,8 @@ def test_rows_are_frozen_and_write_only_the_fields_they_hold() -> None:
     failed = exp.StandingRow(**head, status=Status.FAILED, error="no step meets the budget")
     with pytest.raises(dataclasses.FrozenInstanceError):
         failed.status = Status.OK  # type: ignore[misc]
-    assert exp._as_dict(failed) == {**head, "status": "failed", "error": "no step meets the budget"}
+    assert exp._as_dict(failed) == {**head, "status": "failed", "error": "no step meets the budget",
+                                    "verdict": "failed"}  # a failed run fails, whatever its contact
     assert set(row_dict(failed)) == {f.name for f in dataclasses.fields(exp.StandingRow)}
     assert f"{failed.status}" == "failed" and json.dumps(failed.status) == '"failed"'
     ok = exp.SlipRow(**head, status=Status.OK, preloaded=True, mujoco_warnings=0, mujoco_warning="",
