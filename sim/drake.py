@@ -51,6 +51,7 @@ from legval.sim.provenance import provenance
 from legval.sim.robot_leg import RobotLeg
 from legval.sim.static import (
     HOLD_TIME,
+    LAM_MAX_CAP,
     SETTLE_TIME,
     STICK_DISPLACEMENT,
     STICK_SPEED,
@@ -1220,14 +1221,14 @@ def robot_leg_threshold(leg: RobotLeg, x: float, mu: float = 0.6, delta: float =
 
     Raises:
         InvalidParameterError: bad arguments (0 < rel_tol < span < 1, 0 < lam_min < 1 − span,
-        lam_max ≥ 1 + span), the pose outside the joint ranges. DrakeModelError (the file), errors of
+        1 + span ≤ lam_max ≤ LAM_MAX_CAP), the pose outside the joint ranges. DrakeModelError (the file), errors of
         :meth:`RobotLeg.max_friction`.
     """
     s = resolve_contact(contact)
     span = validate.real("span", span, lo=0.0, hi=1.0, lo_open=True, hi_open=True, unit="")
     rel_tol = validate.real("rel_tol", rel_tol, lo=0.0, hi=span, lo_open=True, unit="")
     lam_min = validate.real("lam_min", lam_min, lo=0.0, hi=1.0 - span, lo_open=True, unit="")
-    lam_max = validate.real("lam_max", lam_max, lo=1.0 + span, unit="")
+    lam_max = validate.real("lam_max", lam_max, lo=1.0 + span, hi=LAM_MAX_CAP, unit="")
     _posable(leg, x, mu, delta, h, direction)
     opt, path = leg.threshold_path(x, mu, delta, h, direction)
     runs: dict[tuple[float, float], DrakeRobotLegResult | None] = {}

@@ -44,6 +44,7 @@ from legval.sim import MUJOCO_STATE
 from legval.sim.static import (
     EDGE_MARGIN,
     HOLD_TIME,
+    LAM_MAX_CAP,
     SETTLE_TIME,
     STICK_DISPLACEMENT,
     STICK_SPEED,
@@ -702,7 +703,7 @@ class RobotLeg:
             rel_tol: the bracket's final width in λ (dimensionless), 0 < rel_tol < span.
             span: the first bracket's half width about λ = 1 (dimensionless), in (0, 1).
             lam_min, lam_max: how far the bracket's ends may move (dimensionless),
-                0 < lam_min ≤ 1 − span and lam_max ≥ 1 + span.
+                0 < lam_min ≤ 1 − span and 1 + span ≤ lam_max ≤ :data:`~legval.sim.static.LAM_MAX_CAP`.
 
         Raises:
             InvalidParameterError: bad arguments (0 < rel_tol < span, 0 < lam_min < 1 < lam_max,
@@ -717,7 +718,7 @@ class RobotLeg:
         span = validate.real("span", span, lo=0.0, hi=1.0, lo_open=True, hi_open=True, unit="")
         rel_tol = validate.real("rel_tol", rel_tol, lo=0.0, hi=span, lo_open=True, unit="")
         lam_min = validate.real("lam_min", lam_min, lo=0.0, hi=1.0 - span, lo_open=True, unit="")
-        lam_max = validate.real("lam_max", lam_max, lo=1.0 + span, unit="")
+        lam_max = validate.real("lam_max", lam_max, lo=1.0 + span, hi=LAM_MAX_CAP, unit="")
         self._posable_optimum(x, mu, delta, h, direction)
         opt, path = self.threshold_path(x, mu, delta, h, direction)
         runs: dict[tuple[float, float], RobotLegRun | None] = {}

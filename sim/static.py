@@ -576,6 +576,11 @@ class Threshold:
 StaticSimulator = Callable[[LegParams, float, int, float, float, ContactSettings], StaticResult]
 
 
+#: the largest upper end a threshold search takes (λ = F/(μN) ten times the cone's: far past any
+#: stick/slip question; the doubling search of :func:`bisect_threshold` stops there)
+LAM_MAX_CAP = 10.0
+
+
 @validate.internal("a holds(λ) function and the bracket's options, checked by the caller")
 def bisect_threshold(holds: Callable[[float], bool], *, rel_tol: float, span: float, lam_min: float,
                      lam_max: float) -> tuple[float, float, bool]:

@@ -17,6 +17,7 @@ A runner whose required arguments are not all in :data:`VALID` fails
 from __future__ import annotations
 
 import dataclasses
+import functools
 import inspect
 import math
 import signal
@@ -47,6 +48,20 @@ def _walk_speed(p: BipedParams) -> float:
     return 0.4 * walking.boundary(j, delta, h).omega_switch / p.time_scale
 
 
+@functools.cache
+def _robot_leg():
+    """legval's quadruped leg (its own MJCF), bound once."""
+    from legval.models import model_path
+    from legval.sim.robot_leg import RobotLeg
+
+    return RobotLeg.from_mjcf(model_path("quadruped_leg.xml"), foot="FR")
+
+
+def _robot_torque(k: int) -> float:
+    """The held optimum's hip (k = 0) or knee (k = 1) torque of :func:`_robot_leg` at x = 0.05 m (N·m)."""
+    return _robot_leg().held_torques(0.05)[k]
+
+
 def _cases():
     from legval.sim.batch import StaticCase
 
@@ -75,6 +90,8 @@ VALID = {
     "lam": lambda mod: 1.0, "theta0": lambda mod: -0.05,
     "duration": lambda mod: 0.01, "n_steps": lambda mod: 1, "speed": lambda mod: 0.05,
     "cases": lambda mod: _cases(),
+    "leg": lambda mod: _robot_leg(), "hip_torque": lambda mod: _robot_torque(0),
+    "knee_torque": lambda mod: _robot_torque(1),
 }
 #: short runs for the numpy-scalar comparison (the defaults of these options run for seconds)
 SHORT = {"settle_time": 0.0, "hold_time": 0.01, "time_limit": 0.01, "duration": 0.01}
