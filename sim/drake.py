@@ -1221,8 +1221,8 @@ def robot_leg_threshold(leg: RobotLeg, x: float, mu: float = 0.6, delta: float =
 
     Raises:
         InvalidParameterError: bad arguments (0 < rel_tol < span < 1, 0 < lam_min < 1 − span,
-        1 + span ≤ lam_max ≤ LAM_MAX_CAP), the pose outside the joint ranges. DrakeModelError (the file), errors of
-        :meth:`RobotLeg.max_friction`.
+        1 + span ≤ lam_max ≤ LAM_MAX_CAP), the pose outside the joint ranges. DrakeModelError (the
+        file), errors of :meth:`RobotLeg.max_friction`.
     """
     s = resolve_contact(contact)
     span = validate.real("span", span, lo=0.0, hi=1.0, lo_open=True, hi_open=True, unit="")
