@@ -5,8 +5,9 @@ Each command lives in its own module, which provides::
     def configure(parser: argparse.ArgumentParser) -> None   # add the command's options
     def run_cli(args: argparse.Namespace) -> int              # run it; return an exit code
 
-The registry below maps command words to those modules, so a module is imported only when its
-command runs (``legval --help`` stays fast). Every command gets ``--out DIR`` and ``--json``.
+The registry (:mod:`legval.experiments.common.registry`) maps command words to those modules, so a
+module is imported only when its command runs (``legval --help`` stays fast). Every command gets
+``--out DIR`` and ``--json``.
 Every :class:`legval.theory.errors.LegvalError`, every OSError about a path and every usage error is
 printed as one line ``legval: error: ...`` with exit code 2; ``--out`` (and ``--video``) are
 checked for writability before a command starts (:func:`check_common`).
@@ -19,41 +20,10 @@ import importlib
 import sys
 from typing import NoReturn
 
+# the registered commands, and those that write no files (legval.experiments.common.registry)
+from legval.experiments.common.registry import COMMANDS, NO_OUTPUT
 from legval.theory import validate
 from legval.theory.errors import LegvalError
-
-#: (command words) -> (module, one-line help)
-COMMANDS: dict[tuple[str, ...], tuple[str, str]] = {
-    ("report",): ("legval.experiments.report", "run every experiment (quick defaults) and write report/"),
-    ("figures", "static"): ("legval.experiments.leg.figures",
-                            "reproduce Figs. 2-6 of Bolotnik & Kumakshev (F*(x) atlas)"),
-    ("figures", "standing"): ("legval.experiments.biped.figures",
-                              "reproduce Figs. 2-7 of Beletsky & Golubitskaya (portraits)"),
-    ("claims", "static"): ("legval.experiments.leg.claims",
-                           "ledger of the stated results of Bolotnik & Kumakshev"),
-    ("claims", "standing"): ("legval.experiments.biped.claims",
-                             "ledger of the stated results of Beletsky & Golubitskaya"),
-    ("friction",): ("legval.experiments.leg.friction", "two-link leg in MuJoCo vs the analytic optimum F*"),
-    ("standing",): ("legval.experiments.biped.standing",
-                    "biped on one leg in MuJoCo vs theory (R_z, lift-off)"),
-    ("walking",): ("legval.experiments.biped.walking", "walking in place in MuJoCo vs the glued portrait"),
-    ("spatial",): ("legval.experiments.biped.spatial",
-                   "the point-mass biped walking along NX in 3-D vs walking in place (j = 1)"),
-    ("bench",): ("legval.experiments.bench.cli", "speed benchmarks, each with its baseline"),
-    ("atlas", "static"): ("legval.experiments.leg.atlas",
-                          "sweep the F*(x) atlas over leg parameters (resumable)"),
-    ("atlas", "standing"): ("legval.experiments.biped.atlas",
-                            "sweep portraits, lift-off and periods over (j, delta, h) (resumable)"),
-    ("robot-leg",): ("legval.experiments.leg.robot",
-                     "a robot's own MJCF leg: its exact static traction limit, checked in MuJoCo"),
-    ("design", "leg"): ("legval.experiments.leg.design", "choose gamma, l2 and the stance maximizing min F*"),
-    ("view",): ("legval.experiments.view",
-                "MuJoCo's interactive viewer on a system with its analytic controller"),
-}
-
-
-#: the commands that write no files: no ``--out``, ``--json`` or ``--quiet``
-NO_OUTPUT: frozenset[tuple[str, ...]] = frozenset({("view",)})
 
 
 class _Parser(argparse.ArgumentParser):

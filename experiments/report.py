@@ -33,6 +33,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
+from legval.experiments.common import registry
 from legval.experiments.common.equations import doc_text, equation_counts
 from legval.experiments.common.options import EXPECTED_FULL_S, EXPECTED_S, about, count
 from legval.experiments.common.provenance import provenance, write_json
@@ -42,31 +43,14 @@ from legval.sim import atomic
 
 __all__ = ["SECTIONS", "SectionResult", "configure", "equation_ledger_counts", "render_html", "run_cli"]
 
-#: (section id, command words, title) in page order
-SECTIONS: tuple[tuple[str, tuple[str, ...], str], ...] = (
-    ("static-figures", ("figures", "static"),
-     "Bolotnik & Kumakshev — the atlas of F*(x) (Figs. 2–6)"),
-    ("static-claims", ("claims", "static"), "Bolotnik & Kumakshev — claims ledger"),
-    ("friction", ("friction",), "Two-link leg in MuJoCo vs the analytic optimum"),
-    ("friction-engines", ("friction", "--engine", "drake"),
-     "Two-link leg: stick/slip at F* in two engines, MuJoCo and Drake"),
-    ("standing-figures", ("figures", "standing"),
-     "Beletsky & Golubitskaya — portraits and regions (Figs. 2–7)"),
-    ("standing-claims", ("claims", "standing"), "Beletsky & Golubitskaya — claims ledger"),
-    ("standing", ("standing",), "Biped on one leg in MuJoCo: balance, R_z, lift-off"),
-    ("walking", ("walking",), "Walking in place in MuJoCo"),
-    ("spatial", ("spatial",), "Spatial walk along NX in MuJoCo (j = 1): lateral motion vs walking in place"),
-    ("robot-leg", ("robot-leg",), "A robot's own MJCF leg: legval's quadruped, its traction limit in MuJoCo"),
-)
+#: (section id, command words, title) in page order, as registered (legval.experiments.common.registry)
+SECTIONS = registry.SECTIONS
 
 _DOCS = ("equations.md", "errata.md", "contact-model.md")
 
 #: sections that need an optional extra: id -> (install hint, whether it is installed). Without it the
 #: section is shown as "skipped" with the hint, not run (and not failed)
-NEEDS_EXTRA: dict[str, tuple[str, Any]] = {
-    "friction-engines": ("pip install 'legval[drake]'",
-                         lambda: importlib.import_module("legval.sim.drake").available()),
-}
+NEEDS_EXTRA = registry.NEEDS_EXTRA
 
 #: file name of the video a section's command is asked for (``--video``), when it takes one
 VIDEO = "video.mp4"

@@ -18,17 +18,10 @@ import math
 from collections.abc import Callable
 from typing import Any
 
-#: expected wall time (s) of each section of the quick report, measured on the project's 2-core
-#: machine: the order in which the sections start (longest first) when no earlier run of the
-#: folder says better, and the times the commands' help quotes
-EXPECTED_S = {"standing": 70.0, "spatial": 60.0, "walking": 40.0, "friction": 25.0, "static-claims": 20.0,
-              "standing-claims": 12.0, "static-figures": 10.0, "standing-figures": 6.0, "robot-leg": 15.0,
-              "friction-engines": 30.0}
-#: the same for ``legval report --full``: the sections' wall times measured from a fresh clone on
-#: the project's 2-core machine on 2026-12-24 (docs/performance.md, "Measured times")
-EXPECTED_FULL_S = {"standing": 111.0, "friction": 105.0, "spatial": 94.0, "walking": 43.0,
-                   "standing-figures": 19.0, "standing-claims": 12.0, "static-claims": 12.0,
-                   "static-figures": 9.0, "robot-leg": 15.0, "friction-engines": 160.0}
+# the expected wall time (s) of each section, quick and --full, measured on the project's 2-core
+# machine (as registered, legval.experiments.common.registry): the order in which the sections start
+# (longest first) when no earlier run of the folder says better, and the times the help quotes
+from legval.experiments.common.registry import EXPECTED_FULL_S, EXPECTED_S
 
 
 def about(seconds: float) -> str:

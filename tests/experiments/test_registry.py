@@ -1,0 +1,62 @@
+"""An experiment is its module and one registration (legval.experiments.common.registry): a
+throwaway experiment registered in a test, and nothing else, is a command in ``legval --help``, a
+section of the report, and a judged figure on the page."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from legval import cli
+from legval.experiments.common import registry
+
+THROWAWAY = '''
+"""A throwaway experiment: one number, judged against its target by the experiment itself."""
+import json
+from pathlib import Path
+
+from legval.experiments.common.targets import HEADLINE_KEY, as_json, target
+
+
+def configure(parser):
+    parser.add_argument("--full", action="store_true", help="a bigger run (default: the quick one)")
+
+
+def run_cli(args):
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    summary = {"answer": 42.0}
+    targets = [target("the throwaway answer", "summary.answer", "= 42", summary["answer"] == 42.0)]
+    (out / "throwaway.json").write_text(json.dumps({"summary": summary, HEADLINE_KEY: as_json(targets)}))
+    return 0
+'''
+
+
+def test_a_throwaway_experiment_through_the_registry_alone(tmp_path, monkeypatch, capsys):
+    (tmp_path / "throwaway_exp.py").write_text(THROWAWAY)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    section = registry.Section("throwaway", "The throwaway experiment", expected_s=1.0, expected_full_s=2.0)
+    with registry.registered(("throwaway",), "throwaway_exp", "a throwaway experiment", sections=(section,)):
+        with pytest.raises(SystemExit):
+            cli.main(["--help"])
+        assert "a throwaway experiment" in capsys.readouterr().out
+        out = tmp_path / "report"
+        assert cli.main(["report", "--only", "throwaway", "--out", str(out), "--jobs", "1", "--quiet",
+                         "--no-cache"]) == 0
+        results = json.loads((out / "results.json").read_text())
+        assert [s["id"] for s in results["sections"]] == ["throwaway"]
+        assert results["sections"][0]["status"] == "ok"
+        page = (out / "index.html").read_text()
+        assert "The throwaway experiment" in page  # its section
+        # its figure, traced to where it was read
+        assert "the throwaway answer" in page and "throwaway/throwaway.json#summary.answer" in page
+    assert ("throwaway",) not in registry.COMMANDS and "throwaway" not in registry.EXPECTED_S
+
+
+def test_a_command_or_section_is_registered_once():
+    with pytest.raises(ValueError, match="registered already"):
+        registry.register(("friction",), "legval.experiments.leg.friction", "again")
+    with pytest.raises(ValueError, match="'walking' is registered already"):
+        registry.register(("walking-again",), "x", "again", sections=(registry.Section("walking", "again"),))
+    assert ("walking-again",) not in registry.COMMANDS
