@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from legval.experiments.biped.cases import SPATIAL_BODIES, SPATIAL_M, SPATIAL_RHO, spatial_body
+from legval.experiments.common import batch
 from legval.experiments.common.rows import Status, row_dict
 from legval.experiments.common.targets import Target, number, target
 from legval.sim import atomic
@@ -325,20 +326,12 @@ def headline(summary: dict[str, Any]) -> list[Target]:
     ]
 
 
-@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
-                       quiet=validate.Flag())
-def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
-    """Run ``legval spatial`` into ``out``; return (and write) the JSON payload."""
-    from pathlib import Path
-
+def _write(out: Any, rows: list[SpatialRow], full: bool) -> dict[str, Any]:
+    """spatial.csv, spatial.json and the figures of the rows; the JSON payload."""
     from legval.controllers.servo import ServoGains
-    from legval.experiments.common.progress import parallel_map
     from legval.experiments.common.provenance import provenance, write_results
     from legval.models.biped_3d import SPATIAL_CONTACT
 
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    rows = parallel_map(evaluate, cases(full), "spatial", quiet, workers)
     size = "full" if full else "quick"
     prov = provenance({"bodies": SPATIAL_BODIES, "M": SPATIAL_M, "rho": SPATIAL_RHO}, contact=SPATIAL_CONTACT,
                       gains=ServoGains(),
@@ -349,28 +342,27 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
                          summary, dicts, prov, headline(summary))
 
 
+#: ``legval spatial`` on the one batch path (legval.experiments.common.batch)
+SPEC = batch.BatchSpec(
+    "spatial", "types 1 and 4 at 0-2.5 m/s, 22 switches each, and the j = 1.1 body at 0-1 m/s, 10 switches "
+    "(default: 4 walks of 4 switches)", cases, Case, evaluate, _write,
+    ("legval.experiments.biped.video", "spatial_video"))
+
+
+@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
+                       quiet=validate.Flag(), cases=validate.Checked())
+def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False,
+                   cases: list[Case] | None = None) -> dict[str, Any]:
+    """Run ``legval spatial`` into ``out`` (its cases, or ``cases``); return (and write) the JSON payload."""
+    return batch.run(SPEC, out, full, workers, quiet, cases)
+
+
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval spatial``."""
-    from legval.experiments.common.options import add_jobs, expected
-
-    parser.add_argument("--full", action="store_true",
-                        help="types 1 and 4 at 0-2.5 m/s, 22 switches each, and the j = 1.1 body at "
-                             "0-1 m/s, 10 switches (default: 4 walks of 4 switches); "
-                             f"{expected('spatial')}")
-    add_jobs(parser, 2, "worker processes")
-    from legval.sim.render import add_video_argument
-
-    add_video_argument(parser)
+    batch.configure(SPEC, parser)
 
 
 def run_cli(args: argparse.Namespace) -> int:
     """``legval spatial``: spatial.csv, spatial.json and the figures (and ``--video``)."""
-    from legval.experiments.common.provenance import print_summary
+    return batch.run_cli(SPEC, args)
 
-    print_summary(run_experiment(args.out, full=args.full, workers=args.jobs, quiet=args.quiet),
-                  args.out, args.json)
-    from legval.experiments.biped.video import spatial_video
-    from legval.experiments.common.video import write_from_args
-
-    write_from_args(spatial_video, args)
-    return 0

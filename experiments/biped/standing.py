@@ -17,6 +17,7 @@ import numpy as np
 
 from legval.controllers.servo import ServoGains
 from legval.experiments.biped.cases import PARAMETER_SETS
+from legval.experiments.common import batch
 from legval.experiments.common.rows import Status, row_dict
 from legval.experiments.common.targets import Target, Verdict, number, target
 from legval.models.biped import FOOT_RADIUS
@@ -318,9 +319,9 @@ def row_verdict(row: StandingRow) -> Verdict:
     ran. A failed run fails whatever its contact; a run that met its target under settings other than
     the chosen ones is a baseline, not judged (the leg-mass runs, chosen settings only, are judged)."""
     ok = row.status is Status.OK
-    if row.kind == "oscillation":
+    if row.kind == "oscillation" and isinstance(row, OscillationRow):  # (a leg-mass row is one too)
         ok = ok and row.theta_err_over_amplitude <= THETA_TARGET and row.liftoff_time_s is None
-    elif row.kind == "liftoff":
+    elif row.kind == "liftoff" and isinstance(row, LiftoffRow):
         ok = ok and row.liftoff_err_s is not None and abs(row.liftoff_err_s) <= row.liftoff_tolerance_s
     if not ok:
         return Verdict.FAILED
@@ -583,20 +584,11 @@ def _theta_rz_figure(osc: list[OscillationRow], out: Any, plt: Any) -> str:
     return "theta_Rz.png"
 
 
-def _figures(rows: list[StandingRow], out: Any) -> list[str]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+def _phase_plane_figure(osc: list[OscillationRow], out: Any, plt: Any) -> str:
+    """The oscillation orbits in the (θ, θ') plane over the level sets of (1.4) and R_z ≤ 0, per set."""
     from matplotlib.ticker import MaxNLocator
 
     from legval.experiments.common.figstyle import fitted_legend, readable, save
-
-    files = []
-    osc = [r for r in rows if r.kind == "oscillation" and r.contact == "chosen" and r.status is Status.OK
-           and isinstance(r, OscillationRow)]
-    files += _period_figure(osc, out, plt)
-    files.append(_theta_rz_figure(osc, out, plt))
 
     names = sorted({r.set for r in osc})
     fig, axes = plt.subplots(1, len(names), figsize=(3.8 * len(names), 3.9), squeeze=False)
@@ -628,11 +620,30 @@ def _figures(rows: list[StandingRow], out: Any) -> list[str]:
     fig.tight_layout(rect=(0, (0.2 + 0.3 * legend_rows) / fig.get_figheight(), 1, 1))
     save(fig, out / "phase_plane.png")
     plt.close(fig)
-    files.append("phase_plane.png")
+    return "phase_plane.png"
+
+
+def _figures(rows: list[StandingRow], out: Any) -> list[str]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from legval.experiments.common.figstyle import readable, save
+
+    files = []
+    osc = [r for r in rows if r.kind == "oscillation" and r.contact == "chosen" and r.status is Status.OK
+           and isinstance(r, OscillationRow)]
+    files += _period_figure(osc, out, plt)
+    if osc:  # a caller's cases may hold no oscillation run
+        files.append(_theta_rz_figure(osc, out, plt))
+        files.append(_phase_plane_figure(osc, out, plt))
 
     lift = [r for r in rows if r.kind == "liftoff" and r.contact == "chosen" and r.status is Status.OK
             and isinstance(r, LiftoffRow)]
     if lift:
+        from matplotlib.lines import Line2D
+
         fig, ax = plt.subplots(figsize=(9, 4.2))
         for r in lift:
             tr = r.trace
@@ -658,19 +669,15 @@ def _figures(rows: list[StandingRow], out: Any) -> list[str]:
     return files
 
 
-@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
-                       quiet=validate.Flag())
-def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
-    """Run every table of ``legval standing`` into ``out``; return (and write) the JSON summary."""
-    from pathlib import Path
+def all_cases(full: bool) -> list[Case]:
+    """The cases of every table: oscillations, lift-offs, slips, leg masses."""
+    return oscillation_cases(full) + liftoff_cases(full) + slip_cases(full) + legmass_cases(full)
 
-    from legval.experiments.common.progress import parallel_map
+
+def _write(out: Any, rows: list[StandingRow], full: bool) -> dict[str, Any]:
+    """oscillation/liftoff/slip/legmass CSVs, standing.json and the figures of the rows; the payload."""
     from legval.experiments.common.provenance import provenance, write_results
 
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    cases = oscillation_cases(full) + liftoff_cases(full) + slip_cases(full) + legmass_cases(full)
-    rows = parallel_map(evaluate, cases, "standing", quiet, workers)
     prov = provenance({name: {"params": p, "amplitudes": a} for name, (p, a) in PARAMETER_SETS.items()},
                       contacts=CONTACTS, gains=ServoGains(), foot_radius=FOOT_RADIUS, full=full,
                       step_rule={"theta_target": THETA_TARGET, "step_error_share": STEP_ERROR_SHARE,
@@ -682,35 +689,29 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
                          headline(summary))
 
 
+#: ``legval standing`` on the one batch path (legval.experiments.common.batch)
+SPEC = batch.BatchSpec(
+    "standing", "every parameter set x amplitude x contact setting, all lift-off starts, leg-mass runs with "
+    "and without leg weight on two sets (default: the quick subset)", all_cases, Case, evaluate, _write,
+    ("legval.experiments.biped.video", "standing_video"))
+
+
+@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
+                       quiet=validate.Flag(), cases=validate.Checked())
+def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False,
+                   cases: list[Case] | None = None) -> dict[str, Any]:
+    """Run every table of ``legval standing`` into ``out`` (its cases, or ``cases``); return (and
+    write) the JSON payload."""
+    return batch.run(SPEC, out, full, workers, quiet, cases)
+
+
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval standing``."""
-    from legval.experiments.common.options import add_jobs, expected
-
-    parser.add_argument("--full", action="store_true",
-                        help="every parameter set x amplitude x contact setting, all lift-off starts, "
-                             "leg-mass runs with and without leg weight on two sets (default: the quick "
-                             f"subset); {expected('standing')}")
-    add_jobs(parser, 2, "worker processes")
-    from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.biped.video)
-
-    add_video_argument(parser)
+    batch.configure(SPEC, parser)
 
 
 def run_cli(args: argparse.Namespace) -> int:
-    """``legval standing``: write oscillation/liftoff/slip/legmass CSVs, standing.json and figures."""
-    import json
+    """``legval standing``: oscillation/liftoff/slip/legmass CSVs, standing.json and figures
+    (and ``--video``: balancing, then a lift-off)."""
+    return batch.run_cli(SPEC, args)
 
-    from legval.experiments.common.provenance import to_jsonable
-
-    payload = run_experiment(args.out, full=args.full, workers=args.jobs, quiet=args.quiet)
-    if args.json:
-        print(json.dumps(to_jsonable(payload["summary"]), indent=2))
-    else:
-        for contact, entry in payload["summary"].items():
-            print(f"{contact}: {entry}")
-        print(f"wrote {', '.join(payload['files'])} to {args.out}")
-    from legval.experiments.biped.video import standing_video  # --video PATH: balancing, then a lift-off
-    from legval.experiments.common.video import write_from_args
-
-    write_from_args(standing_video, args)
-    return 0

@@ -17,6 +17,7 @@ import numpy as np
 
 from legval.controllers.servo import ServoGains
 from legval.experiments.biped.cases import TYPE_SETS, si_params
+from legval.experiments.common import batch
 from legval.experiments.common.rows import Status, row_dict
 from legval.experiments.common.targets import Target, Verdict, number, target
 from legval.models.contact import ContactSettings
@@ -376,18 +377,10 @@ def headline(summary: dict[str, Any]) -> list[Target]:
     return out
 
 
-@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
-                       quiet=validate.Flag())
-def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False) -> dict[str, Any]:
-    """Run ``legval walking`` into ``out``; return (and write) the JSON payload."""
-    from pathlib import Path
-
-    from legval.experiments.common.progress import parallel_map
+def _write(out: Any, rows: list[WalkingRow], full: bool) -> dict[str, Any]:
+    """walks.csv, outside.csv, walking.json and the figures of the rows; the JSON payload."""
     from legval.experiments.common.provenance import provenance, write_results
 
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    rows = parallel_map(evaluate, cases(full), "walking", quiet, workers)
     prov = provenance({"type_sets": TYPE_SETS, "body": BODY["full" if full else "quick"]},
                       contact=ContactSettings(), gains=ServoGains(), full=full, lead_s=0.1,
                       retract_m=0.03, fractions=FRACTIONS, outside=OUTSIDE, mu_liftoff=MU_LIFTOFF,
@@ -400,30 +393,27 @@ def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool =
                          headline(summary))
 
 
+#: ``legval walking`` on the one batch path (legval.experiments.common.batch)
+SPEC = batch.BatchSpec(
+    "walking", "3 amplitudes per type, 22 switches each, plus unregulated walks at 0.6, 3 outside starts "
+    "(default: one amplitude per type, 6 switches, 1 outside start)", cases, Case, evaluate, _write,
+    ("legval.experiments.biped.video", "walking_video"))
+
+
+@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
+                       quiet=validate.Flag(), cases=validate.Checked())
+def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False,
+                   cases: list[Case] | None = None) -> dict[str, Any]:
+    """Run ``legval walking`` into ``out`` (its cases, or ``cases``); return (and write) the JSON payload."""
+    return batch.run(SPEC, out, full, workers, quiet, cases)
+
+
 def configure(parser: argparse.ArgumentParser) -> None:
     """Options of ``legval walking``."""
-    from legval.experiments.common.options import add_jobs, expected
-
-    parser.add_argument("--full", action="store_true",
-                        help="3 amplitudes per type, 22 switches each, plus unregulated walks at 0.6, "
-                             "3 outside starts (default: one amplitude per type, 6 switches, 1 outside "
-                             f"start); {expected('walking')}")
-    add_jobs(parser, 2, "worker processes")
-    from legval.sim.render import add_video_argument  # --video PATH (legval.experiments.biped.video)
-
-    add_video_argument(parser)
+    batch.configure(SPEC, parser)
 
 
 def run_cli(args: argparse.Namespace) -> int:
-    """``legval walking``: walks.csv, outside.csv, walking.json, Fig. 8/9 and period-amplitude figures."""
-    from legval.experiments.common.provenance import print_summary
-
-    print_summary(run_experiment(args.out, full=args.full, workers=args.jobs, quiet=args.quiet),
-                  args.out, args.json)
-    from legval.experiments.biped.video import (
-        walking_video,  # --video PATH: walking in place, support highlighted
-    )
-    from legval.experiments.common.video import write_from_args
-
-    write_from_args(walking_video, args)
-    return 0
+    """``legval walking``: walks.csv, outside.csv, walking.json, Fig. 8/9 and period-amplitude figures
+    (and ``--video``: walking in place, the support leg highlighted)."""
+    return batch.run_cli(SPEC, args)

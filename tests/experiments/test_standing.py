@@ -263,3 +263,19 @@ def test_cli_writes_tables_with_provenance(tmp_path, monkeypatch) -> None:
     assert chosen["theta_err_over_amplitude_max"] < 0.01
     assert chosen["Rz_err_max"] < 0.01
     assert chosen["liftoff_within_tolerance"] is True
+
+
+def test_a_caller_passes_its_own_cases_in(tmp_path) -> None:
+    """The one batch path runs the cases it is given (no monkeypatching of the module): one slip case
+    gives one row and one slip.csv row; cases that are not the experiment's are refused before any run."""
+    from legval.experiments.biped import standing as exp
+    from legval.theory.errors import InvalidParameterError
+
+    one = exp.slip_cases(False)[:1]
+    payload = exp.run_experiment(tmp_path, cases=one, workers=1, quiet=True)
+    assert len(payload["rows"]) == 1 and payload["rows"][0]["kind"] == "slip"
+    assert len((tmp_path / "slip.csv").read_text().strip().splitlines()) == 3  # provenance, header, row
+    for bad in ([], ["a case"], 3):
+        with pytest.raises(InvalidParameterError, match="cases"):
+            exp.run_experiment(tmp_path / "bad", cases=bad)
+    assert not (tmp_path / "bad").exists()
