@@ -380,7 +380,7 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
                                                          simulate=runs),
                     thr_cases, f"threshold ({name} settings)", quiet, threads)
         thresholds += [ThresholdRow(c.label, name, r) for (c, _), r in zip(thr_cases, res, strict=True)]
-    chosen = thresholds[:len(thr_cases)]
+    chosen = [t for t in thresholds if t.settings == JUDGED]  # in the order of thr_cases
     edge_cases = [(c, x, t.threshold.regime) for (c, x), t in zip(thr_cases, chosen, strict=True)
                   if t.threshold.regime != "BOX_VERTEX"]
     growth = _pmap(lambda cxr: GrowthRow.of(cxr[0], cxr[2], slip_growth(cxr[0].params, cxr[1], cxr[0].gamma)),
