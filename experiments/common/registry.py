@@ -38,6 +38,8 @@ class Section:
         extra: (install hint, module whose ``available()`` says it is installed) of an optional
             extra it needs, or None; without it the section is shown as skipped with the hint.
         order: its place on the page (smaller first; registration order breaks ties).
+        paper: for a claims ledger, the key of the paper it judges (``common.equations.PAPERS``):
+            the page's headline counts its verdicts for that paper.
     """
 
     sid: str
@@ -47,6 +49,7 @@ class Section:
     expected_full_s: float = 10.0
     extra: tuple[str, str] | None = None
     order: float = math.inf
+    paper: str | None = None
 
 
 #: (command words) -> (module, one-line help), in registration order
@@ -58,6 +61,8 @@ SECTIONS: list[tuple[str, tuple[str, ...], str]] = []
 #: section id -> expected wall time (s), quick and ``--full``
 EXPECTED_S: dict[str, float] = {}
 EXPECTED_FULL_S: dict[str, float] = {}
+#: claims section id -> the paper it judges (Section.paper)
+CLAIMS: dict[str, str] = {}
 #: section id -> (install hint, whether the extra is installed)
 NEEDS_EXTRA: dict[str, tuple[str, Callable[[], Any]]] = {}
 _ORDER: dict[str, float] = {}
@@ -89,6 +94,8 @@ def register(words: tuple[str, ...], module: str, help: str, *, sections: tuple[
         EXPECTED_S[s.sid], EXPECTED_FULL_S[s.sid] = s.expected_s, s.expected_full_s
         if s.extra is not None:
             NEEDS_EXTRA[s.sid] = (s.extra[0], _available(s.extra[1]))
+        if s.paper is not None:
+            CLAIMS[s.sid] = s.paper
 
 
 def unregister(words: tuple[str, ...]) -> None:
@@ -97,7 +104,7 @@ def unregister(words: tuple[str, ...]) -> None:
     NO_OUTPUT.discard(words)
     for sid in [sid for sid, argv, _ in SECTIONS if argv[:len(words)] == words]:
         SECTIONS[:] = [e for e in SECTIONS if e[0] != sid]
-        for table in (EXPECTED_S, EXPECTED_FULL_S, NEEDS_EXTRA, _ORDER):
+        for table in (EXPECTED_S, EXPECTED_FULL_S, NEEDS_EXTRA, CLAIMS, _ORDER):
             table.pop(sid, None)
 
 
@@ -129,11 +136,12 @@ register(("figures", "standing"), "legval.experiments.biped.figures",
 register(("claims", "static"), "legval.experiments.leg.claims",
          "ledger of the stated results of Bolotnik & Kumakshev",
          sections=(Section("static-claims", "Bolotnik & Kumakshev — claims ledger",
-                           expected_s=20.0, expected_full_s=12.0, order=2),))
+                           expected_s=20.0, expected_full_s=12.0, order=2, paper="bolotnik-kumakshev"),))
 register(("claims", "standing"), "legval.experiments.biped.claims",
          "ledger of the stated results of Beletsky & Golubitskaya",
          sections=(Section("standing-claims", "Beletsky & Golubitskaya — claims ledger",
-                           expected_s=12.0, expected_full_s=12.0, order=6),))
+                           expected_s=12.0, expected_full_s=12.0, order=6,
+                           paper="beletsky-golubitskaya"),))
 register(("friction",), "legval.experiments.leg.friction",
          "two-link leg in MuJoCo vs the analytic optimum F*",
          sections=(Section("friction", "Two-link leg in MuJoCo vs the analytic optimum",
@@ -172,5 +180,5 @@ register(("view",), "legval.experiments.view",
          "MuJoCo's interactive viewer on a system with its analytic controller", writes_files=False)
 
 
-__all__ = ["COMMANDS", "EXPECTED_FULL_S", "EXPECTED_S", "NEEDS_EXTRA", "NO_OUTPUT", "SECTIONS", "Section",
-           "register", "registered", "unregister"]
+__all__ = ["CLAIMS", "COMMANDS", "EXPECTED_FULL_S", "EXPECTED_S", "NEEDS_EXTRA", "NO_OUTPUT", "SECTIONS",
+           "Section", "register", "registered", "unregister"]

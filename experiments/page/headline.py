@@ -14,10 +14,9 @@ from dataclasses import dataclass
 from typing import Any
 
 from legval.experiments.common.equations import PAPERS, errata_counts
+from legval.experiments.common.registry import CLAIMS  # claims section -> the paper it judges
 from legval.experiments.common.targets import HEADLINE_KEY, Target, Verdict, number
 
-#: section id -> (paper key, claims file) of the claims ledgers
-CLAIMS = {"static-claims": "bolotnik-kumakshev", "standing-claims": "beletsky-golubitskaya"}
 VERDICTS = ("confirmed", "contradicted", "qualified", "error")
 
 
