@@ -342,11 +342,19 @@ def _write(out: Any, rows: list[SpatialRow], full: bool) -> dict[str, Any]:
                          summary, dicts, prov, headline(summary))
 
 
+def _video(**options: Any) -> Any:
+    """``--video``: the walk along NX, the camera following
+    (:func:`legval.experiments.biped.video.spatial_video`)."""
+    from legval.experiments.biped.video import spatial_video
+
+    return spatial_video(**options)
+
+
 #: ``legval spatial`` on the one batch path (legval.experiments.common.batch)
 SPEC = batch.BatchSpec(
     "spatial", "types 1 and 4 at 0-2.5 m/s, 22 switches each, and the j = 1.1 body at 0-1 m/s, 10 switches "
     "(default: 4 walks of 4 switches)", cases, Case, evaluate, _write,
-    ("legval.experiments.biped.video", "spatial_video"))
+    _video)
 
 
 @validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),

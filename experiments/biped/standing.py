@@ -689,11 +689,18 @@ def _write(out: Any, rows: list[StandingRow], full: bool) -> dict[str, Any]:
                          headline(summary))
 
 
+def _video(**options: Any) -> Any:
+    """``--video``: balancing, then a lift-off (:func:`legval.experiments.biped.video.standing_video`)."""
+    from legval.experiments.biped.video import standing_video
+
+    return standing_video(**options)
+
+
 #: ``legval standing`` on the one batch path (legval.experiments.common.batch)
 SPEC = batch.BatchSpec(
     "standing", "every parameter set x amplitude x contact setting, all lift-off starts, leg-mass runs with "
     "and without leg weight on two sets (default: the quick subset)", all_cases, Case, evaluate, _write,
-    ("legval.experiments.biped.video", "standing_video"))
+    _video)
 
 
 @validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),

@@ -393,11 +393,19 @@ def _write(out: Any, rows: list[WalkingRow], full: bool) -> dict[str, Any]:
                          headline(summary))
 
 
+def _video(**options: Any) -> Any:
+    """``--video``: walking in place, the support leg highlighted
+    (:func:`legval.experiments.biped.video.walking_video`)."""
+    from legval.experiments.biped.video import walking_video
+
+    return walking_video(**options)
+
+
 #: ``legval walking`` on the one batch path (legval.experiments.common.batch)
 SPEC = batch.BatchSpec(
     "walking", "3 amplitudes per type, 22 switches each, plus unregulated walks at 0.6, 3 outside starts "
     "(default: one amplitude per type, 6 switches, 1 outside start)", cases, Case, evaluate, _write,
-    ("legval.experiments.biped.video", "walking_video"))
+    _video)
 
 
 @validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),

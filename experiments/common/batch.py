@@ -8,7 +8,6 @@ summary printed, the video. A caller (a test) may pass its own cases instead of 
 from __future__ import annotations
 
 import argparse
-import importlib
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -30,7 +29,9 @@ class BatchSpec:
         evaluate: one case → its row (a module-level function: it runs in worker processes).
         write: ``write(out, rows, full)`` → the JSON payload it wrote (tables, figures, summary,
             headline targets).
-        video: (module, function) of its ``--video`` writer (``legval.experiments.common.video``).
+        video: its ``--video`` writer, ``video(path=, width=, height=, speed=)``
+            (``legval.experiments.common.video.write_from_args``); a function of the experiment's
+            module that imports the writer inside it, so the report's cache key holds its source.
     """
 
     name: str
@@ -39,7 +40,7 @@ class BatchSpec:
     case_type: type
     evaluate: Callable[[Any], Any]
     write: Callable[[Path, list[Any], bool], dict[str, Any]]
-    video: tuple[str, str]
+    video: Callable[..., Any]
 
 
 def configure(spec: BatchSpec, parser: argparse.ArgumentParser) -> None:
@@ -84,8 +85,7 @@ def run_cli(spec: BatchSpec, args: argparse.Namespace) -> int:
 
     payload = run(spec, args.out, full=args.full, workers=args.jobs, quiet=args.quiet)
     print_summary(payload, args.out, args.json)
-    module, function = spec.video
-    write_from_args(getattr(importlib.import_module(module), function), args)
+    write_from_args(spec.video, args)
     return 0
 
 
