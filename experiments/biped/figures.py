@@ -32,6 +32,7 @@ import numpy as np
 from legval.experiments.common.figstyle import readable, save
 from legval.experiments.common.progress import track
 from legval.experiments.common.provenance import provenance, to_jsonable, write_json
+from legval.experiments.common.targets import CAPTIONS_KEY
 from legval.sim import atomic
 from legval.theory import standing, validate
 from legval.theory.errors import InvalidParameterError
@@ -396,6 +397,26 @@ def write_regimes_csv(path: Path, rows: list[tuple], prov: dict) -> Path:
     return path
 
 
+#: the captions of Figs. 2–7 (the report page shows them under the figures)
+CAPTIONS = {
+    "fig2.png": "Fig. 2 of Beletsky & Golubitskaya, from theory: the types а–д of the phase portrait in the "
+                "planes j = 1.5 and j = 3 over (δ, h), with the surfaces δ = 1, (2.6) and r = j.",
+    "fig3.png": "Fig. 3, from theory: phase portraits of types а–д on θ ∈ [−2π, 0]; shaded R_z > 0 "
+                "(corrected "
+                "(1.8)), grey level sets of (1.4), black separatrices, orange θ'(c*₂, θ), green dashed ±κ(θ) "
+                "(3.3), red the critical angles θ*₁,₂ (2.1), dots the stationary points (filled: stable).",
+    "fig4.png": "Fig. 4, from theory: the three variants 1°–3° of the curve κ(θ) = ±√f(θ) of (3.4) at j = "
+                "1.2, "
+                "with the poles (dotted) and the roots of f (squares).",
+    "fig5.png": "Fig. 5, from theory: the strips 1°–3° of the κ-curve (solid lines) and the portrait sectors "
+                "(dashed) for j = 1.2 and j = 2, each region labelled as in the paper.",
+    "fig6.png": "Fig. 6, from theory: the regions R_z > 0 in the sectors 2°б and 2°в of strip 2° (top: whole "
+                "plane, bottom: zoom on the critical angles); same key as Fig. 3.",
+    "fig7.png": "Fig. 7, from theory: the region R_z > 0 in sector 3°в (left: whole plane, right: zoom); "
+                "same key as Fig. 3.",
+}
+
+
 @validate.self_checked(out=validate.Folder(), grids=validate.Instance(Grids), progress=validate.Flag())
 def run(out: Path, grids: Grids = QUICK, progress: bool = True) -> dict:
     """Draw Figs. 2–7 into ``out``; return the JSON summary (also ``out/figures_standing.json``)."""
@@ -429,7 +450,8 @@ def run(out: Path, grids: Grids = QUICK, progress: bool = True) -> dict:
             paths, numbers[step] = draw_phase_figure(step, title, exs, grids, out, len(exs), zoom=True)
             files += paths
     files.append(out / "figures_standing.json")  # this summary, written last
-    payload = {"files": [f.name for f in files], "examples": numbers, "provenance": prov}
+    drawn = {f: c for f, c in CAPTIONS.items() if out.joinpath(f).exists()}
+    payload = {"files": [f.name for f in files], "examples": numbers, CAPTIONS_KEY: drawn, "provenance": prov}
     write_json(out / "figures_standing.json", payload)
     return payload
 

@@ -326,6 +326,29 @@ def headline(summary: dict[str, Any]) -> list[Target]:
     ]
 
 
+def captions(summary: dict[str, Any]) -> dict[str, str]:
+    """The captions of the figures and the video (the report page shows them)."""
+    from legval.experiments.page.tables import num
+
+    s = summary
+    return {
+        "spatial_theta.png": (
+            "The spatial walk (point-mass body, j = 1) walking along NX: θ(t) of the lateral sway at "
+            "several forward speeds (MuJoCo, coloured) over the walk in place (black), with the "
+            "planar glued period (theory). Worst |T/T_th − 1| = "
+            f"{num(s.get('max_abs_period_rel_err'), 3)}; spread of the periods between speeds "
+            f"{num(s.get('max_period_spread_rel'), 3)}."),
+        "spatial_speed.png": (
+            "Mean forward speed of the hip against the asked speed (MuJoCo dots, the identity line "
+            "the target) and its swing within a step; worst |v/v_asked − 1| = "
+            f"{num(s.get('max_abs_speed_rel_err'), 3)}."),
+        "video.mp4": (
+            "The spatial biped (a point mass on a massless rod, j = 1) walking forward along NX, the "
+            "camera following: watch the support leg (highlighted) switch at θ = 0 while the body "
+            "sways sideways exactly as in the walk in place."),
+    }
+
+
 def _write(out: Any, rows: list[SpatialRow], full: bool) -> dict[str, Any]:
     """spatial.csv, spatial.json and the figures of the rows; the JSON payload."""
     from legval.controllers.servo import ServoGains
@@ -339,7 +362,8 @@ def _write(out: Any, rows: list[SpatialRow], full: bool) -> dict[str, Any]:
     dicts = [row_dict(r) for r in rows]
     summary = summarize(rows, full)
     return write_results(out, "spatial", {"spatial": (dicts, _FIELDS)}, lambda: _figures(rows, out),
-                         summary, dicts, prov, headline(summary))
+                         summary, dicts, prov, headline(summary),
+                         captions(summary))
 
 
 def _video(**options: Any) -> Any:

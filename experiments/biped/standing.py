@@ -674,6 +674,38 @@ def all_cases(full: bool) -> list[Case]:
     return oscillation_cases(full) + liftoff_cases(full) + slip_cases(full) + legmass_cases(full)
 
 
+def captions(summary: dict[str, Any]) -> dict[str, str]:
+    """The captions of the figures and the video (the report page shows them)."""
+    from legval.experiments.page.tables import num
+
+    c = summary.get("chosen", {})
+    e = c.get("liftoff_err_s") or [None, None]
+    return {
+        "theta_Rz.png": (
+            "θ(t) and R_z(t) of each oscillation run with the chosen settings: thick black the theory "
+            "(ODE (1.2), corrected (1.8)), thin red dashed MuJoCo; the lower panels of each pair show "
+            "the residual sim − theory, which the upper panels cannot resolve. Worst θ error "
+            f"{num(100 * (c.get('theta_err_over_amplitude_max') or float('nan')), 3)} % of the "
+            f"amplitude, worst |ΔR_z| {num(c.get('Rz_err_max'), 3)} Mg."),
+        "period_amplitude.png": (
+            "Period against amplitude, per parameter set: black the quadrature of (1.4), grey dotted "
+            "the linearization (2.3), red dots MuJoCo. Worst |T/T_(1.4) − 1| = "
+            f"{num(c.get('period_rel_err_max'), 3)}."),
+        "phase_plane.png": (
+            "The simulated orbits (red) on the theory's phase plane: grey level sets of the first "
+            "integral (1.4), shaded where R_z ≤ 0; one panel per parameter set."),
+        "liftoff.png": (
+            "R_z(t) up to lift-off for each lift-off start: solid the theory (corrected (1.8) along "
+            "(1.2)), dashed MuJoCo, one colour per start (legend); vertical lines the predicted "
+            f"lift-off. Sim minus theory: {num(1e3 * e[0] if e[0] is not None else None, 3)} … "
+            f"{num(1e3 * e[1] if e[1] is not None else None, 3)} ms."),
+        "video.mp4": (
+            "The biped balancing on one leg under the servo (1.7): watch the sim's R_z beside the theory's "
+            "at the same state (both ≈ 1 Mg at rest); then a start that leaves the R_z > 0 region: the "
+            "foot lifts off within a fraction of a millisecond of the predicted time (slow motion)."),
+    }
+
+
 def _write(out: Any, rows: list[StandingRow], full: bool) -> dict[str, Any]:
     """oscillation/liftoff/slip/legmass CSVs, standing.json and the figures of the rows; the payload."""
     from legval.experiments.common.provenance import provenance, write_results
@@ -686,7 +718,7 @@ def _write(out: Any, rows: list[StandingRow], full: bool) -> dict[str, Any]:
     tables = {kind: ([d for d in dicts if d["kind"] == kind], fields) for kind, fields in _CSV_FIELDS.items()}
     summary = summarize(rows)
     return write_results(out, "standing", tables, lambda: _figures(rows, out), summary, dicts, prov,
-                         headline(summary))
+                         headline(summary), captions(summary))
 
 
 def _video(**options: Any) -> Any:

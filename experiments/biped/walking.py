@@ -377,6 +377,32 @@ def headline(summary: dict[str, Any]) -> list[Target]:
     return out
 
 
+def captions(summary: dict[str, Any]) -> dict[str, str]:
+    """The captions of the figures and the video (the report page shows them)."""
+    from legval.experiments.page.tables import num
+
+    s = summary
+    return {
+        "fig8_regions.png": (
+            "Fig. 8 of Beletsky & Golubitskaya with the simulation: the region of controllability "
+            "of each type 1°–4° (grey, theory), the curve κ where R_z = 0 (red dashed, theory) and the "
+            "simulated orbits (solid: walks, dotted: a start outside the region; × where the foot "
+            f"lifted off). {s.get('walked_without_fall', '—')} of {s.get('walks', '—')} walks "
+            "without a fall."),
+        "fig9_types.png": (
+            "Fig. 9, from theory: the types 1°–4° of the region of controllability over (δ, h) for "
+            "each j (colour key in the legend), with δ = 1 and δ = δ_p(j, h); dots the simulated "
+            "parameter sets."),
+        "period_amplitude.png": (
+            "Period against amplitude of walking in place: lines the quadrature of the glued portrait "
+            "(theory), black dots MuJoCo. Worst |T/T_th − 1| = "
+            f"{num(s.get('max_abs_period_rel_err'), 3)}."),
+        "video.mp4": (
+            "Walking in place, type 1°: the support leg (highlighted) switches at θ = 0; watch the measured "
+            "half period beside the quadrature's step time and the ground-force arrows."),
+    }
+
+
 def _write(out: Any, rows: list[WalkingRow], full: bool) -> dict[str, Any]:
     """walks.csv, outside.csv, walking.json and the figures of the rows; the JSON payload."""
     from legval.experiments.common.provenance import provenance, write_results
@@ -390,7 +416,7 @@ def _write(out: Any, rows: list[WalkingRow], full: bool) -> dict[str, Any]:
               for kind, fields in _FIELDS.items()}
     summary = summarize(rows)
     return write_results(out, "walking", tables, lambda: _figures(rows, out), summary, dicts, prov,
-                         headline(summary))
+                         headline(summary), captions(summary))
 
 
 def _video(**options: Any) -> Any:

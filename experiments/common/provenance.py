@@ -12,7 +12,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from legval.experiments.common.targets import HEADLINE_KEY, Target, as_json
+from legval.experiments.common.targets import CAPTIONS_KEY, HEADLINE_KEY, Target, as_json
 from legval.sim import atomic
 from legval.sim.provenance import git_revision, provenance, to_jsonable, versions
 
@@ -47,7 +47,7 @@ def write_csv(path: str | Path, rows: Any, fields: Any, prov: dict[str, Any], de
 
 def write_results(out: Path, stem: str, tables: dict[str, tuple[Any, Any]], figures: Callable[[], list[str]],
                   summary: dict[str, Any], rows: list[dict[str, Any]], prov: dict[str, Any],
-                  headline: Sequence[Target] = ()) -> dict[str, Any]:
+                  headline: Sequence[Target] = (), captions: dict[str, str] | None = None) -> dict[str, Any]:
     """Write an experiment's tables and ``<stem>.json``; return the JSON payload.
 
     Args:
@@ -58,13 +58,15 @@ def write_results(out: Path, stem: str, tables: dict[str, tuple[Any, Any]], figu
         prov: the :func:`provenance` record.
         headline: the key figures the experiment judged (``legval.experiments.common.targets``),
             written under ``"headline"`` for the report page to display.
+        captions: {figure or video file name: its caption}, written under ``"captions"``.
     """
     details = f"{stem}.json"
     for name, (sel, fields) in tables.items():
         write_csv(out / f"{name}.csv", sel, fields, prov, details)
     files = [f"{name}.csv" for name in tables] + figures()
     payload = {"summary": summary, "rows": [{k: v for k, v in r.items() if k != "trace"} for r in rows],
-               "files": files + [details], HEADLINE_KEY: as_json(headline), "provenance": prov}
+               "files": files + [details], HEADLINE_KEY: as_json(headline),
+               CAPTIONS_KEY: dict(captions or {}), "provenance": prov}
     write_json(out / details, payload)
     return payload
 

@@ -15,6 +15,8 @@ from typing import Any
 
 #: the JSON key under which an experiment's targets are written
 HEADLINE_KEY = "headline"
+#: the JSON key under which an experiment writes its figures' and video's captions ({file name: text})
+CAPTIONS_KEY = "captions"
 
 
 class Verdict(enum.Enum):
@@ -86,4 +88,4 @@ def as_json(targets: Sequence[Target]) -> list[dict[str, Any]]:
     return [t.as_json() for t in targets]
 
 
-__all__ = ["HEADLINE_KEY", "Target", "Verdict", "as_json", "number", "target"]
+__all__ = ["CAPTIONS_KEY", "HEADLINE_KEY", "Target", "Verdict", "as_json", "number", "target"]

@@ -39,6 +39,7 @@ import numpy as np
 
 from legval.experiments.common.progress import track
 from legval.experiments.common.provenance import provenance, to_jsonable, write_json
+from legval.experiments.common.targets import CAPTIONS_KEY
 from legval.experiments.leg.cases import H_GRID, L1, L2_ATLAS, M1MAX, MU_GRID, admissible_l2, leg
 from legval.sim import atomic
 from legval.theory import validate
@@ -227,6 +228,22 @@ def _touch_summary(cd: CurveData) -> dict:
             "kappa": cd.params.kappa, "touch_intervals": [[iv.lo, iv.hi] for iv in cp.intervals]}
 
 
+def figure_caption(n: int, curves: list[dict]) -> str:
+    """The caption of Fig. ``n`` as drawn (the report page shows it under the figure)."""
+    drawn = [c for c in curves if c.get("figure") == f"fig{n}"]
+    if n == 2:
+        what = ("F*(x), the largest friction force of Problem 2.1, against the foot position x for "
+                "l2 = l1 + 0.01(i − 1), i = 1…8 (curve labels), γ = +1, h = 0.24 m, μ = 0.2")
+    else:
+        knee = "γ = +1 (knee forward)" if n in (3, 4) else "γ = −1 (knee backward)"
+        m2 = 10 if n in (3, 5) else 30
+        what = (f"F*(x) for {knee}, M2⁰ = {m2} N·m, one panel per (h, μ) and one coloured line per l2 "
+                "(legend under the panels)")
+    return (f"Fig. {n} of Bolotnik & Kumakshev, from theory only: {what}; black: the bound (3.12), "
+            "grey: x = 0 (dotted) and x = −μh (solid)." + (f" {len(drawn)} curves." if drawn else "")
+            + " The simulated points on these panels are in the friction section.")
+
+
 @validate.self_checked(out=validate.Folder(), points=validate.Count(3, lo=3), progress=validate.Flag())
 def run(out: Path, points: int = DEFAULT_POINTS, figures: tuple[int, ...] = (2, 3, 4, 5, 6),
         progress: bool = True) -> dict:
@@ -250,6 +267,7 @@ def run(out: Path, points: int = DEFAULT_POINTS, figures: tuple[int, ...] = (2, 
         summary += [_touch_summary(cd) for cd in curves]
     files.append(out / "figures_static.json")  # this summary, written last
     payload = {"files": [f.name for f in files], "curves": summary,
+               CAPTIONS_KEY: {f"fig{n}.png": figure_caption(n, summary) for n in figures},
                "provenance": provenance({**params, "figures": specs})}
     write_json(out / "figures_static.json", payload)
     return payload

@@ -32,7 +32,15 @@ import numpy as np
 from legval.experiments.common.progress import parallel_map
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
 from legval.experiments.common.rows import Status, row_dict
-from legval.experiments.common.targets import HEADLINE_KEY, Target, Verdict, as_json, number, target
+from legval.experiments.common.targets import (
+    CAPTIONS_KEY,
+    HEADLINE_KEY,
+    Target,
+    Verdict,
+    as_json,
+    number,
+    target,
+)
 from legval.experiments.leg.cases import admissible_l2, leg
 from legval.models.contact import ContactSettings
 from legval.models.leg import resolve_settings
@@ -556,6 +564,37 @@ def _figure(result: dict[str, Any], out: Path) -> list[Path]:
     return paths
 
 
+def captions(summary: dict[str, Any]) -> dict[str, str]:
+    """The captions of the figures and the video (the report page shows them)."""
+    from legval.experiments.page.tables import num
+
+    c, d = summary.get("chosen", {}), summary.get("default", {})
+    lam = c.get("growth_lambda")
+    rate = c.get("max_abs_rel_err_growth")
+    panels = (
+        "The panels of Figs. 2–6 that the MuJoCo sweep covers, drawn as in the paper: lines are the "
+        "theory F*(x) (one colour per l2), circles the simulated F at the optimal torques M1*, M2* "
+        "(chosen contact settings; on a friction edge F = μN, moved "
+        f"{num(c.get('edge_margin'), 1)} inside the cone: exactly on it the foot is in limiting "
+        "equilibrium, unstable against slip, and round-off decides). "
+        f"Worst |F/F* − 1| = {num(c.get('max_abs_rel_err_F'), 3)}, written on each panel. Just outside the "
+        f"cone (λ = 1 + {num(lam - 1 if lam is not None else None, 1)}) "
+        f"{num(c.get('slipped_as_predicted'))} of {num(c.get('slip_growth_cases'))} "
+        "friction-edge threshold cases slipped along −sign F*, as the stability of the optimum predicts, "
+        f"the slip growing as exp(σt), σ = √(k/m_eff) of the rigid leg, to within "
+        f"{'—' if rate is None else num(100 * rate, 2)} % "
+        "(MuJoCo's soft contact slows the fastest slips; the contact model doc has the theory and the "
+        "convergence as the contact stiffens).")
+    every = ("Every curve of the sweep, heavy rods on inclined planes included: black line the theory F*(x), "
+             "circles the sim with the chosen contact settings, crosses the sim with MuJoCo's defaults "
+             f"(baseline; {d.get('diverged', '—')} of {d.get('cases', '—')} runs diverged). Worst |F/F* − 1| "
+             f"with the chosen settings: {num(c.get('max_abs_rel_err_F'), 3)}.")
+    video = ("The two-link leg of Fig. 2 pressing on the plane at the optimum (M1*, M2*): watch the foot "
+             "hold with F = F* (arrow inside the friction cone); then the torques are pushed 3 % past the "
+             "optimum and the foot slips (slow motion, speed written on each frame).")
+    return {"figs_sim.png": panels, "friction.png": every, "video.mp4": video}
+
+
 def headline(summary: dict[str, Any]) -> list[Target]:
     """The key figures of the run, judged against :data:`TARGETS` (MuJoCo's default settings shown,
     not judged); keys into friction.json."""
@@ -616,6 +655,7 @@ def run_cli(args: argparse.Namespace) -> int:
     write_json(out / "friction.json", {**result, "agreement": agreement, "thresholds": thresholds,
                                        "slip_growth": [dataclasses.asdict(g) for g in result["slip_growth"]],
                                        HEADLINE_KEY: as_json(headline(result["summary"])),
+                                       CAPTIONS_KEY: captions(result["summary"]),
                                        "provenance": prov})
     with_settings = [r | _settings_columns(r["settings"]) for r in agreement]
     write_csv(out / "agreement.csv", with_settings, _CSV_FIELDS + _SETTINGS_FIELDS, prov, "friction.json")

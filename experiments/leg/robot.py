@@ -31,7 +31,15 @@ import numpy as np
 
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
 from legval.experiments.common.rows import Status, row_dict
-from legval.experiments.common.targets import HEADLINE_KEY, Target, Verdict, as_json, number, target
+from legval.experiments.common.targets import (
+    CAPTIONS_KEY,
+    HEADLINE_KEY,
+    Target,
+    Verdict,
+    as_json,
+    number,
+    target,
+)
 from legval.models import model_path
 from legval.sim.robot_leg import CONTACTS, RobotLeg, RobotLegThreshold
 from legval.sim.static import EDGE_MARGIN
@@ -379,6 +387,23 @@ def threshold_verdict(t: Any) -> Verdict:
     return Verdict.of(bool(t.held_sticks) and lo <= t.lam_stick <= 1.0 <= t.lam_slip <= hi)
 
 
+def captions(summary: dict[str, Any]) -> dict[str, str]:
+    """The captions of the figure and the video (the report page shows them)."""
+    from legval.experiments.page.tables import num
+
+    s = summary
+    figure = ("The traction limit F*(x) of legval's quadruped leg read from its own MJCF (round foot, "
+              "off-axis mass centres, the knee's asymmetric limit), forward and backward, with the "
+              f"weight-limited line N ≤ m g = {num(s.get('weight_limit_N'), 4)} N; circles: held in MuJoCo "
+              f"on the robot's own model (legval's contact settings {s.get('legval_held', '—')}, the "
+              f"file's own {s.get('shipped_held', '—')}), crosses: crept or slipped.")
+    video = ("legval's quadruped, its own MJCF with the trunk held level: the front right leg pushes "
+             "at its traction limit F* (arrow inside the friction cone) and the foot holds; then the "
+             "torques are pushed 3 % past the limit and the foot slips (slow motion, speed written on "
+             "each frame).")
+    return {"robot_leg.png": figure, "video.mp4": video}
+
+
 def headline(summary: dict[str, Any], case: dict[str, Any]) -> list[Target]:
     """The key figures of the robot's own MJCF under legval's contact settings, as
     :func:`verdicts` judged them; keys into robot_leg.json."""
@@ -565,7 +590,8 @@ def run_cli(args: argparse.Namespace) -> int:
     payload = {"summary": summary, "leg": leg_summary(result["leg"]), "case": result["case"],
                "simulated": sims, "thresholds": ths, "traction": curve, "provenance": prov,
                "files": files + [p.name for p in figs],
-               HEADLINE_KEY: as_json(headline(summary, result["case"])), "wall_time_s": result["wall_time_s"]}
+               HEADLINE_KEY: as_json(headline(summary, result["case"])), CAPTIONS_KEY: captions(summary),
+               "wall_time_s": result["wall_time_s"]}
     if d is not None:
         payload["drake"] = d_payload
     write_json(out / "robot_leg.json", payload)

@@ -217,7 +217,7 @@ def section_html(r: SectionResult, out: Path) -> str:
         parts.append(f"<p class='note'>{esc(r.note)}</p>")
     for f in r.files:
         if f.endswith(".mp4"):
-            cap = captions.VIDEOS.get(r.id, "A representative run of this section.")
+            cap = captions.video_caption(r.id, f.rsplit("/", 1)[-1], r.data)
             parts.append(f"<figure class='video'><video controls muted preload='metadata' src='{esc(f)}'>"
                          f"</video><figcaption>{esc(cap)}</figcaption></figure>")
     for f in r.files:
