@@ -1089,27 +1089,6 @@ class DrakeRobotLegResult(RigidComparison):
         return self.creep_m_s
 
 
-def _posable(leg: RobotLeg, x: float, mu: float, delta: float, h: float | None, direction: int) -> Any:
-    """The optimum at one x (:meth:`RobotLeg.max_friction`) whose pose is inside the joint ranges."""
-    validate.real("x", x, unit="m")
-    opt = leg.max_friction(float(x), mu=mu, delta=delta, h=h, direction=direction)
-    if not bool(opt.in_range):
-        raise InvalidParameterError(
-            f"the pose at x={x} m (hip {float(opt.q_hip):.6g} rad, knee {float(opt.q_knee):.6g} rad) is "
-            f"outside the joint ranges hip {leg.hip_range}, knee {leg.knee_range}")
-    return opt
-
-
-def _rigid_force(leg: RobotLeg, opt: Any, hip_torque: float, knee_torque: float) -> tuple[float, float]:
-    """The rigid (F, N) of (1.20) for the torques (MJCF sign) at the optimum's pose (N)."""
-    from legval.theory.robot_leg import leg_statics, sagittal_pose
-
-    b = leg.binding
-    k = leg_statics(b.leg, sagittal_pose(b.leg, float(opt.x), opt.h, b.gamma), opt.delta)
-    M1, M2 = b.hip_sign * hip_torque, b.knee_sign * knee_torque
-    return float(k.f1 * M1 + k.f2 * M2 + k.f0), float(k.n1 * M1 + k.n2 * M2 + k.n0)
-
-
 @validate.self_checked(leg=validate.Instance(RobotLeg), x=validate.Real(unit="m"))
 def robot_leg_plant(leg: RobotLeg, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                     contact: DrakeSettings | str = "tamsi", *, direction: int = 1) -> Any:
@@ -1121,7 +1100,7 @@ def robot_leg_plant(leg: RobotLeg, x: float, mu: float = 0.6, delta: float = 0.0
         :meth:`RobotLeg.max_friction`; InvalidParameterError (the pose outside the joint ranges).
     """
     s = resolve_contact(contact)
-    opt = _posable(leg, x, mu, delta, h, direction)
+    opt = leg.posable_optimum(x, mu, delta, h, direction)
     return _build_robot_plant(leg, opt, s)
 
 
@@ -1157,8 +1136,8 @@ def simulate_robot_leg(leg: RobotLeg, x: float, hip_torque: float, knee_torque: 
     hold_time = validate.positive("hold_time", hold_time, "s")
     s = resolve_contact(contact)
     check_durations(settle_time, hold_time, s.time_step)
-    opt = _posable(leg, x, mu, delta, h, direction)
-    F_rig, N_rig = _rigid_force(leg, opt, *tau)
+    opt = leg.posable_optimum(x, mu, delta, h, direction)
+    F_rig, N_rig = leg.rigid_force(opt, *tau)
     require_pressing(N_rig)
     t0 = time.perf_counter()
     robot = _build_robot_plant(leg, opt, s)
@@ -1229,7 +1208,7 @@ def robot_leg_threshold(leg: RobotLeg, x: float, mu: float = 0.6, delta: float =
     rel_tol = validate.real("rel_tol", rel_tol, lo=0.0, hi=span, lo_open=True, unit="")
     lam_min = validate.real("lam_min", lam_min, lo=0.0, hi=1.0 - span, lo_open=True, unit="")
     lam_max = validate.real("lam_max", lam_max, lo=1.0 + span, hi=LAM_MAX_CAP, unit="")
-    _posable(leg, x, mu, delta, h, direction)
+    leg.posable_optimum(x, mu, delta, h, direction)
     opt, path = leg.threshold_path(x, mu, delta, h, direction)
     runs: dict[tuple[float, float], DrakeRobotLegResult | None] = {}
     on_path: set[tuple[float, float]] = set()

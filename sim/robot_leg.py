@@ -614,7 +614,7 @@ class RobotLeg:
         settle_time = validate.real("settle_time", settle_time, lo=0.0, unit="s")
         hold_time = validate.positive("hold_time", hold_time, "s")
         leg = self.as_simulated(site_radius)
-        opt = leg._posable_optimum(x, mu, delta, h, direction)
+        opt = leg.posable_optimum(x, mu, delta, h, direction)
         start = leg._start(opt, tau, contact, edit)
         model, data, hold = start.model, start.data, start.hold
         F_rig, N_rig, eps = start.F_rigid, start.N_rigid, start.penetration
@@ -652,12 +652,22 @@ class RobotLeg:
         """
         check_contact(contact)
         leg = self.as_simulated(site_radius)
-        opt = leg._posable_optimum(x, mu, delta, h, direction)
+        opt = leg.posable_optimum(x, mu, delta, h, direction)
         return leg._start(opt, _torques(hip_torque, knee_torque), contact, None)
 
-    def _posable_optimum(self, x: float, mu: float, delta: float, h: float | None,
-                         direction: int) -> RobotLegOptimum:
-        """The optimum at one x whose pose is inside the joint ranges (else a typed error)."""
+    def posable_optimum(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
+                        direction: int = 1) -> RobotLegOptimum:
+        """The optimum at one x whose pose is inside the joint ranges (the pose every simulation of it
+        holds, in MuJoCo or in Drake).
+
+        Args:
+            x, mu, delta, h, direction: the contact position along the trunk's +x (m), friction
+                coefficient (dimensionless), plane inclination (rad), hip height (m, None:
+                :attr:`hip_height`) and direction ±1 — as :meth:`max_friction`.
+
+        Raises:
+            InvalidParameterError: the pose at x outside the joint ranges. Errors of :meth:`max_friction`.
+        """
         validate.real("x", x, unit="m")
         opt = self.max_friction(float(x), mu=mu, delta=delta, h=h, direction=direction)
         if not bool(opt.in_range):
@@ -666,12 +676,25 @@ class RobotLeg:
                 f"outside the joint ranges hip {self.hip_range}, knee {self.knee_range}")
         return opt
 
+    def rigid_force(self, opt: RobotLegOptimum, hip_torque: float, knee_torque: float) -> tuple[float, float]:
+        """The rigid (F, N) of (1.20) that the torques hold at the optimum's pose.
+
+        Args:
+            opt: an optimum of this leg (:meth:`max_friction` at one x; its pose is used).
+            hip_torque, knee_torque: the torques at hip pitch and knee (N·m, MJCF sign).
+
+        Returns:
+            F along the trunk's +x and N along the plane's normal (N).
+        """
+        tau = _torques(hip_torque, knee_torque)
+        b, k = self.binding, self._pose_statics(opt)
+        M1, M2 = b.hip_sign * tau[0], b.knee_sign * tau[1]
+        return float(k.f1 * M1 + k.f2 * M2 + k.f0), float(k.n1 * M1 + k.n2 * M2 + k.n0)
+
     def _start(self, opt: RobotLegOptimum, tau: np.ndarray, contact: str,
                edit: Callable[[mujoco.MjModel], None] | None) -> HoldStart:
         b = self.binding
-        k = self._pose_statics(opt)
-        M1, M2 = b.hip_sign * tau[0], b.knee_sign * tau[1]
-        F_rig, N_rig = float(k.f1 * M1 + k.f2 * M2 + k.f0), float(k.n1 * M1 + k.n2 * M2 + k.n0)
+        F_rig, N_rig = self.rigid_force(opt, float(tau[0]), float(tau[1]))
         require_pressing(N_rig)
         settings = CHOSEN if contact == "legval" else None
         model, hold = build_hold(b, float(opt.q_hip), float(opt.q_knee), opt.h, opt.delta, opt.mu, settings)
@@ -719,7 +742,7 @@ class RobotLeg:
         rel_tol = validate.real("rel_tol", rel_tol, lo=0.0, hi=span, lo_open=True, unit="")
         lam_min = validate.real("lam_min", lam_min, lo=0.0, hi=1.0 - span, lo_open=True, unit="")
         lam_max = validate.real("lam_max", lam_max, lo=1.0 + span, hi=LAM_MAX_CAP, unit="")
-        self._posable_optimum(x, mu, delta, h, direction)
+        self.posable_optimum(x, mu, delta, h, direction)
         opt, path = self.threshold_path(x, mu, delta, h, direction)
         runs: dict[tuple[float, float], RobotLegRun | None] = {}
 

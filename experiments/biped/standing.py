@@ -735,8 +735,7 @@ SPEC = batch.BatchSpec(
     _video)
 
 
-@validate.self_checked(out=validate.Folder(), full=validate.Flag(False), workers=validate.Count(2, hi=256),
-                       quiet=validate.Flag(), cases=validate.Checked())
+@validate.self_checked(**batch.RUN_CHECKS)
 def run_experiment(out: Any, full: bool = False, workers: int = 2, quiet: bool = False,
                    cases: list[Case] | None = None) -> dict[str, Any]:
     """Run every table of ``legval standing`` into ``out`` (its cases, or ``cases``); return (and

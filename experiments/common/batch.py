@@ -13,7 +13,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
+
+#: the declared checks of a batch experiment's ``run_experiment(out, full, workers, quiet, cases)``
+#: (the boundary: ``cases`` is checked by :func:`run`)
+RUN_CHECKS = {"out": validate.Folder(), "full": validate.Flag(False), "workers": validate.Count(2, hi=256),
+              "quiet": validate.Flag(), "cases": validate.Checked()}
 
 
 @dataclass(frozen=True)
@@ -89,4 +95,4 @@ def run_cli(spec: BatchSpec, args: argparse.Namespace) -> int:
     return 0
 
 
-__all__ = ["BatchSpec", "configure", "run", "run_cli"]
+__all__ = ["RUN_CHECKS", "BatchSpec", "configure", "run", "run_cli"]
