@@ -19,6 +19,7 @@ from legval.controllers.servo import ServoGains
 from legval.experiments.biped.cases import PARAMETER_SETS
 from legval.experiments.common import batch
 from legval.experiments.common.rows import Status, row_dict
+from legval.experiments.common.tables import CellFormat, SummaryTable, col, text, with_runner
 from legval.experiments.common.targets import Target, Verdict, number, target
 from legval.models.biped import FOOT_RADIUS
 from legval.models.contact import ContactSettings
@@ -545,11 +546,11 @@ def _theta_rz_figure(osc: list[OscillationRow], out: Any, plt: Any) -> str:
     for k, r in enumerate(osc):
         tr = r.trace
         t = np.asarray(tr["t"])
-        for col, (sim, th, name, unit, theory) in enumerate(
+        for column, (sim, th, name, unit, theory) in enumerate(
                 ((tr["theta"], tr["theta_ode"], "θ", "rad", "theory: ODE (1.2)"),
                  (tr["Rz"], tr["Rz_theory"], "R_z", "Mg", "theory: corrected (1.8)"))):
-            top = fig.add_subplot(grid[2 * k, col])
-            bot = fig.add_subplot(grid[2 * k + 1, col], sharex=top)
+            top = fig.add_subplot(grid[2 * k, column])
+            bot = fig.add_subplot(grid[2 * k + 1, column], sharex=top)
             top.plot(t, th, "k-", lw=2.2, label=theory)
             top.plot(t, sim, "r--", lw=1.0, label="MuJoCo")
             top.set_ylabel(f"{name} ({unit})")
@@ -559,7 +560,7 @@ def _theta_rz_figure(osc: list[OscillationRow], out: Any, plt: Any) -> str:
             bot.axhline(0.0, color="0.6", lw=0.6)
             bot.set_ylabel(f"Δ{name} ({unit})")
             bot.ticklabel_format(axis="y", style="sci", scilimits=(-2, 2))
-            if col == 0:
+            if column == 0:
                 top.set_title(f"{r.set} (portrait {_portrait(r.portrait)}), "
                               f"amplitude {r.amplitude_rad:g} rad",
                               loc="left")
@@ -706,6 +707,41 @@ def captions(summary: dict[str, Any]) -> dict[str, str]:
     }
 
 
+def summary_tables() -> list[SummaryTable]:
+    """The summary tables of the report page: the four CSVs, one line a row, each ending in the
+    runner column."""
+    oscillation = (
+        text("set", "set"), text("portrait", "portrait", CellFormat.PORTRAIT),
+        col("amplitude (rad)", "amplitude_rad"), text("contact", "contact"),
+        col("Δt (ms)", "timestep_s", 1e3),
+        col("θ error / amplitude (%)", "theta_err_over_amplitude", 100, 3),
+        col("period sim (s)", "period_sim_s"), col("period (1.4) (s)", "period_quadrature_s"),
+        col("|ΔT|/T", "period_rel_err", digits=3), col("|ΔR_z| max (Mg)", "Rz_err_max", digits=3))
+    start = (text("set", "set"), col("θ₀ (rad)", "theta0_rad"), col("θ'₀ (rad/s)", "omega0_rad_s"),
+             col("μ", "mu"), text("contact", "contact"))
+    liftoff = (*start, col("theory (ms)", "liftoff_theory_s", 1e3), col("sim (ms)", "liftoff_time_s", 1e3),
+               col("error (ms)", "liftoff_err_s", 1e3, 3),
+               col("tolerance (ms)", "liftoff_tolerance_s", 1e3, 3),
+               col("slip onset (ms)", "slip_time_s", 1e3))
+    slip = (*start, col("theory (ms)", "slip_theory_s", 1e3), col("sim (ms)", "slip_time_s", 1e3),
+            col("error (ms)", "slip_err_s", 1e3, 3), col("lift-off (ms)", "liftoff_time_s", 1e3))
+    legmass = (
+        text("set", "set"), col("leg mass / M", "leg_mass_ratio", digits=3),
+        text("leg weight", "leg_weight", CellFormat.YES_NO), col("Δt (ms)", "timestep_s", 1e3),
+        col("θ error / amplitude (%)", "theta_err_over_amplitude", 100, 3),
+        col("ΔT/T", "period_rel_err", digits=3), col("|ΔR_z| max (Mg)", "Rz_err_max", digits=3),
+        col("|ΔR_y| max (Mg)", "Ry_err_max", digits=3), text("status", "status"))
+    return [with_runner(t) for t in (
+        SummaryTable("oscillation.csv", "Oscillations about the lower equilibrium: θ against the ODE (1.2), "
+                     "the period against the quadrature of (1.4), R_z against the corrected (1.8)",
+                     oscillation),
+        SummaryTable("liftoff.csv", "Lift-off: the sim's first R_z = 0 against the theory's (1.8) along "
+                     "(1.2)", liftoff),
+        SummaryTable("slip.csv", "Slip onset: the sim's first slip against the theory's |R_y| = μR_z along "
+                     "(1.2)", slip),
+        SummaryTable("legmass.csv", "Leg mass: how far a leg of mass m (fraction of M, the theory's legs are "
+                     "massless) moves θ, the period and R_z", legmass))]
+
 def _write(out: Any, rows: list[StandingRow], full: bool) -> dict[str, Any]:
     """oscillation/liftoff/slip/legmass CSVs, standing.json and the figures of the rows; the payload."""
     from legval.experiments.common.provenance import provenance, write_results
@@ -718,7 +754,7 @@ def _write(out: Any, rows: list[StandingRow], full: bool) -> dict[str, Any]:
     tables = {kind: ([d for d in dicts if d["kind"] == kind], fields) for kind, fields in _CSV_FIELDS.items()}
     summary = summarize(rows)
     return write_results(out, "standing", tables, lambda: _figures(rows, out), summary, dicts, prov,
-                         headline(summary), captions(summary))
+                         headline(summary), captions(summary), summary_tables())
 
 
 def _video(**options: Any) -> Any:

@@ -19,6 +19,7 @@ from legval.controllers.servo import ServoGains
 from legval.experiments.biped.cases import TYPE_SETS, si_params
 from legval.experiments.common import batch
 from legval.experiments.common.rows import Status, row_dict
+from legval.experiments.common.tables import CellFormat, SummaryTable, col, text, with_runner
 from legval.experiments.common.targets import Target, Verdict, number, target
 from legval.models.contact import ContactSettings
 from legval.sim.biped import LOOP_RUNNER
@@ -403,6 +404,24 @@ def captions(summary: dict[str, Any]) -> dict[str, str]:
     }
 
 
+def summary_tables() -> list[SummaryTable]:
+    """The summary tables of the report page: walks.csv and outside.csv, one line a row, each
+    ending in the runner column."""
+    case = (text("type", "type", CellFormat.DEGREES), col("j", "j"), col("δ", "delta"), col("h", "h"))
+    walks = (*case, text("status", "status"), col("switches", "n_switches"),
+             col("period sim (s)", "period_sim_s"), col("period theory (s)", "period_quadrature_s"),
+             col("ΔT/T", "period_rel_err", digits=3), col("amplitude sim (rad)", "amplitude_sim_rad"))
+    outside = (*case, col("μ", "mu"), text("status", "status"),
+               col("lift-off theory (ms)", "liftoff_theory_s", 1e3),
+               col("lift-off sim (ms)", "liftoff_time_s", 1e3),
+               col("error (ms)", "liftoff_err_s", 1e3, 3),
+               text("in tolerance", "liftoff_within_tolerance", CellFormat.YES_NO))
+    return [with_runner(t) for t in (
+        SummaryTable("walks.csv", "Walking in place: support switched at θ = 0; the sim's period and "
+                     "amplitude against the quadrature of the glued portrait", walks),
+        SummaryTable("outside.csv", "Starts outside the region of controllability: the foot must lift off "
+                     "where R_z = 0", outside))]
+
 def _write(out: Any, rows: list[WalkingRow], full: bool) -> dict[str, Any]:
     """walks.csv, outside.csv, walking.json and the figures of the rows; the JSON payload."""
     from legval.experiments.common.provenance import provenance, write_results
@@ -416,7 +435,7 @@ def _write(out: Any, rows: list[WalkingRow], full: bool) -> dict[str, Any]:
               for kind, fields in _FIELDS.items()}
     summary = summarize(rows)
     return write_results(out, "walking", tables, lambda: _figures(rows, out), summary, dicts, prov,
-                         headline(summary), captions(summary))
+                         headline(summary), captions(summary), summary_tables())
 
 
 def _video(**options: Any) -> Any:

@@ -12,6 +12,8 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+from legval.experiments.common.tables import TABLES_KEY, SummaryTable
+from legval.experiments.common.tables import as_json as tables_json
 from legval.experiments.common.targets import CAPTIONS_KEY, HEADLINE_KEY, Target, as_json
 from legval.sim import atomic
 from legval.sim.provenance import git_revision, provenance, to_jsonable, versions
@@ -47,7 +49,8 @@ def write_csv(path: str | Path, rows: Any, fields: Any, prov: dict[str, Any], de
 
 def write_results(out: Path, stem: str, tables: dict[str, tuple[Any, Any]], figures: Callable[[], list[str]],
                   summary: dict[str, Any], rows: list[dict[str, Any]], prov: dict[str, Any],
-                  headline: Sequence[Target] = (), captions: dict[str, str] | None = None) -> dict[str, Any]:
+                  headline: Sequence[Target] = (), captions: dict[str, str] | None = None,
+                  summaries: Sequence[SummaryTable] = ()) -> dict[str, Any]:
     """Write an experiment's tables and ``<stem>.json``; return the JSON payload.
 
     Args:
@@ -59,6 +62,8 @@ def write_results(out: Path, stem: str, tables: dict[str, tuple[Any, Any]], figu
         headline: the key figures the experiment judged (``legval.experiments.common.targets``),
             written under ``"headline"`` for the report page to display.
         captions: {figure or video file name: its caption}, written under ``"captions"``.
+        summaries: the summary tables of the report page
+            (:class:`~legval.experiments.common.tables.SummaryTable`), written under ``"tables"``.
     """
     details = f"{stem}.json"
     for name, (sel, fields) in tables.items():
@@ -66,7 +71,7 @@ def write_results(out: Path, stem: str, tables: dict[str, tuple[Any, Any]], figu
     files = [f"{name}.csv" for name in tables] + figures()
     payload = {"summary": summary, "rows": [{k: v for k, v in r.items() if k != "trace"} for r in rows],
                "files": files + [details], HEADLINE_KEY: as_json(headline),
-               CAPTIONS_KEY: dict(captions or {}), "provenance": prov}
+               CAPTIONS_KEY: dict(captions or {}), TABLES_KEY: tables_json(summaries), "provenance": prov}
     write_json(out / details, payload)
     return payload
 

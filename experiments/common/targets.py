@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import enum
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -30,6 +30,12 @@ class Verdict(enum.Enum):
     def of(cls, passed: bool | None) -> Verdict:
         """PASSED/FAILED for a judged figure, NOT_JUDGED for None."""
         return cls.NOT_JUDGED if passed is None else (cls.PASSED if passed else cls.FAILED)
+
+    @classmethod
+    def of_group(cls, verdicts: Iterable[Verdict]) -> Verdict:
+        """A group of rows' verdict: FAILED if one failed, NOT_JUDGED if none was judged, else PASSED."""
+        vs = set(verdicts)
+        return cls.FAILED if cls.FAILED in vs else (cls.NOT_JUDGED if vs <= {cls.NOT_JUDGED} else cls.PASSED)
 
 
 @dataclass(frozen=True)

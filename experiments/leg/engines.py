@@ -26,6 +26,8 @@ from typing import Any
 
 from legval.experiments.common.progress import parallel_map
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
+from legval.experiments.common.tables import TABLES_KEY, SummaryTable, col, text
+from legval.experiments.common.tables import as_json as tables_json
 from legval.experiments.common.targets import Verdict
 from legval.sim import atomic, static
 from legval.theory.errors import ModelError, SimulationDivergedError
@@ -264,6 +266,23 @@ _SUMMARY_FIELDS = ("engine", "settings", "cases", "held_at_optimum", "worst_F_he
                    "creep_0.9_max", "creep_0.99_max", "rel_tol", "runs", "wall_per_run_s", "verdict")
 
 
+def summary_tables() -> list[SummaryTable]:
+    """The summary table of the report page: engines.csv, one line per engine and contact setting."""
+    return [SummaryTable(
+        "engines.csv",
+        "The same friction-edge cases in two engines by the same rules: held at the optimum as the MuJoCo "
+        "checks run it (λ = 1 − 1e-10), held at λ = 1 exactly (a limiting equilibrium, unstable against "
+        "slip: reported, not judged), the stick/slip threshold λ and the creep at λ = 0.99 (the verdict "
+        "holds a foot at ≤ 1e-6 m/s); a regularized friction (Drake's) needs a sliding speed for any "
+        "friction force, so it cannot hold at F = μN",
+        (text("engine", "engine"), text("settings", "settings"), col("cases", "cases"),
+         col("held at the optimum", "held_at_optimum"),
+         col("worst |F/F*−1| there", "worst_F_held_err", digits=3), col("held at λ = 1", "held_at_1"),
+         col("min λ_stick", "lam_stick_min", digits=7), col("max λ_slip", "lam_slip_max", digits=7),
+         col("max creep at λ = 0.99 (m/s)", "creep_0.99_max", digits=3),
+         col("time per run (s)", "wall_per_run_s", digits=3)))]
+
+
 #: the quick table's stride over the cases (``--full``: 1, every case): 4 of the 28 for MuJoCo and
 #: Drake TAMSI (both legs, both γ, x = −0.15, −0.05, 0.05, 0.15 m), one for the slower settings
 QUICK_STRIDE = 9
@@ -279,7 +298,8 @@ def run_cli(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     prov = provenance({"cases": [c.label for c in cases()], "settings": SETTINGS, "stride": stride},
                       drake=drake.drake_version(), contact_settings=result["settings"])
-    write_json(out / "engines.json", {**result, "provenance": prov})
+    write_json(out / "engines.json",
+               {**result, TABLES_KEY: tables_json(summary_tables()), "provenance": prov})
     write_csv(out / "engines.csv", result["summary"], _SUMMARY_FIELDS, prov, "engines.json")
     write_csv(out / "engines_cases.csv", result["rows"], _CASE_FIELDS, prov, "engines.json")
     table = markdown(result["summary"], result["unavailable"])

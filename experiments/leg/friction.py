@@ -32,6 +32,8 @@ import numpy as np
 from legval.experiments.common.progress import parallel_map
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
 from legval.experiments.common.rows import Status, row_dict
+from legval.experiments.common.tables import TABLES_KEY, SummaryTable, col, text
+from legval.experiments.common.tables import as_json as tables_json
 from legval.experiments.common.targets import (
     CAPTIONS_KEY,
     HEADLINE_KEY,
@@ -595,6 +597,91 @@ def captions(summary: dict[str, Any]) -> dict[str, str]:
     return {"figs_sim.png": panels, "friction.png": every, "video.mp4": video}
 
 
+def _worst(values: Any) -> float:
+    """The largest |v| of the finite ``values``; NaN when none is finite."""
+    return max((abs(v) for v in _finite(values)), default=math.nan)
+
+
+def _by_curve_and_settings(rows: Sequence[Any]) -> list[list[Any]]:
+    """``rows`` grouped by (curve, contact settings), groups in the order of their first row."""
+    groups: dict[tuple[str, str], list[Any]] = {}
+    for r in rows:
+        groups.setdefault((r.curve, r.settings), []).append(r)
+    return list(groups.values())
+
+
+#: the columns of agreement_by_curve.csv (:func:`agreement_groups`)
+AGREEMENT_GROUP_FIELDS = ("curve", "settings", "feet", "held", "diverged", "F_star_max",
+                          "worst_abs_rel_err_F", "worst_abs_rel_err_N", "max_slip_speed", "max_penetration",
+                          "verdict")
+#: the columns of thresholds_by_curve.csv (:func:`threshold_groups`)
+THRESHOLD_GROUP_FIELDS = ("curve", "settings", "cases", "undetermined", "box_vertex_cases", "min_lam_stick",
+                          "max_lam_slip", "worst_abs_ratio_err", "verdict")
+
+
+def agreement_groups(rows: Sequence[AgreementRow]) -> list[dict[str, Any]]:
+    """One row per curve and contact setting of the agreement cases: its foot positions, how many
+    held (of those that ran to the end) and diverged, the largest F*, the worst |F/F* − 1|,
+    |N/N* − 1|, slip speed and penetration of the runs that ended ``ok``, and the group's verdict
+    (:meth:`Verdict.of_group` of its rows')."""
+    out = []
+    for g in _by_curve_and_settings(rows):
+        ok = [r for r in g if r.status is Status.OK]
+        out.append({"curve": g[0].curve, "settings": g[0].settings, "feet": len(g),
+                    "held": sum(bool(r.sticks) for r in ok),
+                    "diverged": sum(r.status is Status.DIVERGED for r in g),
+                    "F_star_max": max(float(r.F_star) for r in g),
+                    "worst_abs_rel_err_F": _worst(r.rel_err_F for r in ok),
+                    "worst_abs_rel_err_N": _worst(r.rel_err_N for r in ok),
+                    "max_slip_speed": _worst(r.slip_speed for r in ok),
+                    "max_penetration": _worst(r.penetration for r in ok),
+                    "verdict": Verdict.of_group(r.verdict for r in g).value})
+    return out
+
+
+def threshold_groups(rows: Sequence[ThresholdRow]) -> list[dict[str, Any]]:
+    """One row per curve and contact setting of the threshold cases: the cases, how many stayed
+    undetermined (no finite bracket) and sit at a box vertex, the smallest λ_stick and largest
+    λ_slip of the determined ones, the worst |F_sus/F_thr − 1|, and the group's verdict."""
+    out = []
+    for g in _by_curve_and_settings(rows):
+        th = [r.threshold for r in g]
+        fin = [t for t in th if math.isfinite(float(t.lam_stick)) and math.isfinite(float(t.lam_slip))]
+        out.append({"curve": g[0].curve, "settings": g[0].settings, "cases": len(g),
+                    "undetermined": len(g) - len(fin),
+                    "box_vertex_cases": sum(t.regime == "BOX_VERTEX" for t in th),
+                    "min_lam_stick": min((float(t.lam_stick) for t in fin), default=math.nan),
+                    "max_lam_slip": max((float(t.lam_slip) for t in fin), default=math.nan),
+                    "worst_abs_ratio_err": _worst(float(t.ratio) - 1 for t in th),
+                    "verdict": Verdict.of_group(r.verdict for r in g).value})
+    return out
+
+
+def summary_tables() -> list[SummaryTable]:
+    """The summary tables of the report page: the agreement and the threshold cases, one line per
+    curve and contact setting (agreement_by_curve.csv, thresholds_by_curve.csv), each linking its
+    full CSV."""
+    group = (text("curve", "curve"), text("contact", "settings"))
+    agreement = (
+        *group, col("feet", "feet"), col("held", "held"), col("diverged", "diverged"),
+        col("max F* (N)", "F_star_max"), col("worst |F/F*−1|", "worst_abs_rel_err_F", digits=3),
+        col("worst |N/N*−1|", "worst_abs_rel_err_N", digits=3),
+        col("max slip speed (m/s)", "max_slip_speed", digits=3),
+        col("max penetration (m)", "max_penetration", digits=3))
+    thresholds = (
+        *group, col("cases", "cases"), col("undetermined", "undetermined"),
+        col("box-vertex cases", "box_vertex_cases"), col("min λ_stick", "min_lam_stick", digits=7),
+        col("max λ_slip", "max_lam_slip", digits=7),
+        col("worst |F_sus/F_thr − 1|", "worst_abs_ratio_err", digits=3))
+    return [
+        SummaryTable("agreement_by_curve.csv", "Simulated F, N under the optimal torques M1*, M2* against "
+                     "F*, N* (2.19)–(2.21), one line per curve and contact setting (worst over its foot "
+                     "positions)", agreement, source="agreement.csv"),
+        SummaryTable("thresholds_by_curve.csv", "The sim's stick/slip threshold, bisected along the active "
+                     "constraint: the rigid ratio λ = F/(μN) at which the foot still sticks (λ_stick) and "
+                     "already slips (λ_slip); rigid statics: 1", thresholds, source="thresholds.csv"),
+    ]
+
 def headline(summary: dict[str, Any]) -> list[Target]:
     """The key figures of the run, judged against :data:`TARGETS` (MuJoCo's default settings shown,
     not judged); keys into friction.json."""
@@ -656,7 +743,7 @@ def run_cli(args: argparse.Namespace) -> int:
                                        "slip_growth": [dataclasses.asdict(g) for g in result["slip_growth"]],
                                        HEADLINE_KEY: as_json(headline(result["summary"])),
                                        CAPTIONS_KEY: captions(result["summary"]),
-                                       "provenance": prov})
+                                       TABLES_KEY: tables_json(summary_tables()), "provenance": prov})
     with_settings = [r | _settings_columns(r["settings"]) for r in agreement]
     write_csv(out / "agreement.csv", with_settings, _CSV_FIELDS + _SETTINGS_FIELDS, prov, "friction.json")
     params = {c["label"]: dataclasses.asdict(c["params"]) for c in result["curves"]}
@@ -664,12 +751,16 @@ def run_cli(args: argparse.Namespace) -> int:
     th_fields = (["curve", "settings"] + [f.name for f in dataclasses.fields(LegParams)]
                  + [f.name for f in dataclasses.fields(Threshold)] + ["verdict"] + list(_SETTINGS_FIELDS))
     write_csv(out / "thresholds.csv", th_rows, th_fields, prov, "friction.json")
+    write_csv(out / "agreement_by_curve.csv", agreement_groups(result["agreement"]), AGREEMENT_GROUP_FIELDS,
+              prov, "friction.json")
+    write_csv(out / "thresholds_by_curve.csv", threshold_groups(result["thresholds"]), THRESHOLD_GROUP_FIELDS,
+              prov, "friction.json")
     growth = [dataclasses.asdict(g) for g in result["slip_growth"]]
     write_csv(out / "slip_growth.csv", growth, [f.name for f in dataclasses.fields(GrowthRow)], prov,
               "friction.json")
     figs = _paper_panels(result, out) + _figure(result, out)
     outputs = [out / "friction.json", out / "agreement.csv", out / "thresholds.csv", out / "slip_growth.csv",
-               *figs]
+               out / "agreement_by_curve.csv", out / "thresholds_by_curve.csv", *figs]
     if args.video:
         outputs.append(Path(args.video))
     summary = result["summary"]

@@ -31,6 +31,8 @@ import numpy as np
 
 from legval.experiments.common.provenance import provenance, to_jsonable, write_csv, write_json
 from legval.experiments.common.rows import Status, row_dict
+from legval.experiments.common.tables import TABLES_KEY, CellFormat, SummaryTable, col, text
+from legval.experiments.common.tables import as_json as tables_json
 from legval.experiments.common.targets import (
     CAPTIONS_KEY,
     HEADLINE_KEY,
@@ -404,6 +406,29 @@ def captions(summary: dict[str, Any]) -> dict[str, str]:
     return {"robot_leg.png": figure, "video.mp4": video}
 
 
+def summary_tables() -> list[SummaryTable]:
+    """The summary tables of the report page: simulated.csv and thresholds.csv, one line a row."""
+    yes = CellFormat.YES_NO
+    simulated = (
+        col("x (m)", "x_m"), text("direction", "direction"), text("contact", "contact"),
+        text("held", "sticks", yes), col("F* (N)", "F_star_N"), col("λ = F/(μN)", "lam", digits=11),
+        col("F sim (N)", "F_N"), col("|F/F* − 1|", "F_rel_err", digits=3),
+        col("slip speed (m/s)", "slip_speed_m_s", digits=3), text("status", "status"))
+    thresholds = (
+        col("x (m)", "x"), text("direction", "direction"), text("contact", "contact"),
+        text("regime", "regime"), col("F* (N)", "F_star"), col("λ at the optimum", "lam_optimum", digits=6),
+        col("λ_stick", "lam_stick", digits=7), col("λ_slip", "lam_slip", digits=7),
+        text("optimum held", "held_sticks", yes), col("runs", "runs"))
+    return [
+        SummaryTable("simulated.csv", "legval's quadruped (models/quadruped_leg.xml, foot FR): the "
+                     "traction limit held on the robot's own model, under legval's contact settings and the "
+                     "file's own (shipped: a finding about the file, marked as a baseline); on a friction "
+                     "edge λ = 1 − 1e-10", simulated),
+        SummaryTable("thresholds.csv", "The quadruped's stick/slip threshold, bisected on the line of "
+                     "torques past the optimum: λ_stick still held, λ_slip not (rigid statics: 1; "
+                     "undetermined, —, where the foot creeps at every load)", thresholds),
+    ]
+
 def headline(summary: dict[str, Any], case: dict[str, Any]) -> list[Target]:
     """The key figures of the robot's own MJCF under legval's contact settings, as
     :func:`verdicts` judged them; keys into robot_leg.json."""
@@ -591,7 +616,7 @@ def run_cli(args: argparse.Namespace) -> int:
                "simulated": sims, "thresholds": ths, "traction": curve, "provenance": prov,
                "files": files + [p.name for p in figs],
                HEADLINE_KEY: as_json(headline(summary, result["case"])), CAPTIONS_KEY: captions(summary),
-               "wall_time_s": result["wall_time_s"]}
+               TABLES_KEY: tables_json(summary_tables()), "wall_time_s": result["wall_time_s"]}
     if d is not None:
         payload["drake"] = d_payload
     write_json(out / "robot_leg.json", payload)

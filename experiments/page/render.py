@@ -232,9 +232,11 @@ def section_html(r: SectionResult, out: Path) -> str:
     for payload in r.data.values():
         if isinstance(payload, dict) and "claims" in payload:
             parts.append(claims_html(payload))
+    summaries = tables.declared(r.data)
     for f in r.files:
-        if f.endswith(".csv"):
-            t = tables.summarize(f, csv_rows(out / f))
+        d = summaries.get(f)
+        if d is not None:
+            t = tables.summarize(d.table, csv_rows(out / d.rows), csv_rows(out / f) if d.rows != f else None)
             if t is not None:
                 parts.append(table_html(t, f))
     data_files = [f for f in r.files if not f.endswith((".png", ".mp4"))]

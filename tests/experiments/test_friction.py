@@ -153,6 +153,9 @@ def test_cli_writes_tables_and_figures(tmp_path, capsys) -> None:
     assert summary["default"]["cases"] == 2, "MuJoCo's defaults reported beside the chosen settings"
     for name in ("friction.json", "agreement.csv", "thresholds.csv", "friction.png", "friction.svg"):
         assert (out / name).stat().st_size > 0, name
+    # the page's grouped tables: CSVs the experiment wrote, the plain regrouping of the full CSVs
+    _same_rows(_csv(out / "agreement_by_curve.csv"), _agreement_by_curve(_csv(out / "agreement.csv")))
+    _same_rows(_csv(out / "thresholds_by_curve.csv"), _thresholds_by_curve(_csv(out / "thresholds.csv")))
     rows = list(csv.DictReader(line for line in (out / "agreement.csv").open() if not line.startswith("#")))
     assert len(rows) == 4
     for field in ("l1", "l2", "m1", "m2", "delta", "mu", "h", "M1max", "M2max", "cone", "impratio",
@@ -288,3 +291,116 @@ def test_sweep_meets_the_agreement_targets(slow_scale: str) -> None:
     assert s["threshold_undetermined"] == 0
     assert 0.998 <= s["min_lam_stick"] and s["max_lam_slip"] <= 1.002
     assert s["box_vertex_cases"] >= 1 and s["box_vertex_all_stick"] and s["box_vertex_max_F_over_muN"] < 1
+
+
+def _csv(path) -> list[dict[str, str]]:
+    return list(csv.DictReader(line for line in path.open() if not line.startswith("#")))
+
+
+def _f(v: str) -> float:
+    try:
+        return float(v)
+    except ValueError:
+        return math.nan
+
+
+def _worst(values) -> float:
+    finite = [abs(v) for v in values if math.isfinite(v)]
+    return max(finite) if finite else math.nan
+
+
+def _group_verdict(verdicts: set[str]) -> str:
+    return "failed" if "failed" in verdicts else ("not judged" if verdicts <= {"not judged"} else "passed")
+
+
+def _regroup(rows: list[dict[str, str]]) -> dict[tuple[str, str], list[dict[str, str]]]:
+    groups: dict[tuple[str, str], list[dict[str, str]]] = {}
+    for r in rows:
+        groups.setdefault((r["curve"], r["settings"]), []).append(r)
+    return groups
+
+
+def _agreement_by_curve(full: list[dict[str, str]]) -> list[dict[str, float | str]]:
+    """agreement.csv grouped from its text alone, as the page grouped it before the experiment did."""
+    out = []
+    for (curve, settings), g in _regroup(full).items():
+        ok = [r for r in g if r["status"] == "ok"]
+        out.append({"curve": curve, "settings": settings, "feet": len(g),
+                    "held": sum(r["sticks"] == "True" for r in ok),
+                    "diverged": sum(r["status"].startswith("diverged") for r in g),
+                    "F_star_max": max(_f(r["F_star"]) for r in g),
+                    "worst_abs_rel_err_F": _worst(_f(r["rel_err_F"]) for r in ok),
+                    "worst_abs_rel_err_N": _worst(_f(r["rel_err_N"]) for r in ok),
+                    "max_slip_speed": _worst(_f(r["slip_speed"]) for r in ok),
+                    "max_penetration": _worst(_f(r["penetration"]) for r in ok),
+                    "verdict": _group_verdict({r["verdict"] for r in g})})
+    return out
+
+
+def _thresholds_by_curve(full: list[dict[str, str]]) -> list[dict[str, float | str]]:
+    out = []
+    for (curve, settings), g in _regroup(full).items():
+        fin = [r for r in g if math.isfinite(_f(r["lam_stick"])) and math.isfinite(_f(r["lam_slip"]))]
+        out.append({"curve": curve, "settings": settings, "cases": len(g), "undetermined": len(g) - len(fin),
+                    "box_vertex_cases": sum(r["regime"] == "BOX_VERTEX" for r in g),
+                    "min_lam_stick": min((_f(r["lam_stick"]) for r in fin), default=math.nan),
+                    "max_lam_slip": max((_f(r["lam_slip"]) for r in fin), default=math.nan),
+                    "worst_abs_ratio_err": _worst(_f(r["ratio"]) - 1 for r in g),
+                    "verdict": _group_verdict({r["verdict"] for r in g})})
+    return out
+
+
+def _same_rows(written: list[dict[str, str]], expected: list[dict[str, float | str]]) -> None:
+    """The written group CSV equals the recomputation: text cells equal, numbers equal to the bit
+    (the CSV writes a float's repr, which reads back exactly), NaN where the recomputation has NaN."""
+    assert [list(r) for r in written] == [list(e) for e in expected], "the same columns, in order"
+    for w, e in zip(written, expected, strict=True):
+        for k, v in e.items():
+            if isinstance(v, str):
+                assert w[k] == v, (k, w, e)
+            else:
+                got = float(w[k])
+                assert got == v or (math.isnan(got) and math.isnan(v)), (k, w[k], v)
+
+
+def _agreement(curve: str, settings: str, *, status=Status.OK, sticks=True, err=0.0, F_star=10.0,
+               message=None) -> AgreementRow:
+    nan = math.nan
+    ran = status is Status.OK
+    return AgreementRow(curve, settings, -0.042, 1, "FRICTION_EDGE_M2", HEAVY, 1.0, 2.0, 0.99, F_star, 5.0,
+                        F_star, 5.0, F_star * (1 + err) if ran else nan, 5.0 if ran else nan,
+                        err if ran else nan, -err / 2 if ran else nan, 0.0 if ran else nan, sticks and ran,
+                        1e-9 if ran else nan, 2e-6 if ran else nan, status, message)
+
+
+def test_group_csvs_are_the_plain_regrouping_of_the_full_csvs(tmp_path) -> None:
+    # two curves × two settings with a failed row, a diverged and an unstarted run, groups whose
+    # rows are all baselines, an undetermined threshold and a box vertex: the experiment's group
+    # CSVs (written from its typed rows) equal a plain recomputation from the full CSVs' text
+    from legval.experiments.common.provenance import provenance, write_csv
+
+    bad = friction.TARGETS["rel_err_F"] * 10
+    rows = [_agreement("a", "chosen"), _agreement("a", "chosen", err=bad, F_star=12.0),
+            _agreement("a", "default", status=Status.DIVERGED, message="NaN in qacc"),
+            _agreement("a", "default", sticks=False), _agreement("b", "chosen", err=1e-12),
+            _agreement("b", "default", err=-3e-3),
+            _agreement("b", "default", status=Status.NO_STATIC_START, message="no pre-load")]
+    determined = dataclasses.replace(_nan_threshold(), lam_stick=0.9999, lam_slip=1.0003, ratio=1.00002)
+    vertex = dataclasses.replace(determined, regime="BOX_VERTEX", lam_stick=1.2, lam_slip=1.4, ratio=0.9)
+    ths = [ThresholdRow("a", "chosen", determined), ThresholdRow("a", "chosen", _nan_threshold()),
+           ThresholdRow("b", "chosen", vertex), ThresholdRow("b", "default", determined)]
+    prov = provenance({})
+    write_csv(tmp_path / "agreement.csv", [r.to_dict() for r in rows], friction._CSV_FIELDS, prov, "f.json")
+    th_fields = ["curve", "settings", *(f.name for f in dataclasses.fields(static_sim.Threshold)), "verdict"]
+    write_csv(tmp_path / "thresholds.csv", [t.to_dict() for t in ths], th_fields, prov, "f.json")
+    write_csv(tmp_path / "a.csv", friction.agreement_groups(rows), friction.AGREEMENT_GROUP_FIELDS, prov,
+              "f.json")
+    write_csv(tmp_path / "t.csv", friction.threshold_groups(ths), friction.THRESHOLD_GROUP_FIELDS, prov,
+              "f.json")
+    agreement = _agreement_by_curve(_csv(tmp_path / "agreement.csv"))
+    _same_rows(_csv(tmp_path / "a.csv"), agreement)
+    _same_rows(_csv(tmp_path / "t.csv"), _thresholds_by_curve(_csv(tmp_path / "thresholds.csv")))
+    # the cases are what they say: a failed, a passed and a baseline group; counts by status
+    assert [g["verdict"] for g in agreement] == ["failed", "not judged", "passed", "not judged"]
+    assert [(g["feet"], g["held"], g["diverged"]) for g in agreement] == [(2, 2, 0), (2, 0, 1), (1, 1, 0),
+                                                                           (2, 1, 0)]

@@ -12,10 +12,12 @@ from legval import cli
 from legval.experiments.common import registry
 
 THROWAWAY = '''
-"""A throwaway experiment: one number, judged against its target by the experiment itself."""
+"""A throwaway experiment: one number, judged against its target by the experiment itself, and a
+table of two tries it declares for the page (and a CSV it declares no table for)."""
 import json
 from pathlib import Path
 
+from legval.experiments.common import tables
 from legval.experiments.common.targets import HEADLINE_KEY, as_json, target
 
 
@@ -28,7 +30,14 @@ def run_cli(args):
     out.mkdir(parents=True, exist_ok=True)
     summary = {"answer": 42.0}
     targets = [target("the throwaway answer", "summary.answer", "= 42", summary["answer"] == 42.0)]
-    (out / "throwaway.json").write_text(json.dumps({"summary": summary, HEADLINE_KEY: as_json(targets)}))
+    (out / "tries.csv").write_text("# provenance: none\\ntry,answer,right,verdict\\n"
+                                   "1,41.99999,False,failed\\n2,42.0,True,passed\\n")
+    (out / "raw.csv").write_text("try,answer\\n1,41.99999\\n")
+    declared = tables.SummaryTable("tries.csv", "The throwaway tries",
+                                   (tables.text("try", "try"), tables.col("answer (-)", "answer", digits=3),
+                                    tables.text("right", "right", tables.CellFormat.YES_NO)))
+    (out / "throwaway.json").write_text(json.dumps({"summary": summary, HEADLINE_KEY: as_json(targets),
+                                                    tables.TABLES_KEY: tables.as_json([declared])}))
     return 0
 '''
 
@@ -51,6 +60,12 @@ def test_a_throwaway_experiment_through_the_registry_alone(tmp_path, monkeypatch
         assert "The throwaway experiment" in page  # its section
         # its figure, traced to where it was read
         assert "the throwaway answer" in page and "throwaway/throwaway.json#summary.answer" in page
+        # its declared table: the caption, the cells as declared (3 significant figures, yes/no), the
+        # failed try marked; raw.csv, declared by no table, is linked without one
+        assert "<figcaption>The throwaway tries. 2 lines from 2 CSV rows; 1 marked fail. Full table: " in page
+        assert ("<tr class='fail'><td>1</td><td>42</td><td>✗ no</td><td class='tag'>fail</td></tr>"
+                "<tr class=''><td>2</td><td>42</td><td>✓ yes</td><td></td></tr>") in page
+        assert page.count("<table class='summary'>") == 1 and "href='throwaway/raw.csv'" in page
     assert ("throwaway",) not in registry.COMMANDS and "throwaway" not in registry.EXPECTED_S
 
 

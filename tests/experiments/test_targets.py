@@ -42,16 +42,21 @@ def test_friction_judges_its_own_figures():
 
 
 def test_a_table_mark_is_the_verdict_its_csv_row_holds():
-    # the page's tables mark what the experiment's verdict column says (no threshold on the page);
-    # a group of rows fails when one of its rows failed
+    # the page's tables mark what the experiment's verdict column says (no threshold on the page)
+    from legval.experiments.common.tables import SummaryTable, col, text
     from legval.experiments.page import tables
 
     walks = [["type", "status", "period_rel_err", "verdict"], ["1", "walked", "0.1", "passed"],
-             ["2", "walked", "0.0", "failed"], ["3", "fell", "nan", "not judged"]]
-    assert tables.summarize("walking/walks.csv", walks).marks == ("", "fail", "baseline")
-    head = ["curve", "settings", "status", "sticks", "rel_err_F", "F_star", "verdict"]
-    rows = [head, ["a", "chosen", "ok", "True", "0.5", "1", "passed"],
-            ["a", "chosen", "ok", "True", "0.0", "1", "failed"],
-            ["b", "chosen", "ok", "True", "0.0", "1", "passed"],
-            ["b", "default", "ok", "False", "0", "1", "not judged"]]
-    assert tables.summarize("friction/agreement.csv", rows).marks == ("fail", "", "baseline")
+             ["2", "walked", "0.0", "failed"], ["3", "fell", "nan", "not judged"], ["4", "fell", "1", ""]]
+    table = SummaryTable("walks.csv", "walks", (text("type", "type"), col("ΔT/T", "period_rel_err")))
+    shown = tables.summarize(table, walks)
+    assert shown.marks == ("", "fail", "baseline", "")  # a row without a verdict is shown unmarked
+    assert shown.rows == (("1", "0.1"), ("2", "0"), ("3", "—"), ("4", "1"))
+
+
+def test_a_group_fails_when_one_of_its_rows_failed():
+    # the group rule of the experiments' grouped tables (friction's per curve and contact setting)
+    P, F, N = Verdict.PASSED, Verdict.FAILED, Verdict.NOT_JUDGED
+    assert Verdict.of_group([P, F, N]) is F and Verdict.of_group([F]) is F
+    assert Verdict.of_group([N, N]) is N, "no row judged: a baseline"
+    assert Verdict.of_group([P, N]) is P and Verdict.of_group([P]) is P
