@@ -5,9 +5,9 @@
 The ``legval`` command line (:mod:`legval.experiments.commands`), the report's sections and their
 start order (:mod:`legval.experiments.report`) and the time estimates the help quotes
 (:mod:`legval.experiments.common.options`) are all built from these registrations; the page shows
-whatever a section wrote (its JSON's ``"headline"`` targets, its CSVs and figures). Adding an
-experiment is its module and one :func:`register` call here (or anywhere before the command line
-is built; :func:`registered` for a test)::
+whatever a section wrote (its JSON's ``"headline"`` targets, ``"captions"`` and ``"tables"``
+declarations, its CSVs and figures). Adding an experiment is its module and one :func:`register`
+call here (or anywhere before the command line is built; :func:`registered` for a test)::
 
     register(("my-exp",), "mypackage.my_exp", "what it checks",
              sections=(Section("my-exp", "My experiment", expected_s=5.0, expected_full_s=20.0),))
