@@ -48,7 +48,8 @@ class Figure:
 
 @dataclass(frozen=True)
 class PaperHeadline:
-    """One paper: claim verdict counts, errata counts by kind, equation-ledger counts."""
+    """One paper: claim verdict counts, errata counts by kind, equation-ledger counts, and the
+    report section of its claims ledger."""
 
     key: str
     title: str
@@ -56,6 +57,7 @@ class PaperHeadline:
     claims_source: str
     errata: dict[str, int]
     equations: dict[str, int]
+    section: str
 
 
 def lookup(data: dict[str, Any], source: str) -> Any:
@@ -78,7 +80,7 @@ def papers(sections: dict[str, dict[str, Any]], errata_text: str,
         claims = sections.get(sid, {}).get(file, {}).get("claims", [])
         counts = {v: sum(c.get("verdict") == v for c in claims) for v in VERDICTS}
         out.append(PaperHeadline(key, PAPERS[key], counts, f"{file}#claims", errata.get(key, {}),
-                                 equations.get(key, {})))
+                                 equations.get(key, {}), sid))
     return out
 
 

@@ -102,7 +102,7 @@ def headline_html(results: Sequence[SectionResult], errata_text: str,
     cards = []
     for p in headline.papers(data, errata_text, equations):
         c, e, q = p.claims, p.errata, p.equations
-        sid = "static-claims" if p.key == "bolotnik-kumakshev" else "standing-claims"
+        sid = p.section
         if status.get(sid) == "ok":
             verdicts = " · ".join(
                 f"<b class='v-{v}' data-count='{v}' data-source='{esc(p.claims_source)}'>{c[v]}</b> {v}"
