@@ -3,7 +3,7 @@
 the CSV it links as the full table, its caption and its columns. The page renders those rows, numbers
 to the declared significant figures, and marks each line by the verdict its experiment wrote in the
 row's ``verdict`` column; it holds no experiment's file name, caption or grouping. A CSV no
-declaration names is linked without a summary. Standard library only.
+declaration names is linked without a summary. Standard library and the declarations' types only.
 """
 
 from __future__ import annotations
