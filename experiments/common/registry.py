@@ -40,6 +40,8 @@ class Section:
         order: its place on the page (smaller first; registration order breaks ties).
         paper: for a claims ledger, the key of the paper it judges (``common.equations.PAPERS``):
             the page's headline counts its verdicts for that paper.
+        judged: its experiment writes key figures as targets (its JSON's ``"headline"``): the page's
+            headline shows a line for the section while it runs and when it failed.
     """
 
     sid: str
@@ -50,6 +52,7 @@ class Section:
     extra: tuple[str, str] | None = None
     order: float = math.inf
     paper: str | None = None
+    judged: bool = False
 
 
 #: (command words) -> (module, one-line help), in registration order
@@ -63,6 +66,8 @@ EXPECTED_S: dict[str, float] = {}
 EXPECTED_FULL_S: dict[str, float] = {}
 #: claims section id -> the paper it judges (Section.paper)
 CLAIMS: dict[str, str] = {}
+#: the sections whose experiments write headline targets (Section.judged), in page order of registration
+JUDGED: list[str] = []
 #: section id -> (install hint, whether the extra is installed)
 NEEDS_EXTRA: dict[str, tuple[str, Callable[[], Any]]] = {}
 _ORDER: dict[str, float] = {}
@@ -96,6 +101,8 @@ def register(words: tuple[str, ...], module: str, help: str, *, sections: tuple[
             NEEDS_EXTRA[s.sid] = (s.extra[0], _available(s.extra[1]))
         if s.paper is not None:
             CLAIMS[s.sid] = s.paper
+        if s.judged:
+            JUDGED.append(s.sid)
 
 
 def unregister(words: tuple[str, ...]) -> None:
@@ -104,6 +111,7 @@ def unregister(words: tuple[str, ...]) -> None:
     NO_OUTPUT.discard(words)
     for sid in [sid for sid, argv, _ in SECTIONS if argv[:len(words)] == words]:
         SECTIONS[:] = [e for e in SECTIONS if e[0] != sid]
+        JUDGED[:] = [j for j in JUDGED if j != sid]
         for table in (EXPECTED_S, EXPECTED_FULL_S, NEEDS_EXTRA, CLAIMS, _ORDER):
             table.pop(sid, None)
 
@@ -145,7 +153,7 @@ register(("claims", "standing"), "legval.experiments.biped.claims",
 register(("friction",), "legval.experiments.leg.friction",
          "two-link leg in MuJoCo vs the analytic optimum F*",
          sections=(Section("friction", "Two-link leg in MuJoCo vs the analytic optimum",
-                           expected_s=25.0, expected_full_s=105.0, order=3),
+                           expected_s=25.0, expected_full_s=105.0, order=3, judged=True),
                    Section("friction-engines",
                            "Two-link leg: stick/slip at F* in two engines, MuJoCo and Drake",
                            options=("--engine", "drake"), expected_s=30.0, expected_full_s=160.0,
@@ -153,16 +161,16 @@ register(("friction",), "legval.experiments.leg.friction",
 register(("standing",), "legval.experiments.biped.standing",
          "biped on one leg in MuJoCo vs theory (R_z, lift-off)",
          sections=(Section("standing", "Biped on one leg in MuJoCo: balance, R_z, lift-off",
-                           expected_s=70.0, expected_full_s=111.0, order=7),))
+                           expected_s=70.0, expected_full_s=111.0, order=7, judged=True),))
 register(("walking",), "legval.experiments.biped.walking",
          "walking in place in MuJoCo vs the glued portrait",
          sections=(Section("walking", "Walking in place in MuJoCo",
-                           expected_s=40.0, expected_full_s=43.0, order=8),))
+                           expected_s=40.0, expected_full_s=43.0, order=8, judged=True),))
 register(("spatial",), "legval.experiments.biped.spatial",
          "the point-mass biped walking along NX in 3-D vs walking in place (j = 1)",
          sections=(Section("spatial",
                            "Spatial walk along NX in MuJoCo (j = 1): lateral motion vs walking in place",
-                           expected_s=60.0, expected_full_s=94.0, order=9),))
+                           expected_s=60.0, expected_full_s=94.0, order=9, judged=True),))
 register(("bench",), "legval.experiments.bench.cli",
          "speed benchmarks, each with its baseline")
 register(("atlas", "static"), "legval.experiments.leg.atlas",
@@ -173,7 +181,7 @@ register(("robot-leg",), "legval.experiments.leg.robot",
          "a robot's own MJCF leg: its exact static traction limit, checked in MuJoCo",
          sections=(Section("robot-leg",
                            "A robot's own MJCF leg: legval's quadruped, its traction limit in MuJoCo",
-                           expected_s=15.0, expected_full_s=15.0, order=10),))
+                           expected_s=15.0, expected_full_s=15.0, order=10, judged=True),))
 register(("design", "leg"), "legval.experiments.leg.design",
          "choose gamma, l2 and the stance maximizing min F*")
 register(("view",), "legval.experiments.view",

@@ -389,25 +389,38 @@ def threshold_verdict(t: Any) -> Verdict:
     return Verdict.of(bool(t.held_sticks) and lo <= t.lam_stick <= 1.0 <= t.lam_slip <= hi)
 
 
-def captions(summary: dict[str, Any]) -> dict[str, str]:
-    """The captions of the figure and the video (the report page shows them)."""
+def robot_name(case: dict[str, Any]) -> str | None:
+    """What the captions call a robot's leg other than legval's quadruped: "the leg in FILE (foot
+    NAME)" for the run's ``case``; None for legval's own model (its captions describe it)."""
+    path, foot = Path(str(case.get("path", ""))), str(case.get("foot", ""))
+    if path.name == BUILTIN and path.resolve() == Path(model_path(BUILTIN)).resolve():
+        return None
+    return f"the leg in {path.name} (foot {foot})"
+
+
+def captions(summary: dict[str, Any], case: dict[str, Any]) -> dict[str, str]:
+    """The captions of the figure and the video (the report page shows them), naming the run's robot."""
     from legval.experiments.page.tables import num
 
-    s = summary
-    figure = ("The traction limit F*(x) of legval's quadruped leg read from its own MJCF (round foot, "
-              "off-axis mass centres, the knee's asymmetric limit), forward and backward, with the "
-              f"weight-limited line N ≤ m g = {num(s.get('weight_limit_N'), 4)} N; circles: held in MuJoCo "
-              f"on the robot's own model (legval's contact settings {s.get('legval_held', '—')}, the "
-              f"file's own {s.get('shipped_held', '—')}), crosses: crept or slipped.")
-    video = ("legval's quadruped, its own MJCF with the trunk held level: the front right leg pushes "
-             "at its traction limit F* (arrow inside the friction cone) and the foot holds; then the "
-             "torques are pushed 3 % past the limit and the foot slips (slow motion, speed written on "
-             "each frame).")
+    s, name = summary, robot_name(case)
+    leg = name or ("legval's quadruped leg read from its own MJCF (round foot, off-axis mass centres, the "
+                   "knee's asymmetric limit)")
+    figure = (f"The traction limit F*(x) of {leg}{' read from its own MJCF' if name else ''}, forward and "
+              f"backward, with the weight-limited line N ≤ m g = {num(s.get('weight_limit_N'), 4)} N; "
+              f"circles: held in MuJoCo on the robot's own model (legval's contact settings "
+              f"{s.get('legval_held', '—')}, the file's own {s.get('shipped_held', '—')}), crosses: crept or "
+              "slipped.")
+    who = (f"{name[0].upper()}{name[1:]}, its own MJCF with the trunk held level: the leg" if name else
+           "legval's quadruped, its own MJCF with the trunk held level: the front right leg")
+    video = (f"{who} pushes at its traction limit F* (arrow inside the friction cone) and the foot holds; "
+             "then the torques are pushed 3 % past the limit and the foot slips (slow motion, speed written "
+             "on each frame).")
     return {"robot_leg.png": figure, "video.mp4": video}
 
 
-def summary_tables() -> list[SummaryTable]:
+def summary_tables(case: dict[str, Any]) -> list[SummaryTable]:
     """The summary tables of the report page: simulated.csv and thresholds.csv, one line a row."""
+    name = robot_name(case)
     yes = CellFormat.YES_NO
     simulated = (
         col("x (m)", "x_m"), text("direction", "direction"), text("contact", "contact"),
@@ -419,15 +432,18 @@ def summary_tables() -> list[SummaryTable]:
         text("regime", "regime"), col("F* (N)", "F_star"), col("λ at the optimum", "lam_optimum", digits=6),
         col("λ_stick", "lam_stick", digits=7), col("λ_slip", "lam_slip", digits=7),
         text("optimum held", "held_sticks", yes), col("runs", "runs"))
+    who = f"{name[0].upper()}{name[1:]}" if name else "legval's quadruped (models/quadruped_leg.xml, foot FR)"
+    whose = f"The stick/slip threshold of {name}" if name else "The quadruped's stick/slip threshold"
     return [
-        SummaryTable("simulated.csv", "legval's quadruped (models/quadruped_leg.xml, foot FR): the "
+        SummaryTable("simulated.csv", f"{who}: the "
                      "traction limit held on the robot's own model, under legval's contact settings and the "
                      "file's own (shipped: a finding about the file, marked as a baseline); on a friction "
                      "edge λ = 1 − 1e-10", simulated),
-        SummaryTable("thresholds.csv", "The quadruped's stick/slip threshold, bisected on the line of "
+        SummaryTable("thresholds.csv", f"{whose}, bisected on the line of "
                      "torques past the optimum: λ_stick still held, λ_slip not (rigid statics: 1; "
                      "undetermined, —, where the foot creeps at every load)", thresholds),
     ]
+
 
 def headline(summary: dict[str, Any], case: dict[str, Any]) -> list[Target]:
     """The key figures of the robot's own MJCF under legval's contact settings, as
@@ -615,8 +631,9 @@ def run_cli(args: argparse.Namespace) -> int:
     payload = {"summary": summary, "leg": leg_summary(result["leg"]), "case": result["case"],
                "simulated": sims, "thresholds": ths, "traction": curve, "provenance": prov,
                "files": files + [p.name for p in figs],
-               HEADLINE_KEY: as_json(headline(summary, result["case"])), CAPTIONS_KEY: captions(summary),
-               TABLES_KEY: tables_json(summary_tables()), "wall_time_s": result["wall_time_s"]}
+               HEADLINE_KEY: as_json(headline(summary, result["case"])),
+               CAPTIONS_KEY: captions(summary, result["case"]),
+               TABLES_KEY: tables_json(summary_tables(result["case"])), "wall_time_s": result["wall_time_s"]}
     if d is not None:
         payload["drake"] = d_payload
     write_json(out / "robot_leg.json", payload)

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from legval.experiments.common import registry
 from legval.experiments.common.equations import PAPERS, STATUSES
 from legval.experiments.page import captions, headline, markdown, tables
 
@@ -128,7 +129,7 @@ def headline_html(results: Sequence[SectionResult], errata_text: str,
                     f"<td class='num' data-source='{esc(' '.join(f.sources))}' data-scale='{f.scale:g}'"
                     f"{'' if f.count is None else ' data-int=1'}>{esc(_shown(f))}</td>"
                     f"<td>{esc(f.target)}</td><td>{_mark(f.passed)}</td></tr>")
-    for sid in ("friction", "standing", "walking"):
+    for sid in (s for s in registry.JUDGED if s in status):
         if status.get(sid) in ("running", "pending"):
             rows.append(f"<tr><td><a href='#{sid}'>{sid}</a></td><td colspan='4' class='running'>"
                         f"{status[sid]} — the figures appear when it has finished</td></tr>")

@@ -75,3 +75,23 @@ def test_a_command_or_section_is_registered_once():
     with pytest.raises(ValueError, match="'walking' is registered already"):
         registry.register(("walking-again",), "x", "again", sections=(registry.Section("walking", "again"),))
     assert ("walking-again",) not in registry.COMMANDS
+
+
+@pytest.mark.parametrize("status, line", [("running", "running — the figures appear when it has finished"),
+                                          ("failed", "failed: see its section")])
+def test_a_judged_section_has_a_headline_line_while_it_runs_and_when_it_failed(tmp_path, status, line):
+    """A section registered as judged (its experiment writes headline targets) gets a line in the
+    page's headline before its targets exist; one that is not judged gets none."""
+    from legval.experiments.page.render import SectionResult, SectionStatus, headline_html
+
+    judged = registry.Section("throwaway", "The throwaway experiment", judged=True)
+    plain = registry.Section("throwaway-plain", "A plain section")
+    with registry.registered(("throwaway",), "throwaway_exp", "a throwaway experiment", sections=(judged,)), \
+            registry.registered(("throwaway-plain",), "throwaway_plain", "a plain one", sections=(plain,)):
+        results = [SectionResult(s.sid, s.title, "legval " + s.sid, SectionStatus(status))
+                   for s in (judged, plain)]
+        html = headline_html(results, "", {})
+        assert f"<a href='#throwaway'>throwaway</a></td><td colspan='4' class='{status}'>" in html
+        assert line in html
+        assert "#throwaway-plain" not in html
+    assert "throwaway" not in registry.JUDGED

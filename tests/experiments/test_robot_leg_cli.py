@@ -101,7 +101,14 @@ def test_robot_leg_site_foot_from_the_command_line(tmp_path: Path) -> None:
                           timeout=600, check=False)
     assert done.returncode == 0, done.stderr
     assert "legval_held: 2/2" in done.stdout, done.stdout
-    assert (tmp_path / "robot_leg.json").stat().st_size > 0
+    import json
+
+    payload = json.loads((tmp_path / "robot_leg.json").read_text())
+    # the captions and the tables name the robot that ran, not legval's quadruped
+    words = [*payload["captions"].values(), *(t["caption"] for t in payload["tables"])]
+    assert len(words) == 4 and all("the leg in quadruped_offset.xml (foot lf_toe)" in w.lower()
+                                   for w in words), words
+    assert not any("legval's quadruped" in w for w in words), words
 
 
 @pytest.mark.parametrize(("args", "words"), [

@@ -29,7 +29,8 @@ def _experiment_tables() -> dict[str, list[SummaryTable]]:
     from legval.experiments.leg import engines, friction, robot
 
     return {"friction": friction.summary_tables(), "friction-engines": engines.summary_tables(),
-            "robot-leg": robot.summary_tables(), "standing": standing.summary_tables(),
+            "robot-leg": robot.summary_tables({"path": "a.xml", "foot": "toe"}),
+            "standing": standing.summary_tables(),
             "walking": walking.summary_tables()}
 
 
