@@ -356,7 +356,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 @validate.self_checked(full=validate.Flag(False), with_default=validate.Flag(), quiet=validate.Flag())
 def run(full: bool = False, points: int = 15, threshold_points: int | None = None, threads: int = 2,
-        with_default: bool = True, quiet: bool = True, select: str | None = None) -> dict[str, Any]:
+        with_default: bool = True, quiet: bool = True, select: str | None = None,
+        cases: Sequence[Curve] | None = None) -> dict[str, Any]:
     """Run the agreement and maximality sweeps; returns a summary with all rows
     (``"agreement"``: :class:`AgreementRow`, ``"thresholds"``: :class:`ThresholdRow`).
 
@@ -365,6 +366,11 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
             curve. threshold_points: positions per curve bisected for the threshold (default 3,
             5 with ``full``). threads: worker threads. with_default: also run MuJoCo's
             default contact settings. quiet: no progress bar. select: regex on curve labels.
+            cases: a caller's curves (:class:`Curve`) instead of :func:`curves` (``full`` then
+            only sets the default of ``threshold_points``).
+
+    Raises:
+        InvalidParameterError: a bad count, regex or case, or no curve left to run.
     """
     validate.count("--points", points, lo=1, hi=MAX_POINTS)
     if threshold_points is not None:
@@ -372,7 +378,11 @@ def run(full: bool = False, points: int = 15, threshold_points: int | None = Non
     validate.count("--jobs", threads, lo=1, hi=256)
     pattern = None if select is None else validate.regex("--curves", select)
     t0 = time.perf_counter()
-    cs = [c for c in curves(full) if pattern is None or pattern.search(c.label)]
+    if cases is not None:
+        cases = list(cases) if isinstance(cases, (list, tuple)) else cases
+        if not isinstance(cases, list) or not all(isinstance(c, Curve) for c in cases):
+            raise InvalidParameterError(f"cases must be a list of friction.Curve; got {cases!r:.80}")
+    cs = [c for c in (curves(full) if cases is None else cases) if pattern is None or pattern.search(c.label)]
     if not cs:
         raise InvalidParameterError(f"--curves {select!r} matches none of the curves")
     cases = [(c, float(x)) for c in cs for x in foot_positions(c.params, c.gamma, points)]

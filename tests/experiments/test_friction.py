@@ -404,3 +404,20 @@ def test_group_csvs_are_the_plain_regrouping_of_the_full_csvs(tmp_path) -> None:
     assert [g["verdict"] for g in agreement] == ["failed", "not judged", "passed", "not judged"]
     assert [(g["feet"], g["held"], g["diverged"]) for g in agreement] == [(2, 2, 0), (2, 0, 1), (1, 1, 0),
                                                                            (2, 1, 0)]
+
+
+def test_a_callers_curve_is_run_as_given() -> None:
+    """``friction.run(cases=...)`` runs a caller's curve and nothing else: a leg not among the
+    sweep's curves (μ = 0.35, h = 0.22 m), at the 3 feet ``foot_positions`` spreads, against that
+    leg's own optimum; its feet held within the agreement target 1e-4 (measured ≤ 3e-10)."""
+    mine = Curve("mine", LegParams.uniform_rods(0.15, 0.18, mu=0.35, h=0.22, M1max=43.0, M2max=9.0), 1)
+    result = friction.run(points=3, threshold_points=0, with_default=False, cases=[mine])
+    rows = result["agreement"]
+    assert [r.curve for r in rows] == ["mine"] * 3 and [c["label"] for c in result["curves"]] == ["mine"]
+    xs = foot_positions(mine.params, 1, 3)
+    assert_allclose([r.x for r in rows], xs, rtol=0, atol=0)
+    assert_allclose([r.F_star for r in rows], [float(max_friction(mine.params, x, 1).F) for x in xs],
+                    rtol=1e-12)
+    assert all(r.sticks and abs(r.rel_err_F) <= 1e-4 for r in rows)
+    with pytest.raises(InvalidParameterError, match="cases must be a list of friction.Curve"):
+        friction.run(points=3, cases=[mine.params])
