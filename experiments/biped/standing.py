@@ -677,7 +677,7 @@ def all_cases(full: bool) -> list[Case]:
 
 def captions(summary: dict[str, Any]) -> dict[str, str]:
     """The captions of the figures and the video (the report page shows them)."""
-    from legval.experiments.page.tables import num
+    from legval.experiments.common.tables import num
 
     c = summary.get("chosen", {})
     e = c.get("liftoff_err_s") or [None, None]

@@ -380,7 +380,7 @@ def headline(summary: dict[str, Any]) -> list[Target]:
 
 def captions(summary: dict[str, Any]) -> dict[str, str]:
     """The captions of the figures and the video (the report page shows them)."""
-    from legval.experiments.page.tables import num
+    from legval.experiments.common.tables import num
 
     s = summary
     return {

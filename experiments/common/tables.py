@@ -25,6 +25,27 @@ from legval.theory.errors import InvalidParameterError
 TABLES_KEY = "tables"
 
 
+def num(v: float | str | None, digits: int = 4) -> str:
+    """A number to ``digits`` significant figures (scientific below 1e-3 or from 1e5; 3 then);
+    '—' for missing or NaN."""
+    if v is None or v == "":
+        return "—"
+    try:
+        x = float(v)
+    except (TypeError, ValueError):
+        return str(v)
+    if math.isnan(x):
+        return "—"
+    if math.isinf(x):
+        return "∞" if x > 0 else "−∞"
+    if x == 0:
+        return "0"
+    if abs(x) < 1e-3 or abs(x) >= 1e5:
+        return f"{x:.{digits - 1}e}".replace("e-0", "e-").replace("e+0", "e").replace("e+", "e") \
+            .replace("-", "−")
+    return f"{x:.{digits}g}".replace("-", "−")
+
+
 class CellFormat(enum.Enum):
     """How a table cell shows its CSV value (the value is the name written to the JSON)."""
 

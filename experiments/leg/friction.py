@@ -578,7 +578,7 @@ def _figure(result: dict[str, Any], out: Path) -> list[Path]:
 
 def captions(summary: dict[str, Any]) -> dict[str, str]:
     """The captions of the figures and the video (the report page shows them)."""
-    from legval.experiments.page.tables import num
+    from legval.experiments.common.tables import num
 
     c, d = summary.get("chosen", {}), summary.get("default", {})
     lam = c.get("growth_lambda")

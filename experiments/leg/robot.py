@@ -400,7 +400,7 @@ def robot_name(case: dict[str, Any]) -> str | None:
 
 def captions(summary: dict[str, Any], case: dict[str, Any]) -> dict[str, str]:
     """The captions of the figure and the video (the report page shows them), naming the run's robot."""
-    from legval.experiments.page.tables import num
+    from legval.experiments.common.tables import num
 
     s, name = summary, robot_name(case)
     leg = name or ("legval's quadruped leg read from its own MJCF (round foot, off-axis mass centres, the "

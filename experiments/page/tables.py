@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import PurePosixPath
 from typing import Any
 
-from legval.experiments.common.tables import TABLES_KEY, CellFormat, Column, SummaryTable
+from legval.experiments.common.tables import TABLES_KEY, CellFormat, Column, SummaryTable, num
 
 Row = dict[str, str]
 
@@ -23,27 +23,6 @@ CYRILLIC = {"a": "а", "b": "б", "v": "в", "g": "г", "d": "д"}
 #: the page's mark of a row from the verdict its experiment wrote in the CSV's ``verdict`` column
 #: (legval.experiments.common.targets.Verdict); a row without one is shown unmarked
 MARKS = {"failed": "fail", "not judged": "baseline", "passed": ""}
-
-
-def num(v: float | str | None, digits: int = 4) -> str:
-    """A number to ``digits`` significant figures (scientific below 1e-3 or from 1e5; 3 then);
-    '—' for missing or NaN."""
-    if v is None or v == "":
-        return "—"
-    try:
-        x = float(v)
-    except (TypeError, ValueError):
-        return str(v)
-    if math.isnan(x):
-        return "—"
-    if math.isinf(x):
-        return "∞" if x > 0 else "−∞"
-    if x == 0:
-        return "0"
-    if abs(x) < 1e-3 or abs(x) >= 1e5:
-        return f"{x:.{digits - 1}e}".replace("e-0", "e-").replace("e+0", "e").replace("e+", "e") \
-            .replace("-", "−")
-    return f"{x:.{digits}g}".replace("-", "−")
 
 
 def _f(v: str) -> float:

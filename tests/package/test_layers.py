@@ -91,6 +91,17 @@ def test_imports_run_one_way(graph) -> None:
     assert not bad, "\n".join(bad)
 
 
+def test_the_page_only_displays(graph) -> None:
+    """The report page (experiments.page) renders what experiments wrote: no experiment imports it
+    (its number format, captions' helpers and tables' declarations live in experiments.common);
+    only the report, which writes the page, and the face do."""
+    page = "legval.experiments.page"
+    bad = [f"{m}:{line} imports {t}" for m, edges in graph.items() for t, _, line in edges
+           if t.startswith(page) and not m.startswith(page) and m not in ("legval.experiments.report",)
+           and layer(m) < FACE]
+    assert not bad, "\n".join(bad)
+
+
 def test_no_import_cycle(graph) -> None:
     """No cycle among the modules, counting imports inside functions (Tarjan's strongly connected
     components; a package's ``__init__`` importing its own submodules is an edge like any other)."""
