@@ -370,3 +370,39 @@ def test_experiment_entry_points_refuse_garbage(name, obj, garbage):
     with budget(), pytest.raises(LegvalError) as info:
         obj(**{k: garbage for k in _required(obj)})
     assert str(info.value)
+
+
+# --------------------------------------------------------------------------------------------
+# flags: a parameter that defaults to True or False takes only True or False
+# --------------------------------------------------------------------------------------------
+
+def _flag_parameters() -> list[tuple[str, object, str]]:
+    out = []
+    for name, obj in CALLABLES + SIM_ALL + ENTRIES:
+        kinds = kinds_of(obj)
+        if kinds is None:
+            continue
+        for p, param in inspect.signature(obj).parameters.items():
+            if isinstance(param.default, bool) and not isinstance(kinds.get(p), validate.Unchecked):
+                out.append((name, obj, p))
+    return out
+
+
+FLAGS = _flag_parameters()
+
+
+def test_every_flag_is_declared_a_flag():
+    """Every declared parameter whose default is a bool is checked as a flag (``"yes"``, 1 or NaN
+    would otherwise be taken as true and run)."""
+    assert len(FLAGS) >= 30, len(FLAGS)
+    wrong = [f"{n}({p}): {type(kinds_of(o)[p]).__name__}" for n, o, p in FLAGS
+             if not isinstance(kinds_of(o)[p], validate.Flag)]
+    assert not wrong, "flags not declared validate.Flag: " + ", ".join(wrong)
+
+
+@pytest.mark.parametrize("value", ["yes", 1, math.nan, None], ids=["str", "int", "nan", "None"])
+def test_a_flag_refuses_what_is_not_a_bool(value):
+    """The Flag kind itself: a typed error naming the parameter (numpy's bool_ is a bool)."""
+    with pytest.raises(LegvalError, match="regulate"):
+        validate.Flag().check("regulate", value)
+    assert validate.Flag().check("regulate", np.bool_(False)) is False

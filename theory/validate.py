@@ -484,13 +484,17 @@ def self_checked(fn=None, /, **kinds: Kind):
     """Decorator: the function checks its own arguments (a runner that validates them with this
     module before any work); those named in ``kinds`` are converted first, as :func:`declare` does
     (numbers to float64 and int, so numpy scalars run as the numbers they hold), the others are
-    declared :class:`Checked`. ``@self_checked`` or ``@self_checked(x=Real(), ...)``. The generated
+    declared :class:`Checked` — except a parameter whose default is ``True`` or ``False``, which is
+    a :class:`Flag`. ``@self_checked`` or ``@self_checked(x=Real(), ...)``. The generated
     boundary tests hold it to that: garbage in any required argument is a typed error."""
 
     def wrap(f):
-        names = [n for n, p in inspect.signature(f).parameters.items()
-                 if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
-        checked = declare(**{n: kinds.get(n, Checked()) for n in names})(f)
+        params_ = {n: p for n, p in inspect.signature(f).parameters.items()
+                   if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)}
+        # a parameter whose default is True or False is a flag: checked as one unless declared
+        checked = declare(**{n: kinds[n] if n in kinds else (Flag(p.default) if isinstance(p.default, bool)
+                                                             else Checked())
+                             for n, p in params_.items()})(f)
         checked.__legval_self_checked__ = True
         return checked
 
