@@ -105,6 +105,7 @@ class Physics(dm_mujoco.Physics):
 
     measure: Callable[[Physics], None] | None = None
 
+    @validate.internal("dm_control's stepping: the environment passes its own count")
     def step(self, nstep: int = 1) -> None:
         m, d = self.model.ptr, self.data.ptr
         if m.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4:
@@ -303,6 +304,7 @@ class StaticLegTask(control.Task):
         self._force = np.zeros(2)
         self._x0 = math.nan
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def initialize_episode(self, physics: Physics) -> None:
         from legval.controllers.constant import ConstantTorques
         from legval.sim.static import contact_force_paper, preload
@@ -322,6 +324,7 @@ class StaticLegTask(control.Task):
         F, N, _ = contact_force_paper(physics.model.ptr, physics.data.ptr)
         self._force = np.array([F, N])
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def foot_x(self, physics: Physics) -> float:
         """Paper x of the foot sphere's centre (m), as ``legval.sim.static`` measures slip."""
         from legval.sim.static import foot_x
@@ -338,13 +341,16 @@ class StaticLegTask(control.Task):
         rot = d.xmat[b.plane_frame].reshape(3, 3)
         return float((rot.T @ vel[3:])[1])
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def action_spec(self, physics: Physics) -> specs.BoundedArray:
         lim = np.array([self.params.M1max, self.params.M2max])
         return specs.BoundedArray((2,), float, -lim, lim, name="M1,M2 (N m)")
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def before_step(self, action: np.ndarray, physics: Physics) -> None:
         physics.set_control(check_action(action, self.action_spec(physics)))
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def get_observation(self, physics: Physics) -> collections.OrderedDict:
         q = physics.data.ptr.qpos
         return collections.OrderedDict(
@@ -352,6 +358,7 @@ class StaticLegTask(control.Task):
             foot_slip=np.array([self.foot_x(physics) - self._x0, self._foot_speed(physics)]),
             joint_angles=np.array([q[0], q[1]]))
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def get_reward(self, physics: Physics) -> float:
         from legval.sim.static import STICK_SPEED
 
@@ -435,6 +442,7 @@ class StandingTask(control.Task):
         self.servo = None
         self._forces = np.zeros((2, 2))
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def initialize_episode(self, physics: Physics) -> None:
         from legval.controllers.servo import StandingServo
         from legval.sim.biped import initial_state
@@ -458,6 +466,7 @@ class StandingTask(control.Task):
         """(2, 2): ground force on foot 1 and foot 2, (F_Y, F_Z) in N(Y, Z), N, of the last step."""
         return self._forces.copy()
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def action_spec(self, physics: Physics) -> specs.BoundedArray:
         """Hip torques within ±:data:`ACTION_LIMIT`·Mg(H + ρ) N·m, leg forces within
         ±:data:`ACTION_LIMIT`·Mg N, in the actuator order of ``legval.models.biped``."""
@@ -470,9 +479,11 @@ class StandingTask(control.Task):
         return specs.BoundedArray((m.nu,), float, -lim, lim,
                                   name=f"{','.join(names)} (N m for hips, N for knees)")
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def before_step(self, action: np.ndarray, physics: Physics) -> None:
         physics.set_control(check_action(action, self.action_spec(physics)))
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def get_observation(self, physics: Physics) -> collections.OrderedDict:
         from legval.models.biped import bind
 
@@ -484,9 +495,11 @@ class StandingTask(control.Task):
             contact_forces=self._forces.copy(),
             hip=np.array([d.qpos[b.qpos["body_y"]], d.qpos[b.qpos["body_z"]]]))
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def get_reward(self, physics: Physics) -> float:
         return 1.0 if self._forces[0, 1] > 0 else 0.0
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def get_termination(self, physics: Physics) -> float | None:
         return 0.0 if not self._forces[0, 1] > 0 else None  # lift-off ends the episode
 
@@ -574,6 +587,7 @@ class WalkingTask(StandingTask):
         self.controller = None
         self._forces = np.zeros((2, 2))
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def initialize_episode(self, physics: Physics) -> None:
         from legval.controllers.walking import WalkingController
         from legval.sim.walking import initial_walking_state
@@ -586,9 +600,11 @@ class WalkingTask(StandingTask):
         self._measure(physics)
         physics.measure = self._measure
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def get_reward(self, physics: Physics) -> float:
         return 1.0 if np.any(self._forces[:, 1] > 0) else 0.0
 
+    @validate.internal("a dm_control Task hook: the environment calls it with its own physics")
     def get_termination(self, physics: Physics) -> float | None:
         from legval.models.biped import bind
         from legval.sim.walking import fall

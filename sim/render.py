@@ -431,6 +431,7 @@ class VideoRecorder:
         _check_timing(self.fps, self.speed)
         _check_size(self.width, self.height)
 
+    @validate.internal("called after every step with the loop's own MjData")
     def capture(self, data: mujoco.MjData,
                 overlay: Overlay | Callable[[mujoco.MjData], Overlay | None] | None = None) -> bool:
         """Render a frame if one is due at ``data.time``; return whether one was rendered."""
@@ -448,6 +449,7 @@ class VideoRecorder:
         self._next_t += self.speed / self.fps
         return True
 
+    @validate.internal("called by legval's video writers between segments (it checks a new speed itself)")
     def new_segment(self, model: mujoco.MjModel | None = None, speed: float | None = None) -> None:
         """Start a new segment: the next :meth:`capture` renders at once, on the segment's own
         clock (e.g. a fresh ``MjData`` starting at t = 0), of ``model`` if given (a rebuilt
@@ -463,6 +465,7 @@ class VideoRecorder:
             self.model = model
         self._next_t = None
 
+    @validate.self_checked
     def write(self, path: str | os.PathLike) -> Path:
         """Write the captured frames as MP4 (H.264) and release the renderer."""
         if self._fr is not None:

@@ -304,6 +304,7 @@ class RobotLeg:
         self.binding = binding
 
     @classmethod
+    @validate.self_checked(path=validate.FilePath("quadruped_leg.xml"), foot=validate.Text("FR"))
     def from_mjcf(cls, path: str | Path, foot: str, pose: str | Mapping[str, float] | None = None, *,
                   hip: str | None = None, knee: str | None = None) -> RobotLeg:
         """Bind the leg of ``foot`` in the MJCF at ``path``.
@@ -379,6 +380,7 @@ class RobotLeg:
     def mass(self) -> float:
         return self.binding.mass
 
+    @validate.self_checked
     def sphere_foot(self, site_radius: float = SITE_RADIUS) -> RobotLeg:
         """A site foot simulated as a sphere: the same leg with a massless sphere of radius
         ``site_radius`` (m) centred at the site, its contact point r below the centre. l2 (knee →
@@ -405,6 +407,7 @@ class RobotLeg:
         leg = replace(b.leg, foot_radius=r)
         return RobotLeg(replace(b, leg=leg, hip_height=point_height + r))
 
+    @validate.self_checked
     def as_simulated(self, site_radius: float | None = None) -> RobotLeg:
         """The leg as the simulations run it: itself for a round foot (a sphere or capsule geom, or a
         site already given its sphere), :meth:`sphere_foot` (``site_radius``, default
@@ -435,6 +438,7 @@ class RobotLeg:
                                  f"the traction limit is unbounded")
         return TorqueBox(*b.hip_torque, *b.knee_torque).flipped(b.hip_sign, b.knee_sign)
 
+    @validate.self_checked
     def max_friction(self, x: float | np.ndarray, mu: float = 0.6, delta: float = 0.0,
                      h: float | None = None, direction: int = 1, n_max: float | None = None,
                      errors: str = "raise") -> RobotLegOptimum:
@@ -481,6 +485,7 @@ class RobotLeg:
         pose = sagittal_pose(self.binding.leg, float(opt.x), opt.h, self.binding.gamma)
         return leg_statics(self.binding.leg, pose, opt.delta)
 
+    @validate.self_checked
     def threshold_path(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                        direction: int = 1) -> tuple[RobotLegOptimum, TractionPath]:
         """The optimum at x (no cap on N) and the line of torques past it on which the rigid ratio
@@ -497,6 +502,7 @@ class RobotLeg:
         M1, M2 = b.hip_sign * float(opt.hip_torque), b.knee_sign * float(opt.knee_torque)
         return opt, traction_path(self._pose_statics(opt), M1, M2, opt.regime[()], opt.mu, opt.direction)
 
+    @validate.self_checked
     def torques_at(self, x: float, lam: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                    direction: int = 1) -> tuple[float, float]:
         """(hip, knee) torques (N·m, MJCF sign) on :meth:`threshold_path` where the rigid s·F/(μN) is λ.
@@ -513,6 +519,7 @@ class RobotLeg:
         b = self.binding
         return float(b.hip_sign * M[0]), float(b.knee_sign * M[1])
 
+    @validate.self_checked
     def held_torques(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                      direction: int = 1, margin: float = EDGE_MARGIN) -> tuple[float, float]:
         """The torques a simulation of the optimum runs (N·m, MJCF sign), as
@@ -533,6 +540,7 @@ class RobotLeg:
             return float(opt.hip_torque), float(opt.knee_torque)
         return self.torques_at(x, 1.0 - margin, mu, delta, h, direction)
 
+    @validate.self_checked
     def simulate(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                  contact: str = "legval", scale: float = 1.0, *, direction: int = 1,
                  margin: float = EDGE_MARGIN, settle_time: float = SETTLE_TIME,
@@ -569,6 +577,7 @@ class RobotLeg:
         return leg.simulate_torques(x, float(tau[0]), float(tau[1]), mu, delta, h, contact,
                                     direction=direction, settle_time=settle_time, hold_time=hold_time)
 
+    @validate.self_checked
     def simulate_torques(self, x: float, hip_torque: float, knee_torque: float, mu: float = 0.6,
                          delta: float = 0.0, h: float | None = None, contact: str = "legval", *,
                          direction: int = 1, settle_time: float = SETTLE_TIME,
@@ -635,6 +644,7 @@ class RobotLeg:
                            hip_torque=float(tau[0]), knee_torque=float(tau[1]), penetration=eps,
                            contact=contact, timestep=float(dt), foot_radius=start.foot_radius, optimum=opt)
 
+    @validate.self_checked
     def start_hold(self, x: float, hip_torque: float, knee_torque: float, mu: float = 0.6, delta: float = 0.0,
                    h: float | None = None, contact: str = "legval", *, direction: int = 1,
                    site_radius: float | None = None) -> HoldStart:
@@ -655,6 +665,7 @@ class RobotLeg:
         opt = leg.posable_optimum(x, mu, delta, h, direction)
         return leg._start(opt, _torques(hip_torque, knee_torque), contact, None)
 
+    @validate.self_checked
     def posable_optimum(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                         direction: int = 1) -> RobotLegOptimum:
         """The optimum at one x whose pose is inside the joint ranges (the pose every simulation of it
@@ -676,6 +687,7 @@ class RobotLeg:
                 f"outside the joint ranges hip {self.hip_range}, knee {self.knee_range}")
         return opt
 
+    @validate.self_checked
     def rigid_force(self, opt: RobotLegOptimum, hip_torque: float, knee_torque: float) -> tuple[float, float]:
         """The rigid (F, N) of (1.20) that the torques hold at the optimum's pose.
 
@@ -705,6 +717,7 @@ class RobotLeg:
         return HoldStart(model=model, data=data, hold=hold, optimum=opt, F_rigid=F_rig, N_rigid=N_rig,
                          penetration=eps, foot_radius=b.leg.foot_radius)
 
+    @validate.self_checked
     def threshold(self, x: float, mu: float = 0.6, delta: float = 0.0, h: float | None = None,
                   contact: str = "legval", *, direction: int = 1, rel_tol: float = 1e-4, span: float = 0.01,
                   lam_min: float = 0.25, lam_max: float = 2.0,

@@ -406,3 +406,82 @@ def test_a_flag_refuses_what_is_not_a_bool(value):
     with pytest.raises(LegvalError, match="regulate"):
         validate.Flag().check("regulate", value)
     assert validate.Flag().check("regulate", np.bool_(False)) is False
+
+
+# --------------------------------------------------------------------------------------------
+# methods: every public method of a public class a user builds is declared too
+# --------------------------------------------------------------------------------------------
+
+def _methods() -> list[tuple[str, object, object]]:
+    """(name, class, function) of every public method with parameters of the public classes of
+    legval.theory and legval.sim (result records, enums, exceptions and the validation layer's
+    kinds left out)."""
+    out = []
+    for name, cls in CALLABLES + SIM_ALL:
+        if not inspect.isclass(cls) or is_exempt(cls) or issubclass(cls, validate.Kind):
+            continue
+        for m, f in vars(cls).items():
+            fn = f.__func__ if isinstance(f, classmethod | staticmethod) else f
+            if m.startswith("_") or not inspect.isfunction(fn):
+                continue
+            if [p for p in inspect.signature(fn).parameters if p not in ("self", "cls")]:
+                out.append((f"{name}.{m}", cls, f))
+    return out
+
+
+METHODS = _methods()
+
+
+def test_every_public_method_is_declared():
+    """A public method checks its arguments like a function (``TorqueBox.symmetric("a", 1)``,
+    ``RobotLeg.from_mjcf(b"...")`` and ``LegParams.replace(bogus=1)`` raised raw errors)."""
+    names = {n for n, _, _ in METHODS}
+    assert {"legval.sim.robot_leg.RobotLeg.from_mjcf", "legval.sim.robot_leg.RobotLeg.simulate",
+            "legval.theory.robot_leg.TorqueBox.symmetric",
+            "legval.theory.static_force.LegParams.replace"} <= names
+    undeclared = [n for n, _, f in METHODS if kinds_of(_unbound(f)) is None]
+    assert not undeclared, f"public methods without declared parameter kinds: {undeclared}"
+
+
+def _robot_leg():
+    from legval.models import model_path
+    from legval.sim.robot_leg import RobotLeg
+
+    return RobotLeg.from_mjcf(model_path("quadruped_leg.xml"), "FR")
+
+
+def _unbound(f):
+    return f.__func__ if isinstance(f, classmethod | staticmethod) else f
+
+
+#: RobotLeg's methods with a required argument (a method whose arguments all have valid defaults
+#: has nothing to refuse here)
+ROBOT_METHODS = [(n, f) for n, cls, f in METHODS if n.startswith("legval.sim.robot_leg.RobotLeg.")
+                 and [p for p in _required(_unbound(f)) if p not in ("self", "cls")]]
+
+
+@pytest.mark.parametrize("garbage", GARBAGE + [b"quadruped_leg.xml"],
+                         ids=[type(g).__name__ for g in GARBAGE] + ["bytes"])
+@pytest.mark.parametrize("name, f", ROBOT_METHODS, ids=[n.rsplit(".", 1)[1] for n, _ in ROBOT_METHODS])
+def test_robot_leg_methods_refuse_garbage(name, f, garbage):
+    """Garbage in each required argument of a RobotLeg method (on legval's quadruped) is a typed
+    error, before any simulation."""
+    required = [p for p in _required(_unbound(f)) if p not in ("self", "cls")]
+    target = (lambda **kw: f.__get__(None, _robot_leg().__class__)(**kw)) if isinstance(f, classmethod) \
+        else getattr(_robot_leg(), name.rsplit(".", 1)[1])
+    with budget(), pytest.raises(LegvalError) as info:
+        target(**{p: garbage for p in required})
+    assert str(info.value)
+
+
+@pytest.mark.parametrize("call", [
+    lambda: __import__("legval.theory.robot_leg", fromlist=["TorqueBox"]).TorqueBox.symmetric("a", 1.0),
+    lambda: __import__("legval.theory.robot_leg", fromlist=["TorqueBox"]).TorqueBox.of(None),
+    lambda: __import__("legval.theory.robot_leg", fromlist=["TorqueBox"]).TorqueBox.symmetric(1.0, 1.0)
+    .flipped("x", 1),
+    lambda: legval.theory.static_force.LegParams.uniform_rods(0.15, 0.17, mu=0.2, h=0.24, M1max=43.0,
+                                                              M2max=8.6).replace(bogus=1.0),
+], ids=["symmetric-str", "of-None", "flipped-str", "replace-unknown-field"])
+def test_theory_methods_refuse_garbage(call):
+    with pytest.raises(LegvalError):
+        call()

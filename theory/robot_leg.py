@@ -98,15 +98,20 @@ class TorqueBox:
                                             f"hi{i}={hi!r} N·m")
 
     @classmethod
+    @validate.declare(cls=validate.Unchecked("the class"), M1max=validate.Real(unit="N·m"),
+                      M2max=validate.Real(unit="N·m"))
     def symmetric(cls, M1max: float, M2max: float) -> TorqueBox:
         """The box (2.1): |M1| ≤ M1⁰, |M2| ≤ M2⁰."""
         return cls(-M1max, M1max, -M2max, M2max)
 
     @classmethod
+    @validate.declare(cls=validate.Unchecked("the class"), p=validate.Instance(LegParams))
     def of(cls, p: LegParams) -> TorqueBox:
         """The box (2.1) of a leg."""
         return cls.symmetric(p.M1max, p.M2max)
 
+    @validate.declare(self=validate.Unchecked("the box"), s1=validate.Sign("the hip's sign"),
+                      s2=validate.Sign("the knee's sign"))
     def flipped(self, s1: int, s2: int) -> TorqueBox:
         """The box in a sign convention where M_i is replaced by s_i M_i (s_i = ±1)."""
         b1 = (self.lo1, self.hi1) if s1 > 0 else (-self.hi1, -self.lo1)
@@ -443,6 +448,7 @@ class SagittalLeg:
         for name in ("m1", "m2", "foot_radius", "g"):
             validate.real(f"SagittalLeg.{name}", getattr(self, name), lo=0.0)
 
+    @validate.self_checked
     def centre_leg(self, h: float) -> LegParams:
         """The paper's leg whose foot is S, on the line y = −(h − r): kinematics only (its
         friction and torque fields are placeholders)."""

@@ -104,6 +104,7 @@ class LegParams:
                 f"LegParams.delta (plane inclination) must satisfy |delta| < pi/2; got {self.delta!r}")
 
     @classmethod
+    @validate.self_checked
     def uniform_rods(cls, l1: float, l2: float, m1: float = 0.0, m2: float = 0.0, *, mu: float, h: float,
                      M1max: float, M2max: float, delta: float = 0.0, g: float = 9.81) -> LegParams:
         """Links that are uniform rods: a_i = l_i/2, b_i = 0 (the case of §4).
@@ -127,9 +128,10 @@ class LegParams:
         return cls(l1=l1, l2=l2, a1=l1 / 2, b1=0.0, a2=l2 / 2, b2=0.0, m1=m1, m2=m2, mu=mu, h=h,
                    M1max=M1max, M2max=M2max, delta=delta, g=g)
 
+    @validate.self_checked
     def replace(self, **changes: float) -> LegParams:
         """A copy with some fields changed (validated again)."""
-        return dataclasses.replace(self, **changes)
+        return validate.replaced(self, changes)
 
     @property
     def massless(self) -> bool:

@@ -19,6 +19,7 @@ Conditions:
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import inspect
 import math
@@ -27,6 +28,7 @@ import os
 import re
 import tempfile
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -512,6 +514,18 @@ def internal(reason: str):
         return declare(**{n: Unchecked(reason) for n in names})(fn)
 
     return wrap
+
+
+def replaced(obj: Any, changes: dict[str, Any]) -> Any:
+    """``dataclasses.replace(obj, **changes)`` for a parameter dataclass: a name that is not one of
+    its fields is an :class:`InvalidParameterError` naming it and the fields (the new values are
+    checked by the class itself, as when it is built)."""
+    fields = [f.name for f in dataclasses.fields(obj) if f.init]
+    unknown = sorted(set(changes) - set(fields))
+    if unknown:
+        raise InvalidParameterError(f"{type(obj).__name__}.replace: unknown field(s) {unknown}; the fields "
+                                    f"are {fields}")
+    return dataclasses.replace(obj, **changes)
 
 
 def record(cls):

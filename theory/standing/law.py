@@ -241,6 +241,8 @@ class SupportLaw:
             raise InvalidParameterError(f"the servo constraint needs Phi(theta) != 0 (2.1); theta={theta!r}")
         return s, c, phi
 
+    @validate.declare(self=validate.Unchecked("the law"), theta=validate.Real(unit="rad"),
+                      omega=validate.Real(unit="rad per unit time"))
     def theta_ddot(self, theta: float, omega: float) -> float:
         """θ'' of (1.2) (rad per unit τ²) at θ (rad), θ' (rad per unit τ), as :func:`theta_ddot`.
 
@@ -340,9 +342,10 @@ class BipedParams:
         """(j, δ, h) = (J/(Mρ²), d/ρ, H/ρ) of (1.1)."""
         return self.J / (self.M * self.rho**2), self.d / self.rho, self.H / self.rho
 
+    @validate.self_checked
     def replace(self, **changes: float) -> BipedParams:
         """A copy with some fields changed (validated again)."""
-        return dataclasses.replace(self, **changes)
+        return validate.replaced(self, changes)
 
 
 @validate.record
