@@ -123,7 +123,7 @@ class Physics(dm_mujoco.Physics):
 
 
 @validate.declare(action=validate.Checked(),
-                  spec=validate.Unchecked("the action spec of a legval environment", ACTION_SPEC))
+                  spec=validate.Instance(specs.BoundedArray, ACTION_SPEC))
 def check_action(action: Any, spec: specs.BoundedArray) -> np.ndarray:
     """``action`` as a float array, after checking it against ``spec``: its shape, finite real
     entries, each within [minimum, maximum] exactly (no clipping: an action outside the spec is

@@ -215,3 +215,48 @@ def test_a_usage_error_naming_a_control_character_stays_one_line(argv, capsys):
         cli.build_parser(argv).parse_args(argv)
     err = capsys.readouterr().err.strip()
     assert stop.value.code == 2 and err.startswith("legval: error:") and "\n" not in err, err
+
+
+def _entry_kinds(words: tuple[str, ...]) -> dict[str, object]:
+    """The declared kinds of the command's Python entry points (run, run_experiment, ...), by
+    parameter name."""
+    import importlib
+    import inspect
+
+    from legval.theory import validate
+
+    module = importlib.import_module(cli.COMMANDS[words][0])
+    kinds: dict[str, object] = {}
+    for name in ("run", "run_experiment", "design_leg", "leg_video"):
+        fn = getattr(module, name, None)
+        if inspect.isfunction(fn) and getattr(fn, "__legval_kinds__", None):
+            for p, k in fn.__legval_kinds__.items():
+                k = k.kind if isinstance(k, validate.Optional) else k
+                if isinstance(k, validate.Count):
+                    kinds[p] = k
+    return kinds
+
+
+@pytest.mark.parametrize("words", COMMANDS, ids=[" ".join(w) for w in COMMANDS])
+def test_a_count_the_parser_accepts_the_entry_point_accepts(words):
+    """Where an option and its entry point's parameter share a name, the entry point's declared
+    range holds the option's (``--max-chunks 0`` passed the parser and was refused by the sweep's
+    entry point under its Python name)."""
+    parser = cli.build_parser([*words, *EXTRA.get(words, [])])
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    for w in words:
+        parser = sub.choices[w]
+        subs = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+        sub = subs[0] if subs else sub
+    kinds = _entry_kinds(words)
+    wrong = []
+    for action in parser._actions:
+        least = getattr(action.type, "least", None)
+        kind = kinds.get(action.dest)
+        if least is None or kind is None:
+            continue
+        most = action.type.most
+        if kind.lo > least or (kind.hi is not None and (most is None or kind.hi < most)):
+            wrong.append(f"{action.option_strings[0]} [{least}, {most}] vs {action.dest} "
+                         f"[{kind.lo}, {kind.hi}]")
+    assert not wrong, wrong

@@ -29,6 +29,7 @@ import numpy as np
 
 from legval.experiments.common.provenance import provenance, write_json
 from legval.experiments.common.sweep import (
+    MAX_CHUNKS,
     Row,
     add_executor_arguments,
     executor_from_args,
@@ -171,7 +172,7 @@ def sim_subset(rows: list[Row], n: int) -> list[int]:
 
 @validate.self_checked(grid=validate.Instance(StandingGrid), out=validate.Folder(),
                        sim_cases=validate.Count(4, lo=0), chunk_size=validate.Count(12),
-                       max_chunks=validate.Optional(validate.Count()), restart=validate.Flag(False),
+                       max_chunks=MAX_CHUNKS, restart=validate.Flag(False),
                        progress=validate.Flag(False))
 def run(grid: StandingGrid, out: Path, executor: Any, *, sim_cases: int = 4, chunk_size: int = 12,
         max_chunks: int | None = None, restart: bool = False, progress: bool = False) -> dict[str, Any]:

@@ -51,6 +51,7 @@ def count(least: int = 0, most: int | None = None) -> Callable[[str], int]:
         return value
 
     parse.__name__ = "count"
+    parse.least, parse.most = least, most  # type: ignore[attr-defined]  # the range, for the tests
     return parse
 
 

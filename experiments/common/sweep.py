@@ -42,6 +42,7 @@ from legval.experiments.common.progress import track
 from legval.experiments.common.provenance import to_jsonable
 from legval.experiments.common.stopping import local_pool
 from legval.sim import atomic
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 
 Row = dict[str, Any]
@@ -50,6 +51,11 @@ ChunkFn = Callable[[list[Row]], list[Row]]
 MANIFEST = "manifest.json"
 #: seconds a sweep waits for a Dask scheduler to answer before refusing ``--dask ADDRESS``
 DASK_CONNECT_TIMEOUT = 5.0
+#: the most chunks ``--max-chunks`` may ask for, and its kind at the sweeps' Python entry points
+#: (the same range as the option: 0 stops before the first chunk)
+MAX_CHUNKS_CAP = 10**9
+MAX_CHUNKS = validate.Optional(validate.Count(2, lo=0, hi=MAX_CHUNKS_CAP,
+                                              what="chunks computed before it stops; 0: none"))
 
 
 @dataclass(frozen=True)
@@ -318,7 +324,7 @@ def add_executor_arguments(parser: argparse.ArgumentParser, chunk_size: int) -> 
     parser.add_argument("--chunk-size", type=count(1, MAX_CHUNK_TASKS), default=chunk_size, metavar="N",
                         help=f"tasks per chunk file, 1 to {MAX_CHUNK_TASKS} (default: %(default)s)")
     parser.add_argument("--restart", action="store_true", help="discard the chunks already in --out")
-    parser.add_argument("--max-chunks", type=count(0, 10**9), default=None, metavar="N",
+    parser.add_argument("--max-chunks", type=count(0, MAX_CHUNKS_CAP), default=None, metavar="N",
                         help="stop after computing this many chunks, rerun to continue (default: no "
                              "limit)")
 

@@ -28,6 +28,7 @@ import numpy as np
 
 from legval.experiments.common.provenance import provenance, write_json
 from legval.experiments.common.sweep import (
+    MAX_CHUNKS,
     Row,
     add_executor_arguments,
     executor_from_args,
@@ -161,9 +162,15 @@ def sim_subset(rows: list[Row], n: int) -> list[int]:
     return [ok[i] for i in pick]
 
 
+#: the most foot positions per leg and MuJoCo cases ``legval atlas static`` takes (the full grid
+#: at 10 001 points per leg is 58 million optima)
+MAX_POINTS_PER_LEG = 10_001
+
+
 @validate.self_checked(grid=validate.Instance(StaticGrid), out=validate.Folder(),
-                       points=validate.Count(41, lo=3), sim_cases=validate.Count(6, lo=0),
-                       chunk_size=validate.Count(16), max_chunks=validate.Optional(validate.Count()),
+                       points=validate.Count(41, lo=3, hi=MAX_POINTS_PER_LEG),
+                       sim_cases=validate.Count(6, lo=0),
+                       chunk_size=validate.Count(16), max_chunks=MAX_CHUNKS,
                        restart=validate.Flag(False), progress=validate.Flag(False))
 def run(grid: StaticGrid, out: Path, executor: Any, *, points: int = 41, sim_cases: int = 6,
         chunk_size: int = 16, max_chunks: int | None = None, restart: bool = False,
@@ -247,9 +254,6 @@ def _figures(grid: StaticGrid, rows: list[Row], out: Path) -> list[Path]:
     return paths
 
 
-#: the most foot positions per leg and MuJoCo cases ``legval atlas static`` takes (the full grid
-#: at 10 001 points per leg is 58 million optima)
-MAX_POINTS_PER_LEG = 10_001
 MAX_SIM_CASES = 1000
 
 
@@ -258,7 +262,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     from legval.experiments.common.options import add_full, add_sized
 
     add_full(parser, f"the full grid: {len(FULL.legs())} legs (default: {len(QUICK.legs())})")
-    add_sized(parser, "--points", 41, 201, f"foot positions per leg, 1 to {MAX_POINTS_PER_LEG}", least=1,
+    add_sized(parser, "--points", 41, 201, f"foot positions per leg, 3 to {MAX_POINTS_PER_LEG}", least=3,
               most=MAX_POINTS_PER_LEG)
     add_sized(parser, "--sim", 6, 40, f"cases simulated in MuJoCo, 0 to {MAX_SIM_CASES}", most=MAX_SIM_CASES)
     add_executor_arguments(parser, chunk_size=16)
