@@ -362,14 +362,15 @@ def verdicts(result: dict[str, Any]) -> dict[str, Any]:
         out[f"{contact}_runs"] = len(rs)
         out[f"{contact}_held_count"] = sum(r.status is Status.OK and r.sticks for r in rs)
     rs = [r for r in result["simulated"] if r.contact == "legval"]
-    out["legval_holds_F_star"] = bool(rs) and all(sim_verdict(r) is Verdict.PASSED for r in rs)
+    # None (JSON null): nothing was run (--sim-points 0, --no-threshold), so nothing to judge
+    out["legval_holds_F_star"] = all(sim_verdict(r) is Verdict.PASSED for r in rs) if rs else None
     ths = [t for t in result["thresholds"] if t.contact == "legval"]
     out["legval_thresholds"] = len(ths)
     # np.min/np.max: an undetermined bracket (NaN) shows as NaN
     lams = (np.array([[t.lam_stick, t.lam_slip] for t in ths]) if ths else np.full((1, 2), _NAN))
     out["legval_threshold_lambda_range"] = [float(np.min(lams[:, 0])), float(np.max(lams[:, 1]))]
-    out["legval_threshold_within_target"] = bool(ths) and all(
-        threshold_verdict(t) is Verdict.PASSED for t in ths)
+    out["legval_threshold_within_target"] = all(
+        threshold_verdict(t) is Verdict.PASSED for t in ths) if ths else None
     return out
 
 
@@ -452,14 +453,15 @@ def headline(summary: dict[str, Any], case: dict[str, Any]) -> list[Target]:
     margin = number(case.get("edge_margin"))
     at = f" (friction edges at λ = 1 − {margin:.0e})" if math.isfinite(margin) else ""
     lo, hi = t["threshold_lambda"]
+    ran = bool(s["legval_runs"])  # a run with no simulation (--sim-points 0) judges nothing
     out = [target(f"feet held at F* on the robot's own MJCF{at}", "summary.legval_held_count", "all",
-                  bool(s["legval_holds_F_star"]), count=int(s["legval_runs"])),
+                  s["legval_holds_F_star"], count=int(s["legval_runs"])),
            target("worst |F/F* − 1| there", "summary.legval_max_abs_F_rel_err", f"≤ {t['rel_err_F']:g}",
-                  number(s["legval_max_abs_F_rel_err"]) <= t["rel_err_F"])]
+                  number(s["legval_max_abs_F_rel_err"]) <= t["rel_err_F"] if ran else None)]
     if s.get("legval_thresholds"):
         keys = ("summary.legval_threshold_lambda_range.0", "summary.legval_threshold_lambda_range.1")
         out.append(target("stick/slip threshold λ there (rigid: 1)", keys, f"within [{lo:g}, {hi:g}]",
-                          bool(s["legval_threshold_within_target"]), digits=7))
+                          s["legval_threshold_within_target"], digits=7))
     return out
 
 

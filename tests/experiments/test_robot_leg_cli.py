@@ -267,3 +267,19 @@ def test_engine_drake_without_drake_names_the_extra(tmp_path: Path, monkeypatch:
     assert main(["robot-leg", "--engine", "drake", "--out", str(tmp_path)]) == 2
     assert "legval[drake]" in capsys.readouterr().err
     assert not (tmp_path / "robot_leg.json").exists()
+
+
+def test_nothing_simulated_is_not_judged(tmp_path: Path) -> None:
+    """``--sim-points 0 --no-threshold`` simulates nothing: the hold and threshold verdicts are
+    null (JSON) and the headline's targets "not judged", not a failure after 0 runs."""
+    import json
+
+    from legval.experiments.commands import main
+
+    assert main(["robot-leg", "--points", "5", "--sim-points", "0", "--no-threshold", "--quiet",
+                 "--out", str(tmp_path)]) == 0
+    payload = json.loads((tmp_path / "robot_leg.json").read_text())
+    s = payload["summary"]
+    assert s["legval_runs"] == 0 and s["legval_holds_F_star"] is None
+    assert s["legval_thresholds"] == 0 and s["legval_threshold_within_target"] is None
+    assert [t["verdict"] for t in payload["headline"]] == ["not judged", "not judged"]
