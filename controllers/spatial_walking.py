@@ -176,7 +176,7 @@ class SpatialWalkingController:
         self._dof_idx = {k: np.array(v) for k, v in self._dofs.items()}
         self._act_idx = {k: np.array(v) for k, v in self._acts.items()}
         self._m_foot = float(model.body_mass[self._shin[1]])
-        spatial_walking.control_type(self.delta, self.h)   # checks δ, h once for stiffness_at
+        self._stiffness = spatial_walking.StiffnessLaw(self.delta, self.h)  # δ, h checked once
         self._mg_rho = params.M * params.g / params.rho     # N/m per unit of the stiffness k
         self._data: mujoco.MjData | None = None
         self.theta = self.theta_dot = math.nan
@@ -223,9 +223,9 @@ class SpatialWalkingController:
 
     def _ground_force(self, theta: float, theta_dot: float) -> tuple[np.ndarray, tuple[float, float, float]]:
         """(R (3,) N, the support point S (m)) of :meth:`ground_force`, on floats (the operations of
-        λ·(C − S) componentwise; λ = (Mg/ρ)·k, k by theory.spatial_walking.stiffness_at)."""
+        λ·(C − S) componentwise; λ = (Mg/ρ)·k, k by theory.spatial_walking.StiffnessLaw)."""
         s = mirror_sign(self.support)
-        k = spatial_walking.stiffness_at(s * theta, s * theta_dot * self.T, self.delta, self.h)
+        k = self._stiffness(s * theta, s * theta_dot * self.T)
         lam = self._mg_rho * k
         c, f = self._c_xpos.tolist(), self._foot_xpos[self.support].tolist()
         s_pt = (f[0], f[1], f[2] - self.radius)          # support_point's sphere bottom

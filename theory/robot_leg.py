@@ -213,7 +213,8 @@ _COEFFICIENTS = {name: validate.Reals(v, finite=False, unit="N" if name.endswith
                  for name, v in zip(_COEFFICIENT_NAMES, (1.0, 1.0, 0.0, 1.0, -1.0, 5.0), strict=True)}
 
 
-@validate.declare("NaN on the entries without an optimum (regimes INFEASIBLE, SINGULAR)", **_COEFFICIENTS,
+@validate.declare("NaN on the entries without an optimum (regimes INFEASIBLE, SINGULAR)",
+                  validate.Broadcast(*_COEFFICIENT_NAMES), **_COEFFICIENTS,
                   mu=MU, box=BOX, n_max=N_MAX, direction=DIRECTION)
 def solve_traction(f1: ArrayLike, f2: ArrayLike, f0: ArrayLike, n1: ArrayLike, n2: ArrayLike,
                    n0: ArrayLike, mu: float, box: TorqueBox, n_max: float | None = None,
@@ -226,16 +227,7 @@ def solve_traction(f1: ArrayLike, f2: ArrayLike, f0: ArrayLike, n1: ArrayLike, n
     coefficients are physical: of magnitude at most :data:`~legval.theory.validate.MAX_MAGNITUDE`.
     See the module docstring for the derivation.
     """
-    coefficients = (f1, f2, f0, n1, n2, n0)
-    try:
-        shape = np.broadcast_shapes(*(np.shape(a) for a in coefficients))
-    except ValueError:
-        raise InvalidParameterError(
-            "the coefficients f1, f2, f0, n1, n2, n0 must broadcast together; got shapes "
-            + ", ".join(str(np.shape(a)) for a in coefficients)) from None
-    if math.prod(shape) > validate.MAX_POINTS:
-        raise InvalidParameterError(f"the coefficients broadcast to {math.prod(shape):.3g} entries; at most "
-                                    f"{validate.MAX_POINTS:.3g}")
+    coefficients = (f1, f2, f0, n1, n2, n0)  # broadcast together (declared)
     for name, a in zip(_COEFFICIENT_NAMES, coefficients, strict=True):
         a = np.asarray(a)
         big = np.isfinite(a) & (np.abs(a) > validate.MAX_MAGNITUDE)

@@ -96,7 +96,8 @@ def _check(delta: float, h: float) -> None:
     control_type(delta, h)                     # validates δ > 0, h > 0, finite
 
 
-@validate.declare('a critical angle (Phi = 0) gives ±inf or NaN', theta=THETA, omega=OMEGA, delta=DELTA, h=H)
+@validate.declare('a critical angle (Phi = 0) gives ±inf or NaN', validate.Broadcast("theta", "omega"),
+                  theta=THETA, omega=OMEGA, delta=DELTA, h=H)
 def stiffness(theta: ArrayLike, omega: ArrayLike, delta: float, h: float) -> ArrayLike:
     """k = λT²/M = (cos θ − θ'²)/Φ(θ) of (S1) on the foot +δ (j = 1), = R_z/(h + cos θ).
 
@@ -113,16 +114,9 @@ def stiffness(theta: ArrayLike, omega: ArrayLike, delta: float, h: float) -> Arr
         return _out((np.cos(th) - om**2) / phi)
 
 
-@validate.declare(**dict.fromkeys(("theta", "omega", "delta", "h"), validate.Unchecked(
-    "a per-step control-loop law; control_type checks delta, h once")))
-def stiffness_at(theta: float, omega: float, delta: float, h: float) -> float:
-    """:func:`stiffness` at one state, for a per-step control loop: the same floating-point
-    operations on Python floats (θ rad, θ' per unit τ), without the checks and broadcasting that
-    cost a simulated step more than the rest of its arithmetic. The caller checks δ and h once
-    (:func:`control_type`). Φ = 0 gives ±inf or nan, as :func:`stiffness`.
-    """
-    th = float(theta)
-    cos, sin = float(np.cos(th)), float(np.sin(th))
+def _stiffness_at(theta: float, omega: float, delta: float, h: float) -> float:
+    """(cos θ − θ'²)/Φ(θ) on Python floats, the operations of :func:`stiffness` (±inf or nan at Φ = 0)."""
+    cos, sin = float(np.cos(theta)), float(np.sin(theta))  # numpy's, as stiffness's
     phi = 1.0 + h * cos + delta * sin
     num = cos - omega * omega
     if phi == 0.0:
@@ -131,7 +125,46 @@ def stiffness_at(theta: float, omega: float, delta: float, h: float) -> float:
     return num / phi
 
 
-@validate.declare(theta=THETA, omega=OMEGA, xi=validate.Reals(0.0), delta=DELTA, h=H)
+@validate.declare('a critical angle (Phi = 0) gives ±inf or NaN', theta=validate.Real(0.1),
+                  omega=validate.Real(0.0), delta=DELTA, h=H)
+def stiffness_at(theta: float, omega: float, delta: float, h: float) -> float:
+    """:func:`stiffness` at one state (θ rad, θ' per unit τ), as a Python float. Its arguments are
+    checked at each call; a per-step control loop uses :class:`StiffnessLaw` (δ and h checked once).
+    Φ = 0 gives ±inf or nan, as :func:`stiffness`.
+
+    Raises:
+        InvalidParameterError: a bad θ, θ', δ or h (δ ≤ 0, h ≤ 0 or non-finite: :func:`control_type`).
+    """
+    _check(delta, h)
+    return _stiffness_at(theta, omega, delta, h)
+
+
+@validate.params(delta=DELTA, h=H)
+@dataclass(frozen=True)
+class StiffnessLaw:
+    """k(θ, θ') of :func:`stiffness_at` for a per-step control loop: δ and h are checked once, at
+    construction (:func:`control_type`), and a call on Python floats does only the arithmetic of
+    :func:`stiffness` (a check per call would cost a simulated step more than the rest of it).
+
+    Attributes:
+        delta, h: nondimensional parameters of (1.1) (j = 1).
+    """
+
+    delta: float
+    h: float
+
+    def __post_init__(self) -> None:
+        _check(self.delta, self.h)
+        for name in ("delta", "h"):  # float64 Python floats (the loop's arithmetic)
+            validate.store(self, name, float(getattr(self, name)))
+
+    def __call__(self, theta: float, omega: float) -> float:
+        """k (per unit τ²) at θ (rad), θ' (per unit τ), Python floats; ±inf or nan at Φ = 0."""
+        return _stiffness_at(theta, omega, self.delta, self.h)
+
+
+@validate.declare(validate.Broadcast("theta", "omega", "xi"), theta=THETA, omega=OMEGA,
+                  xi=validate.Reals(0.0), delta=DELTA, h=H)
 def ground_force(theta: ArrayLike, omega: ArrayLike, xi: ArrayLike, delta: float, h: float
                  ) -> tuple[ArrayLike, ArrayLike, ArrayLike]:
     """(R_X, R_Y, R_Z) on the foot +δ (units Mg): R = λ(C − S) with ξ = (X_C − X_S)/ρ.
@@ -146,7 +179,7 @@ def ground_force(theta: ArrayLike, omega: ArrayLike, xi: ArrayLike, delta: float
     return _out(k * x), _out(-k * (delta + np.sin(th))), _out(k * (h + np.cos(th)))
 
 
-@validate.declare(theta=THETA, xi=validate.Reals(0.0), delta=DELTA, h=H)
+@validate.declare(validate.Broadcast("theta", "xi"), theta=THETA, xi=validate.Reals(0.0), delta=DELTA, h=H)
 def friction_needed(theta: ArrayLike, xi: ArrayLike, delta: float, h: float) -> ArrayLike:
     """|R_XY|/R_Z = √(ξ² + (sin θ + δ)²)/(h + cos θ) on the foot +δ: the horizontal distance
     from S to C over the height of C (independent of θ')."""

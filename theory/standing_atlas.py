@@ -49,7 +49,8 @@ def phase_speed_sq(theta: ArrayLike, c: float, j: float, delta: float, h: float)
     return float(out) if out.ndim == 0 else out
 
 
-@validate.declare('a critical angle (Phi = 0) or R_z = 0 gives ±inf or NaN', theta=THETA, omega=OMEGA, j=J,
+@validate.declare('a critical angle (Phi = 0) or R_z = 0 gives ±inf or NaN',
+                  validate.Broadcast("theta", "omega"), theta=THETA, omega=OMEGA, j=J,
                   delta=DELTA, h=H)
 def friction_demand(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """The friction coefficient the foot needs to stay put, |R_y|/R_z (dimensionless).
@@ -104,9 +105,10 @@ class SlipResult:
     mu: float
 
 
-@validate.declare(j=J, delta=DELTA, h=H, theta0=validate.Real(-2.8), omega0=validate.Real(0.0),
-                  mu=validate.Real(2.0), tau_max=validate.Real(5.0), max_step=validate.Real(0.01),
-                  rtol=validate.Tolerance(1e-10))
+@validate.declare(validate.StepBound("tau_max", "max_step"), j=J, delta=DELTA, h=H,
+                  theta0=validate.Real(-2.8), omega0=validate.Real(0.0), mu=validate.Real(2.0),
+                  tau_max=validate.Horizon(5.0),
+                  max_step=validate.StepSize(0.01), rtol=validate.Tolerance(1e-10))
 def slip_or_liftoff(j: float, delta: float, h: float, theta0: float, omega0: float, mu: float,
                     tau_max: float = 50.0, *, max_step: float = 0.01, rtol: float = 1e-10) -> SlipResult:
     """Integrate (1.2) from (θ0, θ'0) and report whether the foot slips (|R_y| = μR_z) before
@@ -121,16 +123,16 @@ def slip_or_liftoff(j: float, delta: float, h: float, theta0: float, omega0: flo
         j, delta, h: nondimensional parameters (1.1).
         theta0, omega0: initial state (rad, rad per unit τ) with R_z > 0 and Φ ≠ 0.
         mu: Coulomb friction coefficient, > 0.
-        tau_max: horizon (τ units), > 0.
+        tau_max: horizon (τ units), in (0, 1e4] (:data:`~legval.theory.validate.MAX_HORIZON`).
+        max_step: largest step (τ units), > 0 and ≥ tau_max/1e6
+            (:data:`~legval.theory.validate.MAX_INTEGRATION_STEPS`).
 
     Raises:
-        InvalidParameterError: μ ≤ 0, bad tau_max, bad parameters.
+        InvalidParameterError: μ ≤ 0, bad tau_max or max_step, bad parameters.
         LiftOffAtStartError: R_z ≤ 0 or Φ = 0 at τ = 0 (as :func:`legval.theory.standing.liftoff`).
     """
     if not (isinstance(mu, int | float) and math.isfinite(mu) and mu > 0):
         raise InvalidParameterError(f"friction coefficient mu must be a finite number > 0; got {mu!r}")
-    if not (isinstance(tau_max, int | float) and math.isfinite(tau_max) and tau_max > 0):
-        raise InvalidParameterError(f"tau_max must be a finite number > 0; got {tau_max!r}")
     phi0 = standing.check_start(theta0, omega0, j, delta, h)
     s = 1.0 if phi0 > 0 else -1.0
 

@@ -260,7 +260,8 @@ class Extrema:
     F_min: np.ndarray
 
 
-@validate.declare(p=LEG, gamma=GAMMA, lo=validate.Optional(validate.Real(unit="m")),
+@validate.declare(validate.Ordered("lo", "hi"), p=LEG, gamma=GAMMA,
+                  lo=validate.Optional(validate.Real(unit="m")),
                   hi=validate.Optional(validate.Real(unit="m")), n=GRID)
 def local_extrema(p: LegParams, gamma: int, lo: float | None = None, hi: float | None = None,
                   n: int = DEFAULT_N) -> Extrema:
@@ -296,7 +297,9 @@ def _check_family_size(members: int, points: int) -> None:
                                     "computed")
 
 
-@validate.declare("NaN where a leg cannot stand at x", p=LEG, l2s=L2S, x=X_REPORT, gamma=GAMMA)
+@validate.declare("NaN where a leg cannot stand at x",
+                  validate.Separate("l2s", "x", why="a curve over x for each l2: the family is l2s × x"),
+                  p=LEG, l2s=L2S, x=X_REPORT, gamma=GAMMA)
 def family(p: LegParams, l2s: Sequence[float], x: np.ndarray, gamma: int) -> np.ndarray:
     """F*(x, l2) for the links l2 in ``l2s`` (other parameters from p; uniform rods if p's are).
 

@@ -232,15 +232,9 @@ def reachable(p: LegParams, x: ArrayLike) -> np.ndarray:
 
 @validate.declare("NaN and inf pass through (validate_x flags them)", x=validate.Checked(0.05))
 def foot_positions(x: ArrayLike) -> np.ndarray:
-    """``x`` as a float array: real numbers only (no bools, strings or complex), any shape (m)."""
-    try:
-        xa = np.asarray(x)
-    except (TypeError, ValueError) as exc:  # ragged nested sequences
-        raise InvalidParameterError(f"foot position x must be a real number or array; got {x!r}") from exc
-    if xa.dtype.kind not in "iuf":
-        raise InvalidParameterError(f"foot position x must be a real number or array (m); got {x!r} "
-                                    f"(dtype {xa.dtype})")
-    return xa.astype(float)
+    """``x`` as a float array: real numbers only (no bools — not inside a list either —, strings or
+    complex), any shape (m), at most :data:`~legval.theory.validate.MAX_POINTS` entries."""
+    return np.asarray(validate.reals("foot position x", x, finite=False, unit="m"), dtype=float)
 
 
 @validate.declare(p=LEG, x=validate.Checked(0.05), errors=ERRORS)
@@ -256,7 +250,7 @@ def validate_x(p: LegParams, x: ArrayLike, errors: str = "raise"
     bad = ~np.isfinite(xa)
     if np.any(bad):
         if errors == "raise":
-            raise InvalidParameterError(f"foot position x must be finite; got {xa[bad]}")
+            raise validate.nonfinite_error("foot position x", xa, "m")
         xa = np.where(bad, 0.0, xa)
     unreachable = ~reachable(p, xa) | bad
     # A² only where (1.24) holds: far outside the reach x⁴ overflows (x = 1e308), and those entries
@@ -315,7 +309,7 @@ def _ik(p: LegParams, xa: np.ndarray, gamma: int) -> Configuration:
                          s1=s1, c1=c1, s12=s12, c12=c12, s2=s2, c2=c2)
 
 
-@validate.declare(p=LEG, q1=ANGLES, q2=ANGLES)
+@validate.declare(validate.Broadcast("q1", "q2"), p=LEG, q1=ANGLES, q2=ANGLES)
 def forward_kinematics(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Foot position (x, y) in O1xy from the joint angles, eq. (1.13) (m)."""
     q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
@@ -336,7 +330,7 @@ def knee_position(p: LegParams, q1: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
 # --------------------------------------------------------------------------------------------
 
 
-@validate.declare(p=LEG, q1=ANGLES, q2=ANGLES)
+@validate.declare(validate.Broadcast("q1", "q2"), p=LEG, q1=ANGLES, q2=ANGLES)
 def gravity_torques(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """G1, G2 of (1.16): ∂U/∂q1, ∂U/∂q2 of the potential energy (1.10) (N·m)."""
     q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
@@ -397,7 +391,7 @@ def _coefficients(p: LegParams, c: Configuration) -> ForceCoefficients:
                              v0=v0, v1=v1, v2=v2)
 
 
-@validate.declare(p=LEG, x=X, gamma=GAMMA, M1=TORQUES, M2=TORQUES)
+@validate.declare(validate.Broadcast("x", "M1", "M2"), p=LEG, x=X, gamma=GAMMA, M1=TORQUES, M2=TORQUES)
 def contact_force(p: LegParams, x: ArrayLike, gamma: int, M1: ArrayLike,
                   M2: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """(F, N) of the plane on the foot for given joint torques, eq. (1.20) (N)."""
@@ -406,7 +400,8 @@ def contact_force(p: LegParams, x: ArrayLike, gamma: int, M1: ArrayLike,
     return k.f1 * M1 + k.f2 * M2 + k.f0, k.n1 * M1 + k.n2 * M2 + k.n0
 
 
-@validate.declare(p=LEG, x=X, gamma=GAMMA, F=validate.Reals(1.0, unit="N"), N=validate.Reals(1.0, unit="N"))
+@validate.declare(validate.Broadcast("x", "F", "N"), p=LEG, x=X, gamma=GAMMA, F=validate.Reals(1.0, unit="N"),
+                  N=validate.Reals(1.0, unit="N"))
 def torques_for_force(p: LegParams, x: ArrayLike, gamma: int, F: ArrayLike,
                       N: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Joint torques (M1, M2) that hold the foot in equilibrium under (F, N), eq. (1.17) (N·m)."""
@@ -701,7 +696,7 @@ def friction_bound(p: LegParams, x: ArrayLike) -> np.ndarray:
     require_massless(p, "the bound (3.12)")
     xa = foot_positions(x)
     if not np.all(np.isfinite(xa)):
-        raise InvalidParameterError(f"foot position x must be finite; got {xa[~np.isfinite(xa)]}")
+        raise validate.nonfinite_error("foot position x", xa, "m")
     jam = jamming(p, xa)
     with np.errstate(divide="ignore"):
         return np.where(jam, np.inf, p.M1max * p.mu / np.abs(np.where(jam, 1.0, xa + p.mu * p.h)))

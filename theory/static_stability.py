@@ -146,14 +146,9 @@ def rod_inertia(p: LegParams, m1: float, m2: float, *, foot_mass: float = 0.0,
 
 
 def _real_array(name: str, value: object, what: str) -> np.ndarray:
-    """``value`` as a float array after checking that it holds finite reals (``what``: the unit's words)."""
-    try:
-        va = np.asarray(value)
-    except (TypeError, ValueError) as exc:  # ragged nested sequences
-        raise InvalidParameterError(f"{name} must be a real number or array ({what}); got {value!r}") from exc
-    if va.dtype.kind not in "iuf" or not np.all(np.isfinite(va)):
-        raise InvalidParameterError(f"{name} must be finite reals ({what}); got {value!r}")
-    return va.astype(float)
+    """``value`` as a float array after checking that it holds finite reals (``what``: the unit's
+    words), as :func:`~legval.theory.validate.reals` does."""
+    return np.asarray(validate.reals(name, value, unit=what), dtype=float)
 
 
 def _joint_angles(q1: ArrayLike, q2: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
@@ -187,7 +182,7 @@ FOOT = validate.Optional(validate.Checked((0.17, 0.0)))
 FOOT_RADIUS = validate.Real(0.003, lo=0.0, physical=True, divisor=True, unit="m")
 
 
-@validate.declare(p=LEG, inertia=INERTIA, q1=ANGLES, q2=ANGLES, foot=FOOT)
+@validate.declare(validate.Broadcast("q1", "q2"), p=LEG, inertia=INERTIA, q1=ANGLES, q2=ANGLES, foot=FOOT)
 def mass_matrix(p: LegParams, inertia: LegInertia, q1: ArrayLike, q2: ArrayLike,
                 foot: tuple[ArrayLike, ArrayLike] | None = None) -> np.ndarray:
     """The joint-space inertia matrix M(q) of the leg (kg·m²), shape ``broadcast(q1, q2).shape + (2, 2)``.
@@ -216,7 +211,7 @@ def _mass_matrix(p: LegParams, m: LegInertia, q2: np.ndarray, af: np.ndarray, bf
     return M
 
 
-@validate.declare(p=LEG, q1=ANGLES, q2=ANGLES, foot=FOOT)
+@validate.declare(validate.Broadcast("q1", "q2"), p=LEG, q1=ANGLES, q2=ANGLES, foot=FOOT)
 def point_jacobian(p: LegParams, q1: ArrayLike, q2: ArrayLike,
                    foot: tuple[ArrayLike, ArrayLike] | None = None) -> np.ndarray:
     """∂(x, y)/∂(q1, q2) of the point of link 2 at ``foot`` = (a, b) in O2x''y'' (default P), in O1xy (m),
@@ -238,7 +233,7 @@ def _jacobian(p: LegParams, s1, c1, s12, c12, af, bf) -> np.ndarray:
     return J
 
 
-@validate.declare(p=LEG, q1=ANGLES, q2=ANGLES)
+@validate.declare(validate.Broadcast("q1", "q2"), p=LEG, q1=ANGLES, q2=ANGLES)
 def gravity_stiffness(p: LegParams, q1: ArrayLike, q2: ArrayLike) -> np.ndarray:
     """∂(G1, G2)/∂(q1, q2) of the gravity torques (1.16), the Hessian of U (1.10) (N·m/rad),
     shape ``broadcast(q1, q2).shape + (2, 2)``; symmetric."""
@@ -343,7 +338,8 @@ def _check_pressed(p: LegParams, path: _Path) -> None:
             f"{np.broadcast_to(path.config.x, path.N.shape)[bad].ravel()[:5].tolist()} m")
 
 
-@validate.declare(p=LEG, x=X, gamma=GAMMA, M1=validate.Reals(-20.0, unit="N·m"),
+@validate.declare(validate.Broadcast("x", "M1", "M2"), p=LEG, x=X, gamma=GAMMA,
+                  M1=validate.Reals(-20.0, unit="N·m"),
                   M2=validate.Reals(8.6, unit="N·m"), foot_radius=FOOT_RADIUS)
 def slip_slope(p: LegParams, x: ArrayLike, gamma: int, M1: ArrayLike, M2: ArrayLike,
                foot_radius: float = 0.0) -> np.ndarray:

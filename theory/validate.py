@@ -178,14 +178,47 @@ def choice(name: str, value: object, options: tuple) -> object:
     raise InvalidParameterError(f"{name} must be one of {list(options)!r}; got {show(value)}")
 
 
+def _holds_bool(seq: object, depth: int = 0) -> bool:
+    """True if the list/tuple ``seq`` holds a bool or numpy bool at any depth (or a bool array):
+    ``np.asarray([0.05, True])`` is a float array, so the bool must be found before converting."""
+    if depth > 32:  # deeper than any array legval takes; np.asarray refuses it
+        return False
+    types = {type(v) for v in seq}  # type: ignore[attr-defined]
+    if bool in types or np.bool_ in types:
+        return True
+    if not any(issubclass(t, list | tuple | np.ndarray) for t in types):  # flat: one pass only
+        return False
+    for v in seq:  # type: ignore[attr-defined]
+        if isinstance(v, list | tuple) and _holds_bool(v, depth + 1):
+            return True
+        if isinstance(v, np.ndarray) and (v.dtype == np.bool_ or (v.dtype == object and _holds_bool(
+                v.ravel().tolist(), depth + 1))):
+            return True
+    return False
+
+
+def nonfinite_error(name: str, a: np.ndarray, unit: str = "") -> InvalidParameterError:
+    """The error for a float array ``a`` with NaN or infinite entries: the first one's value and
+    index, and how many there are."""
+    u = f" ({unit})" if unit else ""
+    bad = ~np.isfinite(a)
+    first = np.unravel_index(int(np.flatnonzero(bad)[0]), a.shape)
+    where = f"{name.split(' (')[0]}[{', '.join(str(int(i)) for i in first)}]"
+    n = int(np.count_nonzero(bad))
+    return InvalidParameterError(f"{name} must be finite{u} in every entry; {where} = {float(a[first])!r}"
+                                 f" ({n} non-finite {'entry' if n == 1 else 'entries'} of {a.size})")
+
+
 def reals(name: str, value: object, *, finite: bool = True, max_size: int = MAX_POINTS,
           ndim: int | None = None, min_size: int = 0, unit: str = "",
           shape: tuple[int, ...] | None = None) -> float | np.ndarray:
     """A real number or an array of them (any shape): a Python float for a scalar number, a
     float64 array for an array (a 0-d array stays one) or a sequence. Refused: None, strings,
-    bools and bool arrays, complex, objects, ragged sequences, more than ``max_size`` entries,
+    bools and bool arrays — and a bool anywhere inside a list or tuple (``[0.05, True]`` is not
+    ``[0.05, 1.0]``) —, complex, objects, ragged sequences, more than ``max_size`` entries,
     fewer than ``min_size``, a number of dimensions other than ``ndim`` (when given), a shape
-    other than ``shape`` (when given), and — if ``finite`` — NaN or infinite entries."""
+    other than ``shape`` (when given), and — if ``finite`` — NaN or infinite entries (the message
+    names the first one's index). An ndarray of a real dtype is not scanned element by element."""
     u = f" ({unit})" if unit else ""
     if is_real(value) and not isinstance(value, np.ndarray) and ndim in (None, 0) and shape in (None, ()):
         v = to_float(name, value)
@@ -205,6 +238,9 @@ def reals(name: str, value: object, *, finite: bool = True, max_size: int = MAX_
                                         f"{typed(value)}") from None
     if size > max_size:  # before converting a huge sequence
         raise InvalidParameterError(f"{name} must have at most {max_size:.3g} entries; got {size:.3g}")
+    if isinstance(value, list | tuple) and _holds_bool(value):
+        raise InvalidParameterError(f"{name} must be an array of real numbers{u}; got {show(value)}, "
+                                    f"which holds a bool (True is not 1)")
     try:
         a = np.asarray(value)
     except (TypeError, ValueError, OverflowError):
@@ -223,9 +259,7 @@ def reals(name: str, value: object, *, finite: bool = True, max_size: int = MAX_
         raise InvalidParameterError(f"{name} must have shape {shape}; got {a.shape}")
     a = a.astype(np.float64)
     if finite and not np.all(np.isfinite(a)):
-        bad = a[~np.isfinite(a)].ravel()
-        raise InvalidParameterError(f"{name} must be finite{u}; got {bad[:3].tolist()} "
-                                    f"({bad.size} entries)")
+        raise nonfinite_error(name, a, unit)
     return a
 
 
@@ -419,33 +453,159 @@ class Optional(Kind):
         return None if value is None else self.kind.check(name, value)
 
 
-def declare(nonfinite: str | None = None, /, **kinds: Kind):
+#: the longest horizon (τ units) of a theory integration (lift-off, slip): 100 times the default
+#: horizon of a lift-off; a longer one (an orbit that neither closes nor lifts off) does not end in
+#: reasonable time
+MAX_HORIZON = 1e4
+#: the most steps an integration may be asked for: horizon / step ≤ 1e6 (an adaptive integrator
+#: with a step cap, or a fixed-step one, takes at least that many; 1e6 steps of a scipy
+#: integration are about a minute). The horizon at its cap (1e4) runs at steps down to 0.01.
+MAX_INTEGRATION_STEPS = 10**6
+
+
+class Horizon(Kind):
+    """An integration horizon (τ units): a finite real in (0, ``hi``], ``hi`` = :data:`MAX_HORIZON`."""
+
+    def __init__(self, example: float = 5.0, hi: float = MAX_HORIZON) -> None:
+        self.example, self.hi = example, hi
+
+    def check(self, name: str, value: object) -> float:
+        return real(name, value, lo=0.0, lo_open=True, hi=self.hi)
+
+
+class StepSize(Kind):
+    """An integration step (τ or σ units): a finite real > 0 (and ≤ ``hi`` when given); with its
+    horizon it is bounded below by :class:`StepBound` (horizon / step ≤ :data:`MAX_INTEGRATION_STEPS`)."""
+
+    def __init__(self, example: float = 0.01, hi: float | None = None) -> None:
+        self.example, self.hi = example, hi
+
+    def check(self, name: str, value: object) -> float:
+        return real(name, value, lo=0.0, lo_open=True, hi=self.hi)
+
+
+class Relation:
+    """A condition on several parameters together, checked at entry after each is converted by
+    its kind (:func:`declare`'s positional arguments)."""
+
+    names: tuple[str, ...] = ()
+
+    def check(self, qual: str, values: dict[str, object]) -> None:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+
+def _listing(names: list[str]) -> str:
+    return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} and {names[-1]}"
+
+
+class Broadcast(Relation):
+    """Array parameters combined entry by entry: their shapes must broadcast together (numpy's
+    rules) to at most ``max_size`` entries (default :data:`MAX_POINTS`) — each may be under the
+    cap while their broadcast is not. None (an optional one left out) takes no part."""
+
+    def __init__(self, *names: str, max_size: int = MAX_POINTS) -> None:
+        self.names, self.max_size = names, max_size
+
+    def check(self, qual: str, values: dict[str, object]) -> None:
+        given = [(n, np.shape(values[n])) for n in self.names if values[n] is not None]
+        listed = ", ".join(f"{n} {s}" for n, s in given)
+        try:
+            shape = np.broadcast_shapes(*(s for _, s in given))
+        except ValueError:
+            raise InvalidParameterError(f"{qual}(): {_listing([n for n, _ in given])} must broadcast "
+                                        f"together (numpy's rules); got shapes {listed}") from None
+        size = math.prod(shape)
+        if size > self.max_size:
+            raise InvalidParameterError(f"{qual}(): {_listing([n for n, _ in given])} broadcast to "
+                                        f"shape {shape}, {size:.3g} entries; at most {self.max_size:.3g} "
+                                        f"(shapes {listed})")
+
+
+class Separate(Relation):
+    """Array parameters that are not combined entry by entry (a family's members and its curve's
+    points; values converted one by one): their shapes are independent. Declared so that every
+    function with several array parameters says how they combine."""
+
+    def __init__(self, *names: str, why: str) -> None:
+        self.names, self.why = names, why
+
+    def check(self, qual: str, values: dict[str, object]) -> None:
+        return None
+
+
+class Ordered(Relation):
+    """Two ends of an interval: ``lo`` < ``hi`` when both are given (None: a default end)."""
+
+    def __init__(self, lo: str, hi: str) -> None:
+        self.names = (lo, hi)
+
+    def check(self, qual: str, values: dict[str, object]) -> None:
+        lo, hi = (values[n] for n in self.names)
+        if lo is not None and hi is not None and not lo < hi:  # type: ignore[operator]
+            raise InvalidParameterError(f"{qual}(): {self.names[0]} must be < {self.names[1]} (an interval); "
+                                        f"got {self.names[0]}={lo!r}, {self.names[1]}={hi!r}")
+
+
+class StepBound(Relation):
+    """An integration's horizon and its step: horizon / step ≤ ``max_steps`` (default
+    :data:`MAX_INTEGRATION_STEPS`), i.e. step ≥ horizon / max_steps."""
+
+    def __init__(self, horizon: str, step: str, max_steps: int = MAX_INTEGRATION_STEPS) -> None:
+        self.names, self.max_steps = (horizon, step), max_steps
+
+    def check(self, qual: str, values: dict[str, object]) -> None:
+        (hn, sn), (horizon, step) = self.names, (values[n] for n in self.names)
+        if not horizon / step <= self.max_steps:  # type: ignore[operator]
+            raise InvalidParameterError(
+                f"{qual}(): {hn}/{sn} = {horizon!r}/{step!r} = {horizon / step:.3g} steps; at most "  # type: ignore[operator]
+                f"{self.max_steps:.0e} integration steps, i.e. {sn} >= {hn}/{self.max_steps:.0e} = "
+                f"{horizon / self.max_steps:.3g}")  # type: ignore[operator]
+
+
+def declare(*notes: str | Relation | None, **kinds: Kind):
     """Decorator: check every argument of the function against its declared :class:`Kind` once,
     at entry, and call it with the canonical values (floats as Python floats, counts as ints,
     arrays as float64). Every parameter must be declared (checked when the module is imported);
     the kinds are kept as ``fn.__legval_kinds__``. A call with missing or unknown arguments is an
-    :class:`InvalidParameterError` too. ``nonfinite``, when given, documents where a result may
-    hold ±inf or NaN for valid arguments (kept as ``fn.__legval_nonfinite__``); without it every
-    number returned for valid arguments is finite."""
+    :class:`InvalidParameterError` too.
+
+    Positional ``notes``: a string documents where a result may hold ±inf or NaN for valid
+    arguments (kept as ``fn.__legval_nonfinite__``; without it every number returned for valid
+    arguments is finite); each :class:`Relation` (:class:`Broadcast`, :class:`Ordered`,
+    :class:`StepBound`, :class:`Separate`) is a condition on several parameters, checked after
+    their kinds (kept as ``fn.__legval_relations__``)."""
+    texts = [n for n in notes if isinstance(n, str)]
+    relations = tuple(n for n in notes if isinstance(n, Relation))
+    if len(texts) > 1 or len(texts) + len(relations) + notes.count(None) != len(notes):
+        raise TypeError(f"declare: positional notes are one string and Relations; got {notes!r}")
+    nonfinite = texts[0] if texts else None
 
     def wrap(fn):
         sig = inspect.signature(fn)
         names = [n for n, p in sig.parameters.items() if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
         missing, extra = set(names) - set(kinds), set(kinds) - set(names)
-        if missing or extra:
+        related = {n for r in relations for n in r.names} - set(names)
+        if missing or extra or related:
             raise TypeError(f"declare({fn.__qualname__}): undeclared {sorted(missing)}, "
-                            f"unknown {sorted(extra)}")
+                            f"unknown {sorted(extra | related)}")
         qual = fn.__qualname__
         params_ = sig.parameters
         # the fast path: positional-or-keyword parameters only (no *args, keyword-only, positional-only)
         simple = all(p.kind is p.POSITIONAL_OR_KEYWORD for p in params_.values())
         order = [(n, kinds[n]) for n in names]
         required = {n for n, p in params_.items() if p.default is p.empty}
+        defaults = {n: p.default for n, p in params_.items() if p.default is not p.empty}
         checks = {n: k for n, k in kinds.items() if not isinstance(k, Checked | Unchecked)}
 
-        if not checks:  # nothing to check (the function checks, or a hot-loop helper): not wrapped
-            fn.__legval_kinds__, fn.__legval_nonfinite__ = kinds, nonfinite
+        if not checks and not relations:  # nothing to check (the function checks, or a hot-loop helper)
+            fn.__legval_kinds__, fn.__legval_nonfinite__, fn.__legval_relations__ = kinds, nonfinite, ()
             return fn
+
+        def related_ok(values: dict[str, object]) -> None:
+            if relations:
+                full = {**defaults, **values}
+                for r in relations:
+                    r.check(qual, full)
 
         @functools.wraps(fn)
         def checked(*args, **kwargs):
@@ -461,6 +621,8 @@ def declare(nonfinite: str | None = None, /, **kinds: Kind):
                 for name, value in kwargs.items():
                     if name in checks:
                         kwargs[name] = checks[name].check(name, value)
+                if relations:
+                    related_ok({**dict(zip(names, args, strict=False)), **kwargs})
                 return fn(*args, **kwargs)
             try:
                 bound = sig.bind(*args, **kwargs)
@@ -471,10 +633,12 @@ def declare(nonfinite: str | None = None, /, **kinds: Kind):
                 kind = checks.get(name)  # *args, **kwargs are not declared: passed on as they are
                 if kind is not None:
                     arguments[name] = kind.check(name, value)
+            related_ok(dict(arguments))
             return fn(*bound.args, **bound.kwargs)
 
         checked.__legval_kinds__ = kinds
         checked.__legval_nonfinite__ = nonfinite
+        checked.__legval_relations__ = relations
         return checked
 
     return wrap

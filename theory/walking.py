@@ -439,7 +439,7 @@ def _partial_from_turning(tha: float, th: float, j: float, delta: float, h: floa
     return value
 
 
-@validate.declare(theta=THETA, omega=OMEGA, j=J, delta=DELTA, h=H)
+@validate.declare(validate.Broadcast("theta", "omega"), theta=THETA, omega=OMEGA, j=J, delta=DELTA, h=H)
 def glued_theta_ddot(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """θ'' of the glued system: (1.2) on the foot +δ for θ < 0, its mirror image
     −θ''(−θ, −θ') for θ > 0 (foot −δ); at θ = 0 the foot +δ (the value before an upward crossing)."""

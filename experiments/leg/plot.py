@@ -24,12 +24,12 @@ from typing import Any
 
 import numpy as np
 
+from legval.theory import validate
 from legval.theory.errors import InvalidParameterError
 from legval.theory.static_force import (
     LegParams,
     Regime,
     check_gamma,
-    foot_positions,
     friction_bound,
     friction_bound_heavy,
     max_friction,
@@ -49,10 +49,8 @@ def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
 
 
 def _finite_1d(name: str, values: Any) -> np.ndarray:
-    a = foot_positions(values)  # real numbers only (no bools, strings, complex)
-    if a.ndim != 1 or not np.all(np.isfinite(a)):
-        raise InvalidParameterError(f"{name} must be a 1-D array of finite reals; got shape {a.shape}")
-    return a
+    # real numbers only (no bools, strings, complex), 1-D, finite: the message names the violation
+    return np.asarray(validate.reals(name, values, ndim=1), dtype=float)
 
 
 def plot_friction(p: LegParams, x: Any, gamma: int = 1, *,

@@ -97,7 +97,8 @@ def theta_ddot_raw(th: np.ndarray, om: np.ndarray, j: float, delta: float, h: fl
         return (j * (delta + s) - dphi * om**2) / phi
 
 
-@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says", theta=THETA,
+@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says",
+                  validate.Broadcast("theta", "omega"), theta=THETA,
                   omega=OMEGA, j=J, delta=DELTA, h=H)
 def theta_ddot(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """θ'' = [j(δ + sin θ) − Φ'(θ) θ'²]/Φ(θ), the equation of motion (1.2) solved for θ''.
@@ -133,7 +134,8 @@ def F_potential(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike
     return as_output(2.0 * j * integral)
 
 
-@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says", theta=THETA,
+@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says",
+                  validate.Broadcast("theta", "omega"), theta=THETA,
                   omega=OMEGA, j=J, delta=DELTA, h=H)
 def first_integral(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """The constant c = (Φ(θ) θ')² − F(θ) of the first integral (1.4); conserved along (1.2)."""
@@ -144,7 +146,8 @@ def first_integral(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h
     return as_output((phi * om) ** 2 - np.asarray(F_potential(th, j, delta, h)))
 
 
-@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says", theta=THETA,
+@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says",
+                  validate.Broadcast("theta", "omega"), theta=THETA,
                   omega=OMEGA, j=J, delta=DELTA, h=H)
 def hip_torque(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """Servo-constraint hip torque q = Q/(Mgρ) ON THE BODY, counter-clockwise positive.
@@ -165,7 +168,8 @@ def hip_torque(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: fl
     return as_output(theta_ddot_raw(th, om, j, delta, h) - np.sin(th))
 
 
-@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says", theta=THETA,
+@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says",
+                  validate.Broadcast("theta", "omega"), theta=THETA,
                   omega=OMEGA, j=J, delta=DELTA, h=H)
 def vertical_reaction(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float
                       ) -> ArrayLike:
@@ -188,7 +192,8 @@ def vertical_reaction(theta: ArrayLike, omega: ArrayLike, j: float, delta: float
     return as_output(r_z)
 
 
-@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says", theta=THETA,
+@validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says",
+                  validate.Broadcast("theta", "omega"), theta=THETA,
                   omega=OMEGA, j=J, delta=DELTA, h=H)
 def horizontal_reaction(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float
                         ) -> ArrayLike:
@@ -375,13 +380,15 @@ def _example_biped() -> BipedParams:
 
 BIPED = validate.Instance(BipedParams, _example_biped)
 _ANY = validate.Optional(validate.Reals(finite=False), 1.0)  # a trajectory's NaN entries convert to NaN
+_SEPARATE = "each quantity is scaled on its own (a trajectory's times, rates, torques, reactions)"
 
 
 def _scaled(x: ArrayLike | None, factor: float) -> ArrayLike | None:
     return None if x is None else as_output(np.asarray(x, dtype=float) * factor)
 
 
-@validate.declare("NaN entries convert to NaN", params=BIPED, tau=_ANY, omega=_ANY, q=_ANY, R=_ANY)
+@validate.declare("NaN entries convert to NaN", validate.Separate("tau", "omega", "q", "R", why=_SEPARATE),
+                  params=BIPED, tau=_ANY, omega=_ANY, q=_ANY, R=_ANY)
 def to_si(params: BipedParams, tau: ArrayLike | None = None, omega: ArrayLike | None = None,
           q: ArrayLike | None = None, R: ArrayLike | None = None) -> SIValues:
     """Convert nondimensional τ, θ', q, R of (1.1) to SI t (s), dθ/dt (rad/s), Q (N·m), R_S (N).
@@ -394,7 +401,8 @@ def to_si(params: BipedParams, tau: ArrayLike | None = None, omega: ArrayLike | 
                     Q=_scaled(q, params.M * params.g * params.rho), R_S=_scaled(R, params.M * params.g))
 
 
-@validate.declare("NaN entries convert to NaN", params=BIPED, t=_ANY, omega=_ANY, Q=_ANY, R_S=_ANY)
+@validate.declare("NaN entries convert to NaN", validate.Separate("t", "omega", "Q", "R_S", why=_SEPARATE),
+                  params=BIPED, t=_ANY, omega=_ANY, Q=_ANY, R_S=_ANY)
 def to_nondimensional(params: BipedParams, t: ArrayLike | None = None, omega: ArrayLike | None = None,
                       Q: ArrayLike | None = None, R_S: ArrayLike | None = None) -> NondimValues:
     """Inverse of :func:`to_si`: τ = t/T, θ' = T·dθ/dt, q = Q/(Mgρ), R = R_S/(Mg)."""

@@ -108,13 +108,11 @@ def _rz_numerator_rate(th: ArrayLike, p: ArrayLike, j: float, delta: float, h: f
     return p * (2 * phi * dphi * A + phi**2 * dA - 2 * j * B * phi * (delta + s) - p**2 * dB)
 
 
-#: the longest horizon (τ units) of a lift-off integration: 100 times the default; a longer one
-#: (an orbit that neither closes nor lifts off, integrated at max_step) would not end in reasonable time
-TAU_MAX_LIMIT = 1e4
-
-
-def _check_tau_max(tau_max: object) -> None:
-    validate.real("tau_max", tau_max, lo=0.0, lo_open=True, hi=TAU_MAX_LIMIT)
+#: the longest horizon (τ units) of a lift-off integration (validate.MAX_HORIZON): 100 times the
+#: default; a longer one (an orbit that neither closes nor lifts off) would not end in reasonable time
+TAU_MAX_LIMIT = validate.MAX_HORIZON
+#: the declared horizon of an integration, and its bound with the step (horizon/step ≤ 1e6 steps)
+TAU_MAX = validate.Horizon(5.0)
 
 
 @validate.declare(theta0=validate.Checked(-2.8), omega0=validate.Checked(0.0), j=validate.Checked(1.5),
@@ -136,8 +134,9 @@ def check_start(theta0: float, omega0: float, j: float, delta: float, h: float) 
     return phi0
 
 
-@validate.declare(j=J, delta=DELTA, h=H, theta0=validate.Real(-2.8), omega0=validate.Real(0.0),
-                  tau_max=validate.Real(5.0), rtol=validate.Tolerance(1e-10), max_step=validate.Real(0.05))
+@validate.declare(validate.StepBound("tau_max", "max_step"), j=J, delta=DELTA, h=H,
+                  theta0=validate.Real(-2.8), omega0=validate.Real(0.0), tau_max=TAU_MAX,
+                  rtol=validate.Tolerance(1e-10), max_step=validate.StepSize(0.05))
 def liftoff(j: float, delta: float, h: float, theta0: float, omega0: float, tau_max: float = 100.0,
             *, rtol: float = 1e-10, max_step: float = 0.05) -> LiftoffResult:
     """Integrate (1.2) from (θ0, θ'0) with the support fixed at +δ until R_z = 0 or Φ = 0.
@@ -165,9 +164,10 @@ def liftoff(j: float, delta: float, h: float, theta0: float, omega0: float, tau_
     Args:
         j, delta, h: nondimensional parameters (1.1).
         theta0: initial angle (rad); omega0: initial θ' (rad per unit τ).
-        tau_max: horizon (τ units), > 0.
+        tau_max: horizon (τ units), in (0, 1e4].
         rtol: relative tolerance of the integrator (atol = rtol·1e-2).
-        max_step: largest step in σ (σ ≈ τ/Φ; Φ ≤ j + r).
+        max_step: largest step in σ (σ ≈ τ/Φ; Φ ≤ j + r), > 0 and ≥ tau_max/1e6
+            (:data:`~legval.theory.validate.MAX_INTEGRATION_STEPS`).
 
     Returns:
         :class:`LiftoffResult`.
@@ -177,9 +177,6 @@ def liftoff(j: float, delta: float, h: float, theta0: float, omega0: float, tau_
         LiftOffAtStartError: R_z(θ0, θ'0) ≤ 0 or Φ(θ0) = 0 — the constraint does not hold at τ = 0.
     """
     check_jdh(j, delta, h)
-    _check_tau_max(tau_max)
-    validate.tolerance("rtol", rtol)
-    validate.positive("max_step", max_step)
     phi0 = check_start(theta0, omega0, j, delta, h)
     s0 = 1.0 if phi0 > 0 else -1.0
 
@@ -446,9 +443,10 @@ def _hermite(y0, f0, y1, f1, u, step):
             + (-2 * u3 + 3 * u2) * y1 + (u3 - u2) * step * f1)
 
 
-@validate.declare("NaN where the scalar liftoff has None (no event, a bounded orbit)", j=J, delta=DELTA, h=H,
-                  theta0=validate.Reals(np.array([-2.8, -2.9])), omega0=validate.Reals(0.0),
-                  tau_max=validate.Real(5.0), step=validate.Real(0.01))
+@validate.declare("NaN where the scalar liftoff has None (no event, a bounded orbit)",
+                  validate.Broadcast("theta0", "omega0"), validate.StepBound("tau_max", "step"),
+                  j=J, delta=DELTA, h=H, theta0=validate.Reals(np.array([-2.8, -2.9])),
+                  omega0=validate.Reals(0.0), tau_max=TAU_MAX, step=validate.StepSize(0.01, hi=0.1))
 def liftoff_many(j: float, delta: float, h: float, theta0: ArrayLike, omega0: ArrayLike,
                  tau_max: float = 100.0, *, step: float = 0.01) -> LiftoffBatch:
     """:func:`liftoff` for many initial states at once (vectorized numpy; for sweeps).
@@ -465,28 +463,16 @@ def liftoff_many(j: float, delta: float, h: float, theta0: ArrayLike, omega0: Ar
     Args:
         j, delta, h: nondimensional parameters (1.1).
         theta0, omega0: initial states (rad, rad per unit τ), broadcast to shape (N,).
-        tau_max: horizon (τ units), > 0.
-        step: RK4 step in σ, 0 < step ≤ 0.1.
+        tau_max: horizon (τ units), in (0, 1e4].
+        step: RK4 step in σ, 0 < step ≤ 0.1 and step ≥ tau_max/1e6.
 
     Raises:
         InvalidParameterError: bad parameters, non-finite states, or a bad step/tau_max.
         LiftOffAtStartError: some state has R_z ≤ 0 or Φ = 0 at τ = 0 (the first one is named).
     """
     check_jdh(j, delta, h)
-    _check_tau_max(tau_max)
-    if not (validate.is_real(step) and 0 < step <= 0.1):
-        raise InvalidParameterError(f"step must satisfy 0 < step <= 0.1; got {step!r}")
-    try:
-        size = np.broadcast_shapes(np.shape(theta0), np.shape(omega0))
-    except ValueError:
-        raise InvalidParameterError(f"theta0 and omega0 must broadcast together; got shapes "
-                                    f"{np.shape(theta0)} and {np.shape(omega0)}") from None
-    if math.prod(size) > validate.MAX_POINTS:
-        raise InvalidParameterError(f"theta0 and omega0 broadcast to {math.prod(size):.3g} states; at most "
-                                    f"{validate.MAX_POINTS:.0e} are integrated together")
+    # finite, broadcast together to at most MAX_POINTS states, the step bounded with tau_max (declared)
     th0, om0 = (np.ravel(a).astype(float) for a in np.broadcast_arrays(theta0, omega0))
-    if not (np.all(np.isfinite(th0)) and np.all(np.isfinite(om0))):
-        raise InvalidParameterError("theta0 and omega0 must be finite")
     phi0 = np.asarray(Phi(th0, j, delta, h))
     rz0 = np.asarray(vertical_reaction(th0, om0, j, delta, h))
     bad = np.nonzero((np.abs(phi0) < 1e-12) | ~(rz0 > 0))[0]

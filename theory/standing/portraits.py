@@ -323,7 +323,7 @@ def kappa_roots(j: float, h: float) -> np.ndarray:
     return np.sort(np.concatenate([-2 * math.pi - right, right]))
 
 
-@validate.declare(theta=THETA, omega=OMEGA, j=J, delta=DELTA, h=H)
+@validate.declare(validate.Broadcast("theta", "omega"), theta=THETA, omega=OMEGA, j=J, delta=DELTA, h=H)
 def rz_positive(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: float) -> np.ndarray:
     """Mask of the region of bound motion R_z > 0 (§3) on (θ, θ') arrays (broadcast), from (1.8)
     corrected; False on the critical lines Φ = 0. Equivalent to (3.6) off the critical strip and
