@@ -75,12 +75,12 @@ def ode_trajectory(params: standing.BipedParams, theta0: float, omega0: float, t
     if tau[-1] == 0.0:
         return np.array([float(theta0)]), np.array([float(omega0)])
 
-    standing.check_jdh(j, delta, h)
+    law = standing.SupportLaw(j, delta, h)  # j, δ, h checked once
 
     def rhs(_tau: float, y: np.ndarray) -> list[float]:
         # theta_ddot's arithmetic on 0-d arrays, its checks made once above (DOP853 calls this
         # ~2,000 times per oscillation)
-        return [y[1], float(standing.theta_ddot_raw(np.asarray(y[0]), np.asarray(y[1]), j, delta, h))]
+        return [y[1], float(law.acceleration(np.asarray(y[0]), np.asarray(y[1])))]
 
     sol = solve_ivp(rhs, (0.0, float(tau[-1])), [theta0, w0], t_eval=tau, rtol=1e-11, atol=1e-12,
                     method="DOP853")

@@ -370,3 +370,195 @@ def test_experiment_entry_points_refuse_garbage(name, obj, garbage):
     with budget(), pytest.raises(LegvalError) as info:
         obj(**{k: garbage for k in _required(obj)})
     assert str(info.value)
+
+
+# --------------------------------------------------------------------------------------------
+# classes across parameters, over the declared surface: how arrays combine, integration steps,
+# intervals, bools inside sequences, which entry is not finite, nothing public left unchecked
+# --------------------------------------------------------------------------------------------
+
+def _array_kind(kind) -> validate.Reals | None:
+    """The :class:`validate.Reals` of an array parameter (also inside Optional), else None."""
+    inner = kind.kind if isinstance(kind, validate.Optional) else kind
+    return inner if isinstance(inner, validate.Reals) else None
+
+
+def _relations(obj) -> tuple:
+    return getattr(obj, "__legval_relations__", ())
+
+
+def _scalar_example(kind) -> float:
+    """A number the array parameter accepts: its example, or the example's first entry."""
+    inner = _array_kind(kind)
+    example = inner.example if inner is not None else kind.example
+    return float(np.ravel(np.asarray(example, dtype=float))[0]) if example is not None else 1.0
+
+
+FUNCTIONS = [(n, o) for n, o in FUZZED if inspect.isfunction(o)]
+ARRAYS = [(n, o, p) for n, o in FUNCTIONS for p, k in kinds_of(o).items() if _array_kind(k) is not None]
+BROADCASTS = [(n, o, r) for n, o in FUNCTIONS for r in _relations(o) if isinstance(r, validate.Broadcast)]
+STEP_BOUNDS = [(n, o, r) for n, o in FUNCTIONS for r in _relations(o) if isinstance(r, validate.StepBound)]
+ORDERED = [(n, o, r) for n, o in FUNCTIONS for r in _relations(o) if isinstance(r, validate.Ordered)]
+
+
+def _ids(rows) -> list[str]:
+    return [f"{n.removeprefix('legval.theory.')}-{'-'.join(getattr(r, 'names', (r,)))}" for n, _, r in rows]
+
+
+def _examples(obj) -> dict:
+    return {k: kind.example for k, kind in kinds_of(obj).items()}
+
+
+def test_every_public_theory_callable_is_checked():
+    # a theory function declared all Unchecked is left out of the fuzzing (FUZZED) and so was never
+    # called with bad values (stiffness_at took a string to a raw ValueError); theory has no MuJoCo
+    # step loop: a hot-loop form is private to its module or a method of a checked parameter class
+    unchecked = [f"{n}({k})" for n, o in CALLABLES if kinds_of(o)
+                 for k, kind in kinds_of(o).items() if isinstance(kind, validate.Unchecked)]
+    assert not unchecked, f"public theory parameters declared Unchecked: {unchecked}"
+
+
+def test_several_arrays_declare_how_they_combine():
+    # every function with two or more array parameters says how they combine: entry by entry
+    # (Broadcast: shapes checked together, the broadcast capped) or not at all (Separate)
+    missing = []
+    for n, o in FUNCTIONS:
+        arrays = {p for p, k in kinds_of(o).items() if _array_kind(k) is not None}
+        if len(arrays) < 2:
+            continue
+        covered = {p for r in _relations(o) if isinstance(r, validate.Broadcast | validate.Separate)
+                   for p in r.names}
+        if arrays - covered:
+            missing.append(f"{n}: {sorted(arrays - covered)}")
+    assert not missing, f"array parameters without a Broadcast/Separate declaration: {missing}"
+    assert len(BROADCASTS) >= 20, len(BROADCASTS)
+
+
+def test_integration_parameters_are_declared_as_such():
+    # every horizon is a Horizon (capped at MAX_HORIZON) and every step a StepSize bounded with its
+    # horizon (StepBound), so that no integration can be asked for more than MAX_INTEGRATION_STEPS
+    loose = []
+    for n, o in FUNCTIONS:
+        kinds, bound = kinds_of(o), {p for r in _relations(o) if isinstance(r, validate.StepBound)
+                                     for p in r.names}
+        for p, k in kinds.items():
+            if p in ("tau_max", "t_max", "duration", "horizon") and not isinstance(k, validate.Horizon):
+                loose.append(f"{n}({p}): {type(k).__name__}")
+            if p in ("step", "max_step", "dt") and not isinstance(k, validate.StepSize):
+                loose.append(f"{n}({p}): {type(k).__name__}")
+            if isinstance(k, validate.StepSize | validate.Horizon) and p not in bound:
+                loose.append(f"{n}({p}): no StepBound")
+    assert not loose, loose
+    assert len(STEP_BOUNDS) >= 3, STEP_BOUNDS
+
+
+def test_intervals_are_declared_ordered():
+    missing = [n for n, o in FUNCTIONS if {"lo", "hi"} <= set(kinds_of(o))
+               and not any(isinstance(r, validate.Ordered) and r.names == ("lo", "hi") for r in _relations(o))]
+    assert not missing, missing
+    assert ORDERED
+
+
+@pytest.mark.parametrize("name, obj, rel", BROADCASTS, ids=_ids(BROADCASTS))
+def test_arrays_that_do_not_broadcast_are_refused(name, obj, rel):
+    # shapes (2,) and (3,) cannot broadcast: a typed error naming both (before: numpy's raw
+    # ValueError from inside the formula)
+    a, b = rel.names[:2]
+    kinds = kinds_of(obj)
+    args = {**_examples(obj), a: np.full(2, _scalar_example(kinds[a])), b: np.full(3, _scalar_example(kinds[b]))}
+    for other in rel.names[2:]:
+        args[other] = _scalar_example(kinds[other])
+    with budget(), pytest.raises(validate.InvalidParameterError, match="must broadcast together") as info:
+        obj(**args)
+    assert f"{a} (2,)" in str(info.value) and f"{b} (3,)" in str(info.value)
+
+
+@pytest.mark.parametrize("name, obj, rel", BROADCASTS, ids=_ids(BROADCASTS))
+def test_a_broadcast_beyond_the_cap_is_refused(name, obj, rel):
+    # each input of 4000 entries is far under MAX_POINTS, their broadcast (4000, 4000) = 1.6e7 is
+    # over it: refused before the work (before: contact_force computed 2.5e7 entries)
+    a, b = rel.names[:2]
+    kinds = kinds_of(obj)
+    n = 4000
+    assert n < validate.MAX_POINTS < n * n
+    args = {**_examples(obj), a: np.full((n, 1), _scalar_example(kinds[a])),
+            b: np.full((1, n), _scalar_example(kinds[b]))}
+    for other in rel.names[2:]:
+        args[other] = _scalar_example(kinds[other])
+    with budget(), pytest.raises(validate.InvalidParameterError, match=r"at most 1e\+07") as info:
+        obj(**args)
+    assert "broadcast to shape (4000, 4000)" in str(info.value)
+
+
+@pytest.mark.parametrize("name, obj, rel", STEP_BOUNDS, ids=_ids(STEP_BOUNDS))
+@pytest.mark.parametrize("step_factor", [1e-300, 0.5 / validate.MAX_INTEGRATION_STEPS])
+def test_an_integration_of_too_many_steps_is_refused(name, obj, rel, step_factor):
+    # horizon/step above MAX_INTEGRATION_STEPS (1e6): refused at entry, the cap in the message
+    # (before: liftoff(max_step=1e-300) and liftoff_many(step=1e-300) ran on for ever)
+    horizon, step = rel.names
+    h = kinds_of(obj)[horizon].example
+    with budget(), pytest.raises(validate.InvalidParameterError, match=r"at most 1e\+06 integration steps"):
+        obj(**{**_examples(obj), step: h * step_factor})
+
+
+@pytest.mark.parametrize("name, obj, rel", STEP_BOUNDS, ids=_ids(STEP_BOUNDS))
+@pytest.mark.parametrize("horizon_value", [1e300, 2 * validate.MAX_HORIZON, 0.0, -1.0])
+def test_an_integration_horizon_is_capped(name, obj, rel, horizon_value):
+    # (before: slip_or_liftoff took tau_max = 1e300 and, on a bounded orbit, did not end)
+    horizon, _ = rel.names
+    with budget(), pytest.raises(validate.InvalidParameterError, match=horizon):
+        obj(**{**_examples(obj), horizon: horizon_value})
+
+
+@pytest.mark.parametrize("name, obj, rel", STEP_BOUNDS, ids=_ids(STEP_BOUNDS))
+@pytest.mark.parametrize("step_value", [0.0, -0.01])
+def test_an_integration_step_must_be_positive(name, obj, rel, step_value):
+    # (before: slip_or_liftoff(max_step=0) reached scipy's raw ValueError)
+    _, step = rel.names
+    with budget(), pytest.raises(validate.InvalidParameterError, match=f"{step} must be > 0"):
+        obj(**{**_examples(obj), step: step_value})
+
+
+@pytest.mark.parametrize("name, obj, rel", ORDERED, ids=_ids(ORDERED))
+def test_an_empty_interval_is_refused(name, obj, rel):
+    # lo = hi (and lo > hi) is no interval: a typed error (before: local_extrema returned nothing)
+    lo, hi = rel.names
+    kinds = kinds_of(obj)
+    v = _scalar_example(kinds[lo].kind if isinstance(kinds[lo], validate.Optional) else kinds[lo])
+    for a, b in ((v, v), (v + 0.1, v)):
+        with budget(), pytest.raises(validate.InvalidParameterError, match=f"{lo} must be < {hi}"):
+            obj(**{**_examples(obj), lo: a, hi: b})
+
+
+BOOLS_INSIDE = [lambda v: [v, True], lambda v: [v, np.bool_(False)], lambda v: ((v,), (np.True_,)),
+                lambda v: [[v, v], [v, False]]]
+
+
+@pytest.mark.parametrize("name, obj, param", ARRAYS, ids=[f"{n.removeprefix('legval.theory.')}-{p}"
+                                                          for n, _, p in ARRAYS])
+def test_a_bool_inside_a_sequence_is_refused(name, obj, param):
+    # np.asarray([0.05, True]) is a float array: the bool became 1.0 (before: max_friction computed
+    # at x = 0 for False, walking.eta took True as 1 rad); every array parameter refuses it
+    v = _scalar_example(kinds_of(obj)[param])
+    for make in BOOLS_INSIDE:
+        with budget(), pytest.raises(validate.InvalidParameterError, match=f"{param}.*holds a bool"):
+            obj(**{**_examples(obj), param: make(v)})
+
+
+FINITE_ARRAYS = [(n, o, p) for n, o, p in ARRAYS if _array_kind(kinds_of(o)[p]).options.get("finite", True)]
+
+
+@pytest.mark.parametrize("name, obj, param", FINITE_ARRAYS, ids=[f"{n.removeprefix('legval.theory.')}-{p}"
+                                                                 for n, _, p in FINITE_ARRAYS])
+@pytest.mark.parametrize("bad", [math.nan, math.inf])
+def test_a_nonfinite_entry_is_named_by_its_index(name, obj, param, bad):
+    # the message names the violation: which entry is not finite (before: "must be finite; got [nan]"
+    # or, in plot_friction, only the shape)
+    kind = kinds_of(obj)[param]
+    example = np.asarray(_array_kind(kind).example, dtype=float)
+    a = example.copy() if example.ndim else np.full(3, _scalar_example(kind))  # keeps a declared shape
+    a.flat[-1] = bad
+    where = ", ".join(str(int(i)) for i in np.unravel_index(a.size - 1, a.shape))
+    with budget(), pytest.raises(validate.InvalidParameterError, match="must be finite") as info:
+        obj(**{**_examples(obj), param: a.tolist()})
+    assert f"{param}[{where}] = {bad!r}" in str(info.value), str(info.value)

@@ -143,8 +143,10 @@ def slip_or_liftoff(j: float, delta: float, h: float, theta0: float, omega0: flo
         b = om**2 * (delta + j * sn) - j * cs * (delta + sn)              # jΦR_y
         return a, b
 
+    law = standing.SupportLaw(j, delta, h)  # checked once: the right-hand side's arithmetic
+
     def rhs(_t, y):
-        return [y[1], float(standing.theta_ddot_raw(y[0], y[1], j, delta, h))]
+        return [y[1], float(law.acceleration(y[0], y[1]))]
 
     def ev_phi(_t, y):
         return j + h * math.cos(y[0]) + delta * math.sin(y[0])

@@ -47,7 +47,6 @@ from legval.theory.standing.law import (  # noqa: F401
     hip_torque,
     horizontal_reaction,
     theta_ddot,
-    theta_ddot_raw,
     to_nondimensional,
     to_si,
     vertical_reaction,

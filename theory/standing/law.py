@@ -45,9 +45,15 @@ def check_jdh(j: float, delta: float, h: float) -> None:
             f"(1.1) requires the hip height h = H/rho > 0; got h={h!r}")
 
 
-@validate.declare(x=validate.Unchecked("returns its argument as a float or an array"))
+@validate.declare("NaN and inf pass through (a law's value at a critical angle)",
+                  x=validate.Reals(finite=False))
 def as_output(x: np.ndarray) -> ArrayLike:
-    """Return a Python float for 0-d results, the array otherwise."""
+    """Return a Python float for 0-d results (and for a number), the float64 array otherwise."""
+    return _as_output(x)
+
+
+def _as_output(x: np.ndarray) -> ArrayLike:
+    """:func:`as_output` on a law's computed array (no check)."""
     return float(x) if np.ndim(x) == 0 else x
 
 
@@ -67,7 +73,7 @@ def Phi(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """
     check_jdh(j, delta, h)
     th = np.asarray(theta, dtype=float)
-    return as_output(j + h * np.cos(th) + delta * np.sin(th))
+    return _as_output(j + h * np.cos(th) + delta * np.sin(th))
 
 
 @validate.declare(theta=THETA, j=J, delta=DELTA, h=H)
@@ -75,7 +81,7 @@ def dPhi(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """dΦ/dθ = −h sin θ + δ cos θ (from (1.3)); shaped like ``theta``."""
     check_jdh(j, delta, h)
     th = np.asarray(theta, dtype=float)
-    return as_output(-h * np.sin(th) + delta * np.cos(th))
+    return _as_output(-h * np.sin(th) + delta * np.cos(th))
 
 
 @validate.declare(theta=THETA, j=J, delta=DELTA, h=H)
@@ -83,13 +89,11 @@ def d2Phi(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike:
     """d²Φ/dθ² = −h cos θ − δ sin θ = j − Φ(θ) (from (1.3)); shaped like ``theta``."""
     check_jdh(j, delta, h)
     th = np.asarray(theta, dtype=float)
-    return as_output(-h * np.cos(th) - delta * np.sin(th))
+    return _as_output(-h * np.cos(th) - delta * np.sin(th))
 
 
-@validate.declare(**{n: validate.Unchecked("the ODE right-hand side; theta_ddot and the integrators check")
-                     for n in ("th", "om", "j", "delta", "h")})
-def theta_ddot_raw(th: np.ndarray, om: np.ndarray, j: float, delta: float, h: float) -> np.ndarray:
-    """θ'' of (1.2) without validation (internal, used inside ODE right-hand sides)."""
+def _theta_ddot_raw(th: np.ndarray, om: np.ndarray, j: float, delta: float, h: float) -> np.ndarray:
+    """θ'' of (1.2) without validation (:func:`theta_ddot`, :meth:`SupportLaw.acceleration`)."""
     s, c = np.sin(th), np.cos(th)
     phi = j + h * c + delta * s
     dphi = -h * s + delta * c
@@ -112,7 +116,7 @@ def theta_ddot(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: fl
     """
     check_jdh(j, delta, h)
     th, om = np.broadcast_arrays(np.asarray(theta, float), np.asarray(omega, float))
-    return as_output(theta_ddot_raw(th, om, j, delta, h))
+    return _as_output(_theta_ddot_raw(th, om, j, delta, h))
 
 
 @validate.declare(theta=THETA, j=J, delta=DELTA, h=H)
@@ -131,7 +135,7 @@ def F_potential(theta: ArrayLike, j: float, delta: float, h: float) -> ArrayLike
     s, c = np.sin(th), np.cos(th)
     integral = (j * delta * th + (j + delta**2) * (1.0 - c) + h * delta * s + 0.5 * h * s**2
                 + delta * (0.5 * th - 0.25 * np.sin(2.0 * th)))
-    return as_output(2.0 * j * integral)
+    return _as_output(2.0 * j * integral)
 
 
 @validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says",
@@ -143,7 +147,7 @@ def first_integral(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h
     th, om = np.broadcast_arrays(np.asarray(theta, float), np.asarray(omega, float))
     s, c = np.sin(th), np.cos(th)
     phi = j + h * c + delta * s
-    return as_output((phi * om) ** 2 - np.asarray(F_potential(th, j, delta, h)))
+    return _as_output((phi * om) ** 2 - np.asarray(F_potential(th, j, delta, h)))
 
 
 @validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says",
@@ -165,7 +169,7 @@ def hip_torque(theta: ArrayLike, omega: ArrayLike, j: float, delta: float, h: fl
     """
     check_jdh(j, delta, h)
     th, om = np.broadcast_arrays(np.asarray(theta, float), np.asarray(omega, float))
-    return as_output(theta_ddot_raw(th, om, j, delta, h) - np.sin(th))
+    return _as_output(_theta_ddot_raw(th, om, j, delta, h) - np.sin(th))
 
 
 @validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says",
@@ -189,7 +193,7 @@ def vertical_reaction(theta: ArrayLike, omega: ArrayLike, j: float, delta: float
     phi = j + h * c + delta * np.sin(th)
     with np.errstate(divide="ignore", invalid="ignore"):
         r_z = (j * (j - 1.0) + j * c * (h + c) - om**2 * (h + j * c)) / (j * phi)
-    return as_output(r_z)
+    return _as_output(r_z)
 
 
 @validate.declare("a critical angle (Phi = 0) gives +-inf or NaN (0/0), as the module says",
@@ -214,7 +218,7 @@ def horizontal_reaction(theta: ArrayLike, omega: ArrayLike, j: float, delta: flo
     phi = j + h * c + delta * s
     with np.errstate(divide="ignore", invalid="ignore"):
         r_y = (om**2 * (delta + j * s) - j * c * (delta + s)) / (j * phi)
-    return as_output(r_y)
+    return _as_output(r_y)
 
 
 @validate.params(j=J, delta=DELTA, h=H)
@@ -258,6 +262,12 @@ class SupportLaw:
     def _acc(self, s: float, c: float, phi: float, omega: float) -> float:
         """θ'' = [j(δ + sin θ) − Φ'θ'²]/Φ of (1.2) from sin θ, cos θ, Φ(θ)."""
         return (self.j * (self.delta + s) - (self.delta * c - self.h * s) * omega * omega) / phi
+
+    def acceleration(self, theta: ArrayLike, omega: ArrayLike) -> np.ndarray:
+        """θ'' of (1.2) (rad per unit τ²) at θ (rad), θ' (rad per unit τ), float arrays (0-d ones
+        for an ODE's right-hand side): the arithmetic of :func:`theta_ddot`, unchecked, ±inf or NaN
+        at a critical angle (the integrators stop there on an event)."""
+        return _theta_ddot_raw(theta, omega, self.j, self.delta, self.h)
 
     def __call__(self, theta: float, omega: float) -> tuple[float, float, float]:
         """(q on the body (units Mgρ), R_y, R_z (units Mg)) at θ (rad), θ' (rad per unit τ).
@@ -384,7 +394,7 @@ _SEPARATE = "each quantity is scaled on its own (a trajectory's times, rates, to
 
 
 def _scaled(x: ArrayLike | None, factor: float) -> ArrayLike | None:
-    return None if x is None else as_output(np.asarray(x, dtype=float) * factor)
+    return None if x is None else _as_output(np.asarray(x, dtype=float) * factor)
 
 
 @validate.declare("NaN entries convert to NaN", validate.Separate("tau", "omega", "q", "R", why=_SEPARATE),
