@@ -18,7 +18,7 @@ import pytest
 
 from legval import BipedParams, LegParams, friction_bound, max_friction
 from legval.experiments import commands as cli
-from legval.theory import static_atlas, validate
+from legval.theory import static_atlas, validate, walking
 from legval.theory.errors import InvalidParameterError, LegvalError
 
 FIG2 = dict(l1=0.15, l2=0.17, mu=0.2, h=0.24, M1max=43.0, M2max=8.6)
@@ -465,6 +465,8 @@ def leg_env():
     (np.array([True, False]), "bool"),
     ([1.0, "a"], "dtype <U"),
     (None, "NoneType"),
+    ([0.0, True], "holds a bool"),  # before: np.asarray made it [0.0, 1.0], applied as 1 N·m
+    ((np.False_, 0.0), "holds a bool"),
 ])
 def test_env_actions_of_the_wrong_type_are_refused_not_cast(leg_env, action, match):
     with warnings.catch_warnings():
@@ -506,3 +508,98 @@ def test_spatial_walk_refuses_nan_swing_options(option, value, match):
     # before: nan ran the walk and reported a fall
     _refused(simulate_spatial_walking, BipedParams(10.0, 0.1, 0.0, 0.05, 0.1), 1.0, 0.25, 1,
              **{option: value}, match=match)
+
+
+# --------------------------------------------------------------------------------------------
+# the second probe's classes: across parameters and inside sequences
+# --------------------------------------------------------------------------------------------
+
+def _walker():
+    from legval.theory import standing
+
+    j, d, h = BipedParams(10.0, 0.125, 0.15625, 0.03125, 0.1875).nondimensional()
+    return standing, j, d, h
+
+
+@pytest.mark.parametrize("call", [
+    lambda: max_friction(LEG, [0.05, False], 1),  # before: computed at x = 0
+    lambda: friction_bound(LEG, [0.05, np.True_]),  # before: at x = 1 m
+    lambda: walking.eta([0.1, True], *_walker()[1:]),  # before: True as 1 rad
+    lambda: max_friction(LEG, [[0.05], [np.bool_(True)]], 1),  # nested
+])
+def test_a_bool_inside_a_list_is_not_a_number(call):
+    # the numbers rule holds inside sequences: np.asarray([0.05, True]) is float64 [0.05, 1.0]
+    _refused(call, match="holds a bool")
+
+
+def test_a_bool_scan_is_not_made_on_real_arrays():
+    # the scan is for lists and tuples only: a float or int ndarray is taken as it is (a bool
+    # ndarray has dtype bool and is refused by its dtype)
+    a = np.linspace(0.0, 0.1, 11)
+    assert np.array_equal(validate.reals("x", a), a)
+    assert validate.reals("x", [0.05, 0.06]).tolist() == [0.05, 0.06]
+    _refused(validate.reals, "x", np.array([True, False]), match="dtype bool")
+
+
+def test_integrations_are_bounded_in_horizon_and_steps():
+    from legval.theory import standing_atlas
+
+    standing, j, d, h = _walker()
+    rest = float(standing.stationary_points(j, d)[1])  # a bounded orbit: no event ever ends it
+    # before: tau_max = 1e300 (slip_or_liftoff took any finite horizon) and steps of 1e-300 ran on
+    _refused(standing_atlas.slip_or_liftoff, j, d, h, rest, 0.0, 1e6, tau_max=1e300,
+             match="tau_max must be <= 10000")
+    _refused(standing.liftoff, j, d, h, 0.1, 0.0, max_step=1e-300, match=r"at most 1e\+06 integration steps")
+    _refused(standing.liftoff_many, j, d, h, [0.05], [0.0], step=1e-300,
+             match=r"step >= tau_max/1e\+06")
+    # before: max_step = 0 reached scipy's raw ValueError
+    _refused(standing_atlas.slip_or_liftoff, j, d, h, 0.1, 0.0, 0.5, max_step=0.0, match="max_step must be > 0")
+    # the cap holds at its end: tau_max = 1e4 at a step of 0.01 is 1e6 steps, accepted (checked only)
+    validate.StepBound("tau_max", "step").check("f", {"tau_max": 1e4, "step": 0.01})
+
+
+def test_stiffness_at_checks_its_arguments_and_the_servo_law_is_the_same_arithmetic():
+    from legval.theory import spatial_walking
+
+    _, _, d, h = _walker()
+    # before: declared all Unchecked, so left out of the fuzzing; a string gave a raw ValueError
+    _refused(spatial_walking.stiffness_at, "a", 0.0, d, h, match="theta must be a real number")
+    _refused(spatial_walking.stiffness_at, 0.1, 0.0, -1.0, h, match="delta")
+    law = spatial_walking.StiffnessLaw(d, h)  # the servo's per-step form: delta, h checked once
+    for theta, omega in ((0.1, 0.0), (-0.3, 0.7), (1.2, -2.0)):
+        assert law(theta, omega) == spatial_walking.stiffness_at(theta, omega, d, h) \
+            == float(spatial_walking.stiffness(theta, omega, d, h))
+    with pytest.raises(InvalidParameterError, match="delta"):
+        spatial_walking.StiffnessLaw(-1.0, h)
+
+
+def test_arrays_combined_entry_by_entry_must_broadcast():
+    from legval.theory import static_force
+
+    standing, j, d, h = _walker()
+    # before: numpy's raw broadcast ValueError from inside the formula
+    _refused(static_force.forward_kinematics, LEG, [0.1, 0.2], [0.1, 0.2, 0.3],
+             match=r"q1 and q2 must broadcast together.*q1 \(2,\), q2 \(3,\)")
+    _refused(standing.first_integral, [0.1, 0.2], [0.1, 0.2, 0.3], j, d, h,
+             match="theta and omega must broadcast together")
+    # before: each input under MAX_POINTS, their broadcast of 2.5e7 entries computed
+    _refused(static_force.contact_force, LEG, 0.05, 1, np.zeros((5000, 1)), np.zeros((1, 5000)),
+             match=r"broadcast to shape \(5000, 5000\), 2.5e\+07 entries; at most 1e\+07")
+    # what broadcasts is computed as before
+    x, z = static_force.forward_kinematics(LEG, [0.1, 0.2], 0.3)
+    assert np.shape(x) == (2,) and np.shape(z) == (2,)
+
+
+def test_an_empty_interval_is_refused():
+    # before: an empty result, as if F* had no extrema
+    _refused(static_atlas.local_extrema, LEG, 1, lo=0.2, hi=0.1, match="lo must be < hi")
+    _refused(static_atlas.local_extrema, LEG, 1, lo=0.1, hi=0.1, match="lo must be < hi")
+
+
+def test_a_nonfinite_entry_is_named_with_its_index():
+    import legval
+
+    # before: "x must be a 1-D array of finite reals; got shape (1,)"
+    _refused(legval.plot_friction, LEG, x=[float("nan")], match=r"must be finite.*x\[0\] = nan")
+    _refused(max_friction, LEG, [0.05, 0.06, math.inf], 1, match=r"x\[2\] = inf \(1 non-finite entry of 3\)")
+    _refused(validate.reals, "q", [[0.0, 1.0], [math.nan, 2.0]], match=r"q\[1, 0\] = nan")
