@@ -553,7 +553,8 @@ def test_integrations_are_bounded_in_horizon_and_steps():
     _refused(standing.liftoff_many, j, d, h, [0.05], [0.0], step=1e-300,
              match=r"step >= tau_max/1e\+06")
     # before: max_step = 0 reached scipy's raw ValueError
-    _refused(standing_atlas.slip_or_liftoff, j, d, h, 0.1, 0.0, 0.5, max_step=0.0, match="max_step must be > 0")
+    _refused(standing_atlas.slip_or_liftoff, j, d, h, 0.1, 0.0, 0.5, max_step=0.0,
+             match="max_step must be > 0")
     # the cap holds at its end: tau_max = 1e4 at a step of 0.01 is 1e6 steps, accepted (checked only)
     validate.StepBound("tau_max", "step").check("f", {"tau_max": 1e4, "step": 0.01})
 

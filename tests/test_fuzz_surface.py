@@ -26,6 +26,14 @@ Numpy scalars (:func:`test_numpy_scalars_are_the_python_numbers_they_hold`): eac
 callable called with its examples as numpy scalars of several widths gives, bit for bit, the result
 of the call with the Python numbers those scalars hold.
 
+Relations across parameters, over every declared theory function: each with two or more array
+parameters declares how they combine (``validate.Broadcast`` or ``validate.Separate``); for each
+Broadcast, shapes (2,) and (3,) and a (4000, 1) × (1, 4000) broadcast are typed errors; each
+horizon/step pair (``validate.StepBound``) refuses more than 1e6 steps, a horizon beyond 1e4 and a
+step ≤ 0; each ``lo``/``hi`` pair an empty interval. Every array parameter refuses a bool inside a
+list or tuple, and names a non-finite entry by its index. No public theory parameter is
+``Unchecked`` (such a function was left out of the fuzzing).
+
 The simulation layer (``legval.sim``, listed the same way): every public function is declared —
 with kinds, as checking its own arguments (``validate.self_checked``), or as a step-loop building
 block of MuJoCo state (``validate.internal``, not checked: legval builds its arguments) — and every
@@ -454,7 +462,8 @@ def test_integration_parameters_are_declared_as_such():
 
 def test_intervals_are_declared_ordered():
     missing = [n for n, o in FUNCTIONS if {"lo", "hi"} <= set(kinds_of(o))
-               and not any(isinstance(r, validate.Ordered) and r.names == ("lo", "hi") for r in _relations(o))]
+               and not any(isinstance(r, validate.Ordered) and r.names == ("lo", "hi")
+                           for r in _relations(o))]
     assert not missing, missing
     assert ORDERED
 
@@ -465,7 +474,8 @@ def test_arrays_that_do_not_broadcast_are_refused(name, obj, rel):
     # ValueError from inside the formula)
     a, b = rel.names[:2]
     kinds = kinds_of(obj)
-    args = {**_examples(obj), a: np.full(2, _scalar_example(kinds[a])), b: np.full(3, _scalar_example(kinds[b]))}
+    args = {**_examples(obj), a: np.full(2, _scalar_example(kinds[a])),
+            b: np.full(3, _scalar_example(kinds[b]))}
     for other in rel.names[2:]:
         args[other] = _scalar_example(kinds[other])
     with budget(), pytest.raises(validate.InvalidParameterError, match="must broadcast together") as info:

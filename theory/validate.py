@@ -13,6 +13,12 @@ Conditions:
   than a run can record in memory (:data:`MAX_RECORD_BYTES`);
 * tolerances (:func:`tolerance`): inside [:data:`MIN_RTOL`, :data:`MAX_RTOL`]; iteration counts
   (:func:`count`): integers in a stated range;
+* arrays of reals (:func:`reals`): no bool array and no bool inside a list or tuple; a non-finite
+  entry named by its index;
+* several parameters together (:class:`Relation`, declared with :func:`declare`): arrays combined
+  entry by entry broadcast together within :data:`MAX_POINTS` (:class:`Broadcast`), intervals
+  ordered (:class:`Ordered`), integrations of at most :data:`MAX_INTEGRATION_STEPS` steps
+  (:class:`StepBound`) over a horizon of at most :data:`MAX_HORIZON` (:class:`Horizon`);
 * regular expressions (:func:`regex`) compiled, paths (:func:`writable_dir`, :func:`writable_file`)
   writable — probed by creating (and removing) a file, which is what a later write needs.
 """
