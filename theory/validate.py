@@ -464,8 +464,9 @@ class Optional(Kind):
 #: reasonable time
 MAX_HORIZON = 1e4
 #: the most steps an integration may be asked for: horizon / step ≤ 1e6 (an adaptive integrator
-#: with a step cap, or a fixed-step one, takes at least that many; 1e6 steps of a scipy
-#: integration are about a minute). The horizon at its cap (1e4) runs at steps down to 0.01.
+#: with a step cap, or a fixed-step one, takes at least that many; measured, slip_or_liftoff on a
+#: bounded orbit takes 1.4 s per 1e4 steps, so the cap is a few minutes at most). The horizon at its
+#: cap (1e4) runs at steps down to 0.01.
 MAX_INTEGRATION_STEPS = 10**6
 
 
