@@ -595,6 +595,9 @@ def test_an_empty_interval_is_refused():
     # before: an empty result, as if F* had no extrema
     _refused(static_atlas.local_extrema, LEG, 1, lo=0.2, hi=0.1, match="lo must be < hi")
     _refused(static_atlas.local_extrema, LEG, 1, lo=0.1, hi=0.1, match="lo must be < hi")
+    # a window beyond the reach (|x| ≤ l1 + l2 = 0.32 m here) has no x to search either
+    _refused(static_atlas.local_extrema, LEG, 1, lo=0.5, match="must overlap the reach interval")
+    _refused(static_atlas.local_extrema, LEG, 1, hi=-0.5, match="must overlap the reach interval")
 
 
 def test_a_nonfinite_entry_is_named_with_its_index():

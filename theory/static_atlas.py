@@ -269,10 +269,17 @@ def local_extrema(p: LegParams, gamma: int, lo: float | None = None, hi: float |
     Brent's method between the neighbouring grid points (§4.1: "passing a local maximum ...").
 
     Args:
-        p, gamma: the curve. lo, hi: the x window (m); default the reach interval (4.4).
+        p, gamma: the curve. lo, hi: the x window (m), lo < hi, overlapping the reach interval
+            (4.4); default that interval.
         n: grid points on [−x*, x*].
+
+    Raises:
+        InvalidParameterError: lo ≥ hi, or a window outside the reach interval (no x to search).
     """
     x = reach_grid(p, n)
+    if (lo is not None and lo >= x[-1]) or (hi is not None and hi <= x[0]):
+        raise InvalidParameterError(f"local_extrema(): the window (lo, hi) = ({lo!r}, {hi!r}) m must overlap "
+                                    f"the reach interval [{x[0]:.6g}, {x[-1]:.6g}] m (4.4)")
     lo = x[0] if lo is None else lo
     hi = x[-1] if hi is None else hi
     x = x[(x > lo) & (x < hi)]
