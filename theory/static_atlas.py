@@ -260,7 +260,8 @@ class Extrema:
     F_min: np.ndarray
 
 
-@validate.declare(p=LEG, gamma=GAMMA, lo=validate.Optional(validate.Real(unit="m")),
+@validate.declare(validate.Ordered("lo", "hi"), p=LEG, gamma=GAMMA,
+                  lo=validate.Optional(validate.Real(unit="m")),
                   hi=validate.Optional(validate.Real(unit="m")), n=GRID)
 def local_extrema(p: LegParams, gamma: int, lo: float | None = None, hi: float | None = None,
                   n: int = DEFAULT_N) -> Extrema:
@@ -268,10 +269,17 @@ def local_extrema(p: LegParams, gamma: int, lo: float | None = None, hi: float |
     Brent's method between the neighbouring grid points (§4.1: "passing a local maximum ...").
 
     Args:
-        p, gamma: the curve. lo, hi: the x window (m); default the reach interval (4.4).
+        p, gamma: the curve. lo, hi: the x window (m), lo < hi, overlapping the reach interval
+            (4.4); default that interval.
         n: grid points on [−x*, x*].
+
+    Raises:
+        InvalidParameterError: lo ≥ hi, or a window outside the reach interval (no x to search).
     """
     x = reach_grid(p, n)
+    if (lo is not None and lo >= x[-1]) or (hi is not None and hi <= x[0]):
+        raise InvalidParameterError(f"local_extrema(): the window (lo, hi) = ({lo!r}, {hi!r}) m must overlap "
+                                    f"the reach interval [{x[0]:.6g}, {x[-1]:.6g}] m (4.4)")
     lo = x[0] if lo is None else lo
     hi = x[-1] if hi is None else hi
     x = x[(x > lo) & (x < hi)]
@@ -296,7 +304,9 @@ def _check_family_size(members: int, points: int) -> None:
                                     "computed")
 
 
-@validate.declare("NaN where a leg cannot stand at x", p=LEG, l2s=L2S, x=X_REPORT, gamma=GAMMA)
+@validate.declare("NaN where a leg cannot stand at x",
+                  validate.Separate("l2s", "x", why="a curve over x for each l2: the family is l2s × x"),
+                  p=LEG, l2s=L2S, x=X_REPORT, gamma=GAMMA)
 def family(p: LegParams, l2s: Sequence[float], x: np.ndarray, gamma: int) -> np.ndarray:
     """F*(x, l2) for the links l2 in ``l2s`` (other parameters from p; uniform rods if p's are).
 
