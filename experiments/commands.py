@@ -96,15 +96,20 @@ def _configure(module: str, sub: argparse.ArgumentParser) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``legval`` console script: a stop by SIGINT/SIGTERM or a closed stdout ends
-    it with one line (or none) and exit 130/143/141 (:mod:`legval.experiments.common.stopping`)."""
+    """The command line, in this process: a stop by SIGINT/SIGTERM or a closed stdout ends it with
+    one line (or none) and exit 130/143/141 (:mod:`legval.experiments.common.stopping`). The
+    console script is :func:`legval.cli.main`, which installs the stop handling before it imports
+    this module."""
     from legval.experiments.common.stopping import run_stoppable
 
     argv = sys.argv[1:] if argv is None else argv
-    return run_stoppable(lambda: _main(argv))
+    return run_stoppable(lambda: run_command(argv))
 
 
-def _main(argv: list[str]) -> int:
+def run_command(argv: list[str]) -> int:
+    """Parse ``argv`` and run its command; its errors (:class:`LegvalError`, an OSError about a path)
+    as one line and exit 2. No stop handling (:func:`main` adds it)."""
+    from legval.experiments.common import stopping
     from legval.experiments.common.options import settle
 
     args = settle(build_parser(argv).parse_args(argv))
@@ -117,10 +122,12 @@ def _main(argv: list[str]) -> int:
         sys.stdout.flush()  # a closed pipe shows here, inside the handler, not at exit
         return rc
     except LegvalError as exc:
+        if stopping.received():  # an error that follows a stop is that stop (run_stoppable)
+            raise
         print(f"legval: error: {exc}", file=sys.stderr)
         return 2
     except OSError as exc:
-        if exc.filename is None:
+        if exc.filename is None or stopping.received():
             raise
         where = exc.filename if exc.filename2 is None else f"{exc.filename} -> {exc.filename2}"
         print(f"legval: error: {exc.strerror or exc}: {where}", file=sys.stderr)

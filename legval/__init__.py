@@ -16,9 +16,10 @@ in a :class:`DesignSpec` (SI units), let :func:`design_leg` choose the knee bend
 the knee limit M2⁰ and the stance [x0, x0 + s] that maximize the guaranteed traction min F*, and
 draw the chosen leg with :func:`plot_friction`.
 
-The analytic names come from :mod:`legval.theory` (numpy/scipy only); the simulation names
-(``simulate_*``, ``envs``) import MuJoCo and are loaded on first use, so ``import legval`` and
-``legval --help`` stay light. Every error raised on bad input or a failed run is a subclass of
+The analytic names come from :mod:`legval.theory` (numpy/scipy only), the simulation names
+(``simulate_*``, ``envs``) import MuJoCo; every name is loaded on first use (``from legval import X``
+and ``legval.X`` alike), so ``import legval`` imports none of numpy, scipy or MuJoCo and
+``legval --help`` stays light. Every error raised on bad input or a failed run is a subclass of
 :class:`LegvalError` (a :class:`ValueError`).
 
 Layers, each importing only those before it: ``legval.theory`` -> ``legval.models`` ->
@@ -29,7 +30,6 @@ Layers, each importing only those before it: ``legval.theory`` -> ``legval.model
 from __future__ import annotations
 
 import importlib
-from importlib import metadata as _metadata
 from pathlib import Path as _Path
 from typing import Any
 
@@ -64,35 +64,22 @@ if (_CHECKOUT / "pyproject.toml").is_file() and (_CHECKOUT / "theory" / "__init_
     if not any(isinstance(f, type) and f.__name__ == "_CheckoutLayers" for f in _sys.meta_path):
         _sys.meta_path.insert(0, _CheckoutLayers)
 
-# the imports below need the search path above: E402
 from legval.sim import use_headless_gl  # noqa: E402  (sets MUJOCO_GL=egl, when unset, before MuJoCo is imported)
-from legval.theory.errors import (  # noqa: E402
-    InfeasibleTorqueLimitsError,
-    InvalidParameterError,
-    LegvalError,
-    LiftOffAtStartError,
-    ModelError,
-    SimulationDivergedError,
-    SingularConfigurationError,
-    UnreachableFootError,
-)
-from legval.theory.standing import BipedParams  # noqa: E402
-from legval.theory.static_force import (  # noqa: E402
-    LegParams,
-    friction_bound,
-    friction_bound_heavy,
-    max_friction,
-)
 
 use_headless_gl()
 
-try:
-    __version__ = _metadata.version("legval")
-except _metadata.PackageNotFoundError:  # pragma: no cover - running from a source tree
-    __version__ = "0+unknown"
-
-#: name -> (module, attribute or None for the module itself), imported on first access
+#: name -> (module, attribute or None for the module itself), imported on first access: every public
+#: name, so ``import legval`` imports no numpy, scipy or MuJoCo (the command line installs its signal
+#: handling before the heavy imports, ``legval.cli``)
 _LAZY: dict[str, tuple[str, str | None]] = {
+    **{error: ("legval.theory.errors", error) for error in (
+        "InfeasibleTorqueLimitsError", "InvalidParameterError", "LegvalError", "LiftOffAtStartError",
+        "ModelError", "SimulationDivergedError", "SingularConfigurationError", "UnreachableFootError")},
+    "BipedParams": ("legval.theory.standing", "BipedParams"),
+    "LegParams": ("legval.theory.static_force", "LegParams"),
+    "friction_bound": ("legval.theory.static_force", "friction_bound"),
+    "friction_bound_heavy": ("legval.theory.static_force", "friction_bound_heavy"),
+    "max_friction": ("legval.theory.static_force", "max_friction"),
     "simulate_static": ("legval.sim.static", "simulate_static"),
     "simulate_standing": ("legval.sim.biped", "simulate_standing"),
     "simulate_walking": ("legval.sim.walking", "simulate_walking"),
@@ -104,6 +91,16 @@ _LAZY: dict[str, tuple[str, str | None]] = {
     "DesignSpec": ("legval.experiments.leg.design", "DesignSpec"),
     "plot_friction": ("legval.experiments.leg.plot", "plot_friction"),
 }
+
+
+def _version() -> str:
+    from importlib import metadata
+
+    try:
+        return metadata.version("legval")
+    except metadata.PackageNotFoundError:  # pragma: no cover - running from a source tree
+        return "0+unknown"
+
 
 __all__ = [
     "BipedParams",
@@ -134,6 +131,9 @@ __all__ = [
 
 
 def __getattr__(name: str) -> Any:
+    if name == "__version__":
+        globals()[name] = value = _version()
+        return value
     if name in _LAZY:
         module, attr = _LAZY[name]
         value = importlib.import_module(module)
@@ -145,4 +145,4 @@ def __getattr__(name: str) -> Any:
 
 
 def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+    return sorted(set(globals()) | set(_LAZY) | {"__version__"})

@@ -3,21 +3,34 @@
 The commands and their parser live in :mod:`legval.experiments.commands` (each command's module
 is imported only when that command runs, so ``legval --help`` never imports MuJoCo). Every
 :class:`~legval.theory.errors.LegvalError` is printed as ``legval: error: ...`` with exit code 2.
+
+SIGINT and SIGTERM end a command with one line and exit 130/143
+(:mod:`legval.experiments.common.stopping`). The handlers are installed first, before anything
+heavy is imported (this module and ``legval`` itself import no numpy, scipy or MuJoCo), and, for
+the process's own command line, kept until the process ends: a stop during the imports or while
+the process exits after its work ends the same way. Only the interpreter's own start-up, before
+this module runs, is outside them.
 """
 
 from __future__ import annotations
 
 import sys
 
-from legval.experiments.commands import main as _run
-
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``legval`` console script and of ``python -m legval``."""
-    from legval.experiments.common.stopping import exit_now_if_abandoned
+    """Entry point of the ``legval`` console script and of ``python -m legval`` (``argv=None``: this
+    process's command line, the stop handling kept until the process ends); with ``argv``, one
+    command run in the caller's process, the caller's signal handlers restored after it."""
+    # the stop handling first (a light module), then the commands' imports inside it
+    from legval.experiments.common import stopping
 
-    code = _run(sys.argv[1:] if argv is None else argv)
-    exit_now_if_abandoned(code)  # a stop that left a pool ends the process here
+    def command() -> int:
+        from legval.experiments.commands import run_command
+
+        return run_command(sys.argv[1:] if argv is None else argv)
+
+    code = stopping.run_stoppable(command, until_exit=argv is None)
+    stopping.exit_now_if_abandoned(code)  # a stop that left a pool ends the process here
     return code
 
 

@@ -10,21 +10,29 @@ pool's manager thread then waits in ``recv`` for the rest forever (measured: 1 s
 atlas sweep on a loaded 2-core machine hung in ``ProcessPoolExecutor.shutdown``). So on a stop the
 pool is abandoned (:func:`abandoned_pools`), and the console script ends the process with
 ``os._exit`` once the stop's line is printed (the interpreter's exit would join that thread).
+
+The console script installs the handlers before it imports anything heavy (numpy, scipy, MuJoCo:
+this module imports none of them, nor ``multiprocessing``) and keeps them until the process ends,
+so a stop during the imports, or after the work while the process exits, ends it the same way.
+The handler records the stop it raised: whatever follows it — the KeyboardInterrupt itself, an
+error a library made of it (MuJoCo's initialization turns it into an ImportError), even a normal
+return — ends as that stop. Only the first stop raises (the ``with`` blocks and ``finally``
+clauses it unwinds are not interrupted again); a second one, or a stop after the work, prints the
+line (once) and ends the process at once (``os._exit``).
 """
 
 from __future__ import annotations
 
 import contextlib
-import multiprocessing
 import os
 import signal
 import sys
 import threading
 from collections.abc import Callable, Iterator
-from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from legval.theory.errors import InvalidParameterError
+if TYPE_CHECKING:
+    from concurrent.futures import Executor
 
 #: exit status of a run stopped by SIGINT, SIGTERM, or a closed stdout (128 + the signal number)
 EXIT_SIGINT, EXIT_SIGTERM, EXIT_PIPE = 128 + signal.SIGINT, 128 + signal.SIGTERM, 128 + signal.SIGPIPE
@@ -35,26 +43,61 @@ class Terminated(BaseException):
     ``except Exception`` on the way out catches it)."""
 
 
+#: the line a stop prints, by its signal
+LINES = {signal.SIGINT: "legval: interrupted (SIGINT)", signal.SIGTERM: "legval: terminated (SIGTERM)"}
+
+
+class _Stop:
+    """This process's stop: the first SIGINT/SIGTERM the handler received (0: none yet), whether the
+    command's work has ended (a stop then ends the process at once), whether its line was printed."""
+
+    signum = 0
+    done = False
+    said = False
+    #: the handlers stay until the process ends (its stop may end it at once, ``os._exit``)
+    until_exit = False
+
+
 def _stopped(signum: int, frame: object) -> None:
-    # the pool workers first: a process pool's shutdown on the way out would wait for their tasks
+    first = not _Stop.signum
+    if first:
+        _Stop.signum = signum
+    if (first and not _Stop.done) or not _Stop.until_exit:
+        # the pool workers first: a process pool's shutdown on the way out would wait for their tasks
+        stop_workers()
+        raise KeyboardInterrupt if signum == signal.SIGINT else Terminated
+    # a second stop (the first one's unwinding is under way), or one after the work: end now
     stop_workers()
-    raise KeyboardInterrupt if signum == signal.SIGINT else Terminated
+    _say_stop()
+    os._exit(128 + _Stop.signum)
+
+
+def received() -> int:
+    """The signal that stopped this process (SIGINT or SIGTERM, as the handlers of
+    :func:`signals_raise` recorded it), 0 when none did."""
+    return _Stop.signum
 
 
 @contextlib.contextmanager
-def signals_raise() -> Iterator[None]:
+def signals_raise(until_exit: bool = False) -> Iterator[None]:
     """In the block, SIGINT and SIGTERM stop this process's pool workers (:func:`stop_workers`), then
-    raise KeyboardInterrupt and :class:`Terminated`; the previous handlers are restored after.
+    raise KeyboardInterrupt and :class:`Terminated` (:func:`received` names the first stop). The
+    previous handlers are restored after the block, unless ``until_exit`` (the process is the
+    command's own and ends with it): then only the first stop in the block raises, and a second
+    one, or one after the block, prints the stop's line (once) and ends the process at once.
     Outside the main thread nothing changes (Python lets only the main thread set handlers)."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    old = {sig: signal.signal(sig, _stopped) for sig in (signal.SIGINT, signal.SIGTERM)}
+    _Stop.signum, _Stop.done, _Stop.said, _Stop.until_exit = 0, False, False, until_exit
+    old = {sig: signal.signal(sig, _stopped) for sig in LINES}
     try:
         yield
     finally:
-        for sig, handler in old.items():
-            signal.signal(sig, handler)
+        _Stop.done = True
+        if not until_exit:
+            for sig, handler in old.items():
+                signal.signal(sig, handler)
 
 
 def worker_signals() -> None:
@@ -67,7 +110,9 @@ def worker_signals() -> None:
 def stop_workers(timeout: float = 5.0) -> int:
     """SIGTERM each child process of this one (a pool's workers), then SIGKILL those still alive after
     ``timeout`` seconds; return how many were stopped."""
-    children = multiprocessing.active_children()
+    if "multiprocessing" not in sys.modules:  # no pool was ever made here
+        return 0
+    children = sys.modules["multiprocessing"].active_children()
     for p in children:
         p.terminate()
     for p in children:
@@ -83,7 +128,7 @@ _ABANDONED = [0]
 
 
 @contextlib.contextmanager
-def local_pool(workers: int, kind: str = "process", mp_context: Any = None) -> Iterator[Executor]:
+def local_pool(workers: int, kind: str = "process", mp_context: Any = None) -> Iterator["Executor"]:
     """A local process or thread pool of ``workers`` that a stop ends at once.
 
     Process workers run :func:`worker_signals` first (the parent decides on SIGINT and stops them).
@@ -91,6 +136,10 @@ def local_pool(workers: int, kind: str = "process", mp_context: Any = None) -> I
     (KeyboardInterrupt, :class:`Terminated`, a closed generator: any BaseException that is not an
     Exception) cancels the queued tasks, stops the workers and does not wait for the pool.
     """
+    from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+
+    from legval.theory.errors import InvalidParameterError
+
     if kind == "process":
         pool: Executor = ProcessPoolExecutor(max_workers=workers, mp_context=mp_context,
                                              initializer=worker_signals)
@@ -127,24 +176,39 @@ def exit_now_if_abandoned(code: int) -> None:
         os._exit(code)
 
 
-def run_stoppable(fn: Callable[[], int]) -> int:
-    """``fn()`` with SIGTERM raising; a stop by signal or a closed stdout printed as one line (or
-    nothing) and turned into its exit status."""
+def run_stoppable(fn: Callable[[], int], until_exit: bool = False) -> int:
+    """``fn()`` with SIGINT and SIGTERM raising (:func:`signals_raise`, its handlers kept after it
+    with ``until_exit``); a stop by signal or a closed stdout printed as one line (or nothing) and
+    turned into its exit status. Whatever ends ``fn`` after a stop — an error a library made of the
+    KeyboardInterrupt, or a normal return — is that stop."""
     try:
-        with signals_raise():
+        with signals_raise(until_exit):
             try:
-                return fn()
+                code = fn()
             finally:  # inside the handlers: a closed stdout found by the last flush is quiet too
                 sys.stdout.flush()
-    except KeyboardInterrupt:
-        _say("legval: interrupted (SIGINT)")
-        return EXIT_SIGINT
-    except Terminated:
-        _say("legval: terminated (SIGTERM)")
-        return EXIT_SIGTERM
-    except BrokenPipeError:
-        _quiet_stdout()
-        return EXIT_PIPE
+    except BaseException as exc:
+        stop = _Stop.signum or (signal.SIGINT if isinstance(exc, KeyboardInterrupt)
+                                else signal.SIGTERM if isinstance(exc, Terminated) else 0)
+        if stop:
+            _Stop.signum = stop
+            _say_stop()
+            return 128 + stop
+        if isinstance(exc, BrokenPipeError):
+            _quiet_stdout()
+            return EXIT_PIPE
+        raise
+    if _Stop.signum:  # a stop that something on the way swallowed
+        _say_stop()
+        return 128 + _Stop.signum
+    return code
+
+
+def _say_stop() -> None:
+    """The recorded stop's line on stderr, once."""
+    if not _Stop.said:
+        _Stop.said = True
+        _say(LINES[_Stop.signum])
 
 
 def _say(line: str) -> None:
