@@ -213,3 +213,115 @@ def test_an_error_in_a_local_pool_waits_for_its_running_tasks():
             raise ZeroDivisionError("an ordinary error in the block")
     assert running.done() and not running.cancelled() and queued.cancelled()
     assert stopping.abandoned_pools() == 0
+
+
+# --------------------------------------------------------------------------------------------
+# a stop outside the command's work: during the imports, inside an import that turns the
+# KeyboardInterrupt into an ImportError, and while the process exits after its work
+# --------------------------------------------------------------------------------------------
+
+ROOT = Path(__file__).resolve().parents[1]
+#: a quick command that imports numpy, scipy and MuJoCo and writes its files (a few seconds)
+QUICK = ["robot-leg", "--points", "5", "--sim-points", "0", "--no-threshold", "--quiet"]
+MARK = "legval-test: paused"
+
+#: runs legval as ``python -m legval`` or as the console script (pyproject's entry point, called as
+#: the generated script calls it), pausing at a named point until a signal comes:
+#:   import:NAME       the first import of module NAME
+#:   import-fails:NAME the same, and that import turns whatever interrupts it into an ImportError
+#:                     (as MuJoCo's initialization does with a KeyboardInterrupt)
+#:   exit              the last atexit callback: the command's work and output are done
+_PAUSED_RUN = """
+import atexit, importlib, runpy, sys, time
+entry, point, *args = sys.argv[1:]
+sys.argv = ["legval", *args]
+
+def pause():
+    print("%s at " + point, file=sys.stderr, flush=True)
+    time.sleep(60.0)
+
+class PauseAt:
+    def __init__(self, name, fails):
+        self.name, self.fails = name, fails
+    def find_spec(self, fullname, path=None, target=None):
+        if fullname == self.name:
+            sys.meta_path.remove(self)
+            try:
+                pause()
+            except BaseException as exc:
+                if self.fails:
+                    raise ImportError("initialization failed") from exc
+                raise
+        return None
+
+kind, _, name = point.partition(":")
+if kind == "exit":
+    atexit.register(pause)  # registered first: runs last
+else:
+    sys.meta_path.insert(0, PauseAt(name, kind == "import-fails"))
+if entry == "-m":
+    runpy.run_module("legval", run_name="__main__", alter_sys=True)
+else:
+    module, func = entry.split(":")
+    sys.exit(getattr(importlib.import_module(module), func)())
+""" % MARK
+
+
+def _console_entry() -> str:
+    import tomllib
+
+    return tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]["legval"]
+
+
+def _paused(entry: str, point: str, out: Path) -> tuple[subprocess.Popen, list[str]]:
+    """legval started and paused at ``point``; the stderr lines before the pause."""
+    proc = subprocess.Popen([sys.executable, "-c", _PAUSED_RUN, entry, point, *QUICK, "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    before = []
+    for line in proc.stderr:  # until the pause is reached (EOF: it ended without reaching it)
+        if line.startswith(MARK):
+            return proc, before
+        before.append(line)
+    proc.wait()
+    pytest.fail(f"never paused at {point} (rc {proc.returncode}): {''.join(before)[-2000:]}")
+
+
+ENTRIES = [pytest.param("-m", id="python-m-legval"), pytest.param(_console_entry(), id="console-script")]
+STOPS = [pytest.param(signal.SIGINT, EXIT_SIGINT, "legval: interrupted (SIGINT)", id="SIGINT"),
+         pytest.param(signal.SIGTERM, EXIT_SIGTERM, "legval: terminated (SIGTERM)", id="SIGTERM")]
+
+
+@pytest.mark.parametrize("entry", ENTRIES)
+@pytest.mark.parametrize("sig, code, line", STOPS)
+@pytest.mark.parametrize("point", ["import:numpy", "import-fails:mujoco", "exit"])
+def test_a_stop_outside_the_work_ends_in_its_line_and_code(tmp_path, entry, point, sig, code, line):
+    # before: during the facade's imports (numpy, scipy: before the handlers) SIGINT printed a
+    # traceback and killed the process by the signal; inside MuJoCo's import the KeyboardInterrupt
+    # became an ImportError traceback (exit 1); after the work the handlers were gone (killed by the
+    # signal, no line)
+    out = tmp_path / "out"
+    proc, before = _paused(entry, point, out)
+    proc.send_signal(sig)
+    stdout, err = proc.communicate(timeout=60)
+    assert proc.returncode == code, (before, err)
+    assert err.strip() == line and not before, (before, err)
+    if point == "exit":  # the work was done: its files are whole, its output printed
+        assert "wrote robot_leg.json" in stdout, stdout
+        assert json.loads((out / "robot_leg.json").read_text())
+    else:  # stopped before the work wrote anything
+        assert not out.exists() or not any(out.iterdir()), list(out.iterdir())
+    assert not [p for p in tmp_path.rglob("*") if p.name.startswith(atomic.TEMP_PREFIX)]
+
+
+def test_import_legval_imports_nothing_heavy():
+    # the console script's modules up to its stop handling import no numpy, scipy or MuJoCo, so the
+    # handlers are in place before those imports (the window a stop cannot be handled in is the
+    # interpreter's own start-up); every facade name still resolves on first use
+    code = ("import sys, legval, legval.cli, legval.experiments.common.stopping\n"
+            "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('numpy', 'scipy', 'mujoco'))\n"
+            "assert not heavy, heavy[:5]\n"
+            "from legval import LegParams, max_friction, LegvalError, __version__\n"
+            "assert max_friction.__module__ == 'legval.theory.static_force'\n"
+            "assert sorted(set(legval.__all__) - set(dir(legval))) == []\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert r.returncode == 0, r.stderr

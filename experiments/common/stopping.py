@@ -128,7 +128,7 @@ _ABANDONED = [0]
 
 
 @contextlib.contextmanager
-def local_pool(workers: int, kind: str = "process", mp_context: Any = None) -> Iterator["Executor"]:
+def local_pool(workers: int, kind: str = "process", mp_context: Any = None) -> Iterator[Executor]:
     """A local process or thread pool of ``workers`` that a stop ends at once.
 
     Process workers run :func:`worker_signals` first (the parent decides on SIGINT and stops them).
