@@ -230,6 +230,7 @@ MARK = "legval-test: paused"
 #:   import:NAME       the first import of module NAME
 #:   import-fails:NAME the same, and that import turns whatever interrupts it into an ImportError
 #:                     (as MuJoCo's initialization does with a KeyboardInterrupt)
+#:   import-refuses:NAME the same, into a LegvalError (an error legval itself prints as one line)
 #:   exit              the last atexit callback: the command's work and output are done
 _PAUSED_RUN = """
 import atexit, importlib, runpy, sys, time
@@ -237,7 +238,7 @@ entry, point, *args = sys.argv[1:]
 sys.argv = ["legval", *args]
 
 def pause():
-    print("%s at " + point, file=sys.stderr, flush=True)
+    print("@MARK@ at " + point, file=sys.stderr, flush=True)
     time.sleep(60.0)
 
 class PauseAt:
@@ -249,8 +250,11 @@ class PauseAt:
             try:
                 pause()
             except BaseException as exc:
-                if self.fails:
+                if self.fails == "import-fails":
                     raise ImportError("initialization failed") from exc
+                if self.fails == "import-refuses":
+                    from legval.theory.errors import ModelError
+                    raise ModelError("the model could not be loaded") from exc
                 raise
         return None
 
@@ -258,13 +262,13 @@ kind, _, name = point.partition(":")
 if kind == "exit":
     atexit.register(pause)  # registered first: runs last
 else:
-    sys.meta_path.insert(0, PauseAt(name, kind == "import-fails"))
+    sys.meta_path.insert(0, PauseAt(name, kind))
 if entry == "-m":
     runpy.run_module("legval", run_name="__main__", alter_sys=True)
 else:
     module, func = entry.split(":")
     sys.exit(getattr(importlib.import_module(module), func)())
-""" % MARK
+""".replace("@MARK@", MARK)
 
 
 def _console_entry() -> str:
@@ -293,12 +297,12 @@ STOPS = [pytest.param(signal.SIGINT, EXIT_SIGINT, "legval: interrupted (SIGINT)"
 
 @pytest.mark.parametrize("entry", ENTRIES)
 @pytest.mark.parametrize("sig, code, line", STOPS)
-@pytest.mark.parametrize("point", ["import:numpy", "import-fails:mujoco", "exit"])
+@pytest.mark.parametrize("point", ["import:numpy", "import-fails:mujoco", "import-refuses:mujoco", "exit"])
 def test_a_stop_outside_the_work_ends_in_its_line_and_code(tmp_path, entry, point, sig, code, line):
     # before: during the facade's imports (numpy, scipy: before the handlers) SIGINT printed a
     # traceback and killed the process by the signal; inside MuJoCo's import the KeyboardInterrupt
     # became an ImportError traceback (exit 1); after the work the handlers were gone (killed by the
-    # signal, no line)
+    # signal, no line); an error made of the stop, legval's own included, was printed as that error
     out = tmp_path / "out"
     proc, before = _paused(entry, point, out)
     proc.send_signal(sig)
@@ -325,3 +329,38 @@ def test_import_legval_imports_nothing_heavy():
             "assert sorted(set(legval.__all__) - set(dir(legval))) == []\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=ROOT)
     assert r.returncode == 0, r.stderr
+
+
+#: a command body that swallows the first stop (as a library may), says so, then returns 0 or runs
+#: on for a minute; run as the console script runs its command (the handlers kept until exit)
+_SWALLOWS = """
+import sys, time
+from legval.experiments.common import stopping
+
+def body():
+    try:
+        print("ready", flush=True)
+        time.sleep(60.0)
+    except BaseException:
+        print("swallowed", flush=True)
+    if sys.argv[1] == "runs-on":
+        time.sleep(60.0)
+    return 0
+
+sys.exit(stopping.run_stoppable(body, until_exit=True))
+"""
+
+
+@pytest.mark.parametrize("then", ["returns", "runs-on"])
+def test_a_swallowed_stop_still_ends_the_command(then):
+    # a stop that something on the way swallowed still ends the run as that stop: at its return, or
+    # (the run going on) at the next stop, at once and with one line
+    proc = subprocess.Popen([sys.executable, "-c", _SWALLOWS, then], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    assert proc.stdout.readline().strip() == "ready"
+    proc.send_signal(signal.SIGINT)
+    assert proc.stdout.readline().strip() == "swallowed"
+    if then == "runs-on":
+        proc.send_signal(signal.SIGTERM)  # the second stop: the line of the first, its code
+    _, err = proc.communicate(timeout=30)  # well inside the body's 60 s sleep
+    assert proc.returncode == EXIT_SIGINT and err.strip() == "legval: interrupted (SIGINT)", err
