@@ -67,7 +67,8 @@ def _stopped(signum: int, frame: object) -> None:
         stop_workers()
         raise KeyboardInterrupt if signum == signal.SIGINT else Terminated
     # a second stop (the first one's unwinding is under way), or one after the work: end now
-    stop_workers()
+    with contextlib.suppress(Exception):
+        stop_workers()
     _say_stop()
     os._exit(128 + _Stop.signum)
 
@@ -110,9 +111,11 @@ def worker_signals() -> None:
 def stop_workers(timeout: float = 5.0) -> int:
     """SIGTERM each child process of this one (a pool's workers), then SIGKILL those still alive after
     ``timeout`` seconds; return how many were stopped."""
-    if "multiprocessing" not in sys.modules:  # no pool was ever made here
+    # not imported (or still importing, when a stop comes during the imports): no pool was made here
+    active_children = getattr(sys.modules.get("multiprocessing"), "active_children", None)
+    if active_children is None:
         return 0
-    children = sys.modules["multiprocessing"].active_children()
+    children = active_children()
     for p in children:
         p.terminate()
     for p in children:
