@@ -8,8 +8,9 @@ SIGINT and SIGTERM end a command with one line and exit 130/143
 (:mod:`legval.experiments.common.stopping`). The handlers are installed first, before anything
 heavy is imported (this module and ``legval`` itself import no numpy, scipy or MuJoCo), and, for
 the process's own command line, kept until the process ends: a stop during the imports or while
-the process exits after its work ends the same way. Only the interpreter's own start-up, before
-this module runs, is outside them.
+the process exits after its work ends the same way; the process then ends once its exit callbacks
+have run (``os._exit``: the interpreter's teardown after them has its signal handling off). Only
+the interpreter's own start-up, before this module runs, is outside the handling.
 """
 
 from __future__ import annotations
@@ -23,6 +24,9 @@ def main(argv: list[str] | None = None) -> int:
     command run in the caller's process, the caller's signal handlers restored after it."""
     # the stop handling first (a light module), then the commands' imports inside it
     from legval.experiments.common import stopping
+
+    if argv is None:  # the process ends with its command: after its exit callbacks, by os._exit
+        stopping.end_at_exit()
 
     def command() -> int:
         from legval.experiments.commands import run_command

@@ -231,9 +231,12 @@ MARK = "legval-test: paused"
 #:   import-fails:NAME the same, and that import turns whatever interrupts it into an ImportError
 #:                     (as MuJoCo's initialization does with a KeyboardInterrupt)
 #:   import-refuses:NAME the same, into a LegvalError (an error legval itself prints as one line)
-#:   exit              the last atexit callback: the command's work and output are done
+#:   exit              an exit callback (registered at the first numpy import, during the run):
+#:                     the command's work and output are done
+#:   teardown          the finalizer of an object that only the interpreter's teardown, after the
+#:                     exit callbacks, finalizes (where Python's own signal handling is off)
 _PAUSED_RUN = """
-import atexit, importlib, runpy, sys, time
+import atexit, importlib, runpy, sys, time, types
 entry, point, *args = sys.argv[1:]
 sys.argv = ["legval", *args]
 
@@ -247,6 +250,9 @@ class PauseAt:
     def find_spec(self, fullname, path=None, target=None):
         if fullname == self.name:
             sys.meta_path.remove(self)
+            if self.fails == "exit":
+                atexit.register(pause)
+                return None
             try:
                 pause()
             except BaseException as exc:
@@ -258,9 +264,21 @@ class PauseAt:
                 raise
         return None
 
+class AtTeardown:  # what it needs bound to it: the teardown clears the module's names
+    def __init__(self):
+        self.say, self.err, self.sleep = print, sys.stderr, time.sleep
+    def __del__(self):
+        self.say("@MARK@ at teardown", file=self.err, flush=True)
+        self.sleep(60.0)
+
 kind, _, name = point.partition(":")
 if kind == "exit":
-    atexit.register(pause)  # registered first: runs last
+    sys.meta_path.insert(0, PauseAt("numpy", kind))
+elif kind == "teardown":  # held by a module of its own: the teardown clears every module
+    held = types.ModuleType("held_until_teardown")
+    held.obj = AtTeardown()
+    sys.modules[held.__name__] = held
+    del held
 else:
     sys.meta_path.insert(0, PauseAt(name, kind))
 if entry == "-m":
@@ -277,8 +295,9 @@ def _console_entry() -> str:
     return tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]["legval"]
 
 
-def _paused(entry: str, point: str, out: Path) -> tuple[subprocess.Popen, list[str]]:
-    """legval started and paused at ``point``; the stderr lines before the pause."""
+def _paused(entry: str, point: str, out: Path, may_end: bool = False) -> tuple[subprocess.Popen, list[str]]:
+    """legval started and paused at ``point``; the stderr lines before the pause (``may_end``: or
+    ended without reaching it, its stderr lines)."""
     proc = subprocess.Popen([sys.executable, "-c", _PAUSED_RUN, entry, point, *QUICK, "--out", str(out)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
     before = []
@@ -287,6 +306,8 @@ def _paused(entry: str, point: str, out: Path) -> tuple[subprocess.Popen, list[s
             return proc, before
         before.append(line)
     proc.wait()
+    if may_end:
+        return proc, before
     pytest.fail(f"never paused at {point} (rc {proc.returncode}): {''.join(before)[-2000:]}")
 
 
@@ -315,6 +336,24 @@ def test_a_stop_outside_the_work_ends_in_its_line_and_code(tmp_path, entry, poin
     else:  # stopped before the work wrote anything
         assert not out.exists() or not any(out.iterdir()), list(out.iterdir())
     assert not [p for p in tmp_path.rglob("*") if p.name.startswith(atomic.TEMP_PREFIX)]
+
+
+@pytest.mark.parametrize("entry", ENTRIES)
+def test_no_stop_can_come_in_the_teardown_after_the_exit_callbacks(tmp_path, entry):
+    # before: the interpreter tore its modules down (numpy, scipy, MuJoCo: a good part of a second)
+    # with its signal handling off, and a stop then killed the process by the signal, no line. Now
+    # the process ends after its exit callbacks: the teardown's finalizers never run; if one did,
+    # the stop that came in it would have to end in the line and the code
+    out = tmp_path / "out"
+    proc, before = _paused(entry, "teardown", out, may_end=True)
+    if proc.returncode is None:  # paused in the teardown
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+        assert proc.returncode == EXIT_SIGINT and err.strip() == "legval: interrupted (SIGINT)", err
+        return
+    assert proc.returncode == 0 and not before, (proc.returncode, before)
+    assert "wrote robot_leg.json" in proc.stdout.read()
+    assert json.loads((out / "robot_leg.json").read_text())
 
 
 def test_import_legval_imports_nothing_heavy():

@@ -56,6 +56,8 @@ class _Stop:
     said = False
     #: the handlers stay until the process ends (its stop may end it at once, ``os._exit``)
     until_exit = False
+    #: the status the command ended with (:func:`run_stoppable`), None while it runs or after an error
+    exit_code: int | None = None
 
 
 def _stopped(signum: int, frame: object) -> None:
@@ -173,17 +175,26 @@ def exit_now_if_abandoned(code: int) -> None:
     (``os._exit``; the ``finally`` clauses have run, and the interpreter's exit would join the
     abandoned pool's manager thread, which may wait forever). Otherwise nothing."""
     if code in (EXIT_SIGINT, EXIT_SIGTERM) and abandoned_pools():
-        for stream in (sys.stdout, sys.stderr):
-            with contextlib.suppress(OSError, ValueError):
-                stream.flush()
-        os._exit(code)
+        _flush_and_exit(code)
 
 
 def run_stoppable(fn: Callable[[], int], until_exit: bool = False) -> int:
     """``fn()`` with SIGINT and SIGTERM raising (:func:`signals_raise`, its handlers kept after it
     with ``until_exit``); a stop by signal or a closed stdout printed as one line (or nothing) and
     turned into its exit status. Whatever ends ``fn`` after a stop — an error a library made of the
-    KeyboardInterrupt, or a normal return — is that stop."""
+    KeyboardInterrupt, or a normal return — is that stop. The status is kept for
+    :func:`end_at_exit` (a SystemExit's too)."""
+    _Stop.exit_code = None
+    try:
+        code = _run(fn, until_exit)
+    except SystemExit as exc:  # argparse's --help and usage errors: the status sys.exit gives
+        _Stop.exit_code = 0 if exc.code is None else exc.code if isinstance(exc.code, int) else 1
+        raise
+    _Stop.exit_code = code
+    return code
+
+
+def _run(fn: Callable[[], int], until_exit: bool) -> int:
     try:
         with signals_raise(until_exit):
             try:
@@ -205,6 +216,30 @@ def run_stoppable(fn: Callable[[], int], until_exit: bool = False) -> int:
         _say_stop()
         return 128 + _Stop.signum
     return code
+
+
+def end_at_exit() -> None:
+    """End this process with ``os._exit`` once its exit callbacks have run (those registered after
+    this call run before it), with the status :func:`run_stoppable` kept. The interpreter's own
+    teardown after its exit callbacks runs with its signal handling off (a stop then kills the
+    process by the signal, without its line); legval needs nothing of it (every file is written and
+    closed by then, :mod:`legval.sim.atomic`). A command that ended in an error the interpreter
+    reports (no status kept) exits as usual."""
+    import atexit
+
+    atexit.register(_end_process)
+
+
+def _end_process() -> None:
+    if _Stop.exit_code is not None:
+        _flush_and_exit(_Stop.exit_code)
+
+
+def _flush_and_exit(code: int) -> None:
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(OSError, ValueError):
+            stream.flush()
+    os._exit(code)
 
 
 def _say_stop() -> None:
