@@ -19,9 +19,12 @@ import sys
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``legval`` console script and of ``python -m legval`` (``argv=None``: this
-    process's command line, the stop handling kept until the process ends); with ``argv``, one
-    command run in the caller's process, the caller's signal handlers restored after it."""
+    """Entry point of the ``legval`` console script and of ``python -m legval``.
+
+    ``argv=None``: this process's command line; the stop handling is kept until the process ends,
+    and the process ends with the returned status once its exit callbacks have run (unless an error
+    ends it first). With ``argv``: one command run in the caller's process, the caller's signal
+    handlers restored after it and its exit left alone."""
     # the stop handling first (a light module), then the commands' imports inside it
     from legval.experiments.common import stopping
 

@@ -340,8 +340,8 @@ def test_a_stop_outside_the_work_ends_in_its_line_and_code(tmp_path, entry, poin
 
 @pytest.mark.parametrize("entry", ENTRIES)
 def test_no_stop_can_come_in_the_teardown_after_the_exit_callbacks(tmp_path, entry):
-    # before: the interpreter tore its modules down (numpy, scipy, MuJoCo: a good part of a second)
-    # with its signal handling off, and a stop then killed the process by the signal, no line. Now
+    # before: the interpreter tore its modules down (numpy, scipy, MuJoCo, matplotlib: ~0.3 s
+    # measured) with its signal handling off, and a stop then killed the process by the signal, no line. Now
     # the process ends after its exit callbacks: the teardown's finalizers never run; if one did,
     # the stop that came in it would have to end in the line and the code
     out = tmp_path / "out"
@@ -354,6 +354,17 @@ def test_no_stop_can_come_in_the_teardown_after_the_exit_callbacks(tmp_path, ent
     assert proc.returncode == 0 and not before, (proc.returncode, before)
     assert "wrote robot_leg.json" in proc.stdout.read()
     assert json.loads((out / "robot_leg.json").read_text())
+
+
+def test_a_program_that_fails_after_the_command_keeps_its_own_status():
+    # main() without argv ends the process with the command's status after the exit callbacks,
+    # but not a caller's program that went on to an error of its own after main() returned
+    code = ("import runpy, sys\nsys.argv = ['legval', '--version']\n"
+            "try:\n    runpy.run_module('legval', run_name='__main__')\n"
+            "except SystemExit as e:\n    assert e.code == 0, e.code\n"
+            "raise RuntimeError('the caller failed after the command')\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert r.returncode == 1 and "RuntimeError: the caller failed" in r.stderr, (r.returncode, r.stderr)
 
 
 def test_import_legval_imports_nothing_heavy():

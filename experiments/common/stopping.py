@@ -224,14 +224,16 @@ def end_at_exit() -> None:
     teardown after its exit callbacks runs with its signal handling off (a stop then kills the
     process by the signal, without its line); legval needs nothing of it (every file is written and
     closed by then, :mod:`legval.sim.atomic`). A command that ended in an error the interpreter
-    reports (no status kept) exits as usual."""
+    reports (no status kept), or a process that went on to such an error, exits as usual."""
     import atexit
 
     atexit.register(_end_process)
 
 
 def _end_process() -> None:
-    if _Stop.exit_code is not None:
+    # not after an error the interpreter reported once the command was over (a caller's program
+    # going on after main() returned): its status is the interpreter's
+    if _Stop.exit_code is not None and not hasattr(sys, "last_value"):
         _flush_and_exit(_Stop.exit_code)
 
 
