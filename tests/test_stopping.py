@@ -213,3 +213,204 @@ def test_an_error_in_a_local_pool_waits_for_its_running_tasks():
             raise ZeroDivisionError("an ordinary error in the block")
     assert running.done() and not running.cancelled() and queued.cancelled()
     assert stopping.abandoned_pools() == 0
+
+
+# --------------------------------------------------------------------------------------------
+# a stop outside the command's work: during the imports, inside an import that turns the
+# KeyboardInterrupt into an ImportError, and while the process exits after its work
+# --------------------------------------------------------------------------------------------
+
+ROOT = Path(__file__).resolve().parents[1]
+#: a quick command that imports numpy, scipy and MuJoCo and writes its files (a few seconds)
+QUICK = ["robot-leg", "--points", "5", "--sim-points", "0", "--no-threshold", "--quiet"]
+MARK = "legval-test: paused"
+
+#: runs legval as ``python -m legval`` or as the console script (pyproject's entry point, called as
+#: the generated script calls it), pausing at a named point until a signal comes:
+#:   import:NAME       the first import of module NAME
+#:   import-fails:NAME the same, and that import turns whatever interrupts it into an ImportError
+#:                     (as MuJoCo's initialization does with a KeyboardInterrupt)
+#:   import-refuses:NAME the same, into a LegvalError (an error legval itself prints as one line)
+#:   exit              an exit callback (registered at the first numpy import, during the run):
+#:                     the command's work and output are done
+#:   teardown          the finalizer of an object that only the interpreter's teardown, after the
+#:                     exit callbacks, finalizes (where Python's own signal handling is off)
+_PAUSED_RUN = """
+import atexit, importlib, runpy, sys, time, types
+entry, point, *args = sys.argv[1:]
+sys.argv = ["legval", *args]
+
+def pause():
+    print("@MARK@ at " + point, file=sys.stderr, flush=True)
+    time.sleep(60.0)
+
+class PauseAt:
+    def __init__(self, name, fails):
+        self.name, self.fails = name, fails
+    def find_spec(self, fullname, path=None, target=None):
+        if fullname == self.name:
+            sys.meta_path.remove(self)
+            if self.fails == "exit":
+                atexit.register(pause)
+                return None
+            try:
+                pause()
+            except BaseException as exc:
+                if self.fails == "import-fails":
+                    raise ImportError("initialization failed") from exc
+                if self.fails == "import-refuses":
+                    from legval.theory.errors import ModelError
+                    raise ModelError("the model could not be loaded") from exc
+                raise
+        return None
+
+class AtTeardown:  # what it needs bound to it: the teardown clears the module's names
+    def __init__(self):
+        self.say, self.err, self.sleep = print, sys.stderr, time.sleep
+    def __del__(self):
+        self.say("@MARK@ at teardown", file=self.err, flush=True)
+        self.sleep(60.0)
+
+kind, _, name = point.partition(":")
+if kind == "exit":
+    sys.meta_path.insert(0, PauseAt("numpy", kind))
+elif kind == "teardown":  # held by a module of its own: the teardown clears every module
+    held = types.ModuleType("held_until_teardown")
+    held.obj = AtTeardown()
+    sys.modules[held.__name__] = held
+    del held
+else:
+    sys.meta_path.insert(0, PauseAt(name, kind))
+if entry == "-m":
+    runpy.run_module("legval", run_name="__main__", alter_sys=True)
+else:
+    module, func = entry.split(":")
+    sys.exit(getattr(importlib.import_module(module), func)())
+""".replace("@MARK@", MARK)
+
+
+def _console_entry() -> str:
+    import tomllib
+
+    return tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]["legval"]
+
+
+def _paused(entry: str, point: str, out: Path, may_end: bool = False) -> tuple[subprocess.Popen, list[str]]:
+    """legval started and paused at ``point``; the stderr lines before the pause (``may_end``: or
+    ended without reaching it, its stderr lines)."""
+    proc = subprocess.Popen([sys.executable, "-c", _PAUSED_RUN, entry, point, *QUICK, "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    before = []
+    for line in proc.stderr:  # until the pause is reached (EOF: it ended without reaching it)
+        if line.startswith(MARK):
+            return proc, before
+        before.append(line)
+    proc.wait()
+    if may_end:
+        return proc, before
+    pytest.fail(f"never paused at {point} (rc {proc.returncode}): {''.join(before)[-2000:]}")
+
+
+ENTRIES = [pytest.param("-m", id="python-m-legval"), pytest.param(_console_entry(), id="console-script")]
+STOPS = [pytest.param(signal.SIGINT, EXIT_SIGINT, "legval: interrupted (SIGINT)", id="SIGINT"),
+         pytest.param(signal.SIGTERM, EXIT_SIGTERM, "legval: terminated (SIGTERM)", id="SIGTERM")]
+
+
+@pytest.mark.parametrize("entry", ENTRIES)
+@pytest.mark.parametrize("sig, code, line", STOPS)
+@pytest.mark.parametrize("point", ["import:numpy", "import-fails:mujoco", "import-refuses:mujoco", "exit"])
+def test_a_stop_outside_the_work_ends_in_its_line_and_code(tmp_path, entry, point, sig, code, line):
+    # before: during the facade's imports (numpy, scipy: before the handlers) SIGINT printed a
+    # traceback and killed the process by the signal; inside MuJoCo's import the KeyboardInterrupt
+    # became an ImportError traceback (exit 1); after the work the handlers were gone (killed by the
+    # signal, no line); an error made of the stop, legval's own included, was printed as that error
+    out = tmp_path / "out"
+    proc, before = _paused(entry, point, out)
+    proc.send_signal(sig)
+    stdout, err = proc.communicate(timeout=60)
+    assert proc.returncode == code, (before, err)
+    assert err.strip() == line and not before, (before, err)
+    if point == "exit":  # the work was done: its files are whole, its output printed
+        assert "wrote robot_leg.json" in stdout, stdout
+        assert json.loads((out / "robot_leg.json").read_text())
+    else:  # stopped before the work wrote anything
+        assert not out.exists() or not any(out.iterdir()), list(out.iterdir())
+    assert not [p for p in tmp_path.rglob("*") if p.name.startswith(atomic.TEMP_PREFIX)]
+
+
+@pytest.mark.parametrize("entry", ENTRIES)
+def test_no_stop_can_come_in_the_teardown_after_the_exit_callbacks(tmp_path, entry):
+    # before: the interpreter tore its modules down (numpy, scipy, MuJoCo, matplotlib: ~0.3 s
+    # measured) with its signal handling off, and a stop then killed the process by the signal, no line. Now
+    # the process ends after its exit callbacks: the teardown's finalizers never run; if one did,
+    # the stop that came in it would have to end in the line and the code
+    out = tmp_path / "out"
+    proc, before = _paused(entry, "teardown", out, may_end=True)
+    if proc.returncode is None:  # paused in the teardown
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+        assert proc.returncode == EXIT_SIGINT and err.strip() == "legval: interrupted (SIGINT)", err
+        return
+    assert proc.returncode == 0 and not before, (proc.returncode, before)
+    assert "wrote robot_leg.json" in proc.stdout.read()
+    assert json.loads((out / "robot_leg.json").read_text())
+
+
+def test_a_program_that_fails_after_the_command_keeps_its_own_status():
+    # main() without argv ends the process with the command's status after the exit callbacks,
+    # but not a caller's program that went on to an error of its own after main() returned
+    code = ("import runpy, sys\nsys.argv = ['legval', '--version']\n"
+            "try:\n    runpy.run_module('legval', run_name='__main__')\n"
+            "except SystemExit as e:\n    assert e.code == 0, e.code\n"
+            "raise RuntimeError('the caller failed after the command')\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert r.returncode == 1 and "RuntimeError: the caller failed" in r.stderr, (r.returncode, r.stderr)
+
+
+def test_import_legval_imports_nothing_heavy():
+    # the console script's modules up to its stop handling import no numpy, scipy or MuJoCo, so the
+    # handlers are in place before those imports (the window a stop cannot be handled in is the
+    # interpreter's own start-up); every facade name still resolves on first use
+    code = ("import sys, legval, legval.cli, legval.experiments.common.stopping\n"
+            "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('numpy', 'scipy', 'mujoco'))\n"
+            "assert not heavy, heavy[:5]\n"
+            "from legval import LegParams, max_friction, LegvalError, __version__\n"
+            "assert max_friction.__module__ == 'legval.theory.static_force'\n"
+            "assert sorted(set(legval.__all__) - set(dir(legval))) == []\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+
+
+#: a command body that swallows the first stop (as a library may), says so, then returns 0 or runs
+#: on for a minute; run as the console script runs its command (the handlers kept until exit)
+_SWALLOWS = """
+import sys, time
+from legval.experiments.common import stopping
+
+def body():
+    try:
+        print("ready", flush=True)
+        time.sleep(60.0)
+    except BaseException:
+        print("swallowed", flush=True)
+    if sys.argv[1] == "runs-on":
+        time.sleep(60.0)
+    return 0
+
+sys.exit(stopping.run_stoppable(body, until_exit=True))
+"""
+
+
+@pytest.mark.parametrize("then", ["returns", "runs-on"])
+def test_a_swallowed_stop_still_ends_the_command(then):
+    # a stop that something on the way swallowed still ends the run as that stop: at its return, or
+    # (the run going on) at the next stop, at once and with one line
+    proc = subprocess.Popen([sys.executable, "-c", _SWALLOWS, then], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    assert proc.stdout.readline().strip() == "ready"
+    proc.send_signal(signal.SIGINT)
+    assert proc.stdout.readline().strip() == "swallowed"
+    if then == "runs-on":
+        proc.send_signal(signal.SIGTERM)  # the second stop: the line of the first, its code
+    _, err = proc.communicate(timeout=30)  # well inside the body's 60 s sleep
+    assert proc.returncode == EXIT_SIGINT and err.strip() == "legval: interrupted (SIGINT)", err
