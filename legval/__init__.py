@@ -30,6 +30,7 @@ Layers, each importing only those before it: ``legval.theory`` -> ``legval.model
 from __future__ import annotations
 
 import importlib
+from importlib.machinery import PathFinder as _PathFinder
 from pathlib import Path as _Path
 from typing import Any
 
@@ -50,12 +51,12 @@ class _CheckoutLayers:
 
     @staticmethod
     def find_spec(fullname: str, path: object = None, target: object = None) -> Any:
-        from importlib.machinery import PathFinder
-
+        # asked for every import: nothing may be imported here (importlib.machinery imported inside
+        # would come back to this finder before it is in sys.modules, without end)
         head, _, layer = fullname.partition(".")
         if head != "legval" or layer not in _LAYERS:
             return None
-        return PathFinder.find_spec(fullname, [str(_CHECKOUT)])
+        return _PathFinder.find_spec(fullname, [str(_CHECKOUT)])
 
 
 if (_CHECKOUT / "pyproject.toml").is_file() and (_CHECKOUT / "theory" / "__init__.py").is_file():

@@ -209,3 +209,26 @@ def test_the_checkout_exposes_only_legvals_subpackages():
     walked = [m.name for m in pkgutil.walk_packages(legval.__path__, "legval.")]
     assert walked and all(n.count(".") == 1 for n in walked), walked
     assert importlib.import_module("legval.theory").__name__ == "legval.theory"
+
+
+def test_the_checkout_finder_imports_nothing_itself(tmp_path):
+    """From the repository root with a non-editable install (the README's ``pip install .``, where no
+    editable finder has imported ``importlib.machinery`` at start-up), the checkout's finder is asked
+    for every import: one that imported a module itself recursed without end (RecursionError on
+    ``import legval.sim``). Here a fresh interpreter forgets ``importlib.machinery`` and any editable
+    finder before it imports legval from the checkout."""
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[2]
+    code = ("import sys\n"
+            "for m in [m for m in sys.modules if m.startswith('importlib.machinery')]: del sys.modules[m]\n"
+            "sys.meta_path[:] = [f for f in sys.meta_path if 'editable' not in repr(f).lower()]\n"
+            "sys.path_hooks[:] = [h for h in sys.path_hooks if 'editable' not in repr(h).lower()]\n"
+            "import legval, legval.theory.errors\n"
+            "print(legval.__file__)\n")
+    env = {k: v for k, v in __import__("os").environ.items() if k != "PYTHONPATH"}
+    done = subprocess.run([sys.executable, "-c", code], cwd=root, env=env, capture_output=True, text=True,
+                          timeout=120, check=False)
+    assert done.returncode == 0, done.stderr[-600:]
+    assert done.stdout.strip() == str(root / "legval" / "__init__.py")
