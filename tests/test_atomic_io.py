@@ -176,7 +176,10 @@ def test_concurrent_writers_and_a_reader_never_see_part_of_a_file(tmp_path):
 
 
 _SLOW_WRITER = """
-import sys, time
+import signal, sys, time
+# Ctrl-C's default action, whatever the test runner inherited (a shell's background job starts with
+# SIGINT ignored, and Python then keeps it ignored)
+signal.signal(signal.SIGINT, signal.default_int_handler)
 from legval.sim import atomic
 with atomic.temporary(sys.argv[1]) as tmp, tmp.open("w") as fh:
     fh.write("new, half")
