@@ -103,32 +103,8 @@ def _version() -> str:
         return "0+unknown"
 
 
-__all__ = [
-    "BipedParams",
-    "DesignSpec",
-    "InfeasibleTorqueLimitsError",
-    "InvalidParameterError",
-    "LegParams",
-    "LegvalError",
-    "LiftOffAtStartError",
-    "ModelError",
-    "RobotLeg",
-    "SimulationDivergedError",
-    "SingularConfigurationError",
-    "StaticCase",
-    "UnreachableFootError",
-    "__version__",
-    "design_leg",
-    "envs",
-    "friction_bound",
-    "friction_bound_heavy",
-    "max_friction",
-    "plot_friction",
-    "simulate_spatial_walking",
-    "simulate_standing",
-    "simulate_static",
-    "simulate_walking",
-]
+#: the public names: every lazily loaded one, and the version
+__all__ = sorted([*_LAZY, "__version__"])
 
 
 def __getattr__(name: str) -> Any:

@@ -472,25 +472,19 @@ MAX_HORIZON = 1e4
 MAX_INTEGRATION_STEPS = 10**6
 
 
-class Horizon(Kind):
-    """An integration horizon (τ units): a finite real in (0, ``hi``], ``hi`` = :data:`MAX_HORIZON`."""
+class Horizon(Real):
+    """An integration horizon (τ units): a :class:`Real` in (0, ``hi``], ``hi`` = :data:`MAX_HORIZON`."""
 
     def __init__(self, example: float = 5.0, hi: float = MAX_HORIZON) -> None:
-        self.example, self.hi = example, hi
-
-    def check(self, name: str, value: object) -> float:
-        return real(name, value, lo=0.0, lo_open=True, hi=self.hi)
+        super().__init__(example, lo=0.0, lo_open=True, hi=hi)
 
 
-class StepSize(Kind):
-    """An integration step (τ or σ units): a finite real > 0 (and ≤ ``hi`` when given); with its
+class StepSize(Real):
+    """An integration step (τ or σ units): a :class:`Real` > 0 (and ≤ ``hi`` when given); with its
     horizon it is bounded below by :class:`StepBound` (horizon / step ≤ :data:`MAX_INTEGRATION_STEPS`)."""
 
     def __init__(self, example: float = 0.01, hi: float | None = None) -> None:
-        self.example, self.hi = example, hi
-
-    def check(self, name: str, value: object) -> float:
-        return real(name, value, lo=0.0, lo_open=True, hi=self.hi)
+        super().__init__(example, lo=0.0, lo_open=True, hi=hi)
 
 
 class Relation:
